@@ -1,0 +1,22 @@
+// lvstab — JSON output helpers.
+#pragma once
+
+#include <complex>
+#include <filesystem>
+
+#include <nlohmann/json.hpp>
+
+namespace lvstab::report {
+
+/// [re, im].
+nlohmann::json complexToJson(std::complex<double> z);
+
+/// Throws InternalError naming the JSON path of the first NaN or infinite number, so
+/// that no NaN is ever written silently.
+void requireFiniteNumbers(const nlohmann::json& value);
+
+/// Checks the numbers are finite, then writes the document (indented, newline at the end)
+/// whole or not at all (see io::writeFileAtomically).
+void writeJsonFile(const std::filesystem::path& path, const nlohmann::json& value);
+
+}  // namespace lvstab::report

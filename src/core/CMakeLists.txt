@@ -1,0 +1,1 @@
+lvstab_add_module(NAME core DEPS Eigen3::Eigen fmt::fmt)

@@ -1,0 +1,1 @@
+lvstab_add_module(NAME fit DEPS lvstab::core lvstab::io)
