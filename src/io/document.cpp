@@ -144,20 +144,24 @@ bool NodeView::allowOnlyKeys(std::initializer_list<std::string_view> keys) const
 }
 
 NodeView NodeView::child(std::string_view key) const {
+  // A missing field is reported at the parent's line, under the child's path.
+  const NodeView missing(document_, node_, childPath(key), true);
+  if (absent_) return missing;  // the parent's absence was reported already
   if (!node_.IsMap()) {
-    if (!isNull())
+    if (!isNull()) {
       problem("expected a map (key: value pairs), found " + describe(node_));
-    else
-      problem("missing required field '" + std::string(key) + "'");
-    return NodeView(document_, YAML::Node(), childPath(key));
+    } else {
+      missing.problem("missing required field '" + std::string(key) + "'");
+    }
+    return missing;
   }
   for (const auto& item : node_) {
     if (item.first.IsScalar() && item.first.Scalar() == key) {
       return NodeView(document_, item.second, childPath(key));
     }
   }
-  problem("missing required field '" + std::string(key) + "'");
-  return NodeView(document_, YAML::Node(), childPath(key));
+  missing.problem("missing required field '" + std::string(key) + "'");
+  return missing;
 }
 
 std::optional<NodeView> NodeView::optionalChild(std::string_view key) const {
