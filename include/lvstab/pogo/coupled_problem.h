@@ -1,0 +1,76 @@
+// lvstab pogo — the coupled structure–propulsion problem of seed 000, eq. 11:
+//
+//   T(s) = s^2 M + s C + K - s L_sp R(s) L_qs,      det T(s) = 0  (eq. 12)
+//
+// M, C, K: structural matrices (n x n, SI). R(s): the 4 x 2 velocity impedance of the feed
+// system (F = R(s) [xdot_T; xdot_pump], seed eq. 8). L_sp puts the forces F1..F4 on
+// `force_dofs` (F1, F2 on the tank-bottom DOF, F3 on the pump DOF, F4 on the thrust DOF);
+// L_qs picks the velocities of `velocity_dofs` (tank bottom, pump).
+//
+// The problem is an immutable description; solvers (direct_method.h, fast_method.h,
+// exact_method.h) work on it. Internally every evaluation is done in scaled form,
+//   T^(s) = D T(s) D / omega_ref^2,  D = diag(1 / sqrt(M_ii)),
+// which has the same roots and makes residuals independent of units.
+#pragma once
+
+#include <array>
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "lvstab/core/eigen_types.h"
+
+namespace lvstab::pogo {
+
+/// R(s): 4 x 2 velocity impedance, for any complex s (seed eq. 8).
+using ImpedanceFunction = std::function<Matrix42cd(Complex)>;
+
+struct CouplingDofs {
+  std::array<Eigen::Index, 4> force{};     ///< DOF of F1, F2 (tank), F3 (pump), F4 (thrust)
+  std::array<Eigen::Index, 2> velocity{};  ///< DOF of xdot_T (tank), xdot_pump
+};
+
+class CoupledProblem {
+ public:
+  /// Throws InputError on inconsistent sizes, non-finite entries, indices out of range,
+  /// a non-symmetric or non-positive mass diagonal, or an empty impedance.
+  CoupledProblem(MatrixXd mass, MatrixXd damping, MatrixXd stiffness, CouplingDofs dofs,
+                 ImpedanceFunction impedance, std::vector<std::string> dof_labels = {});
+
+  [[nodiscard]] Eigen::Index size() const { return mass_.rows(); }
+  [[nodiscard]] const MatrixXd& mass() const { return mass_; }
+  [[nodiscard]] const MatrixXd& damping() const { return damping_; }
+  [[nodiscard]] const MatrixXd& stiffness() const { return stiffness_; }
+  [[nodiscard]] const CouplingDofs& dofs() const { return dofs_; }
+  [[nodiscard]] const std::vector<std::string>& dofLabels() const { return labels_; }
+  /// D = diag(1/sqrt(M_ii)) used for scaling.
+  [[nodiscard]] const VectorXd& dofScale() const { return scale_; }
+
+  /// R(s) of the propulsion system.
+  [[nodiscard]] Matrix42cd impedance(Complex s) const { return impedance_(s); }
+  /// dR/ds by a fourth-order complex-analytic difference (R holomorphic off its poles):
+  ///   R'(s) ~ [R(s+h) - R(s-h) - i (R(s+ih) - R(s-ih))] / (4h),  error O(h^4 R^(5)),
+  /// h = 1e-3 max(|s|, omega_ref).
+  [[nodiscard]] Matrix42cd impedanceDerivative(Complex s, double omega_ref) const;
+
+  /// Scaled T^(s) (see the header comment) into t (resized to n x n).
+  void assembleScaled(Complex s, double omega_ref, MatrixXcd& t) const;
+  /// Scaled T^(s) with an arbitrary impedance value r (= R(s)).
+  void assembleScaled(Complex s, double omega_ref, const Matrix42cd& r, MatrixXcd& t) const;
+  /// Scaled T^(s) and dT^/ds.
+  void assembleScaledWithDerivative(Complex s, double omega_ref, MatrixXcd& t,
+                                    MatrixXcd& dt) const;
+
+  /// The same structure with another impedance (e.g. a rational fit of R).
+  [[nodiscard]] CoupledProblem withImpedance(ImpedanceFunction impedance) const;
+
+ private:
+  MatrixXd mass_, damping_, stiffness_;
+  MatrixXd mass_s_, damping_s_, stiffness_s_;  // D M D, D C D, D K D
+  CouplingDofs dofs_;
+  ImpedanceFunction impedance_;
+  std::vector<std::string> labels_;
+  VectorXd scale_;
+};
+
+}  // namespace lvstab::pogo

@@ -1,0 +1,83 @@
+// lvstab pogo — the exact method (beyond seed 000): the fast eigenvalues refined on the
+// exact, possibly transcendental T(s) of eq. 11, and a proof of completeness.
+//
+// Refinement: Newton on det T (f'/f = tr(T^-1 T'), Jacobi's formula), started at each fast
+// eigenvalue; duplicates (two starts converging to one root) are re-run with deflation.
+// Residual: sigma_min(T^(s)) / sigma_max(T^(s)) of the scaled T (coupled_problem.h).
+//
+// Completeness: the argument principle on the boundary of the band region
+//   Omega = {Re s in [-decay, +decay], Im s in [2 pi fmin, 2 pi fmax]}:
+//   W = (1/2 pi) Delta arg det T(s) around dOmega = Z - P,
+// with Z the zeros (roots) and P the poles of det T inside. The poles of det T are poles of
+// R(s) (the propulsion-only modes with the structure held fixed): each fitted pole of R/s
+// in Omega is refined on the exact R, and its order is the numerical rank of the residue of
+// L_sp R L_qs there (a small circle integral). Z = W + P is compared with the number of
+// distinct roots found in Omega; if they differ, Omega is searched with deflated Newton
+// from a grid and the count repeated.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "lvstab/pogo/coupled_problem.h"
+#include "lvstab/pogo/fast_method.h"
+#include "lvstab/pogo/root.h"
+
+namespace lvstab::pogo {
+
+struct RefineOptions {
+  double tolerance = 1e-12;  ///< Newton stops when |step| <= tolerance |s|
+  int max_iterations = 40;
+  int contour_points = 64;   ///< initial samples per edge of the contour (adaptive after)
+  int search_points_per_hz = 1;  ///< grid of the search for missing roots (per Hz and row)
+  void validate() const;
+};
+
+enum class CompletenessStatus {
+  kComplete,          ///< count matches the roots found
+  kRecovered,         ///< count matched after a search found the missing roots
+  kMismatch,          ///< count and roots found still differ
+  kContourFailed,     ///< the contour could not be resolved (root on the boundary?)
+  kNotChecked,
+};
+const char* toString(CompletenessStatus status);
+
+struct Completeness {
+  CompletenessStatus status = CompletenessStatus::kNotChecked;
+  int winding = 0;           ///< W = Z - P
+  int poles_inside = 0;      ///< P (with multiplicity)
+  int count = 0;             ///< Z = W + P
+  int found = 0;             ///< distinct roots found inside
+  int recovered = 0;         ///< roots added by the search
+  int contour_evaluations = 0;
+  double region_re_min = 0, region_re_max = 0, region_im_min = 0, region_im_max = 0;
+  std::vector<Complex> poles;  ///< the refined poles of R(s) inside
+  std::string message;
+};
+
+struct ExactResult {
+  std::vector<Root> roots;  ///< Im s >= 0, classified for the band, sorted (root.h)
+  Completeness completeness;
+  int not_converged = 0;    ///< band starts whose refinement did not converge
+  double max_band_residual = 0.0;
+  double refine_seconds = 0.0;
+  double completeness_seconds = 0.0;
+};
+
+/// Refines the candidates (Im >= 0 used) on the exact T, classifies, counts.
+ExactResult refineAndCount(const CoupledProblem& problem, const std::vector<Complex>& candidates,
+                           const ImpedanceFit& fit, const Band& band,
+                           const RefineOptions& options);
+
+/// Winding number of det T around the rectangle [re_min, re_max] x [im_min, im_max]
+/// (counter-clockwise), by adaptive phase tracking of det T^(s); `ok` false when a step
+/// could not be resolved.
+struct Winding {
+  int winding = 0;
+  int evaluations = 0;
+  bool ok = true;
+};
+Winding windingNumber(const CoupledProblem& problem, double re_min, double re_max,
+                      double im_min, double im_max, double omega_ref, int points_per_edge);
+
+}  // namespace lvstab::pogo

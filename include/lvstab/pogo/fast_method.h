@@ -1,0 +1,88 @@
+// lvstab pogo — the fast method of seed 000 (sections 3–4, eqs 13–28).
+//
+// 1. Fit H(s) = R(s)/s on the imaginary axis with common poles (vector fitting):
+//      H(s) ~ sum_k c_k/(s - a_k) + D0,
+//    so that R(s) = s M_pq + D_pq + sum_k chat_k/(s - a_k) (eq. 13/14) with
+//      M_pq = D0,  D_pq = sum_k c_k,  chat_k = a_k c_k.
+// 2. Factor each residue chat_k = U_k S_k V_k^* (SVD, numerical rank r_k, eq. 16–17).
+// 3. Auxiliary variables (derived in docs/pogo.md; the printed eqs 19–25 have typos):
+//    - conjugate pair a = alpha + j beta: y1 (r_k real DOFs) with
+//        s^2 y1 - 2 alpha s y1 + |a|^2 y1 - s Vr^T x_q + (alpha Vr^T - beta Vi^T) x_q = 0,
+//        force  s^2 (2/beta) Ui y1 + s (2 Ur - (2 alpha/beta) Ui) y1 - s (2/beta) Ui Vr^T x_q,
+//      with U = Ur + j Ui := U_k S_k, V = Vr + j Vi;
+//    - real pole a: w (r_k real DOFs) with  s^2 w - a s w - s V^T x_q = 0,  force s U w
+//      (this adds r_k spurious roots at s = 0, removed by count).
+// 4. Coupled second-order system M_c, C_c, K_c (eqs 24–26) and its eigenvalues (eqs 27–28)
+//    from the first-order companion matrix after DOF and time scaling and Parlett–Reinsch
+//    balancing, by a dense real QR eigensolver.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "lvstab/fit/rational_model.h"
+#include "lvstab/pogo/coupled_problem.h"
+#include "lvstab/pogo/root.h"
+
+namespace lvstab::pogo {
+
+struct FastOptions {
+  int fit_order = 0;            ///< 0: automatic (smallest order meeting fit_tolerance)
+  int max_fit_order = 40;       ///< cap for the automatic order
+  double fit_tolerance = 1e-8;  ///< worst per-entry relative RMS error of the fit of R/s
+  double fit_fmin_hz = 0.0;     ///< <= 0: fmin / 2
+  double fit_fmax_hz = 0.0;     ///< <= 0: 1.5 fmax
+  int fit_samples = 300;        ///< samples of R(j omega)/(j omega), linear in frequency
+  double rank_tolerance = 1e-9;  ///< singular values below this x sigma_1 are dropped
+
+  void validate() const;
+};
+
+/// R(s) in the eq. 13 form, with the residues as actually used (after rank truncation).
+struct ImpedanceFit {
+  MatrixXd M_pq;                      ///< lim R(s)/s (4 x 2)
+  MatrixXd D_pq;                      ///< 4 x 2
+  VectorXcd poles;                    ///< rad/s; pairs consecutive, Im > 0 first
+  std::vector<MatrixXcd> residues;    ///< chat_k (4 x 2), rank-truncated
+  std::vector<int> ranks;             ///< r_k
+  [[nodiscard]] Matrix42cd evaluate(Complex s) const;
+};
+
+/// Converts a fit of R(s)/s (fit::RationalModel, 4 x 2, no E term) to the eq. 13 form.
+ImpedanceFit impedanceFitFromModel(const fit::RationalModel& r_over_s, double rank_tolerance);
+
+/// The coupled second-order system of eq. 26 in physical units.
+struct AugmentedSystem {
+  MatrixXd M_c, C_c, K_c;
+  Eigen::Index structure_dofs = 0;
+  Eigen::Index auxiliary_dofs = 0;
+  Eigen::Index spurious_zero_roots = 0;  ///< from real poles
+};
+AugmentedSystem buildAugmentedSystem(const CoupledProblem& problem, const ImpedanceFit& fit);
+
+enum class FastStatus { kOk, kFitNotConverged, kIllConditioned, kEigenFailed };
+const char* toString(FastStatus status);
+
+struct FastResult {
+  FastStatus status = FastStatus::kOk;
+  std::string message;
+  ImpedanceFit fit;
+  int fit_order = 0;
+  double fit_error = 0.0;          ///< worst relative RMS error of the fit of R/s
+  int fit_iterations = 0;
+  Eigen::Index augmented_dofs = 0;
+  std::vector<Complex> eigenvalues;  ///< every eigenvalue of eq. 28, spurious zeros removed
+  double fit_seconds = 0.0;
+  double eigen_seconds = 0.0;
+
+  [[nodiscard]] std::string briefReport() const;
+};
+
+/// Eigenvalues of the coupled system with a given fit (steps 2–4).
+FastResult solveWithFit(const CoupledProblem& problem, const ImpedanceFit& fit,
+                        double omega_ref);
+/// Steps 1–4 for the band.
+FastResult solveFast(const CoupledProblem& problem, const Band& band,
+                     const FastOptions& options);
+
+}  // namespace lvstab::pogo

@@ -1,0 +1,58 @@
+// lvstab pogo — a root of det T(s) (seed 000, eq. 12) with what lvstab knows about it.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "lvstab/core/eigen_types.h"
+
+namespace lvstab::pogo {
+
+/// The analysis band and the region of the s-plane that decides POGO stability:
+/// Im s in [2 pi fmin, 2 pi fmax], Re s in [-decay_limit, +decay_limit] (rad/s).
+struct Band {
+  double fmin_hz = 1.0;
+  double fmax_hz = 60.0;
+  double decay_limit_rad_s = 0.0;  ///< <= 0: 2 pi fmax
+  double rigid_body_hz = 0.05;     ///< |s| below 2 pi x this: a near-zero rigid-body root
+
+  [[nodiscard]] double omegaMin() const;
+  [[nodiscard]] double omegaMax() const;
+  [[nodiscard]] double decayLimit() const;
+  /// Throws InputError naming the option.
+  void validate() const;
+};
+
+enum class RootKind {
+  kBand,         ///< complex root inside the band region: decides stability
+  kOutsideBand,  ///< complex root with a frequency outside the band (or beyond the decay limit)
+  kReal,         ///< real root (non-oscillatory: feed-line / rigid-body dynamics)
+  kRigidBody,    ///< |s| ~ 0: the free–free rigid-body motion
+};
+
+/// What dominates the mode, from the eigenvector x of T(s) x = 0: the share of the modal
+/// apparent mass carried by the structure, |x^H M x| / (|x^H M x| + |x^H L_sp R(s)/s L_qs x|).
+struct Root {
+  Complex s;                      ///< rad/s
+  double residual = 0.0;          ///< sigma_min(T^(s)) / sigma_max(T^(s)) (scaled T)
+  double further_change = 0.0;    ///< |s change| / |s| of one more Newton step (exact only)
+  bool converged = true;
+  RootKind kind = RootKind::kBand;
+  double structure_share = 1.0;   ///< see above; < 0.5: propulsion-dominated
+  int iterations = 0;
+
+  [[nodiscard]] double frequencyHz() const;
+  [[nodiscard]] double dampingRatio() const;  ///< -Re s / |s|
+  [[nodiscard]] bool stable() const { return s.real() <= 0.0; }
+  [[nodiscard]] const char* dominatedBy() const {
+    return structure_share >= 0.5 ? "structure" : "propulsion";
+  }
+};
+
+/// Kind of a root for a band.
+RootKind classify(Complex s, const Band& band);
+/// Sorts: band roots first by frequency, then outside-band, real, rigid body.
+void sortRoots(std::vector<Root>& roots);
+const char* toString(RootKind kind);
+
+}  // namespace lvstab::pogo

@@ -1,0 +1,119 @@
+// lvstab pogo — T(s) of seed 000 eq. 11 (see coupled_problem.h).
+#include "lvstab/pogo/coupled_problem.h"
+
+#include <cmath>
+#include <string>
+
+#include <fmt/format.h>
+
+#include "lvstab/core/error.h"
+
+namespace lvstab::pogo {
+
+CoupledProblem::CoupledProblem(MatrixXd mass, MatrixXd damping, MatrixXd stiffness,
+                               CouplingDofs dofs, ImpedanceFunction impedance,
+                               std::vector<std::string> dof_labels)
+    : mass_(std::move(mass)),
+      damping_(std::move(damping)),
+      stiffness_(std::move(stiffness)),
+      dofs_(dofs),
+      impedance_(std::move(impedance)),
+      labels_(std::move(dof_labels)) {
+  const Eigen::Index n = mass_.rows();
+  if (n == 0 || mass_.cols() != n) {
+    throw InputError(fmt::format("pogo: mass matrix must be square and non-empty, found {} x {}",
+                                 mass_.rows(), mass_.cols()));
+  }
+  if (damping_.size() == 0) damping_ = MatrixXd::Zero(n, n);
+  const auto check = [n](const MatrixXd& m, const char* name) {
+    if (m.rows() != n || m.cols() != n) {
+      throw InputError(fmt::format("pogo: {} matrix must be {} x {} like the mass, found {} x {}",
+                                   name, n, n, m.rows(), m.cols()));
+    }
+    if (!m.allFinite()) throw InputError(fmt::format("pogo: {} matrix has non-finite entries", name));
+  };
+  check(mass_, "mass");
+  check(damping_, "damping");
+  check(stiffness_, "stiffness");
+  for (std::size_t k = 0; k < 4; ++k) {
+    if (dofs_.force[k] < 0 || dofs_.force[k] >= n) {
+      throw InputError(fmt::format("pogo: force DOF of F{} must be in [0, {}), found {}", k + 1,
+                                   n, dofs_.force[k]));
+    }
+  }
+  for (std::size_t k = 0; k < 2; ++k) {
+    if (dofs_.velocity[k] < 0 || dofs_.velocity[k] >= n) {
+      throw InputError(fmt::format("pogo: velocity DOF {} must be in [0, {}), found {}", k + 1, n,
+                                   dofs_.velocity[k]));
+    }
+  }
+  if (!impedance_) throw InputError("pogo: the impedance function R(s) is empty");
+  if (!labels_.empty() && static_cast<Eigen::Index>(labels_.size()) != n) {
+    throw InputError(fmt::format("pogo: {} DOF labels given for {} DOFs", labels_.size(), n));
+  }
+  scale_.resize(n);
+  for (Eigen::Index i = 0; i < n; ++i) {
+    if (!(mass_(i, i) > 0.0)) {
+      throw InputError(fmt::format("pogo: mass diagonal must be positive, found M({0},{0}) = {1}",
+                                   i, mass_(i, i)));
+    }
+    scale_(i) = 1.0 / std::sqrt(mass_(i, i));
+  }
+  mass_s_ = scale_.asDiagonal() * mass_ * scale_.asDiagonal();
+  damping_s_ = scale_.asDiagonal() * damping_ * scale_.asDiagonal();
+  stiffness_s_ = scale_.asDiagonal() * stiffness_ * scale_.asDiagonal();
+}
+
+Matrix42cd CoupledProblem::impedanceDerivative(Complex s, double omega_ref) const {
+  const double h = 1e-3 * std::max(std::abs(s), omega_ref);
+  const Complex ih(0.0, h);
+  const Matrix42cd d = (impedance_(s + h) - impedance_(s - h)) -
+                       Complex(0.0, 1.0) * (impedance_(s + ih) - impedance_(s - ih));
+  return d / (4.0 * h);
+}
+
+void CoupledProblem::assembleScaled(Complex s, double omega_ref, const Matrix42cd& r,
+                                    MatrixXcd& t) const {
+  const double w2 = omega_ref * omega_ref;
+  const Complex z = s / omega_ref;
+  t.resize(size(), size());
+  t = (z * z) * mass_s_.cast<Complex>() + (z / omega_ref) * damping_s_.cast<Complex>() +
+      (1.0 / w2) * stiffness_s_.cast<Complex>();
+  for (std::size_t i = 0; i < 4; ++i) {
+    const Eigen::Index row = dofs_.force[i];
+    for (std::size_t j = 0; j < 2; ++j) {
+      const Eigen::Index col = dofs_.velocity[j];
+      t(row, col) -= s * r(static_cast<Eigen::Index>(i), static_cast<Eigen::Index>(j)) *
+                     scale_(row) * scale_(col) / w2;
+    }
+  }
+}
+
+void CoupledProblem::assembleScaled(Complex s, double omega_ref, MatrixXcd& t) const {
+  assembleScaled(s, omega_ref, impedance_(s), t);
+}
+
+void CoupledProblem::assembleScaledWithDerivative(Complex s, double omega_ref, MatrixXcd& t,
+                                                  MatrixXcd& dt) const {
+  const Matrix42cd r = impedance_(s);
+  assembleScaled(s, omega_ref, r, t);
+  const Matrix42cd dr = impedanceDerivative(s, omega_ref);
+  const double w2 = omega_ref * omega_ref;
+  dt.resize(size(), size());
+  dt = (2.0 * s / w2) * mass_s_.cast<Complex>() + (1.0 / w2) * damping_s_.cast<Complex>();
+  for (std::size_t i = 0; i < 4; ++i) {
+    const Eigen::Index row = dofs_.force[i];
+    for (std::size_t j = 0; j < 2; ++j) {
+      const Eigen::Index col = dofs_.velocity[j];
+      const Eigen::Index ii = static_cast<Eigen::Index>(i);
+      const Eigen::Index jj = static_cast<Eigen::Index>(j);
+      dt(row, col) -= (r(ii, jj) + s * dr(ii, jj)) * scale_(row) * scale_(col) / w2;
+    }
+  }
+}
+
+CoupledProblem CoupledProblem::withImpedance(ImpedanceFunction impedance) const {
+  return CoupledProblem(mass_, damping_, stiffness_, dofs_, std::move(impedance), labels_);
+}
+
+}  // namespace lvstab::pogo

@@ -1,0 +1,87 @@
+// lvstab pogo — the direct method (see direct_method.h).
+#include "lvstab/pogo/direct_method.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+
+#include <fmt/format.h>
+
+#include "lvstab/core/error.h"
+#include "lvstab/core/numeric.h"
+#include "newton.h"
+
+namespace lvstab::pogo {
+
+void DirectOptions::validate() const {
+  if (!(grid_spacing_hz > 0.0 && std::isfinite(grid_spacing_hz))) {
+    throw InputError(fmt::format(
+        "pogo option direct_grid_hz: expected a positive spacing in Hz, found {}",
+        grid_spacing_hz));
+  }
+  if (damping_ratios.empty()) {
+    throw InputError("pogo option direct_damping_ratios: expected at least one damping ratio");
+  }
+  for (double z : damping_ratios) {
+    if (!(z >= 0.0 && z < 1.0)) {
+      throw InputError(fmt::format(
+          "pogo option direct_damping_ratios: expected values in [0, 1), found {}", z));
+    }
+  }
+  if (max_iterations < 1 || max_iterations > 1000) {
+    throw InputError(fmt::format(
+        "pogo option direct_max_iterations: expected an integer in [1, 1000], found {}",
+        max_iterations));
+  }
+  if (!(tolerance >= 1e-15 && tolerance <= 1e-3)) {
+    throw InputError(fmt::format(
+        "pogo option direct_tolerance: expected a relative step in [1e-15, 1e-3], found {}",
+        tolerance));
+  }
+}
+
+DirectResult solveDirect(const CoupledProblem& problem, const Band& band,
+                         const DirectOptions& options) {
+  band.validate();
+  options.validate();
+  const auto t0 = std::chrono::steady_clock::now();
+  DirectResult out;
+  const double omega_ref = band.omegaMax();
+  const int nf =
+      std::max(1, static_cast<int>(std::floor((band.fmax_hz - band.fmin_hz) / options.grid_spacing_hz)));
+  std::vector<Complex> found;
+  for (int i = 0; i <= nf; ++i) {
+    const double w = band.omegaMin() + (band.omegaMax() - band.omegaMin()) * i / nf;
+    for (double zeta : options.damping_ratios) {
+      const Complex s0(-zeta * w, w * std::sqrt(1.0 - zeta * zeta));
+      ++out.starts;
+      const detail::NewtonResult r =
+          detail::newtonOnDeterminant(problem, s0, omega_ref, found, options.max_iterations,
+                                      options.tolerance, 0.2 * omega_ref);
+      out.evaluations += r.iterations + 1;
+      if (!r.converged) continue;
+      ++out.converged_starts;
+      if (classify(r.s, band) != RootKind::kBand) continue;
+      const bool dup = std::any_of(found.begin(), found.end(), [&](Complex d) {
+        return std::abs(d - r.s) <= 1e-7 * std::abs(r.s);
+      });
+      if (dup) continue;
+      found.push_back(r.s);
+      Root root;
+      root.s = r.s;
+      root.iterations = r.iterations;
+      root.further_change = r.further_change;
+      const detail::ResidualResult res = detail::residualAt(problem, r.s, omega_ref);
+      root.residual = res.relative;
+      root.structure_share = res.structure_share;
+      root.kind = RootKind::kBand;
+      out.roots.push_back(root);
+    }
+  }
+  sortRoots(out.roots);
+  out.seconds =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  return out;
+}
+
+}  // namespace lvstab::pogo

@@ -1,0 +1,311 @@
+// lvstab pogo — the fast method of seed 000 (eqs 13–28); see fast_method.h, docs/pogo.md.
+#include "lvstab/pogo/fast_method.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+
+#include <Eigen/Dense>
+#include <Eigen/SVD>
+#include <fmt/format.h>
+
+#include "lvstab/core/error.h"
+#include "lvstab/core/numeric.h"
+#include "vector_fit.h"
+
+namespace lvstab::pogo {
+namespace {
+
+double secondsSince(std::chrono::steady_clock::time_point t0) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+}
+
+// Parlett–Reinsch balancing (radix 2, no permutation): a <- D^-1 a D with row and column
+// off-diagonal 1-norms made comparable. Eigenvalues are unchanged (similarity).
+void balance(MatrixXd& a) {
+  const double radix = 2.0;
+  const double sqrdx = radix * radix;
+  const Eigen::Index n = a.rows();
+  bool done = false;
+  for (int sweep = 0; sweep < 100 && !done; ++sweep) {
+    done = true;
+    for (Eigen::Index i = 0; i < n; ++i) {
+      const double c = a.col(i).cwiseAbs().sum() - std::abs(a(i, i));
+      const double r = a.row(i).cwiseAbs().sum() - std::abs(a(i, i));
+      if (c == 0.0 || r == 0.0) continue;
+      double g = r / radix;
+      double f = 1.0;
+      double cc = c;
+      const double s = c + r;
+      while (cc < g) {
+        f *= radix;
+        cc *= sqrdx;
+      }
+      g = r * radix;
+      while (cc > g) {
+        f /= radix;
+        cc /= sqrdx;
+      }
+      if ((cc + r) / f < 0.95 * s) {
+        done = false;
+        a.row(i) /= f;
+        a.col(i) *= f;
+      }
+    }
+  }
+}
+
+}  // namespace
+
+void FastOptions::validate() const {
+  if (fit_order < 0 || fit_order > 200) {
+    throw InputError(fmt::format(
+        "pogo option fit_order: expected 0 (automatic) or an order in [1, 200], found {}",
+        fit_order));
+  }
+  if (max_fit_order < 2 || max_fit_order > 200) {
+    throw InputError(
+        fmt::format("pogo option max_fit_order: expected an order in [2, 200], found {}",
+                    max_fit_order));
+  }
+  if (!(fit_tolerance > 0.0 && fit_tolerance < 1.0)) {
+    throw InputError(fmt::format(
+        "pogo option fit_tolerance: expected a relative error in (0, 1), found {}", fit_tolerance));
+  }
+  if (!std::isfinite(fit_fmin_hz) || !std::isfinite(fit_fmax_hz) || fit_fmin_hz < 0.0 ||
+      fit_fmax_hz < 0.0 || (fit_fmax_hz > 0.0 && fit_fmax_hz <= fit_fmin_hz)) {
+    throw InputError(fmt::format(
+        "pogo option fit_fmin/fit_fmax: expected 0 (automatic) or 0 <= fit_fmin < fit_fmax Hz, "
+        "found {} and {}",
+        fit_fmin_hz, fit_fmax_hz));
+  }
+  if (fit_samples < 20 || fit_samples > 100000) {
+    throw InputError(fmt::format(
+        "pogo option fit_samples: expected an integer in [20, 100000], found {}", fit_samples));
+  }
+  if (!(rank_tolerance > 0.0 && rank_tolerance < 1.0)) {
+    throw InputError(fmt::format(
+        "pogo option rank_tolerance: expected a value in (0, 1), found {}", rank_tolerance));
+  }
+}
+
+const char* toString(FastStatus status) {
+  switch (status) {
+    case FastStatus::kOk: return "ok";
+    case FastStatus::kFitNotConverged: return "fit did not reach its tolerance";
+    case FastStatus::kIllConditioned: return "ill-conditioned";
+    case FastStatus::kEigenFailed: return "eigensolver failed";
+  }
+  return "?";
+}
+
+Matrix42cd ImpedanceFit::evaluate(Complex s) const {
+  Matrix42cd r = s * M_pq.cast<Complex>() + D_pq.cast<Complex>();
+  for (Eigen::Index k = 0; k < poles.size(); ++k) {
+    r += residues[static_cast<std::size_t>(k)] / (s - poles(k));
+  }
+  return r;
+}
+
+ImpedanceFit impedanceFitFromModel(const fit::RationalModel& h, double rank_tolerance) {
+  if (h.rows != 4 || h.cols != 2) {
+    throw InputError(fmt::format("pogo: the fit of R(s)/s must be 4 x 2, found {} x {}", h.rows,
+                                 h.cols));
+  }
+  if (h.E.size() > 0 && h.E.cwiseAbs().maxCoeff() > 0.0) {
+    throw InputError("pogo: the fit of R(s)/s must not have an E term (R would grow like s^2)");
+  }
+  ImpedanceFit out;
+  out.M_pq = h.D.size() > 0 ? h.D : MatrixXd::Zero(4, 2);
+  MatrixXcd sum = MatrixXcd::Zero(4, 2);
+  out.poles = h.poles;
+  for (Eigen::Index k = 0; k < h.poles.size(); ++k) {
+    const MatrixXcd& c = h.residues[static_cast<std::size_t>(k)];
+    sum += c;
+    const MatrixXcd chat = h.poles(k) * c;  // s c/(s-a) = c + a c/(s-a)
+    const Eigen::JacobiSVD<MatrixXcd> svd(chat, Eigen::ComputeThinU | Eigen::ComputeThinV);
+    const VectorXd& sv = svd.singularValues();
+    int rank = 0;
+    for (Eigen::Index i = 0; i < sv.size(); ++i)
+      if (sv(i) > rank_tolerance * sv(0)) ++rank;
+    const MatrixXcd truncated = svd.matrixU().leftCols(rank) *
+                                sv.head(rank).cast<Complex>().asDiagonal() *
+                                svd.matrixV().leftCols(rank).adjoint();
+    out.residues.push_back(truncated);
+    out.ranks.push_back(rank);
+  }
+  out.D_pq = sum.real();
+  return out;
+}
+
+AugmentedSystem buildAugmentedSystem(const CoupledProblem& problem, const ImpedanceFit& fit) {
+  const Eigen::Index n = problem.size();
+  Eigen::Index r_total = 0;
+  Eigen::Index spurious = 0;
+  for (Eigen::Index k = 0; k < fit.poles.size(); ++k) {
+    const int r = fit.ranks[static_cast<std::size_t>(k)];
+    if (fit.poles(k).imag() == 0.0) {
+      r_total += r;
+      spurious += r;
+    } else if (fit.poles(k).imag() > 0.0) {
+      r_total += r;
+    }
+  }
+  MatrixXd lsp = MatrixXd::Zero(n, 4);
+  MatrixXd lqs = MatrixXd::Zero(2, n);
+  for (std::size_t i = 0; i < 4; ++i) lsp(problem.dofs().force[i], static_cast<Eigen::Index>(i)) = 1.0;
+  for (std::size_t j = 0; j < 2; ++j) lqs(static_cast<Eigen::Index>(j), problem.dofs().velocity[j]) = 1.0;
+
+  AugmentedSystem a;
+  a.structure_dofs = n;
+  a.auxiliary_dofs = r_total;
+  a.spurious_zero_roots = spurious;
+  const Eigen::Index m = n + r_total;
+  a.M_c = MatrixXd::Zero(m, m);
+  a.C_c = MatrixXd::Zero(m, m);
+  a.K_c = MatrixXd::Zero(m, m);
+  // Structure rows (eq. 25): M_ss = M - L_sp M_pq L_qs, C - L_sp C_pq L_qs, K.
+  a.M_c.topLeftCorner(n, n) = problem.mass() - lsp * fit.M_pq * lqs;
+  MatrixXd c_pq = fit.D_pq;
+  a.K_c.topLeftCorner(n, n) = problem.stiffness();
+  Eigen::Index offset = n;
+  for (Eigen::Index k = 0; k < fit.poles.size(); ++k) {
+    const Complex pole = fit.poles(k);
+    if (pole.imag() < 0.0) continue;  // the conjugate of the previous pole
+    const int r = fit.ranks[static_cast<std::size_t>(k)];
+    if (r == 0) continue;
+    const MatrixXcd& chat = fit.residues[static_cast<std::size_t>(k)];
+    const Eigen::JacobiSVD<MatrixXcd> svd(chat, Eigen::ComputeThinU | Eigen::ComputeThinV);
+    const MatrixXcd u = svd.matrixU().leftCols(r) *
+                        svd.singularValues().head(r).cast<Complex>().asDiagonal();  // U S
+    const MatrixXcd v = svd.matrixV().leftCols(r);
+    if (pole.imag() == 0.0) {
+      // Real pole: s^2 w - a s w - s V^T x_q = 0, force s U w (real SVD of chat).
+      const Eigen::JacobiSVD<MatrixXd> rsvd(chat.real(), Eigen::ComputeThinU | Eigen::ComputeThinV);
+      const MatrixXd ur = rsvd.matrixU().leftCols(r) * rsvd.singularValues().head(r).asDiagonal();
+      const MatrixXd vr = rsvd.matrixV().leftCols(r);
+      a.C_c.block(0, offset, n, r) = -lsp * ur;
+      a.M_c.block(offset, offset, r, r).setIdentity();
+      a.C_c.block(offset, offset, r, r) = -pole.real() * MatrixXd::Identity(r, r);
+      a.C_c.block(offset, 0, r, n) = -vr.transpose() * lqs;
+    } else {
+      const double alpha = pole.real();
+      const double beta = pole.imag();
+      const MatrixXd ur = u.real();
+      const MatrixXd ui = u.imag();
+      const MatrixXd vr = v.real();
+      const MatrixXd vi = v.imag();
+      a.M_c.block(0, offset, n, r) = -lsp * ((2.0 / beta) * ui);
+      a.C_c.block(0, offset, n, r) = -lsp * (2.0 * ur - (2.0 * alpha / beta) * ui);
+      c_pq += -(2.0 / beta) * ui * vr.transpose();
+      a.M_c.block(offset, offset, r, r).setIdentity();
+      a.C_c.block(offset, offset, r, r) = -2.0 * alpha * MatrixXd::Identity(r, r);
+      a.K_c.block(offset, offset, r, r) = std::norm(pole) * MatrixXd::Identity(r, r);
+      a.C_c.block(offset, 0, r, n) = -vr.transpose() * lqs;
+      a.K_c.block(offset, 0, r, n) = (alpha * vr.transpose() - beta * vi.transpose()) * lqs;
+    }
+    offset += r;
+  }
+  a.C_c.topLeftCorner(n, n) = problem.damping() - lsp * c_pq * lqs;
+  return a;
+}
+
+FastResult solveWithFit(const CoupledProblem& problem, const ImpedanceFit& fit,
+                        double omega_ref) {
+  const auto t0 = std::chrono::steady_clock::now();
+  FastResult out;
+  out.fit = fit;
+  const AugmentedSystem a = buildAugmentedSystem(problem, fit);
+  const Eigen::Index n = problem.size();
+  const Eigen::Index m = a.M_c.rows();
+  out.augmented_dofs = m;
+  // DOF scaling (structure by 1/sqrt(M_ii)) and time scaling s = omega_ref z.
+  VectorXd d = VectorXd::Ones(m);
+  d.head(n) = problem.dofScale();
+  const MatrixXd mh = d.asDiagonal() * a.M_c * d.asDiagonal();
+  const MatrixXd ch = d.asDiagonal() * a.C_c * d.asDiagonal() / omega_ref;
+  const MatrixXd kh = d.asDiagonal() * a.K_c * d.asDiagonal() / (omega_ref * omega_ref);
+  const Eigen::PartialPivLU<MatrixXd> lu(mh);
+  const double rcond = lu.rcond();
+  if (!(rcond > 1e-13)) {
+    out.status = FastStatus::kIllConditioned;
+    out.message = fmt::format(
+        "the effective mass M_ss = M - L_sp M_pq L_qs is singular (reciprocal condition {:.2e})",
+        rcond);
+    out.eigen_seconds = secondsSince(t0);
+    return out;
+  }
+  // First-order companion form of eqs 27–28: z' = [[0, I], [-M^-1 K, -M^-1 C]] z.
+  MatrixXd comp = MatrixXd::Zero(2 * m, 2 * m);
+  comp.topRightCorner(m, m).setIdentity();
+  comp.bottomLeftCorner(m, m) = -lu.solve(kh);
+  comp.bottomRightCorner(m, m) = -lu.solve(ch);
+  balance(comp);
+  const Eigen::EigenSolver<MatrixXd> eig(comp, false);
+  if (eig.info() != Eigen::Success) {
+    out.status = FastStatus::kEigenFailed;
+    out.message = "the QR algorithm did not converge";
+    out.eigen_seconds = secondsSince(t0);
+    return out;
+  }
+  std::vector<Complex> values;
+  values.reserve(static_cast<std::size_t>(2 * m));
+  for (Eigen::Index k = 0; k < 2 * m; ++k) values.push_back(omega_ref * eig.eigenvalues()(k));
+  // Remove the spurious s = 0 roots of the real-pole auxiliaries (by count, smallest |s|).
+  std::sort(values.begin(), values.end(),
+            [](Complex x, Complex y) { return std::abs(x) < std::abs(y); });
+  values.erase(values.begin(), values.begin() + a.spurious_zero_roots);
+  out.eigenvalues = std::move(values);
+  out.eigen_seconds = secondsSince(t0);
+  return out;
+}
+
+FastResult solveFast(const CoupledProblem& problem, const Band& band,
+                     const FastOptions& options) {
+  band.validate();
+  options.validate();
+  const auto t0 = std::chrono::steady_clock::now();
+  const double f_lo = options.fit_fmin_hz > 0.0 ? options.fit_fmin_hz : 0.5 * band.fmin_hz;
+  const double f_hi = options.fit_fmax_hz > 0.0 ? options.fit_fmax_hz : 1.5 * band.fmax_hz;
+  const int ns = options.fit_samples;
+  VectorXd omega(ns);
+  std::vector<MatrixXcd> samples;
+  samples.reserve(static_cast<std::size_t>(ns));
+  for (int i = 0; i < ns; ++i) {
+    omega(i) = radPerSecondFromHz(f_lo + (f_hi - f_lo) * i / (ns - 1.0));
+    const Complex s(0.0, omega(i));
+    const Matrix42cd r = problem.impedance(s);
+    if (!r.allFinite()) {
+      throw InputError(fmt::format("pogo: R(s) is not finite at {} Hz (a pole on the axis?)",
+                                   hzFromRadPerSecond(omega(i))));
+    }
+    samples.emplace_back(r / s);
+  }
+  detail::VectorFitOptions vf;
+  vf.order = options.fit_order;
+  vf.max_order = options.max_fit_order;
+  vf.tolerance = options.fit_tolerance;
+  const detail::VectorFitResult fitted = detail::vectorFit(omega, samples, vf);
+  const ImpedanceFit fit = impedanceFitFromModel(fitted.model, options.rank_tolerance);
+  const double fit_seconds = secondsSince(t0);
+  FastResult out = solveWithFit(problem, fit, band.omegaMax());
+  out.fit_order = static_cast<int>(fitted.model.order());
+  out.fit_error = fitted.relative_rms_error;
+  out.fit_iterations = fitted.iterations;
+  out.fit_seconds = fit_seconds;
+  if (out.status == FastStatus::kOk && !fitted.converged && options.fit_order == 0) {
+    out.status = FastStatus::kFitNotConverged;
+    out.message = fmt::format("fit error {:.2e} above tolerance {:.2e} at the maximum order {}",
+                              fitted.relative_rms_error, options.fit_tolerance,
+                              options.max_fit_order);
+  }
+  return out;
+}
+
+std::string FastResult::briefReport() const {
+  return fmt::format("fast: {} ({}), fit order {}, fit error {:.2e}, {} coupled DOFs, {} eigenvalues",
+                     toString(status), message.empty() ? "-" : message, fit_order, fit_error,
+                     augmented_dofs, eigenvalues.size());
+}
+
+}  // namespace lvstab::pogo

@@ -1,0 +1,35 @@
+// lvstab pogo — internal: Newton on det T(s), residuals, eigenvectors.
+#pragma once
+
+#include <vector>
+
+#include "lvstab/pogo/coupled_problem.h"
+#include "lvstab/pogo/root.h"
+
+namespace lvstab::pogo::detail {
+
+struct NewtonResult {
+  Complex s;
+  bool converged = false;
+  int iterations = 0;
+  double further_change = 0.0;  ///< |step| / |s| of the extra step taken after convergence
+};
+
+/// Newton on f(s) = det T(s): s <- s - 1 / (f'/f), f'/f = tr(T^-1 T') (Jacobi's formula),
+/// with deflation f'/f - sum_j 1/(s - r_j) of known roots r_j. Steps are capped at
+/// max_step. Converged when |step| <= tolerance |s|; then one more step is taken and its
+/// size reported (the eigenvalue change under further refinement).
+NewtonResult newtonOnDeterminant(const CoupledProblem& problem, Complex s0, double omega_ref,
+                                 const std::vector<Complex>& deflate, int max_iterations,
+                                 double tolerance, double max_step);
+
+struct ResidualResult {
+  double relative = 0.0;  ///< sigma_min / sigma_max of scaled T(s)
+  VectorXcd x;            ///< right singular vector of sigma_min, physical DOFs (x = D v)
+  double structure_share = 1.0;
+};
+
+/// Relative residual and eigenvector at s (see root.h for the share).
+ResidualResult residualAt(const CoupledProblem& problem, Complex s, double omega_ref);
+
+}  // namespace lvstab::pogo::detail
