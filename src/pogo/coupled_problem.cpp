@@ -30,15 +30,16 @@ CoupledProblem::CoupledProblem(MatrixXd mass, MatrixXd damping, MatrixXd stiffne
       throw InputError(fmt::format("pogo: {} matrix must be {} x {} like the mass, found {} x {}",
                                    name, n, n, m.rows(), m.cols()));
     }
-    if (!m.allFinite()) throw InputError(fmt::format("pogo: {} matrix has non-finite entries", name));
+    if (!m.allFinite())
+      throw InputError(fmt::format("pogo: {} matrix has non-finite entries", name));
   };
   check(mass_, "mass");
   check(damping_, "damping");
   check(stiffness_, "stiffness");
   for (std::size_t k = 0; k < 4; ++k) {
     if (dofs_.force[k] < 0 || dofs_.force[k] >= n) {
-      throw InputError(fmt::format("pogo: force DOF of F{} must be in [0, {}), found {}", k + 1,
-                                   n, dofs_.force[k]));
+      throw InputError(fmt::format("pogo: force DOF of F{} must be in [0, {}), found {}", k + 1, n,
+                                   dofs_.force[k]));
     }
   }
   for (std::size_t k = 0; k < 2; ++k) {
@@ -65,11 +66,24 @@ CoupledProblem::CoupledProblem(MatrixXd mass, MatrixXd damping, MatrixXd stiffne
 }
 
 Matrix42cd CoupledProblem::impedanceDerivative(Complex s, double omega_ref) const {
-  const double h = 1e-3 * std::max(std::abs(s), omega_ref);
-  const Complex ih(0.0, h);
-  const Matrix42cd d = (impedance_(s + h) - impedance_(s - h)) -
-                       Complex(0.0, 1.0) * (impedance_(s + ih) - impedance_(s - ih));
-  return d / (4.0 * h);
+  const auto stencil = [&](double h) {
+    const Complex ih(0.0, h);
+    const Matrix42cd d = (impedance_(s + h) - impedance_(s - h)) -
+                         Complex(0.0, 1.0) * (impedance_(s + ih) - impedance_(s - ih));
+    return Matrix42cd(d / (4.0 * h));
+  };
+  // Step refined until two steps agree: near a pole of R at distance d the stencil needs
+  // h << d.
+  double h = 1e-5 * std::max(std::abs(s), 1e-2 * omega_ref);
+  Matrix42cd coarse = stencil(h);
+  const double h_min = 1e-11 * std::max(std::abs(s), 1e-2 * omega_ref);
+  while (h > h_min) {
+    const Matrix42cd fine = stencil(h / 8.0);
+    if ((fine - coarse).norm() <= 1e-7 * fine.norm() || !fine.allFinite()) return fine;
+    coarse = fine;
+    h /= 8.0;
+  }
+  return coarse;
 }
 
 void CoupledProblem::assembleScaled(Complex s, double omega_ref, const Matrix42cd& r,

@@ -15,23 +15,23 @@ namespace lvstab::pogo {
 
 void DirectOptions::validate() const {
   if (!(grid_spacing_hz > 0.0 && std::isfinite(grid_spacing_hz))) {
-    throw InputError(fmt::format(
-        "pogo option direct_grid_hz: expected a positive spacing in Hz, found {}",
-        grid_spacing_hz));
+    throw InputError(
+        fmt::format("pogo option direct_grid_hz: expected a positive spacing in Hz, found {}",
+                    grid_spacing_hz));
   }
   if (damping_ratios.empty()) {
     throw InputError("pogo option direct_damping_ratios: expected at least one damping ratio");
   }
   for (double z : damping_ratios) {
     if (!(z >= 0.0 && z < 1.0)) {
-      throw InputError(fmt::format(
-          "pogo option direct_damping_ratios: expected values in [0, 1), found {}", z));
+      throw InputError(
+          fmt::format("pogo option direct_damping_ratios: expected values in [0, 1), found {}", z));
     }
   }
   if (max_iterations < 1 || max_iterations > 1000) {
-    throw InputError(fmt::format(
-        "pogo option direct_max_iterations: expected an integer in [1, 1000], found {}",
-        max_iterations));
+    throw InputError(
+        fmt::format("pogo option direct_max_iterations: expected an integer in [1, 1000], found {}",
+                    max_iterations));
   }
   if (!(tolerance >= 1e-15 && tolerance <= 1e-3)) {
     throw InputError(fmt::format(
@@ -47,8 +47,8 @@ DirectResult solveDirect(const CoupledProblem& problem, const Band& band,
   const auto t0 = std::chrono::steady_clock::now();
   DirectResult out;
   const double omega_ref = band.omegaMax();
-  const int nf =
-      std::max(1, static_cast<int>(std::floor((band.fmax_hz - band.fmin_hz) / options.grid_spacing_hz)));
+  const int nf = std::max(
+      1, static_cast<int>(std::floor((band.fmax_hz - band.fmin_hz) / options.grid_spacing_hz)));
   std::vector<Complex> found;
   for (int i = 0; i <= nf; ++i) {
     const double w = band.omegaMin() + (band.omegaMax() - band.omegaMin()) * i / nf;
@@ -61,17 +61,20 @@ DirectResult solveDirect(const CoupledProblem& problem, const Band& band,
       out.evaluations += r.iterations + 1;
       if (!r.converged) continue;
       ++out.converged_starts;
-      if (classify(r.s, band) != RootKind::kBand) continue;
+      const Complex root_s = r.s.imag() < 0.0 ? std::conj(r.s) : r.s;  // T(conj s) = conj T(s)
+      if (classify(root_s, band) != RootKind::kBand) continue;
       const bool dup = std::any_of(found.begin(), found.end(), [&](Complex d) {
-        return std::abs(d - r.s) <= 1e-7 * std::abs(r.s);
+        return std::abs(d - root_s) <= 1e-7 * std::abs(root_s);
       });
       if (dup) continue;
-      found.push_back(r.s);
+      const detail::ResidualResult res = detail::residualAt(problem, root_s, omega_ref);
+      if (!(res.relative <= 1e-8)) continue;  // a false convergence
+      found.push_back(root_s);
+      found.push_back(std::conj(root_s));
       Root root;
-      root.s = r.s;
+      root.s = root_s;
       root.iterations = r.iterations;
       root.further_change = r.further_change;
-      const detail::ResidualResult res = detail::residualAt(problem, r.s, omega_ref);
       root.residual = res.relative;
       root.structure_share = res.structure_share;
       root.kind = RootKind::kBand;
@@ -79,8 +82,7 @@ DirectResult solveDirect(const CoupledProblem& problem, const Band& band,
     }
   }
   sortRoots(out.roots);
-  out.seconds =
-      std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  out.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   return out;
 }
 

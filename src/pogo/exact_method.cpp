@@ -6,9 +6,9 @@
 #include <cmath>
 #include <numbers>
 
+#include <fmt/format.h>
 #include <Eigen/Dense>
 #include <Eigen/SVD>
-#include <fmt/format.h>
 
 #include "lvstab/core/error.h"
 #include "lvstab/core/numeric.h"
@@ -61,6 +61,9 @@ bool inside(Complex s, double re0, double re1, double im0, double im1) {
   return s.real() > re0 && s.real() < re1 && s.imag() > im0 && s.imag() < im1;
 }
 
+// A converged Newton iterate is accepted as a root only below this backward error.
+constexpr double kAcceptResidual = 1e-8;
+
 bool sameRoot(Complex a, Complex b, double omega_ref) {
   return std::abs(a - b) <= 1e-7 * std::max(std::abs(a), 1e-3 * omega_ref);
 }
@@ -74,35 +77,40 @@ void RefineOptions::validate() const {
         tolerance));
   }
   if (max_iterations < 1 || max_iterations > 1000) {
-    throw InputError(fmt::format(
-        "pogo option refine_max_iterations: expected an integer in [1, 1000], found {}",
-        max_iterations));
+    throw InputError(
+        fmt::format("pogo option refine_max_iterations: expected an integer in [1, 1000], found {}",
+                    max_iterations));
   }
   if (contour_points < 8 || contour_points > 100000) {
-    throw InputError(fmt::format(
-        "pogo option contour_points: expected an integer in [8, 100000], found {}",
-        contour_points));
+    throw InputError(
+        fmt::format("pogo option contour_points: expected an integer in [8, 100000], found {}",
+                    contour_points));
   }
   if (search_points_per_hz < 1 || search_points_per_hz > 100) {
-    throw InputError(fmt::format(
-        "pogo option search_points_per_hz: expected an integer in [1, 100], found {}",
-        search_points_per_hz));
+    throw InputError(
+        fmt::format("pogo option search_points_per_hz: expected an integer in [1, 100], found {}",
+                    search_points_per_hz));
   }
 }
 
 const char* toString(CompletenessStatus status) {
   switch (status) {
-    case CompletenessStatus::kComplete: return "complete";
-    case CompletenessStatus::kRecovered: return "complete after search";
-    case CompletenessStatus::kMismatch: return "count mismatch";
-    case CompletenessStatus::kContourFailed: return "contour failed";
-    case CompletenessStatus::kNotChecked: return "not checked";
+    case CompletenessStatus::kComplete:
+      return "complete";
+    case CompletenessStatus::kRecovered:
+      return "complete after search";
+    case CompletenessStatus::kMismatch:
+      return "count mismatch";
+    case CompletenessStatus::kContourFailed:
+      return "contour failed";
+    case CompletenessStatus::kNotChecked:
+      return "not checked";
   }
   return "?";
 }
 
-Winding windingNumber(const CoupledProblem& problem, double re_min, double re_max,
-                      double im_min, double im_max, double omega_ref, int points_per_edge) {
+Winding windingNumber(const CoupledProblem& problem, double re_min, double re_max, double im_min,
+                      double im_max, double omega_ref, int points_per_edge) {
   Winding out;
   MatrixXcd t;
   const std::array<Complex, 5> corners = {Complex(re_min, im_min), Complex(re_max, im_min),
@@ -137,8 +145,7 @@ Winding windingNumber(const CoupledProblem& problem, double re_min, double re_ma
       }
       const double d_arg = wrap(right.v.arg - left.v.arg);
       const double d_abs = std::abs(right.v.log_abs - left.v.log_abs);
-      if ((std::abs(d_arg) < std::numbers::pi / 4.0 && d_abs < 1.0) ||
-          right.t - left.t < 1e-10) {
+      if ((std::abs(d_arg) < std::numbers::pi / 4.0 && d_abs < 1.0) || right.t - left.t < 1e-10) {
         if (right.t - left.t < 1e-10) out.ok = false;
         total += d_arg;
         left = right;
@@ -180,9 +187,9 @@ ExactResult refineAndCount(const CoupledProblem& problem, const std::vector<Comp
     if (c.imag() < -1e-12 * std::abs(c)) continue;
     if (std::abs(c) > 2.0 * omega_ref) continue;
     const Complex c0(c.real(), std::max(c.imag(), 0.0));
-    starts.push_back({c0, detail::newtonOnDeterminant(problem, c0, omega_ref, {},
-                                                      options.max_iterations, options.tolerance,
-                                                      max_step)});
+    starts.push_back(
+        {c0, detail::newtonOnDeterminant(problem, c0, omega_ref, {}, options.max_iterations,
+                                         options.tolerance, max_step)});
   }
   // Duplicates: keep the start closest to the root, re-run the others with deflation.
   std::vector<Complex> distinct;
@@ -193,18 +200,20 @@ ExactResult refineAndCount(const CoupledProblem& problem, const std::vector<Comp
   });
   std::vector<Root> roots;
   auto addRoot = [&](const detail::NewtonResult& r) {
+    const detail::ResidualResult res = detail::residualAt(problem, r.s, omega_ref);
+    if (!(res.relative <= kAcceptResidual)) return false;  // a false convergence
     Root root;
     root.s = r.s;
     if (std::abs(root.s.imag()) <= 1e-11 * std::abs(root.s)) root.s = Complex(root.s.real(), 0.0);
     root.converged = r.converged;
     root.iterations = r.iterations;
     root.further_change = r.further_change;
-    const detail::ResidualResult res = detail::residualAt(problem, root.s, omega_ref);
     root.residual = res.relative;
     root.structure_share = res.structure_share;
     root.kind = classify(root.s, band);
     roots.push_back(root);
     distinct.push_back(root.s);
+    return true;
   };
   std::vector<std::size_t> rerun;
   for (std::size_t i : order) {
@@ -215,11 +224,7 @@ ExactResult refineAndCount(const CoupledProblem& problem, const std::vector<Comp
     }
     const bool dup = std::any_of(distinct.begin(), distinct.end(),
                                  [&](Complex d) { return sameRoot(d, r.s, omega_ref); });
-    if (dup) {
-      rerun.push_back(i);
-    } else {
-      addRoot(r);
-    }
+    if (dup || !addRoot(r)) rerun.push_back(i);
   }
   for (std::size_t i : rerun) {
     const detail::NewtonResult r =
@@ -227,9 +232,8 @@ ExactResult refineAndCount(const CoupledProblem& problem, const std::vector<Comp
                                     options.max_iterations, options.tolerance, max_step);
     const bool dup = std::any_of(distinct.begin(), distinct.end(),
                                  [&](Complex d) { return sameRoot(d, r.s, omega_ref); });
-    if (r.converged && !dup && r.s.imag() >= -1e-9 * std::abs(r.s)) {
-      addRoot(r);
-    } else if (!r.converged && classify(starts[i].s0, band) == RootKind::kBand) {
+    const bool added = r.converged && !dup && r.s.imag() >= -1e-9 * std::abs(r.s) && addRoot(r);
+    if (!added && !dup && classify(starts[i].s0, band) == RootKind::kBand) {
       ++out.not_converged;
     }
   }
@@ -255,23 +259,29 @@ ExactResult refineAndCount(const CoupledProblem& problem, const std::vector<Comp
     const VectorXcd v = svd.matrixV().col(0);
     Complex p = p0;
     bool ok = false;
+    // Newton on rho(s) = 1 / (u^H R(s) v), which is analytic with a simple zero at the pole.
+    const auto rho = [&](Complex z) { return 1.0 / u.dot(problem.impedance(z) * v); };
     for (int it = 0; it < 50; ++it) {
-      const Complex g = u.dot(problem.impedance(p) * v);
-      const Complex dg = u.dot(problem.impedanceDerivative(p, omega_ref) * v);
-      if (!std::isfinite(std::abs(g)) || dg == Complex(0.0)) {
-        ok = true;  // exactly at the pole
+      const Complex f = rho(p);
+      if (f == Complex(0.0)) {
+        ok = true;
         break;
       }
-      const Complex step = g / dg;
-      p += step;
-      if (std::abs(step) <= 1e-13 * std::abs(p)) {
+      const double h = 1e-6 * std::abs(p);
+      const Complex ih(0.0, h);
+      const Complex df =
+          ((rho(p + h) - rho(p - h)) - Complex(0.0, 1.0) * (rho(p + ih) - rho(p - ih))) / (4.0 * h);
+      if (!std::isfinite(std::abs(f)) || !std::isfinite(std::abs(df)) || df == Complex(0.0)) break;
+      const Complex step = f / df;
+      p -= step;
+      if (std::abs(step) <= 1e-12 * std::abs(p)) {
         ok = true;
         break;
       }
     }
     if (!ok || std::abs(p - p0) > 0.05 * std::abs(p0)) {
-      c.message += fmt::format("fitted pole {:.4g}{:+.4g}j not confirmed on R(s); ", p0.real(),
-                               p0.imag());
+      c.message +=
+          fmt::format("fitted pole {:.4g}{:+.4g}j not confirmed on R(s); ", p0.real(), p0.imag());
       continue;
     }
     // Order: rank of the residue of L_sp R L_qs (compressed to distinct DOFs).
@@ -290,8 +300,8 @@ ExactResult refineAndCount(const CoupledProblem& problem, const std::vector<Comp
       if (std::find(fd.begin(), fd.end(), d) == fd.end()) fd.push_back(d);
     for (Eigen::Index d : problem.dofs().velocity)
       if (std::find(vd.begin(), vd.end(), d) == vd.end()) vd.push_back(d);
-    MatrixXcd b = MatrixXcd::Zero(static_cast<Eigen::Index>(fd.size()),
-                                  static_cast<Eigen::Index>(vd.size()));
+    MatrixXcd b =
+        MatrixXcd::Zero(static_cast<Eigen::Index>(fd.size()), static_cast<Eigen::Index>(vd.size()));
     for (std::size_t i = 0; i < 4; ++i) {
       for (std::size_t j = 0; j < 2; ++j) {
         const auto fi = std::find(fd.begin(), fd.end(), problem.dofs().force[i]) - fd.begin();
@@ -319,10 +329,22 @@ ExactResult refineAndCount(const CoupledProblem& problem, const std::vector<Comp
     for (const Complex& z : known) {
       const bool in_re = z.real() > re0 - delta && z.real() < re1 + delta;
       const bool in_im = z.imag() > im0 - delta && z.imag() < im1 + delta;
-      if (in_re && std::abs(z.imag() - im0) < delta) { im0 -= 3.0 * delta; moved = true; }
-      if (in_re && std::abs(z.imag() - im1) < delta) { im1 += 3.0 * delta; moved = true; }
-      if (in_im && std::abs(z.real() - re0) < delta) { re0 -= 3.0 * delta; moved = true; }
-      if (in_im && std::abs(z.real() - re1) < delta) { re1 += 3.0 * delta; moved = true; }
+      if (in_re && std::abs(z.imag() - im0) < delta) {
+        im0 -= 3.0 * delta;
+        moved = true;
+      }
+      if (in_re && std::abs(z.imag() - im1) < delta) {
+        im1 += 3.0 * delta;
+        moved = true;
+      }
+      if (in_im && std::abs(z.real() - re0) < delta) {
+        re0 -= 3.0 * delta;
+        moved = true;
+      }
+      if (in_im && std::abs(z.real() - re1) < delta) {
+        re1 += 3.0 * delta;
+        moved = true;
+      }
     }
     if (!moved) break;
   }
@@ -368,7 +390,24 @@ ExactResult refineAndCount(const CoupledProblem& problem, const std::vector<Comp
         if (std::any_of(distinct.begin(), distinct.end(),
                         [&](Complex d) { return sameRoot(d, r.s, omega_ref); }))
           continue;
-        addRoot(r);
+        if (!addRoot(r)) continue;
+        ++c.recovered;
+        c.found = countFound();
+      }
+    }
+    // Roots close to a pole of R (a feed-line mode barely coupled): start next to each pole.
+    for (const Complex& p : c.poles) {
+      for (const Complex& offset : {Complex(1e-3, 0.0), Complex(0.0, 1e-3), Complex(-1e-3, 0.0),
+                                    Complex(0.0, -1e-3), Complex(1e-2, 1e-2)}) {
+        if (c.found >= c.count) break;
+        const detail::NewtonResult r =
+            detail::newtonOnDeterminant(problem, p + std::abs(p) * offset, omega_ref, distinct,
+                                        options.max_iterations, options.tolerance, max_step);
+        if (!r.converged || !inside(r.s, re0, re1, im0, im1)) continue;
+        if (std::any_of(distinct.begin(), distinct.end(),
+                        [&](Complex d) { return sameRoot(d, r.s, omega_ref); }))
+          continue;
+        if (!addRoot(r)) continue;
         ++c.recovered;
         c.found = countFound();
       }
@@ -384,7 +423,8 @@ ExactResult refineAndCount(const CoupledProblem& problem, const std::vector<Comp
   }
   out.completeness_seconds = secondsSince(t0);
   for (const Root& r : roots)
-    if (r.kind == RootKind::kBand) out.max_band_residual = std::max(out.max_band_residual, r.residual);
+    if (r.kind == RootKind::kBand)
+      out.max_band_residual = std::max(out.max_band_residual, r.residual);
   sortRoots(roots);
   out.roots = std::move(roots);
   return out;

@@ -53,20 +53,35 @@ ResidualResult residualAt(const CoupledProblem& problem, Complex s, double omega
   const Eigen::BDCSVD<MatrixXcd> svd(t, Eigen::ComputeThinV);
   const VectorXd& sv = svd.singularValues();
   const Eigen::Index n = sv.size();
-  out.relative = sv(0) > 0.0 ? sv(n - 1) / sv(0) : 0.0;
+  // Backward-error normalisation (Tisseur 2000): sigma_min(T) over the sum of the norms of
+  // the terms of T, all in the scaled form.
+  const double w2 = omega_ref * omega_ref;
+  const double z = std::abs(s) / omega_ref;
+  double coupling_norm = 0.0;
+  const CouplingDofs& dd = problem.dofs();
+  for (std::size_t i = 0; i < 4; ++i)
+    for (std::size_t j = 0; j < 2; ++j) {
+      const double e = std::abs(s * r(static_cast<Eigen::Index>(i), static_cast<Eigen::Index>(j))) *
+                       problem.dofScale()(dd.force[i]) * problem.dofScale()(dd.velocity[j]) / w2;
+      coupling_norm += e * e;
+    }
+  const double scale = z * z * problem.scaledMassNorm() +
+                       z * problem.scaledDampingNorm() / omega_ref +
+                       problem.scaledStiffnessNorm() / w2 + std::sqrt(coupling_norm);
+  out.relative = scale > 0.0 ? sv(n - 1) / scale : 0.0;
   const VectorXcd v = svd.matrixV().col(n - 1);
   out.x = problem.dofScale().cast<Complex>().asDiagonal() * v;
   const Complex kinetic = out.x.dot(problem.mass().cast<Complex>() * out.x);
   Complex coupling(0.0);
   const CouplingDofs& d = problem.dofs();
   if (std::abs(s) > 0.0)
-  for (std::size_t i = 0; i < 4; ++i) {
-    for (std::size_t j = 0; j < 2; ++j) {
-      coupling += std::conj(out.x(d.force[i])) *
-                  r(static_cast<Eigen::Index>(i), static_cast<Eigen::Index>(j)) / s *
-                  out.x(d.velocity[j]);
+    for (std::size_t i = 0; i < 4; ++i) {
+      for (std::size_t j = 0; j < 2; ++j) {
+        coupling += std::conj(out.x(d.force[i])) *
+                    r(static_cast<Eigen::Index>(i), static_cast<Eigen::Index>(j)) / s *
+                    out.x(d.velocity[j]);
+      }
     }
-  }
   const double a = std::abs(kinetic);
   const double b = std::abs(coupling);
   out.structure_share = a + b > 0.0 ? a / (a + b) : 1.0;

@@ -24,7 +24,7 @@ NewtonResult newtonOnDeterminant(const CoupledProblem& problem, Complex s0, doub
                                  double tolerance, double max_step);
 
 struct ResidualResult {
-  double relative = 0.0;  ///< sigma_min / sigma_max of scaled T(s)
+  double relative = 0.0;  ///< backward error, see root.h
   VectorXcd x;            ///< right singular vector of sigma_min, physical DOFs (x = D v)
   double structure_share = 1.0;
 };

@@ -60,3 +60,71 @@ struct OneModeLine {
 };
 
 }  // namespace lvstab::pogo::testing
+
+namespace lvstab::pogo::testing {
+
+/// A 1-DOF structure against a first-order (real-pole) feed element:
+///   R(s)(3,0) = b s / (s + a) + mu s;  characteristic cubic
+///   (m s^2 + c s + k)(s + a) - b s^2 - mu s^2 (s + a) = 0.
+struct RealPoleLine {
+  double m = 1000.0, c = 2.0 * 0.03 * 1000.0 * 60.0, k = 1000.0 * 60.0 * 60.0;
+  double b = 2.0e4, a = 80.0, mu = 20.0;
+  [[nodiscard]] CoupledProblem problem() const {
+    const double bb = b, aa = a, u = mu;
+    return CoupledProblem(MatrixXd::Constant(1, 1, m), MatrixXd::Constant(1, 1, c),
+                          MatrixXd::Constant(1, 1, k), CouplingDofs{{0, 0, 0, 0}, {0, 0}},
+                          [bb, aa, u](Complex s) {
+                            Matrix42cd r = Matrix42cd::Zero();
+                            r(3, 0) = bb * s / (s + aa) + u * s;
+                            return r;
+                          });
+  }
+  [[nodiscard]] std::vector<Complex> exactRoots() const {
+    std::vector<double> p = multiply({k, c, m}, {a, 1.0});
+    const std::vector<double> q = multiply({0.0, 0.0, mu}, {a, 1.0});
+    for (std::size_t i = 0; i < q.size(); ++i) p[i] -= q[i];
+    p[2] -= b;
+    return polynomialRoots(p);
+  }
+};
+
+/// A 3-mass chain (tank bottom 0, pump 1, engine 2; free–free) with Rayleigh damping and
+/// a full 4 x 2 rational R(s) with two complex pole pairs and one real pole, rank-1
+/// residues of R/s (as the seed reports), plus an added mass.
+inline CoupledProblem threeMassProblem(double delay_s = 0.0) {
+  MatrixXd m = MatrixXd::Zero(3, 3);
+  m.diagonal() << 4.0e4, 2.0e3, 6.0e3;
+  const double k1 = 3.0e8, k2 = 1.5e8;
+  MatrixXd k(3, 3);
+  k << k1, -k1, 0.0, -k1, k1 + k2, -k2, 0.0, -k2, k2;
+  const MatrixXd c = 2e-4 * k + 0.0 * m;
+  const std::vector<Complex> poles = {Complex(-4.0, 2.0 * 3.14159 * 14.0),
+                                      Complex(-12.0, 2.0 * 3.14159 * 33.0)};
+  const double real_pole = -150.0;
+  Eigen::Matrix<Complex, 4, 1> u1, u2;
+  u1 << Complex(2.0, 0.5), Complex(-1.0, 0.2), Complex(0.5, -0.3), Complex(3.0, 1.0);
+  u2 << Complex(-0.5, 1.0), Complex(0.3, 0.1), Complex(1.5, 0.4), Complex(-2.0, 0.5);
+  Eigen::Matrix<Complex, 1, 2> v1, v2;
+  v1 << Complex(1.0, 0.0), Complex(0.4, -0.2);
+  v2 << Complex(0.7, 0.3), Complex(-1.0, 0.0);
+  const Eigen::Matrix<Complex, 4, 2> c1 = 3.0e3 * u1 * v1;
+  const Eigen::Matrix<Complex, 4, 2> c2 = 5.0e3 * u2 * v2;
+  Matrix42cd c3 = Matrix42cd::Zero();
+  c3(0, 0) = 4.0e4;
+  c3(3, 1) = -2.0e4;
+  MatrixXd added = MatrixXd::Zero(4, 2);
+  added(0, 0) = 800.0;
+  added(3, 1) = 50.0;
+  const auto r = [=](Complex s) {
+    Matrix42cd h = added.cast<Complex>();
+    h += c1 / (s - poles[0]) + c1.conjugate() / (s - std::conj(poles[0]));
+    h += c2 / (s - poles[1]) + c2.conjugate() / (s - std::conj(poles[1]));
+    h += c3 / (s - real_pole);
+    Matrix42cd out = s * h;
+    if (delay_s > 0.0) out.row(3) *= std::exp(-s * delay_s);
+    return out;
+  };
+  return CoupledProblem(m, c, k, CouplingDofs{{0, 0, 1, 2}, {0, 1}}, r);
+}
+
+}  // namespace lvstab::pogo::testing

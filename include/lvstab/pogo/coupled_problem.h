@@ -46,11 +46,17 @@ class CoupledProblem {
   /// D = diag(1/sqrt(M_ii)) used for scaling.
   [[nodiscard]] const VectorXd& dofScale() const { return scale_; }
 
+  /// Frobenius norms of D M D, D C D, D K D (for backward errors).
+  [[nodiscard]] double scaledMassNorm() const { return mass_s_.norm(); }
+  [[nodiscard]] double scaledDampingNorm() const { return damping_s_.norm(); }
+  [[nodiscard]] double scaledStiffnessNorm() const { return stiffness_s_.norm(); }
+
   /// R(s) of the propulsion system.
   [[nodiscard]] Matrix42cd impedance(Complex s) const { return impedance_(s); }
   /// dR/ds by a fourth-order complex-analytic difference (R holomorphic off its poles):
   ///   R'(s) ~ [R(s+h) - R(s-h) - i (R(s+ih) - R(s-ih))] / (4h),  error O(h^4 R^(5)),
-  /// h = 1e-3 max(|s|, omega_ref).
+  /// h = 1e-5 max(|s|, omega_ref / 100), divided by 8 until two successive steps agree to
+  /// 1e-7 (truncation ~ (h/d)^4 for a pole of R at distance d; round-off ~ eps |R| / h).
   [[nodiscard]] Matrix42cd impedanceDerivative(Complex s, double omega_ref) const;
 
   /// Scaled T^(s) (see the header comment) into t (resized to n x n).
@@ -58,8 +64,7 @@ class CoupledProblem {
   /// Scaled T^(s) with an arbitrary impedance value r (= R(s)).
   void assembleScaled(Complex s, double omega_ref, const Matrix42cd& r, MatrixXcd& t) const;
   /// Scaled T^(s) and dT^/ds.
-  void assembleScaledWithDerivative(Complex s, double omega_ref, MatrixXcd& t,
-                                    MatrixXcd& dt) const;
+  void assembleScaledWithDerivative(Complex s, double omega_ref, MatrixXcd& t, MatrixXcd& dt) const;
 
   /// The same structure with another impedance (e.g. a rational fit of R).
   [[nodiscard]] CoupledProblem withImpedance(ImpedanceFunction impedance) const;

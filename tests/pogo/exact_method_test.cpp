@@ -1,0 +1,229 @@
+// lvstab pogo — exact refinement, completeness count and the direct method.
+#include "lvstab/pogo/exact_method.h"
+
+#include <algorithm>
+
+#include <gtest/gtest.h>
+
+#include "lvstab/core/error.h"
+#include "lvstab/pogo/direct_method.h"
+#include "lvstab/pogo/fast_method.h"
+#include "test_problems.h"
+#include "test_support.h"
+
+namespace lvstab::pogo {
+namespace {
+
+using lvstab::testing::relativelyNear;
+
+constexpr double kRootTolerance = 1e-10;      // closed-form polynomial roots
+constexpr double kResidualTolerance = 1e-10;  // sigma_min / sigma_max of T at a root
+constexpr double kFastVsExact = 1e-2;         // the 1 % criterion
+
+Complex nearest(const std::vector<Complex>& set, Complex z) {
+  return *std::min_element(set.begin(), set.end(), [z](Complex a, Complex b) {
+    return std::abs(a - z) < std::abs(b - z);
+  });
+}
+
+std::vector<Complex> values(const std::vector<Root>& roots, RootKind kind) {
+  std::vector<Complex> out;
+  for (const Root& r : roots)
+    if (r.kind == kind) out.push_back(r.s);
+  return out;
+}
+
+Band band30() {
+  Band b;
+  b.fmin_hz = 1.0;
+  b.fmax_hz = 30.0;
+  return b;
+}
+
+TEST(ExactMethod, OneModeLineRootsAndCount) {
+  const testing::OneModeLine line;
+  const CoupledProblem problem = line.problem();
+  const Band band = band30();
+  const FastResult fast = solveFast(problem, band, FastOptions{});
+  const ExactResult exact = refineAndCount(problem, fast.eigenvalues, fast.fit, band, {});
+  const std::vector<Complex> in_band = values(exact.roots, RootKind::kBand);
+  ASSERT_EQ(in_band.size(), 2u);
+  for (const Complex& z : line.exactRoots()) {
+    if (z.imag() <= 0.0) continue;
+    EXPECT_TRUE(relativelyNear(nearest(in_band, z), z, kRootTolerance));
+  }
+  for (const Root& r : exact.roots) {
+    if (r.kind == RootKind::kBand) {
+      EXPECT_LE(r.residual, kResidualTolerance);
+    }
+  }
+  EXPECT_EQ(exact.completeness.status, CompletenessStatus::kComplete)
+      << exact.completeness.message;
+  EXPECT_EQ(exact.completeness.poles_inside, 1);  // the feed-line mode, a pole of R
+  EXPECT_EQ(exact.completeness.count, 2);
+  EXPECT_EQ(exact.completeness.winding, 1);  // Z - P
+}
+
+TEST(ExactMethod, MissingCandidateIsFoundBySearch) {
+  const testing::OneModeLine line;
+  const CoupledProblem problem = line.problem();
+  const Band band = band30();
+  const FastResult fast = solveFast(problem, band, FastOptions{});
+  // Keep only the candidate nearest the structural root: one band root is missing.
+  const std::vector<Complex> all = line.exactRoots();
+  const Complex structural = nearest(all, Complex(-2.0, 60.0));
+  const std::vector<Complex> one = {nearest(fast.eigenvalues, structural)};
+  const ExactResult exact = refineAndCount(problem, one, fast.fit, band, {});
+  EXPECT_EQ(exact.completeness.status, CompletenessStatus::kRecovered)
+      << exact.completeness.message;
+  EXPECT_EQ(exact.completeness.recovered, 1);
+  EXPECT_EQ(values(exact.roots, RootKind::kBand).size(), 2u);
+}
+
+TEST(ExactMethod, RealPoleLineMatchesCubic) {
+  const testing::RealPoleLine line;
+  const CoupledProblem problem = line.problem();
+  const Band band = band30();
+  const FastResult fast = solveFast(problem, band, FastOptions{});
+  const std::vector<Complex> exact_roots = line.exactRoots();
+  ASSERT_EQ(fast.eigenvalues.size(), 3u) << fast.briefReport();
+  for (const Complex& z : exact_roots) {
+    EXPECT_TRUE(relativelyNear(nearest(fast.eigenvalues, z), z, 1e-9));
+  }
+  const ExactResult exact = refineAndCount(problem, fast.eigenvalues, fast.fit, band, {});
+  EXPECT_EQ(exact.completeness.status, CompletenessStatus::kComplete);
+}
+
+TEST(ExactMethod, ThreeMassRationalAndDelayedAgreeWithFast) {
+  for (double delay : {0.0, 0.003}) {
+    const CoupledProblem problem = testing::threeMassProblem(delay);
+    Band band;
+    band.fmin_hz = 1.0;
+    band.fmax_hz = 60.0;
+    const FastResult fast = solveFast(problem, band, FastOptions{});
+    ASSERT_NE(fast.status, FastStatus::kIllConditioned) << fast.briefReport();
+    const ExactResult exact = refineAndCount(problem, fast.eigenvalues, fast.fit, band, {});
+    EXPECT_EQ(exact.completeness.status, CompletenessStatus::kComplete)
+        << "delay " << delay << ": " << exact.completeness.message;
+    int band_roots = 0;
+    for (const Root& r : exact.roots) {
+      if (r.kind != RootKind::kBand) continue;
+      ++band_roots;
+      EXPECT_TRUE(r.residual <= kResidualTolerance || r.further_change <= 1e-10)
+          << r.s << " residual " << r.residual;
+      EXPECT_TRUE(relativelyNear(nearest(fast.eigenvalues, r.s), r.s, kFastVsExact));
+    }
+    EXPECT_EQ(band_roots, 3) << "delay " << delay;
+  }
+}
+
+TEST(ExactMethod, DecoupledLimitGivesStructuralEigenvalues) {
+  // Two masses and a spring, free–free, stiffness-proportional damping C = beta K:
+  // omega^2 = k (1/m1 + 1/m2), s^2 + beta omega^2 s + omega^2 = 0, plus s = 0 twice.
+  const double m1 = 2.0e3, m2 = 5.0e2, k = 4.0e7, beta = 1e-3;
+  MatrixXd m = MatrixXd::Zero(2, 2);
+  m.diagonal() << m1, m2;
+  MatrixXd kk(2, 2);
+  kk << k, -k, -k, k;
+  const CoupledProblem problem(m, beta * kk, kk, CouplingDofs{{0, 0, 1, 1}, {0, 1}},
+                               [](Complex) { return Matrix42cd::Zero().eval(); });
+  Band band;
+  band.fmin_hz = 1.0;
+  band.fmax_hz = 60.0;
+  const double w2 = k * (1.0 / m1 + 1.0 / m2);
+  const std::vector<Complex> expected = testing::polynomialRoots({w2, beta * w2, 1.0});
+  const FastResult fast = solveWithFit(problem, ImpedanceFit{MatrixXd::Zero(4, 2),
+                                                             MatrixXd::Zero(4, 2), VectorXcd(),
+                                                             {}, {}},
+                                       band.omegaMax());
+  ASSERT_EQ(fast.eigenvalues.size(), 4u);
+  for (const Complex& z : expected) {
+    EXPECT_TRUE(relativelyNear(nearest(fast.eigenvalues, z), z, kRootTolerance));
+  }
+  const ExactResult exact = refineAndCount(problem, fast.eigenvalues, fast.fit, band, {});
+  const std::vector<Complex> in_band = values(exact.roots, RootKind::kBand);
+  ASSERT_EQ(in_band.size(), 1u);
+  EXPECT_TRUE(relativelyNear(in_band[0], expected[0].imag() > 0 ? expected[0] : expected[1],
+                             kRootTolerance));
+  EXPECT_EQ(values(exact.roots, RootKind::kRigidBody).size(), 1u);  // s = 0 (upper half)
+  EXPECT_EQ(exact.completeness.status, CompletenessStatus::kComplete);
+}
+
+TEST(ExactMethod, RigidStructureLimitGivesPropulsionMode) {
+  // A very heavy, very stiff structure: the coupled root near the feed-line mode tends to
+  // the pole of R, s^2 + 2 zp wp s + wp^2 = 0, as the structure mass grows.
+  testing::OneModeLine line;
+  const Complex pole = testing::polynomialRoots({line.wp * line.wp, 2 * line.zp * line.wp, 1.0})[0];
+  const Complex p = pole.imag() > 0 ? pole : std::conj(pole);
+  double previous = 1.0;
+  for (double mass : {1e6, 1e7, 1e8}) {
+    line.m = mass;
+    line.k = mass * 200.0 * 200.0;
+    line.c = 2.0 * 0.02 * mass * 200.0;
+    const CoupledProblem problem = line.problem();
+    const Band band = band30();
+    const FastResult fast = solveFast(problem, band, FastOptions{});
+    const ExactResult exact = refineAndCount(problem, fast.eigenvalues, fast.fit, band, {});
+    const std::vector<Complex> in_band = values(exact.roots, RootKind::kBand);
+    ASSERT_EQ(in_band.size(), 1u);
+    const double d = std::abs(in_band[0] - p) / std::abs(p);
+    EXPECT_LT(d, 0.2 * previous);  // O(1/m)
+    previous = d;
+  }
+  EXPECT_LT(previous, 1e-4);
+}
+
+TEST(DirectMethod, FindsTheOneModeLineRoots) {
+  const testing::OneModeLine line;
+  const CoupledProblem problem = line.problem();
+  const DirectResult direct = solveDirect(problem, band30(), DirectOptions{});
+  std::vector<Complex> found;
+  for (const Root& r : direct.roots) found.push_back(r.s);
+  ASSERT_EQ(found.size(), 2u);
+  for (const Complex& z : line.exactRoots()) {
+    if (z.imag() > 0.0) {
+      EXPECT_TRUE(relativelyNear(nearest(found, z), z, kRootTolerance));
+    }
+  }
+}
+
+TEST(ExactMethod, IterationCapGivesNotConverged) {
+  const testing::OneModeLine line;
+  const CoupledProblem problem = line.problem();
+  const Band band = band30();
+  const FastResult fast = solveFast(problem, band, FastOptions{});
+  std::vector<Complex> shifted;
+  for (const Complex& z : fast.eigenvalues) shifted.push_back(z * Complex(1.05, 0.0));
+  RefineOptions options;
+  options.max_iterations = 1;
+  const ExactResult exact = refineAndCount(problem, shifted, fast.fit, band, options);
+  EXPECT_GT(exact.not_converged, 0);
+}
+
+TEST(Options, BadValuesNameTheOption) {
+  FastOptions fast;
+  fast.fit_order = -1;
+  EXPECT_THROW(
+      {
+        try {
+          fast.validate();
+        } catch (const InputError& e) {
+          EXPECT_NE(std::string(e.what()).find("fit_order"), std::string::npos) << e.what();
+          EXPECT_NE(std::string(e.what()).find("found -1"), std::string::npos) << e.what();
+          throw;
+        }
+      },
+      InputError);
+  RefineOptions refine;
+  refine.tolerance = 0.5;
+  EXPECT_THROW(refine.validate(), InputError);
+  Band band;
+  band.fmax_hz = 0.5;
+  EXPECT_THROW(band.validate(), InputError);
+  DirectOptions direct;
+  direct.damping_ratios.clear();
+  EXPECT_THROW(direct.validate(), InputError);
+}
+
+}  // namespace
+}  // namespace lvstab::pogo
