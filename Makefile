@@ -23,10 +23,12 @@ build: configure
 test: build
 	ctest --test-dir $(BUILD_DIR) --output-on-failure -j $(JOBS)
 
-demo: build
+demo: configure
+	cmake --build $(BUILD_DIR) --target lvstab -j $(JOBS)
 	./$(BUILD_DIR)/lvstab pogo $(DEMO_MODEL)
 
-bench: build
+bench: configure
+	cmake --build $(BUILD_DIR) --target lvstab_bench -j $(JOBS)
 	./$(BUILD_DIR)/lvstab_bench --benchmark_min_time=0.2
 
 lint: build
