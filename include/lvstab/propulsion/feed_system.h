@@ -1,0 +1,238 @@
+// lvstab — the propellant feed system and its velocity impedance matrix R(s).
+//
+// One feed line from the tank outlet to the combustion chamber (seed 000, sections 1-2,
+// eqs 1-8; DESIGN.md 1.2). At every station of the chain the state is the oscillating
+// pressure p (Pa) and volumetric flow q (m^3/s, positive downstream). Each element maps
+// its inlet state to its outlet state,
+//
+//   [p; q]_out = T(s) [p; q]_in  (+ e(s) xdot_pump for the pump, which moves),
+//
+// the tank outlet gives one boundary condition (seed eq. 1), the chamber the other
+// (p_c = Z_c q_c, seed eq. 2 and Z^(7)). Solving the chain (seed eq. 3) gives the forces on
+// the structure (seed eqs 4-7) as F = R(s) [xdot_T; xdot_pump] (seed eq. 8):
+//
+//   F1 = rho h_T s (q_1 + A_1 xdot_T)                               -> tank node
+//   F2 = A_1 p_1                                                    -> tank node
+//   F3 = N_p (-A_p p_pin - rho Q_s (2 q_pin / A_p + xdot_pump))     -> pump node
+//   F4 = N A_t C_f p_c                                              -> chamber node
+//
+// Velocities and forces are positive forward (along the vehicle axis, towards the nose).
+// N is the number of engines, N_p the number of parallel pumps (the product of the
+// junction branches upstream of the pump; N for the seed's topology).
+//
+// Example:
+//   propulsion::FeedSystem feed = ...;                      // e.g. from readPropulsion()
+//   Matrix42cd r = feed.velocityImpedance(Complex(0.0, kTwoPi * 12.0));   // at 12 Hz
+//   Eigen::Matrix<double, 4, 2> m_pq = feed.asymptoticAddedMass();        // lim R(s)/s
+#pragma once
+
+#include <string>
+#include <variant>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "lvstab/core/eigen_types.h"
+#include "lvstab/core/error.h"
+
+namespace lvstab::propulsion {
+
+using Matrix2cd = Eigen::Matrix<Complex, 2, 2>;
+using Vector2cd = Eigen::Matrix<Complex, 2, 1>;
+using Matrix42d = Eigen::Matrix<double, 4, 2>;
+
+/// Thrown when R(s) (or anything derived from it) is asked for at a point where the model
+/// is not defined: a measured element is known only on the imaginary axis s = j omega and
+/// only inside its tabulated frequency band. A method that needs R(s) off the axis (the
+/// direct method, contour counting, lim s->inf) cannot use such a model; the fast method
+/// (rational fit of R(j omega)) and a refinement on the axis can.
+class MeasuredElementError : public InputError {
+ public:
+  using InputError::InputError;
+};
+
+/// Tank outlet (seed eq. 1): p_1 = s rho h_T (1 - A_1/A_T) xdot_T - s rho h_T q_1 / A_T.
+struct Tank {
+  std::string node;            ///< structural node of the tank bottom (carries the liquid)
+  double liquid_height = 0.0;  ///< h_T, m (> 0)
+  double area = 0.0;           ///< A_T, m^2 (> 0)
+  double outlet_area = 0.0;    ///< A_1, m^2 (0 < A_1 <= A_T)
+};
+
+/// Lumped line: L = rho l / A, C = A l / (rho a^2), Z = R + sL;
+/// p_out = p_in - Z q_in, q_out = q_in - sC p_out; `segments` equal sub-segments in series,
+/// each with l/n and R/n.
+struct LineElement {
+  double length = 0.0;      ///< l, m (> 0)
+  double area = 0.0;        ///< A, m^2 (> 0)
+  double wave_speed = 0.0;  ///< a, m/s (> 0)
+  double resistance = 0.0;  ///< R, Pa s/m^3 (total, >= 0)
+  int segments = 1;         ///< n >= 1
+};
+
+/// Distributed (transmission) line, transcendental in s. With the totals L = rho l / A,
+/// C = A l / (rho a^2) and R (total resistance, uniform along the line):
+/// w = sqrt((R + sL) sC) (= s l / a when lossless),
+/// T = [[cosh w, -(R + sL) sinh(w)/w], [-sC sinh(w)/w, cosh w]].
+struct DistributedLineElement {
+  double length = 0.0;
+  double area = 0.0;
+  double wave_speed = 0.0;
+  double resistance = 0.0;  ///< total resistance of the line, Pa s/m^3 (>= 0)
+};
+
+/// Compliance: p_out = p_in, q_out = q_in - sC p_in.
+struct ComplianceElement {
+  double compliance = 0.0;  ///< C, m^3/Pa (> 0)
+};
+
+/// Accumulator (side branch): Z_a = R_a + s L_a + 1/(s C_a); p_out = p_in,
+/// q_out = q_in - p_in / Z_a.
+struct AccumulatorElement {
+  double compliance = 0.0;  ///< C_a, m^3/Pa (> 0)
+  double inertance = 0.0;   ///< L_a, kg/m^4 (>= 0)
+  double resistance = 0.0;  ///< R_a, Pa s/m^3 (>= 0)
+};
+
+/// Junction into `branches` equal parallel branches: p_out = p_in, q_out = q_in / N.
+struct JunctionElement {
+  int branches = 1;
+};
+
+/// Pump (moves with a structural node). Z_p = R_p + s L_p;
+/// T = [[1 + m + sC_b Z_p, -Z_p], [-sC_b, 1]]; its motion adds e = A_p [-Z_p; 1] xdot_pump
+/// at its outlet (seed T^S).
+struct PumpElement {
+  std::string node;                    ///< structural node of the pump
+  double inlet_area = 0.0;             ///< A_p, m^2 (> 0)
+  double cavitation_compliance = 0.0;  ///< C_b, m^3/Pa (>= 0)
+  double gain = 0.0;                   ///< m, dynamic gain (> -1)
+  double resistance = 0.0;             ///< R_p, Pa s/m^3 (>= 0)
+  double inertance = 0.0;              ///< L_p, kg/m^4 (>= 0)
+  double steady_flow = 0.0;            ///< Q_s, m^3/s per pump (>= 0)
+};
+
+/// Element whose transfer matrix is measured: T(j omega) at tabulated frequencies,
+/// interpolated linearly in frequency (real and imaginary parts of each entry).
+/// T(-j omega) = conj(T(j omega)). Defined only on the imaginary axis and inside the
+/// table's band (see MeasuredElementError).
+struct MeasuredElement {
+  std::string source;                ///< where the table came from (file), for messages
+  std::vector<double> frequency_hz;  ///< strictly increasing, >= 0, at least 4 points
+  std::vector<Matrix2cd> transfer;   ///< T(j 2 pi f) at each frequency
+};
+
+using Element = std::variant<LineElement, DistributedLineElement, ComplianceElement,
+                             AccumulatorElement, JunctionElement, PumpElement, MeasuredElement>;
+
+/// "line", "distributed_line", ... (the `type` key of the model file).
+std::string elementTypeName(const Element& element);
+
+/// Chamber (end of the chain, at the thrust node): p_c = Z_c q_c with
+/// Z_c = rho c* / (A_t (1 + tau s)) exp(-s tau_d) (seed Z^(7)); F4 = N A_t C_f p_c.
+struct Chamber {
+  std::string node;                 ///< structural node where the thrust acts
+  double cstar = 0.0;               ///< c*, m/s (> 0)
+  double throat_area = 0.0;         ///< A_t, m^2 (> 0)
+  double thrust_coefficient = 0.0;  ///< C_f (> 0)
+  double time_lag = 0.0;            ///< tau, s (>= 0)
+  double delay = 0.0;               ///< tau_d, s (>= 0)
+};
+
+/// Everything that defines a feed system, as read from a model file.
+struct FeedSystemDescription {
+  double density = 0.0;  ///< rho, kg/m^3 (> 0)
+  int engines = 1;       ///< N (>= 1); must equal the product of the junction branches
+  Tank tank;
+  std::vector<Element> feedline;  ///< in flow order from the tank outlet; exactly one pump
+  Chamber chamber;
+};
+
+/// Rows of R(s) (forces) and columns (velocities).
+enum class ForceRow { kTankMomentum = 0, kTankPressure = 1, kPump = 2, kThrust = 3 };
+enum class VelocityColumn { kTank = 0, kPump = 1 };
+
+/// The immutable feed-system model. Cheap to evaluate: velocityImpedance() allocates
+/// nothing and uses fixed-size 2 x 2 complex products; s-independent coefficients are
+/// computed once in the constructor. Thread-safe (const).
+class FeedSystem {
+ public:
+  /// Validates the description (throws InputError naming the element and field, with the
+  /// expected range and the value found) and precomputes the evaluation coefficients.
+  explicit FeedSystem(FeedSystemDescription description);
+
+  [[nodiscard]] const FeedSystemDescription& description() const { return description_; }
+  [[nodiscard]] double density() const { return description_.density; }
+  [[nodiscard]] int engines() const { return description_.engines; }
+  [[nodiscard]] const Tank& tank() const { return description_.tank; }
+  [[nodiscard]] const Chamber& chamber() const { return description_.chamber; }
+  [[nodiscard]] const std::vector<Element>& feedline() const { return description_.feedline; }
+
+  /// Structural node names. R rows 0,1 act at tankNode(), row 2 at pumpNode(), row 3 at
+  /// chamberNode(); column 0 is the velocity of tankNode(), column 1 that of pumpNode().
+  [[nodiscard]] const std::string& tankNode() const { return description_.tank.node; }
+  [[nodiscard]] const std::string& pumpNode() const;
+  [[nodiscard]] const std::string& chamberNode() const { return description_.chamber.node; }
+  /// Index of the pump in feedline().
+  [[nodiscard]] std::size_t pumpIndex() const { return pump_index_; }
+  /// Number of parallel pumps N_p (product of junction branches upstream of the pump).
+  [[nodiscard]] int parallelPumps() const { return parallel_pumps_; }
+
+  /// True when R(s) is not rational: a distributed line or a chamber delay is present.
+  [[nodiscard]] bool isTranscendental() const { return transcendental_; }
+  /// True when a measured element is present (R(s) defined only on the imaginary axis).
+  [[nodiscard]] bool hasMeasuredElements() const { return measured_; }
+  /// True when the chain is lumped: no distributed line, no delay, no measured element
+  /// (R(s) is rational; the state-space route of state_space.h applies).
+  [[nodiscard]] bool isLumped() const { return !transcendental_ && !measured_; }
+
+  /// R(s), 4 x 2, F = R(s) [xdot_T; xdot_pump] (seed eq. 8), for any complex s.
+  /// Throws MeasuredElementError when a measured element is present and s is off the
+  /// imaginary axis (|Re s| > 1e-9 |s|) or outside its band. No heap allocation.
+  [[nodiscard]] Matrix42cd velocityImpedance(Complex s) const;
+
+  /// M_pq = lim_{s -> +inf} R(s)/s (4 x 2, kg): the propulsion "added mass" of seed
+  /// eqs 14 and 25. Computed analytically from the leading-order (inductive) network:
+  /// compliances, resistive shunts and the chamber hold the order-s pressure at zero,
+  /// inertances carry it. A distributed line acts, as s -> +inf along the real axis, like
+  /// a matched line (finite input impedance) and so grounds both its ends; the chamber
+  /// delay does not change the limit. Row 3 (thrust) is always zero.
+  /// Throws MeasuredElementError when a measured element is present.
+  [[nodiscard]] Matrix42d asymptoticAddedMass() const;
+
+  /// Transfer matrix of feedline()[index] at s (without the pump-motion term).
+  [[nodiscard]] Matrix2cd elementTransferMatrix(std::size_t index, Complex s) const;
+  /// T(s) = T_n ... T_1, product of all elements (seed eq. 3, junctions included).
+  [[nodiscard]] Matrix2cd chainTransferMatrix(Complex s) const;
+  /// Z_c(s) of the chamber.
+  [[nodiscard]] Complex chamberImpedance(Complex s) const;
+  /// T^S(s): the pump-motion vector e carried to the chamber by the elements after the
+  /// pump (seed eq. 3), per unit xdot_pump.
+  [[nodiscard]] Vector2cd pumpMotionVector(Complex s) const;
+
+ private:
+  /// s-independent numbers of one element, precomputed for the evaluation loop.
+  struct Prepared {
+    int kind = 0;           // index of the Element alternative
+    int count = 1;          // segments (line) or branches (junction)
+    double c[6] = {};       // per-kind coefficients (see feed_system.cpp)
+    std::size_t index = 0;  // position in feedline() (measured elements read their table)
+  };
+  [[nodiscard]] Matrix2cd transfer(const Prepared& element, Complex s) const;
+
+  FeedSystemDescription description_;
+  std::vector<Prepared> prepared_;
+  std::size_t pump_index_ = 0;
+  int parallel_pumps_ = 1;
+  bool transcendental_ = false;
+  bool measured_ = false;
+  double tank_a_ = 0.0;     // rho h_T (1 - A_1/A_T)
+  double tank_b_ = 0.0;     // rho h_T / A_T
+  double chamber_k_ = 0.0;  // rho c* / A_t
+};
+
+/// Transfer matrix of one element at s (density rho); the pump's motion term is not
+/// included (see PumpElement). Throws MeasuredElementError off the axis / outside the band.
+Matrix2cd elementTransferMatrix(const Element& element, double density, Complex s);
+
+}  // namespace lvstab::propulsion

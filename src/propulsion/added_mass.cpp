@@ -1,0 +1,185 @@
+// lvstab — asymptotic added mass M_pq = lim_{s -> +inf} R(s)/s (seed eqs 14, 25).
+//
+// Leading-order analysis: with unit velocities, pressures grow like s (p = s P + O(1)) and
+// flows stay bounded (q = Q + O(1/s)). At order s:
+//  * an inertance L carries a pressure drop L Q; a resistance carries none;
+//  * a compliance, a resistive or capacitive shunt, the cavitation compliance, the chamber
+//    (bounded Z_c) and a distributed line (matched impedance as s -> +inf) hold P = 0:
+//    they "ground" the order-s network and absorb any flow;
+//  * an accumulator with inertance L_a draws Q = P / L_a;
+//  * the junction divides Q, the pump gain multiplies P, the pump motion injects A_p.
+// Each grounded node gives one equation, each island between grounds one unknown flow.
+#include <fmt/format.h>
+
+#include <Eigen/LU>
+
+#include "lvstab/propulsion/feed_system.h"
+
+namespace lvstab::propulsion {
+
+namespace {
+
+// A linear expression in the unknown island flows y and the two inputs u = [xT; xp].
+struct Expr {
+  Eigen::VectorXd y;
+  Eigen::Vector2d u = Eigen::Vector2d::Zero();
+  explicit Expr(Eigen::Index n) : y(Eigen::VectorXd::Zero(n)) {}
+};
+
+class LeadingOrderNetwork {
+ public:
+  explicit LeadingOrderNetwork(Eigen::Index max_unknowns)
+      : rows_(Eigen::MatrixXd::Zero(max_unknowns, max_unknowns)),
+        rhs_(Eigen::MatrixXd::Zero(max_unknowns, 2)),
+        p_(max_unknowns),
+        q_(max_unknowns) {}
+
+  // Starts the first island: q = y0, p = a xT - L_T y0 (seed eq. 1 at order s).
+  void start(double a, double tank_inertance) {
+    island_ = newUnknown();
+    q_.y(island_) = 1.0;
+    p_.u(0) = a;
+    p_.y(island_) = -tank_inertance;
+  }
+  void seriesInertance(double l) {
+    p_.y -= l * q_.y;
+    p_.u -= l * q_.u;
+  }
+  void inductiveShunt(double l) {
+    q_.y -= p_.y / l;
+    q_.u -= p_.u / l;
+  }
+  void flowScale(double k) {
+    q_.y *= k;
+    q_.u *= k;
+  }
+  void gain(double g) {
+    p_.y *= g;
+    p_.u *= g;
+  }
+  void flowSource(double area) { q_.u(1) += area; }
+  // P = 0 here; a fresh island starts after it (unless `last`).
+  void ground(bool last) {
+    const Eigen::Index row = equations_++;
+    if (p_.y(island_) == 0.0 && p_.u.isZero(0.0)) {
+      // No inertance in this island: its flow does not enter any order-s pressure.
+      rows_(row, island_) = 1.0;
+    } else {
+      rows_.row(row) = p_.y.transpose();
+      rhs_.row(row) = -p_.u.transpose();
+    }
+    if (last) return;
+    p_ = Expr(p_.y.size());
+    q_ = Expr(q_.y.size());
+    island_ = newUnknown();
+    q_.y(island_) = 1.0;
+  }
+  [[nodiscard]] const Expr& pressure() const { return p_; }
+  [[nodiscard]] const Expr& flow() const { return q_; }
+
+  // Solves the equations; returns the island flows per unit input (unknowns x 2).
+  [[nodiscard]] Eigen::MatrixXd solve() const {
+    if (equations_ != unknowns_) {
+      throw InternalError(
+          fmt::format("leading-order network: {} equations, {} unknowns", equations_, unknowns_));
+    }
+    Eigen::MatrixXd a = rows_.topLeftCorner(unknowns_, unknowns_);
+    Eigen::MatrixXd b = rhs_.topRows(unknowns_);
+    // Equilibrate the rows (inertances are 1e4..1e7 kg/m^4).
+    for (Eigen::Index i = 0; i < a.rows(); ++i) {
+      const double scale = a.row(i).cwiseAbs().maxCoeff();
+      if (scale > 0.0) {
+        a.row(i) /= scale;
+        b.row(i) /= scale;
+      }
+    }
+    const Eigen::FullPivLU<Eigen::MatrixXd> lu(a);
+    if (!lu.isInvertible()) {
+      throw InternalError("leading-order network of the feed line is singular");
+    }
+    return lu.solve(b);
+  }
+
+  static Eigen::Vector2d evaluate(const Expr& e, const Eigen::MatrixXd& y) {
+    return (y.transpose() * e.y.head(y.rows())) + e.u;
+  }
+
+ private:
+  Eigen::Index newUnknown() { return unknowns_++; }
+  Eigen::MatrixXd rows_;
+  Eigen::MatrixXd rhs_;
+  Expr p_;
+  Expr q_;
+  Eigen::Index unknowns_ = 0;
+  Eigen::Index equations_ = 0;
+  Eigen::Index island_ = 0;
+};
+
+}  // namespace
+
+Matrix42d FeedSystem::asymptoticAddedMass() const {
+  const FeedSystemDescription& d = description_;
+  Eigen::Index bound = 2;
+  for (const Element& e : d.feedline) {
+    if (const auto* line = std::get_if<LineElement>(&e)) {
+      bound += line->segments;
+    } else if (const auto* m = std::get_if<MeasuredElement>(&e)) {
+      throw MeasuredElementError(fmt::format(
+          "the added mass lim R(s)/s (s -> infinity) is not defined for a model with a "
+          "measured element ({}): the table is known only on a band of the imaginary axis; "
+          "take M_pq from a rational fit of R(j omega) instead",
+          m->source));
+    } else {
+      bound += 1;
+    }
+  }
+  LeadingOrderNetwork net(bound);
+  net.start(tank_a_, tank_b_);
+  const Expr q1 = net.flow();
+  const Expr p1 = net.pressure();
+  Expr p_pin(bound);
+  const double rho = d.density;
+  for (std::size_t i = 0; i < d.feedline.size(); ++i) {
+    const Element& e = d.feedline[i];
+    if (const auto* line = std::get_if<LineElement>(&e)) {
+      const double l = rho * (line->length / line->segments) / line->area;
+      for (int k = 0; k < line->segments; ++k) {
+        net.seriesInertance(l);
+        net.ground(false);  // the segment's compliance
+      }
+    } else if (std::holds_alternative<DistributedLineElement>(e) ||
+               std::holds_alternative<ComplianceElement>(e)) {
+      net.ground(false);
+    } else if (const auto* acc = std::get_if<AccumulatorElement>(&e)) {
+      if (acc->inertance > 0.0) {
+        net.inductiveShunt(acc->inertance);
+      } else {
+        net.ground(false);
+      }
+    } else if (const auto* j = std::get_if<JunctionElement>(&e)) {
+      net.flowScale(1.0 / j->branches);
+    } else if (const auto* pump = std::get_if<PumpElement>(&e)) {
+      p_pin = net.pressure();
+      if (pump->cavitation_compliance > 0.0) net.ground(false);
+      net.gain(1.0 + pump->gain);
+      net.flowSource(pump->inlet_area);
+      net.seriesInertance(pump->inertance);
+    }
+  }
+  net.ground(true);  // the chamber: bounded Z_c
+  const Eigen::MatrixXd y = net.solve();
+  const Eigen::Vector2d q1v = LeadingOrderNetwork::evaluate(q1, y);
+  const Eigen::Vector2d p1v = LeadingOrderNetwork::evaluate(p1, y);
+  const Eigen::Vector2d pinv = LeadingOrderNetwork::evaluate(p_pin, y);
+  const PumpElement& pump = std::get<PumpElement>(d.feedline[pump_index_]);
+
+  Matrix42d m = Matrix42d::Zero();
+  const double rho_h = rho * d.tank.liquid_height;
+  m(0, 0) = rho_h * (q1v(0) + d.tank.outlet_area);  // F1 / s
+  m(0, 1) = rho_h * q1v(1);
+  m.row(1) = d.tank.outlet_area * p1v.transpose();                   // F2 / s
+  m.row(2) = -parallel_pumps_ * pump.inlet_area * pinv.transpose();  // F3 / s
+  return m;                                                          // F4 / s -> 0
+}
+
+}  // namespace lvstab::propulsion

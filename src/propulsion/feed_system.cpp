@@ -1,0 +1,530 @@
+// lvstab — feed-system model and velocity impedance R(s) (seed 000, eqs 1-8).
+#include "lvstab/propulsion/feed_system.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include <fmt/format.h>
+#include <Eigen/LU>
+
+#include "lvstab/core/numeric.h"
+
+namespace lvstab::propulsion {
+
+namespace {
+
+// Index of each alternative of Element (std::variant order).
+constexpr int kLine = 0;
+constexpr int kDistributed = 1;
+constexpr int kCompliance = 2;
+constexpr int kAccumulator = 3;
+constexpr int kJunction = 4;
+constexpr int kPump = 5;
+constexpr int kMeasured = 6;
+
+// A measured element is usable only where |Re s| <= kAxisTolerance * |s|.
+constexpr double kAxisTolerance = 1e-9;
+
+std::string where(std::size_t index, const Element& e) {
+  return fmt::format("feedline[{}] ({})", index, elementTypeName(e));
+}
+
+void requirePositive(double value, const std::string& what) {
+  if (!(value > 0.0) || !std::isfinite(value)) {
+    throw InputError(fmt::format("{}: expected a positive number, found {}", what, value));
+  }
+}
+void requireNonNegative(double value, const std::string& what) {
+  if (!(value >= 0.0) || !std::isfinite(value)) {
+    throw InputError(fmt::format("{}: expected a number >= 0, found {}", what, value));
+  }
+}
+
+// sinh(w)/w, accurate near w = 0.
+Complex sinhc(Complex w) {
+  if (std::abs(w) < 1e-4) {
+    const Complex w2 = w * w;
+    return 1.0 + w2 / 6.0 + w2 * w2 / 120.0;
+  }
+  return std::sinh(w) / w;
+}
+
+Matrix2cd makeMatrix(Complex a, Complex b, Complex c, Complex d) {
+  Matrix2cd m;
+  m << a, b, c, d;
+  return m;
+}
+
+// M^n by repeated squaring (n >= 1).
+Matrix2cd power(Matrix2cd m, int n) {
+  Matrix2cd result = Matrix2cd::Identity();
+  while (n > 0) {
+    if (n & 1) result = (result * m).eval();
+    n >>= 1;
+    if (n > 0) m = (m * m).eval();
+  }
+  return result;
+}
+
+Matrix2cd measuredTransfer(const MeasuredElement& m, Complex s, std::size_t index) {
+  const double omega = s.imag();
+  if (std::abs(s.real()) > kAxisTolerance * std::abs(s)) {
+    throw MeasuredElementError(fmt::format(
+        "feedline[{}] (measured, {}) is known only on the imaginary axis s = j omega; "
+        "R(s) was asked at s = {:.6g}{:+.6g}j. Use a method that works on the imaginary axis "
+        "(the fast method or the refinement), or replace the table by a model element",
+        index, m.source, s.real(), s.imag()));
+  }
+  const double f = std::abs(omega) / kTwoPi;
+  const std::vector<double>& fr = m.frequency_hz;
+  if (f < fr.front() || f > fr.back()) {
+    throw MeasuredElementError(
+        fmt::format("feedline[{}] (measured, {}) is tabulated for {} .. {} Hz; R was asked at "
+                    "{:.6g} Hz (no extrapolation)",
+                    index, m.source, fr.front(), fr.back(), f));
+  }
+  std::size_t hi = static_cast<std::size_t>(std::upper_bound(fr.begin(), fr.end(), f) - fr.begin());
+  if (hi >= fr.size()) hi = fr.size() - 1;
+  const std::size_t lo = hi - 1;
+  const double t = (f - fr[lo]) / (fr[hi] - fr[lo]);
+  Matrix2cd value = (1.0 - t) * m.transfer[lo] + t * m.transfer[hi];
+  if (omega < 0.0) value = value.conjugate().eval();
+  return value;
+}
+
+}  // namespace
+
+std::string elementTypeName(const Element& element) {
+  switch (element.index()) {
+    case kLine:
+      return "line";
+    case kDistributed:
+      return "distributed_line";
+    case kCompliance:
+      return "compliance";
+    case kAccumulator:
+      return "accumulator";
+    case kJunction:
+      return "junction";
+    case kPump:
+      return "pump";
+    case kMeasured:
+      return "measured";
+    default:
+      throw InternalError("elementTypeName: unknown element");
+  }
+}
+
+FeedSystem::FeedSystem(FeedSystemDescription description) : description_(std::move(description)) {
+  const FeedSystemDescription& d = description_;
+  const double rho = d.density;
+  requirePositive(rho, "propulsion.density");
+  if (d.engines < 1) {
+    throw InputError(
+        fmt::format("propulsion.engines: expected an integer >= 1, found {}", d.engines));
+  }
+  requirePositive(d.tank.liquid_height, "propulsion.tank.liquid_height");
+  requirePositive(d.tank.area, "propulsion.tank.area");
+  requirePositive(d.tank.outlet_area, "propulsion.tank.outlet_area");
+  if (d.tank.outlet_area > d.tank.area) {
+    throw InputError(fmt::format(
+        "propulsion.tank.outlet_area: expected at most the tank area {} m^2, found {} m^2",
+        d.tank.area, d.tank.outlet_area));
+  }
+  requirePositive(d.chamber.cstar, "propulsion.chamber.cstar");
+  requirePositive(d.chamber.throat_area, "propulsion.chamber.throat_area");
+  requirePositive(d.chamber.thrust_coefficient, "propulsion.chamber.thrust_coefficient");
+  requireNonNegative(d.chamber.time_lag, "propulsion.chamber.time_lag");
+  requireNonNegative(d.chamber.delay, "propulsion.chamber.delay");
+
+  int pumps = 0;
+  long long branches_total = 1;
+  prepared_.reserve(d.feedline.size());
+  for (std::size_t i = 0; i < d.feedline.size(); ++i) {
+    const Element& e = d.feedline[i];
+    const std::string w = "propulsion." + where(i, e);
+    Prepared p;
+    p.kind = static_cast<int>(e.index());
+    p.index = i;
+    if (const auto* line = std::get_if<LineElement>(&e)) {
+      requirePositive(line->length, w + ".length");
+      requirePositive(line->area, w + ".area");
+      requirePositive(line->wave_speed, w + ".wave_speed");
+      requireNonNegative(line->resistance, w + ".resistance");
+      if (line->segments < 1) {
+        throw InputError(
+            fmt::format("{}.segments: expected an integer >= 1, found {}", w, line->segments));
+      }
+      const double n = line->segments;
+      const double l = line->length / n;
+      p.count = line->segments;
+      p.c[0] = line->resistance / n;                                          // R per segment
+      p.c[1] = rho * l / line->area;                                          // L per segment
+      p.c[2] = line->area * l / (rho * line->wave_speed * line->wave_speed);  // C per segment
+    } else if (const auto* dl = std::get_if<DistributedLineElement>(&e)) {
+      requirePositive(dl->length, w + ".length");
+      requirePositive(dl->area, w + ".area");
+      requirePositive(dl->wave_speed, w + ".wave_speed");
+      requireNonNegative(dl->resistance, w + ".resistance");
+      p.c[0] = dl->resistance;
+      p.c[1] = rho * dl->length / dl->area;
+      p.c[2] = dl->area * dl->length / (rho * dl->wave_speed * dl->wave_speed);
+      transcendental_ = true;
+    } else if (const auto* c = std::get_if<ComplianceElement>(&e)) {
+      requirePositive(c->compliance, w + ".compliance");
+      p.c[0] = c->compliance;
+    } else if (const auto* a = std::get_if<AccumulatorElement>(&e)) {
+      requirePositive(a->compliance, w + ".compliance");
+      requireNonNegative(a->inertance, w + ".inertance");
+      requireNonNegative(a->resistance, w + ".resistance");
+      p.c[0] = a->compliance;
+      p.c[1] = a->resistance * a->compliance;  // R_a C_a
+      p.c[2] = a->inertance * a->compliance;   // L_a C_a
+    } else if (const auto* j = std::get_if<JunctionElement>(&e)) {
+      if (j->branches < 1) {
+        throw InputError(
+            fmt::format("{}.branches: expected an integer >= 1, found {}", w, j->branches));
+      }
+      p.count = j->branches;
+      p.c[0] = 1.0 / j->branches;
+      branches_total *= j->branches;
+      if (pumps == 0) parallel_pumps_ *= j->branches;
+    } else if (const auto* pump = std::get_if<PumpElement>(&e)) {
+      ++pumps;
+      pump_index_ = i;
+      requirePositive(pump->inlet_area, w + ".inlet_area");
+      requireNonNegative(pump->cavitation_compliance, w + ".cavitation_compliance");
+      if (!(pump->gain > -1.0) || !std::isfinite(pump->gain)) {
+        throw InputError(fmt::format("{}.gain: expected a number > -1, found {}", w, pump->gain));
+      }
+      requireNonNegative(pump->resistance, w + ".resistance");
+      requireNonNegative(pump->inertance, w + ".inertance");
+      requireNonNegative(pump->steady_flow, w + ".steady_flow");
+      p.c[0] = pump->resistance;
+      p.c[1] = pump->inertance;
+      p.c[2] = pump->cavitation_compliance;
+      p.c[3] = 1.0 + pump->gain;
+      p.c[4] = pump->inlet_area;
+    } else if (const auto* m = std::get_if<MeasuredElement>(&e)) {
+      if (m->frequency_hz.size() < 4 || m->transfer.size() != m->frequency_hz.size()) {
+        throw InputError(fmt::format("{}: expected a table of at least 4 frequencies, found {}", w,
+                                     m->frequency_hz.size()));
+      }
+      for (std::size_t k = 0; k < m->frequency_hz.size(); ++k) {
+        if (!(m->frequency_hz[k] >= 0.0) || !std::isfinite(m->frequency_hz[k]) ||
+            (k > 0 && !(m->frequency_hz[k] > m->frequency_hz[k - 1]))) {
+          throw InputError(fmt::format(
+              "{}: frequencies must be finite, >= 0 and strictly increasing (row {})", w, k + 1));
+        }
+        if (!m->transfer[k].allFinite()) {
+          throw InputError(fmt::format("{}: non-finite T at row {}", w, k + 1));
+        }
+      }
+      measured_ = true;
+    }
+    prepared_.push_back(p);
+  }
+  if (pumps != 1) {
+    throw InputError(fmt::format(
+        "propulsion.feedline: expected exactly one pump element (the pump velocity is the "
+        "second column of R(s)), found {}",
+        pumps));
+  }
+  if (branches_total != d.engines) {
+    throw InputError(fmt::format(
+        "propulsion.engines: {} engines, but the junctions of the feedline split the flow into "
+        "{} branch(es); the product of the junction branches must equal the number of engines",
+        d.engines, branches_total));
+  }
+  if (d.chamber.delay > 0.0) transcendental_ = true;
+
+  tank_a_ = rho * d.tank.liquid_height * (1.0 - d.tank.outlet_area / d.tank.area);
+  tank_b_ = rho * d.tank.liquid_height / d.tank.area;
+  chamber_k_ = rho * d.chamber.cstar / d.chamber.throat_area;
+}
+
+const std::string& FeedSystem::pumpNode() const {
+  return std::get<PumpElement>(description_.feedline[pump_index_]).node;
+}
+
+Matrix2cd FeedSystem::transfer(const Prepared& e, Complex s) const {
+  const Complex zero(0.0, 0.0);
+  const Complex one(1.0, 0.0);
+  switch (e.kind) {
+    case kLine: {
+      // One segment: Z = R + sL, Y = sC; T = [[1, -Z], [-Y, 1 + YZ]].
+      const Complex z = e.c[0] + s * e.c[1];
+      const Complex y = s * e.c[2];
+      const Matrix2cd seg = makeMatrix(one, -z, -y, one + y * z);
+      return e.count == 1 ? seg : power(seg, e.count);
+    }
+    case kDistributed: {
+      const Complex series = e.c[0] + s * e.c[1];  // R + sL
+      const Complex shunt = s * e.c[2];            // sC
+      const Complex w = std::sqrt(series * shunt);
+      const Complex ch = std::cosh(w);
+      const Complex sc = sinhc(w);
+      return makeMatrix(ch, -series * sc, -shunt * sc, ch);
+    }
+    case kCompliance:
+      return makeMatrix(one, zero, -s * e.c[0], one);
+    case kAccumulator: {
+      // 1/Z_a = s C_a / (1 + s R_a C_a + s^2 L_a C_a).
+      const Complex ya = s * e.c[0] / (one + s * e.c[1] + s * s * e.c[2]);
+      return makeMatrix(one, zero, -ya, one);
+    }
+    case kJunction:
+      return makeMatrix(one, zero, zero, Complex(e.c[0], 0.0));
+    case kPump: {
+      const Complex zp = e.c[0] + s * e.c[1];
+      const Complex scb = s * e.c[2];
+      return makeMatrix(e.c[3] + scb * zp, -zp, -scb, one);
+    }
+    case kMeasured:
+      return measuredTransfer(std::get<MeasuredElement>(description_.feedline[e.index]), s,
+                              e.index);
+    default:
+      throw InternalError("FeedSystem::transfer: unknown element kind");
+  }
+}
+
+Matrix2cd FeedSystem::elementTransferMatrix(std::size_t index, Complex s) const {
+  if (index >= prepared_.size()) {
+    throw InputError(fmt::format("elementTransferMatrix: index {} out of range (0..{})", index,
+                                 prepared_.size()));
+  }
+  return transfer(prepared_[index], s);
+}
+
+Matrix2cd FeedSystem::chainTransferMatrix(Complex s) const {
+  Matrix2cd t = Matrix2cd::Identity();
+  for (const Prepared& e : prepared_) t = (transfer(e, s) * t).eval();
+  return t;
+}
+
+Complex FeedSystem::chamberImpedance(Complex s) const {
+  Complex z = chamber_k_ / (1.0 + description_.chamber.time_lag * s);
+  if (description_.chamber.delay > 0.0) z *= std::exp(-s * description_.chamber.delay);
+  return z;
+}
+
+Vector2cd FeedSystem::pumpMotionVector(Complex s) const {
+  const Prepared& pump = prepared_[pump_index_];
+  const Complex zp = pump.c[0] + s * pump.c[1];
+  Vector2cd e(-pump.c[4] * zp, Complex(pump.c[4], 0.0));
+  for (std::size_t i = pump_index_ + 1; i < prepared_.size(); ++i) {
+    e = (transfer(prepared_[i], s) * e).eval();
+  }
+  return e;
+}
+
+namespace {
+
+// Lossless-or-lossy line functions, stable for any |w|: with w = sqrt((R + sL) sC),
+// tanhc = tanh(w)/w and sech = 1/cosh(w) (both even in w, so the branch of w is free).
+struct LineFunctions {
+  Complex tanhc;
+  Complex sech;
+};
+LineFunctions lineFunctions(Complex series, Complex shunt) {
+  Complex w = std::sqrt(series * shunt);
+  if (w.real() < 0.0) w = -w;
+  if (std::abs(w) < 1e-4) {
+    const Complex w2 = w * w;
+    return {1.0 - w2 / 3.0 + 2.0 * w2 * w2 / 15.0, 1.0 - w2 / 2.0 + 5.0 * w2 * w2 / 24.0};
+  }
+  const Complex e2 = std::exp(-2.0 * w);  // |e2| <= 1
+  const Complex tanh_w = (1.0 - e2) / (1.0 + e2);
+  const Complex sech_w = 2.0 * std::exp(-w) / (1.0 + e2);
+  return {tanh_w / w, sech_w};
+}
+
+}  // namespace
+
+Matrix42cd FeedSystem::velocityImpedance(Complex s) const {
+  // Seed eq. 3 solved by two stable sweeps instead of forming T = T_n ... T_1 (whose entries
+  // grow like cosh of the electrical length and cancel in the boundary conditions):
+  //  * backward, from the chamber: the chain downstream of a station as p = Z q + g xdot_p;
+  //  * forward, from the tank: the chain upstream as p = hT xdot_T + hp xdot_p - Zu q.
+  // The two meet at the tank outlet (q_1), at the pump inlet and at the chamber.
+  const Complex one(1.0, 0.0);
+  const Complex zc = chamberImpedance(s);
+  const Prepared& pump = prepared_[pump_index_];
+
+  // ---- backward sweep
+  Complex z = zc;
+  Complex g(0.0, 0.0);
+  Complex zd_pin, gd_pin;  // downstream equivalent at the pump inlet
+  for (std::size_t k = prepared_.size(); k-- > 0;) {
+    const Prepared& e = prepared_[k];
+    switch (e.kind) {
+      case kLine: {
+        const Complex zs = e.c[0] + s * e.c[1];
+        const Complex y = s * e.c[2];
+        for (int i = 0; i < e.count; ++i) {
+          const Complex d = one + y * z;  // shunt at the segment outlet, then the series Z
+          z = z / d + zs;
+          g = g / d;
+        }
+        break;
+      }
+      case kDistributed: {
+        const Complex series = e.c[0] + s * e.c[1];
+        const Complex shunt = s * e.c[2];
+        const LineFunctions f = lineFunctions(series, shunt);
+        const Complex d = one + z * shunt * f.tanhc;
+        z = (z + series * f.tanhc) / d;
+        g = g * f.sech / d;
+        break;
+      }
+      case kCompliance:
+      case kAccumulator: {
+        const Complex y =
+            e.kind == kCompliance ? s * e.c[0] : s * e.c[0] / (one + s * e.c[1] + s * s * e.c[2]);
+        const Complex d = one + y * z;
+        z = z / d;
+        g = g / d;
+        break;
+      }
+      case kJunction:
+        z = z * e.c[0];
+        break;
+      case kPump: {
+        const Complex zz = z + e.c[0] + s * e.c[1];  // Z + Z_p
+        const Complex d = e.c[3] + s * e.c[2] * zz;  // (1 + m) + s C_b (Z + Z_p)
+        g = (zz * e.c[4] + g) / d;
+        z = zz / d;
+        zd_pin = z;
+        gd_pin = g;
+        break;
+      }
+      case kMeasured: {
+        const Matrix2cd t = transfer(e, s);
+        const Complex d = t(0, 0) - z * t(1, 0);
+        z = (z * t(1, 1) - t(0, 1)) / d;
+        g = g / d;
+        break;
+      }
+      default:
+        throw InternalError("velocityImpedance: unknown element kind");
+    }
+  }
+
+  // ---- forward sweep
+  Complex zu = s * tank_b_;
+  Complex ht = s * tank_a_;
+  Complex hp(0.0, 0.0);
+  Complex zu_pin, ht_pin;  // upstream equivalent at the pump inlet (hp = 0 there)
+  for (std::size_t k = 0; k < prepared_.size(); ++k) {
+    const Prepared& e = prepared_[k];
+    switch (e.kind) {
+      case kLine: {
+        const Complex zs = e.c[0] + s * e.c[1];
+        const Complex y = s * e.c[2];
+        for (int i = 0; i < e.count; ++i) {
+          zu += zs;
+          const Complex d = one + zu * y;
+          zu /= d;
+          ht /= d;
+          hp /= d;
+        }
+        break;
+      }
+      case kDistributed: {
+        const Complex series = e.c[0] + s * e.c[1];
+        const Complex shunt = s * e.c[2];
+        const LineFunctions f = lineFunctions(series, shunt);
+        const Complex d = one + zu * shunt * f.tanhc;
+        zu = (zu + series * f.tanhc) / d;
+        ht = ht * f.sech / d;
+        hp = hp * f.sech / d;
+        break;
+      }
+      case kCompliance:
+      case kAccumulator: {
+        const Complex y =
+            e.kind == kCompliance ? s * e.c[0] : s * e.c[0] / (one + s * e.c[1] + s * s * e.c[2]);
+        const Complex d = one + zu * y;
+        zu /= d;
+        ht /= d;
+        hp /= d;
+        break;
+      }
+      case kJunction:
+        zu = zu * static_cast<double>(e.count);
+        break;
+      case kPump: {
+        zu_pin = zu;
+        ht_pin = ht;
+        const Complex d = one + s * e.c[2] * zu;  // 1 + s C_b Zu
+        ht = e.c[3] * ht / d;
+        hp = e.c[3] * (hp + zu * e.c[4]) / d;
+        zu = e.c[3] * zu / d + e.c[0] + s * e.c[1];
+        break;
+      }
+      case kMeasured: {
+        const Matrix2cd t = transfer(e, s);
+        const Complex det = t(0, 0) * t(1, 1) - t(0, 1) * t(1, 0);
+        const Complex d = t(1, 1) - zu * t(1, 0);
+        zu = (zu * t(0, 0) - t(0, 1)) / d;
+        ht = det * ht / d;
+        hp = det * hp / d;
+        break;
+      }
+      default:
+        throw InternalError("velocityImpedance: unknown element kind");
+    }
+  }
+
+  const FeedSystemDescription& d = description_;
+  const double rho = d.density;
+  const double h = d.tank.liquid_height;
+  const double a1 = d.tank.outlet_area;
+  const double ap = pump.c[4];
+  const double qs = std::get<PumpElement>(d.feedline[pump_index_]).steady_flow;
+  const double np = parallel_pumps_;
+  const double thrust = d.engines * d.chamber.throat_area * d.chamber.thrust_coefficient;
+
+  // Tank outlet: p1 = s a xT - s b q1 (seed eq. 1) = Z1 q1 + g1 xp.
+  const Complex den1 = z + s * tank_b_;
+  const Complex den_pin = zu_pin + zd_pin;
+  const Complex den_c = zu + zc;
+  Matrix42cd r;
+  for (int col = 0; col < 2; ++col) {
+    const double xt = col == 0 ? 1.0 : 0.0;
+    const double xp = col == 1 ? 1.0 : 0.0;
+    const Complex q1 = (s * tank_a_ * xt - g * xp) / den1;
+    const Complex p1 = s * tank_a_ * xt - s * tank_b_ * q1;
+    const Complex q_pin = (ht_pin * xt - gd_pin * xp) / den_pin;
+    const Complex p_pin = zd_pin * q_pin + gd_pin * xp;
+    const Complex p_c = zc * (ht * xt + hp * xp) / den_c;
+    r(0, col) = rho * h * s * (q1 + a1 * xt);                             // F1, seed eq. 4
+    r(1, col) = a1 * p1;                                                  // F2, seed eq. 5
+    r(2, col) = np * (-ap * p_pin - rho * qs * (2.0 * q_pin / ap + xp));  // F3, seed eq. 6
+    r(3, col) = thrust * p_c;                                             // F4, seed eq. 7
+  }
+  return r;
+}
+
+Matrix2cd elementTransferMatrix(const Element& element, double density, Complex s) {
+  // A one-element system (plus a neutral placeholder pump when the element is not a pump)
+  // evaluated through the same code as the chain.
+  FeedSystemDescription d;
+  d.density = density;
+  d.engines = 1;
+  d.tank = Tank{"tank", 1.0, 1.0, 0.5};
+  d.chamber = Chamber{"chamber", 1.0, 1.0, 1.0, 0.0, 0.0};
+  if (const auto* j = std::get_if<JunctionElement>(&element)) d.engines = j->branches;
+  if (!std::holds_alternative<PumpElement>(element)) {
+    PumpElement placeholder;
+    placeholder.node = "pump";
+    placeholder.inlet_area = 1.0;
+    d.feedline.push_back(placeholder);
+  }
+  d.feedline.push_back(element);
+  const FeedSystem f(std::move(d));
+  return f.elementTransferMatrix(f.feedline().size() - 1, s);
+}
+
+}  // namespace lvstab::propulsion

@@ -1,0 +1,237 @@
+// lvstab — reader of the `propulsion` section.
+#include "lvstab/propulsion/reader.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include <fmt/format.h>
+
+#include "lvstab/io/csv.h"
+
+namespace lvstab::propulsion {
+
+namespace {
+
+using io::Check;
+using io::NodeView;
+
+constexpr std::size_t kMinimumMeasuredPoints = 4;
+constexpr long long kMaxSegments = 10000;
+constexpr long long kMaxBranches = 1000;
+constexpr long long kMaxEngines = 1000;
+
+void checkNode(const NodeView& parent, const std::string& key, const std::string& node,
+               const std::vector<std::string>* structure_nodes) {
+  if (structure_nodes == nullptr || node.empty()) return;
+  if (std::find(structure_nodes->begin(), structure_nodes->end(), node) != structure_nodes->end()) {
+    return;
+  }
+  std::string known;
+  const std::size_t shown = std::min<std::size_t>(structure_nodes->size(), 12);
+  for (std::size_t i = 0; i < shown; ++i) {
+    known += (i ? ", " : "") + (*structure_nodes)[i];
+  }
+  if (structure_nodes->size() > shown) known += ", ...";
+  parent.problemAt(key, fmt::format("node '{}' does not exist in the structure (nodes: {})", node,
+                                    known.empty() ? "none" : known));
+}
+
+std::optional<Element> readElement(const NodeView& e, int& pumps,
+                                   const std::vector<std::string>* structure_nodes) {
+  if (!e.isMap()) {
+    e.problem("expected a map with a 'type' key, e.g. {type: line, length: 12.0, ...}");
+    return std::nullopt;
+  }
+  const std::string type = e.requiredChoice(
+      "type",
+      {"line", "distributed_line", "compliance", "accumulator", "junction", "pump", "measured"});
+  if (type == "line") {
+    e.allowOnlyKeys({"type", "length", "area", "wave_speed", "resistance", "segments"});
+    LineElement l;
+    l.length = e.requiredNumber("length", Check::kPositive);
+    l.area = e.requiredNumber("area", Check::kPositive);
+    l.wave_speed = e.requiredNumber("wave_speed", Check::kPositive);
+    l.resistance = e.numberOr("resistance", 0.0, Check::kNonNegative);
+    l.segments = static_cast<int>(e.integerOr("segments", 1, 1, kMaxSegments));
+    return l;
+  }
+  if (type == "distributed_line") {
+    e.allowOnlyKeys({"type", "length", "area", "wave_speed", "resistance"});
+    DistributedLineElement l;
+    l.length = e.requiredNumber("length", Check::kPositive);
+    l.area = e.requiredNumber("area", Check::kPositive);
+    l.wave_speed = e.requiredNumber("wave_speed", Check::kPositive);
+    l.resistance = e.numberOr("resistance", 0.0, Check::kNonNegative);
+    return l;
+  }
+  if (type == "compliance") {
+    e.allowOnlyKeys({"type", "compliance"});
+    return ComplianceElement{e.requiredNumber("compliance", Check::kPositive)};
+  }
+  if (type == "accumulator") {
+    e.allowOnlyKeys({"type", "compliance", "inertance", "resistance"});
+    AccumulatorElement a;
+    a.compliance = e.requiredNumber("compliance", Check::kPositive);
+    a.inertance = e.numberOr("inertance", 0.0, Check::kNonNegative);
+    a.resistance = e.numberOr("resistance", 0.0, Check::kNonNegative);
+    return a;
+  }
+  if (type == "junction") {
+    e.allowOnlyKeys({"type", "branches"});
+    return JunctionElement{static_cast<int>(e.requiredInteger("branches", 1, kMaxBranches))};
+  }
+  if (type == "pump") {
+    e.allowOnlyKeys({"type", "node", "inlet_area", "cavitation_compliance", "gain", "resistance",
+                     "inertance", "steady_flow"});
+    ++pumps;
+    if (pumps > 1) {
+      e.problemAt("type",
+                  "a second pump: the feed line must have exactly one pump element (R(s) has "
+                  "one pump velocity column)");
+    }
+    PumpElement p;
+    p.node = e.requiredString("node");
+    checkNode(e, "node", p.node, structure_nodes);
+    p.inlet_area = e.requiredNumber("inlet_area", Check::kPositive);
+    p.cavitation_compliance = e.requiredNumber("cavitation_compliance", Check::kNonNegative);
+    p.gain = e.requiredNumber("gain");
+    if (std::isfinite(p.gain) && p.gain <= -1.0) {
+      e.problemAt("gain", fmt::format("expected a number > -1 (1 + m is the pump pressure "
+                                      "gain), found {}",
+                                      p.gain));
+    }
+    p.resistance = e.numberOr("resistance", 0.0, Check::kNonNegative);
+    p.inertance = e.numberOr("inertance", 0.0, Check::kNonNegative);
+    p.steady_flow = e.requiredNumber("steady_flow", Check::kNonNegative);
+    return p;
+  }
+  if (type == "measured") {
+    e.allowOnlyKeys({"type", "file"});
+    const std::filesystem::path path = e.requiredFilePath("file");
+    if (path.empty() || !std::filesystem::exists(path)) return std::nullopt;
+    try {
+      return readMeasuredTable(path.string());
+    } catch (const InputError& error) {
+      e.problemAt("file", error.what());
+      return std::nullopt;
+    }
+  }
+  return std::nullopt;  // unknown type: already reported by requiredChoice
+}
+
+}  // namespace
+
+MeasuredElement readMeasuredTable(const std::string& path) {
+  const io::CsvTable table = io::readCsv(path);
+  static const char* const kColumns[] = {"frequency_hz", "re_T11", "im_T11", "re_T12", "im_T12",
+                                         "re_T21",       "im_T21", "re_T22", "im_T22"};
+  Eigen::Index col[9];
+  for (int k = 0; k < 9; ++k) col[k] = table.columnIndex(kColumns[k]);
+  const Eigen::Index rows = table.values.rows();
+  if (static_cast<std::size_t>(rows) < kMinimumMeasuredPoints) {
+    throw InputError(fmt::format(
+        "{}: a measured element needs at least {} frequencies to be interpolated, found {}", path,
+        kMinimumMeasuredPoints, rows));
+  }
+  MeasuredElement m;
+  m.source = path;
+  for (Eigen::Index r = 0; r < rows; ++r) {
+    const double f = table.values(r, col[0]);
+    if (f < 0.0) {
+      throw InputError(
+          fmt::format("{}: row {}: frequency_hz must be >= 0, found {}", path, r + 1, f));
+    }
+    if (r > 0 && !(f > m.frequency_hz.back())) {
+      throw InputError(
+          fmt::format("{}: row {}: frequency_hz must be strictly increasing, found {} after {}",
+                      path, r + 1, f, m.frequency_hz.back()));
+    }
+    Matrix2cd t;
+    t << Complex(table.values(r, col[1]), table.values(r, col[2])),
+        Complex(table.values(r, col[3]), table.values(r, col[4])),
+        Complex(table.values(r, col[5]), table.values(r, col[6])),
+        Complex(table.values(r, col[7]), table.values(r, col[8]));
+    m.frequency_hz.push_back(f);
+    m.transfer.push_back(t);
+  }
+  return m;
+}
+
+std::optional<FeedSystem> readPropulsion(const io::NodeView& section,
+                                         const std::vector<std::string>* structure_nodes) {
+  io::Diagnostics& diagnostics = section.document().diagnostics();
+  const std::size_t problems_before = diagnostics.count();
+  section.allowOnlyKeys({"density", "engines", "tank", "feedline", "chamber"});
+
+  FeedSystemDescription d;
+  d.density = section.requiredNumber("density", Check::kPositive);
+  d.engines = static_cast<int>(section.requiredInteger("engines", 1, kMaxEngines));
+
+  const NodeView tank = section.child("tank");
+  if (!tank.isAbsent()) {
+    tank.allowOnlyKeys({"node", "liquid_height", "area", "outlet_area"});
+    d.tank.node = tank.requiredString("node");
+    checkNode(tank, "node", d.tank.node, structure_nodes);
+    d.tank.liquid_height = tank.requiredNumber("liquid_height", Check::kPositive);
+    d.tank.area = tank.requiredNumber("area", Check::kPositive);
+    d.tank.outlet_area = tank.requiredNumber("outlet_area", Check::kPositive);
+    if (d.tank.outlet_area > d.tank.area) {
+      tank.problemAt("outlet_area",
+                     fmt::format("expected at most the tank area ({} m^2), found {} m^2",
+                                 d.tank.area, d.tank.outlet_area));
+    }
+  }
+
+  const NodeView feedline = section.child("feedline");
+  int pumps = 0;
+  long long branches = 1;
+  if (!feedline.isAbsent()) {
+    const std::vector<NodeView> elements = feedline.elements();
+    if (feedline.isSequence() && elements.empty()) {
+      feedline.problem("expected at least one element (the feed line needs a pump)");
+    }
+    for (const NodeView& e : elements) {
+      std::optional<Element> element = readElement(e, pumps, structure_nodes);
+      if (!element) continue;
+      if (const auto* j = std::get_if<JunctionElement>(&*element)) branches *= j->branches;
+      d.feedline.push_back(std::move(*element));
+    }
+    if (feedline.isSequence() && !elements.empty() && pumps == 0) {
+      feedline.problem(
+          "no pump element: exactly one {type: pump, node: ..., ...} is required (the pump "
+          "velocity is the second column of R(s))");
+    }
+    if (d.engines >= 1 && branches != d.engines && section.has("engines")) {
+      section.problemAt(
+          "engines",
+          fmt::format("{} engine(s), but the junctions of the feedline split the flow into {} "
+                      "branch(es); the product of the junction branches must equal the number "
+                      "of engines (add {{type: junction, branches: {}}} before the engine "
+                      "branches)",
+                      d.engines, branches, d.engines));
+    }
+  }
+
+  const NodeView chamber = section.child("chamber");
+  if (!chamber.isAbsent()) {
+    chamber.allowOnlyKeys(
+        {"node", "cstar", "throat_area", "thrust_coefficient", "time_lag", "delay"});
+    d.chamber.node = chamber.requiredString("node");
+    checkNode(chamber, "node", d.chamber.node, structure_nodes);
+    d.chamber.cstar = chamber.requiredNumber("cstar", Check::kPositive);
+    d.chamber.throat_area = chamber.requiredNumber("throat_area", Check::kPositive);
+    d.chamber.thrust_coefficient = chamber.requiredNumber("thrust_coefficient", Check::kPositive);
+    d.chamber.time_lag = chamber.requiredNumber("time_lag", Check::kNonNegative);
+    d.chamber.delay = chamber.numberOr("delay", 0.0, Check::kNonNegative);
+  }
+
+  if (diagnostics.count() != problems_before) return std::nullopt;
+  try {
+    return FeedSystem(std::move(d));
+  } catch (const InputError& error) {
+    section.problem(error.what());  // should not happen: every field was checked above
+    return std::nullopt;
+  }
+}
+
+}  // namespace lvstab::propulsion
