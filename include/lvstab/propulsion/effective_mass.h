@@ -1,0 +1,58 @@
+// lvstab — consistency of the structure and the feed system: the effective mass of the
+// seed's fast method must be positive definite.
+//
+// The fast method (seed eqs 14-26) moves the propulsion "added mass" M_pq = lim R(s)/s to
+// the left-hand side: M_ss = M_s - L_sp M_pq L_qs (seed eq. 25). L_sp puts the force rows
+// 0,1 on the tank-bottom DOF, row 2 on the pump DOF, row 3 on the chamber DOF; L_qs takes
+// the tank-bottom and pump velocities. The tank-outlet relation (seed eq. 1) assumes the
+// tank-bottom node carries the liquid column: F1 + F2 remove about rho h_T A_T from it.
+// When the structural model does not put that liquid mass on the node, M_ss is
+// indefinite and the coupled problem has spurious fast real divergent roots: such a model
+// is rejected here, with a message naming the node and both masses.
+#pragma once
+
+#include <string>
+
+#include <Eigen/Core>
+
+#include "lvstab/core/eigen_types.h"
+#include "lvstab/propulsion/feed_system.h"
+
+namespace lvstab::propulsion {
+
+/// Indices of the coupling DOFs in the structural matrices (axial DOF of each node).
+struct CouplingDofs {
+  Eigen::Index tank = -1;     ///< DOF of FeedSystem::tankNode()
+  Eigen::Index pump = -1;     ///< DOF of FeedSystem::pumpNode()
+  Eigen::Index chamber = -1;  ///< DOF of FeedSystem::chamberNode()
+};
+
+/// What the check found (when it did not throw).
+struct EffectiveMassReport {
+  double structural_tank_mass = 0.0;  ///< M_s(tank, tank), kg
+  double added_tank_mass = 0.0;       ///< (L_sp M_pq L_qs)(tank, tank) = M_pq(0,0) + M_pq(1,0)
+  double structural_pump_mass = 0.0;  ///< M_s(pump, pump), kg
+  double added_pump_mass = 0.0;       ///< (L_sp M_pq L_qs)(pump, pump) = M_pq(2,1) (+ tank rows
+                                      ///< when the pump and tank share a DOF)
+  double smallest_pivot_ratio = 0.0;  ///< min D_i / max_i M_s(i,i), LDL^T of sym(M_ss)
+  [[nodiscard]] std::string briefReport() const;
+};
+
+/// M_ss = M_s - L_sp M_pq L_qs (seed eq. 25), dense-free: a copy of the sparse M_s with
+/// the (at most 3 x 2) correction added.
+SparseMatrixd effectiveMass(const SparseMatrixd& structural_mass, const CouplingDofs& dofs,
+                            const Matrix42d& added_mass);
+
+/// Checks that the symmetric part of M_ss is positive definite (sparse LDL^T; x^T M_ss x > 0
+/// for every x). Throws ModelInconsistencyError naming the node, the structural mass at the
+/// node and the propulsion added mass, and explaining that the tank-bottom node must carry
+/// the liquid column; InputError for DOF indices out of range or a non-square matrix.
+/// `added_mass` is M_pq: FeedSystem::asymptoticAddedMass() or the s-coefficient of a
+/// rational fit of R(s).
+EffectiveMassReport checkEffectiveMass(const FeedSystem& feed, const SparseMatrixd& structural_mass,
+                                       const CouplingDofs& dofs, const Matrix42d& added_mass);
+/// The same with M_pq = feed.asymptoticAddedMass().
+EffectiveMassReport checkEffectiveMass(const FeedSystem& feed, const SparseMatrixd& structural_mass,
+                                       const CouplingDofs& dofs);
+
+}  // namespace lvstab::propulsion
