@@ -1,0 +1,825 @@
+#include "lvstab/fit/vector_fit.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <sstream>
+#include <utility>
+
+#include <Eigen/Eigenvalues>
+#include <Eigen/Householder>
+#include <Eigen/QR>
+#include <Eigen/SVD>
+#include <fmt/format.h>
+
+#include "lvstab/core/error.h"
+#include "lvstab/core/numeric.h"
+#include "src_fit_detail.h"
+
+namespace lvstab::fit {
+
+namespace {
+
+/// Gustavsen (2006): when the relaxed sigma constant |d~| falls below this, the step is
+/// redone with d~ fixed to +/- this value.
+constexpr double kSigmaConstantFloor = 1e-8;
+
+int asymptoteTerms(Asymptote asymptote) {
+  switch (asymptote) {
+    case Asymptote::kNone:
+      return 0;
+    case Asymptote::kD:
+      return 1;
+    case Asymptote::kDE:
+      return 2;
+  }
+  return 0;
+}
+
+const char* asymptoteName(Asymptote asymptote) {
+  switch (asymptote) {
+    case Asymptote::kNone:
+      return "none";
+    case Asymptote::kD:
+      return "D";
+    case Asymptote::kDE:
+      return "D + sE";
+  }
+  return "?";
+}
+
+/// True when pole n is the first of a conjugate pair (layout of RationalModel).
+bool isPairStart(const VectorXcd& poles, Eigen::Index n) { return poles[n].imag() > 0.0; }
+
+/// Sorts poles into the RationalModel layout: real poles and pairs (Im > 0 first) ordered
+/// by Im, then |Re|. `eigenvalues` holds every pole; the Im < 0 ones are dropped and
+/// regenerated as exact conjugates of their partners.
+VectorXcd arrangePoles(const VectorXcd& eigenvalues, bool flip_unstable) {
+  std::vector<Complex> units;
+  Eigen::Index count = 0;
+  for (Eigen::Index n = 0; n < eigenvalues.size(); ++n) {
+    Complex a = eigenvalues[n];
+    if (a.imag() < 0.0) continue;
+    if (flip_unstable && a.real() > 0.0) a = Complex(-a.real(), a.imag());
+    units.push_back(a);
+    count += a.imag() > 0.0 ? 2 : 1;
+  }
+  if (count != eigenvalues.size()) {
+    throw InternalError("vector fitting: the relocated poles are not closed under conjugation");
+  }
+  std::sort(units.begin(), units.end(), [](const Complex& x, const Complex& y) {
+    if (x.imag() != y.imag()) return x.imag() < y.imag();
+    return std::abs(x.real()) < std::abs(y.real());
+  });
+  VectorXcd poles(eigenvalues.size());
+  Eigen::Index n = 0;
+  for (const Complex& a : units) {
+    poles[n++] = a;
+    if (a.imag() > 0.0) poles[n++] = std::conj(a);
+  }
+  return poles;
+}
+
+/// Symmetric nearest-neighbour relative distance between two pole sets.
+double poleChange(const VectorXcd& before, const VectorXcd& after) {
+  const auto oneWay = [](const VectorXcd& from, const VectorXcd& to, bool relative_to_from) {
+    double worst = 0.0;
+    for (Eigen::Index i = 0; i < from.size(); ++i) {
+      double nearest = std::numeric_limits<double>::infinity();
+      Eigen::Index j_best = 0;
+      for (Eigen::Index j = 0; j < to.size(); ++j) {
+        const double d = std::abs(from[i] - to[j]);
+        if (d < nearest) {
+          nearest = d;
+          j_best = j;
+        }
+      }
+      const double scale = std::abs(relative_to_from ? from[i] : to[j_best]);
+      worst = std::max(worst, nearest / (scale > 0.0 ? scale : 1.0));
+    }
+    return worst;
+  };
+  return std::max(oneWay(after, before, false), oneWay(before, after, true));
+}
+
+/// Diagonal similarity balancing (Parlett and Reinsch) of a small real matrix, in place.
+void balance(MatrixXd& a) {
+  const Eigen::Index n = a.rows();
+  constexpr double kRadix = 2.0;
+  bool changed = true;
+  for (int sweep = 0; changed && sweep < 100; ++sweep) {
+    changed = false;
+    for (Eigen::Index i = 0; i < n; ++i) {
+      const double c = a.col(i).cwiseAbs().sum() - std::abs(a(i, i));
+      const double r = a.row(i).cwiseAbs().sum() - std::abs(a(i, i));
+      if (c == 0.0 || r == 0.0) continue;
+      double f = 1.0;
+      double cc = c;
+      const double s = c + r;
+      while (cc < r / kRadix) {
+        cc *= kRadix;
+        f *= kRadix;
+      }
+      while (cc >= r * kRadix) {
+        cc /= kRadix;
+        f /= kRadix;
+      }
+      if ((cc + r / f) < 0.95 * s * 1.0 && f != 1.0) {
+        changed = true;
+        a.row(i) /= f;
+        a.col(i) *= f;
+      }
+    }
+  }
+}
+
+/// Condition number of a matrix after scaling its columns to unit norm.
+double scaledConditionNumber(const MatrixXd& m) {
+  if (m.size() == 0) return 1.0;
+  MatrixXd scaled = m;
+  for (Eigen::Index j = 0; j < scaled.cols(); ++j) {
+    const double norm = scaled.col(j).norm();
+    if (norm > 0.0) scaled.col(j) /= norm;
+  }
+  const Eigen::JacobiSVD<MatrixXd> svd(scaled);
+  const VectorXd& sv = svd.singularValues();
+  const double smallest = sv[sv.size() - 1];
+  if (!(smallest > 0.0)) return std::numeric_limits<double>::infinity();
+  return sv[0] / smallest;
+}
+
+/// Least squares min ||M x - b|| with column scaling, by SVD; returns the condition number
+/// of the column-scaled M.
+double solveScaled(const MatrixXd& m, const VectorXd& b, VectorXd& x) {
+  VectorXd norms(m.cols());
+  MatrixXd scaled = m;
+  for (Eigen::Index j = 0; j < m.cols(); ++j) {
+    norms[j] = m.col(j).norm();
+    if (!(norms[j] > 0.0)) norms[j] = 1.0;
+    scaled.col(j) /= norms[j];
+  }
+  const Eigen::JacobiSVD<MatrixXd> svd(scaled, Eigen::ComputeThinU | Eigen::ComputeThinV);
+  x = svd.solve(b).cwiseQuotient(norms);
+  const VectorXd& sv = svd.singularValues();
+  const double smallest = sv[sv.size() - 1];
+  return smallest > 0.0 ? sv[0] / smallest : std::numeric_limits<double>::infinity();
+}
+
+/// Everything one vector-fitting run needs, allocated once (normalized units).
+class Fitter {
+ public:
+  Fitter(const FrequencyResponse& data, const VectorFitOptions& options, double omega_scale)
+      : options_(options),
+        k_(data.sampleCount()),
+        nc_(data.entryCount()),
+        n_(options.order),
+        offs_(asymptoteTerms(options.asymptote)),
+        nb_(n_ + offs_),
+        s_(data.s / omega_scale),
+        h_(data.samples) {
+    setUpWeights(data);
+    basis_.resize(k_, n_);
+    common_ = weights_.cols() == 1;
+    stacked_.resize(nc_ * (n_ + 1) + 1, n_ + 1);
+    coefficients_.resize(nb_, nc_);
+    entry_error2_.resize(nc_);
+    if (common_) {
+      phi_.resize(2 * k_, nb_);
+      q1_.resize(2 * k_, nb_);
+      work_.resize(2 * k_, nc_ + nc_ * (n_ + 1));
+      projection_.resize(nb_, work_.cols());
+      qr_phi_ = Eigen::HouseholderQR<MatrixXd>(2 * k_, nb_);
+      qr_block_ = Eigen::HouseholderQR<MatrixXd>(2 * k_, n_ + 1);
+      householder_workspace_.resize(nb_);
+    } else {
+      block_.resize(2 * k_, nb_ + n_ + 2);
+      qr_block_ = Eigen::HouseholderQR<MatrixXd>(2 * k_, nb_ + n_ + 2);
+    }
+    // Relaxation scale (Gustavsen 2006): sqrt(sum_e ||w_e h_e||^2) / K.
+    weighted_norm2_ = 0.0;
+    for (Eigen::Index e = 0; e < nc_; ++e) {
+      weighted_norm2_ += (weightColumn(e).cast<Complex>().cwiseProduct(h_.col(e))).squaredNorm();
+    }
+    relaxation_scale_ = std::sqrt(weighted_norm2_) / static_cast<double>(k_);
+  }
+
+  /// Result of one least-squares pass for the current poles.
+  struct Pass {
+    double relative_error = 0.0;    ///< weighted relative RMS error of the current poles
+    double residue_condition = 0.0;  ///< of the residue problem of the current poles
+  };
+
+  /// Identifies the residues of `poles` (normalized) and, when `relocate`, the sigma
+  /// function and the relocated poles.
+  Pass identify(const VectorXcd& poles, bool relocate) {
+    buildBasis(poles);
+    Pass pass;
+    if (common_) {
+      passCommon(relocate, pass);
+    } else {
+      passPerEntry(relocate, pass);
+    }
+    pass.relative_error = std::sqrt(entry_error2_.sum() / weighted_norm2_);
+    return pass;
+  }
+
+  /// Relocated poles from the last identify(poles, true); fills the iteration record.
+  VectorXcd relocate(const VectorXcd& poles, VectorFitIteration& record) {
+    const Eigen::Index rows_r22 = nc_ * (n_ + 1);
+    VectorXd x;
+    double d_sigma = 1.0;
+    bool fixed = !options_.relaxed;
+    if (options_.relaxed) {
+      // Non-triviality: scale * Re sum_k sigma(s_k) = scale * K.
+      for (Eigen::Index j = 0; j < n_; ++j) {
+        stacked_(rows_r22, j) = relaxation_scale_ * basis_.col(j).real().sum();
+      }
+      stacked_(rows_r22, n_) = relaxation_scale_ * static_cast<double>(k_);
+      VectorXd rhs = VectorXd::Zero(rows_r22 + 1);
+      rhs[rows_r22] = relaxation_scale_ * static_cast<double>(k_);
+      record.condition_number = solveScaled(stacked_, rhs, x);
+      d_sigma = x[n_];
+      if (!(std::abs(d_sigma) >= kSigmaConstantFloor)) {
+        fixed = true;
+        d_sigma = d_sigma < 0.0 ? -kSigmaConstantFloor : kSigmaConstantFloor;
+      }
+    }
+    if (fixed) {
+      // sigma's constant fixed: R22 [c~; d~] ~ 0 becomes R22(:, 1:N) c~ ~ -R22(:, N+1) d~.
+      const MatrixXd m = stacked_.topRows(rows_r22).leftCols(n_);
+      const VectorXd rhs = -stacked_.topRows(rows_r22).col(n_) * d_sigma;
+      VectorXd c;
+      record.condition_number = solveScaled(m, rhs, c);
+      x.resize(n_ + 1);
+      x.head(n_) = c;
+      x[n_] = d_sigma;
+    }
+    record.sigma_constant = d_sigma;
+    record.sigma_constant_fixed = fixed && options_.relaxed;
+
+    // Zeros of sigma: eigenvalues of A - b c~^T / d~ in the real form of the poles.
+    MatrixXd a = MatrixXd::Zero(n_, n_);
+    VectorXd b = VectorXd::Zero(n_);
+    for (Eigen::Index n = 0; n < n_; ++n) {
+      if (isPairStart(poles, n)) {
+        const double re = poles[n].real();
+        const double im = poles[n].imag();
+        a(n, n) = re;
+        a(n, n + 1) = im;
+        a(n + 1, n) = -im;
+        a(n + 1, n + 1) = re;
+        b[n] = 2.0;
+        ++n;
+      } else {
+        a(n, n) = poles[n].real();
+        b[n] = 1.0;
+      }
+    }
+    MatrixXd z = a;
+    z.noalias() -= b * (x.head(n_).transpose() / d_sigma);
+    if (!z.allFinite()) return VectorXcd();
+    balance(z);
+    const Eigen::EigenSolver<MatrixXd> eig(z, false);
+    if (eig.info() != Eigen::Success) return VectorXcd();
+    return arrangePoles(eig.eigenvalues(), options_.enforce_stable_poles);
+  }
+
+  /// Residue coefficients (normalized) of the last identify(): nb x entries.
+  [[nodiscard]] const MatrixXd& coefficients() const { return coefficients_; }
+
+ private:
+  void setUpWeights(const FrequencyResponse& data) {
+    switch (options_.weighting) {
+      case Weighting::kNone:
+        weights_ = MatrixXd::Ones(k_, 1);
+        break;
+      case Weighting::kUser:
+        weights_ = options_.user_weights;
+        break;
+      case Weighting::kInverseMagnitude: {
+        weights_.resize(k_, nc_);
+        for (Eigen::Index e = 0; e < nc_; ++e) {
+          // A zero sample would get an infinite weight: floor |H| at 1e-8 of the entry's RMS.
+          const double rms = data.samples.col(e).norm() / std::sqrt(static_cast<double>(k_));
+          const double floor = rms > 0.0 ? 1e-8 * rms : 1.0;
+          for (Eigen::Index k = 0; k < k_; ++k) {
+            weights_(k, e) = 1.0 / std::max(std::abs(data.samples(k, e)), floor);
+          }
+        }
+        break;
+      }
+    }
+  }
+
+  [[nodiscard]] Eigen::Ref<const VectorXd> weightColumn(Eigen::Index e) const {
+    return weights_.col(weights_.cols() == 1 ? 0 : e);
+  }
+
+  /// Complex values at s_k of the real-form basis: 1/(s-a) for a real pole;
+  /// 1/(s-a) + 1/(s-conj a) and j/(s-a) - j/(s-conj a) for a pair.
+  void buildBasis(const VectorXcd& poles) {
+    for (Eigen::Index n = 0; n < n_; ++n) {
+      if (isPairStart(poles, n)) {
+        const Complex a = poles[n];
+        for (Eigen::Index k = 0; k < k_; ++k) {
+          const Complex u = detail::reciprocal(s_[k] - a);
+          const Complex v = detail::reciprocal(s_[k] - std::conj(a));
+          const Complex d = u - v;
+          basis_(k, n) = u + v;
+          basis_(k, n + 1) = Complex(-d.imag(), d.real());
+        }
+        ++n;
+      } else {
+        const Complex a = poles[n];
+        for (Eigen::Index k = 0; k < k_; ++k) basis_(k, n) = detail::reciprocal(s_[k] - a);
+      }
+    }
+  }
+
+  /// Fills rows [Re; Im] of the weighted basis [phi, 1, s] for weights w.
+  template <typename Dest>
+  void fillPhi(Dest&& phi, const Eigen::Ref<const VectorXd>& w) const {
+    for (Eigen::Index j = 0; j < n_; ++j) {
+      for (Eigen::Index k = 0; k < k_; ++k) {
+        phi(k, j) = w[k] * basis_(k, j).real();
+        phi(k_ + k, j) = w[k] * basis_(k, j).imag();
+      }
+    }
+    if (offs_ >= 1) {
+      phi.col(n_).head(k_) = w;
+      phi.col(n_).tail(k_).setZero();
+    }
+    if (offs_ >= 2) {
+      phi.col(n_ + 1).head(k_).setZero();
+      phi.col(n_ + 1).tail(k_) = w.cwiseProduct(s_.imag());
+    }
+  }
+
+  /// Fills [Re; Im] of w h_e (one column) and, when sigma_cols, of -w h_e [phi, 1].
+  template <typename DestH, typename DestA>
+  void fillEntry(Eigen::Index e, DestH&& hcol, DestA&& a12, bool sigma_cols) const {
+    const Eigen::Ref<const VectorXd> w = weightColumn(e);
+    for (Eigen::Index k = 0; k < k_; ++k) {
+      const Complex wh = w[k] * h_(k, e);
+      hcol(k) = wh.real();
+      hcol(k_ + k) = wh.imag();
+    }
+    if (!sigma_cols) return;
+    for (Eigen::Index j = 0; j < n_; ++j) {
+      for (Eigen::Index k = 0; k < k_; ++k) {
+        const Complex v = -w[k] * h_(k, e) * basis_(k, j);
+        a12(k, j) = v.real();
+        a12(k_ + k, j) = v.imag();
+      }
+    }
+    for (Eigen::Index k = 0; k < k_; ++k) {
+      a12(k, n_) = -hcol(k);
+      a12(k_ + k, n_) = -hcol(k_ + k);
+    }
+  }
+
+  /// Same weights for every entry: factorize [phi, 1, s] once, project every entry's
+  /// columns on its orthogonal complement with one matrix product, then QR each entry's
+  /// projected sigma columns (Deschrijver 2008).
+  void passCommon(bool relocate, Pass& pass) {
+    fillPhi(phi_, weights_.col(0));
+    qr_phi_.compute(phi_);
+    const Eigen::Index m = relocate ? work_.cols() : nc_;
+    for (Eigen::Index e = 0; e < nc_; ++e) {
+      fillEntry(e, work_.col(e), work_.middleCols(nc_ + e * (n_ + 1), n_ + 1), relocate);
+    }
+    q1_.setIdentity();
+    qr_phi_.householderQ().applyThisOnTheLeft(q1_, householder_workspace_);
+    projection_.leftCols(m).noalias() = q1_.transpose() * work_.leftCols(m);
+    work_.leftCols(m).noalias() -= q1_ * projection_.leftCols(m);
+    const auto r11 = qr_phi_.matrixQR().topLeftCorner(nb_, nb_).triangularView<Eigen::Upper>();
+    coefficients_ = projection_.leftCols(nc_);
+    r11.solveInPlace(coefficients_);
+    for (Eigen::Index e = 0; e < nc_; ++e) entry_error2_[e] = work_.col(e).squaredNorm();
+    pass.residue_condition =
+        scaledConditionNumber(qr_phi_.matrixQR().topLeftCorner(nb_, nb_).triangularView<Eigen::Upper>());
+    if (!relocate) return;
+    for (Eigen::Index e = 0; e < nc_; ++e) {
+      qr_block_.compute(work_.middleCols(nc_ + e * (n_ + 1), n_ + 1));
+      stacked_.middleRows(e * (n_ + 1), n_ + 1) =
+          qr_block_.matrixQR().topRows(n_ + 1).triangularView<Eigen::Upper>();
+    }
+  }
+
+  /// Weights differ per entry: one QR of [w phi, w 1, w s | sigma columns | w h] per entry.
+  void passPerEntry(bool relocate, Pass& pass) {
+    pass.residue_condition = 0.0;
+    const Eigen::Index last = nb_ + n_ + 1;
+    for (Eigen::Index e = 0; e < nc_; ++e) {
+      fillPhi(block_.leftCols(nb_), weightColumn(e));
+      fillEntry(e, block_.col(last), block_.middleCols(nb_, n_ + 1), true);
+      qr_block_.compute(block_);
+      const MatrixXd& r = qr_block_.matrixQR();
+      coefficients_.col(e) = r.col(last).head(nb_);
+      r.topLeftCorner(nb_, nb_).triangularView<Eigen::Upper>().solveInPlace(coefficients_.col(e));
+      entry_error2_[e] = r.col(last).segment(nb_, n_ + 2).squaredNorm();
+      pass.residue_condition = std::max(
+          pass.residue_condition,
+          scaledConditionNumber(r.topLeftCorner(nb_, nb_).triangularView<Eigen::Upper>()));
+      if (relocate) {
+        stacked_.middleRows(e * (n_ + 1), n_ + 1) =
+            r.block(nb_, nb_, n_ + 1, n_ + 1).triangularView<Eigen::Upper>();
+      }
+    }
+  }
+
+  const VectorFitOptions& options_;
+  Eigen::Index k_;
+  Eigen::Index nc_;
+  Eigen::Index n_;
+  Eigen::Index offs_;
+  Eigen::Index nb_;
+  VectorXcd s_;
+  const MatrixXcd& h_;
+  MatrixXd weights_;  // K x 1 (common) or K x entries
+  bool common_ = true;
+  double weighted_norm2_ = 0.0;
+  double relaxation_scale_ = 0.0;
+  MatrixXcd basis_;
+  MatrixXd phi_, q1_, work_, projection_, block_, stacked_, coefficients_;
+  VectorXd entry_error2_, householder_workspace_;
+  Eigen::HouseholderQR<MatrixXd> qr_phi_, qr_block_;
+};
+
+/// Builds the model in physical units from normalized poles and coefficients.
+RationalModel buildModel(const FrequencyResponse& data, const VectorXcd& poles,
+                         const MatrixXd& coefficients, int offs, double omega_scale) {
+  RationalModel model;
+  model.rows = data.rows;
+  model.cols = data.cols;
+  const Eigen::Index n_poles = poles.size();
+  model.poles = poles * omega_scale;
+  model.residues.assign(static_cast<std::size_t>(n_poles), MatrixXcd::Zero(data.rows, data.cols));
+  model.D = MatrixXd::Zero(data.rows, data.cols);
+  model.E = MatrixXd::Zero(data.rows, data.cols);
+  for (Eigen::Index e = 0; e < data.entryCount(); ++e) {
+    const Eigen::Index r = e / data.cols;
+    const Eigen::Index c = e % data.cols;
+    for (Eigen::Index n = 0; n < n_poles; ++n) {
+      if (isPairStart(poles, n)) {
+        const Complex residue =
+            Complex(coefficients(n, e), coefficients(n + 1, e)) * omega_scale;
+        model.residues[static_cast<std::size_t>(n)](r, c) = residue;
+        model.residues[static_cast<std::size_t>(n + 1)](r, c) = std::conj(residue);
+        ++n;
+      } else {
+        model.residues[static_cast<std::size_t>(n)](r, c) = coefficients(n, e) * omega_scale;
+      }
+    }
+    if (offs >= 1) model.D(r, c) = coefficients(n_poles, e);
+    if (offs >= 2) model.E(r, c) = coefficients(n_poles + 1, e) / omega_scale;
+  }
+  return model;
+}
+
+bool allFinite(const RationalModel& model) {
+  if (!model.poles.allFinite() || !model.D.allFinite() || !model.E.allFinite()) return false;
+  for (const MatrixXcd& c : model.residues) {
+    if (!c.allFinite()) return false;
+  }
+  return true;
+}
+
+void fillErrors(const FrequencyResponse& data, const RationalModel& model,
+                VectorFitSummary& summary) {
+  const MatrixXcd fitted = evaluateAtSamples(model, data.s);
+  const MatrixXcd diff = fitted - data.samples;
+  const Eigen::Index k = data.sampleCount();
+  const Eigen::Index nc = data.entryCount();
+  const double data_norm = data.samples.norm();
+  const double diff_norm = diff.norm();
+  summary.rms_error = diff_norm / std::sqrt(static_cast<double>(k * nc));
+  summary.relative_rms_error = diff_norm / data_norm;
+  const double entry_floor = data_norm / std::sqrt(static_cast<double>(nc));
+  summary.entry_relative_rms_error.resize(nc);
+  for (Eigen::Index e = 0; e < nc; ++e) {
+    const double norm = data.samples.col(e).norm();
+    summary.entry_relative_rms_error[e] = diff.col(e).norm() / (norm > 0.0 ? norm : entry_floor);
+  }
+  const double sample_floor = data_norm / std::sqrt(static_cast<double>(k));
+  summary.sample_relative_error.resize(k);
+  for (Eigen::Index i = 0; i < k; ++i) {
+    const double norm = data.samples.row(i).norm();
+    summary.sample_relative_error[i] = diff.row(i).norm() / (norm > 0.0 ? norm : sample_floor);
+  }
+  summary.worst_relative_error = summary.sample_relative_error.maxCoeff();
+}
+
+void checkInitialPoles(const VectorXcd& poles, int order) {
+  if (poles.size() != order) {
+    throw InputError(fmt::format(
+        "VectorFitOptions.initial_poles: expected {} poles (the order), found {}", order,
+        poles.size()));
+  }
+  for (Eigen::Index n = 0; n < poles.size(); ++n) {
+    const Complex a = poles[n];
+    if (!std::isfinite(a.real()) || !std::isfinite(a.imag()) || a == Complex(0.0, 0.0)) {
+      throw InputError(fmt::format(
+          "VectorFitOptions.initial_poles[{}]: expected a finite, non-zero pole, found {}{:+}j", n,
+          a.real(), a.imag()));
+    }
+    if (a.imag() < 0.0 || (a.imag() > 0.0 && (n + 1 >= poles.size() || poles[n + 1] != std::conj(a)))) {
+      throw InputError(fmt::format(
+          "VectorFitOptions.initial_poles[{}]: expected a complex pole with Im > 0 followed by "
+          "its exact conjugate, found {}{:+}j",
+          n, a.real(), a.imag()));
+    }
+    if (a.imag() > 0.0) ++n;
+  }
+}
+
+}  // namespace
+
+std::string toString(VectorFitStatus status) {
+  switch (status) {
+    case VectorFitStatus::kConverged:
+      return "converged";
+    case VectorFitStatus::kMaxIterations:
+      return "max iterations";
+    case VectorFitStatus::kIllConditioned:
+      return "ill-conditioned";
+    case VectorFitStatus::kToleranceNotReached:
+      return "tolerance not reached";
+  }
+  return "unknown";
+}
+
+void VectorFitOptions::validate() const {
+  const auto fail = [](const std::string& what) { throw InputError("VectorFitOptions." + what); };
+  if (order < 1) fail(fmt::format("order: expected >= 1, found {}", order));
+  if (max_iterations < 1) fail(fmt::format("max_iterations: expected >= 1, found {}", max_iterations));
+  if (!(pole_tolerance > 0.0 && pole_tolerance < 1.0)) {
+    fail(fmt::format("pole_tolerance: expected a value in (0, 1), found {}", pole_tolerance));
+  }
+  if (!(error_change_tolerance > 0.0 && error_change_tolerance < 1.0)) {
+    fail(fmt::format("error_change_tolerance: expected a value in (0, 1), found {}",
+                     error_change_tolerance));
+  }
+  if (!(target_relative_rms_error >= 0.0) || !std::isfinite(target_relative_rms_error)) {
+    fail(fmt::format("target_relative_rms_error: expected a finite value >= 0, found {}",
+                     target_relative_rms_error));
+  }
+  if (!(max_condition_number > 1.0)) {
+    fail(fmt::format("max_condition_number: expected > 1, found {}", max_condition_number));
+  }
+  if (!(initial_damping > 0.0 && initial_damping < 1.0)) {
+    fail(fmt::format("initial_damping: expected a value in (0, 1), found {}", initial_damping));
+  }
+  if (initial_poles.size() > 0) checkInitialPoles(initial_poles, order);
+  if (weighting == Weighting::kUser) {
+    if (user_weights.size() == 0) {
+      fail("user_weights: expected weights (Weighting::kUser), found none");
+    }
+    for (Eigen::Index i = 0; i < user_weights.rows(); ++i) {
+      for (Eigen::Index j = 0; j < user_weights.cols(); ++j) {
+        const double w = user_weights(i, j);
+        if (!(w > 0.0) || !std::isfinite(w)) {
+          fail(fmt::format("user_weights({}, {}): expected a positive finite weight, found {}", i,
+                           j, w));
+        }
+      }
+    }
+  } else if (user_weights.size() != 0) {
+    fail("user_weights: given, but weighting is not Weighting::kUser");
+  }
+}
+
+Eigen::Index minimumSampleCount(int order, Asymptote asymptote) {
+  // 2K real rows >= 2N + 2 + asymptote terms columns.
+  return order + 1 + (asymptoteTerms(asymptote) + 1) / 2;
+}
+
+VectorXcd initialPoles(int order, double omega_min_rad_s, double omega_max_rad_s,
+                       InitialPoleSpacing spacing, double damping) {
+  if (order < 1) throw InputError(fmt::format("initialPoles: expected order >= 1, found {}", order));
+  if (!(omega_max_rad_s > 0.0) || !(omega_min_rad_s >= 0.0) ||
+      !(omega_min_rad_s < omega_max_rad_s) || !std::isfinite(omega_max_rad_s)) {
+    throw InputError(fmt::format(
+        "initialPoles: expected 0 <= omega_min < omega_max (finite), found [{}, {}] rad/s",
+        omega_min_rad_s, omega_max_rad_s));
+  }
+  bool logarithmic = spacing == InitialPoleSpacing::kLogarithmic;
+  if (spacing == InitialPoleSpacing::kAuto) {
+    logarithmic = omega_min_rad_s > 0.0 && omega_max_rad_s / omega_min_rad_s >= 1000.0;
+  }
+  const double low = logarithmic && omega_min_rad_s == 0.0 ? omega_max_rad_s / 1000.0
+                                                           : omega_min_rad_s;
+  const int pairs = order / 2;
+  VectorXcd poles(order);
+  Eigen::Index n = 0;
+  if (order % 2 == 1) {
+    const double mid = logarithmic ? std::sqrt(low * omega_max_rad_s)
+                                   : 0.5 * (low + omega_max_rad_s);
+    poles[n++] = Complex(-mid, 0.0);
+  }
+  for (int p = 0; p < pairs; ++p) {
+    const double t = pairs == 1 ? 0.5 : static_cast<double>(p) / (pairs - 1);
+    double beta = logarithmic ? low * std::pow(omega_max_rad_s / low, t)
+                              : low + t * (omega_max_rad_s - low);
+    if (beta == 0.0) beta = omega_max_rad_s * 1e-3;  // no pair exactly at the origin
+    const Complex a(-damping * beta, beta);
+    poles[n++] = a;
+    poles[n++] = std::conj(a);
+  }
+  return poles;
+}
+
+MatrixXcd evaluateAtSamples(const RationalModel& model, const Eigen::Ref<const VectorXcd>& s) {
+  const Eigen::Index nc = model.rows * model.cols;
+  MatrixXcd out(s.size(), nc);
+  for (Eigen::Index k = 0; k < s.size(); ++k) {
+    for (Eigen::Index e = 0; e < nc; ++e) {
+      const Eigen::Index r = e / model.cols;
+      const Eigen::Index c = e % model.cols;
+      out(k, e) = Complex(model.D(r, c), 0.0) + s[k] * Complex(model.E(r, c), 0.0);
+    }
+  }
+  for (Eigen::Index n = 0; n < model.order(); ++n) {
+    const bool pair = model.poles[n].imag() > 0.0 && n + 1 < model.order();
+    const MatrixXcd& c1 = model.residues[static_cast<std::size_t>(n)];
+    for (Eigen::Index k = 0; k < s.size(); ++k) {
+      const Complex u = detail::reciprocal(s[k] - model.poles[n]);
+      if (pair) {
+        const Complex v = detail::reciprocal(s[k] - model.poles[n + 1]);
+        const MatrixXcd& c2 = model.residues[static_cast<std::size_t>(n + 1)];
+        for (Eigen::Index e = 0; e < nc; ++e) {
+          const Eigen::Index r = e / model.cols;
+          const Eigen::Index c = e % model.cols;
+          out(k, e) += c1(r, c) * u + c2(r, c) * v;
+        }
+      } else {
+        for (Eigen::Index e = 0; e < nc; ++e) {
+          out(k, e) += c1(e / model.cols, e % model.cols) * u;
+        }
+      }
+    }
+    if (pair) ++n;
+  }
+  return out;
+}
+
+VectorFitResult vectorFit(const FrequencyResponse& data, const VectorFitOptions& options) {
+  data.validate();
+  options.validate();
+  const Eigen::Index k = data.sampleCount();
+  const Eigen::Index nc = data.entryCount();
+  if (options.weighting == Weighting::kUser) {
+    if (options.user_weights.rows() != k ||
+        (options.user_weights.cols() != 1 && options.user_weights.cols() != nc)) {
+      throw InputError(fmt::format(
+          "VectorFitOptions.user_weights: expected {} x 1 or {} x {} (samples x 1 or samples x "
+          "entries), found {} x {}",
+          k, k, nc, options.user_weights.rows(), options.user_weights.cols()));
+    }
+  }
+  const Eigen::Index needed = minimumSampleCount(options.order, options.asymptote);
+  if (k < needed) {
+    throw InputError(fmt::format(
+        "vector fitting: {} poles with asymptote {} need at least {} frequency samples, found {}",
+        options.order, asymptoteName(options.asymptote), needed, k));
+  }
+  if (data.samples.norm() == 0.0) {
+    throw InputError("vector fitting: every sample is zero; there is nothing to fit");
+  }
+  const VectorXd omega = data.omegaRadPerSecond();
+  const double omega_scale = omega.mean() > 0.0 ? omega.mean() : 1.0;
+  if (options.initial_poles.size() == 0 && !(omega[k - 1] > 0.0)) {
+    throw InputError("vector fitting: the only frequency is 0 Hz; cannot place initial poles");
+  }
+
+  const VectorXcd initial =
+      options.initial_poles.size() > 0
+          ? VectorXcd(options.initial_poles)
+          : initialPoles(options.order, omega[0], omega[k - 1], options.initial_pole_spacing,
+                         options.initial_damping);
+  VectorXcd poles = initial / omega_scale;
+  const int offs = asymptoteTerms(options.asymptote);
+
+  Fitter fitter(data, options, omega_scale);
+  VectorFitSummary summary;
+  summary.order = options.order;
+  summary.sample_count = k;
+  summary.entry_count = nc;
+  summary.omega_scale_rad_s = omega_scale;
+  bool converged = false;
+  bool failed = false;
+  std::string reason;
+  VectorXcd best_poles = poles;
+  double best_error = std::numeric_limits<double>::infinity();
+  double previous_error = std::numeric_limits<double>::quiet_NaN();
+  for (int it = 1; it <= options.max_iterations; ++it) {
+    const Fitter::Pass pass = fitter.identify(poles, true);
+    VectorFitIteration record;
+    record.relative_rms_error = pass.relative_error;
+    if (pass.relative_error < best_error) {
+      best_error = pass.relative_error;
+      best_poles = poles;
+    }
+    const VectorXcd relocated = fitter.relocate(poles, record);
+    if (relocated.size() != poles.size() || !relocated.allFinite()) {
+      failed = true;
+      summary.history.push_back(record);
+      summary.iterations = it;
+      reason = fmt::format("iteration {}: the pole relocation failed (non-finite sigma)", it);
+      break;
+    }
+    record.pole_change = poleChange(poles, relocated);
+    summary.history.push_back(record);
+    summary.iterations = it;
+    summary.pole_condition_number = record.condition_number;
+    summary.final_pole_change = record.pole_change;
+    poles = relocated;
+    if (record.pole_change <= options.pole_tolerance) {
+      converged = true;
+      reason = fmt::format("the poles moved by {:.2e} (relative) <= pole_tolerance {:.1e}",
+                           record.pole_change, options.pole_tolerance);
+      break;
+    }
+    if (std::abs(pass.relative_error - previous_error) <=
+        options.error_change_tolerance * pass.relative_error) {
+      converged = true;
+      reason = fmt::format(
+          "the relative RMS error stopped changing ({:.6e} -> {:.6e}, within "
+          "error_change_tolerance {:.1e})",
+          previous_error, pass.relative_error, options.error_change_tolerance);
+      break;
+    }
+    previous_error = pass.relative_error;
+  }
+
+  Fitter::Pass final_pass = fitter.identify(poles, false);
+  if (!converged && best_error < final_pass.relative_error) {
+    poles = best_poles;
+    final_pass = fitter.identify(poles, false);
+    reason += (reason.empty() ? "" : "; ") +
+              std::string("returned the poles of the best iteration");
+  }
+  VectorFitResult result;
+  result.model = buildModel(data, poles, fitter.coefficients(), offs, omega_scale);
+  summary.residue_condition_number = final_pass.residue_condition;
+  const bool finite = allFinite(result.model);
+  if (finite) fillErrors(data, result.model, summary);
+
+  if (!finite || failed || !(summary.residue_condition_number <= options.max_condition_number)) {
+    summary.status = VectorFitStatus::kIllConditioned;
+    summary.message = fmt::format(
+        "ill-conditioned: residue least-squares condition number {:.2e} (limit {:.1e}){}{}",
+        summary.residue_condition_number, options.max_condition_number,
+        finite ? "" : "; the model is not finite", reason.empty() ? "" : "; " + reason);
+  } else if (!converged) {
+    summary.status = VectorFitStatus::kMaxIterations;
+    summary.message = fmt::format(
+        "not converged: {} iterations (max_iterations) without the poles settling (last change "
+        "{:.2e} > pole_tolerance {:.1e}){}",
+        summary.iterations, summary.final_pole_change, options.pole_tolerance,
+        reason.empty() ? "" : "; " + reason);
+  } else if (options.target_relative_rms_error > 0.0 &&
+             summary.relative_rms_error > options.target_relative_rms_error) {
+    summary.status = VectorFitStatus::kToleranceNotReached;
+    summary.message = fmt::format(
+        "converged ({}), but the relative RMS error {:.3e} is above the target {:.1e}: the "
+        "order {} is too low or the data are noisy",
+        reason, summary.relative_rms_error, options.target_relative_rms_error, options.order);
+  } else {
+    summary.status = VectorFitStatus::kConverged;
+    summary.message = "converged: " + reason;
+  }
+  result.summary = std::move(summary);
+  return result;
+}
+
+std::string VectorFitSummary::briefReport() const {
+  return fmt::format(
+      "vector fit: {}, order {}, {} iterations, relative RMS error {:.3e}, worst relative error "
+      "{:.3e}",
+      toString(status), order, iterations, relative_rms_error, worst_relative_error);
+}
+
+std::string VectorFitSummary::fullReport() const {
+  std::ostringstream out;
+  out << briefReport() << "\n";
+  out << "  " << message << "\n";
+  out << fmt::format("  {} samples x {} entries, omega scale {:.6g} rad/s\n", sample_count,
+                     entry_count, omega_scale_rad_s);
+  out << fmt::format("  RMS error {:.3e}; condition numbers: residues {:.2e}, poles {:.2e}\n",
+                     rms_error, residue_condition_number, pole_condition_number);
+  for (Eigen::Index e = 0; e < entry_relative_rms_error.size(); ++e) {
+    out << fmt::format("  entry {}: relative RMS error {:.3e}\n", e + 1,
+                       entry_relative_rms_error[e]);
+  }
+  out << "  iteration  rel. error (before)  pole change  d~ of sigma  cond(R22)\n";
+  for (std::size_t i = 0; i < history.size(); ++i) {
+    const VectorFitIteration& h = history[i];
+    out << fmt::format("  {:9d}  {:19.3e}  {:11.3e}  {:11.3e}{} {:9.2e}\n", i + 1,
+                       h.relative_rms_error, h.pole_change, h.sigma_constant,
+                       h.sigma_constant_fixed ? "*" : " ", h.condition_number);
+  }
+  return out.str();
+}
+
+}  // namespace lvstab::fit
