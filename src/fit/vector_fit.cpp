@@ -6,11 +6,11 @@
 #include <sstream>
 #include <utility>
 
+#include <fmt/format.h>
 #include <Eigen/Eigenvalues>
 #include <Eigen/Householder>
 #include <Eigen/QR>
 #include <Eigen/SVD>
-#include <fmt/format.h>
 
 #include "lvstab/core/error.h"
 #include "lvstab/core/numeric.h"
@@ -205,7 +205,7 @@ class Fitter {
 
   /// Result of one least-squares pass for the current poles.
   struct Pass {
-    double relative_error = 0.0;    ///< weighted relative RMS error of the current poles
+    double relative_error = 0.0;     ///< weighted relative RMS error of the current poles
     double residue_condition = 0.0;  ///< of the residue problem of the current poles
   };
 
@@ -396,8 +396,8 @@ class Fitter {
     coefficients_ = projection_.leftCols(nc_);
     r11.solveInPlace(coefficients_);
     for (Eigen::Index e = 0; e < nc_; ++e) entry_error2_[e] = work_.col(e).squaredNorm();
-    pass.residue_condition =
-        scaledConditionNumber(qr_phi_.matrixQR().topLeftCorner(nb_, nb_).triangularView<Eigen::Upper>());
+    pass.residue_condition = scaledConditionNumber(
+        qr_phi_.matrixQR().topLeftCorner(nb_, nb_).triangularView<Eigen::Upper>());
     if (!relocate) return;
     for (Eigen::Index e = 0; e < nc_; ++e) {
       qr_block_.compute(work_.middleCols(nc_ + e * (n_ + 1), n_ + 1));
@@ -418,9 +418,9 @@ class Fitter {
       coefficients_.col(e) = r.col(last).head(nb_);
       r.topLeftCorner(nb_, nb_).triangularView<Eigen::Upper>().solveInPlace(coefficients_.col(e));
       entry_error2_[e] = r.col(last).segment(nb_, n_ + 2).squaredNorm();
-      pass.residue_condition = std::max(
-          pass.residue_condition,
-          scaledConditionNumber(r.topLeftCorner(nb_, nb_).triangularView<Eigen::Upper>()));
+      pass.residue_condition =
+          std::max(pass.residue_condition,
+                   scaledConditionNumber(r.topLeftCorner(nb_, nb_).triangularView<Eigen::Upper>()));
       if (relocate) {
         stacked_.middleRows(e * (n_ + 1), n_ + 1) =
             r.block(nb_, nb_, n_ + 1, n_ + 1).triangularView<Eigen::Upper>();
@@ -462,8 +462,7 @@ RationalModel buildModel(const FrequencyResponse& data, const VectorXcd& poles,
     const Eigen::Index c = e % data.cols;
     for (Eigen::Index n = 0; n < n_poles; ++n) {
       if (isPairStart(poles, n)) {
-        const Complex residue =
-            Complex(coefficients(n, e), coefficients(n + 1, e)) * omega_scale;
+        const Complex residue = Complex(coefficients(n, e), coefficients(n + 1, e)) * omega_scale;
         model.residues[static_cast<std::size_t>(n)](r, c) = residue;
         model.residues[static_cast<std::size_t>(n + 1)](r, c) = std::conj(residue);
         ++n;
@@ -512,9 +511,9 @@ void fillErrors(const FrequencyResponse& data, const RationalModel& model,
 
 void checkInitialPoles(const VectorXcd& poles, int order) {
   if (poles.size() != order) {
-    throw InputError(fmt::format(
-        "VectorFitOptions.initial_poles: expected {} poles (the order), found {}", order,
-        poles.size()));
+    throw InputError(
+        fmt::format("VectorFitOptions.initial_poles: expected {} poles (the order), found {}",
+                    order, poles.size()));
   }
   for (Eigen::Index n = 0; n < poles.size(); ++n) {
     const Complex a = poles[n];
@@ -523,7 +522,8 @@ void checkInitialPoles(const VectorXcd& poles, int order) {
           "VectorFitOptions.initial_poles[{}]: expected a finite, non-zero pole, found {}{:+}j", n,
           a.real(), a.imag()));
     }
-    if (a.imag() < 0.0 || (a.imag() > 0.0 && (n + 1 >= poles.size() || poles[n + 1] != std::conj(a)))) {
+    if (a.imag() < 0.0 ||
+        (a.imag() > 0.0 && (n + 1 >= poles.size() || poles[n + 1] != std::conj(a)))) {
       throw InputError(fmt::format(
           "VectorFitOptions.initial_poles[{}]: expected a complex pole with Im > 0 followed by "
           "its exact conjugate, found {}{:+}j",
@@ -552,7 +552,8 @@ std::string toString(VectorFitStatus status) {
 void VectorFitOptions::validate() const {
   const auto fail = [](const std::string& what) { throw InputError("VectorFitOptions." + what); };
   if (order < 1) fail(fmt::format("order: expected >= 1, found {}", order));
-  if (max_iterations < 1) fail(fmt::format("max_iterations: expected >= 1, found {}", max_iterations));
+  if (max_iterations < 1)
+    fail(fmt::format("max_iterations: expected >= 1, found {}", max_iterations));
   if (!(pole_tolerance > 0.0 && pole_tolerance < 1.0)) {
     fail(fmt::format("pole_tolerance: expected a value in (0, 1), found {}", pole_tolerance));
   }
@@ -596,7 +597,8 @@ Eigen::Index minimumSampleCount(int order, Asymptote asymptote) {
 
 VectorXcd initialPoles(int order, double omega_min_rad_s, double omega_max_rad_s,
                        InitialPoleSpacing spacing, double damping) {
-  if (order < 1) throw InputError(fmt::format("initialPoles: expected order >= 1, found {}", order));
+  if (order < 1)
+    throw InputError(fmt::format("initialPoles: expected order >= 1, found {}", order));
   if (!(omega_max_rad_s > 0.0) || !(omega_min_rad_s >= 0.0) ||
       !(omega_min_rad_s < omega_max_rad_s) || !std::isfinite(omega_max_rad_s)) {
     throw InputError(fmt::format(
@@ -607,20 +609,20 @@ VectorXcd initialPoles(int order, double omega_min_rad_s, double omega_max_rad_s
   if (spacing == InitialPoleSpacing::kAuto) {
     logarithmic = omega_min_rad_s > 0.0 && omega_max_rad_s / omega_min_rad_s >= 1000.0;
   }
-  const double low = logarithmic && omega_min_rad_s == 0.0 ? omega_max_rad_s / 1000.0
-                                                           : omega_min_rad_s;
+  const double low =
+      logarithmic && omega_min_rad_s == 0.0 ? omega_max_rad_s / 1000.0 : omega_min_rad_s;
   const int pairs = order / 2;
   VectorXcd poles(order);
   Eigen::Index n = 0;
   if (order % 2 == 1) {
-    const double mid = logarithmic ? std::sqrt(low * omega_max_rad_s)
-                                   : 0.5 * (low + omega_max_rad_s);
+    const double mid =
+        logarithmic ? std::sqrt(low * omega_max_rad_s) : 0.5 * (low + omega_max_rad_s);
     poles[n++] = Complex(-mid, 0.0);
   }
   for (int p = 0; p < pairs; ++p) {
     const double t = pairs == 1 ? 0.5 : static_cast<double>(p) / (pairs - 1);
-    double beta = logarithmic ? low * std::pow(omega_max_rad_s / low, t)
-                              : low + t * (omega_max_rad_s - low);
+    double beta =
+        logarithmic ? low * std::pow(omega_max_rad_s / low, t) : low + t * (omega_max_rad_s - low);
     if (beta == 0.0) beta = omega_max_rad_s * 1e-3;  // no pair exactly at the origin
     const Complex a(-damping * beta, beta);
     poles[n++] = a;
@@ -756,8 +758,8 @@ VectorFitResult vectorFit(const FrequencyResponse& data, const VectorFitOptions&
   if (!converged && best_error < final_pass.relative_error) {
     poles = best_poles;
     final_pass = fitter.identify(poles, false);
-    reason += (reason.empty() ? "" : "; ") +
-              std::string("returned the poles of the best iteration");
+    reason +=
+        (reason.empty() ? "" : "; ") + std::string("returned the poles of the best iteration");
   }
   VectorFitResult result;
   result.model = buildModel(data, poles, fitter.coefficients(), offs, omega_scale);
