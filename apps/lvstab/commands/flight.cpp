@@ -1,0 +1,374 @@
+// lvstab flight — short-period (attitude) stability of a flexible launch vehicle.
+//
+//   lvstab flight MODEL [--time T | --sweep T0:DT:T1] [--plane pitch|yaw] [--json FILE]
+//                       [--csv PREFIX] [--frequency-csv FILE] [--duration S]
+#include <cmath>
+#include <iostream>
+#include <memory>
+#include <numbers>
+#include <optional>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include <fmt/format.h>
+#include <nlohmann/json.hpp>
+
+#include "cli_common.h"
+#include "command_registry.h"
+#include "lvstab/core/error.h"
+#include "lvstab/flight.h"
+#include "lvstab/io/atomic_file.h"
+#include "lvstab/model/vehicle_file.h"
+#include "lvstab/report/json.h"
+#include "lvstab/report/table.h"
+
+namespace {
+
+using namespace lvstab;
+using nlohmann::json;
+
+struct FlightArgs {
+  std::string model;
+  std::optional<double> time_s;
+  std::string sweep;
+  std::string plane;
+  std::string json_path;
+  std::string csv_prefix;
+  std::string frequency_csv;
+  double duration_s = 10.0;
+  int points = 3000;
+};
+
+std::string num(double v, int digits = 4) { return cli::formatNumber(v, digits); }
+
+std::string optNum(const std::optional<double>& v, const char* unit, int digits = 2) {
+  return v ? fmt::format("{} {}", num(*v, digits), unit) : "none";
+}
+
+json poleList(const std::vector<flight::Pole>& poles) {
+  json a = json::array();
+  for (const flight::Pole& p : poles) a.push_back(report::complexToJson(p.s));
+  return a;
+}
+
+json poleDetails(const std::vector<flight::Pole>& poles) {
+  json a = json::array();
+  for (const flight::Pole& p : poles) {
+    a.push_back({{"re", p.s.real()},
+                 {"im", p.s.imag()},
+                 {"omega_rad_s", p.omega_rad_s},
+                 {"frequency_hz", p.omega_rad_s / (2.0 * std::numbers::pi)},
+                 {"damping", p.damping},
+                 {"dominant", p.dominant}});
+  }
+  return a;
+}
+
+json optionalJson(const std::optional<double>& v) { return v ? json(*v) : json(nullptr); }
+
+json analysisJson(const flight::LoopAnalysis& r) {
+  json j;
+  j["time_s"] = r.time_s;
+  j["plane"] = flight::planeName(r.plane);
+  j["open_loop_poles"] = poleList(r.airframe_poles);
+  j["open_loop_pole_details"] = poleDetails(r.airframe_poles);
+  j["loop_poles_with_actuator_delay_filter"] = poleList(r.loop_poles);
+  j["closed_loop_poles"] = poleList(r.closed_loop_poles);
+  j["closed_loop_pole_details"] = poleDetails(r.closed_loop_poles);
+  j["closed_loop_stable"] = r.closed_loop_stable;
+  j["stability"] = {{"eigenvalues_stable", r.stable_eigen},
+                    {"eigenvalues_unstable_count", r.closed_loop_unstable_eigen},
+                    {"nyquist_stable", r.stable_nyquist},
+                    {"nyquist_clockwise_encirclements", r.nyquist_encirclements},
+                    {"open_loop_unstable_poles", r.open_loop_unstable},
+                    {"nyquist_closed_loop_unstable", r.nyquist_unstable},
+                    {"status", flight::analysisStatusName(r.status)}};
+  json margins = json::array();
+  for (const flight::Crossing& c : r.crossings) {
+    json m = {{"kind", flight::marginKindName(c.kind)},
+              {"frequency_rad_s", c.omega_rad_s},
+              {"crossing", c.gain_crossing ? "gain" : "phase"}};
+    if (c.gain_crossing) {
+      m["phase_deg"] = c.phase_deg;
+      m["gain_db"] = 0.0;
+    } else {
+      m["gain_db"] = c.gain_db;
+      m["phase_deg"] = 180.0;
+    }
+    if (!c.mode.empty()) m["mode"] = c.mode;
+    margins.push_back(m);
+  }
+  j["margins"] = margins;
+  j["rigid_gain_margin_db"] = optionalJson(r.rigid_gain_margin_db);
+  j["rigid_phase_margin_deg"] = optionalJson(r.rigid_phase_margin_deg);
+  j["aero_gain_margin_db"] = optionalJson(r.aero_gain_margin_db);
+  j["delay_margin_s"] = optionalJson(r.delay_margin_s);
+  j["tail_wags_dog_omega_rad_s"] = optionalJson(r.tail_wags_dog_omega_rad_s);
+  j["trim_gimbal_angle_rad"] = r.trim_gimbal_angle_rad;
+  json modes = json::array();
+  for (const flight::FlexibleModeSummary& m : r.flexible_modes) {
+    modes.push_back({{"name", m.name},
+                     {"kind", m.slosh ? "slosh" : "bending"},
+                     {"omega_rad_s", m.omega_rad_s},
+                     {"peak_gain_db", m.peak_gain_db},
+                     {"peak_frequency_rad_s", m.peak_omega_rad_s},
+                     {"min_phase_distance_deg", m.min_phase_distance_deg},
+                     {"stabilization", flight::modeStabilizationName(m.stabilization)}});
+  }
+  j["flexible_modes"] = modes;
+  json req = json::array();
+  for (const flight::Requirement& q : r.requirements) {
+    req.push_back({{"name", q.name}, {"passed", q.passed}, {"detail", q.detail}});
+  }
+  j["requirements"] = req;
+  j["state_names"] = r.state_names;
+  return j;
+}
+
+void printPoles(const std::string& title, const std::vector<flight::Pole>& poles) {
+  std::cout << title << "\n";
+  report::Table t({"re (1/s)", "im (rad/s)", "omega (rad/s)", "f (Hz)", "damping", "dominant"},
+                  {report::Align::kRight, report::Align::kRight, report::Align::kRight,
+                   report::Align::kRight, report::Align::kRight, report::Align::kLeft});
+  for (const flight::Pole& p : poles) {
+    if (p.s.imag() < 0.0) continue;  // conjugates
+    t.addRow({num(p.s.real()), num(p.s.imag()), num(p.omega_rad_s),
+              num(p.omega_rad_s / (2.0 * std::numbers::pi)), num(p.damping, 4), p.dominant});
+  }
+  std::cout << t.render() << "(conjugate poles omitted)\n\n";
+}
+
+void printAnalysis(const flight::LoopAnalysis& r) {
+  std::cout << fmt::format("flight time {} s, {} plane\n", num(r.time_s, 2),
+                           flight::planeName(r.plane));
+  std::cout << "states:";
+  for (const std::string& s : r.state_names) std::cout << " " << s;
+  std::cout << "\n\n";
+  printPoles("open-loop (airframe) poles", r.airframe_poles);
+  printPoles("closed-loop poles (actuator, Pade delay, filter)", r.closed_loop_poles);
+  std::cout << "loop broken at the actuator input, exact delay:\n";
+  report::Table t({"kind", "mode", "crossing", "omega (rad/s)", "gain margin (dB)",
+                   "phase margin (deg)"},
+                  {report::Align::kLeft, report::Align::kLeft, report::Align::kLeft,
+                   report::Align::kRight, report::Align::kRight, report::Align::kRight});
+  for (const flight::Crossing& c : r.crossings) {
+    t.addRow({flight::marginKindName(c.kind), c.mode, c.gain_crossing ? "gain" : "phase",
+              num(c.omega_rad_s), c.gain_crossing ? "" : num(c.gain_db, 2),
+              c.gain_crossing ? num(c.phase_deg, 2) : ""});
+  }
+  std::cout << t.render();
+  std::cout << fmt::format(
+      "rigid-body gain margin {}, phase margin {}, aero gain margin {}, delay margin {}\n",
+      optNum(r.rigid_gain_margin_db, "dB"), optNum(r.rigid_phase_margin_deg, "deg"),
+      optNum(r.aero_gain_margin_db, "dB"), optNum(r.delay_margin_s, "s", 4));
+  if (r.tail_wags_dog_omega_rad_s) {
+    std::cout << fmt::format("tail-wags-dog zero omega_TWD = {} rad/s\n",
+                             num(*r.tail_wags_dog_omega_rad_s));
+  }
+  if (r.trim_gimbal_angle_rad != 0.0) {
+    std::cout << fmt::format("trim gimbal angle for the CG offset: {} rad\n",
+                             num(r.trim_gimbal_angle_rad));
+  }
+  if (!r.flexible_modes.empty()) {
+    report::Table m({"mode", "kind", "omega (rad/s)", "peak gain (dB)", "at (rad/s)",
+                     "phase distance (deg)", "stabilization"});
+    for (const flight::FlexibleModeSummary& f : r.flexible_modes) {
+      m.addRow({f.name, f.slosh ? "slosh" : "bending", num(f.omega_rad_s), num(f.peak_gain_db, 2),
+                num(f.peak_omega_rad_s), num(f.min_phase_distance_deg, 1),
+                flight::modeStabilizationName(f.stabilization)});
+    }
+    std::cout << "\n" << m.render();
+  }
+  std::cout << fmt::format(
+      "\nclosed-loop stability: eigenvalues {} ({} unstable); Nyquist {} (N = {} clockwise, "
+      "P = {}, Z = {}){}\n",
+      r.stable_eigen ? "stable" : "UNSTABLE", r.closed_loop_unstable_eigen,
+      r.stable_nyquist ? "stable" : "UNSTABLE", r.nyquist_encirclements, r.open_loop_unstable,
+      r.nyquist_unstable,
+      r.status == flight::AnalysisStatus::kOk
+          ? ""
+          : fmt::format(" -- {}", flight::analysisStatusName(r.status)));
+  std::cout << "requirements:\n";
+  for (const flight::Requirement& q : r.requirements) {
+    std::cout << fmt::format("  [{}] {}: {}\n", q.passed ? "PASS" : "FAIL", q.name, q.detail);
+  }
+}
+
+std::vector<double> parseSweep(const std::string& text) {
+  std::vector<double> parts;
+  std::stringstream ss(text);
+  std::string item;
+  while (std::getline(ss, item, ':')) {
+    try {
+      std::size_t used = 0;
+      parts.push_back(std::stod(item, &used));
+      if (used != item.size()) throw std::invalid_argument(item);
+    } catch (const std::exception&) {
+      throw InputError(fmt::format("--sweep: expected T0:DT:T1 (numbers), found `{}`", text));
+    }
+  }
+  if (parts.size() != 3 || !(parts[1] > 0.0) || !(parts[2] >= parts[0]) ||
+      !std::isfinite(parts[0]) || !std::isfinite(parts[2])) {
+    throw InputError(fmt::format("--sweep: expected T0:DT:T1 with DT > 0 and T1 >= T0, found `{}`",
+                                 text));
+  }
+  std::vector<double> times;
+  const double n = std::floor((parts[2] - parts[0]) / parts[1] + 1e-9);
+  if (n > 100000) throw InputError("--sweep: more than 100000 flight times");
+  for (int i = 0; i <= static_cast<int>(n); ++i) times.push_back(parts[0] + i * parts[1]);
+  return times;
+}
+
+int runFlight(const FlightArgs& args) {
+  const std::unique_ptr<io::Document> doc = model::openVehicleFile(args.model);
+  const io::NodeView root = doc->root();
+  if (!root.has("flight")) {
+    throw InputError(fmt::format("{}: the model has no `flight` section", args.model));
+  }
+  const std::optional<flight::FlightModel> model = flight::readFlight(root.child("flight"));
+  doc->throwIfProblems();
+  if (!model) throw InternalError("readFlight returned nothing without a problem");
+  const flight::PlaneModel* plane = &model->planes.front();
+  if (!args.plane.empty()) {
+    plane = model->find(args.plane == "yaw" ? flight::Plane::kYaw : flight::Plane::kPitch);
+    if (plane == nullptr) {
+      throw InputError(fmt::format("--plane {}: the model has no {} plane", args.plane, args.plane));
+    }
+  }
+  flight::AnalysisOptions options;
+  options.points = args.points;
+  options.validate();
+  const std::optional<std::pair<double, double>> range = plane->timeRange();
+
+  if (!args.sweep.empty()) {
+    const std::vector<double> times = parseSweep(args.sweep);
+    report::Table t({"t (s)", "OL unstable", "CL eig", "Nyquist Z", "stable", "rigid GM (dB)",
+                     "rigid PM (deg)", "aero GM (dB)", "delay margin (s)", "bending peak (dB)"});
+    json sweep = json::array();
+    bool all_stable = true;
+    bool all_agree = true;
+    for (double time : times) {
+      const flight::FrozenPlane frozen = flight::evaluate(*plane, time);
+      const flight::LoopAnalysis r = flight::analyze(frozen, options);
+      all_stable = all_stable && r.closed_loop_stable;
+      all_agree = all_agree && r.status == flight::AnalysisStatus::kOk;
+      std::string peak;
+      for (const flight::FlexibleModeSummary& m : r.flexible_modes) {
+        if (!m.slosh) peak += (peak.empty() ? "" : " ") + num(m.peak_gain_db, 2);
+      }
+      t.addRow({num(time, 2), std::to_string(r.open_loop_unstable),
+                std::to_string(r.closed_loop_unstable_eigen), std::to_string(r.nyquist_unstable),
+                r.closed_loop_stable ? "yes" : (r.status == flight::AnalysisStatus::kOk ? "NO" : "?"),
+                r.rigid_gain_margin_db ? num(*r.rigid_gain_margin_db, 2) : "-",
+                r.rigid_phase_margin_deg ? num(*r.rigid_phase_margin_deg, 2) : "-",
+                r.aero_gain_margin_db ? num(*r.aero_gain_margin_db, 2) : "-",
+                r.delay_margin_s ? num(*r.delay_margin_s, 4) : "-", peak.empty() ? "-" : peak});
+      sweep.push_back(analysisJson(r));
+    }
+    std::cout << fmt::format("flight-time sweep, {} plane\n", flight::planeName(plane->plane));
+    std::cout << t.render();
+    std::cout << fmt::format("closed loop stable at every time: {}; eigenvalues and Nyquist "
+                             "agree at every time: {}\n",
+                             all_stable ? "yes" : "NO", all_agree ? "yes" : "NO");
+    if (!args.json_path.empty()) {
+      json j = {{"plane", flight::planeName(plane->plane)},
+                {"all_closed_loop_stable", all_stable},
+                {"eigenvalues_and_nyquist_agree", all_agree},
+                {"sweep", sweep}};
+      report::writeJsonFile(args.json_path, j);
+    }
+    return all_agree ? cli::kExitOk : cli::kExitNumericalFailure;
+  }
+
+  double time = 0.0;
+  if (args.time_s) {
+    time = *args.time_s;
+  } else if (range) {
+    throw InputError(fmt::format("{}: the model has tables over flight time [{}, {}] s: give "
+                                 "--time T or --sweep T0:DT:T1",
+                                 args.model, range->first, range->second));
+  }
+  const flight::FrozenPlane frozen = flight::evaluate(*plane, time);
+  const flight::LoopAnalysis r = flight::analyze(frozen, options);
+  printAnalysis(r);
+
+  // Time responses.
+  flight::ResponseOptions ropt;
+  ropt.duration_s = args.duration_s;
+  ropt.validate();
+  json responses = json::object();
+  std::cout << fmt::format("\nclosed-loop time responses ({} s):\n", num(ropt.duration_s, 2));
+  report::Table rt({"input", "theta peak (rad)", "alpha peak (rad)", "delta peak (rad)",
+                    "q*alpha peak (Pa rad)", "final theta (rad)"});
+  for (flight::ResponseInput input : {flight::ResponseInput::kAttitudeStep,
+                                      flight::ResponseInput::kGust, flight::ResponseInput::kShear}) {
+    if (input != flight::ResponseInput::kAttitudeStep && !(frozen.velocity_m_s > 0.0)) {
+      std::cout << fmt::format("  {}: skipped (velocity 0: no wind angle of attack)\n",
+                               flight::responseInputName(input));
+      continue;
+    }
+    const flight::TimeResponse resp = flight::simulate(frozen, input, ropt);
+    const Eigen::Index last = resp.samples.rows() - 1;
+    rt.addRow({flight::responseInputName(input), num(resp.peak("theta_rad")),
+               num(resp.peak("alpha_rad")), num(resp.peak("delta_rad")),
+               num(resp.peak("q_alpha_pa_rad")), num(resp.samples(last, 1))});
+    responses[flight::responseInputName(input)] = {
+        {"theta_peak_rad", resp.peak("theta_rad")},
+        {"alpha_peak_rad", resp.peak("alpha_rad")},
+        {"delta_peak_rad", resp.peak("delta_rad")},
+        {"q_alpha_peak_pa_rad", resp.peak("q_alpha_pa_rad")}};
+    if (!args.csv_prefix.empty()) {
+      const std::string path =
+          fmt::format("{}_{}.csv", args.csv_prefix, flight::responseInputName(input));
+      io::writeFileAtomically(path, resp.csv());
+      std::cout << "  wrote " << path << "\n";
+    }
+  }
+  if (!r.closed_loop_stable) std::cout << "  (closed loop unstable: responses diverge)\n";
+  std::cout << rt.render();
+  if (!args.frequency_csv.empty()) {
+    std::ostringstream out;
+    out << "omega_rad_s,re,im,gain_db,phase_deg\n";
+    for (const flight::FrequencyPoint& p : r.frequency_response) {
+      out << fmt::format("{:.9g},{:.9g},{:.9g},{:.9g},{:.9g}\n", p.omega_rad_s, p.L.real(),
+                         p.L.imag(), 20.0 * std::log10(std::abs(p.L)),
+                         std::arg(p.L) * 180.0 / std::numbers::pi);
+    }
+    io::writeFileAtomically(args.frequency_csv, out.str());
+    std::cout << "wrote " << args.frequency_csv << "\n";
+  }
+  if (!args.json_path.empty()) {
+    json j = analysisJson(r);
+    j["time_responses"] = responses;
+    report::writeJsonFile(args.json_path, j);
+    std::cout << "wrote " << args.json_path << "\n";
+  }
+  return r.status == flight::AnalysisStatus::kOk ? cli::kExitOk : cli::kExitNumericalFailure;
+}
+
+const bool kRegistered = cli::registerCommand(
+    {"flight", 60, [](CLI::App& app) -> cli::CommandRunner {
+       auto args = std::make_shared<FlightArgs>();
+       CLI::App* cmd = app.add_subcommand(
+           "flight",
+           "short-period (attitude) stability: poles, margins, Nyquist, time responses, sweeps");
+       cli::addModelArgument(*cmd, args->model);
+       CLI::Option* time = cmd->add_option("--time", args->time_s,
+                                           "flight time (s) of the frozen-time analysis");
+       cmd->add_option("--sweep", args->sweep, "flight-time sweep T0:DT:T1 (s)")->excludes(time);
+       cmd->add_option("--plane", args->plane, "pitch or yaw (default: the first in the file)")
+           ->check(CLI::IsMember({"pitch", "yaw"}));
+       cmd->add_option("--json", args->json_path, "write the results as JSON");
+       cmd->add_option("--csv", args->csv_prefix,
+                       "write the time responses to PREFIX_<input>.csv");
+       cmd->add_option("--frequency-csv", args->frequency_csv,
+                       "write the open-loop frequency response L(j omega)");
+       cmd->add_option("--duration", args->duration_s, "time-response duration (s)")
+           ->check(CLI::PositiveNumber);
+       cmd->add_option("--points", args->points, "frequency points (log-spaced)")
+           ->check(CLI::Range(50, 1000000));
+       return [args]() { return runFlight(*args); };
+     }});
+
+}  // namespace

@@ -1,0 +1,125 @@
+// lvstab flight — frozen-time stability analysis of the attitude loop.
+//
+// Open- and closed-loop eigenvalues (balanced dense eigensolver), the open-loop frequency
+// response broken at the actuator input with the exact delay e^{-j omega tau}, every gain
+// and phase crossing grouped (aero gain margin, rigid-body phase and gain margins, slosh,
+// each bending mode), the delay margin, and a closed-loop stability decision made twice:
+// from the closed-loop eigenvalues (Pade delay) and from the Nyquist encirclement count with
+// the open-loop unstable poles (exact delay). The two must agree; a disagreement is a status.
+#pragma once
+
+#include <complex>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "lvstab/flight/equations.h"
+#include "lvstab/flight/flight_model.h"
+
+namespace lvstab::flight {
+
+struct AnalysisOptions {
+  double omega_min_rad_s = 1e-3;
+  double omega_max_rad_s = 0;  ///< 0: 20 x the highest model frequency (>= 200 rad/s)
+  int points = 3000;           ///< log-spaced points, plus refinement near lightly damped poles
+  double gain_margin_required_db = 6.0;
+  double phase_margin_required_deg = 30.0;
+  double bending_attenuation_required_db = 6.0;
+  double bending_phase_required_deg = 30.0;
+  /// Throws InputError naming the option, expected and found.
+  void validate() const;
+};
+
+struct Pole {
+  std::complex<double> s;
+  double omega_rad_s = 0;  ///< |s|
+  double damping = 0;      ///< -Re s / |s| (1 for s = 0)
+  std::string dominant;    ///< coordinate with the largest participation factor
+};
+
+enum class MarginKind { kAeroGain, kRigidPhase, kRigidGain, kSlosh, kBending };
+const char* marginKindName(MarginKind kind);
+
+/// One crossing of the open-loop frequency response L(j omega).
+struct Crossing {
+  MarginKind kind = MarginKind::kRigidGain;
+  std::string mode;           ///< slosh or bending mode name ("" for rigid / aero)
+  bool gain_crossing = true;  ///< |L| = 1 (phase margin) or arg L = 180 deg (gain margin)
+  double omega_rad_s = 0;
+  double gain_db = 0;    ///< gain margin -20 log10 |L| at a phase crossing; 0 at a gain crossing
+  double phase_deg = 0;  ///< phase margin 180 + arg L in (-180, 180] at a gain crossing
+};
+
+enum class ModeStabilization { kGainStabilized, kPhaseStabilized, kNotStabilized };
+const char* modeStabilizationName(ModeStabilization s);
+
+struct FlexibleModeSummary {
+  std::string name;
+  bool slosh = false;
+  double omega_rad_s = 0;
+  double peak_gain_db = 0;  ///< max |L| in the mode's band
+  double peak_omega_rad_s = 0;
+  double min_phase_distance_deg = 180;  ///< min distance of arg L to -180 where |L| >= -6 dB
+  ModeStabilization stabilization = ModeStabilization::kGainStabilized;
+};
+
+enum class AnalysisStatus { kOk, kStabilityDisagreement, kNyquistUnresolved };
+const char* analysisStatusName(AnalysisStatus status);
+
+struct Requirement {
+  std::string name;
+  bool passed = false;
+  std::string detail;
+};
+
+struct FrequencyPoint {
+  double omega_rad_s;
+  std::complex<double> L;
+};
+
+struct LoopAnalysis {
+  double time_s = 0;
+  Plane plane = Plane::kPitch;
+  std::vector<std::string> state_names;  ///< of the closed loop (Pade delay)
+  std::vector<Pole> airframe_poles;      ///< open-loop vehicle poles (rigid, slosh, bending)
+  std::vector<Pole> loop_poles;          ///< open loop incl. actuator, delay, filter
+  std::vector<Pole> closed_loop_poles;
+  int open_loop_unstable = 0;  ///< P, poles with Re > 0 of the open loop
+  int closed_loop_unstable_eigen = 0;
+  int nyquist_encirclements = 0;  ///< clockwise encirclements of -1 (N); Z = N + P
+  int nyquist_unstable = 0;       ///< Z
+  bool stable_eigen = false;
+  bool stable_nyquist = false;
+  bool closed_loop_stable = false;  ///< both agree on stable
+  std::vector<Crossing> crossings;
+  std::vector<FlexibleModeSummary> flexible_modes;
+  std::optional<double> rigid_gain_margin_db, rigid_phase_margin_deg, aero_gain_margin_db;
+  std::optional<double> delay_margin_s;
+  std::optional<double> tail_wags_dog_omega_rad_s;
+  double trim_gimbal_angle_rad = 0;
+  std::vector<Requirement> requirements;
+  std::vector<FrequencyPoint> frequency_response;
+  AnalysisStatus status = AnalysisStatus::kOk;
+  [[nodiscard]] std::string briefReport() const;
+  [[nodiscard]] std::string fullReport() const;
+};
+
+/// Eigenvalues of A (balanced first), sorted by frequency, with dominant state groups;
+/// `groups` maps each state to a coordinate name (empty: the state name).
+std::vector<Pole> computePoles(const Eigen::Ref<const Eigen::MatrixXd>& A,
+                               const std::vector<std::string>& groups);
+
+/// L(j omega) of the loop (built with pade_order = 0) times e^{-j omega tau}.
+std::complex<double> openLoopResponse(const StateSpace& loop_no_delay, double delay_s,
+                                      double omega_rad_s);
+
+/// Clockwise encirclements of -1 by L over the Nyquist contour (indented to the right of
+/// imaginary-axis poles), counted by adaptive phase tracking of 1 + L(eps + j omega).
+int nyquistEncirclements(const StateSpace& loop_no_delay, double delay_s, double omega_max_rad_s);
+
+/// Full analysis of one frozen plane.
+LoopAnalysis analyze(const FrozenPlane& plane, const AnalysisOptions& options = {});
+
+}  // namespace lvstab::flight

@@ -1,0 +1,280 @@
+#include "lvstab/flight/flight_model.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include <fmt/format.h>
+
+#include "lvstab/core/error.h"
+
+namespace lvstab::flight {
+
+const char* planeName(Plane plane) { return plane == Plane::kPitch ? "pitch" : "yaw"; }
+
+const ModeStation* BendingModeSpec::find(const std::string& station) const {
+  for (const ModeStation& s : at) {
+    if (s.station == station) return &s;
+  }
+  return nullptr;
+}
+
+const PlaneModel* FlightModel::find(Plane plane) const {
+  for (const PlaneModel& p : planes) {
+    if (p.plane == plane) return &p;
+  }
+  return nullptr;
+}
+
+namespace {
+
+void widen(std::optional<std::pair<double, double>>& range, const Scheduled& s) {
+  if (!s.isTable()) return;
+  const std::pair<double, double> r = s.timeRange();
+  if (!range) {
+    range = r;
+  } else {
+    range->first = std::max(range->first, r.first);
+    range->second = std::min(range->second, r.second);
+  }
+}
+
+}  // namespace
+
+std::optional<std::pair<double, double>> PlaneModel::timeRange() const {
+  std::optional<std::pair<double, double>> range;
+  for (const Scheduled* s :
+       {&mass_kg, &inertia_kg_m2, &cg_station_m, &cg_offset_m, &velocity_m_s, &dynamic_pressure_pa,
+        &normal_force_slope_n_per_rad, &drag_n, &gimballed_thrust_n, &fixed_thrust_n,
+        &gimbal_station_m, &engine_mass_kg, &engine_cg_from_gimbal_m,
+        &engine_inertia_about_gimbal_kg_m2, &coef_mu_c, &coef_a1, &coef_a3, &coef_a4,
+        &actuator_omega_rad_s, &actuator_damping, &actuator_delay_s, &attitude_station_m,
+        &rate_station_m, &drift_station_m, &k_theta, &k_theta_dot, &k_z, &k_z_dot,
+        &gust_amplitude_m_s, &gust_duration_s, &shear_amplitude_m_s, &shear_rise_time_s}) {
+    widen(range, *s);
+  }
+  if (center_of_pressure_station_m) widen(range, *center_of_pressure_station_m);
+  if (mu_alpha_per_s2) widen(range, *mu_alpha_per_s2);
+  for (const BendingModeSpec& m : bending) {
+    widen(range, m.omega_rad_s);
+    widen(range, m.damping);
+    widen(range, m.generalized_mass_kg);
+    for (const ModeStation& st : m.at) {
+      widen(range, st.phi);
+      widen(range, st.sigma);
+    }
+  }
+  for (const SloshSpec& s : slosh) {
+    for (const Scheduled* v : {&s.mass_kg, &s.station_m, &s.omega_rad_s, &s.pendulum_length_m,
+                               &s.tank_radius_m, &s.fill_depth_m, &s.damping}) {
+      widen(range, *v);
+    }
+  }
+  for (const FilterSection& f : filter) {
+    for (const Scheduled* v : {&f.b2, &f.b1, &f.b0, &f.a2, &f.a1, &f.a0}) widen(range, *v);
+  }
+  return range;
+}
+
+double cylindricalTankSloshOmega(double axial_acceleration_m_s2, double radius_m,
+                                 double depth_m) {
+  // First antisymmetric mode of a flat-bottom cylindrical tank, xi_11 = 1.841 (SP-106).
+  constexpr double kXi11 = 1.841;
+  return std::sqrt(kXi11 * axial_acceleration_m_s2 / radius_m *
+                   std::tanh(kXi11 * depth_m / radius_m));
+}
+
+double pendulumSloshOmega(double axial_acceleration_m_s2, double length_m) {
+  return std::sqrt(axial_acceleration_m_s2 / length_m);
+}
+
+double FrozenPlane::axialAcceleration() const {
+  if (form == Form::kCoefficients) return -a4;
+  return (gimballed_thrust_n + fixed_thrust_n - drag_n) / mass_kg;
+}
+
+double FrozenPlane::muAlpha() const {
+  if (form == Form::kCoefficients) return mu_alpha;
+  return n_alpha_n_per_rad * x_cp_m / inertia_kg_m2;
+}
+
+double FrozenPlane::muC() const {
+  if (form == Form::kCoefficients) return mu_c;
+  return gimballed_thrust_n * l_c_m / inertia_kg_m2;
+}
+
+std::optional<double> FrozenPlane::tailWagsDogOmega() const {
+  if (form == Form::kCoefficients || (engine_mass_kg <= 0.0 && engine_inertia_kg_m2 <= 0.0)) {
+    return std::nullopt;
+  }
+  const double denominator = engine_inertia_kg_m2 + engine_mass_kg * engine_l_e_m * l_c_m;
+  const double numerator = gimballed_thrust_n * l_c_m;
+  if (denominator <= 0.0 || numerator <= 0.0) return std::nullopt;
+  return std::sqrt(numerator / denominator);
+}
+
+double FrozenPlane::trimGimbalAngle() const {
+  if (form == Form::kCoefficients || gimballed_thrust_n * l_c_m == 0.0) return 0.0;
+  return (gimballed_thrust_n + fixed_thrust_n) * cg_offset_m / (gimballed_thrust_n * l_c_m);
+}
+
+namespace {
+
+[[noreturn]] void fail(const std::string& path, const std::string& message) {
+  throw InputError(fmt::format("{}: {}", path, message));
+}
+
+double positiveAt(const Scheduled& s, double t, const char* what) {
+  const double v = s.at(t);
+  if (!(v > 0.0)) fail(s.path(), fmt::format("{} must be > 0 at t = {} s, found {}", what, t, v));
+  return v;
+}
+
+}  // namespace
+
+FrozenPlane evaluate(const PlaneModel& m, double t) {
+  FrozenPlane f;
+  f.plane = m.plane;
+  f.form = m.form;
+  f.time_s = t;
+  f.velocity_m_s = m.velocity_m_s.at(t);
+  if (f.velocity_m_s < 0.0) {
+    fail(m.velocity_m_s.path(), fmt::format("must be >= 0, found {}", f.velocity_m_s));
+  }
+  f.dynamic_pressure_pa = m.dynamic_pressure_pa.at(t);
+  f.gimballed_thrust_n = positiveAt(m.gimballed_thrust_n, t, "gimballed thrust");
+  double cg_station = 0.0;
+  if (m.form == Form::kPhysical) {
+    f.mass_kg = positiveAt(m.mass_kg, t, "mass");
+    f.inertia_kg_m2 = positiveAt(m.inertia_kg_m2, t, "inertia");
+    cg_station = m.cg_station_m.at(t);
+    f.cg_offset_m = m.cg_offset_m.at(t);
+    f.n_alpha_n_per_rad = m.normal_force_slope_n_per_rad.at(t);
+    f.drag_n = m.drag_n.at(t);
+    f.fixed_thrust_n = m.fixed_thrust_n.at(t);
+    f.l_c_m = cg_station - m.gimbal_station_m.at(t);
+    if (!(f.l_c_m > 0.0)) {
+      fail(m.gimbal_station_m.path(),
+           fmt::format("the gimbal must be aft of the CG at t = {} s: gimbal station {} m, CG "
+                       "station {} m",
+                       t, m.gimbal_station_m.at(t), cg_station));
+    }
+    if (m.center_of_pressure_station_m) {
+      f.x_cp_m = m.center_of_pressure_station_m->at(t) - cg_station;
+    } else if (m.mu_alpha_per_s2) {
+      const double mu = m.mu_alpha_per_s2->at(t);
+      if (mu != 0.0 && f.n_alpha_n_per_rad == 0.0) {
+        fail(m.mu_alpha_per_s2->path(),
+             fmt::format("mu_alpha = {} needs a non-zero normal_force_slope at t = {} s", mu, t));
+      }
+      f.x_cp_m = f.n_alpha_n_per_rad != 0.0 ? mu * f.inertia_kg_m2 / f.n_alpha_n_per_rad : 0.0;
+    }
+    if (m.has_engine) {
+      f.engine_mass_kg = m.engine_mass_kg.at(t);
+      f.engine_l_e_m = m.engine_cg_from_gimbal_m.at(t);
+      f.engine_inertia_kg_m2 = m.engine_inertia_about_gimbal_kg_m2.at(t);
+      if (f.engine_mass_kg < 0.0 || f.engine_inertia_kg_m2 < 0.0) {
+        fail(m.engine_inertia_about_gimbal_kg_m2.path(),
+             fmt::format("engine mass and inertia must be >= 0 at t = {} s", t));
+      }
+    }
+    if (f.axialAcceleration() <= 0.0 && !m.slosh.empty()) {
+      fail(m.path + ".slosh", fmt::format("slosh needs a positive axial acceleration (F - D)/m, "
+                                          "found {} m/s^2 at t = {} s",
+                                          f.axialAcceleration(), t));
+    }
+  } else {
+    f.mu_alpha = m.mu_alpha_per_s2->at(t);
+    f.mu_c = m.coef_mu_c.at(t);
+    f.a1 = m.coef_a1.at(t);
+    f.a3 = m.coef_a3.at(t);
+    f.a4 = m.coef_a4.at(t);
+  }
+  const double ax = f.axialAcceleration();
+  for (const SloshSpec& s : m.slosh) {
+    FrozenSlosh fs;
+    fs.name = s.name;
+    fs.mass_kg = positiveAt(s.mass_kg, t, "slosh mass");
+    fs.x_m = s.station_m.at(t) - cg_station;
+    fs.damping = s.damping.at(t);
+    switch (s.source) {
+      case SloshFrequencySource::kFrequency:
+        fs.omega_rad_s = positiveAt(s.omega_rad_s, t, "slosh frequency");
+        break;
+      case SloshFrequencySource::kPendulumLength:
+        fs.omega_rad_s = pendulumSloshOmega(ax, positiveAt(s.pendulum_length_m, t, "length"));
+        break;
+      case SloshFrequencySource::kTank:
+        fs.omega_rad_s = cylindricalTankSloshOmega(ax, positiveAt(s.tank_radius_m, t, "radius"),
+                                                   positiveAt(s.fill_depth_m, t, "fill depth"));
+        break;
+    }
+    f.slosh.push_back(fs);
+  }
+  for (const BendingModeSpec& b : m.bending) {
+    FrozenMode fm;
+    fm.name = b.name;
+    fm.omega_rad_s = positiveAt(b.omega_rad_s, t, "bending frequency");
+    fm.damping = b.damping.at(t);
+    fm.generalized_mass_kg = positiveAt(b.generalized_mass_kg, t, "generalized mass");
+    auto phi = [&](const std::string& station) {
+      const ModeStation* st = b.find(station);
+      return st ? st->phi.at(t) : 0.0;
+    };
+    auto sigma = [&](const std::string& station) {
+      const ModeStation* st = b.find(station);
+      return st ? st->sigma.at(t) : 0.0;
+    };
+    fm.phi_gimbal = phi("gimbal");
+    fm.sigma_gimbal = sigma("gimbal");
+    fm.phi_cp = phi("center_of_pressure");
+    fm.sigma_cp = sigma("center_of_pressure");
+    fm.sigma_attitude = sigma("attitude");
+    fm.sigma_rate = sigma("rate");
+    fm.phi_drift = phi("drift");
+    for (const SloshSpec& s : m.slosh) {
+      fm.phi_slosh.push_back(phi(s.name));
+      fm.sigma_slosh.push_back(sigma(s.name));
+    }
+    f.bending.push_back(fm);
+  }
+  f.actuator_omega_rad_s = positiveAt(m.actuator_omega_rad_s, t, "actuator frequency");
+  f.actuator_damping = positiveAt(m.actuator_damping, t, "actuator damping");
+  f.actuator_delay_s = m.actuator_delay_s.at(t);
+  if (f.actuator_delay_s < 0.0) {
+    fail(m.actuator_delay_s.path(), fmt::format("must be >= 0, found {}", f.actuator_delay_s));
+  }
+  f.pade_order = m.pade_order;
+  f.x_attitude_m = m.attitude_station_m.at(t) - cg_station;
+  f.x_rate_m = m.rate_station_m.at(t) - cg_station;
+  f.x_drift_m = m.drift_station_m.at(t) - cg_station;
+  f.k_theta = m.k_theta.at(t);
+  f.k_theta_dot = m.k_theta_dot.at(t);
+  f.k_z = m.k_z.at(t);
+  f.k_z_dot = m.k_z_dot.at(t);
+  for (const FilterSection& s : m.filter) {
+    FrozenPlane::Section fs{s.b2.at(t), s.b1.at(t), s.b0.at(t),
+                            s.a2.at(t), s.a1.at(t), s.a0.at(t)};
+    // Hurwitz test of a2 s^2 + a1 s + a0 (or a1 s + a0): every coefficient of one sign.
+    const bool second = fs.a2 != 0.0;
+    const double sign = second ? (fs.a2 > 0 ? 1.0 : -1.0) : (fs.a1 > 0 ? 1.0 : -1.0);
+    const bool stable = second ? (sign * fs.a1 > 0 && sign * fs.a0 > 0)
+                               : (sign * fs.a1 > 0 && sign * fs.a0 > 0);
+    if (!stable) {
+      fail(s.path, fmt::format("the section's denominator {} s^2 + {} s + {} has a pole in the "
+                               "closed right half-plane or on the imaginary axis at t = {} s "
+                               "(expected all coefficients of one sign)",
+                               fs.a2, fs.a1, fs.a0, t));
+    }
+    if (!second && fs.b2 != 0.0) {
+      fail(s.path, "a first-order section (a2 = 0) must have b2 = 0 (improper otherwise)");
+    }
+    f.filter.push_back(fs);
+  }
+  f.gust_amplitude_m_s = m.gust_amplitude_m_s.at(t);
+  f.gust_duration_s = m.gust_duration_s.at(t);
+  f.shear_amplitude_m_s = m.shear_amplitude_m_s.at(t);
+  f.shear_rise_time_s = m.shear_rise_time_s.at(t);
+  return f;
+}
+
+}  // namespace lvstab::flight

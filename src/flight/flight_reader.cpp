@@ -1,0 +1,528 @@
+#include "lvstab/flight/flight_reader.h"
+
+#include <cmath>
+#include <numbers>
+#include <set>
+
+#include <fmt/format.h>
+
+#include "lvstab/core/error.h"
+
+namespace lvstab::flight {
+namespace {
+
+bool passes(double v, io::Check check) {
+  switch (check) {
+    case io::Check::kAny:
+      return true;
+    case io::Check::kPositive:
+      return v > 0;
+    case io::Check::kNonNegative:
+      return v >= 0;
+    case io::Check::kFraction:
+      return v >= 0 && v <= 1;
+    case io::Check::kBelowOne:
+      return v >= 0 && v < 1;
+  }
+  return true;
+}
+
+const char* checkText(io::Check check) {
+  switch (check) {
+    case io::Check::kAny:
+      return "a finite number";
+    case io::Check::kPositive:
+      return "a number > 0";
+    case io::Check::kNonNegative:
+      return "a number >= 0";
+    case io::Check::kFraction:
+      return "a number in [0, 1]";
+    case io::Check::kBelowOne:
+      return "a number in [0, 1)";
+  }
+  return "";
+}
+
+/// A number or {time: [...], value: [...]}.
+Scheduled readValue(const io::NodeView& node, io::Check check) {
+  if (node.isMap()) {
+    node.allowOnlyKeys({"time", "value"});
+    const std::vector<double> t = node.requiredNumberList("time");
+    const std::vector<double> v = node.requiredNumberList("value", check);
+    for (std::size_t i = 0; i < v.size(); ++i) {
+      if (std::isfinite(v[i]) && !passes(v[i], check)) {
+        node.problemAt("value", fmt::format("value[{}]: expected {}, found {}", i,
+                                            checkText(check), v[i]));
+      }
+    }
+    if (t.size() != v.size()) {
+      node.problem(fmt::format("time and value must have the same length: {} times, {} values",
+                               t.size(), v.size()));
+      return Scheduled::constant(0.0, node.path());
+    }
+    if (t.empty()) {
+      node.problem("empty table");
+      return Scheduled::constant(0.0, node.path());
+    }
+    for (std::size_t i = 1; i < t.size(); ++i) {
+      if (!(t[i] > t[i - 1])) {
+        node.problemAt("time", fmt::format("times must be strictly increasing: time[{}] = {} "
+                                           "after time[{}] = {}",
+                                           i, t[i], i - 1, t[i - 1]));
+        return Scheduled::constant(0.0, node.path());
+      }
+    }
+    for (double x : t) {
+      if (!std::isfinite(x)) return Scheduled::constant(0.0, node.path());
+    }
+    return Scheduled::table(t, v, node.path(), node.file());
+  }
+  const double v = node.asNumber(check);
+  return Scheduled::constant(std::isfinite(v) ? v : 0.0, node.path());
+}
+
+Scheduled required(const io::NodeView& parent, const char* key, io::Check check) {
+  const io::NodeView node = parent.child(key);
+  if (node.isAbsent()) return Scheduled::constant(0.0, node.path());
+  return readValue(node, check);
+}
+
+Scheduled optional(const io::NodeView& parent, const char* key, double default_value,
+                   io::Check check) {
+  const std::optional<io::NodeView> node = parent.optionalChild(key);
+  if (!node) return Scheduled::constant(default_value, parent.path() + "." + key);
+  return readValue(*node, check);
+}
+
+bool anyNonZero(const Scheduled& s) {
+  for (double v : s.values()) {
+    if (v != 0.0) return true;
+  }
+  return false;
+}
+
+/// `omega` (rad/s) or `frequency_hz`, exactly one.
+Scheduled readOmega(const io::NodeView& node) {
+  const bool has_omega = node.has("omega");
+  const bool has_hz = node.has("frequency_hz");
+  if (has_omega == has_hz) {
+    node.problem("expected exactly one of `omega` (rad/s) or `frequency_hz`");
+    return Scheduled::constant(1.0, node.path() + ".omega");
+  }
+  if (has_omega) return required(node, "omega", io::Check::kPositive);
+  const Scheduled hz = required(node, "frequency_hz", io::Check::kPositive);
+  std::vector<double> v = hz.values();
+  for (double& x : v) x *= 2.0 * std::numbers::pi;
+  if (!hz.isTable()) return Scheduled::constant(v.front(), hz.path());
+  return Scheduled::table(hz.times(), v, hz.path());
+}
+
+FilterSection readSection(const io::NodeView& node) {
+  FilterSection s;
+  s.path = node.path();
+  if (node.has("numerator") || node.has("denominator")) {
+    node.allowOnlyKeys({"numerator", "denominator"});
+    const std::vector<double> b = node.requiredNumberList("numerator");
+    const std::vector<double> a = node.requiredNumberList("denominator");
+    auto coefficients = [&](const std::vector<double>& c, const char* key) {
+      std::vector<double> out(3, 0.0);
+      if (c.size() < 1 || c.size() > 3) {
+        node.problemAt(key, fmt::format("expected 1 to 3 coefficients [c2, c1, c0] (highest "
+                                        "power first), found {}",
+                                        c.size()));
+        return out;
+      }
+      for (std::size_t i = 0; i < c.size(); ++i) out[3 - c.size() + i] = c[i];
+      return out;
+    };
+    const std::vector<double> bb = coefficients(b, "numerator");
+    const std::vector<double> aa = coefficients(a, "denominator");
+    const std::string p = node.path();
+    s.b2 = Scheduled::constant(bb[0], p);
+    s.b1 = Scheduled::constant(bb[1], p);
+    s.b0 = Scheduled::constant(bb[2], p);
+    s.a2 = Scheduled::constant(aa[0], p);
+    s.a1 = Scheduled::constant(aa[1], p);
+    s.a0 = Scheduled::constant(aa[2], p);
+    // Hurwitz check of the constant denominator here, so that the message has a line.
+    const double sign = aa[0] != 0.0 ? (aa[0] > 0 ? 1.0 : -1.0) : (aa[1] > 0 ? 1.0 : -1.0);
+    if (!(sign * aa[1] > 0 && sign * aa[2] > 0)) {
+      node.problemAt("denominator",
+                     fmt::format("the denominator {} s^2 + {} s + {} has a pole in the closed "
+                                 "right half-plane (expected all coefficients of one sign)",
+                                 aa[0], aa[1], aa[2]));
+    }
+    return s;
+  }
+  // (s^2 + 2 zeta_z omega_z s + omega_z^2) / (s^2 + 2 zeta_p omega_p s + omega_p^2) as written
+  // (DC gain omega_z^2/omega_p^2); zeta_z may be negative (right half-plane zeros, as in the
+  // Greensite filter), zeta_p must be > 0.
+  node.allowOnlyKeys({"zero", "pole"});
+  const io::NodeView zero = node.child("zero");
+  const io::NodeView pole = node.child("pole");
+  Scheduled wz = Scheduled::constant(1.0, zero.path());
+  Scheduled zz = Scheduled::constant(0.0, zero.path());
+  Scheduled wp = Scheduled::constant(1.0, pole.path());
+  Scheduled zp = Scheduled::constant(1.0, pole.path());
+  if (!zero.isAbsent()) {
+    zero.allowOnlyKeys({"omega", "frequency_hz", "damping"});
+    wz = readOmega(zero);
+    zz = required(zero, "damping", io::Check::kAny);
+  }
+  if (!pole.isAbsent()) {
+    pole.allowOnlyKeys({"omega", "frequency_hz", "damping"});
+    wp = readOmega(pole);
+    zp = required(pole, "damping", io::Check::kAny);
+    for (double z : zp.values()) {
+      if (!(z > 0.0)) {
+        pole.problemAt("damping", fmt::format("the section would have a pole in the closed right "
+                                              "half-plane: pole damping must be > 0, found {}",
+                                              z));
+        break;
+      }
+    }
+  }
+  // Tables of the omega/zeta form are combined into coefficient tables on a common grid.
+  std::set<double> grid;
+  for (const Scheduled* x : {&wz, &zz, &wp, &zp}) {
+    for (double t : x->times()) grid.insert(t);
+  }
+  auto make = [&](auto f) {
+    if (grid.empty()) return Scheduled::constant(f(0.0), node.path());
+    std::vector<double> t(grid.begin(), grid.end());
+    std::vector<double> v;
+    for (double ti : t) {
+      try {
+        v.push_back(f(ti));
+      } catch (const InputError& e) {
+        node.problem(e.what());
+        return Scheduled::constant(f(0.0), node.path());
+      }
+    }
+    return Scheduled::table(t, v, node.path(), node.file());
+  };
+  if (grid.empty() || [&] {
+        // Every table must cover the grid's range.
+        const double t0 = *grid.begin();
+        const double t1 = *grid.rbegin();
+        for (const Scheduled* x : {&wz, &zz, &wp, &zp}) {
+          if (x->isTable() && (x->timeRange().first > t0 || x->timeRange().second < t1)) {
+            node.problem("the zero and pole tables must cover the same flight times");
+            return false;
+          }
+        }
+        return true;
+      }()) {
+    s.b2 = make([](double) { return 1.0; });
+    s.b1 = make([&](double t) { return 2.0 * zz.at(t) * wz.at(t); });
+    s.b0 = make([&](double t) { return wz.at(t) * wz.at(t); });
+    s.a2 = make([](double) { return 1.0; });
+    s.a1 = make([&](double t) { return 2.0 * zp.at(t) * wp.at(t); });
+    s.a0 = make([&](double t) { return wp.at(t) * wp.at(t); });
+  }
+  return s;
+}
+
+struct StationNeed {
+  std::string name;
+  bool phi, sigma;
+};
+
+ModeStation readStation(const io::NodeView& at, const StationNeed& need) {
+  ModeStation st;
+  st.station = need.name;
+  const io::NodeView node = at.child(need.name);
+  if (node.isAbsent()) {
+    st.phi = Scheduled::constant(0.0, node.path());
+    st.sigma = Scheduled::constant(0.0, node.path());
+    return st;
+  }
+  node.allowOnlyKeys({"phi", "sigma"});
+  st.phi = need.phi ? required(node, "phi", io::Check::kAny)
+                    : optional(node, "phi", 0.0, io::Check::kAny);
+  st.sigma = need.sigma ? required(node, "sigma", io::Check::kAny)
+                        : optional(node, "sigma", 0.0, io::Check::kAny);
+  return st;
+}
+
+void readPlane(const io::NodeView& n, PlaneModel& m) {
+  m.path = n.path();
+  const std::string form = n.choiceOr("form", "physical", {"physical", "coefficients"});
+  m.form = form == "coefficients" ? Form::kCoefficients : Form::kPhysical;
+  if (m.form == Form::kPhysical) {
+    n.allowOnlyKeys({"form", "vehicle", "aero", "propulsion", "bending", "slosh", "actuator",
+                     "sensors", "autopilot", "wind"});
+  } else {
+    n.allowOnlyKeys(
+        {"form", "coefficients", "bending", "actuator", "autopilot", "wind"});
+  }
+  bool aero_present = false;
+  if (m.form == Form::kPhysical) {
+    const io::NodeView v = n.child("vehicle");
+    v.allowOnlyKeys({"mass", "inertia", "cg_station", "cg_offset"});
+    m.mass_kg = required(v, "mass", io::Check::kPositive);
+    m.inertia_kg_m2 = required(v, "inertia", io::Check::kPositive);
+    m.cg_station_m = required(v, "cg_station", io::Check::kAny);
+    m.cg_offset_m = optional(v, "cg_offset", 0.0, io::Check::kAny);
+    const std::optional<io::NodeView> a = n.optionalChild("aero");
+    if (a) {
+      a->allowOnlyKeys({"velocity", "dynamic_pressure", "normal_force_slope",
+                        "center_of_pressure", "mu_alpha", "drag"});
+      m.velocity_m_s = required(*a, "velocity", io::Check::kNonNegative);
+      m.dynamic_pressure_pa = optional(*a, "dynamic_pressure", 0.0, io::Check::kNonNegative);
+      m.normal_force_slope_n_per_rad = required(*a, "normal_force_slope", io::Check::kNonNegative);
+      m.drag_n = optional(*a, "drag", 0.0, io::Check::kNonNegative);
+      const bool has_cp = a->has("center_of_pressure");
+      const bool has_mu = a->has("mu_alpha");
+      if (has_cp == has_mu) {
+        a->problem("expected exactly one of `center_of_pressure` (station, m) or `mu_alpha` "
+                   "(1/s^2)");
+      } else if (has_cp) {
+        m.center_of_pressure_station_m = required(*a, "center_of_pressure", io::Check::kAny);
+      } else {
+        m.mu_alpha_per_s2 = required(*a, "mu_alpha", io::Check::kAny);
+      }
+      aero_present = anyNonZero(m.normal_force_slope_n_per_rad);
+    } else {
+      m.velocity_m_s = Scheduled::constant(0.0, n.path() + ".aero.velocity");
+      m.dynamic_pressure_pa = Scheduled::constant(0.0, n.path() + ".aero.dynamic_pressure");
+      m.normal_force_slope_n_per_rad = Scheduled::constant(0.0, n.path() + ".aero");
+      m.drag_n = Scheduled::constant(0.0, n.path() + ".aero.drag");
+    }
+    const io::NodeView p = n.child("propulsion");
+    p.allowOnlyKeys({"gimballed_thrust", "fixed_thrust", "gimbal_station", "engine"});
+    m.gimballed_thrust_n = required(p, "gimballed_thrust", io::Check::kPositive);
+    m.fixed_thrust_n = optional(p, "fixed_thrust", 0.0, io::Check::kNonNegative);
+    m.gimbal_station_m = required(p, "gimbal_station", io::Check::kAny);
+    const std::optional<io::NodeView> e = p.optionalChild("engine");
+    m.engine_mass_kg = Scheduled::constant(0.0, p.path() + ".engine.mass");
+    m.engine_cg_from_gimbal_m = Scheduled::constant(0.0, p.path() + ".engine.cg_from_gimbal");
+    m.engine_inertia_about_gimbal_kg_m2 =
+        Scheduled::constant(0.0, p.path() + ".engine.inertia_about_gimbal");
+    if (e) {
+      e->allowOnlyKeys({"mass", "cg_from_gimbal", "inertia_about_gimbal"});
+      m.has_engine = true;
+      m.engine_mass_kg = required(*e, "mass", io::Check::kNonNegative);
+      m.engine_cg_from_gimbal_m = required(*e, "cg_from_gimbal", io::Check::kAny);
+      m.engine_inertia_about_gimbal_kg_m2 =
+          required(*e, "inertia_about_gimbal", io::Check::kNonNegative);
+    }
+  } else {
+    const io::NodeView c = n.child("coefficients");
+    c.allowOnlyKeys({"velocity", "dynamic_pressure", "mu_alpha", "mu_c", "a1", "a3", "a4",
+                     "gimballed_thrust"});
+    m.velocity_m_s = required(c, "velocity", io::Check::kNonNegative);
+    m.dynamic_pressure_pa = optional(c, "dynamic_pressure", 0.0, io::Check::kNonNegative);
+    m.mu_alpha_per_s2 = required(c, "mu_alpha", io::Check::kAny);
+    m.coef_mu_c = required(c, "mu_c", io::Check::kPositive);
+    m.coef_a1 = required(c, "a1", io::Check::kAny);
+    m.coef_a3 = required(c, "a3", io::Check::kAny);
+    m.coef_a4 = required(c, "a4", io::Check::kAny);
+    m.gimballed_thrust_n = required(c, "gimballed_thrust", io::Check::kPositive);
+    // Unused in this form; constants keep evaluate() uniform.
+    for (Scheduled* s : {&m.mass_kg, &m.inertia_kg_m2}) *s = Scheduled::constant(1.0, c.path());
+    for (Scheduled* s : {&m.cg_station_m, &m.cg_offset_m, &m.normal_force_slope_n_per_rad,
+                         &m.drag_n, &m.fixed_thrust_n, &m.gimbal_station_m, &m.engine_mass_kg,
+                         &m.engine_cg_from_gimbal_m, &m.engine_inertia_about_gimbal_kg_m2}) {
+      *s = Scheduled::constant(0.0, c.path());
+    }
+  }
+
+  // --- slosh (physical form only) ---------------------------------------------------------
+  std::set<std::string> reserved = {"gimbal", "center_of_pressure", "attitude", "rate", "drift"};
+  if (const std::optional<io::NodeView> sl = n.optionalChild("slosh")) {
+    for (const io::NodeView& s : sl->elements()) {
+      s.allowOnlyKeys({"name", "mass", "station", "omega", "frequency_hz", "pendulum_length",
+                       "tank", "damping"});
+      SloshSpec spec;
+      spec.name = s.requiredString("name");
+      if (reserved.count(spec.name) != 0) {
+        s.problemAt("name", fmt::format("`{}` is already a station name (gimbal, "
+                                        "center_of_pressure, attitude, rate, drift, or another "
+                                        "slosh mass)",
+                                        spec.name));
+      }
+      reserved.insert(spec.name);
+      spec.mass_kg = required(s, "mass", io::Check::kPositive);
+      spec.station_m = required(s, "station", io::Check::kAny);
+      spec.damping = required(s, "damping", io::Check::kNonNegative);
+      const int sources = (s.has("omega") || s.has("frequency_hz") ? 1 : 0) +
+                          (s.has("pendulum_length") ? 1 : 0) + (s.has("tank") ? 1 : 0);
+      if (sources != 1) {
+        s.problem("expected exactly one of `omega`/`frequency_hz`, `pendulum_length` or `tank` "
+                  "{radius, fill_depth}");
+      } else if (s.has("pendulum_length")) {
+        spec.source = SloshFrequencySource::kPendulumLength;
+        spec.pendulum_length_m = required(s, "pendulum_length", io::Check::kPositive);
+      } else if (s.has("tank")) {
+        spec.source = SloshFrequencySource::kTank;
+        const io::NodeView t = s.child("tank");
+        t.allowOnlyKeys({"radius", "fill_depth"});
+        spec.tank_radius_m = required(t, "radius", io::Check::kPositive);
+        spec.fill_depth_m = required(t, "fill_depth", io::Check::kPositive);
+      } else {
+        spec.source = SloshFrequencySource::kFrequency;
+        spec.omega_rad_s = readOmega(s);
+      }
+      m.slosh.push_back(spec);
+    }
+  }
+
+  // --- sensors and autopilot ---------------------------------------------------------------
+  bool drift_used = false;
+  if (m.form == Form::kPhysical) {
+    const io::NodeView s = n.child("sensors");
+    s.allowOnlyKeys({"attitude", "rate", "drift"});
+    auto station = [&](const char* key, bool req) {
+      const std::optional<io::NodeView> c = s.optionalChild(key);
+      if (!c) {
+        if (req) (void)s.child(key);  // records "missing"
+        return Scheduled::constant(0.0, s.path() + "." + key);
+      }
+      c->allowOnlyKeys({"station"});
+      return required(*c, "station", io::Check::kAny);
+    };
+    m.attitude_station_m = station("attitude", true);
+    m.rate_station_m = station("rate", true);
+    if (s.has("drift")) {
+      drift_used = true;
+      m.drift_station_m = station("drift", false);
+    } else {
+      m.drift_station_m = m.cg_station_m;  // navigation z, zdot of the CG
+    }
+  } else {
+    for (Scheduled* x : {&m.attitude_station_m, &m.rate_station_m, &m.drift_station_m}) {
+      *x = Scheduled::constant(0.0, n.path());
+    }
+  }
+  const io::NodeView ap = n.child("autopilot");
+  ap.allowOnlyKeys({"k_theta", "k_theta_dot", "k_z", "k_z_dot", "filter"});
+  m.k_theta = required(ap, "k_theta", io::Check::kAny);
+  m.k_theta_dot = required(ap, "k_theta_dot", io::Check::kAny);
+  m.k_z = optional(ap, "k_z", 0.0, io::Check::kAny);
+  m.k_z_dot = optional(ap, "k_z_dot", 0.0, io::Check::kAny);
+  if (anyNonZero(m.k_z) || anyNonZero(m.k_z_dot)) drift_used = true;
+  if (const std::optional<io::NodeView> f = ap.optionalChild("filter")) {
+    for (const io::NodeView& sec : f->elements()) m.filter.push_back(readSection(sec));
+  }
+
+  // --- bending -----------------------------------------------------------------------------
+  std::vector<StationNeed> needs;
+  if (m.form == Form::kPhysical) needs.push_back({"gimbal", true, true});
+  if (aero_present) needs.push_back({"center_of_pressure", true, false});
+  needs.push_back({"attitude", false, true});
+  needs.push_back({"rate", false, true});
+  if (drift_used) needs.push_back({"drift", true, false});
+  for (const SloshSpec& s : m.slosh) needs.push_back({s.name, true, true});
+  if (const std::optional<io::NodeView> bl = n.optionalChild("bending")) {
+    int index = 0;
+    for (const io::NodeView& b : bl->elements()) {
+      ++index;
+      BendingModeSpec spec;
+      if (m.form == Form::kPhysical) {
+        b.allowOnlyKeys({"name", "omega", "frequency_hz", "damping", "generalized_mass", "at"});
+        spec.generalized_mass_kg = required(b, "generalized_mass", io::Check::kPositive);
+      } else {
+        b.allowOnlyKeys(
+            {"name", "omega", "frequency_hz", "damping", "phi_gimbal_per_mass", "at"});
+        spec.generalized_mass_kg = Scheduled::constant(1.0, b.path());
+        ModeStation g;
+        g.station = "gimbal";
+        g.phi = required(b, "phi_gimbal_per_mass", io::Check::kAny);
+        g.sigma = Scheduled::constant(0.0, b.path());
+        spec.at.push_back(g);
+      }
+      spec.name = b.stringOr("name", fmt::format("mode{}", index));
+      spec.omega_rad_s = readOmega(b);
+      spec.damping = required(b, "damping", io::Check::kNonNegative);
+      const io::NodeView at = b.child("at");
+      if (!at.isAbsent()) {
+        std::vector<std::string> allowed;
+        for (const StationNeed& need : needs) allowed.push_back(need.name);
+        if (m.form == Form::kPhysical) {
+          for (const char* extra : {"gimbal", "center_of_pressure", "drift"}) {
+            allowed.emplace_back(extra);
+          }
+        } else {
+          allowed.emplace_back("drift");
+        }
+        at.allowOnlyKeys(allowed);
+        for (const StationNeed& need : needs) {
+          if (!at.has(need.name)) {
+            at.problem(fmt::format("missing station data for mode `{}` at `{}` (expected {}{}{})",
+                                   spec.name, need.name, need.phi ? "phi" : "",
+                                   need.phi && need.sigma ? " and " : "",
+                                   need.sigma ? "sigma" : ""));
+            continue;
+          }
+          spec.at.push_back(readStation(at, need));
+        }
+        for (const std::string& key : at.keys()) {
+          bool needed = false;
+          for (const StationNeed& need : needs) needed = needed || need.name == key;
+          if (!needed && (key == "gimbal" || key == "center_of_pressure" || key == "drift")) {
+            spec.at.push_back(readStation(at, {key, false, false}));
+          }
+        }
+      }
+      m.bending.push_back(spec);
+    }
+  }
+
+  // --- actuator and wind ---------------------------------------------------------------------
+  const io::NodeView act = n.child("actuator");
+  act.allowOnlyKeys({"omega", "frequency_hz", "damping", "delay", "pade_order"});
+  m.actuator_omega_rad_s = readOmega(act);
+  m.actuator_damping = required(act, "damping", io::Check::kPositive);
+  m.actuator_delay_s = optional(act, "delay", 0.0, io::Check::kNonNegative);
+  m.pade_order = static_cast<int>(act.integerOr("pade_order", 4, 0, 10));
+  const std::optional<io::NodeView> w = n.optionalChild("wind");
+  const std::string wp = n.path() + ".wind";
+  m.gust_amplitude_m_s = Scheduled::constant(0.0, wp);
+  m.gust_duration_s = Scheduled::constant(1.0, wp);
+  m.shear_amplitude_m_s = Scheduled::constant(0.0, wp);
+  m.shear_rise_time_s = Scheduled::constant(1.0, wp);
+  if (w) {
+    w->allowOnlyKeys({"gust", "shear"});
+    if (const std::optional<io::NodeView> g = w->optionalChild("gust")) {
+      g->allowOnlyKeys({"amplitude", "duration"});
+      m.gust_amplitude_m_s = required(*g, "amplitude", io::Check::kAny);
+      m.gust_duration_s = required(*g, "duration", io::Check::kPositive);
+    }
+    if (const std::optional<io::NodeView> s = w->optionalChild("shear")) {
+      s->allowOnlyKeys({"amplitude", "rise_time"});
+      m.shear_amplitude_m_s = required(*s, "amplitude", io::Check::kAny);
+      m.shear_rise_time_s = required(*s, "rise_time", io::Check::kPositive);
+    }
+  }
+}
+
+}  // namespace
+
+std::optional<FlightModel> readFlight(const io::NodeView& section) {
+  const std::size_t before = section.document().diagnostics().count();
+  FlightModel model;
+  if (!section.isMap()) {
+    section.problem("expected a map (a plane model, or `pitch:` and/or `yaw:`)");
+    return std::nullopt;
+  }
+  if (section.has("pitch") || section.has("yaw")) {
+    section.allowOnlyKeys({"pitch", "yaw"});
+    for (const char* key : {"pitch", "yaw"}) {
+      if (const std::optional<io::NodeView> p = section.optionalChild(key)) {
+        PlaneModel plane;
+        plane.plane = std::string(key) == "pitch" ? Plane::kPitch : Plane::kYaw;
+        readPlane(*p, plane);
+        model.planes.push_back(std::move(plane));
+      }
+    }
+  } else {
+    PlaneModel plane;
+    readPlane(section, plane);
+    model.planes.push_back(std::move(plane));
+  }
+  if (section.document().diagnostics().count() != before) return std::nullopt;
+  return model;
+}
+
+}  // namespace lvstab::flight

@@ -1,0 +1,575 @@
+#include "lvstab/flight/loop_analysis.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <numbers>
+#include <sstream>
+
+#include <Eigen/Eigenvalues>
+#include <Eigen/LU>
+#include <fmt/format.h>
+
+#include "lvstab/core/error.h"
+
+// GCC -Wnull-dereference false positive on element writes to fresh Eigen dynamic objects.
+#pragma GCC diagnostic ignored "-Wnull-dereference"
+
+namespace lvstab::flight {
+
+const char* marginKindName(MarginKind kind) {
+  switch (kind) {
+    case MarginKind::kAeroGain:
+      return "aero_gain";
+    case MarginKind::kRigidPhase:
+      return "rigid_phase";
+    case MarginKind::kRigidGain:
+      return "rigid_gain";
+    case MarginKind::kSlosh:
+      return "slosh";
+    case MarginKind::kBending:
+      return "bending";
+  }
+  return "";
+}
+
+const char* modeStabilizationName(ModeStabilization s) {
+  switch (s) {
+    case ModeStabilization::kGainStabilized:
+      return "gain-stabilized";
+    case ModeStabilization::kPhaseStabilized:
+      return "phase-stabilized";
+    case ModeStabilization::kNotStabilized:
+      return "not stabilized";
+  }
+  return "";
+}
+
+const char* analysisStatusName(AnalysisStatus status) {
+  switch (status) {
+    case AnalysisStatus::kOk:
+      return "ok";
+    case AnalysisStatus::kStabilityDisagreement:
+      return "eigenvalues and Nyquist disagree";
+    case AnalysisStatus::kNyquistUnresolved:
+      return "Nyquist count not resolved (a closed-loop pole on the contour?)";
+  }
+  return "";
+}
+
+void AnalysisOptions::validate() const {
+  if (!(omega_min_rad_s > 0.0)) {
+    throw InputError(fmt::format("omega_min_rad_s: expected > 0, found {}", omega_min_rad_s));
+  }
+  if (!(omega_max_rad_s == 0.0 || omega_max_rad_s > omega_min_rad_s)) {
+    throw InputError(fmt::format("omega_max_rad_s: expected 0 (automatic) or > omega_min ({}), "
+                                 "found {}",
+                                 omega_min_rad_s, omega_max_rad_s));
+  }
+  if (points < 50 || points > 1000000) {
+    throw InputError(fmt::format("points: expected 50..1000000, found {}", points));
+  }
+  for (double v : {gain_margin_required_db, phase_margin_required_deg,
+                   bending_attenuation_required_db, bending_phase_required_deg}) {
+    if (!std::isfinite(v) || v < 0.0) {
+      throw InputError(fmt::format("requirement thresholds: expected finite values >= 0, "
+                                   "found {}",
+                                   v));
+    }
+  }
+}
+
+namespace {
+
+constexpr double kPi = std::numbers::pi;
+constexpr double kDeg = 180.0 / kPi;
+
+/// Diagonal similarity scaling by powers of two (Parlett-Reinsch balancing).
+Eigen::VectorXd balance(Eigen::MatrixXd& A) {
+  const Eigen::Index n = A.rows();
+  Eigen::VectorXd d = Eigen::VectorXd::Ones(n);
+  bool converged = false;
+  for (int sweep = 0; sweep < 100 && !converged; ++sweep) {
+    converged = true;
+    for (Eigen::Index i = 0; i < n; ++i) {
+      const double c = A.col(i).lpNorm<1>() - std::abs(A(i, i));
+      const double r = A.row(i).lpNorm<1>() - std::abs(A(i, i));
+      if (c == 0.0 || r == 0.0) continue;
+      double f = 1.0;
+      double cc = c, rr = r;
+      const double s = c + r;
+      while (cc < rr / 2.0) {
+        cc *= 2.0;
+        rr /= 2.0;
+        f *= 2.0;
+      }
+      while (cc >= rr * 2.0) {
+        cc /= 2.0;
+        rr *= 2.0;
+        f /= 2.0;
+      }
+      if ((cc + rr) < 0.95 * s) {
+        converged = false;
+        d(i) *= f;
+        A.col(i) *= f;
+        A.row(i) /= f;
+      }
+    }
+  }
+  return d;
+}
+
+double dampingOf(std::complex<double> s) {
+  const double m = std::abs(s);
+  return m == 0.0 ? 1.0 : -s.real() / m;
+}
+
+}  // namespace
+
+std::vector<Pole> computePoles(const Eigen::Ref<const Eigen::MatrixXd>& A_in,
+                               const std::vector<std::string>& groups) {
+  std::vector<Pole> poles;
+  const Eigen::Index n = A_in.rows();
+  if (n == 0) return poles;
+  Eigen::MatrixXd A = A_in;
+  const Eigen::VectorXd d = balance(A);
+  const Eigen::EigenSolver<Eigen::MatrixXd> es(A, true);
+  if (es.info() != Eigen::Success) throw InternalError("eigen solver failed on the loop matrix");
+  const Eigen::MatrixXcd V = es.eigenvectors();
+  // Participation factors |v_k w_k| are invariant under the balancing (diagonal) scaling.
+  const Eigen::PartialPivLU<Eigen::MatrixXcd> lu(V);
+  const Eigen::MatrixXcd W = lu.solve(Eigen::MatrixXcd::Identity(n, n));
+  for (Eigen::Index i = 0; i < n; ++i) {
+    Pole p;
+    p.s = es.eigenvalues()(i);
+    p.omega_rad_s = std::abs(p.s);
+    p.damping = dampingOf(p.s);
+    std::vector<std::pair<std::string, double>> weight;
+    for (Eigen::Index k = 0; k < n; ++k) {
+      std::string g = static_cast<std::size_t>(k) < groups.size()
+                          ? groups[static_cast<std::size_t>(k)]
+                          : fmt::format("x{}", k);
+      const double w = std::abs(V(k, i) * W(i, k));
+      auto it = std::find_if(weight.begin(), weight.end(),
+                             [&](const auto& e) { return e.first == g; });
+      if (it == weight.end()) {
+        weight.emplace_back(g, w);
+      } else {
+        it->second += w;
+      }
+    }
+    const auto best = std::max_element(weight.begin(), weight.end(), [](const auto& a,
+                                                                        const auto& b) {
+      return a.second < b.second;
+    });
+    p.dominant = std::isfinite(best->second) ? best->first : "";
+    poles.push_back(p);
+  }
+  std::sort(poles.begin(), poles.end(), [](const Pole& a, const Pole& b) {
+    if (a.omega_rad_s != b.omega_rad_s) return a.omega_rad_s < b.omega_rad_s;
+    return a.s.imag() > b.s.imag();
+  });
+  return poles;
+}
+
+namespace {
+
+/// Evaluates L(s) = -C_y (sI - A)^{-1} B_u (delay-free), preallocated.
+class LoopEvaluator {
+ public:
+  LoopEvaluator(const StateSpace& loop, double delay_s)
+      : A_(loop.A.cast<std::complex<double>>()),
+        b_(loop.B.col(0).cast<std::complex<double>>()),
+        c_(loop.C.row(0).cast<std::complex<double>>()),
+        d_(loop.D(0, 0)),
+        tau_(delay_s),
+        M_(loop.A.rows(), loop.A.rows()) {}
+
+  std::complex<double> at(std::complex<double> s) {
+    const Eigen::Index n = A_.rows();
+    std::complex<double> value = d_;
+    if (n > 0) {
+      M_ = -A_;
+      M_.diagonal().array() += s;
+      const Eigen::PartialPivLU<Eigen::MatrixXcd> lu(M_);
+      const Eigen::VectorXcd x = lu.solve(b_);
+      value += (c_ * x)(0);
+    }
+    return -value * std::exp(-s * tau_);
+  }
+
+ private:
+  Eigen::MatrixXcd A_;
+  Eigen::VectorXcd b_;
+  Eigen::RowVectorXcd c_;
+  double d_;
+  double tau_;
+  Eigen::MatrixXcd M_;
+};
+
+double spectralScale(const Eigen::MatrixXd& A) {
+  if (A.rows() == 0) return 1.0;
+  Eigen::MatrixXd B = A;
+  balance(B);
+  return std::max(1.0, B.lpNorm<Eigen::Infinity>());
+}
+
+double wrap(double a) {
+  while (a > kPi) a -= 2.0 * kPi;
+  while (a <= -kPi) a += 2.0 * kPi;
+  return a;
+}
+
+/// Accumulated argument change of 1 + L(eps + j w) from w0 to w1, subdividing until each
+/// step turns less than 0.25 rad.
+double argChange(LoopEvaluator& ev, double eps, double w0, std::complex<double> f0, double w1,
+                 std::complex<double> f1, int depth, bool& unresolved) {
+  const double step = wrap(std::arg(f1) - std::arg(f0));
+  if (std::abs(step) < 0.25 || depth > 40) {
+    if (depth > 40 && std::abs(step) >= 0.25) unresolved = true;
+    return step;
+  }
+  const double wm = (w0 > 0.0 && w1 / w0 > 1.5) ? std::sqrt(w0 * w1) : 0.5 * (w0 + w1);
+  const std::complex<double> fm = 1.0 + ev.at({eps, wm});
+  return argChange(ev, eps, w0, f0, wm, fm, depth + 1, unresolved) +
+         argChange(ev, eps, wm, fm, w1, f1, depth + 1, unresolved);
+}
+
+double nyquistEps(const StateSpace& loop) { return 1e-9 * spectralScale(loop.A); }
+
+int nyquistImpl(const StateSpace& loop, double delay_s, double omega_max, bool& unresolved) {
+  LoopEvaluator ev(loop, delay_s);
+  const double eps = nyquistEps(loop);
+  const double scale = spectralScale(loop.A);
+  const double w_top = std::max(omega_max, 1e3 * scale);
+  // Log grid from eps*1e-3 to w_top, 50 points per decade, starting at w = 0.
+  std::vector<double> grid{0.0};
+  const double w_lo = eps * 1e-3;
+  const int per_decade = 50;
+  const int count = static_cast<int>(std::ceil(std::log10(w_top / w_lo) * per_decade));
+  for (int i = 0; i <= count; ++i) {
+    grid.push_back(w_lo * std::pow(10.0, static_cast<double>(i) / per_decade));
+  }
+  double total = 0.0;
+  std::complex<double> f_prev = 1.0 + ev.at({eps, 0.0});
+  for (std::size_t i = 1; i < grid.size(); ++i) {
+    const std::complex<double> f = 1.0 + ev.at({eps, grid[i]});
+    total += argChange(ev, eps, grid[i - 1], f_prev, grid[i], f, 0, unresolved);
+    f_prev = f;
+  }
+  // Counter-clockwise turns over the whole contour: twice the half (conjugate symmetry);
+  // the large arc adds nothing (L strictly proper, |L| -> 0).
+  const double turns = 2.0 * total / (2.0 * kPi);
+  const double rounded = std::round(turns);
+  if (std::abs(turns - rounded) > 0.05 || std::abs(std::abs(f_prev) - 1.0) > 0.1) {
+    unresolved = true;
+  }
+  return -static_cast<int>(rounded);  // clockwise
+}
+
+struct BandInfo {
+  std::string name;
+  bool slosh;
+  double omega, lo, hi;
+};
+
+}  // namespace
+
+std::complex<double> openLoopResponse(const StateSpace& loop_no_delay, double delay_s,
+                                      double omega_rad_s) {
+  LoopEvaluator ev(loop_no_delay, delay_s);
+  return ev.at({0.0, omega_rad_s});
+}
+
+int nyquistEncirclements(const StateSpace& loop_no_delay, double delay_s,
+                         double omega_max_rad_s) {
+  bool unresolved = false;
+  return nyquistImpl(loop_no_delay, delay_s, omega_max_rad_s, unresolved);
+}
+
+LoopAnalysis analyze(const FrozenPlane& plane, const AnalysisOptions& options) {
+  options.validate();
+  LoopAnalysis r;
+  r.time_s = plane.time_s;
+  r.plane = plane.plane;
+  const SecondOrderEquations eq = buildEquations(plane);
+  const StateSpace air = airframeStateSpace(eq);
+  const StateSpace loop0 = loopStateSpace(plane, eq, 0);
+  const StateSpace loopP = loopStateSpace(plane, eq, plane.pade_order);
+  const StateSpace closed = closeLoop(loopP);
+  r.state_names = closed.states;
+
+  auto groupsOf = [&](const std::vector<std::string>& states) {
+    std::vector<std::string> g;
+    for (const std::string& s : states) {
+      std::string base = s;
+      if (base.size() > 4 && base.compare(base.size() - 4, 4, "_dot") == 0) {
+        base = base.substr(0, base.size() - 4);
+      }
+      if (base.rfind("delay", 0) == 0) base = "delay";
+      if (base.rfind("filter", 0) == 0) base = "filter";
+      if (base == "delta") base = "actuator";
+      g.push_back(base);
+    }
+    return g;
+  };
+  r.airframe_poles = computePoles(air.A, groupsOf(air.states));
+  r.loop_poles = computePoles(loopP.A, groupsOf(loopP.states));
+  r.closed_loop_poles = computePoles(closed.A, groupsOf(closed.states));
+
+  // Stability threshold: the Nyquist contour runs at Re s = eps; the eigenvalue count uses
+  // the same eps, so the two decisions are comparable.
+  const double eps = nyquistEps(loop0);
+  const std::vector<Pole> loop0_poles = computePoles(loop0.A, groupsOf(loop0.states));
+  for (const Pole& p : loop0_poles) r.open_loop_unstable += p.s.real() > eps ? 1 : 0;
+  for (const Pole& p : r.closed_loop_poles) {
+    r.closed_loop_unstable_eigen += p.s.real() > eps ? 1 : 0;
+  }
+
+  double top_model = plane.actuator_omega_rad_s;
+  for (const FrozenMode& m : plane.bending) top_model = std::max(top_model, m.omega_rad_s);
+  for (const FrozenSlosh& s : plane.slosh) top_model = std::max(top_model, s.omega_rad_s);
+  const double omega_max =
+      options.omega_max_rad_s > 0.0 ? options.omega_max_rad_s : std::max(200.0, 20.0 * top_model);
+
+  bool unresolved = false;
+  r.nyquist_encirclements = nyquistImpl(loop0, plane.actuator_delay_s, omega_max, unresolved);
+  r.nyquist_unstable = r.nyquist_encirclements + r.open_loop_unstable;
+  r.stable_eigen = r.closed_loop_unstable_eigen == 0;
+  r.stable_nyquist = r.nyquist_unstable == 0 && !unresolved;
+  r.closed_loop_stable = r.stable_eigen && r.stable_nyquist;
+  if (unresolved) {
+    r.status = AnalysisStatus::kNyquistUnresolved;
+  } else if (r.stable_eigen != r.stable_nyquist) {
+    r.status = AnalysisStatus::kStabilityDisagreement;
+  }
+
+  // --- frequency response on a log grid refined near lightly damped poles ----------------
+  LoopEvaluator ev(loop0, plane.actuator_delay_s);
+  std::vector<double> grid;
+  const double lw0 = std::log(options.omega_min_rad_s);
+  const double lw1 = std::log(omega_max);
+  for (int i = 0; i < options.points; ++i) {
+    grid.push_back(std::exp(lw0 + (lw1 - lw0) * i / (options.points - 1)));
+  }
+  for (const Pole& p : loop0_poles) {
+    const double wi = std::abs(p.s.imag());
+    if (wi <= options.omega_min_rad_s || wi >= omega_max) continue;
+    const double half = std::max(10.0 * std::abs(p.s.real()), 1e-4 * wi);
+    for (int k = -40; k <= 40; ++k) {
+      const double w = wi + half * k / 40.0;
+      if (w > options.omega_min_rad_s && w < omega_max) grid.push_back(w);
+    }
+  }
+  std::sort(grid.begin(), grid.end());
+  grid.erase(std::unique(grid.begin(), grid.end()), grid.end());
+  r.frequency_response.reserve(grid.size());
+  for (double w : grid) r.frequency_response.push_back({w, ev.at({0.0, w})});
+
+  // --- bands of the flexible modes -----------------------------------------------------------
+  std::vector<BandInfo> bands;
+  for (const FrozenSlosh& s : plane.slosh) bands.push_back({s.name, true, s.omega_rad_s, 0, 0});
+  for (const FrozenMode& m : plane.bending) bands.push_back({m.name, false, m.omega_rad_s, 0, 0});
+  std::sort(bands.begin(), bands.end(),
+            [](const BandInfo& a, const BandInfo& b) { return a.omega < b.omega; });
+  for (std::size_t k = 0; k < bands.size(); ++k) {
+    const double ratio = bands[k].slosh ? 1.25 : 1.3;
+    bands[k].lo = bands[k].omega / ratio;
+    bands[k].hi = bands[k].omega * ratio;
+    if (k > 0) bands[k].lo = std::max(bands[k].lo, std::sqrt(bands[k - 1].omega * bands[k].omega));
+    if (k + 1 < bands.size()) {
+      bands[k].hi = std::min(bands[k].hi, std::sqrt(bands[k].omega * bands[k + 1].omega));
+    }
+  }
+  auto bandOf = [&](double w) -> const BandInfo* {
+    for (const BandInfo& b : bands) {
+      if (w >= b.lo && w <= b.hi) return &b;
+    }
+    return nullptr;
+  };
+
+  // --- crossings --------------------------------------------------------------------------------
+  auto refine = [&](double a, double b, auto g) {
+    double ga = g(ev.at({0.0, a}));
+    for (int it = 0; it < 60; ++it) {
+      const double m = std::sqrt(a * b);
+      const double gm = g(ev.at({0.0, m}));
+      if ((gm > 0) == (ga > 0)) {
+        a = m;
+        ga = gm;
+      } else {
+        b = m;
+      }
+      if (b / a - 1.0 < 1e-12) break;
+    }
+    return std::sqrt(a * b);
+  };
+  auto logGain = [](std::complex<double> L) { return std::log(std::abs(L)); };
+  auto imagPart = [](std::complex<double> L) { return L.imag(); };
+  std::vector<Crossing> raw;
+  const std::vector<FrequencyPoint>& fr = r.frequency_response;
+  for (std::size_t i = 1; i < fr.size(); ++i) {
+    const std::complex<double> L0 = fr[i - 1].L;
+    const std::complex<double> L1 = fr[i].L;
+    if ((std::abs(L0) - 1.0) * (std::abs(L1) - 1.0) < 0.0) {
+      const double w = refine(fr[i - 1].omega_rad_s, fr[i].omega_rad_s, logGain);
+      const std::complex<double> L = ev.at({0.0, w});
+      Crossing c;
+      c.gain_crossing = true;
+      c.omega_rad_s = w;
+      c.phase_deg = wrap(std::arg(L) + kPi) * kDeg;
+      raw.push_back(c);
+    }
+    if (L0.imag() * L1.imag() < 0.0 && (L0.real() < 0.0 || L1.real() < 0.0)) {
+      const double w = refine(fr[i - 1].omega_rad_s, fr[i].omega_rad_s, imagPart);
+      const std::complex<double> L = ev.at({0.0, w});
+      if (L.real() < 0.0) {
+        Crossing c;
+        c.gain_crossing = false;
+        c.omega_rad_s = w;
+        c.gain_db = -20.0 * std::log10(std::abs(L));
+        raw.push_back(c);
+      }
+    }
+  }
+  std::sort(raw.begin(), raw.end(),
+            [](const Crossing& a, const Crossing& b) { return a.omega_rad_s < b.omega_rad_s; });
+  // The rigid-body crossover: the lowest gain crossing outside every flexible band.
+  std::optional<double> rigid_crossover;
+  for (const Crossing& c : raw) {
+    if (c.gain_crossing && bandOf(c.omega_rad_s) == nullptr) {
+      rigid_crossover = c.omega_rad_s;
+      break;
+    }
+  }
+  for (Crossing c : raw) {
+    if (const BandInfo* b = bandOf(c.omega_rad_s)) {
+      c.kind = b->slosh ? MarginKind::kSlosh : MarginKind::kBending;
+      c.mode = b->name;
+    } else if (c.gain_crossing) {
+      c.kind = MarginKind::kRigidPhase;
+    } else {
+      const bool below = rigid_crossover ? c.omega_rad_s < *rigid_crossover : c.gain_db < 0.0;
+      c.kind = below ? MarginKind::kAeroGain : MarginKind::kRigidGain;
+    }
+    r.crossings.push_back(c);
+  }
+  for (const Crossing& c : r.crossings) {
+    if (c.kind == MarginKind::kRigidGain) {
+      r.rigid_gain_margin_db = r.rigid_gain_margin_db ? std::min(*r.rigid_gain_margin_db, c.gain_db)
+                                                      : c.gain_db;
+    } else if (c.kind == MarginKind::kRigidPhase) {
+      r.rigid_phase_margin_deg = r.rigid_phase_margin_deg
+                                     ? std::min(*r.rigid_phase_margin_deg, c.phase_deg)
+                                     : c.phase_deg;
+    } else if (c.kind == MarginKind::kAeroGain) {
+      // The gain reduction allowed: the aero crossing closest to 0 dB.
+      r.aero_gain_margin_db = r.aero_gain_margin_db ? std::max(*r.aero_gain_margin_db, c.gain_db)
+                                                    : c.gain_db;
+    }
+    if (c.gain_crossing) {
+      const double pm = c.phase_deg > 0.0 ? c.phase_deg : c.phase_deg + 360.0;
+      const double dm = pm / kDeg / c.omega_rad_s;
+      r.delay_margin_s = r.delay_margin_s ? std::min(*r.delay_margin_s, dm) : dm;
+    }
+  }
+
+  // --- flexible modes: peak gain and phase distance in each band ------------------------------
+  const double threshold = std::pow(10.0, -options.bending_attenuation_required_db / 20.0);
+  for (const BandInfo& b : bands) {
+    FlexibleModeSummary m;
+    m.name = b.name;
+    m.slosh = b.slosh;
+    m.omega_rad_s = b.omega;
+    double peak = 0.0;
+    for (const FrequencyPoint& p : fr) {
+      if (p.omega_rad_s < b.lo || p.omega_rad_s > b.hi) continue;
+      const double g = std::abs(p.L);
+      if (g > peak) {
+        peak = g;
+        m.peak_omega_rad_s = p.omega_rad_s;
+      }
+      if (g >= threshold) {
+        const double distance = std::abs(wrap(std::arg(p.L) + kPi)) * kDeg;
+        m.min_phase_distance_deg = std::min(m.min_phase_distance_deg, distance);
+      }
+    }
+    m.peak_gain_db = peak > 0.0 ? 20.0 * std::log10(peak) : -400.0;
+    if (m.peak_gain_db <= -options.bending_attenuation_required_db) {
+      m.stabilization = ModeStabilization::kGainStabilized;
+    } else if (m.min_phase_distance_deg >= options.bending_phase_required_deg &&
+               r.closed_loop_stable) {
+      m.stabilization = ModeStabilization::kPhaseStabilized;
+    } else {
+      m.stabilization = ModeStabilization::kNotStabilized;
+    }
+    r.flexible_modes.push_back(m);
+  }
+
+  r.tail_wags_dog_omega_rad_s = plane.tailWagsDogOmega();
+  r.trim_gimbal_angle_rad = plane.trimGimbalAngle();
+
+  // --- requirements ---------------------------------------------------------------------------
+  r.requirements.push_back({"closed loop stable", r.closed_loop_stable,
+                            fmt::format("eigenvalues: {} unstable; Nyquist: N = {}, P = {}, Z = {}",
+                                        r.closed_loop_unstable_eigen, r.nyquist_encirclements,
+                                        r.open_loop_unstable, r.nyquist_unstable)});
+  if (r.rigid_gain_margin_db) {
+    r.requirements.push_back(
+        {fmt::format("rigid-body gain margin >= {} dB", options.gain_margin_required_db),
+         *r.rigid_gain_margin_db >= options.gain_margin_required_db,
+         fmt::format("{:.2f} dB", *r.rigid_gain_margin_db)});
+  } else {
+    r.requirements.push_back(
+        {fmt::format("rigid-body gain margin >= {} dB", options.gain_margin_required_db), true,
+         "no rigid-body phase crossing (infinite)"});
+  }
+  if (r.rigid_phase_margin_deg) {
+    r.requirements.push_back(
+        {fmt::format("rigid-body phase margin >= {} deg", options.phase_margin_required_deg),
+         *r.rigid_phase_margin_deg >= options.phase_margin_required_deg,
+         fmt::format("{:.2f} deg", *r.rigid_phase_margin_deg)});
+  } else {
+    r.requirements.push_back(
+        {fmt::format("rigid-body phase margin >= {} deg", options.phase_margin_required_deg),
+         false, "no rigid-body gain crossover"});
+  }
+  for (const FlexibleModeSummary& m : r.flexible_modes) {
+    if (m.slosh) continue;
+    r.requirements.push_back(
+        {fmt::format("bending `{}` gain- or phase-stabilized", m.name),
+         m.stabilization != ModeStabilization::kNotStabilized,
+         fmt::format("{}: peak {:.2f} dB at {:.3f} rad/s, phase distance to -180 deg {:.1f} deg",
+                     modeStabilizationName(m.stabilization), m.peak_gain_db, m.peak_omega_rad_s,
+                     m.min_phase_distance_deg)});
+  }
+  return r;
+}
+
+std::string LoopAnalysis::briefReport() const {
+  return fmt::format(
+      "t = {} s ({}): closed loop {} (eigenvalues: {} unstable; Nyquist Z = N + P = {} + {} = "
+      "{}), rigid GM {}, PM {}, status: {}",
+      time_s, planeName(plane), closed_loop_stable ? "stable" : "UNSTABLE",
+      closed_loop_unstable_eigen, nyquist_encirclements, open_loop_unstable, nyquist_unstable,
+      rigid_gain_margin_db ? fmt::format("{:.2f} dB", *rigid_gain_margin_db) : "none",
+      rigid_phase_margin_deg ? fmt::format("{:.2f} deg", *rigid_phase_margin_deg) : "none",
+      analysisStatusName(status));
+}
+
+std::string LoopAnalysis::fullReport() const {
+  std::ostringstream out;
+  out << briefReport() << "\n";
+  for (const Crossing& c : crossings) {
+    out << fmt::format("  {:12s} {:10s} omega {:10.4f} rad/s  {}\n", marginKindName(c.kind),
+                       c.mode, c.omega_rad_s,
+                       c.gain_crossing ? fmt::format("phase margin {:8.2f} deg", c.phase_deg)
+                                       : fmt::format("gain margin {:8.2f} dB", c.gain_db));
+  }
+  for (const Requirement& q : requirements) {
+    out << fmt::format("  [{}] {}: {}\n", q.passed ? "PASS" : "FAIL", q.name, q.detail);
+  }
+  return out.str();
+}
+
+}  // namespace lvstab::flight
