@@ -102,6 +102,7 @@ std::vector<Complex> relocate(const std::vector<Complex>& poles, const VectorXd&
 struct Identified {
   MatrixXd x;  // (order + 1) x entries: real-layout residues then D
   double worst_relative_rms = 0.0;
+  Eigen::Index worst_sample = 0;  // sample of the largest relative error
 };
 
 Identified identify(const MatrixXcd& phi, const MatrixXcd& h, const VectorXd& entry_norm) {
@@ -119,10 +120,15 @@ Identified identify(const MatrixXcd& phi, const MatrixXcd& h, const VectorXd& en
   Identified out;
   out.x = col_scale.cwiseInverse().asDiagonal() * as.colPivHouseholderQr().solve(br);
   const MatrixXd err = ar * out.x - br;
+  VectorXd per_sample = VectorXd::Zero(ns);
   for (Eigen::Index e = 0; e < h.cols(); ++e) {
-    out.worst_relative_rms =
-        std::max(out.worst_relative_rms, err.col(e).norm() / std::max(entry_norm(e), 1e-300));
+    const double rms = std::max(entry_norm(e), 1e-300);
+    out.worst_relative_rms = std::max(out.worst_relative_rms, err.col(e).norm() / rms);
+    for (Eigen::Index i = 0; i < ns; ++i)
+      per_sample(i) = std::max(per_sample(i), std::hypot(err(i, e), err(i + ns, e)) / rms);
   }
+  for (Eigen::Index i = 0; i < ns; ++i)
+    if (per_sample(i) > per_sample(out.worst_sample)) out.worst_sample = i;
   return out;
 }
 
@@ -161,12 +167,18 @@ VectorFitResult vectorFit(const VectorXd& omega_rad_s, const std::vector<MatrixX
 
   VectorFitResult best;
   best.relative_rms_error = std::numeric_limits<double>::infinity();
-  const int first = options.order > 0 ? options.order : 1;
+  const int first = options.order > 0 ? options.order : 2;
   const int last = options.order > 0 ? options.order : options.max_order;
-  for (int order = first; order <= last; order += (order < 8 ? 1 : 2)) {
+  std::vector<Complex> poles = startingPoles(first, w_min, 1.0);
+  Identified fitted;
+  for (int order = first; order <= last; order += 2) {
     ++best.orders_tried;
-    std::vector<Complex> poles = startingPoles(order, w_min, 1.0);
-    Identified fitted;
+    if (order > first) {
+      // Warm start: the previous order's poles plus a pair where the error is largest.
+      const double w = std::max(s(fitted.worst_sample).imag(), 1e-3);
+      poles.emplace_back(-0.01 * w, w);
+      poles.emplace_back(-0.01 * w, -w);
+    }
     int iterations = 0;
     double previous_error = std::numeric_limits<double>::infinity();
     for (int it = 0; it < options.max_iterations; ++it) {
@@ -216,7 +228,7 @@ VectorFitResult vectorFit(const VectorXd& omega_rad_s, const std::vector<MatrixX
       fitted = identify(basis(s, poles), h, entry_norm);
       const double err = fitted.worst_relative_rms;
       if (err <= 0.01 * options.tolerance || change <= options.pole_tolerance) break;
-      if (it >= 4 && std::abs(previous_error - err) <= 1e-3 * err) break;
+      if (it >= 2 && std::abs(previous_error - err) <= 1e-2 * err) break;
       previous_error = err;
     }
     if (fitted.worst_relative_rms < best.relative_rms_error) {

@@ -32,7 +32,7 @@ struct FastOptions {
   double fit_tolerance = 1e-8;   ///< worst per-entry relative RMS error of the fit of R/s
   double fit_fmin_hz = 0.0;      ///< <= 0: fmin / 2
   double fit_fmax_hz = 0.0;      ///< <= 0: 1.5 fmax
-  int fit_samples = 300;         ///< samples of R(j omega)/(j omega), linear in frequency
+  int fit_samples = 200;         ///< samples of R(j omega)/(j omega), linear in frequency
   double rank_tolerance = 1e-9;  ///< singular values below this x sigma_1 are dropped
 
   void validate() const;

@@ -1,0 +1,76 @@
+// lvstab pogo — a POGO stability analysis: one or all of the direct, fast and exact methods
+// on a coupled problem, classified roots and the verdict for the band.
+#pragma once
+
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "lvstab/pogo/coupled_problem.h"
+#include "lvstab/pogo/direct_method.h"
+#include "lvstab/pogo/exact_method.h"
+#include "lvstab/pogo/fast_method.h"
+#include "lvstab/pogo/root.h"
+
+namespace lvstab::pogo {
+
+enum class Method { kDirect, kFast, kExact, kAll };
+const char* toString(Method method);
+/// "direct", "fast", "exact", "all"; throws InputError otherwise.
+Method methodFromString(const std::string& name);
+
+struct PogoOptions {
+  Method method = Method::kExact;
+  Band band;
+  FastOptions fast;
+  RefineOptions refine;
+  DirectOptions direct;
+  void validate() const;
+};
+
+enum class PogoStatus {
+  kOk,              ///< every band root converged; (exact) the count proves completeness
+  kIncomplete,      ///< (exact) the argument-principle count does not match
+  kNotConverged,    ///< some band roots did not converge / fast fit below tolerance
+  kFailed,          ///< the method could not run (see message)
+};
+const char* toString(PogoStatus status);
+
+/// One line of the paper's Table 1: a direct root and the nearest fast (and exact) root.
+struct Comparison {
+  Complex exact;
+  std::optional<Complex> direct;  ///< nullopt: the direct method missed it
+  Complex fast;
+  double fast_vs_exact = 0.0;     ///< |fast - exact| / |exact|
+  double direct_vs_exact = 0.0;   ///< when found
+};
+
+struct PogoResult {
+  PogoOptions options;
+  Method method = Method::kExact;  ///< the method whose roots are `roots`
+  std::vector<Root> roots;         ///< Im s >= 0, band roots first
+  bool stable = true;              ///< every band root has Re s <= 0
+  PogoStatus status = PogoStatus::kOk;
+  std::string message;
+  std::optional<FastResult> fast;
+  std::optional<ExactResult> exact;
+  std::optional<DirectResult> direct;
+  std::vector<Comparison> comparison;  ///< method all: one per exact band root
+  int direct_missed = 0;
+  int direct_spurious = 0;
+  double max_fast_vs_exact = 0.0;      ///< over band roots (exact, all)
+  double fast_seconds = 0.0, exact_seconds = 0.0, direct_seconds = 0.0;
+
+  [[nodiscard]] int bandRootCount() const;
+  [[nodiscard]] std::string briefReport() const;
+  [[nodiscard]] std::string fullReport() const;
+};
+
+/// Runs the analysis (options validated first: InputError naming the option).
+PogoResult analyze(const CoupledProblem& problem, const PogoOptions& options);
+
+/// Roots of the fast eigenvalues (Im >= 0), classified with residuals on the rational T.
+std::vector<Root> fastRoots(const CoupledProblem& problem, const FastResult& fast,
+                            const Band& band);
+
+}  // namespace lvstab::pogo

@@ -1,0 +1,46 @@
+// lvstab pogo — building the coupled problem from a vehicle model file (structure +
+// propulsion sections) and reading the optional `pogo:` section.
+//
+//   pogo:                       # every key optional
+//     method: exact             # direct | fast | exact | all
+//     fmin_hz: 1.0              # analysis band
+//     fmax_hz: 60.0
+//     decay_limit_rad_s: 0      # |Re s| bound of the band region (0: 2 pi fmax)
+//     fit_order: 0              # 0: automatic
+//     max_fit_order: 40
+//     fit_tolerance: 1.0e-8     # worst relative RMS error of the fit of R(s)/s
+//     fit_fmin_hz: 0            # 0: fmin / 2
+//     fit_fmax_hz: 0            # 0: 1.5 fmax
+//     fit_samples: 200
+//     refine_tolerance: 1.0e-12
+//     refine_max_iterations: 40
+//     direct_grid_hz: 0.5       # spacing of the direct method's starting points
+//     reduction_cutoff_hz: 0    # > 0: Craig–Bampton reduction keeping the coupling DOFs
+#pragma once
+
+#include <optional>
+
+#include "lvstab/io/document.h"
+#include "lvstab/pogo/analysis.h"
+#include "lvstab/pogo/coupled_problem.h"
+#include "lvstab/propulsion/feed_system.h"
+#include "lvstab/structure/structural_model.h"
+
+namespace lvstab::pogo {
+
+struct PogoSettings {
+  PogoOptions options;
+  double reduction_cutoff_hz = 0.0;  ///< 0: no reduction
+};
+
+/// Reads the `pogo` section (records problems with field paths; nullopt if any).
+std::optional<PogoSettings> readPogoSettings(const io::NodeView& section);
+
+/// The coupled problem of eq. 11: dense M, C, K of the structure; F1, F2 on the tank node,
+/// F3 on the pump node, F4 on the chamber node; velocities of the tank and pump nodes;
+/// R(s) = feed.velocityImpedance(s). Throws InputError for a structure above `max_dofs`
+/// (reduce it first) and ModelInconsistencyError when the effective mass is indefinite.
+CoupledProblem coupledProblem(const structure::StructuralModel& structure,
+                              const propulsion::FeedSystem& feed, Eigen::Index max_dofs = 3000);
+
+}  // namespace lvstab::pogo

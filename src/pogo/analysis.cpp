@@ -1,0 +1,212 @@
+// lvstab pogo — the analysis driver (see analysis.h).
+#include "lvstab/pogo/analysis.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <sstream>
+
+#include <fmt/format.h>
+
+#include "lvstab/core/error.h"
+#include "lvstab/core/numeric.h"
+#include "newton.h"
+
+namespace lvstab::pogo {
+
+const char* toString(Method method) {
+  switch (method) {
+    case Method::kDirect: return "direct";
+    case Method::kFast: return "fast";
+    case Method::kExact: return "exact";
+    case Method::kAll: return "all";
+  }
+  return "?";
+}
+
+Method methodFromString(const std::string& name) {
+  if (name == "direct") return Method::kDirect;
+  if (name == "fast") return Method::kFast;
+  if (name == "exact") return Method::kExact;
+  if (name == "all") return Method::kAll;
+  throw InputError(fmt::format(
+      "pogo option method: expected one of direct, fast, exact, all, found '{}'", name));
+}
+
+const char* toString(PogoStatus status) {
+  switch (status) {
+    case PogoStatus::kOk: return "ok";
+    case PogoStatus::kIncomplete: return "incomplete";
+    case PogoStatus::kNotConverged: return "not converged";
+    case PogoStatus::kFailed: return "failed";
+  }
+  return "?";
+}
+
+void PogoOptions::validate() const {
+  band.validate();
+  fast.validate();
+  refine.validate();
+  direct.validate();
+}
+
+int PogoResult::bandRootCount() const {
+  return static_cast<int>(std::count_if(roots.begin(), roots.end(),
+                                        [](const Root& r) { return r.kind == RootKind::kBand; }));
+}
+
+std::vector<Root> fastRoots(const CoupledProblem& problem, const FastResult& fast,
+                            const Band& band) {
+  const CoupledProblem rational = problem.withImpedance(
+      [fit = fast.fit](Complex s) { return fit.evaluate(s); });
+  std::vector<Root> out;
+  for (const Complex& z : fast.eigenvalues) {
+    if (z.imag() < 0.0) continue;
+    Root r;
+    r.s = z;
+    if (std::abs(z.imag()) <= 1e-11 * std::abs(z)) r.s = Complex(z.real(), 0.0);
+    r.kind = classify(r.s, band);
+    if (r.kind == RootKind::kBand || r.kind == RootKind::kOutsideBand) {
+      const detail::ResidualResult res = detail::residualAt(rational, r.s, band.omegaMax());
+      r.residual = res.relative;
+      r.structure_share = res.structure_share;
+    } else {
+      r.residual = detail::residualAt(rational, r.s, band.omegaMax()).relative;
+    }
+    out.push_back(r);
+  }
+  sortRoots(out);
+  return out;
+}
+
+namespace {
+double secondsSince(std::chrono::steady_clock::time_point t0) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+}
+}  // namespace
+
+PogoResult analyze(const CoupledProblem& problem, const PogoOptions& options) {
+  options.validate();
+  PogoResult out;
+  out.options = options;
+  out.method = options.method == Method::kAll ? Method::kExact : options.method;
+  const bool need_fast = options.method != Method::kDirect;
+  const bool need_exact = options.method == Method::kExact || options.method == Method::kAll;
+  const bool need_direct = options.method == Method::kDirect || options.method == Method::kAll;
+  auto t0 = std::chrono::steady_clock::now();
+  if (need_fast) {
+    out.fast = solveFast(problem, options.band, options.fast);
+    out.fast_seconds = secondsSince(t0);
+    if (out.fast->status == FastStatus::kIllConditioned ||
+        out.fast->status == FastStatus::kEigenFailed) {
+      out.status = PogoStatus::kFailed;
+      out.message = fmt::format("fast method: {}: {}", toString(out.fast->status),
+                                out.fast->message);
+      return out;
+    }
+  }
+  if (need_exact) {
+    t0 = std::chrono::steady_clock::now();
+    out.exact = refineAndCount(problem, out.fast->eigenvalues, out.fast->fit, options.band,
+                               options.refine);
+    out.exact_seconds = secondsSince(t0) + out.fast_seconds;
+  }
+  if (need_direct) {
+    t0 = std::chrono::steady_clock::now();
+    out.direct = solveDirect(problem, options.band, options.direct);
+    out.direct_seconds = secondsSince(t0);
+  }
+  switch (out.method) {
+    case Method::kDirect: out.roots = out.direct->roots; break;
+    case Method::kFast: out.roots = fastRoots(problem, *out.fast, options.band); break;
+    default: out.roots = out.exact->roots; break;
+  }
+  for (const Root& r : out.roots)
+    if (r.kind == RootKind::kBand && !r.stable()) out.stable = false;
+  // Status.
+  if (out.method == Method::kExact) {
+    const Completeness& c = out.exact->completeness;
+    if (c.status == CompletenessStatus::kMismatch || c.status == CompletenessStatus::kContourFailed) {
+      out.status = PogoStatus::kIncomplete;
+      out.message = fmt::format("completeness: {} ({})", toString(c.status), c.message);
+    } else if (out.exact->not_converged > 0) {
+      out.status = PogoStatus::kNotConverged;
+      out.message = fmt::format("{} band refinement(s) did not converge", out.exact->not_converged);
+    }
+  } else if (out.method == Method::kFast && out.fast->status != FastStatus::kOk) {
+    out.status = PogoStatus::kNotConverged;
+    out.message = fmt::format("fast method: {}", out.fast->message);
+  }
+  // Comparison (method all): each exact band root against the nearest fast and direct root.
+  if (options.method == Method::kAll) {
+    std::vector<Complex> direct_roots;
+    for (const Root& r : out.direct->roots) direct_roots.push_back(r.s);
+    std::vector<bool> direct_used(direct_roots.size(), false);
+    for (const Root& r : out.exact->roots) {
+      if (r.kind != RootKind::kBand) continue;
+      Comparison c;
+      c.exact = r.s;
+      double best = std::numeric_limits<double>::infinity();
+      for (const Complex& z : out.fast->eigenvalues) {
+        if (std::abs(z - r.s) < best) {
+          best = std::abs(z - r.s);
+          c.fast = z;
+        }
+      }
+      c.fast_vs_exact = best / std::abs(r.s);
+      out.max_fast_vs_exact = std::max(out.max_fast_vs_exact, c.fast_vs_exact);
+      for (std::size_t i = 0; i < direct_roots.size(); ++i) {
+        const double d = std::abs(direct_roots[i] - r.s) / std::abs(r.s);
+        if (d <= 1e-6 && !direct_used[i]) {
+          c.direct = direct_roots[i];
+          c.direct_vs_exact = d;
+          direct_used[i] = true;
+          break;
+        }
+      }
+      if (!c.direct) ++out.direct_missed;
+      out.comparison.push_back(c);
+    }
+    out.direct_spurious = static_cast<int>(std::count(direct_used.begin(), direct_used.end(), false));
+  } else if (out.fast && out.exact) {
+    for (const Root& r : out.exact->roots) {
+      if (r.kind != RootKind::kBand) continue;
+      double best = std::numeric_limits<double>::infinity();
+      for (const Complex& z : out.fast->eigenvalues) best = std::min(best, std::abs(z - r.s));
+      out.max_fast_vs_exact = std::max(out.max_fast_vs_exact, best / std::abs(r.s));
+    }
+  }
+  return out;
+}
+
+std::string PogoResult::briefReport() const {
+  return fmt::format("pogo {}: {} band root(s) in {}-{} Hz, {}, status {}{}", toString(method),
+                     bandRootCount(), options.band.fmin_hz, options.band.fmax_hz,
+                     stable ? "stable" : "UNSTABLE", toString(status),
+                     message.empty() ? "" : " (" + message + ")");
+}
+
+std::string PogoResult::fullReport() const {
+  std::ostringstream os;
+  os << briefReport() << "\n";
+  if (fast) os << "  " << fast->briefReport() << "\n";
+  if (exact) {
+    const Completeness& c = exact->completeness;
+    os << fmt::format(
+        "  exact: completeness {}: argument principle W = {}, poles of R inside P = {}, "
+        "count Z = W + P = {}, found {}, recovered by search {}, max band residual {:.2e}\n",
+        toString(c.status), c.winding, c.poles_inside, c.count, c.found, c.recovered,
+        exact->max_band_residual);
+  }
+  if (direct) {
+    os << fmt::format("  direct: {} starts, {} converged, {} distinct band roots\n",
+                      direct->starts, direct->converged_starts, direct->roots.size());
+  }
+  if (!comparison.empty()) {
+    os << fmt::format("  direct missed {}, direct roots not in exact {}, max |fast-exact|/|exact| {:.3e}\n",
+                      direct_missed, direct_spurious, max_fast_vs_exact);
+  }
+  return os.str();
+}
+
+}  // namespace lvstab::pogo

@@ -1,0 +1,69 @@
+// lvstab pogo — coupled problem from the vehicle model, `pogo:` section reader.
+#include "lvstab/pogo/vehicle.h"
+
+#include <fmt/format.h>
+
+#include "lvstab/core/error.h"
+#include "lvstab/propulsion/effective_mass.h"
+
+namespace lvstab::pogo {
+
+std::optional<PogoSettings> readPogoSettings(const io::NodeView& section) {
+  PogoSettings out;
+  if (section.isNull()) return out;
+  const std::size_t before = section.document().diagnostics().count();
+  section.allowOnlyKeys({"method", "fmin_hz", "fmax_hz", "decay_limit_rad_s", "fit_order",
+                         "max_fit_order", "fit_tolerance", "fit_fmin_hz", "fit_fmax_hz",
+                         "fit_samples", "refine_tolerance", "refine_max_iterations",
+                         "direct_grid_hz", "reduction_cutoff_hz"});
+  PogoOptions& o = out.options;
+  const std::string method = section.choiceOr("method", "exact", {"direct", "fast", "exact", "all"});
+  if (method == "direct" || method == "fast" || method == "exact" || method == "all") {
+    o.method = methodFromString(method);
+  }
+  o.band.fmin_hz = section.numberOr("fmin_hz", o.band.fmin_hz, io::Check::kPositive);
+  o.band.fmax_hz = section.numberOr("fmax_hz", o.band.fmax_hz, io::Check::kPositive);
+  o.band.decay_limit_rad_s = section.numberOr("decay_limit_rad_s", 0.0, io::Check::kNonNegative);
+  o.fast.fit_order = static_cast<int>(section.integerOr("fit_order", 0, 0, 200));
+  o.fast.max_fit_order = static_cast<int>(section.integerOr("max_fit_order", 40, 2, 200));
+  o.fast.fit_tolerance = section.numberOr("fit_tolerance", o.fast.fit_tolerance, io::Check::kPositive);
+  o.fast.fit_fmin_hz = section.numberOr("fit_fmin_hz", 0.0, io::Check::kNonNegative);
+  o.fast.fit_fmax_hz = section.numberOr("fit_fmax_hz", 0.0, io::Check::kNonNegative);
+  o.fast.fit_samples = static_cast<int>(section.integerOr("fit_samples", 200, 20, 100000));
+  o.refine.tolerance = section.numberOr("refine_tolerance", o.refine.tolerance, io::Check::kPositive);
+  o.refine.max_iterations = static_cast<int>(section.integerOr("refine_max_iterations", 40, 1, 1000));
+  o.direct.grid_spacing_hz =
+      section.numberOr("direct_grid_hz", o.direct.grid_spacing_hz, io::Check::kPositive);
+  out.reduction_cutoff_hz = section.numberOr("reduction_cutoff_hz", 0.0, io::Check::kNonNegative);
+  if (section.document().diagnostics().count() != before) return std::nullopt;
+  try {
+    o.validate();
+  } catch (const InputError& e) {
+    section.problem(e.what());
+    return std::nullopt;
+  }
+  return out;
+}
+
+CoupledProblem coupledProblem(const structure::StructuralModel& structure,
+                              const propulsion::FeedSystem& feed, Eigen::Index max_dofs) {
+  const Eigen::Index n = structure.size();
+  if (n > max_dofs) {
+    throw InputError(fmt::format(
+        "pogo: the structure has {} DOFs, above the {} the dense coupled solvers accept; set "
+        "pogo.reduction_cutoff_hz to reduce it (Craig–Bampton keeping the coupling DOFs)",
+        n, max_dofs));
+  }
+  const Eigen::Index tank = structure.dofIndex(feed.tankNode());
+  const Eigen::Index pump = structure.dofIndex(feed.pumpNode());
+  const Eigen::Index chamber = structure.dofIndex(feed.chamberNode());
+  propulsion::checkEffectiveMass(feed, structure.M(), propulsion::CouplingDofs{tank, pump, chamber});
+  const MatrixXd m = MatrixXd(structure.M());
+  const MatrixXd k = MatrixXd(structure.K());
+  const MatrixXd c = MatrixXd(structure.C());
+  return CoupledProblem(m, c, k, CouplingDofs{{tank, tank, pump, chamber}, {tank, pump}},
+                        [feed](Complex s) { return feed.velocityImpedance(s); },
+                        structure.dofLabels());
+}
+
+}  // namespace lvstab::pogo

@@ -1,0 +1,85 @@
+// lvstab pogo — the shipped examples: fast vs exact, exact residuals, completeness, verdicts.
+#include <string>
+
+#include <gtest/gtest.h>
+
+#include "lvstab/model/vehicle_file.h"
+#include "lvstab/pogo/analysis.h"
+#include "lvstab/pogo/vehicle.h"
+#include "lvstab/propulsion/reader.h"
+#include "lvstab/structure/structure_reader.h"
+#include "test_support.h"
+
+namespace lvstab::pogo {
+namespace {
+
+constexpr double kFastVsExact = 1e-2;          // the criterion (paper: 1.13 %)
+constexpr double kResidual = 1e-10;            // exact roots: backward error
+constexpr double kFurtherChange = 1e-10;       // or change under one more Newton step
+
+struct Loaded {
+  std::optional<structure::StructuralModel> structure;
+  std::optional<propulsion::FeedSystem> feed;
+  PogoSettings settings;
+};
+
+Loaded load(const std::string& example) {
+  const auto doc = model::openVehicleFile(lvstab::testing::sourcePath("examples/" + example));
+  Loaded out;
+  out.structure = structure::readStructure(doc->root().child("structure"));
+  out.feed = propulsion::readPropulsion(doc->root().child("propulsion"),
+                                        out.structure ? &out.structure->dofLabels() : nullptr);
+  std::optional<PogoSettings> s = readPogoSettings(doc->root().child("pogo"));
+  doc->throwIfProblems();
+  out.settings = *s;
+  return out;
+}
+
+class ExampleTest : public ::testing::TestWithParam<std::string> {};
+
+TEST_P(ExampleTest, FastAgreesWithExactAndExactIsComplete) {
+  const Loaded m = load(GetParam());
+  const CoupledProblem problem = coupledProblem(*m.structure, *m.feed);
+  PogoOptions options = m.settings.options;
+  options.method = Method::kExact;
+  const PogoResult r = analyze(problem, options);
+  ASSERT_EQ(r.status, PogoStatus::kOk) << r.fullReport();
+  EXPECT_EQ(r.exact->completeness.status, CompletenessStatus::kComplete) << r.fullReport();
+  EXPECT_EQ(r.exact->completeness.count, r.bandRootCount());
+  EXPECT_GE(r.bandRootCount(), 4);
+  EXPECT_LE(r.max_fast_vs_exact, kFastVsExact) << r.fullReport();
+  for (const Root& root : r.roots) {
+    if (root.kind != RootKind::kBand) continue;
+    EXPECT_TRUE(root.residual <= kResidual || root.further_change <= kFurtherChange)
+        << root.s << " residual " << root.residual << " change " << root.further_change;
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(Examples, ExampleTest,
+                         ::testing::Values("stage1_60s.yaml", "stage1_60s_distributed.yaml",
+                                           "stage1_60s_unstable.yaml"));
+
+TEST(Examples, VerdictsOfTheShippedVehicles) {
+  for (const auto& [file, stable] : std::vector<std::pair<std::string, bool>>{
+           {"stage1_60s.yaml", true},
+           {"stage1_60s_distributed.yaml", true},
+           {"stage1_60s_unstable.yaml", false}}) {
+    const Loaded m = load(file);
+    const PogoResult r = analyze(coupledProblem(*m.structure, *m.feed), m.settings.options);
+    EXPECT_EQ(r.stable, stable) << file << "\n" << r.fullReport();
+  }
+}
+
+TEST(Examples, DirectMethodFindsRootsOfTheDefaultExample) {
+  const Loaded m = load("stage1_60s.yaml");
+  PogoOptions options = m.settings.options;
+  options.method = Method::kAll;
+  const PogoResult r = analyze(coupledProblem(*m.structure, *m.feed), options);
+  ASSERT_FALSE(r.comparison.empty());
+  // Whatever the direct method finds must be exact roots (it may miss some).
+  EXPECT_EQ(r.direct_spurious, 0) << r.fullReport();
+  EXPECT_LT(r.direct_missed, static_cast<int>(r.comparison.size())) << r.fullReport();
+}
+
+}  // namespace
+}  // namespace lvstab::pogo

@@ -1,0 +1,93 @@
+// lvstab pogo — the command line: table, verdict, JSON, bad options.
+#include <fstream>
+#include <sstream>
+
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include "test_support.h"
+
+namespace lvstab {
+namespace {
+
+using lvstab::testing::runLvstab;
+using lvstab::testing::sourcePath;
+
+TEST(PogoCli, DefaultExamplePrintsTableAndVerdict) {
+  const auto run = runLvstab({"pogo", sourcePath("examples/stage1_60s.yaml").string()});
+  ASSERT_EQ(run.exit_code, 0) << run.err;
+  EXPECT_NE(run.out.find("VERDICT: POGO STABLE in 1.00-60.00 Hz"), std::string::npos) << run.out;
+  EXPECT_NE(run.out.find("dominated by"), std::string::npos);
+  EXPECT_NE(run.out.find("completeness: complete"), std::string::npos) << run.out;
+}
+
+TEST(PogoCli, UnstableExampleIsReportedUnstable) {
+  const auto run = runLvstab({"pogo", sourcePath("examples/stage1_60s_unstable.yaml").string()});
+  ASSERT_EQ(run.exit_code, 0) << run.err;
+  EXPECT_NE(run.out.find("VERDICT: POGO UNSTABLE"), std::string::npos) << run.out;
+}
+
+TEST(PogoCli, JsonHasTheDocumentedKeys) {
+  const auto dir = lvstab::testing::makeTempDir("pogo_cli");
+  const auto path = dir / "out.json";
+  const auto run = runLvstab({"pogo", sourcePath("examples/stage1_60s.yaml").string(),
+                              "--method", "all", "--fmin", "2", "--fmax", "50", "--json",
+                              path.string()});
+  ASSERT_EQ(run.exit_code, 0) << run.err;
+  EXPECT_NE(run.out.find("Comparison (seed Table 1)"), std::string::npos);
+  std::ifstream in(path);
+  const nlohmann::json j = nlohmann::json::parse(in);
+  EXPECT_EQ(j["method"], "all");
+  EXPECT_EQ(j["band_hz"][0], 2.0);
+  EXPECT_EQ(j["band_hz"][1], 50.0);
+  EXPECT_TRUE(j["stable"].is_boolean());
+  ASSERT_TRUE(j["eigenvalues"].is_array());
+  ASSERT_FALSE(j["eigenvalues"].empty());
+  bool band_part = true;
+  for (const auto& e : j["eigenvalues"]) {
+    for (const char* key : {"real", "imag", "frequency_hz", "damping_ratio", "stable", "residual"})
+      EXPECT_TRUE(e.contains(key)) << key;
+    EXPECT_GE(e["imag"].get<double>(), 0.0);
+    // band roots first
+    if (!e["in_band"].get<bool>()) band_part = false;
+    if (!band_part) {
+      EXPECT_FALSE(e["in_band"].get<bool>());
+    }
+  }
+  for (const char* key : {"fast", "exact", "direct"}) EXPECT_TRUE(j["timing_s"].contains(key));
+  EXPECT_TRUE(j.contains("comparison"));
+  EXPECT_EQ(j["completeness"]["count"], j["completeness"]["found"]);
+}
+
+TEST(PogoCli, BadOptionsAreRejected) {
+  const std::string model = sourcePath("examples/stage1_60s.yaml").string();
+  const auto bad_method = runLvstab({"pogo", model, "--method", "newton"});
+  EXPECT_NE(bad_method.exit_code, 0);
+  const auto bad_band = runLvstab({"pogo", model, "--fmin", "50", "--fmax", "10"});
+  EXPECT_EQ(bad_band.exit_code, 1);
+  EXPECT_NE(bad_band.err.find("fmax"), std::string::npos) << bad_band.err;
+  const auto dir = lvstab::testing::makeTempDir("pogo_cli_bad");
+  const auto file = lvstab::testing::writeTextFile(
+      dir / "bad.yaml", "structure:\n  nodes: [{id: a, mass: 1.0}, {id: b, mass: 1.0}]\n"
+                        "  springs: [{between: [a, b], stiffness: 1.0e6}]\n"
+                        "pogo:\n  fit_tolerance: -1.0\n  fmaxhz: 3\n");
+  const auto bad_file = runLvstab({"pogo", file.string()});
+  EXPECT_EQ(bad_file.exit_code, 1);
+  EXPECT_NE(bad_file.err.find("propulsion"), std::string::npos) << bad_file.err;
+}
+
+TEST(PogoCli, BadPogoSectionNamesTheField) {
+  const auto dir = lvstab::testing::makeTempDir("pogo_cli_section");
+  std::ifstream in(sourcePath("examples/stage1_60s.yaml"));
+  std::ostringstream buffer;
+  buffer << in.rdbuf();
+  std::string text = buffer.str();
+  text.replace(text.find("  fmax_hz: 60.0"), 14, "  fmax_hz: 60.0\n  fit_samplez: 10");
+  const auto file = lvstab::testing::writeTextFile(dir / "typo.yaml", text);
+  const auto run = runLvstab({"pogo", file.string()});
+  EXPECT_EQ(run.exit_code, 1);
+  EXPECT_NE(run.err.find("pogo.fit_samplez"), std::string::npos) << run.err;
+}
+
+}  // namespace
+}  // namespace lvstab
