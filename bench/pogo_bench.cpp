@@ -1,0 +1,150 @@
+// lvstab pogo — benchmarks: direct, fast and exact on the shipped examples, and on bar
+// structures of 200, 1,000 and 5,000 DOFs with the default example's feed line (the larger
+// two after Craig–Bampton reduction keeping the coupling DOFs).
+#include <memory>
+#include <sstream>
+#include <string>
+
+#include <benchmark/benchmark.h>
+
+#include "lvstab/model/vehicle_file.h"
+#include "lvstab/pogo/analysis.h"
+#include "lvstab/pogo/vehicle.h"
+#include "lvstab/propulsion/reader.h"
+#include "lvstab/structure/craig_bampton.h"
+#include "lvstab/structure/structure_reader.h"
+
+namespace {
+
+using namespace lvstab;
+
+struct Vehicle {
+  std::unique_ptr<structure::StructuralModel> structure;
+  std::unique_ptr<propulsion::FeedSystem> feed;
+  pogo::PogoOptions options;
+};
+
+Vehicle loadText(const std::string& text, const std::string& name) {
+  const auto doc = model::openVehicleText(text, name);
+  Vehicle v;
+  auto s = structure::readStructure(doc->root().child("structure"));
+  auto f = propulsion::readPropulsion(doc->root().child("propulsion"), s ? &s->dofLabels() : nullptr);
+  doc->throwIfProblems();
+  v.structure = std::make_unique<structure::StructuralModel>(std::move(*s));
+  v.feed = std::make_unique<propulsion::FeedSystem>(std::move(*f));
+  return v;
+}
+
+Vehicle loadExample(const std::string& file) {
+  const auto doc = model::openVehicleFile(std::string(LVSTAB_SOURCE_DIR) + "/examples/" + file);
+  Vehicle v;
+  auto s = structure::readStructure(doc->root().child("structure"));
+  auto f = propulsion::readPropulsion(doc->root().child("propulsion"), s ? &s->dofLabels() : nullptr);
+  auto p = pogo::readPogoSettings(doc->root().child("pogo"));
+  doc->throwIfProblems();
+  v.structure = std::make_unique<structure::StructuralModel>(std::move(*s));
+  v.feed = std::make_unique<propulsion::FeedSystem>(std::move(*f));
+  v.options = p->options;
+  return v;
+}
+
+const char* kExamples[] = {"stage1_60s.yaml", "stage1_60s_distributed.yaml",
+                           "stage1_60s_unstable.yaml"};
+
+void runMethod(benchmark::State& state, pogo::Method method) {
+  const Vehicle v = loadExample(kExamples[state.range(0)]);
+  const pogo::CoupledProblem problem = pogo::coupledProblem(*v.structure, *v.feed);
+  pogo::PogoOptions options = v.options;
+  options.method = method;
+  int roots = 0;
+  for (auto _ : state) {
+    const pogo::PogoResult r = pogo::analyze(problem, options);
+    roots = r.bandRootCount();
+    benchmark::DoNotOptimize(roots);
+  }
+  state.SetLabel(kExamples[state.range(0)]);
+  state.counters["band_roots"] = roots;
+}
+
+void BM_PogoFast(benchmark::State& state) { runMethod(state, pogo::Method::kFast); }
+void BM_PogoExact(benchmark::State& state) { runMethod(state, pogo::Method::kExact); }
+void BM_PogoDirect(benchmark::State& state) { runMethod(state, pogo::Method::kDirect); }
+BENCHMARK(BM_PogoFast)->DenseRange(0, 2)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_PogoExact)->DenseRange(0, 2)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_PogoDirect)->DenseRange(0, 2)->Unit(benchmark::kMillisecond);
+
+// A uniform bar of 40 m (aft end at the engines), n DOFs, with the default feed line: the
+// tank bottom at 40 %, the pump next to the engine mount. Liquid mass lumped on the tank
+// bottom (1.09e5 kg), 2 % modal damping (Rayleigh-equivalent: beta K, to keep C assembled).
+std::string barVehicle(int dofs) {
+  std::ostringstream os;
+  const int elements = dofs - 1;
+  const int e1 = 1;
+  const int e2 = static_cast<int>(0.4 * elements) - 1;
+  const int e3 = elements - e1 - e2;
+  os << "structure:\n  bars:\n    mass: lumped\n    stations:\n"
+     << "      - {id: engine_mount, position: 0.0, mass_per_length: 2500.0, EA: 6.0e10, elements: "
+     << e1 << ", mass: 9000.0}\n"
+     << "      - {id: lox_pump, position: 0.4, mass_per_length: 2500.0, EA: 6.0e10, elements: " << e2
+     << ", mass: 1800.0}\n"
+     << "      - {id: lox_tank_bottom, position: 16.0, mass_per_length: 2500.0, EA: 6.0e10, "
+        "elements: "
+     << e3 << ", mass: 110000.0}\n"
+     << "      - {id: nose, position: 40.0, mass: 6000.0}\n"
+     << "  damping: {rayleigh: {alpha: 0.0, beta: 1.0e-4}}\n";
+  os << R"(propulsion:
+  density: 1140.0
+  engines: 4
+  tank: {node: lox_tank_bottom, liquid_height: 10.5, area: 9.1, outlet_area: 0.13}
+  feedline:
+    - {type: line, length: 12.0, area: 0.13, wave_speed: 900.0, resistance: 1.5e5, segments: 4}
+    - {type: junction, branches: 4}
+    - {type: line, length: 3.0, area: 0.03, wave_speed: 1050.0, resistance: 6.0e5}
+    - {type: accumulator, compliance: 5.0e-8, inertance: 1.5e4, resistance: 8.0e5}
+    - {type: pump, node: lox_pump, inlet_area: 0.03, cavitation_compliance: 1.0e-8, gain: 1.1,
+       resistance: 2.5e6, inertance: 5.0e4, steady_flow: 0.14}
+    - {type: line, length: 2.0, area: 0.02, wave_speed: 1100.0, resistance: 1.2e7}
+  chamber: {node: engine_mount, cstar: 1780.0, throat_area: 0.07, thrust_coefficient: 1.8,
+            time_lag: 0.002, delay: 0.0}
+)";
+  return os.str();
+}
+
+// state.range(0): DOFs; range(1): 1 = Craig–Bampton reduction (cut-off 150 Hz), 0 = full.
+void BM_PogoExactBar(benchmark::State& state) {
+  const int dofs = static_cast<int>(state.range(0));
+  const bool reduce = state.range(1) != 0;
+  const Vehicle v = loadText(barVehicle(dofs), "bar" + std::to_string(dofs));
+  pogo::PogoOptions options;
+  options.method = pogo::Method::kExact;
+  int roots = 0;
+  double reduce_s = 0.0;
+  for (auto _ : state) {
+    const auto t0 = std::chrono::steady_clock::now();
+    std::optional<structure::ReducedStructure> reduced;
+    const structure::StructuralModel* used = v.structure.get();
+    if (reduce) {
+      structure::ReductionOptions ro;
+      ro.cutoff_frequency_hz = 150.0;
+      reduced = structure::reduceCraigBampton(*v.structure,
+                                              {"lox_tank_bottom", "lox_pump", "engine_mount"}, ro);
+      used = &reduced->model;
+    }
+    reduce_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    const pogo::CoupledProblem problem = pogo::coupledProblem(*used, *v.feed, 6000);
+    const pogo::PogoResult r = pogo::analyze(problem, options);
+    roots = r.bandRootCount();
+    benchmark::DoNotOptimize(roots);
+  }
+  state.counters["band_roots"] = roots;
+  state.counters["reduction_s"] = reduce_s;
+}
+BENCHMARK(BM_PogoExactBar)
+    ->Args({200, 0})
+    ->Args({200, 1})
+    ->Args({1000, 1})
+    ->Args({5000, 1})
+    ->Unit(benchmark::kMillisecond)
+    ->Iterations(1);
+
+}  // namespace
