@@ -1,7 +1,10 @@
 // lvstab pogo — benchmarks: direct, fast and exact on the shipped examples, and on bar
 // structures of 200, 1,000 and 5,000 DOFs with the default example's feed line (the larger
 // two after Craig–Bampton reduction keeping the coupling DOFs).
+#include <chrono>
+#include <limits>
 #include <memory>
+#include <optional>
 #include <sstream>
 #include <string>
 
@@ -28,7 +31,8 @@ Vehicle loadText(const std::string& text, const std::string& name) {
   const auto doc = model::openVehicleText(text, name);
   Vehicle v;
   auto s = structure::readStructure(doc->root().child("structure"));
-  auto f = propulsion::readPropulsion(doc->root().child("propulsion"), s ? &s->dofLabels() : nullptr);
+  auto f =
+      propulsion::readPropulsion(doc->root().child("propulsion"), s ? &s->dofLabels() : nullptr);
   doc->throwIfProblems();
   v.structure = std::make_unique<structure::StructuralModel>(std::move(*s));
   v.feed = std::make_unique<propulsion::FeedSystem>(std::move(*f));
@@ -39,7 +43,8 @@ Vehicle loadExample(const std::string& file) {
   const auto doc = model::openVehicleFile(std::string(LVSTAB_SOURCE_DIR) + "/examples/" + file);
   Vehicle v;
   auto s = structure::readStructure(doc->root().child("structure"));
-  auto f = propulsion::readPropulsion(doc->root().child("propulsion"), s ? &s->dofLabels() : nullptr);
+  auto f =
+      propulsion::readPropulsion(doc->root().child("propulsion"), s ? &s->dofLabels() : nullptr);
   auto p = pogo::readPogoSettings(doc->root().child("pogo"));
   doc->throwIfProblems();
   v.structure = std::make_unique<structure::StructuralModel>(std::move(*s));
@@ -85,8 +90,8 @@ std::string barVehicle(int dofs) {
   os << "structure:\n  bars:\n    mass: lumped\n    stations:\n"
      << "      - {id: engine_mount, position: 0.0, mass_per_length: 2500.0, EA: 6.0e10, elements: "
      << e1 << ", mass: 9000.0}\n"
-     << "      - {id: lox_pump, position: 0.4, mass_per_length: 2500.0, EA: 6.0e10, elements: " << e2
-     << ", mass: 1800.0}\n"
+     << "      - {id: lox_pump, position: 0.4, mass_per_length: 2500.0, EA: 6.0e10, elements: "
+     << e2 << ", mass: 1800.0}\n"
      << "      - {id: lox_tank_bottom, position: 16.0, mass_per_length: 2500.0, EA: 6.0e10, "
         "elements: "
      << e3 << ", mass: 110000.0}\n"
@@ -146,5 +151,35 @@ BENCHMARK(BM_PogoExactBar)
     ->Args({5000, 1})
     ->Unit(benchmark::kMillisecond)
     ->Iterations(1);
+
+// How much the Craig–Bampton reduction (cut-off 150 Hz) changes the band roots of the 200-DOF
+// bar: counter max_relative_change = max over full-model band roots of
+// min |s_reduced - s_full| / |s_full|.
+void BM_PogoReductionChange(benchmark::State& state) {
+  const Vehicle v = loadText(barVehicle(200), "bar200");
+  pogo::PogoOptions options;
+  options.method = pogo::Method::kExact;
+  double change = 0.0;
+  for (auto _ : state) {
+    const pogo::PogoResult full =
+        pogo::analyze(pogo::coupledProblem(*v.structure, *v.feed), options);
+    structure::ReductionOptions ro;
+    ro.cutoff_frequency_hz = 150.0;
+    const structure::ReducedStructure reduced = structure::reduceCraigBampton(
+        *v.structure, {"lox_tank_bottom", "lox_pump", "engine_mount"}, ro);
+    const pogo::PogoResult small =
+        pogo::analyze(pogo::coupledProblem(reduced.model, *v.feed), options);
+    change = 0.0;
+    for (const pogo::Root& r : full.roots) {
+      if (r.kind != pogo::RootKind::kBand) continue;
+      double best = std::numeric_limits<double>::infinity();
+      for (const pogo::Root& q : small.roots)
+        best = std::min(best, std::abs(q.s - r.s) / std::abs(r.s));
+      change = std::max(change, best);
+    }
+  }
+  state.counters["max_relative_change"] = change;
+}
+BENCHMARK(BM_PogoReductionChange)->Unit(benchmark::kMillisecond)->Iterations(1);
 
 }  // namespace

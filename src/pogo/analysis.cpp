@@ -16,10 +16,14 @@ namespace lvstab::pogo {
 
 const char* toString(Method method) {
   switch (method) {
-    case Method::kDirect: return "direct";
-    case Method::kFast: return "fast";
-    case Method::kExact: return "exact";
-    case Method::kAll: return "all";
+    case Method::kDirect:
+      return "direct";
+    case Method::kFast:
+      return "fast";
+    case Method::kExact:
+      return "exact";
+    case Method::kAll:
+      return "all";
   }
   return "?";
 }
@@ -35,10 +39,14 @@ Method methodFromString(const std::string& name) {
 
 const char* toString(PogoStatus status) {
   switch (status) {
-    case PogoStatus::kOk: return "ok";
-    case PogoStatus::kIncomplete: return "incomplete";
-    case PogoStatus::kNotConverged: return "not converged";
-    case PogoStatus::kFailed: return "failed";
+    case PogoStatus::kOk:
+      return "ok";
+    case PogoStatus::kIncomplete:
+      return "incomplete";
+    case PogoStatus::kNotConverged:
+      return "not converged";
+    case PogoStatus::kFailed:
+      return "failed";
   }
   return "?";
 }
@@ -57,8 +65,8 @@ int PogoResult::bandRootCount() const {
 
 std::vector<Root> fastRoots(const CoupledProblem& problem, const FastResult& fast,
                             const Band& band) {
-  const CoupledProblem rational = problem.withImpedance(
-      [fit = fast.fit](Complex s) { return fit.evaluate(s); });
+  const CoupledProblem rational =
+      problem.withImpedance([fit = fast.fit](Complex s) { return fit.evaluate(s); });
   std::vector<Root> out;
   for (const Complex& z : fast.eigenvalues) {
     if (z.imag() < 0.0) continue;
@@ -100,15 +108,15 @@ PogoResult analyze(const CoupledProblem& problem, const PogoOptions& options) {
     if (out.fast->status == FastStatus::kIllConditioned ||
         out.fast->status == FastStatus::kEigenFailed) {
       out.status = PogoStatus::kFailed;
-      out.message = fmt::format("fast method: {}: {}", toString(out.fast->status),
-                                out.fast->message);
+      out.message =
+          fmt::format("fast method: {}: {}", toString(out.fast->status), out.fast->message);
       return out;
     }
   }
   if (need_exact) {
     t0 = std::chrono::steady_clock::now();
-    out.exact = refineAndCount(problem, out.fast->eigenvalues, out.fast->fit, options.band,
-                               options.refine);
+    out.exact =
+        refineAndCount(problem, out.fast->eigenvalues, out.fast->fit, options.band, options.refine);
     out.exact_seconds = secondsSince(t0) + out.fast_seconds;
   }
   if (need_direct) {
@@ -117,16 +125,23 @@ PogoResult analyze(const CoupledProblem& problem, const PogoOptions& options) {
     out.direct_seconds = secondsSince(t0);
   }
   switch (out.method) {
-    case Method::kDirect: out.roots = out.direct->roots; break;
-    case Method::kFast: out.roots = fastRoots(problem, *out.fast, options.band); break;
-    default: out.roots = out.exact->roots; break;
+    case Method::kDirect:
+      out.roots = out.direct->roots;
+      break;
+    case Method::kFast:
+      out.roots = fastRoots(problem, *out.fast, options.band);
+      break;
+    default:
+      out.roots = out.exact->roots;
+      break;
   }
   for (const Root& r : out.roots)
     if (r.kind == RootKind::kBand && !r.stable()) out.stable = false;
   // Status.
   if (out.method == Method::kExact) {
     const Completeness& c = out.exact->completeness;
-    if (c.status == CompletenessStatus::kMismatch || c.status == CompletenessStatus::kContourFailed) {
+    if (c.status == CompletenessStatus::kMismatch ||
+        c.status == CompletenessStatus::kContourFailed) {
       out.status = PogoStatus::kIncomplete;
       out.message = fmt::format("completeness: {} ({})", toString(c.status), c.message);
     } else if (out.exact->not_converged > 0) {
@@ -167,7 +182,8 @@ PogoResult analyze(const CoupledProblem& problem, const PogoOptions& options) {
       if (!c.direct) ++out.direct_missed;
       out.comparison.push_back(c);
     }
-    out.direct_spurious = static_cast<int>(std::count(direct_used.begin(), direct_used.end(), false));
+    out.direct_spurious =
+        static_cast<int>(std::count(direct_used.begin(), direct_used.end(), false));
   } else if (out.fast && out.exact) {
     for (const Root& r : out.exact->roots) {
       if (r.kind != RootKind::kBand) continue;
@@ -199,12 +215,13 @@ std::string PogoResult::fullReport() const {
         exact->max_band_residual);
   }
   if (direct) {
-    os << fmt::format("  direct: {} starts, {} converged, {} distinct band roots\n",
-                      direct->starts, direct->converged_starts, direct->roots.size());
+    os << fmt::format("  direct: {} starts, {} converged, {} distinct band roots\n", direct->starts,
+                      direct->converged_starts, direct->roots.size());
   }
   if (!comparison.empty()) {
-    os << fmt::format("  direct missed {}, direct roots not in exact {}, max |fast-exact|/|exact| {:.3e}\n",
-                      direct_missed, direct_spurious, max_fast_vs_exact);
+    os << fmt::format(
+        "  direct missed {}, direct roots not in exact {}, max |fast-exact|/|exact| {:.3e}\n",
+        direct_missed, direct_spurious, max_fast_vs_exact);
   }
   return os.str();
 }

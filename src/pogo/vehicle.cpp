@@ -17,7 +17,8 @@ std::optional<PogoSettings> readPogoSettings(const io::NodeView& section) {
                          "fit_samples", "refine_tolerance", "refine_max_iterations",
                          "direct_grid_hz", "reduction_cutoff_hz"});
   PogoOptions& o = out.options;
-  const std::string method = section.choiceOr("method", "exact", {"direct", "fast", "exact", "all"});
+  const std::string method =
+      section.choiceOr("method", "exact", {"direct", "fast", "exact", "all"});
   if (method == "direct" || method == "fast" || method == "exact" || method == "all") {
     o.method = methodFromString(method);
   }
@@ -26,12 +27,15 @@ std::optional<PogoSettings> readPogoSettings(const io::NodeView& section) {
   o.band.decay_limit_rad_s = section.numberOr("decay_limit_rad_s", 0.0, io::Check::kNonNegative);
   o.fast.fit_order = static_cast<int>(section.integerOr("fit_order", 0, 0, 200));
   o.fast.max_fit_order = static_cast<int>(section.integerOr("max_fit_order", 40, 2, 200));
-  o.fast.fit_tolerance = section.numberOr("fit_tolerance", o.fast.fit_tolerance, io::Check::kPositive);
+  o.fast.fit_tolerance =
+      section.numberOr("fit_tolerance", o.fast.fit_tolerance, io::Check::kPositive);
   o.fast.fit_fmin_hz = section.numberOr("fit_fmin_hz", 0.0, io::Check::kNonNegative);
   o.fast.fit_fmax_hz = section.numberOr("fit_fmax_hz", 0.0, io::Check::kNonNegative);
   o.fast.fit_samples = static_cast<int>(section.integerOr("fit_samples", 200, 20, 100000));
-  o.refine.tolerance = section.numberOr("refine_tolerance", o.refine.tolerance, io::Check::kPositive);
-  o.refine.max_iterations = static_cast<int>(section.integerOr("refine_max_iterations", 40, 1, 1000));
+  o.refine.tolerance =
+      section.numberOr("refine_tolerance", o.refine.tolerance, io::Check::kPositive);
+  o.refine.max_iterations =
+      static_cast<int>(section.integerOr("refine_max_iterations", 40, 1, 1000));
   o.direct.grid_spacing_hz =
       section.numberOr("direct_grid_hz", o.direct.grid_spacing_hz, io::Check::kPositive);
   out.reduction_cutoff_hz = section.numberOr("reduction_cutoff_hz", 0.0, io::Check::kNonNegative);
@@ -57,13 +61,14 @@ CoupledProblem coupledProblem(const structure::StructuralModel& structure,
   const Eigen::Index tank = structure.dofIndex(feed.tankNode());
   const Eigen::Index pump = structure.dofIndex(feed.pumpNode());
   const Eigen::Index chamber = structure.dofIndex(feed.chamberNode());
-  propulsion::checkEffectiveMass(feed, structure.M(), propulsion::CouplingDofs{tank, pump, chamber});
+  propulsion::checkEffectiveMass(feed, structure.M(),
+                                 propulsion::CouplingDofs{tank, pump, chamber});
   const MatrixXd m = MatrixXd(structure.M());
   const MatrixXd k = MatrixXd(structure.K());
   const MatrixXd c = MatrixXd(structure.C());
-  return CoupledProblem(m, c, k, CouplingDofs{{tank, tank, pump, chamber}, {tank, pump}},
-                        [feed](Complex s) { return feed.velocityImpedance(s); },
-                        structure.dofLabels());
+  return CoupledProblem(
+      m, c, k, CouplingDofs{{tank, tank, pump, chamber}, {tank, pump}},
+      [feed](Complex s) { return feed.velocityImpedance(s); }, structure.dofLabels());
 }
 
 }  // namespace lvstab::pogo

@@ -13,9 +13,9 @@
 namespace lvstab::pogo {
 namespace {
 
-constexpr double kFastVsExact = 1e-2;          // the criterion (paper: 1.13 %)
-constexpr double kResidual = 1e-10;            // exact roots: backward error
-constexpr double kFurtherChange = 1e-10;       // or change under one more Newton step
+constexpr double kFastVsExact = 1e-2;     // the criterion (paper: 1.13 %)
+constexpr double kResidual = 1e-10;       // exact roots: backward error
+constexpr double kFurtherChange = 1e-10;  // or change under one more Newton step
 
 struct Loaded {
   std::optional<structure::StructuralModel> structure;
@@ -60,10 +60,10 @@ INSTANTIATE_TEST_SUITE_P(Examples, ExampleTest,
                                            "stage1_60s_unstable.yaml"));
 
 TEST(Examples, VerdictsOfTheShippedVehicles) {
-  for (const auto& [file, stable] : std::vector<std::pair<std::string, bool>>{
-           {"stage1_60s.yaml", true},
-           {"stage1_60s_distributed.yaml", true},
-           {"stage1_60s_unstable.yaml", false}}) {
+  for (const auto& [file, stable] :
+       std::vector<std::pair<std::string, bool>>{{"stage1_60s.yaml", true},
+                                                 {"stage1_60s_distributed.yaml", true},
+                                                 {"stage1_60s_unstable.yaml", false}}) {
     const Loaded m = load(file);
     const PogoResult r = analyze(coupledProblem(*m.structure, *m.feed), m.settings.options);
     EXPECT_EQ(r.stable, stable) << file << "\n" << r.fullReport();

@@ -30,9 +30,8 @@ TEST(PogoCli, UnstableExampleIsReportedUnstable) {
 TEST(PogoCli, JsonHasTheDocumentedKeys) {
   const auto dir = lvstab::testing::makeTempDir("pogo_cli");
   const auto path = dir / "out.json";
-  const auto run = runLvstab({"pogo", sourcePath("examples/stage1_60s.yaml").string(),
-                              "--method", "all", "--fmin", "2", "--fmax", "50", "--json",
-                              path.string()});
+  const auto run = runLvstab({"pogo", sourcePath("examples/stage1_60s.yaml").string(), "--method",
+                              "all", "--fmin", "2", "--fmax", "50", "--json", path.string()});
   ASSERT_EQ(run.exit_code, 0) << run.err;
   EXPECT_NE(run.out.find("Comparison (seed Table 1)"), std::string::npos);
   std::ifstream in(path);
@@ -68,9 +67,10 @@ TEST(PogoCli, BadOptionsAreRejected) {
   EXPECT_NE(bad_band.err.find("fmax"), std::string::npos) << bad_band.err;
   const auto dir = lvstab::testing::makeTempDir("pogo_cli_bad");
   const auto file = lvstab::testing::writeTextFile(
-      dir / "bad.yaml", "structure:\n  nodes: [{id: a, mass: 1.0}, {id: b, mass: 1.0}]\n"
-                        "  springs: [{between: [a, b], stiffness: 1.0e6}]\n"
-                        "pogo:\n  fit_tolerance: -1.0\n  fmaxhz: 3\n");
+      dir / "bad.yaml",
+      "structure:\n  nodes: [{id: a, mass: 1.0}, {id: b, mass: 1.0}]\n"
+      "  springs: [{between: [a, b], stiffness: 1.0e6}]\n"
+      "pogo:\n  fit_tolerance: -1.0\n  fmaxhz: 3\n");
   const auto bad_file = runLvstab({"pogo", file.string()});
   EXPECT_EQ(bad_file.exit_code, 1);
   EXPECT_NE(bad_file.err.find("propulsion"), std::string::npos) << bad_file.err;

@@ -52,17 +52,17 @@ std::string complexText(Complex s) {
 std::string sci(double v) { return fmt::format("{:.1e}", v); }
 
 void printBandTable(const pogo::PogoResult& r) {
-  report::Table t({"#", "s (rad/s)", "f (Hz)", "damping", "stable", "residual", "dominated by"},
-                  {report::Align::kRight, report::Align::kRight, report::Align::kRight,
-                   report::Align::kRight, report::Align::kLeft, report::Align::kRight,
-                   report::Align::kLeft});
+  report::Table t(
+      {"#", "s (rad/s)", "f (Hz)", "damping", "stable", "residual", "dominated by"},
+      {report::Align::kRight, report::Align::kRight, report::Align::kRight, report::Align::kRight,
+       report::Align::kLeft, report::Align::kRight, report::Align::kLeft});
   int index = 0;
   for (const pogo::Root& root : r.roots) {
     if (root.kind != pogo::RootKind::kBand) continue;
-    t.addRow({std::to_string(++index), complexText(root.s), num(root.frequencyHz(), 3),
-              num(root.dampingRatio(), 4), root.stable() ? "yes" : "NO", sci(root.residual),
-              fmt::format("{} ({:.0f}% structure)", root.dominatedBy(),
-                          100.0 * root.structure_share)});
+    t.addRow(
+        {std::to_string(++index), complexText(root.s), num(root.frequencyHz(), 3),
+         num(root.dampingRatio(), 4), root.stable() ? "yes" : "NO", sci(root.residual),
+         fmt::format("{} ({:.0f}% structure)", root.dominatedBy(), 100.0 * root.structure_share)});
   }
   std::cout << t.render();
 }
@@ -82,16 +82,16 @@ void printOtherRoots(const pogo::PogoResult& r) {
   if (!any) return;
   std::cout << "\nOther roots (they do not decide POGO stability in the band):\n";
   list(pogo::RootKind::kOutsideBand, "outside the band (rad/s)");
-  list(pogo::RootKind::kReal,
-       "real (non-oscillatory feed-line / damping dynamics, rad/s)");
+  list(pogo::RootKind::kReal, "real (non-oscillatory feed-line / damping dynamics, rad/s)");
   list(pogo::RootKind::kRigidBody, "near zero (free-free rigid-body motion of the vehicle)");
 }
 
 void printComparison(const pogo::PogoResult& r) {
   std::cout << "\nComparison (seed Table 1), sorted by |Im s|, rad/s:\n";
-  report::Table t({"#", "direct", "fast", "exact", "|fast-direct|/|direct|", "|fast-exact|/|exact|"},
-                  {report::Align::kRight, report::Align::kRight, report::Align::kRight,
-                   report::Align::kRight, report::Align::kRight, report::Align::kRight});
+  report::Table t(
+      {"#", "direct", "fast", "exact", "|fast-direct|/|direct|", "|fast-exact|/|exact|"},
+      {report::Align::kRight, report::Align::kRight, report::Align::kRight, report::Align::kRight,
+       report::Align::kRight, report::Align::kRight});
   int index = 0;
   for (const pogo::Comparison& c : r.comparison) {
     t.addRow({std::to_string(++index), c.direct ? complexText(*c.direct) : "missed",
@@ -103,8 +103,8 @@ void printComparison(const pogo::PogoResult& r) {
   std::cout << fmt::format(
       "direct method: {} of {} band roots found, {} missed ({} starts, {} converged); "
       "max |fast-exact|/|exact| = {:.2e}\n",
-      static_cast<int>(r.comparison.size()) - r.direct_missed, r.comparison.size(),
-      r.direct_missed, r.direct->starts, r.direct->converged_starts, r.max_fast_vs_exact);
+      static_cast<int>(r.comparison.size()) - r.direct_missed, r.comparison.size(), r.direct_missed,
+      r.direct->starts, r.direct->converged_starts, r.max_fast_vs_exact);
 }
 
 json rootJson(const pogo::Root& root) {
@@ -175,8 +175,8 @@ int runPogo(const PogoArgs& args) {
   const std::unique_ptr<io::Document> doc = model::openVehicleFile(args.model);
   const io::NodeView top = doc->root();
   if (!top.has("structure") || !top.has("propulsion")) {
-    throw InputError(fmt::format("{}: a POGO analysis needs the 'structure' and 'propulsion' sections",
-                                 args.model));
+    throw InputError(fmt::format(
+        "{}: a POGO analysis needs the 'structure' and 'propulsion' sections", args.model));
   }
   std::optional<structure::StructuralModel> structure_model =
       structure::readStructure(top.child("structure"));
@@ -236,9 +236,10 @@ int runPogo(const PogoArgs& args) {
   if (options.method == pogo::Method::kAll) printComparison(r);
   std::cout << "\n";
   if (r.fast) {
-    std::cout << fmt::format("fast method: rational fit of R(s)/s of order {} (relative RMS error {:.1e}), "
-                             "{} coupled DOFs\n",
-                             r.fast->fit_order, r.fast->fit_error, r.fast->augmented_dofs);
+    std::cout << fmt::format(
+        "fast method: rational fit of R(s)/s of order {} (relative RMS error {:.1e}), "
+        "{} coupled DOFs\n",
+        r.fast->fit_order, r.fast->fit_error, r.fast->augmented_dofs);
   }
   if (r.exact) {
     const pogo::Completeness& c = r.exact->completeness;
@@ -248,9 +249,10 @@ int runPogo(const PogoArgs& args) {
         pogo::toString(c.status), c.count, c.winding, c.poles_inside, c.found,
         c.recovered > 0 ? fmt::format(" ({} recovered by search)", c.recovered) : "");
     if (r.fast) {
-      std::cout << fmt::format("fast vs exact: max relative difference {:.2e} over the band roots; "
-                               "max residual {:.1e}\n",
-                               r.max_fast_vs_exact, r.exact->max_band_residual);
+      std::cout << fmt::format(
+          "fast vs exact: max relative difference {:.2e} over the band roots; "
+          "max residual {:.1e}\n",
+          r.max_fast_vs_exact, r.exact->max_band_residual);
     }
   }
   if (!r.message.empty()) std::cout << "note: " << r.message << "\n";
@@ -260,15 +262,17 @@ int runPogo(const PogoArgs& args) {
     if (root.kind != pogo::RootKind::kBand) continue;
     if (!least || root.dampingRatio() < least->dampingRatio()) least = &root;
   }
-  std::string verdict = fmt::format("VERDICT: POGO {} in {}-{} Hz", r.stable ? "STABLE" : "UNSTABLE",
-                                    num(options.band.fmin_hz, 2), num(options.band.fmax_hz, 2));
+  std::string verdict =
+      fmt::format("VERDICT: POGO {} in {}-{} Hz", r.stable ? "STABLE" : "UNSTABLE",
+                  num(options.band.fmin_hz, 2), num(options.band.fmax_hz, 2));
   if (least) {
     verdict += fmt::format(" (least damped root {} Hz, damping ratio {})",
                            num(least->frequencyHz(), 3), num(least->dampingRatio(), 4));
   } else {
     verdict += " (no root in the band)";
   }
-  if (r.status != pogo::PogoStatus::kOk) verdict += fmt::format(" [status: {}]", pogo::toString(r.status));
+  if (r.status != pogo::PogoStatus::kOk)
+    verdict += fmt::format(" [status: {}]", pogo::toString(r.status));
   std::cout << verdict << "\n";
   std::cout << fmt::format("time: {:.1f} ms total", 1e3 * total);
   if (r.fast) std::cout << fmt::format(", fast {:.2f} ms", 1e3 * r.fast_seconds);

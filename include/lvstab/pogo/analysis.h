@@ -29,10 +29,10 @@ struct PogoOptions {
 };
 
 enum class PogoStatus {
-  kOk,              ///< every band root converged; (exact) the count proves completeness
-  kIncomplete,      ///< (exact) the argument-principle count does not match
-  kNotConverged,    ///< some band roots did not converge / fast fit below tolerance
-  kFailed,          ///< the method could not run (see message)
+  kOk,            ///< every band root converged; (exact) the count proves completeness
+  kIncomplete,    ///< (exact) the argument-principle count does not match
+  kNotConverged,  ///< some band roots did not converge / fast fit below tolerance
+  kFailed,        ///< the method could not run (see message)
 };
 const char* toString(PogoStatus status);
 
@@ -41,8 +41,8 @@ struct Comparison {
   Complex exact;
   std::optional<Complex> direct;  ///< nullopt: the direct method missed it
   Complex fast;
-  double fast_vs_exact = 0.0;     ///< |fast - exact| / |exact|
-  double direct_vs_exact = 0.0;   ///< when found
+  double fast_vs_exact = 0.0;    ///< |fast - exact| / |exact|
+  double direct_vs_exact = 0.0;  ///< when found
 };
 
 struct PogoResult {
@@ -58,7 +58,7 @@ struct PogoResult {
   std::vector<Comparison> comparison;  ///< method all: one per exact band root
   int direct_missed = 0;
   int direct_spurious = 0;
-  double max_fast_vs_exact = 0.0;      ///< over band roots (exact, all)
+  double max_fast_vs_exact = 0.0;  ///< over band roots (exact, all)
   double fast_seconds = 0.0, exact_seconds = 0.0, direct_seconds = 0.0;
 
   [[nodiscard]] int bandRootCount() const;
