@@ -30,15 +30,16 @@ CoupledProblem::CoupledProblem(MatrixXd mass, MatrixXd damping, MatrixXd stiffne
       throw InputError(fmt::format("pogo: {} matrix must be {} x {} like the mass, found {} x {}",
                                    name, n, n, m.rows(), m.cols()));
     }
-    if (!m.allFinite()) throw InputError(fmt::format("pogo: {} matrix has non-finite entries", name));
+    if (!m.allFinite())
+      throw InputError(fmt::format("pogo: {} matrix has non-finite entries", name));
   };
   check(mass_, "mass");
   check(damping_, "damping");
   check(stiffness_, "stiffness");
   for (std::size_t k = 0; k < 4; ++k) {
     if (dofs_.force[k] < 0 || dofs_.force[k] >= n) {
-      throw InputError(fmt::format("pogo: force DOF of F{} must be in [0, {}), found {}", k + 1,
-                                   n, dofs_.force[k]));
+      throw InputError(fmt::format("pogo: force DOF of F{} must be in [0, {}), found {}", k + 1, n,
+                                   dofs_.force[k]));
     }
   }
   for (std::size_t k = 0; k < 2; ++k) {

@@ -15,23 +15,23 @@ namespace lvstab::pogo {
 
 void DirectOptions::validate() const {
   if (!(grid_spacing_hz > 0.0 && std::isfinite(grid_spacing_hz))) {
-    throw InputError(fmt::format(
-        "pogo option direct_grid_hz: expected a positive spacing in Hz, found {}",
-        grid_spacing_hz));
+    throw InputError(
+        fmt::format("pogo option direct_grid_hz: expected a positive spacing in Hz, found {}",
+                    grid_spacing_hz));
   }
   if (damping_ratios.empty()) {
     throw InputError("pogo option direct_damping_ratios: expected at least one damping ratio");
   }
   for (double z : damping_ratios) {
     if (!(z >= 0.0 && z < 1.0)) {
-      throw InputError(fmt::format(
-          "pogo option direct_damping_ratios: expected values in [0, 1), found {}", z));
+      throw InputError(
+          fmt::format("pogo option direct_damping_ratios: expected values in [0, 1), found {}", z));
     }
   }
   if (max_iterations < 1 || max_iterations > 1000) {
-    throw InputError(fmt::format(
-        "pogo option direct_max_iterations: expected an integer in [1, 1000], found {}",
-        max_iterations));
+    throw InputError(
+        fmt::format("pogo option direct_max_iterations: expected an integer in [1, 1000], found {}",
+                    max_iterations));
   }
   if (!(tolerance >= 1e-15 && tolerance <= 1e-3)) {
     throw InputError(fmt::format(
@@ -47,8 +47,8 @@ DirectResult solveDirect(const CoupledProblem& problem, const Band& band,
   const auto t0 = std::chrono::steady_clock::now();
   DirectResult out;
   const double omega_ref = band.omegaMax();
-  const int nf =
-      std::max(1, static_cast<int>(std::floor((band.fmax_hz - band.fmin_hz) / options.grid_spacing_hz)));
+  const int nf = std::max(
+      1, static_cast<int>(std::floor((band.fmax_hz - band.fmin_hz) / options.grid_spacing_hz)));
   std::vector<Complex> found;
   for (int i = 0; i <= nf; ++i) {
     const double w = band.omegaMin() + (band.omegaMax() - band.omegaMin()) * i / nf;
@@ -79,8 +79,7 @@ DirectResult solveDirect(const CoupledProblem& problem, const Band& band,
     }
   }
   sortRoots(out.roots);
-  out.seconds =
-      std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  out.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   return out;
 }
 

@@ -6,9 +6,9 @@
 #include <cmath>
 #include <numbers>
 
+#include <fmt/format.h>
 #include <Eigen/Dense>
 #include <Eigen/SVD>
-#include <fmt/format.h>
 
 #include "lvstab/core/error.h"
 #include "lvstab/core/numeric.h"
@@ -74,35 +74,40 @@ void RefineOptions::validate() const {
         tolerance));
   }
   if (max_iterations < 1 || max_iterations > 1000) {
-    throw InputError(fmt::format(
-        "pogo option refine_max_iterations: expected an integer in [1, 1000], found {}",
-        max_iterations));
+    throw InputError(
+        fmt::format("pogo option refine_max_iterations: expected an integer in [1, 1000], found {}",
+                    max_iterations));
   }
   if (contour_points < 8 || contour_points > 100000) {
-    throw InputError(fmt::format(
-        "pogo option contour_points: expected an integer in [8, 100000], found {}",
-        contour_points));
+    throw InputError(
+        fmt::format("pogo option contour_points: expected an integer in [8, 100000], found {}",
+                    contour_points));
   }
   if (search_points_per_hz < 1 || search_points_per_hz > 100) {
-    throw InputError(fmt::format(
-        "pogo option search_points_per_hz: expected an integer in [1, 100], found {}",
-        search_points_per_hz));
+    throw InputError(
+        fmt::format("pogo option search_points_per_hz: expected an integer in [1, 100], found {}",
+                    search_points_per_hz));
   }
 }
 
 const char* toString(CompletenessStatus status) {
   switch (status) {
-    case CompletenessStatus::kComplete: return "complete";
-    case CompletenessStatus::kRecovered: return "complete after search";
-    case CompletenessStatus::kMismatch: return "count mismatch";
-    case CompletenessStatus::kContourFailed: return "contour failed";
-    case CompletenessStatus::kNotChecked: return "not checked";
+    case CompletenessStatus::kComplete:
+      return "complete";
+    case CompletenessStatus::kRecovered:
+      return "complete after search";
+    case CompletenessStatus::kMismatch:
+      return "count mismatch";
+    case CompletenessStatus::kContourFailed:
+      return "contour failed";
+    case CompletenessStatus::kNotChecked:
+      return "not checked";
   }
   return "?";
 }
 
-Winding windingNumber(const CoupledProblem& problem, double re_min, double re_max,
-                      double im_min, double im_max, double omega_ref, int points_per_edge) {
+Winding windingNumber(const CoupledProblem& problem, double re_min, double re_max, double im_min,
+                      double im_max, double omega_ref, int points_per_edge) {
   Winding out;
   MatrixXcd t;
   const std::array<Complex, 5> corners = {Complex(re_min, im_min), Complex(re_max, im_min),
@@ -137,8 +142,7 @@ Winding windingNumber(const CoupledProblem& problem, double re_min, double re_ma
       }
       const double d_arg = wrap(right.v.arg - left.v.arg);
       const double d_abs = std::abs(right.v.log_abs - left.v.log_abs);
-      if ((std::abs(d_arg) < std::numbers::pi / 4.0 && d_abs < 1.0) ||
-          right.t - left.t < 1e-10) {
+      if ((std::abs(d_arg) < std::numbers::pi / 4.0 && d_abs < 1.0) || right.t - left.t < 1e-10) {
         if (right.t - left.t < 1e-10) out.ok = false;
         total += d_arg;
         left = right;
@@ -180,9 +184,9 @@ ExactResult refineAndCount(const CoupledProblem& problem, const std::vector<Comp
     if (c.imag() < -1e-12 * std::abs(c)) continue;
     if (std::abs(c) > 2.0 * omega_ref) continue;
     const Complex c0(c.real(), std::max(c.imag(), 0.0));
-    starts.push_back({c0, detail::newtonOnDeterminant(problem, c0, omega_ref, {},
-                                                      options.max_iterations, options.tolerance,
-                                                      max_step)});
+    starts.push_back(
+        {c0, detail::newtonOnDeterminant(problem, c0, omega_ref, {}, options.max_iterations,
+                                         options.tolerance, max_step)});
   }
   // Duplicates: keep the start closest to the root, re-run the others with deflation.
   std::vector<Complex> distinct;
@@ -270,8 +274,8 @@ ExactResult refineAndCount(const CoupledProblem& problem, const std::vector<Comp
       }
     }
     if (!ok || std::abs(p - p0) > 0.05 * std::abs(p0)) {
-      c.message += fmt::format("fitted pole {:.4g}{:+.4g}j not confirmed on R(s); ", p0.real(),
-                               p0.imag());
+      c.message +=
+          fmt::format("fitted pole {:.4g}{:+.4g}j not confirmed on R(s); ", p0.real(), p0.imag());
       continue;
     }
     // Order: rank of the residue of L_sp R L_qs (compressed to distinct DOFs).
@@ -290,8 +294,8 @@ ExactResult refineAndCount(const CoupledProblem& problem, const std::vector<Comp
       if (std::find(fd.begin(), fd.end(), d) == fd.end()) fd.push_back(d);
     for (Eigen::Index d : problem.dofs().velocity)
       if (std::find(vd.begin(), vd.end(), d) == vd.end()) vd.push_back(d);
-    MatrixXcd b = MatrixXcd::Zero(static_cast<Eigen::Index>(fd.size()),
-                                  static_cast<Eigen::Index>(vd.size()));
+    MatrixXcd b =
+        MatrixXcd::Zero(static_cast<Eigen::Index>(fd.size()), static_cast<Eigen::Index>(vd.size()));
     for (std::size_t i = 0; i < 4; ++i) {
       for (std::size_t j = 0; j < 2; ++j) {
         const auto fi = std::find(fd.begin(), fd.end(), problem.dofs().force[i]) - fd.begin();
@@ -319,10 +323,22 @@ ExactResult refineAndCount(const CoupledProblem& problem, const std::vector<Comp
     for (const Complex& z : known) {
       const bool in_re = z.real() > re0 - delta && z.real() < re1 + delta;
       const bool in_im = z.imag() > im0 - delta && z.imag() < im1 + delta;
-      if (in_re && std::abs(z.imag() - im0) < delta) { im0 -= 3.0 * delta; moved = true; }
-      if (in_re && std::abs(z.imag() - im1) < delta) { im1 += 3.0 * delta; moved = true; }
-      if (in_im && std::abs(z.real() - re0) < delta) { re0 -= 3.0 * delta; moved = true; }
-      if (in_im && std::abs(z.real() - re1) < delta) { re1 += 3.0 * delta; moved = true; }
+      if (in_re && std::abs(z.imag() - im0) < delta) {
+        im0 -= 3.0 * delta;
+        moved = true;
+      }
+      if (in_re && std::abs(z.imag() - im1) < delta) {
+        im1 += 3.0 * delta;
+        moved = true;
+      }
+      if (in_im && std::abs(z.real() - re0) < delta) {
+        re0 -= 3.0 * delta;
+        moved = true;
+      }
+      if (in_im && std::abs(z.real() - re1) < delta) {
+        re1 += 3.0 * delta;
+        moved = true;
+      }
     }
     if (!moved) break;
   }
@@ -384,7 +400,8 @@ ExactResult refineAndCount(const CoupledProblem& problem, const std::vector<Comp
   }
   out.completeness_seconds = secondsSince(t0);
   for (const Root& r : roots)
-    if (r.kind == RootKind::kBand) out.max_band_residual = std::max(out.max_band_residual, r.residual);
+    if (r.kind == RootKind::kBand)
+      out.max_band_residual = std::max(out.max_band_residual, r.residual);
   sortRoots(roots);
   out.roots = std::move(roots);
   return out;

@@ -5,9 +5,9 @@
 #include <chrono>
 #include <cmath>
 
+#include <fmt/format.h>
 #include <Eigen/Dense>
 #include <Eigen/SVD>
-#include <fmt/format.h>
 
 #include "lvstab/core/error.h"
 #include "lvstab/core/numeric.h"
@@ -64,9 +64,8 @@ void FastOptions::validate() const {
         fit_order));
   }
   if (max_fit_order < 2 || max_fit_order > 200) {
-    throw InputError(
-        fmt::format("pogo option max_fit_order: expected an order in [2, 200], found {}",
-                    max_fit_order));
+    throw InputError(fmt::format(
+        "pogo option max_fit_order: expected an order in [2, 200], found {}", max_fit_order));
   }
   if (!(fit_tolerance > 0.0 && fit_tolerance < 1.0)) {
     throw InputError(fmt::format(
@@ -84,17 +83,21 @@ void FastOptions::validate() const {
         "pogo option fit_samples: expected an integer in [20, 100000], found {}", fit_samples));
   }
   if (!(rank_tolerance > 0.0 && rank_tolerance < 1.0)) {
-    throw InputError(fmt::format(
-        "pogo option rank_tolerance: expected a value in (0, 1), found {}", rank_tolerance));
+    throw InputError(fmt::format("pogo option rank_tolerance: expected a value in (0, 1), found {}",
+                                 rank_tolerance));
   }
 }
 
 const char* toString(FastStatus status) {
   switch (status) {
-    case FastStatus::kOk: return "ok";
-    case FastStatus::kFitNotConverged: return "fit did not reach its tolerance";
-    case FastStatus::kIllConditioned: return "ill-conditioned";
-    case FastStatus::kEigenFailed: return "eigensolver failed";
+    case FastStatus::kOk:
+      return "ok";
+    case FastStatus::kFitNotConverged:
+      return "fit did not reach its tolerance";
+    case FastStatus::kIllConditioned:
+      return "ill-conditioned";
+    case FastStatus::kEigenFailed:
+      return "eigensolver failed";
   }
   return "?";
 }
@@ -109,8 +112,8 @@ Matrix42cd ImpedanceFit::evaluate(Complex s) const {
 
 ImpedanceFit impedanceFitFromModel(const fit::RationalModel& h, double rank_tolerance) {
   if (h.rows != 4 || h.cols != 2) {
-    throw InputError(fmt::format("pogo: the fit of R(s)/s must be 4 x 2, found {} x {}", h.rows,
-                                 h.cols));
+    throw InputError(
+        fmt::format("pogo: the fit of R(s)/s must be 4 x 2, found {} x {}", h.rows, h.cols));
   }
   if (h.E.size() > 0 && h.E.cwiseAbs().maxCoeff() > 0.0) {
     throw InputError("pogo: the fit of R(s)/s must not have an E term (R would grow like s^2)");
@@ -153,8 +156,10 @@ AugmentedSystem buildAugmentedSystem(const CoupledProblem& problem, const Impeda
   }
   MatrixXd lsp = MatrixXd::Zero(n, 4);
   MatrixXd lqs = MatrixXd::Zero(2, n);
-  for (std::size_t i = 0; i < 4; ++i) lsp(problem.dofs().force[i], static_cast<Eigen::Index>(i)) = 1.0;
-  for (std::size_t j = 0; j < 2; ++j) lqs(static_cast<Eigen::Index>(j), problem.dofs().velocity[j]) = 1.0;
+  for (std::size_t i = 0; i < 4; ++i)
+    lsp(problem.dofs().force[i], static_cast<Eigen::Index>(i)) = 1.0;
+  for (std::size_t j = 0; j < 2; ++j)
+    lqs(static_cast<Eigen::Index>(j), problem.dofs().velocity[j]) = 1.0;
 
   AugmentedSystem a;
   a.structure_dofs = n;
@@ -210,8 +215,7 @@ AugmentedSystem buildAugmentedSystem(const CoupledProblem& problem, const Impeda
   return a;
 }
 
-FastResult solveWithFit(const CoupledProblem& problem, const ImpedanceFit& fit,
-                        double omega_ref) {
+FastResult solveWithFit(const CoupledProblem& problem, const ImpedanceFit& fit, double omega_ref) {
   const auto t0 = std::chrono::steady_clock::now();
   FastResult out;
   out.fit = fit;
@@ -260,8 +264,7 @@ FastResult solveWithFit(const CoupledProblem& problem, const ImpedanceFit& fit,
   return out;
 }
 
-FastResult solveFast(const CoupledProblem& problem, const Band& band,
-                     const FastOptions& options) {
+FastResult solveFast(const CoupledProblem& problem, const Band& band, const FastOptions& options) {
   band.validate();
   options.validate();
   const auto t0 = std::chrono::steady_clock::now();
@@ -295,17 +298,18 @@ FastResult solveFast(const CoupledProblem& problem, const Band& band,
   out.fit_seconds = fit_seconds;
   if (out.status == FastStatus::kOk && !fitted.converged && options.fit_order == 0) {
     out.status = FastStatus::kFitNotConverged;
-    out.message = fmt::format("fit error {:.2e} above tolerance {:.2e} at the maximum order {}",
-                              fitted.relative_rms_error, options.fit_tolerance,
-                              options.max_fit_order);
+    out.message =
+        fmt::format("fit error {:.2e} above tolerance {:.2e} at the maximum order {}",
+                    fitted.relative_rms_error, options.fit_tolerance, options.max_fit_order);
   }
   return out;
 }
 
 std::string FastResult::briefReport() const {
-  return fmt::format("fast: {} ({}), fit order {}, fit error {:.2e}, {} coupled DOFs, {} eigenvalues",
-                     toString(status), message.empty() ? "-" : message, fit_order, fit_error,
-                     augmented_dofs, eigenvalues.size());
+  return fmt::format(
+      "fast: {} ({}), fit order {}, fit error {:.2e}, {} coupled DOFs, {} eigenvalues",
+      toString(status), message.empty() ? "-" : message, fit_order, fit_error, augmented_dofs,
+      eigenvalues.size());
 }
 
 }  // namespace lvstab::pogo

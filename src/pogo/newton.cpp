@@ -60,13 +60,13 @@ ResidualResult residualAt(const CoupledProblem& problem, Complex s, double omega
   Complex coupling(0.0);
   const CouplingDofs& d = problem.dofs();
   if (std::abs(s) > 0.0)
-  for (std::size_t i = 0; i < 4; ++i) {
-    for (std::size_t j = 0; j < 2; ++j) {
-      coupling += std::conj(out.x(d.force[i])) *
-                  r(static_cast<Eigen::Index>(i), static_cast<Eigen::Index>(j)) / s *
-                  out.x(d.velocity[j]);
+    for (std::size_t i = 0; i < 4; ++i) {
+      for (std::size_t j = 0; j < 2; ++j) {
+        coupling += std::conj(out.x(d.force[i])) *
+                    r(static_cast<Eigen::Index>(i), static_cast<Eigen::Index>(j)) / s *
+                    out.x(d.velocity[j]);
+      }
     }
-  }
   const double a = std::abs(kinetic);
   const double b = std::abs(coupling);
   out.structure_share = a + b > 0.0 ? a / (a + b) : 1.0;

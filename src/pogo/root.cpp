@@ -17,16 +17,18 @@ double Band::decayLimit() const { return decay_limit_rad_s > 0.0 ? decay_limit_r
 
 void Band::validate() const {
   if (!(std::isfinite(fmin_hz) && fmin_hz > 0.0)) {
-    throw InputError(fmt::format("pogo option fmin: expected a positive frequency in Hz, found {}",
-                                 fmin_hz));
+    throw InputError(
+        fmt::format("pogo option fmin: expected a positive frequency in Hz, found {}", fmin_hz));
   }
   if (!(std::isfinite(fmax_hz) && fmax_hz > fmin_hz)) {
-    throw InputError(fmt::format(
-        "pogo option fmax: expected a frequency in Hz above fmin = {}, found {}", fmin_hz, fmax_hz));
+    throw InputError(
+        fmt::format("pogo option fmax: expected a frequency in Hz above fmin = {}, found {}",
+                    fmin_hz, fmax_hz));
   }
   if (!std::isfinite(decay_limit_rad_s) || decay_limit_rad_s < 0.0) {
-    throw InputError(fmt::format(
-        "pogo option decay_limit: expected >= 0 rad/s (0: 2 pi fmax), found {}", decay_limit_rad_s));
+    throw InputError(
+        fmt::format("pogo option decay_limit: expected >= 0 rad/s (0: 2 pi fmax), found {}",
+                    decay_limit_rad_s));
   }
   if (!(std::isfinite(rigid_body_hz) && rigid_body_hz > 0.0 && rigid_body_hz < fmin_hz)) {
     throw InputError(fmt::format(
@@ -64,10 +66,14 @@ void sortRoots(std::vector<Root>& roots) {
 
 const char* toString(RootKind kind) {
   switch (kind) {
-    case RootKind::kBand: return "band";
-    case RootKind::kOutsideBand: return "outside band";
-    case RootKind::kReal: return "real";
-    case RootKind::kRigidBody: return "rigid body";
+    case RootKind::kBand:
+      return "band";
+    case RootKind::kOutsideBand:
+      return "outside band";
+    case RootKind::kReal:
+      return "real";
+    case RootKind::kRigidBody:
+      return "rigid body";
   }
   return "?";
 }

@@ -18,9 +18,8 @@ using testing::OneModeLine;
 constexpr double kRootTolerance = 1e-9;  // eigenvalues of a rational R: round-off level
 
 Complex nearest(const std::vector<Complex>& set, Complex z) {
-  return *std::min_element(set.begin(), set.end(), [z](Complex a, Complex b) {
-    return std::abs(a - z) < std::abs(b - z);
-  });
+  return *std::min_element(set.begin(), set.end(),
+                           [z](Complex a, Complex b) { return std::abs(a - z) < std::abs(b - z); });
 }
 
 TEST(FastMethod, OneDofAgainstOneModeLineMatchesCharacteristicPolynomial) {

@@ -28,7 +28,8 @@ const char* planeName(Plane plane);
 /// Mode deflection phi (m per unit generalized coordinate) and slope sigma = dphi/dx
 /// (rad per unit coordinate, x forward) at one station.
 struct ModeStation {
-  std::string station;  ///< "gimbal", "center_of_pressure", "attitude", "rate", "drift" or a slosh name
+  std::string
+      station;  ///< "gimbal", "center_of_pressure", "attitude", "rate", "drift" or a slosh name
   Scheduled phi;
   Scheduled sigma;
 };

@@ -58,8 +58,7 @@ class CoupledProblem {
   /// Scaled T^(s) with an arbitrary impedance value r (= R(s)).
   void assembleScaled(Complex s, double omega_ref, const Matrix42cd& r, MatrixXcd& t) const;
   /// Scaled T^(s) and dT^/ds.
-  void assembleScaledWithDerivative(Complex s, double omega_ref, MatrixXcd& t,
-                                    MatrixXcd& dt) const;
+  void assembleScaledWithDerivative(Complex s, double omega_ref, MatrixXcd& t, MatrixXcd& dt) const;
 
   /// The same structure with another impedance (e.g. a rational fit of R).
   [[nodiscard]] CoupledProblem withImpedance(ImpedanceFunction impedance) const;

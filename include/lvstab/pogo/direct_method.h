@@ -13,10 +13,10 @@
 namespace lvstab::pogo {
 
 struct DirectOptions {
-  double grid_spacing_hz = 0.5;   ///< starting frequencies every this many Hz over the band
+  double grid_spacing_hz = 0.5;  ///< starting frequencies every this many Hz over the band
   std::vector<double> damping_ratios = {0.02, 0.2};  ///< starting damping ratios per frequency
   int max_iterations = 50;
-  double tolerance = 1e-12;       ///< relative Newton step
+  double tolerance = 1e-12;  ///< relative Newton step
   void validate() const;
 };
 
@@ -24,7 +24,7 @@ struct DirectResult {
   std::vector<Root> roots;  ///< distinct converged roots in the band region, sorted
   int starts = 0;
   int converged_starts = 0;
-  int evaluations = 0;      ///< Newton iterations (each: one T, T', LU)
+  int evaluations = 0;  ///< Newton iterations (each: one T, T', LU)
   double seconds = 0.0;
 };
 

@@ -28,27 +28,27 @@ namespace lvstab::pogo {
 struct RefineOptions {
   double tolerance = 1e-12;  ///< Newton stops when |step| <= tolerance |s|
   int max_iterations = 40;
-  int contour_points = 64;   ///< initial samples per edge of the contour (adaptive after)
+  int contour_points = 64;       ///< initial samples per edge of the contour (adaptive after)
   int search_points_per_hz = 1;  ///< grid of the search for missing roots (per Hz and row)
   void validate() const;
 };
 
 enum class CompletenessStatus {
-  kComplete,          ///< count matches the roots found
-  kRecovered,         ///< count matched after a search found the missing roots
-  kMismatch,          ///< count and roots found still differ
-  kContourFailed,     ///< the contour could not be resolved (root on the boundary?)
+  kComplete,       ///< count matches the roots found
+  kRecovered,      ///< count matched after a search found the missing roots
+  kMismatch,       ///< count and roots found still differ
+  kContourFailed,  ///< the contour could not be resolved (root on the boundary?)
   kNotChecked,
 };
 const char* toString(CompletenessStatus status);
 
 struct Completeness {
   CompletenessStatus status = CompletenessStatus::kNotChecked;
-  int winding = 0;           ///< W = Z - P
-  int poles_inside = 0;      ///< P (with multiplicity)
-  int count = 0;             ///< Z = W + P
-  int found = 0;             ///< distinct roots found inside
-  int recovered = 0;         ///< roots added by the search
+  int winding = 0;       ///< W = Z - P
+  int poles_inside = 0;  ///< P (with multiplicity)
+  int count = 0;         ///< Z = W + P
+  int found = 0;         ///< distinct roots found inside
+  int recovered = 0;     ///< roots added by the search
   int contour_evaluations = 0;
   double region_re_min = 0, region_re_max = 0, region_im_min = 0, region_im_max = 0;
   std::vector<Complex> poles;  ///< the refined poles of R(s) inside
@@ -58,7 +58,7 @@ struct Completeness {
 struct ExactResult {
   std::vector<Root> roots;  ///< Im s >= 0, classified for the band, sorted (root.h)
   Completeness completeness;
-  int not_converged = 0;    ///< band starts whose refinement did not converge
+  int not_converged = 0;  ///< band starts whose refinement did not converge
   double max_band_residual = 0.0;
   double refine_seconds = 0.0;
   double completeness_seconds = 0.0;
@@ -66,8 +66,7 @@ struct ExactResult {
 
 /// Refines the candidates (Im >= 0 used) on the exact T, classifies, counts.
 ExactResult refineAndCount(const CoupledProblem& problem, const std::vector<Complex>& candidates,
-                           const ImpedanceFit& fit, const Band& band,
-                           const RefineOptions& options);
+                           const ImpedanceFit& fit, const Band& band, const RefineOptions& options);
 
 /// Winding number of det T around the rectangle [re_min, re_max] x [im_min, im_max]
 /// (counter-clockwise), by adaptive phase tracking of det T^(s); `ok` false when a step
@@ -77,7 +76,7 @@ struct Winding {
   int evaluations = 0;
   bool ok = true;
 };
-Winding windingNumber(const CoupledProblem& problem, double re_min, double re_max,
-                      double im_min, double im_max, double omega_ref, int points_per_edge);
+Winding windingNumber(const CoupledProblem& problem, double re_min, double re_max, double im_min,
+                      double im_max, double omega_ref, int points_per_edge);
 
 }  // namespace lvstab::pogo

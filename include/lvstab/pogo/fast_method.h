@@ -27,12 +27,12 @@
 namespace lvstab::pogo {
 
 struct FastOptions {
-  int fit_order = 0;            ///< 0: automatic (smallest order meeting fit_tolerance)
-  int max_fit_order = 40;       ///< cap for the automatic order
-  double fit_tolerance = 1e-8;  ///< worst per-entry relative RMS error of the fit of R/s
-  double fit_fmin_hz = 0.0;     ///< <= 0: fmin / 2
-  double fit_fmax_hz = 0.0;     ///< <= 0: 1.5 fmax
-  int fit_samples = 300;        ///< samples of R(j omega)/(j omega), linear in frequency
+  int fit_order = 0;             ///< 0: automatic (smallest order meeting fit_tolerance)
+  int max_fit_order = 40;        ///< cap for the automatic order
+  double fit_tolerance = 1e-8;   ///< worst per-entry relative RMS error of the fit of R/s
+  double fit_fmin_hz = 0.0;      ///< <= 0: fmin / 2
+  double fit_fmax_hz = 0.0;      ///< <= 0: 1.5 fmax
+  int fit_samples = 300;         ///< samples of R(j omega)/(j omega), linear in frequency
   double rank_tolerance = 1e-9;  ///< singular values below this x sigma_1 are dropped
 
   void validate() const;
@@ -40,11 +40,11 @@ struct FastOptions {
 
 /// R(s) in the eq. 13 form, with the residues as actually used (after rank truncation).
 struct ImpedanceFit {
-  MatrixXd M_pq;                      ///< lim R(s)/s (4 x 2)
-  MatrixXd D_pq;                      ///< 4 x 2
-  VectorXcd poles;                    ///< rad/s; pairs consecutive, Im > 0 first
-  std::vector<MatrixXcd> residues;    ///< chat_k (4 x 2), rank-truncated
-  std::vector<int> ranks;             ///< r_k
+  MatrixXd M_pq;                    ///< lim R(s)/s (4 x 2)
+  MatrixXd D_pq;                    ///< 4 x 2
+  VectorXcd poles;                  ///< rad/s; pairs consecutive, Im > 0 first
+  std::vector<MatrixXcd> residues;  ///< chat_k (4 x 2), rank-truncated
+  std::vector<int> ranks;           ///< r_k
   [[nodiscard]] Matrix42cd evaluate(Complex s) const;
 };
 
@@ -68,7 +68,7 @@ struct FastResult {
   std::string message;
   ImpedanceFit fit;
   int fit_order = 0;
-  double fit_error = 0.0;          ///< worst relative RMS error of the fit of R/s
+  double fit_error = 0.0;  ///< worst relative RMS error of the fit of R/s
   int fit_iterations = 0;
   Eigen::Index augmented_dofs = 0;
   std::vector<Complex> eigenvalues;  ///< every eigenvalue of eq. 28, spurious zeros removed
@@ -79,10 +79,8 @@ struct FastResult {
 };
 
 /// Eigenvalues of the coupled system with a given fit (steps 2–4).
-FastResult solveWithFit(const CoupledProblem& problem, const ImpedanceFit& fit,
-                        double omega_ref);
+FastResult solveWithFit(const CoupledProblem& problem, const ImpedanceFit& fit, double omega_ref);
 /// Steps 1–4 for the band.
-FastResult solveFast(const CoupledProblem& problem, const Band& band,
-                     const FastOptions& options);
+FastResult solveFast(const CoupledProblem& problem, const Band& band, const FastOptions& options);
 
 }  // namespace lvstab::pogo

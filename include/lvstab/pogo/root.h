@@ -33,12 +33,12 @@ enum class RootKind {
 /// What dominates the mode, from the eigenvector x of T(s) x = 0: the share of the modal
 /// apparent mass carried by the structure, |x^H M x| / (|x^H M x| + |x^H L_sp R(s)/s L_qs x|).
 struct Root {
-  Complex s;                      ///< rad/s
-  double residual = 0.0;          ///< sigma_min(T^(s)) / sigma_max(T^(s)) (scaled T)
-  double further_change = 0.0;    ///< |s change| / |s| of one more Newton step (exact only)
+  Complex s;                    ///< rad/s
+  double residual = 0.0;        ///< sigma_min(T^(s)) / sigma_max(T^(s)) (scaled T)
+  double further_change = 0.0;  ///< |s change| / |s| of one more Newton step (exact only)
   bool converged = true;
   RootKind kind = RootKind::kBand;
-  double structure_share = 1.0;   ///< see above; < 0.5: propulsion-dominated
+  double structure_share = 1.0;  ///< see above; < 0.5: propulsion-dominated
   int iterations = 0;
 
   [[nodiscard]] double frequencyHz() const;

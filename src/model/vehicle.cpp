@@ -1,0 +1,93 @@
+#include "lvstab/model/vehicle.h"
+
+#include <fmt/format.h>
+
+#include "lvstab/flight/flight_reader.h"
+#include "lvstab/model/vehicle_file.h"
+#include "lvstab/propulsion/reader.h"
+#include "lvstab/structure/structure_reader.h"
+
+namespace lvstab::model {
+
+namespace {
+
+Vehicle readSections(std::unique_ptr<io::Document> document) {
+  Vehicle vehicle;
+  const io::NodeView root = document->root();
+  vehicle.name = root.stringOr("name", "");
+  vehicle.description = root.stringOr("description", "");
+
+  if (const std::optional<io::NodeView> section = root.optionalChild("structure")) {
+    vehicle.structure = structure::readStructure(*section);
+  }
+  if (const std::optional<io::NodeView> section = root.optionalChild("propulsion")) {
+    // Node names are checked against the structure when the file has one that was read.
+    const std::vector<std::string>* nodes =
+        vehicle.structure ? &vehicle.structure->dofLabels() : nullptr;
+    vehicle.propulsion = propulsion::readPropulsion(*section, nodes);
+  }
+  if (const std::optional<io::NodeView> section = root.optionalChild("flight")) {
+    vehicle.flight = flight::readFlight(*section);
+  }
+  document->throwIfProblems();
+
+  if (vehicle.structure && vehicle.propulsion) {
+    const structure::StructuralModel& s = *vehicle.structure;
+    const propulsion::FeedSystem& p = *vehicle.propulsion;
+    propulsion::CouplingDofs dofs;
+    dofs.tank = s.dofIndex(p.tankNode());
+    dofs.pump = s.dofIndex(p.pumpNode());
+    dofs.chamber = s.dofIndex(p.chamberNode());
+    vehicle.coupling_dofs = dofs;
+    // Throws ModelInconsistencyError (naming the node and both masses) when M_ss is not
+    // positive definite (seed eq. 25).
+    vehicle.effective_mass = propulsion::checkEffectiveMass(p, s.M(), dofs);
+  }
+  vehicle.document = std::move(document);
+  return vehicle;
+}
+
+}  // namespace
+
+Vehicle loadVehicle(const std::filesystem::path& path) {
+  return readSections(openVehicleFile(path));
+}
+
+Vehicle loadVehicleText(const std::string& text, const std::string& name) {
+  return readSections(openVehicleText(text, name));
+}
+
+std::string summarize(const Vehicle& vehicle) {
+  std::string out;
+  if (!vehicle.name.empty()) out += fmt::format("vehicle: {}\n", vehicle.name);
+  if (vehicle.structure) {
+    const structure::StructuralModel& s = *vehicle.structure;
+    out += fmt::format("structure: {} DOFs, total mass {:.1f} kg, damping {}\n", s.size(),
+                       s.rigidBodyMass(), s.damping().describe());
+  }
+  if (vehicle.propulsion) {
+    const propulsion::FeedSystem& p = *vehicle.propulsion;
+    out += fmt::format(
+        "propulsion: {} feed-line elements, {} engine(s), density {} kg/m^3, tank node '{}', "
+        "pump node '{}', chamber node '{}'{}\n",
+        p.feedline().size(), p.engines(), p.density(), p.tankNode(), p.pumpNode(),
+        p.chamberNode(),
+        p.hasMeasuredElements() ? " (measured elements)"
+                                : (p.isTranscendental() ? " (transcendental R(s))" : ""));
+  }
+  if (vehicle.effective_mass) {
+    out += "effective mass: " + vehicle.effective_mass->briefReport() + "\n";
+  }
+  if (vehicle.flight) {
+    for (const flight::PlaneModel& plane : vehicle.flight->planes) {
+      out += fmt::format("flight: {} plane", flight::planeName(plane.plane));
+      if (const auto range = plane.timeRange()) {
+        out += fmt::format(", tables over {}–{} s", range->first, range->second);
+      }
+      out += "\n";
+    }
+  }
+  return out;
+}
+
+}  // namespace lvstab::model

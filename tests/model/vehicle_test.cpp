@@ -1,0 +1,85 @@
+#include "lvstab/model/vehicle.h"
+
+#include <gtest/gtest.h>
+
+#include "test_support.h"
+
+namespace lvstab::model {
+namespace {
+
+// A two-node structure and a minimal feed line (tank, line, pump, line, chamber).
+const char* const kVehicle = R"(
+name: two-node test vehicle
+structure:
+  nodes: [{id: tank_bottom, mass: 20000.0}, {id: engine, mass: 3000.0}]
+  springs: [{between: [tank_bottom, engine], stiffness: 2.0e8}]
+  damping: {modal: 0.02}
+propulsion:
+  density: 1000.0
+  engines: 1
+  tank: {node: tank_bottom, liquid_height: 2.0, area: 3.0, outlet_area: 0.05}
+  feedline:
+    - {type: line, length: 4.0, area: 0.05, wave_speed: 1000.0}
+    - {type: pump, node: engine, inlet_area: 0.05, cavitation_compliance: 1.0e-8, gain: 0.5,
+       steady_flow: 0.1}
+    - {type: line, length: 1.0, area: 0.02, wave_speed: 1200.0}
+  chamber: {node: engine, cstar: 1700.0, throat_area: 0.02, thrust_coefficient: 1.7,
+            time_lag: 0.002}
+)";
+
+std::string errorOf(const std::string& text) {
+  try {
+    (void)loadVehicleText(text, "v.yaml");
+  } catch (const InputError& e) {
+    return e.what();
+  }
+  return "";
+}
+
+TEST(Vehicle, ReadsAndCrossChecksSections) {
+  const Vehicle vehicle = loadVehicleText(kVehicle, "v.yaml");
+  ASSERT_TRUE(vehicle.structure.has_value());
+  ASSERT_TRUE(vehicle.propulsion.has_value());
+  ASSERT_TRUE(vehicle.coupling_dofs.has_value());
+  EXPECT_EQ(vehicle.coupling_dofs->tank, 0);
+  EXPECT_EQ(vehicle.coupling_dofs->pump, 1);
+  EXPECT_EQ(vehicle.coupling_dofs->chamber, 1);
+  EXPECT_TRUE(vehicle.effective_mass.has_value());
+  const std::string summary = summarize(vehicle);
+  EXPECT_NE(summary.find("structure: 2 DOFs, total mass 23000.0 kg"), std::string::npos)
+      << summary;
+}
+
+TEST(Vehicle, PropulsionNodeMustExistInTheStructure) {
+  std::string text = kVehicle;
+  text.replace(text.find("node: engine, inlet"), 12, "node: engien");
+  const std::string message = errorOf(text);
+  EXPECT_NE(message.find("propulsion.feedline[1].node"), std::string::npos) << message;
+  EXPECT_NE(message.find("engien"), std::string::npos) << message;
+}
+
+TEST(Vehicle, EveryProblemOfEverySectionIsReported) {
+  std::string text = kVehicle;
+  text.replace(text.find("mass: 3000.0"), 12, "mass: -3.0");
+  text.replace(text.find("density: 1000.0"), 15, "density: 0.0");
+  const std::string message = errorOf(text);
+  EXPECT_NE(message.find("structure.nodes[1].mass"), std::string::npos) << message;
+  EXPECT_NE(message.find("propulsion.density"), std::string::npos) << message;
+}
+
+TEST(Vehicle, LightTankNodeIsPhysicallyInconsistent) {
+  // A tank-bottom node far lighter than the liquid column above it: the effective mass
+  // M_s - L_sp M_pq L_qs is not positive definite (seed eq. 25).
+  std::string text = kVehicle;
+  text.replace(text.find("mass: 20000.0"), 13, "mass: 1.0");
+  text.replace(text.find("liquid_height: 2.0"), 18, "liquid_height: 30.0");
+  try {
+    (void)loadVehicleText(text, "v.yaml");
+    FAIL() << "expected ModelInconsistencyError";
+  } catch (const ModelInconsistencyError& e) {
+    EXPECT_NE(std::string(e.what()).find("tank_bottom"), std::string::npos) << e.what();
+  }
+}
+
+}  // namespace
+}  // namespace lvstab::model
