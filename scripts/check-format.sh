@@ -3,7 +3,7 @@
 # Fix with: scripts/check-format.sh --fix
 set -euo pipefail
 cd "$(dirname "$0")/.."
-mapfile -t files < <(git ls-files -- '*.h' '*.cpp' 2>/dev/null || find include src apps tests bench -name '*.h' -o -name '*.cpp')
+mapfile -t files < <(git ls-files --cached --others --exclude-standard -- '*.h' '*.cpp' 2>/dev/null || find include src apps tests bench -name '*.h' -o -name '*.cpp')
 if [ ${#files[@]} -eq 0 ]; then echo "check-format: no files"; exit 0; fi
 if [ "${1:-}" = "--fix" ]; then
   clang-format -i "${files[@]}"

@@ -70,8 +70,7 @@ std::string summarize(const Vehicle& vehicle) {
     out += fmt::format(
         "propulsion: {} feed-line elements, {} engine(s), density {} kg/m^3, tank node '{}', "
         "pump node '{}', chamber node '{}'{}\n",
-        p.feedline().size(), p.engines(), p.density(), p.tankNode(), p.pumpNode(),
-        p.chamberNode(),
+        p.feedline().size(), p.engines(), p.density(), p.tankNode(), p.pumpNode(), p.chamberNode(),
         p.hasMeasuredElements() ? " (measured elements)"
                                 : (p.isTranscendental() ? " (transcendental R(s))" : ""));
   }

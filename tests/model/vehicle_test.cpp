@@ -46,8 +46,7 @@ TEST(Vehicle, ReadsAndCrossChecksSections) {
   EXPECT_EQ(vehicle.coupling_dofs->chamber, 1);
   EXPECT_TRUE(vehicle.effective_mass.has_value());
   const std::string summary = summarize(vehicle);
-  EXPECT_NE(summary.find("structure: 2 DOFs, total mass 23000.0 kg"), std::string::npos)
-      << summary;
+  EXPECT_NE(summary.find("structure: 2 DOFs, total mass 23000.0 kg"), std::string::npos) << summary;
 }
 
 TEST(Vehicle, PropulsionNodeMustExistInTheStructure) {
