@@ -1,5 +1,6 @@
 #include "lvstab/structure/matrix_market.h"
 
+#include <algorithm>
 #include <cctype>
 #include <cmath>
 #include <fstream>
@@ -133,12 +134,11 @@ SparseMatrixd readMatrixMarket(const std::filesystem::path& path) {
   if (rows > 100000000 || cols > 100000000) failAt(name, line_number, "matrix too large");
   if (format == "array") {
     entries = symmetric ? rows * (rows + 1) / 2 : rows * cols;
-  } else if (entries > rows * cols) {
-    failAt(name, line_number, fmt::format("{} entries for a {} x {} matrix", entries, rows, cols));
   }
 
   std::vector<Eigen::Triplet<double>> triplets;
-  triplets.reserve(static_cast<std::size_t>(symmetric ? 2 * entries : entries));
+  triplets.reserve(
+      static_cast<std::size_t>(std::min<long long>(symmetric ? 2 * entries : entries, 10000000)));
   long long read = 0;
   long long array_row = 0;
   long long array_col = 0;

@@ -321,14 +321,14 @@ bool checkSymmetric(const io::NodeView& where, const SparseMatrixd& A,
 }
 
 /// The lowest eigenvalue of (A, M) for the message, when cheap enough.
-std::string lowestEigenvalueText(const SparseMatrixd& A, const SparseMatrixd& M) {
+std::string lowestEigenvalueText(const SparseMatrixd& A, const SparseMatrixd& M, const char* unit) {
   if (A.rows() > 1000) return {};
   const MatrixXd Ad = MatrixXd(A);
   const MatrixXd Md = MatrixXd(M);
   const Eigen::GeneralizedSelfAdjointEigenSolver<MatrixXd> solver(Ad, Md, Eigen::EigenvaluesOnly);
   if (solver.info() != Eigen::Success) return {};
-  return fmt::format(" (lowest eigenvalue of the pencil with the mass matrix: {:.6g})",
-                     solver.eigenvalues()(0));
+  return fmt::format(" (lowest eigenvalue of the pencil with the mass matrix: {:.6g} {})",
+                     solver.eigenvalues()(0), unit);
 }
 
 bool checkPositiveDefiniteMass(const io::NodeView& where, const SparseMatrixd& M,
@@ -355,7 +355,7 @@ bool checkPositiveDefiniteMass(const io::NodeView& where, const SparseMatrixd& M
 }
 
 bool checkSemiDefinite(const io::NodeView& where, const SparseMatrixd& A, const SparseMatrixd& M,
-                       const std::vector<std::string>& labels, const char* what) {
+                       const std::vector<std::string>& labels, const char* what, const char* unit) {
   double scale = 0.0;
   for (Eigen::Index i = 0; i < A.rows(); ++i) {
     if (A.coeff(i, i) < 0.0) {
@@ -372,7 +372,7 @@ bool checkSemiDefinite(const io::NodeView& where, const SparseMatrixd& A, const 
   Eigen::SimplicialLLT<SparseMatrixd, Eigen::Lower, Eigen::AMDOrdering<int>> llt(shifted);
   if (llt.info() != Eigen::Success) {
     where.problem(fmt::format("the {} matrix is indefinite (not positive semi-definite){}", what,
-                              lowestEigenvalueText(A, M)));
+                              lowestEigenvalueText(A, M, unit)));
     return false;
   }
   return true;
@@ -449,11 +449,12 @@ std::optional<Assembled> readMatrices(const io::NodeView& matrices) {
   a.M = symmetrized(*M);
   a.K = symmetrized(*K);
   if (!checkPositiveDefiniteMass(matrices.child("mass"), a.M, labels)) return std::nullopt;
-  ok = checkSemiDefinite(matrices.child("stiffness"), a.K, a.M, labels, "stiffness") && ok;
+  ok = checkSemiDefinite(matrices.child("stiffness"), a.K, a.M, labels, "stiffness", "rad^2/s^2") &&
+       ok;
   if (C) {
     a.C = symmetrized(*C);
     a.has_explicit_damping = true;
-    ok = checkSemiDefinite(matrices.child("damping"), a.C, a.M, labels, "damping") && ok;
+    ok = checkSemiDefinite(matrices.child("damping"), a.C, a.M, labels, "damping", "1/s") && ok;
   }
   if (!ok) return std::nullopt;
   return a;

@@ -100,7 +100,8 @@ class StructuralModel {
   /// (known: ...)" otherwise.
   [[nodiscard]] Eigen::Index dofIndex(std::string_view label) const;
 
-  /// The mass of the whole structure moving rigidly: 1^T M 1 (kg).
+  /// 1^T M 1 (kg): the mass of the structure moving rigidly when every DOF is a physical axial
+  /// displacement (not meaningful for a reduced model with modal coordinates).
   [[nodiscard]] double rigidBodyMass() const;
 
  private:

@@ -1,0 +1,112 @@
+// lvstab modes MODEL [--fmax HZ] [--json FILE]
+//
+// Undamped normal modes of the free–free structure of a vehicle model: a table (index,
+// frequency in Hz, generalized mass normalised to unit maximum displacement, rigid/elastic) and
+// optionally a JSON file {"modes": [{"frequency_hz", "omega_rad_s", "generalized_mass", "rigid"}]}
+// written whole or not at all. Exit 0 on success, 1 on bad input, 3 when the eigensolver did not
+// reach its goal (then no JSON file is written).
+#include <cmath>
+#include <iostream>
+#include <limits>
+#include <memory>
+#include <optional>
+#include <string>
+
+#include <fmt/format.h>
+#include <CLI/CLI.hpp>
+#include <nlohmann/json.hpp>
+
+#include "cli_common.h"
+#include "command_registry.h"
+#include "lvstab/core/error.h"
+#include "lvstab/model/vehicle_file.h"
+#include "lvstab/report/json.h"
+#include "lvstab/report/table.h"
+#include "lvstab/structure/modal_analysis.h"
+#include "lvstab/structure/structure_reader.h"
+
+namespace lvstab::cli {
+namespace {
+
+struct ModesArguments {
+  std::string model_path;
+  double fmax_hz = std::numeric_limits<double>::infinity();
+  std::string json_path;
+};
+
+int runModes(const ModesArguments& args) {
+  const std::unique_ptr<io::Document> doc = model::openVehicleFile(args.model_path);
+  if (!doc->root().has("structure")) {
+    throw InputError(args.model_path +
+                     ": the model has no 'structure' section; `lvstab modes` needs one");
+  }
+  const std::optional<structure::StructuralModel> model =
+      structure::readStructure(doc->root().child("structure"));
+  doc->throwIfProblems();
+  if (!model) throw InternalError("readStructure returned no model and no problem");
+
+  structure::ModalOptions options;
+  options.cutoff_frequency_hz = args.fmax_hz;
+  if (!std::isfinite(args.fmax_hz) && model->size() > options.dense_hard_limit) {
+    throw InputError(fmt::format(
+        "{}: the structure has {} DOFs; computing all its modes needs O(n^3) work: give a "
+        "cut-off frequency with --fmax HZ",
+        args.model_path, model->size()));
+  }
+  const structure::ModalResult modes = structure::computeModes(*model, options);
+
+  std::cout << fmt::format("Structure: {} DOFs, rigid-body mass {} kg, damping {}\n", model->size(),
+                           formatNumber(model->rigidBodyMass(), 1), model->damping().describe());
+  std::cout << modes.briefReport() << "\n\n";
+  report::Table table(
+      {"index", "frequency (Hz)", "generalized mass (kg)", "type"},
+      {report::Align::kRight, report::Align::kRight, report::Align::kRight, report::Align::kLeft});
+  for (Eigen::Index k = 0; k < modes.size(); ++k) {
+    const bool rigid = modes.rigid[static_cast<std::size_t>(k)];
+    table.addRow({std::to_string(k + 1), formatNumber(modes.frequency_hz(k), 4),
+                  formatNumber(modes.generalized_mass_kg(k), 4), rigid ? "rigid" : "elastic"});
+  }
+  std::cout << table.render();
+  std::cout << "(generalized mass of each mode shape scaled to a unit maximum displacement)\n";
+
+  if (!modes.ok()) {
+    std::cerr << "lvstab: error: the modal analysis did not succeed\n" << modes.fullReport();
+    return kExitNumericalFailure;
+  }
+  if (!args.json_path.empty()) {
+    nlohmann::json out;
+    out["model"] = args.model_path;
+    out["dofs"] = model->size();
+    if (std::isfinite(args.fmax_hz)) out["cutoff_frequency_hz"] = args.fmax_hz;
+    out["method"] = structure::toString(modes.method_used);
+    out["modes"] = nlohmann::json::array();
+    for (Eigen::Index k = 0; k < modes.size(); ++k) {
+      out["modes"].push_back(
+          {{"index", k + 1},
+           {"frequency_hz", modes.frequency_hz(k)},
+           {"omega_rad_s", modes.omega_rad_s(k)},
+           {"generalized_mass", modes.generalized_mass_kg(k)},
+           {"rigid", static_cast<bool>(modes.rigid[static_cast<std::size_t>(k)])}});
+    }
+    report::writeJsonFile(args.json_path, out);
+    std::cout << "wrote " << args.json_path << "\n";
+  }
+  return kExitOk;
+}
+
+const bool kRegistered = registerCommand(
+    {"modes", 20, [](CLI::App& app) -> CommandRunner {
+       auto args = std::make_shared<ModesArguments>();
+       CLI::App* command = app.add_subcommand(
+           "modes",
+           "undamped normal modes of the free-free structure (frequency, generalized "
+           "mass, rigid/elastic)");
+       addModelArgument(*command, args->model_path);
+       command->add_option("--fmax", args->fmax_hz, "keep the modes up to this frequency (Hz)")
+           ->check(CLI::PositiveNumber);
+       command->add_option("--json", args->json_path, "also write the modes to this JSON file");
+       return [args]() { return runModes(*args); };
+     }});
+
+}  // namespace
+}  // namespace lvstab::cli

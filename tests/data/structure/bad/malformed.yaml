@@ -1,0 +1,4 @@
+structure:
+  nodes:
+    - {id: a, mass: 10.0
+    - {id: b, mass: 10.0}

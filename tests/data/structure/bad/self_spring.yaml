@@ -1,0 +1,7 @@
+structure:
+  nodes:
+    - {id: payload, mass: 3000.0}
+    - {id: tank, mass: 1200.0}
+  springs:
+    - {between: [payload, tank], stiffness: 1.5e8}
+    - {between: [tank, tank], stiffness: 1.5e8}
