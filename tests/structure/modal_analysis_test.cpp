@@ -130,6 +130,13 @@ TEST(ModalAnalysis, UniformBarMatchesDiscreteClosedForm) {
     }
     EXPECT_TRUE(testing::relativelyNear(modes.generalized_mass_kg(0),
                                         bar.mass_per_length * bar.length_m, 1e-10));
+    // Elastic modes cos(j pi x / L), unit at the ends: generalized mass m' L / 2 (up to the
+    // discretisation, O(h^2) relative).
+    for (int j = 1; j <= 3; ++j) {
+      EXPECT_TRUE(testing::relativelyNear(modes.generalized_mass_kg(j),
+                                          0.5 * bar.mass_per_length * bar.length_m, 0.02))
+          << j;
+    }
   }
 }
 

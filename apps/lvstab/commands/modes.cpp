@@ -103,7 +103,22 @@ const bool kRegistered = registerCommand(
            "mass, rigid/elastic)");
        addModelArgument(*command, args->model_path);
        command->add_option("--fmax", args->fmax_hz, "keep the modes up to this frequency (Hz)")
-           ->check(CLI::PositiveNumber);
+           ->check(CLI::Validator(
+               [](std::string& text) -> std::string {
+                 double value = 0.0;
+                 try {
+                   std::size_t used = 0;
+                   value = std::stod(text, &used);
+                   if (used != text.size()) value = -1.0;
+                 } catch (const std::exception&) {
+                   value = -1.0;
+                 }
+                 if (!(value > 0.0) || !std::isfinite(value)) {
+                   return "expected a positive frequency in Hz, found '" + text + "'";
+                 }
+                 return {};
+               },
+               "HZ > 0"));
        command->add_option("--json", args->json_path, "also write the modes to this JSON file");
        return [args]() { return runModes(*args); };
      }});
