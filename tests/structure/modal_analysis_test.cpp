@@ -130,11 +130,14 @@ TEST(ModalAnalysis, UniformBarMatchesDiscreteClosedForm) {
     }
     EXPECT_TRUE(testing::relativelyNear(modes.generalized_mass_kg(0),
                                         bar.mass_per_length * bar.length_m, 1e-10));
-    // Elastic modes cos(j pi x / L), unit at the ends: generalized mass m' L / 2 (up to the
-    // discretisation, O(h^2) relative).
-    for (int j = 1; j <= 3; ++j) {
+    // The discrete modes are cos(j pi i / N) at the nodes, unit at the ends, so the generalized
+    // mass (unit maximum) is sum m_i cos^2: lumped m'L/2 exactly, consistent
+    // m'L/2 (2 + cos theta) / 3.
+    for (int j = 1; j <= elements - 1; ++j) {
+      const double c = std::cos(j * std::numbers::pi / elements);
+      const double half = 0.5 * bar.mass_per_length * bar.length_m;
       EXPECT_TRUE(testing::relativelyNear(modes.generalized_mass_kg(j),
-                                          0.5 * bar.mass_per_length * bar.length_m, 0.02))
+                                          consistent ? half * (2.0 + c) / 3.0 : half, 1e-9))
           << j;
     }
   }
