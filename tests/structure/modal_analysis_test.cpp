@@ -226,6 +226,49 @@ TEST(ModalAnalysis, SparsePathOnLargeBarFindsEveryModeBelowCutoff) {
   }
 }
 
+TEST(ModalAnalysis, FourIdenticalEnginesGiveATripleModeOnTheSparsePath) {
+  // Four engines (m_e, k) on springs at the aft node of a bar: the three out-of-phase engine
+  // motions leave the structure at rest, so omega^2 = k / m_e exactly, three times. Lanczos must
+  // find all three copies; the Sturm count checks that it did.
+  const double m_e = 500.0;
+  const double k = 2.0e8;
+  std::string extra = "  nodes:\n";
+  for (int e = 1; e <= 4; ++e) extra += fmt::format("    - {{id: e{}, mass: {}}}\n", e, m_e);
+  extra += "  springs:\n";
+  for (int e = 1; e <= 4; ++e) {
+    extra += fmt::format("    - {{between: [e{}, aft], stiffness: {}}}\n", e, k);
+  }
+  const StructuralModel model =
+      modelFromYaml(uniformBarYaml(40.0, 2.0e10, 1000.0, 1500, "consistent", extra));
+  ModalOptions options;
+  options.cutoff_frequency_hz = 200.0;
+  options.method = ModalMethod::kSparse;
+  const ModalResult modes = computeModes(model, options);
+  ASSERT_TRUE(modes.ok()) << modes.fullReport();
+  EXPECT_EQ(modes.sturm_count, modes.size());
+  int copies = 0;
+  for (Eigen::Index j = 0; j < modes.size(); ++j) {
+    if (std::abs(modes.omega_squared(j) / (k / m_e) - 1.0) < 1e-9) ++copies;
+  }
+  EXPECT_EQ(copies, 3);
+}
+
+TEST(ModalAnalysis, SparseCutoffBelowTheFirstElasticMode) {
+  const BarCase bar;
+  const StructuralModel model =
+      modelFromYaml(uniformBarYaml(bar.length_m, bar.ea, bar.mass_per_length, 999, "lumped"));
+  ModalOptions options;
+  options.cutoff_frequency_hz = 0.5 * bar.exactHz(1);
+  options.method = ModalMethod::kSparse;
+  const ModalResult modes = computeModes(model, options);
+  ASSERT_TRUE(modes.ok()) << modes.fullReport();
+  ASSERT_EQ(modes.size(), 1);
+  EXPECT_TRUE(modes.rigid[0]);
+  // The rigid mode of a chain is uniform: phi = 1 / sqrt(total mass).
+  const double expected = 1.0 / std::sqrt(bar.mass_per_length * bar.length_m);
+  EXPECT_LT((modes.shapes.col(0).array() - expected).abs().maxCoeff(), 1e-9 * expected);
+}
+
 TEST(ModalAnalysis, CutoffAndMaxModes) {
   const StructuralModel model = modelFromYaml(chainYaml(10, 1.0, 1.0));
   ModalOptions options;
