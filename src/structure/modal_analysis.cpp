@@ -188,8 +188,8 @@ void solveSparse(const ScaledPencil& p, double lambda_cut, const ModalOptions& o
     finish(p, RawModes{VectorXd(0), MatrixXd(n, 0)}, lambda_cut, o, r);
     return;
   }
-  const double floor = 10.0 * o.rigid_tolerance;
-  const double sigma = -std::max(floor, finite_cut ? 0.1 * lambda_cut : 100.0 * floor);
+  const double shift_floor = 10.0 * o.rigid_tolerance;
+  const double sigma = -std::max(shift_floor, finite_cut ? 0.1 * lambda_cut : 100.0 * shift_floor);
   ShiftInvertCholesky op(p.Ks, p.Ms);
   Spectra::SparseSymMatProd<double> bop(p.Ms);
   while (true) {

@@ -106,8 +106,8 @@ StructuralModel StructuralModel::assemble(SparseMatrixd M, SparseMatrixd K,
   StructuralModel model;
   M.makeCompressed();
   K.makeCompressed();
-  model.M_ = std::move(M);
-  model.K_ = std::move(K);
+  model.M_.swap(M);  // Eigen 3.4's SparseMatrix has no move assignment
+  model.K_.swap(K);
   model.labels_ = std::move(dof_labels);
   model.damping_ = std::move(damping);
   switch (model.damping_.kind) {
@@ -119,7 +119,7 @@ StructuralModel StructuralModel::assemble(SparseMatrixd M, SparseMatrixd K,
                  model.damping_.rayleigh_beta_s * model.K_;
       break;
     case DampingKind::kMatrix:
-      model.C_ = std::move(explicit_C);
+      model.C_.swap(explicit_C);
       break;
     case DampingKind::kModal: {
       if (n > kModalDampingAssemblyLimit) {

@@ -201,8 +201,8 @@ void readSprings(const io::NodeView& springs, const DofTable& dofs, Triplets& st
       if (names[e].empty()) continue;
       index[e] = dofs.find(names[e]);
       if (!index[e]) {
-        std::vector<std::string> known = dofs.labels();
-        ends[e].problem("unknown node '" + names[e] + "' (known: " + quotedList(known) + ")");
+        ends[e].problem("unknown node '" + names[e] + "' (known: " + quotedList(dofs.labels()) +
+                        ")");
       }
     }
     if (index[0] && index[1] && *index[0] == *index[1]) {
@@ -573,9 +573,8 @@ std::optional<StructuralModel> readStructure(const io::NodeView& section) {
     }
   }
   try {
-    return StructuralModel::assemble(std::move(assembled->M), std::move(assembled->K),
-                                     std::move(assembled->labels), std::move(damping.description),
-                                     std::move(assembled->C));
+    return StructuralModel::assemble(assembled->M, assembled->K, std::move(assembled->labels),
+                                     std::move(damping.description), assembled->C);
   } catch (const InputError& e) {
     section.problem(e.what());
     return std::nullopt;
