@@ -303,6 +303,12 @@ Matrix2cd FeedSystem::chainTransferMatrix(Complex s) const {
   return t;
 }
 
+Complex FeedSystem::characteristicFunction(Complex s) const {
+  const Matrix2cd t = chainTransferMatrix(s);
+  const Complex zc = chamberImpedance(s);
+  return zc * t(1, 1) - t(0, 1) - s * tank_b_ * (zc * t(1, 0) - t(0, 0));
+}
+
 Complex FeedSystem::chamberImpedance(Complex s) const {
   Complex z = chamber_k_ / (1.0 + description_.chamber.time_lag * s);
   if (description_.chamber.delay > 0.0) z *= std::exp(-s * description_.chamber.delay);

@@ -204,6 +204,10 @@ class FeedSystem {
   [[nodiscard]] Matrix2cd elementTransferMatrix(std::size_t index, Complex s) const;
   /// T(s) = T_n ... T_1, product of all elements (seed eq. 3, junctions included).
   [[nodiscard]] Matrix2cd chainTransferMatrix(Complex s) const;
+  /// The denominator of seed eq. 3 from the transfer-matrix product T = T_n ... T_1:
+  /// Delta(s) = Z_c T22 - T12 - s (rho h_T / A_T) (Z_c T21 - T11). The poles of R(s) are
+  /// its zeros. For checks at moderate |s| (T's entries grow with frequency).
+  [[nodiscard]] Complex characteristicFunction(Complex s) const;
   /// Z_c(s) of the chamber.
   [[nodiscard]] Complex chamberImpedance(Complex s) const;
   /// T^S(s): the pump-motion vector e carried to the chamber by the elements after the

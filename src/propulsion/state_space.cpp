@@ -1,0 +1,489 @@
+// lvstab — time-domain state-space of a lumped feed line; propulsion-only modes.
+#include "lvstab/propulsion/state_space.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include <fmt/format.h>
+#include <Eigen/Eigenvalues>
+#include <Eigen/LU>
+#include <Eigen/SVD>
+
+#include "lvstab/core/numeric.h"
+
+namespace lvstab::propulsion {
+
+namespace {
+
+// A linear expression a.w + ad.w' + b.u + bd.u' in the network variables w and the inputs
+// u = [xdot_T; xdot_pump].
+struct Expr {
+  Eigen::VectorXd w, wd;
+  Eigen::Vector2d u = Eigen::Vector2d::Zero();
+  Eigen::Vector2d ud = Eigen::Vector2d::Zero();
+  explicit Expr(Eigen::Index n) : w(Eigen::VectorXd::Zero(n)), wd(Eigen::VectorXd::Zero(n)) {}
+  [[nodiscard]] bool pure() const { return wd.isZero(0.0) && ud.isZero(0.0); }
+  Expr& operator*=(double k) {
+    w *= k;
+    wd *= k;
+    u *= k;
+    ud *= k;
+    return *this;
+  }
+  // this -= k * d/dt(other), other pure.
+  void subtractDerivative(double k, const Expr& other) {
+    wd -= k * other.w;
+    ud -= k * other.u;
+  }
+  void subtract(double k, const Expr& other) {
+    w -= k * other.w;
+    wd -= k * other.wd;
+    u -= k * other.u;
+    ud -= k * other.ud;
+  }
+};
+
+// The descriptor system E w' = A w + B u + B1 u', assembled row by row.
+class Network {
+ public:
+  explicit Network(Eigen::Index max_vars)
+      : n_(max_vars),
+        e_(Eigen::MatrixXd::Zero(max_vars, max_vars)),
+        a_(Eigen::MatrixXd::Zero(max_vars, max_vars)),
+        b_(Eigen::MatrixXd::Zero(max_vars, 2)),
+        b1_(Eigen::MatrixXd::Zero(max_vars, 2)) {}
+
+  Eigen::Index newVariable(std::string name) {
+    if (vars_ >= n_) throw InternalError("state-space: variable bound exceeded");
+    names_.push_back(std::move(name));
+    return vars_++;
+  }
+  [[nodiscard]] Expr variable(Eigen::Index v) const {
+    Expr x(n_);
+    x.w(v) = 1.0;
+    return x;
+  }
+  [[nodiscard]] Expr zero() const { return Expr(n_); }
+  // The row 0 = expr.
+  void addRow(const Expr& x) {
+    if (rows_ >= n_) throw InternalError("state-space: row bound exceeded");
+    e_.row(rows_) = -x.wd.transpose();
+    a_.row(rows_) = x.w.transpose();
+    b_.row(rows_) = x.u.transpose();
+    b1_.row(rows_) = x.ud.transpose();
+    ++rows_;
+  }
+  // A new variable v with the row v = x; returns v as an expression.
+  Expr materialize(const Expr& x, std::string name) {
+    const Eigen::Index v = newVariable(std::move(name));
+    Expr row = x;
+    row.w(v) -= 1.0;
+    addRow(row);
+    return variable(v);
+  }
+
+  Eigen::Index vars_ = 0;
+  Eigen::Index rows_ = 0;
+  Eigen::Index n_;
+  Eigen::MatrixXd e_, a_, b_, b1_;
+  std::vector<std::string> names_;
+};
+
+// Row and column equilibration of a dense matrix for a rank decision.
+bool isNonsingular(const Eigen::MatrixXd& m) {
+  if (m.rows() == 0) return true;
+  Eigen::MatrixXd s = m;
+  for (Eigen::Index i = 0; i < s.rows(); ++i) {
+    const double r = s.row(i).cwiseAbs().maxCoeff();
+    if (r == 0.0) return false;
+    s.row(i) /= r;
+  }
+  for (Eigen::Index j = 0; j < s.cols(); ++j) {
+    const double c = s.col(j).cwiseAbs().maxCoeff();
+    if (c == 0.0) return false;
+    s.col(j) /= c;
+  }
+  Eigen::FullPivLU<Eigen::MatrixXd> lu(s);
+  lu.setThreshold(1e-12);
+  return lu.isInvertible();
+}
+
+// Solves M X = R with row equilibration (entries of M span 1e-9 .. 1e7 in SI units).
+Eigen::MatrixXd solveScaled(const Eigen::MatrixXd& m, const Eigen::MatrixXd& r) {
+  if (m.rows() == 0) return Eigen::MatrixXd::Zero(0, r.cols());
+  Eigen::MatrixXd ms = m;
+  Eigen::MatrixXd rs = r;
+  for (Eigen::Index i = 0; i < ms.rows(); ++i) {
+    const double scale = ms.row(i).cwiseAbs().maxCoeff();
+    ms.row(i) /= scale;
+    rs.row(i) /= scale;
+  }
+  return Eigen::FullPivLU<Eigen::MatrixXd>(ms).solve(rs);
+}
+
+// Diagonal similarity balancing (Parlett-Reinsch, powers of 2): returns d with
+// A_balanced = D^-1 A D.
+Eigen::VectorXd balance(Eigen::MatrixXd& a) {
+  const Eigen::Index n = a.rows();
+  Eigen::VectorXd d = Eigen::VectorXd::Ones(n);
+  bool converged = false;
+  for (int sweep = 0; sweep < 100 && !converged; ++sweep) {
+    converged = true;
+    for (Eigen::Index i = 0; i < n; ++i) {
+      const double c = a.col(i).cwiseAbs().sum() - std::abs(a(i, i));
+      const double r = a.row(i).cwiseAbs().sum() - std::abs(a(i, i));
+      if (c == 0.0 || r == 0.0) continue;
+      double f = 1.0;
+      double cc = c;
+      double rr = r;
+      while (cc < rr / 2.0) {
+        cc *= 2.0;
+        rr /= 2.0;
+        f *= 2.0;
+      }
+      while (cc > rr * 2.0) {
+        cc /= 2.0;
+        rr *= 2.0;
+        f /= 2.0;
+      }
+      if (f != 1.0 && (cc + rr) < 0.95 * (c + r)) {
+        converged = false;
+        d(i) *= f;
+        a.row(i) /= f;
+        a.col(i) *= f;
+      }
+    }
+  }
+  return d;
+}
+
+}  // namespace
+
+Matrix42cd LumpedStateSpace::evaluate(Complex s) const {
+  const Eigen::Index n = A.rows();
+  Matrix42cd r = D.cast<Complex>() + s * D1.cast<Complex>();
+  if (n == 0) return r;
+  const Eigen::MatrixXcd m = s * Eigen::MatrixXcd::Identity(n, n) - A.cast<Complex>();
+  const Eigen::MatrixXcd x = m.partialPivLu().solve(B.cast<Complex>());
+  r += C.cast<Complex>() * x;
+  return r;
+}
+
+StateSpaceResult lumpedStateSpace(const FeedSystem& feed) {
+  StateSpaceResult result;
+  if (!feed.isLumped()) {
+    result.status = StateSpaceStatus::kNotLumped;
+    result.message =
+        "the state-space route needs a lumped chain: the model has a distributed line, a "
+        "chamber delay or a measured element (R(s) from the chain is still available)";
+    return result;
+  }
+  const FeedSystemDescription& d = feed.description();
+  const double rho = d.density;
+  Eigen::Index bound = 8;
+  for (const Element& e : d.feedline) {
+    if (const auto* line = std::get_if<LineElement>(&e)) {
+      bound += 2 * line->segments;
+    } else {
+      bound += 3;
+    }
+  }
+  Network net(bound);
+  const double h = d.tank.liquid_height;
+  const double tank_a = rho * h * (1.0 - d.tank.outlet_area / d.tank.area);
+  const double tank_l = rho * h / d.tank.area;
+
+  // Tank outlet (seed eq. 1): p1 = a xddot_T - L_T q1', q1 the flow leaving the tank.
+  const Eigen::Index f0 = net.newVariable("flow out of the tank (q_1)");
+  Expr q = net.variable(f0);
+  Expr p = net.zero();
+  p.ud(0) = tank_a;
+  p.wd(f0) = -tank_l;
+  const Expr q1 = q;
+  const Expr p1 = p;
+  Expr p_pin = net.zero();
+  Expr q_pin = net.zero();
+
+  auto ensurePurePressure = [&](const std::string& name) {
+    if (!p.pure()) p = net.materialize(p, "pressure " + name);
+  };
+  auto series = [&](double r, double l, const std::string& name) {
+    if (r == 0.0 && l == 0.0) return;
+    if (!q.pure()) q = net.materialize(q, "flow through " + name);
+    Expr drop = net.zero();
+    drop.subtract(-r, q);            // + r q
+    drop.subtractDerivative(-l, q);  // + l q'
+    p.subtract(1.0, drop);
+  };
+  auto shuntC = [&](double c, const std::string& name) {
+    ensurePurePressure(name);
+    q.subtractDerivative(c, p);
+  };
+
+  for (std::size_t i = 0; i < d.feedline.size(); ++i) {
+    const Element& e = d.feedline[i];
+    const std::string tag = fmt::format("feedline[{}]", i);
+    if (const auto* line = std::get_if<LineElement>(&e)) {
+      const double n = line->segments;
+      const double l = rho * (line->length / n) / line->area;
+      const double c =
+          line->area * (line->length / n) / (rho * line->wave_speed * line->wave_speed);
+      for (int k = 0; k < line->segments; ++k) {
+        const std::string seg =
+            line->segments == 1 ? tag : fmt::format("{} segment {}", tag, k + 1);
+        series(line->resistance / n, l, seg);
+        shuntC(c, "at the outlet of " + seg);
+      }
+    } else if (const auto* c = std::get_if<ComplianceElement>(&e)) {
+      shuntC(c->compliance, "at " + tag + " (compliance)");
+    } else if (const auto* acc = std::get_if<AccumulatorElement>(&e)) {
+      if (acc->inertance == 0.0 && acc->resistance == 0.0) {
+        shuntC(acc->compliance, "at " + tag + " (accumulator)");
+      } else {
+        ensurePurePressure("at " + tag + " (accumulator)");
+        const Eigen::Index qa = net.newVariable("flow into the accumulator " + tag);
+        const Eigen::Index pa = net.newVariable("gas pressure of the accumulator " + tag);
+        // L_a qa' = p - R_a qa - pa ;  C_a pa' = qa.
+        Expr kvl = p;
+        kvl.w(qa) -= acc->resistance;
+        kvl.wd(qa) -= acc->inertance;
+        kvl.w(pa) -= 1.0;
+        net.addRow(kvl);
+        Expr kcl = net.variable(qa);
+        kcl.wd(pa) -= acc->compliance;
+        net.addRow(kcl);
+        q.w(qa) -= 1.0;
+      }
+    } else if (const auto* j = std::get_if<JunctionElement>(&e)) {
+      q *= 1.0 / j->branches;
+    } else if (const auto* pump = std::get_if<PumpElement>(&e)) {
+      p_pin = p;
+      q_pin = q;
+      if (pump->cavitation_compliance > 0.0) {
+        shuntC(pump->cavitation_compliance, "at the pump inlet " + tag);
+        p_pin = p;  // the same pressure, now a state
+      }
+      p *= 1.0 + pump->gain;
+      q.u(1) += pump->inlet_area;
+      series(pump->resistance, pump->inertance, "the pump " + tag);
+    }
+  }
+  // Chamber: q_c = (tau/K) p_c' + p_c / K, and nothing flows further.
+  const double k_chamber = rho * d.chamber.cstar / d.chamber.throat_area;
+  ensurePurePressure("in the chamber");
+  const Expr pc = p;
+  Expr last = q;
+  last.subtractDerivative(d.chamber.time_lag / k_chamber, p);
+  last.subtract(1.0 / k_chamber, p);
+  net.addRow(last);
+
+  const Eigen::Index nv = net.vars_;
+  if (net.rows_ != nv) {
+    throw InternalError(fmt::format("state-space: {} rows for {} variables", net.rows_, nv));
+  }
+
+  // Outputs F = Cw w + Cd w' + Du u + Dd u' (seed eqs 4-7).
+  const int np = feed.parallelPumps();
+  const PumpElement& pump = std::get<PumpElement>(d.feedline[feed.pumpIndex()]);
+  Eigen::MatrixXd cw = Eigen::MatrixXd::Zero(4, nv);
+  Eigen::MatrixXd cd = Eigen::MatrixXd::Zero(4, nv);
+  Eigen::Matrix<double, 4, 2> du = Eigen::Matrix<double, 4, 2>::Zero();
+  Eigen::Matrix<double, 4, 2> dd = Eigen::Matrix<double, 4, 2>::Zero();
+  auto addOutput = [&](int row, double k_w, const Expr& x) {
+    cw.row(row) += k_w * x.w.head(nv).transpose();
+    cd.row(row) += k_w * x.wd.head(nv).transpose();
+    du.row(row) += k_w * x.u.transpose();
+    dd.row(row) += k_w * x.ud.transpose();
+  };
+  // F1 = rho h (q1' + A_1 xdot_T'): q1 is the pure variable f0.
+  cd(0, f0) += rho * h;
+  dd(0, 0) += rho * h * d.tank.outlet_area;
+  addOutput(1, d.tank.outlet_area, p1);                                                // F2
+  addOutput(2, -np * pump.inlet_area, p_pin);                                          // F3
+  addOutput(2, -np * rho * pump.steady_flow * 2.0 / pump.inlet_area, q_pin);           //
+  du(2, 1) += -np * rho * pump.steady_flow;                                            //
+  addOutput(3, d.engines * d.chamber.throat_area * d.chamber.thrust_coefficient, pc);  // F4
+  (void)q1;
+
+  // Split the variables into differential (their rate appears) and algebraic ones.
+  Eigen::MatrixXd e = net.e_.topLeftCorner(nv, nv);
+  Eigen::MatrixXd a = net.a_.topLeftCorner(nv, nv);
+  Eigen::MatrixXd b = net.b_.topRows(nv);
+  Eigen::MatrixXd b1 = net.b1_.topRows(nv);
+  std::vector<Eigen::Index> dv, av;
+  for (Eigen::Index j = 0; j < nv; ++j) (e.col(j).isZero(0.0) ? av : dv).push_back(j);
+  const auto pick = [](const Eigen::MatrixXd& m, const std::vector<Eigen::Index>& rows,
+                       const std::vector<Eigen::Index>& cols) {
+    Eigen::MatrixXd out(static_cast<Eigen::Index>(rows.size()),
+                        static_cast<Eigen::Index>(cols.size()));
+    for (std::size_t i = 0; i < rows.size(); ++i) {
+      for (std::size_t j = 0; j < cols.size(); ++j) out(i, j) = m(rows[i], cols[j]);
+    }
+    return out;
+  };
+  std::vector<Eigen::Index> all_rows(static_cast<std::size_t>(nv));
+  for (Eigen::Index i = 0; i < nv; ++i) all_rows[static_cast<std::size_t>(i)] = i;
+  const std::vector<Eigen::Index> all_b = {0, 1};
+  const auto unsupported = [&](const std::string& why) {
+    result.status = StateSpaceStatus::kUnsupportedTopology;
+    result.message = "the state-space route cannot represent this chain: " + why +
+                     " (R(s) from the chain is still valid)";
+    return result;
+  };
+  for (Eigen::Index j : av) {
+    if (!cd.col(j).isZero(0.0)) {
+      return unsupported("an output needs the rate of an algebraic variable");
+    }
+  }
+  // Row compression: inertances in series through a node without compliance put the same
+  // rates in several rows (an inductor cut set). T = U^T S (S equilibrates the rows) turns
+  // E_d into [Sigma V^T; 0]: the first r rows are differential, the others algebraic (the
+  // node pressure is then the algebraic unknown of the cut set).
+  const Eigen::Index nd = static_cast<Eigen::Index>(dv.size());
+  std::vector<Eigen::Index> with_rate, without_rate;
+  for (Eigen::Index i = 0; i < nv; ++i)
+    (e.row(i).isZero(0.0) ? without_rate : with_rate).push_back(i);
+  const Eigen::Index m_rows = static_cast<Eigen::Index>(with_rate.size());
+  Eigen::MatrixXd es = pick(e, with_rate, dv);
+  Eigen::VectorXd row_scale(m_rows);
+  for (Eigen::Index i = 0; i < m_rows; ++i) row_scale(i) = 1.0 / es.row(i).cwiseAbs().maxCoeff();
+  es = row_scale.asDiagonal() * es;
+  Eigen::VectorXd col_scale = Eigen::VectorXd::Ones(nd);
+  for (Eigen::Index j = 0; j < nd; ++j) col_scale(j) = 1.0 / es.col(j).cwiseAbs().maxCoeff();
+  es = es * col_scale.asDiagonal();
+  const Eigen::JacobiSVD<Eigen::MatrixXd> svd(es, Eigen::ComputeFullU);
+  const Eigen::VectorXd sv = svd.singularValues();
+  Eigen::Index rank = 0;
+  for (Eigen::Index i = 0; i < sv.size(); ++i) {
+    if (sv(i) > 1e-10 * sv(0)) ++rank;
+  }
+  if (rank != nd) {
+    return unsupported(
+        fmt::format("{} independent differential equations for {} states", rank, nd));
+  }
+  const Eigen::MatrixXd t = svd.matrixU().transpose() * row_scale.asDiagonal();
+  const auto transformRows = [&](Eigen::MatrixXd& m) {
+    const Eigen::MatrixXd top =
+        t * pick(m, with_rate, [&] {
+          std::vector<Eigen::Index> cols(static_cast<std::size_t>(m.cols()));
+          for (Eigen::Index j = 0; j < m.cols(); ++j) cols[static_cast<std::size_t>(j)] = j;
+          return cols;
+        }());
+    Eigen::MatrixXd out(m.rows(), m.cols());
+    out.topRows(m_rows) = top;
+    for (std::size_t k = 0; k < without_rate.size(); ++k) {
+      out.row(m_rows + static_cast<Eigen::Index>(k)) = m.row(without_rate[k]);
+    }
+    m = out;
+  };
+  transformRows(e);
+  transformRows(a);
+  transformRows(b);
+  transformRows(b1);
+  e.bottomRows(nv - rank).setZero();  // zero up to round-off by construction
+  std::vector<Eigen::Index> dr, ar;
+  for (Eigen::Index i = 0; i < nv; ++i) (i < rank ? dr : ar).push_back(i);
+  const Eigen::MatrixXd edd = pick(e, dr, dv);
+  const Eigen::MatrixXd aaa = pick(a, ar, av);
+  if (!isNonsingular(aaa)) {
+    return unsupported(
+        "a node without compliance joins only inertive branches (inductor cut set) that the "
+        "reduction could not resolve");
+  }
+  const Eigen::MatrixXd add = pick(a, dr, dv), ada = pick(a, dr, av);
+  const Eigen::MatrixXd aad = pick(a, ar, dv);
+  const Eigen::MatrixXd bd = pick(b, dr, all_b), ba = pick(b, ar, all_b);
+  const Eigen::MatrixXd b1d = pick(b1, dr, all_b), b1a = pick(b1, ar, all_b);
+  // x_a = -A_aa^-1 (A_ad x_d + B_a u + B1_a u').
+  Eigen::MatrixXd rhs(static_cast<Eigen::Index>(ar.size()), aad.cols() + 4);
+  rhs << aad, ba, b1a;
+  const Eigen::MatrixXd xa = -solveScaled(aaa, rhs);  // [X_ad, X_au, X_au']
+  const Eigen::MatrixXd xad = xa.leftCols(nd);
+  const Eigen::MatrixXd xau = xa.middleCols(nd, 2);
+  const Eigen::MatrixXd xau1 = xa.rightCols(2);
+  // E_dd x_d' = (A_dd + A_da X_ad) x_d + (B_d + A_da X_au) u + (B1_d + A_da X_au') u'.
+  Eigen::MatrixXd rhs2(nd, nd + 4);
+  rhs2 << add + ada * xad, bd + ada * xau, b1d + ada * xau1;
+  const Eigen::MatrixXd sol = solveScaled(edd, rhs2);
+  const Eigen::MatrixXd ahat = sol.leftCols(nd);
+  const Eigen::MatrixXd bhat = sol.middleCols(nd, 2);
+  const Eigen::MatrixXd b1hat = sol.rightCols(2);
+  // Outputs in x_d: F = Chat x_d + Dhat u + D1hat u'.
+  const std::vector<Eigen::Index> out_rows = {0, 1, 2, 3};
+  const Eigen::MatrixXd cwd = pick(cw, out_rows, dv), cwa = pick(cw, out_rows, av);
+  const Eigen::MatrixXd cdd = pick(cd, out_rows, dv);
+  const Eigen::MatrixXd chat = cwd + cwa * xad + cdd * ahat;
+  const Eigen::MatrixXd dhat = du + cwa * xau + cdd * bhat;
+  const Eigen::MatrixXd d1hat = dd + cwa * xau1 + cdd * b1hat;
+  // Shift z = x_d - B1hat u: z' = A z + (A B1hat + Bhat) u; F = C z + (Dhat + C B1hat) u + D1 u'.
+  LumpedStateSpace& m = result.model;
+  m.A = ahat;
+  m.B = ahat * b1hat + bhat;
+  m.C = chat;
+  m.D = dhat + chat * b1hat;
+  m.D1 = d1hat;
+  for (Eigen::Index j : dv) m.states.push_back(net.names_[static_cast<std::size_t>(j)]);
+  return result;
+}
+
+std::string ModesSummary::briefReport() const {
+  if (status != ModesStatus::kOk) return "propulsion-only modes: not available: " + message;
+  std::string text = fmt::format("{} propulsion-only mode(s)", modes.size());
+  for (std::size_t i = 0; i < modes.size() && i < 6; ++i) {
+    text += fmt::format("{} {:.4g} Hz (zeta {:.3g})", i == 0 ? ":" : ",",
+                        modes[i].natural_frequency_hz, modes[i].damping_ratio);
+  }
+  if (modes.size() > 6) text += ", ...";
+  return text;
+}
+
+std::string ModesSummary::fullReport() const {
+  if (status != ModesStatus::kOk) return briefReport() + "\n";
+  std::string text = fmt::format("{:>4}  {:>14}  {:>14}  {:>12}  {:>12}  {:>10}\n", "mode",
+                                 "sigma (1/s)", "omega (rad/s)", "f (Hz)", "f_n (Hz)", "zeta");
+  for (std::size_t i = 0; i < modes.size(); ++i) {
+    const PropulsionMode& m = modes[i];
+    text += fmt::format("{:>4}  {:>14.6g}  {:>14.6g}  {:>12.6g}  {:>12.6g}  {:>10.4g}\n", i + 1,
+                        m.eigenvalue.real(), m.eigenvalue.imag(), m.frequency_hz,
+                        m.natural_frequency_hz, m.damping_ratio);
+  }
+  return text;
+}
+
+ModesSummary propulsionModes(const FeedSystem& feed) {
+  ModesSummary summary;
+  const StateSpaceResult ss = lumpedStateSpace(feed);
+  if (ss.status != StateSpaceStatus::kOk) {
+    summary.status = ss.status == StateSpaceStatus::kNotLumped ? ModesStatus::kNotLumped
+                                                               : ModesStatus::kUnsupportedTopology;
+    summary.message = ss.message;
+    return summary;
+  }
+  Eigen::MatrixXd a = ss.model.A;
+  if (a.rows() == 0) return summary;
+  (void)balance(a);
+  const Eigen::EigenSolver<Eigen::MatrixXd> solver(a, false);
+  if (solver.info() != Eigen::Success) {
+    summary.status = ModesStatus::kEigenSolverFailed;
+    summary.message = "the eigenvalue solver did not converge";
+    return summary;
+  }
+  const Eigen::VectorXcd lambda = solver.eigenvalues();
+  for (Eigen::Index i = 0; i < lambda.size(); ++i) {
+    const Complex s = lambda(i);
+    if (s.imag() < 0.0) continue;  // listed with its conjugate
+    PropulsionMode m;
+    m.eigenvalue = s;
+    m.frequency_hz = hzFromRadPerSecond(s.imag());
+    m.natural_frequency_hz = hzFromRadPerSecond(std::abs(s));
+    m.damping_ratio = std::abs(s) > 0.0 ? -s.real() / std::abs(s) : 0.0;
+    summary.modes.push_back(m);
+  }
+  std::sort(summary.modes.begin(), summary.modes.end(),
+            [](const PropulsionMode& x, const PropulsionMode& y) {
+              return x.natural_frequency_hz < y.natural_frequency_hz;
+            });
+  return summary;
+}
+
+}  // namespace lvstab::propulsion
