@@ -64,7 +64,8 @@ void FrequencyResponse::validate() const {
   for (Eigen::Index k = 0; k < s.size(); ++k) {
     const Complex sk = s[k];
     if (!std::isfinite(sk.real()) || !std::isfinite(sk.imag())) {
-      throw InputError(fmt::format("frequency response: sample {}: frequency is not finite", k + 1));
+      throw InputError(
+          fmt::format("frequency response: sample {}: frequency is not finite", k + 1));
     }
     if (sk.real() != 0.0) {
       throw InputError(fmt::format(
@@ -73,9 +74,9 @@ void FrequencyResponse::validate() const {
           k + 1, sk.real(), sk.imag()));
     }
     if (sk.imag() < 0.0) {
-      throw InputError(fmt::format(
-          "frequency response: sample {}: expected a frequency >= 0, found {} Hz", k + 1,
-          hzFromRadPerSecond(sk.imag())));
+      throw InputError(
+          fmt::format("frequency response: sample {}: expected a frequency >= 0, found {} Hz",
+                      k + 1, hzFromRadPerSecond(sk.imag())));
     }
     if (k > 0 && !(sk.imag() > s[k - 1].imag())) {
       throw InputError(fmt::format(
@@ -91,8 +92,7 @@ void FrequencyResponse::validate() const {
         throw InputError(fmt::format(
             "frequency response: sample {} ({} Hz), entry ({},{}): expected a finite value, "
             "found {}{:+}j",
-            k + 1, hzFromRadPerSecond(sk.imag()), e / cols + 1, e % cols + 1, h.real(),
-            h.imag()));
+            k + 1, hzFromRadPerSecond(sk.imag()), e / cols + 1, e % cols + 1, h.real(), h.imag()));
       }
     }
   }

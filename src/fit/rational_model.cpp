@@ -57,8 +57,9 @@ void RationalModel::validate() const {
         fmt::format("rational model: expected rows, cols >= 1, found {} x {}", rows, cols));
   }
   if (static_cast<Eigen::Index>(residues.size()) != order()) {
-    throw InputError(fmt::format("rational model: expected one residue matrix per pole ({}), found {}",
-                                 order(), residues.size()));
+    throw InputError(
+        fmt::format("rational model: expected one residue matrix per pole ({}), found {}", order(),
+                    residues.size()));
   }
   const auto checkReal = [&](const MatrixXd& m, const char* name) {
     if (m.rows() != rows || m.cols() != cols) {
@@ -76,9 +77,9 @@ void RationalModel::validate() const {
       throw InputError(fmt::format("rational model: pole {} is not finite", n + 1));
     }
     if (c.rows() != rows || c.cols() != cols || !c.allFinite()) {
-      throw InputError(fmt::format(
-          "rational model: residue {} must be a finite {} x {} matrix, found {} x {}", n + 1, rows,
-          cols, c.rows(), c.cols()));
+      throw InputError(
+          fmt::format("rational model: residue {} must be a finite {} x {} matrix, found {} x {}",
+                      n + 1, rows, cols, c.rows(), c.cols()));
     }
     if (a.imag() == 0.0) {
       if (c.imag().cwiseAbs().maxCoeff() != 0.0) {
@@ -94,8 +95,9 @@ void RationalModel::validate() const {
           n + 1, a.real(), a.imag()));
     }
     if (residues[static_cast<std::size_t>(n + 1)] != c.conjugate()) {
-      throw InputError(fmt::format(
-          "rational model: the residues of poles {} and {} are not exact conjugates", n + 1, n + 2));
+      throw InputError(
+          fmt::format("rational model: the residues of poles {} and {} are not exact conjugates",
+                      n + 1, n + 2));
     }
     ++n;
   }

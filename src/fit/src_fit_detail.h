@@ -9,8 +9,8 @@ namespace lvstab::fit::detail {
 inline Complex reciprocal(Complex z) {
   const double x = z.real();
   const double y = z.imag();
-  const double d = x * x + y * y;
-  return {x / d, -y / d};
+  const double inv = 1.0 / (x * x + y * y);
+  return {x * inv, -y * inv};
 }
 
 }  // namespace lvstab::fit::detail

@@ -6,11 +6,11 @@
 #include <sstream>
 #include <utility>
 
+#include <fmt/format.h>
 #include <Eigen/Eigenvalues>
 #include <Eigen/Householder>
 #include <Eigen/QR>
 #include <Eigen/SVD>
-#include <fmt/format.h>
 
 #include "lvstab/core/error.h"
 #include "lvstab/core/numeric.h"
@@ -23,6 +23,10 @@ namespace {
 /// Gustavsen (2006): when the relaxed sigma constant |d~| falls below this, the step is
 /// redone with d~ fixed to +/- this value.
 constexpr double kSigmaConstantFloor = 1e-8;
+
+/// Below this condition number of the column-scaled basis, its orthonormal factor is
+/// formed by a triangular solve (orthogonal to ~1e-12); above, from the reflectors.
+constexpr double kTriangularQ1Condition = 1e4;
 
 int asymptoteTerms(Asymptote asymptote) {
   switch (asymptote) {
@@ -133,19 +137,33 @@ void balance(MatrixXd& a) {
   }
 }
 
-/// Condition number of a matrix after scaling its columns to unit norm.
-double scaledConditionNumber(const MatrixXd& m) {
+/// 2-norm condition number of a square matrix. A cheap estimate from the eigenvalues of
+/// M^T M is used while it is below 1e6 (there it is accurate to a few digits); above, the
+/// singular values are computed.
+double conditionNumber(const MatrixXd& m) {
   if (m.size() == 0) return 1.0;
+  const MatrixXd gram = m.transpose() * m;
+  const Eigen::SelfAdjointEigenSolver<MatrixXd> eig(gram, Eigen::EigenvaluesOnly);
+  const VectorXd& ev = eig.eigenvalues();
+  if (eig.info() == Eigen::Success && ev[0] > 0.0) {
+    const double estimate = std::sqrt(ev[ev.size() - 1] / ev[0]);
+    if (estimate < 1e6) return estimate;
+  }
+  const Eigen::JacobiSVD<MatrixXd> svd(m);
+  const VectorXd& sv = svd.singularValues();
+  const double smallest = sv[sv.size() - 1];
+  if (!(smallest > 0.0)) return std::numeric_limits<double>::infinity();
+  return sv[0] / smallest;
+}
+
+/// Condition number of a square matrix after scaling its columns to unit norm.
+double scaledConditionNumber(const MatrixXd& m) {
   MatrixXd scaled = m;
   for (Eigen::Index j = 0; j < scaled.cols(); ++j) {
     const double norm = scaled.col(j).norm();
     if (norm > 0.0) scaled.col(j) /= norm;
   }
-  const Eigen::JacobiSVD<MatrixXd> svd(scaled);
-  const VectorXd& sv = svd.singularValues();
-  const double smallest = sv[sv.size() - 1];
-  if (!(smallest > 0.0)) return std::numeric_limits<double>::infinity();
-  return sv[0] / smallest;
+  return conditionNumber(scaled);
 }
 
 /// Least squares min ||M x - b|| with column scaling, by SVD; returns the condition number
@@ -158,11 +176,11 @@ double solveScaled(const MatrixXd& m, const VectorXd& b, VectorXd& x) {
     if (!(norms[j] > 0.0)) norms[j] = 1.0;
     scaled.col(j) /= norms[j];
   }
-  const Eigen::JacobiSVD<MatrixXd> svd(scaled, Eigen::ComputeThinU | Eigen::ComputeThinV);
-  x = svd.solve(b).cwiseQuotient(norms);
-  const VectorXd& sv = svd.singularValues();
-  const double smallest = sv[sv.size() - 1];
-  return smallest > 0.0 ? sv[0] / smallest : std::numeric_limits<double>::infinity();
+  const Eigen::ColPivHouseholderQR<MatrixXd> qr(scaled);
+  x = qr.solve(b).cwiseQuotient(norms);
+  // The singular values of the scaled matrix are those of its R factor.
+  const MatrixXd r = qr.matrixR().topRows(m.cols()).triangularView<Eigen::Upper>();
+  return conditionNumber(r);
 }
 
 /// Everything one vector-fitting run needs, allocated once (normalized units).
@@ -186,14 +204,14 @@ class Fitter {
     if (common_) {
       phi_.resize(2 * k_, nb_);
       q1_.resize(2 * k_, nb_);
-      work_.resize(2 * k_, nc_ + nc_ * (n_ + 1));
+      work_.resize(2 * k_, nc_ * (n_ + 1));
       projection_.resize(nb_, work_.cols());
       qr_phi_ = Eigen::HouseholderQR<MatrixXd>(2 * k_, nb_);
       qr_block_ = Eigen::HouseholderQR<MatrixXd>(2 * k_, n_ + 1);
       householder_workspace_.resize(nb_);
     } else {
-      block_.resize(2 * k_, nb_ + n_ + 2);
-      qr_block_ = Eigen::HouseholderQR<MatrixXd>(2 * k_, nb_ + n_ + 2);
+      block_.resize(2 * k_, nb_ + n_ + 1);
+      qr_block_ = Eigen::HouseholderQR<MatrixXd>(2 * k_, nb_ + n_ + 1);
     }
     // Relaxation scale (Gustavsen 2006): sqrt(sum_e ||w_e h_e||^2) / K.
     weighted_norm2_ = 0.0;
@@ -205,7 +223,7 @@ class Fitter {
 
   /// Result of one least-squares pass for the current poles.
   struct Pass {
-    double relative_error = 0.0;    ///< weighted relative RMS error of the current poles
+    double relative_error = 0.0;     ///< weighted relative RMS error of the current poles
     double residue_condition = 0.0;  ///< of the residue problem of the current poles
   };
 
@@ -355,72 +373,98 @@ class Fitter {
     }
   }
 
-  /// Fills [Re; Im] of w h_e (one column) and, when sigma_cols, of -w h_e [phi, 1].
-  template <typename DestH, typename DestA>
-  void fillEntry(Eigen::Index e, DestH&& hcol, DestA&& a12, bool sigma_cols) const {
+  /// Fills [Re; Im] of the sigma columns of entry e: -w h_e phi_j (j < N), then -w h_e.
+  template <typename Dest>
+  void fillSigmaColumns(Eigen::Index e, Dest&& a12, bool with_phi) const {
     const Eigen::Ref<const VectorXd> w = weightColumn(e);
     for (Eigen::Index k = 0; k < k_; ++k) {
       const Complex wh = w[k] * h_(k, e);
-      hcol(k) = wh.real();
-      hcol(k_ + k) = wh.imag();
+      a12(k, n_) = -wh.real();
+      a12(k_ + k, n_) = -wh.imag();
     }
-    if (!sigma_cols) return;
+    if (!with_phi) return;
     for (Eigen::Index j = 0; j < n_; ++j) {
       for (Eigen::Index k = 0; k < k_; ++k) {
-        const Complex v = -w[k] * h_(k, e) * basis_(k, j);
-        a12(k, j) = v.real();
-        a12(k_ + k, j) = v.imag();
+        // -w h phi in real arithmetic (a12 col n_ holds -w h).
+        const double hr = a12(k, n_);
+        const double hi = a12(k_ + k, n_);
+        const double br = basis_(k, j).real();
+        const double bi = basis_(k, j).imag();
+        a12(k, j) = hr * br - hi * bi;
+        a12(k_ + k, j) = hr * bi + hi * br;
       }
-    }
-    for (Eigen::Index k = 0; k < k_; ++k) {
-      a12(k, n_) = -hcol(k);
-      a12(k_ + k, n_) = -hcol(k_ + k);
     }
   }
 
   /// Same weights for every entry: factorize [phi, 1, s] once, project every entry's
-  /// columns on its orthogonal complement with one matrix product, then QR each entry's
-  /// projected sigma columns (Deschrijver 2008).
+  /// sigma columns [-w h phi, -w h] on its orthogonal complement with one matrix product,
+  /// then QR each entry's projected block (Deschrijver 2008). The projected last column
+  /// of each block is minus the residual of the entry's residue fit.
   void passCommon(bool relocate, Pass& pass) {
     fillPhi(phi_, weights_.col(0));
     qr_phi_.compute(phi_);
-    const Eigen::Index m = relocate ? work_.cols() : nc_;
     for (Eigen::Index e = 0; e < nc_; ++e) {
-      fillEntry(e, work_.col(e), work_.middleCols(nc_ + e * (n_ + 1), n_ + 1), relocate);
+      fillSigmaColumns(e, work_.middleCols(e * (n_ + 1), n_ + 1), relocate);
     }
-    q1_.setIdentity();
-    qr_phi_.householderQ().applyThisOnTheLeft(q1_, householder_workspace_);
-    projection_.leftCols(m).noalias() = q1_.transpose() * work_.leftCols(m);
-    work_.leftCols(m).noalias() -= q1_ * projection_.leftCols(m);
+    // Orthonormal basis Q1 of the weighted [phi, 1, s]. Q1 = Phi R11^-1 (a triangular
+    // solve) is orthonormal to eps * cond(R11 column-scaled) (Skeel); below
+    // kTriangularQ1Condition that is cheaper than and as good as forming Q1 from the
+    // Householder reflectors, which is done otherwise.
+    const double r11_condition = scaledConditionNumber(
+        qr_phi_.matrixQR().topLeftCorner(nb_, nb_).triangularView<Eigen::Upper>());
+    if (r11_condition < kTriangularQ1Condition) {
+      q1_ = phi_;
+      qr_phi_.matrixQR()
+          .topLeftCorner(nb_, nb_)
+          .triangularView<Eigen::Upper>()
+          .solveInPlace<Eigen::OnTheRight>(q1_);
+    } else {
+      q1_.setIdentity();
+      qr_phi_.householderQ().applyThisOnTheLeft(q1_, householder_workspace_);
+    }
+    if (relocate) {
+      projection_.noalias() = q1_.transpose() * work_;
+      work_.noalias() -= q1_ * projection_;
+    } else {
+      for (Eigen::Index e = 0; e < nc_; ++e) {
+        const Eigen::Index col = e * (n_ + 1) + n_;
+        projection_.col(col).noalias() = q1_.transpose() * work_.col(col);
+        work_.col(col).noalias() -= q1_ * projection_.col(col);
+      }
+    }
+    for (Eigen::Index e = 0; e < nc_; ++e) {
+      const Eigen::Index col = e * (n_ + 1) + n_;
+      coefficients_.col(e) = -projection_.col(col);
+      entry_error2_[e] = work_.col(col).squaredNorm();
+    }
     const auto r11 = qr_phi_.matrixQR().topLeftCorner(nb_, nb_).triangularView<Eigen::Upper>();
-    coefficients_ = projection_.leftCols(nc_);
     r11.solveInPlace(coefficients_);
-    for (Eigen::Index e = 0; e < nc_; ++e) entry_error2_[e] = work_.col(e).squaredNorm();
-    pass.residue_condition =
-        scaledConditionNumber(qr_phi_.matrixQR().topLeftCorner(nb_, nb_).triangularView<Eigen::Upper>());
+    pass.residue_condition = r11_condition;
     if (!relocate) return;
     for (Eigen::Index e = 0; e < nc_; ++e) {
-      qr_block_.compute(work_.middleCols(nc_ + e * (n_ + 1), n_ + 1));
+      qr_block_.compute(work_.middleCols(e * (n_ + 1), n_ + 1));
       stacked_.middleRows(e * (n_ + 1), n_ + 1) =
           qr_block_.matrixQR().topRows(n_ + 1).triangularView<Eigen::Upper>();
     }
   }
 
-  /// Weights differ per entry: one QR of [w phi, w 1, w s | sigma columns | w h] per entry.
+  /// Weights differ per entry: one QR of [w phi, w 1, w s | -w h phi, -w h] per entry.
+  /// The last column of R holds Q^T (-w h): its top nb rows give the residues, the rest
+  /// the residual of the entry's residue fit.
   void passPerEntry(bool relocate, Pass& pass) {
     pass.residue_condition = 0.0;
-    const Eigen::Index last = nb_ + n_ + 1;
+    const Eigen::Index last = nb_ + n_;
     for (Eigen::Index e = 0; e < nc_; ++e) {
       fillPhi(block_.leftCols(nb_), weightColumn(e));
-      fillEntry(e, block_.col(last), block_.middleCols(nb_, n_ + 1), true);
+      fillSigmaColumns(e, block_.middleCols(nb_, n_ + 1), true);
       qr_block_.compute(block_);
       const MatrixXd& r = qr_block_.matrixQR();
-      coefficients_.col(e) = r.col(last).head(nb_);
+      coefficients_.col(e) = -r.col(last).head(nb_);
       r.topLeftCorner(nb_, nb_).triangularView<Eigen::Upper>().solveInPlace(coefficients_.col(e));
-      entry_error2_[e] = r.col(last).segment(nb_, n_ + 2).squaredNorm();
-      pass.residue_condition = std::max(
-          pass.residue_condition,
-          scaledConditionNumber(r.topLeftCorner(nb_, nb_).triangularView<Eigen::Upper>()));
+      entry_error2_[e] = r.col(last).segment(nb_, n_ + 1).squaredNorm();
+      pass.residue_condition =
+          std::max(pass.residue_condition,
+                   scaledConditionNumber(r.topLeftCorner(nb_, nb_).triangularView<Eigen::Upper>()));
       if (relocate) {
         stacked_.middleRows(e * (n_ + 1), n_ + 1) =
             r.block(nb_, nb_, n_ + 1, n_ + 1).triangularView<Eigen::Upper>();
@@ -462,8 +506,7 @@ RationalModel buildModel(const FrequencyResponse& data, const VectorXcd& poles,
     const Eigen::Index c = e % data.cols;
     for (Eigen::Index n = 0; n < n_poles; ++n) {
       if (isPairStart(poles, n)) {
-        const Complex residue =
-            Complex(coefficients(n, e), coefficients(n + 1, e)) * omega_scale;
+        const Complex residue = Complex(coefficients(n, e), coefficients(n + 1, e)) * omega_scale;
         model.residues[static_cast<std::size_t>(n)](r, c) = residue;
         model.residues[static_cast<std::size_t>(n + 1)](r, c) = std::conj(residue);
         ++n;
@@ -512,9 +555,9 @@ void fillErrors(const FrequencyResponse& data, const RationalModel& model,
 
 void checkInitialPoles(const VectorXcd& poles, int order) {
   if (poles.size() != order) {
-    throw InputError(fmt::format(
-        "VectorFitOptions.initial_poles: expected {} poles (the order), found {}", order,
-        poles.size()));
+    throw InputError(
+        fmt::format("VectorFitOptions.initial_poles: expected {} poles (the order), found {}",
+                    order, poles.size()));
   }
   for (Eigen::Index n = 0; n < poles.size(); ++n) {
     const Complex a = poles[n];
@@ -523,7 +566,8 @@ void checkInitialPoles(const VectorXcd& poles, int order) {
           "VectorFitOptions.initial_poles[{}]: expected a finite, non-zero pole, found {}{:+}j", n,
           a.real(), a.imag()));
     }
-    if (a.imag() < 0.0 || (a.imag() > 0.0 && (n + 1 >= poles.size() || poles[n + 1] != std::conj(a)))) {
+    if (a.imag() < 0.0 ||
+        (a.imag() > 0.0 && (n + 1 >= poles.size() || poles[n + 1] != std::conj(a)))) {
       throw InputError(fmt::format(
           "VectorFitOptions.initial_poles[{}]: expected a complex pole with Im > 0 followed by "
           "its exact conjugate, found {}{:+}j",
@@ -552,7 +596,8 @@ std::string toString(VectorFitStatus status) {
 void VectorFitOptions::validate() const {
   const auto fail = [](const std::string& what) { throw InputError("VectorFitOptions." + what); };
   if (order < 1) fail(fmt::format("order: expected >= 1, found {}", order));
-  if (max_iterations < 1) fail(fmt::format("max_iterations: expected >= 1, found {}", max_iterations));
+  if (max_iterations < 1)
+    fail(fmt::format("max_iterations: expected >= 1, found {}", max_iterations));
   if (!(pole_tolerance > 0.0 && pole_tolerance < 1.0)) {
     fail(fmt::format("pole_tolerance: expected a value in (0, 1), found {}", pole_tolerance));
   }
@@ -596,7 +641,8 @@ Eigen::Index minimumSampleCount(int order, Asymptote asymptote) {
 
 VectorXcd initialPoles(int order, double omega_min_rad_s, double omega_max_rad_s,
                        InitialPoleSpacing spacing, double damping) {
-  if (order < 1) throw InputError(fmt::format("initialPoles: expected order >= 1, found {}", order));
+  if (order < 1)
+    throw InputError(fmt::format("initialPoles: expected order >= 1, found {}", order));
   if (!(omega_max_rad_s > 0.0) || !(omega_min_rad_s >= 0.0) ||
       !(omega_min_rad_s < omega_max_rad_s) || !std::isfinite(omega_max_rad_s)) {
     throw InputError(fmt::format(
@@ -607,20 +653,20 @@ VectorXcd initialPoles(int order, double omega_min_rad_s, double omega_max_rad_s
   if (spacing == InitialPoleSpacing::kAuto) {
     logarithmic = omega_min_rad_s > 0.0 && omega_max_rad_s / omega_min_rad_s >= 1000.0;
   }
-  const double low = logarithmic && omega_min_rad_s == 0.0 ? omega_max_rad_s / 1000.0
-                                                           : omega_min_rad_s;
+  const double low =
+      logarithmic && omega_min_rad_s == 0.0 ? omega_max_rad_s / 1000.0 : omega_min_rad_s;
   const int pairs = order / 2;
   VectorXcd poles(order);
   Eigen::Index n = 0;
   if (order % 2 == 1) {
-    const double mid = logarithmic ? std::sqrt(low * omega_max_rad_s)
-                                   : 0.5 * (low + omega_max_rad_s);
+    const double mid =
+        logarithmic ? std::sqrt(low * omega_max_rad_s) : 0.5 * (low + omega_max_rad_s);
     poles[n++] = Complex(-mid, 0.0);
   }
   for (int p = 0; p < pairs; ++p) {
     const double t = pairs == 1 ? 0.5 : static_cast<double>(p) / (pairs - 1);
-    double beta = logarithmic ? low * std::pow(omega_max_rad_s / low, t)
-                              : low + t * (omega_max_rad_s - low);
+    double beta =
+        logarithmic ? low * std::pow(omega_max_rad_s / low, t) : low + t * (omega_max_rad_s - low);
     if (beta == 0.0) beta = omega_max_rad_s * 1e-3;  // no pair exactly at the origin
     const Complex a(-damping * beta, beta);
     poles[n++] = a;
@@ -631,31 +677,35 @@ VectorXcd initialPoles(int order, double omega_min_rad_s, double omega_max_rad_s
 
 MatrixXcd evaluateAtSamples(const RationalModel& model, const Eigen::Ref<const VectorXcd>& s) {
   const Eigen::Index nc = model.rows * model.cols;
-  MatrixXcd out(s.size(), nc);
-  for (Eigen::Index k = 0; k < s.size(); ++k) {
-    for (Eigen::Index e = 0; e < nc; ++e) {
-      const Eigen::Index r = e / model.cols;
-      const Eigen::Index c = e % model.cols;
+  const Eigen::Index k_count = s.size();
+  MatrixXcd out(k_count, nc);
+  for (Eigen::Index e = 0; e < nc; ++e) {
+    const Eigen::Index r = e / model.cols;
+    const Eigen::Index c = e % model.cols;
+    for (Eigen::Index k = 0; k < k_count; ++k) {
       out(k, e) = Complex(model.D(r, c), 0.0) + s[k] * Complex(model.E(r, c), 0.0);
     }
   }
+  VectorXcd u(k_count);
+  VectorXcd v(k_count);
   for (Eigen::Index n = 0; n < model.order(); ++n) {
+    // Same arithmetic as RationalModel::evaluate (pair terms C u + conj(C) v).
     const bool pair = model.poles[n].imag() > 0.0 && n + 1 < model.order();
+    for (Eigen::Index k = 0; k < k_count; ++k) u[k] = detail::reciprocal(s[k] - model.poles[n]);
+    if (pair) {
+      for (Eigen::Index k = 0; k < k_count; ++k) {
+        v[k] = detail::reciprocal(s[k] - model.poles[n + 1]);
+      }
+    }
     const MatrixXcd& c1 = model.residues[static_cast<std::size_t>(n)];
-    for (Eigen::Index k = 0; k < s.size(); ++k) {
-      const Complex u = detail::reciprocal(s[k] - model.poles[n]);
+    for (Eigen::Index e = 0; e < nc; ++e) {
+      const Complex a = c1(e / model.cols, e % model.cols);
       if (pair) {
-        const Complex v = detail::reciprocal(s[k] - model.poles[n + 1]);
-        const MatrixXcd& c2 = model.residues[static_cast<std::size_t>(n + 1)];
-        for (Eigen::Index e = 0; e < nc; ++e) {
-          const Eigen::Index r = e / model.cols;
-          const Eigen::Index c = e % model.cols;
-          out(k, e) += c1(r, c) * u + c2(r, c) * v;
-        }
+        const Complex b =
+            model.residues[static_cast<std::size_t>(n + 1)](e / model.cols, e % model.cols);
+        for (Eigen::Index k = 0; k < k_count; ++k) out(k, e) += a * u[k] + b * v[k];
       } else {
-        for (Eigen::Index e = 0; e < nc; ++e) {
-          out(k, e) += c1(e / model.cols, e % model.cols) * u;
-        }
+        for (Eigen::Index k = 0; k < k_count; ++k) out(k, e) += a * u[k];
       }
     }
     if (pair) ++n;
@@ -756,8 +806,8 @@ VectorFitResult vectorFit(const FrequencyResponse& data, const VectorFitOptions&
   if (!converged && best_error < final_pass.relative_error) {
     poles = best_poles;
     final_pass = fitter.identify(poles, false);
-    reason += (reason.empty() ? "" : "; ") +
-              std::string("returned the poles of the best iteration");
+    reason +=
+        (reason.empty() ? "" : "; ") + std::string("returned the poles of the best iteration");
   }
   VectorFitResult result;
   result.model = buildModel(data, poles, fitter.coefficients(), offs, omega_scale);

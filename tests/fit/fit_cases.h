@@ -108,8 +108,7 @@ inline KnownResponse caseWideBand() {
 }
 
 /// Complex Gaussian noise with E|n|^2 = sigma^2 (fixed seed).
-inline MatrixXcd complexNoise(Eigen::Index rows, Eigen::Index cols, double sigma,
-                              unsigned seed) {
+inline MatrixXcd complexNoise(Eigen::Index rows, Eigen::Index cols, double sigma, unsigned seed) {
   std::mt19937 rng(seed);
   std::normal_distribution<double> g(0.0, sigma / std::sqrt(2.0));
   MatrixXcd n(rows, cols);

@@ -74,10 +74,9 @@ TEST(VectorFit, T1DefaultOptionsConverge) {
         best = m;
     }
     for (Eigen::Index e = 0; e < 4; ++e) {
-      EXPECT_TRUE(testing::relativelyNear(result.model.residues[static_cast<std::size_t>(best)](
-                                              e / 2, e % 2),
-                                          truth.residues[n][static_cast<std::size_t>(e)],
-                                          kT1ResidueRelative, kTwoPi));
+      EXPECT_TRUE(testing::relativelyNear(
+          result.model.residues[static_cast<std::size_t>(best)](e / 2, e % 2),
+          truth.residues[n][static_cast<std::size_t>(e)], kT1ResidueRelative, kTwoPi));
     }
   }
   for (Eigen::Index e = 0; e < 4; ++e) {
@@ -101,8 +100,7 @@ TEST(VectorFit, T1DefaultOptionsConverge) {
 TEST(VectorFit, T1WithNoiseFitsToTheNoiseLevel) {
   const testcases::KnownResponse truth = caseT1();
   const FrequencyResponse clean = truth.sample(linearHz(1.0, 500.0, 200));
-  const double rms_h =
-      clean.samples.norm() / std::sqrt(static_cast<double>(clean.samples.size()));
+  const double rms_h = clean.samples.norm() / std::sqrt(static_cast<double>(clean.samples.size()));
   const double sigma = 1e-3 * rms_h;
   FrequencyResponse noisy = clean;
   noisy.samples += testcases::complexNoise(clean.samples.rows(), clean.samples.cols(), sigma, 4u);
@@ -112,8 +110,8 @@ TEST(VectorFit, T1WithNoiseFitsToTheNoiseLevel) {
   const VectorFitResult result = vectorFit(noisy, options);
   EXPECT_EQ(result.summary.status, VectorFitStatus::kConverged) << result.summary.fullReport();
   // The realized noise level of this draw, then the fit's RMS residual against it.
-  const double noise_rms = (noisy.samples - clean.samples).norm() /
-                           std::sqrt(static_cast<double>(clean.samples.size()));
+  const double noise_rms =
+      (noisy.samples - clean.samples).norm() / std::sqrt(static_cast<double>(clean.samples.size()));
   EXPECT_NEAR(result.summary.rms_error / noise_rms, 1.0, kNoiseLevelFraction)
       << result.summary.fullReport();
   EXPECT_NEAR(result.summary.rms_error / sigma, 1.0, kNoiseLevelFraction);
@@ -133,8 +131,7 @@ TEST(VectorFit, EighteenPolesOverFiveDecades) {
   options.asymptote = Asymptote::kD;
   const VectorFitResult result = vectorFit(data, options);
   EXPECT_EQ(result.summary.status, VectorFitStatus::kConverged) << result.summary.fullReport();
-  EXPECT_LT(result.summary.relative_rms_error, kWideBandRelativeRms)
-      << result.summary.fullReport();
+  EXPECT_LT(result.summary.relative_rms_error, kWideBandRelativeRms) << result.summary.fullReport();
   EXPECT_LT(worstPoleError(truth.poles, result.model.poles), 1e-8);
 }
 
@@ -210,8 +207,7 @@ TEST(VectorFit, PogoShapedFourByTwo) {
   std::uniform_real_distribution<double> u(-1.0, 1.0);
   const auto randomResidues = [&](bool complex_values, double scale) {
     std::vector<Complex> r;
-    for (int e = 0; e < 8; ++e)
-      r.push_back(scale * Complex(u(rng), complex_values ? u(rng) : 0.0));
+    for (int e = 0; e < 8; ++e) r.push_back(scale * Complex(u(rng), complex_values ? u(rng) : 0.0));
     return r;
   };
   truth.add(kTwoPi * Complex(-3.0, 0.0), randomResidues(false, 20.0));
@@ -340,8 +336,8 @@ TEST(VectorFit, UserInitialPoles) {
   const FrequencyResponse data = truth.sample(linearHz(1.0, 500.0, 200));
   VectorFitOptions options;
   options.asymptote = Asymptote::kDE;
-  options.initial_poles = initialPoles(6, kTwoPi * 10.0, kTwoPi * 400.0,
-                                       InitialPoleSpacing::kLogarithmic, 0.05);
+  options.initial_poles =
+      initialPoles(6, kTwoPi * 10.0, kTwoPi * 400.0, InitialPoleSpacing::kLogarithmic, 0.05);
   const VectorFitResult result = vectorFit(data, options);
   EXPECT_EQ(result.summary.status, VectorFitStatus::kConverged);
   EXPECT_LT(result.summary.relative_rms_error, kT1RelativeRms);
@@ -401,7 +397,8 @@ TEST(VectorFitInput, BadSamplesHaveClearMessages) {
   {
     VectorXd dup = f;
     dup[10] = dup[9];
-    const std::string m = messageOf([&] { (void)FrequencyResponse::fromHz(dup, good.samples, 2, 2); });
+    const std::string m =
+        messageOf([&] { (void)FrequencyResponse::fromHz(dup, good.samples, 2, 2); });
     EXPECT_NE(m.find("strictly increasing"), std::string::npos) << m;
     EXPECT_NE(m.find("sample 11"), std::string::npos) << m;
     EXPECT_NE(m.find("duplicates"), std::string::npos) << m;
@@ -455,20 +452,25 @@ TEST(VectorFitInput, OptionsNameTheOption) {
     change(options);
     return messageOf([&] { (void)vectorFit(data, options); });
   };
-  EXPECT_NE(messageFor([](VectorFitOptions& o) { o.order = 0; })
-                .find("VectorFitOptions.order: expected >= 1, found 0"),
+  EXPECT_NE(messageFor([](VectorFitOptions& o) {
+              o.order = 0;
+            }).find("VectorFitOptions.order: expected >= 1, found 0"),
             std::string::npos);
-  EXPECT_NE(messageFor([](VectorFitOptions& o) { o.max_iterations = 0; })
-                .find("VectorFitOptions.max_iterations"),
+  EXPECT_NE(messageFor([](VectorFitOptions& o) {
+              o.max_iterations = 0;
+            }).find("VectorFitOptions.max_iterations"),
             std::string::npos);
-  EXPECT_NE(messageFor([](VectorFitOptions& o) { o.pole_tolerance = 0.0; })
-                .find("VectorFitOptions.pole_tolerance: expected a value in (0, 1), found 0"),
+  EXPECT_NE(messageFor([](VectorFitOptions& o) {
+              o.pole_tolerance = 0.0;
+            }).find("VectorFitOptions.pole_tolerance: expected a value in (0, 1), found 0"),
             std::string::npos);
-  EXPECT_NE(messageFor([](VectorFitOptions& o) { o.target_relative_rms_error = -1.0; })
-                .find("VectorFitOptions.target_relative_rms_error"),
+  EXPECT_NE(messageFor([](VectorFitOptions& o) {
+              o.target_relative_rms_error = -1.0;
+            }).find("VectorFitOptions.target_relative_rms_error"),
             std::string::npos);
-  EXPECT_NE(messageFor([](VectorFitOptions& o) { o.initial_damping = 1.5; })
-                .find("VectorFitOptions.initial_damping"),
+  EXPECT_NE(messageFor([](VectorFitOptions& o) {
+              o.initial_damping = 1.5;
+            }).find("VectorFitOptions.initial_damping"),
             std::string::npos);
   EXPECT_NE(messageFor([](VectorFitOptions& o) {
               o.weighting = Weighting::kUser;
@@ -481,8 +483,9 @@ TEST(VectorFitInput, OptionsNameTheOption) {
               o.user_weights(3, 0) = -1.0;
             }).find("user_weights(3, 0): expected a positive finite weight"),
             std::string::npos);
-  EXPECT_NE(messageFor([](VectorFitOptions& o) { o.user_weights = MatrixXd::Ones(50, 1); })
-                .find("weighting is not Weighting::kUser"),
+  EXPECT_NE(messageFor([](VectorFitOptions& o) {
+              o.user_weights = MatrixXd::Ones(50, 1);
+            }).find("weighting is not Weighting::kUser"),
             std::string::npos);
   EXPECT_NE(messageFor([](VectorFitOptions& o) {
               o.order = 2;
@@ -500,8 +503,9 @@ TEST(VectorFitInput, OptionsNameTheOption) {
 TEST(VectorFitInput, ZeroResponseIsRejected) {
   const FrequencyResponse data =
       FrequencyResponse::fromHz(linearHz(1.0, 10.0, 20), MatrixXcd::Zero(20, 1), 1, 1);
-  EXPECT_NE(messageOf([&] { (void)vectorFit(data, VectorFitOptions{}); }).find("every sample is zero"),
-            std::string::npos);
+  EXPECT_NE(
+      messageOf([&] { (void)vectorFit(data, VectorFitOptions{}); }).find("every sample is zero"),
+      std::string::npos);
 }
 
 }  // namespace

@@ -118,9 +118,9 @@ std::string toString(VectorFitStatus status);
 
 /// One pole relocation.
 struct VectorFitIteration {
-  double relative_rms_error = 0.0;  ///< (weighted) fit error with the poles before the step
-  double pole_change = 0.0;         ///< relative change of the poles in this step
-  double sigma_constant = 0.0;      ///< d~ of sigma (normalized); 1 when not relaxed
+  double relative_rms_error = 0.0;    ///< (weighted) fit error with the poles before the step
+  double pole_change = 0.0;           ///< relative change of the poles in this step
+  double sigma_constant = 0.0;        ///< d~ of sigma (normalized); 1 when not relaxed
   bool sigma_constant_fixed = false;  ///< the |d~| < 1e-8 safeguard was used
   double condition_number = 0.0;      ///< of the stacked (column-scaled) R22 problem
 };

@@ -1,0 +1,105 @@
+// lvstab fit benchmarks: relaxed vector fitting to convergence.
+//
+//   ./build/lvstab_bench --benchmark_filter=VectorFit
+//
+// BM_VectorFitPogoSize is the issue 4 target: 8 entries x 400 samples x 6 poles, the
+// full fit to convergence, under 1 ms on one core. The others show the scaling in the
+// samples, the entries and the order.
+#include <cmath>
+#include <random>
+
+#include <benchmark/benchmark.h>
+
+#include "lvstab/core/numeric.h"
+#include "lvstab/fit/vector_fit.h"
+
+namespace {
+
+using lvstab::Complex;
+using lvstab::kTwoPi;
+using lvstab::MatrixXcd;
+using lvstab::VectorXd;
+namespace fit = lvstab::fit;
+
+/// A response with `order` poles (pairs, plus a real pole for an odd order) spread over
+/// 5 ... 400 Hz, `entries` columns of random residues and D, sampled at `samples`
+/// frequencies from 1 to 500 Hz.
+fit::FrequencyResponse syntheticResponse(int samples, int entries, int order) {
+  std::mt19937 rng(11);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  std::vector<Complex> poles;
+  if (order % 2 == 1) poles.push_back(Complex(-kTwoPi * 30.0, 0.0));
+  const int pairs = order / 2;
+  for (int p = 0; p < pairs; ++p) {
+    const double f = 5.0 * std::pow(80.0, pairs == 1 ? 0.5 : static_cast<double>(p) / (pairs - 1));
+    const Complex a = kTwoPi * f * Complex(-0.03, 1.0);
+    poles.push_back(a);
+    poles.push_back(std::conj(a));
+  }
+  MatrixXcd residues(static_cast<Eigen::Index>(poles.size()), entries);
+  for (Eigen::Index n = 0; n < residues.rows(); ++n) {
+    const double scale = std::abs(poles[static_cast<std::size_t>(n)]) * 0.05;
+    for (int e = 0; e < entries; ++e) {
+      const bool real = poles[static_cast<std::size_t>(n)].imag() == 0.0;
+      if (poles[static_cast<std::size_t>(n)].imag() < 0.0) {
+        residues(n, e) = std::conj(residues(n - 1, e));
+      } else {
+        residues(n, e) = scale * Complex(u(rng), real ? 0.0 : u(rng));
+      }
+    }
+  }
+  const VectorXd f = VectorXd::LinSpaced(samples, 1.0, 500.0);
+  MatrixXcd h(samples, entries);
+  for (int k = 0; k < samples; ++k) {
+    const Complex s(0.0, kTwoPi * f[k]);
+    for (int e = 0; e < entries; ++e) {
+      Complex v(0.5 + 0.1 * e, 0.0);
+      for (Eigen::Index n = 0; n < residues.rows(); ++n) {
+        v += residues(n, e) / (s - poles[static_cast<std::size_t>(n)]);
+      }
+      h(k, e) = v;
+    }
+  }
+  return fit::FrequencyResponse::fromHz(f, h, 1, entries);
+}
+
+void runFit(benchmark::State& state, int samples, int entries, int order) {
+  const fit::FrequencyResponse data = syntheticResponse(samples, entries, order);
+  fit::VectorFitOptions options;
+  options.order = order;
+  options.asymptote = fit::Asymptote::kD;
+  int iterations = 0;
+  double error = 0.0;
+  for (auto _ : state) {
+    const fit::VectorFitResult result = fit::vectorFit(data, options);
+    benchmark::DoNotOptimize(result.model.poles.data());
+    iterations = result.summary.iterations;
+    error = result.summary.relative_rms_error;
+    if (result.summary.status != fit::VectorFitStatus::kConverged) {
+      state.SkipWithError("the fit did not converge");
+      break;
+    }
+  }
+  state.counters["iterations"] = iterations;
+  state.counters["rel_rms_error"] = error;
+}
+
+void BM_VectorFitPogoSize(benchmark::State& state) { runFit(state, 400, 8, 6); }
+BENCHMARK(BM_VectorFitPogoSize)->Unit(benchmark::kMicrosecond);
+
+void BM_VectorFitSamples(benchmark::State& state) {
+  runFit(state, static_cast<int>(state.range(0)), 8, 6);
+}
+BENCHMARK(BM_VectorFitSamples)->RangeMultiplier(2)->Range(100, 3200)->Unit(benchmark::kMicrosecond);
+
+void BM_VectorFitEntries(benchmark::State& state) {
+  runFit(state, 400, static_cast<int>(state.range(0)), 6);
+}
+BENCHMARK(BM_VectorFitEntries)->RangeMultiplier(2)->Range(1, 32)->Unit(benchmark::kMicrosecond);
+
+void BM_VectorFitOrder(benchmark::State& state) {
+  runFit(state, 400, 8, static_cast<int>(state.range(0)));
+}
+BENCHMARK(BM_VectorFitOrder)->DenseRange(2, 12, 2)->Arg(16)->Arg(24)->Unit(benchmark::kMicrosecond);
+
+}  // namespace
