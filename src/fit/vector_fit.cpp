@@ -24,6 +24,10 @@ namespace {
 /// redone with d~ fixed to +/- this value.
 constexpr double kSigmaConstantFloor = 1e-8;
 
+/// Changes of the relative RMS error below this are rounding (an exact fit whose
+/// surplus poles keep wandering is converged).
+constexpr double kErrorChangeFloor = 64.0 * std::numeric_limits<double>::epsilon();
+
 /// Below this condition number of the column-scaled basis, its orthonormal factor is
 /// formed by a triangular solve (orthogonal to ~1e-12); above, from the reflectors.
 constexpr double kTriangularQ1Condition = 1e4;
@@ -791,7 +795,7 @@ VectorFitResult vectorFit(const FrequencyResponse& data, const VectorFitOptions&
       break;
     }
     if (std::abs(pass.relative_error - previous_error) <=
-        options.error_change_tolerance * pass.relative_error) {
+        options.error_change_tolerance * pass.relative_error + kErrorChangeFloor) {
       converged = true;
       reason = fmt::format(
           "the relative RMS error stopped changing ({:.6e} -> {:.6e}, within "

@@ -92,8 +92,9 @@ struct VectorFitOptions {
   /// (poles matched to their nearest neighbour). In (0, 1).
   double pole_tolerance = 1e-10;
   /// Also converged when the relative RMS fit error of two successive iterations differs
-  /// by at most error_change_tolerance times the error (the fit stopped improving, as for
-  /// noisy data or too low an order). In (0, 1).
+  /// by at most error_change_tolerance times the error plus 64 eps (the fit stopped
+  /// improving, as for noisy data, too low an order, or an exact fit whose surplus poles
+  /// wander). In (0, 1).
   double error_change_tolerance = 1e-6;
   /// Optional goal for the relative RMS error (0 = none). When set and the converged fit
   /// does not reach it, the status is kToleranceNotReached. >= 0.

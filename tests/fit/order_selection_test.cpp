@@ -1,0 +1,82 @@
+#include "lvstab/fit/order_selection.h"
+
+#include <gtest/gtest.h>
+
+#include "fit_cases.h"
+#include "lvstab/core/error.h"
+
+namespace lvstab::fit {
+namespace {
+
+constexpr double kTarget = 1e-10;
+
+FrequencyResponse t1Data() { return testcases::caseT1().sample(testcases::linearHz(1.0, 500.0, 200)); }
+
+TEST(OrderSelection, FindsTheTrueOrderOfT1ByGrowing) {
+  OrderSelectionOptions options;
+  options.target_relative_rms_error = kTarget;
+  options.initial_order = 2;
+  options.fit.asymptote = Asymptote::kDE;
+  const OrderSelectionResult result = selectOrder(t1Data(), options);
+  EXPECT_EQ(result.order, 6) << result.fullReport();
+  EXPECT_TRUE(result.target_reached);
+  EXPECT_LT(result.fit.summary.relative_rms_error, kTarget);
+  EXPECT_EQ(result.fit.summary.status, VectorFitStatus::kConverged);
+  // Why: the next smaller model was tried and failed.
+  EXPECT_NE(result.reason.find("order 6 meets the target"), std::string::npos) << result.reason;
+  EXPECT_NE(result.reason.find("order 5"), std::string::npos) << result.reason;
+  EXPECT_NE(result.reason.find("does not"), std::string::npos) << result.reason;
+  ASSERT_GE(result.steps.size(), 3u);
+  EXPECT_EQ(result.steps[0].order, 2);
+  EXPECT_NE(result.steps[1].action.find("added a pair"), std::string::npos);
+}
+
+TEST(OrderSelection, PrunesNegligiblePolesFromTooHighAnOrder) {
+  OrderSelectionOptions options;
+  options.target_relative_rms_error = kTarget;
+  options.initial_order = 10;
+  options.fit.asymptote = Asymptote::kDE;
+  const OrderSelectionResult result = selectOrder(t1Data(), options);
+  EXPECT_EQ(result.order, 6) << result.fullReport();
+  EXPECT_TRUE(result.target_reached);
+  bool removed = false;
+  for (const OrderSelectionStep& s : result.steps) {
+    if (s.action.find("removed") != std::string::npos) removed = true;
+  }
+  EXPECT_TRUE(removed) << result.fullReport();
+}
+
+TEST(OrderSelection, UnreachableTargetSaysSo) {
+  OrderSelectionOptions options;
+  options.target_relative_rms_error = 1e-10;
+  options.initial_order = 2;
+  options.max_order = 4;
+  options.fit.asymptote = Asymptote::kDE;
+  const OrderSelectionResult result = selectOrder(t1Data(), options);
+  EXPECT_FALSE(result.target_reached);
+  EXPECT_LE(result.order, 4);
+  EXPECT_EQ(result.fit.summary.status, VectorFitStatus::kToleranceNotReached);
+  EXPECT_NE(result.reason.find("not reached up to order 4"), std::string::npos) << result.reason;
+  EXPECT_NE(result.briefReport().find("NOT reached"), std::string::npos);
+}
+
+TEST(OrderSelection, OptionsAreValidated) {
+  const FrequencyResponse data = t1Data();
+  OrderSelectionOptions options;
+  options.target_relative_rms_error = 0.0;
+  EXPECT_THROW((void)selectOrder(data, options), InputError);
+  options.target_relative_rms_error = 1e-3;
+  options.max_order = 1;
+  try {
+    (void)selectOrder(data, options);
+    FAIL() << "expected InputError";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("OrderSelectionOptions.max_order: expected >= "
+                                         "initial_order (2), found 1"),
+              std::string::npos)
+        << e.what();
+  }
+}
+
+}  // namespace
+}  // namespace lvstab::fit
