@@ -131,16 +131,17 @@ OrderSelectionResult selectOrder(const FrequencyResponse& data,
     std::vector<Complex> u = units(current.model.poles);
     u.emplace_back(-options.fit.initial_damping * beta, beta);
     order += 2;
-    current = run(order, arrange(u),
-                  fmt::format("added a pair at {:.6g} Hz (largest error)", hzFromRadPerSecond(beta)));
+    current =
+        run(order, arrange(u),
+            fmt::format("added a pair at {:.6g} Hz (largest error)", hzFromRadPerSecond(beta)));
     if (current.summary.relative_rms_error < best.summary.relative_rms_error) best = current;
   }
 
   if (!meets(current)) {
-    out.fit = meets(best) ? best : (best.summary.relative_rms_error <
-                                            current.summary.relative_rms_error
-                                        ? best
-                                        : current);
+    out.fit = meets(best) ? best
+                          : (best.summary.relative_rms_error < current.summary.relative_rms_error
+                                 ? best
+                                 : current);
     out.order = static_cast<int>(out.fit.model.order());
     out.target_reached = meets(out.fit);
     out.reason = fmt::format(
@@ -164,8 +165,9 @@ OrderSelectionResult selectOrder(const FrequencyResponse& data,
       for (std::size_t i = 0; i < u.size(); ++i) {
         Eigen::Index n = 0;
         while (current.model.poles[n] != u[i]) ++n;
-        const double peak = current.model.residues[static_cast<std::size_t>(n)].cwiseAbs().maxCoeff() /
-                            std::max(std::abs(u[i].real()), 1e-300);
+        const double peak =
+            current.model.residues[static_cast<std::size_t>(n)].cwiseAbs().maxCoeff() /
+            std::max(std::abs(u[i].real()), 1e-300);
         if (peak < least_value) {
           least_value = peak;
           least = i;
@@ -180,9 +182,8 @@ OrderSelectionResult selectOrder(const FrequencyResponse& data,
               fmt::format("removed {} (least significant, peak {:.2e} of the RMS response)",
                           describe(u[least]), least_value / rms_norm));
       if (!meets(trial)) {
-        failed_smaller = fmt::format(
-            "order {} (without {}) gave {:.3e}", smaller_order, describe(u[least]),
-            trial.summary.relative_rms_error);
+        failed_smaller = fmt::format("order {} (without {}) gave {:.3e}", smaller_order,
+                                     describe(u[least]), trial.summary.relative_rms_error);
         break;
       }
       current = trial;
@@ -191,14 +192,13 @@ OrderSelectionResult selectOrder(const FrequencyResponse& data,
   out.fit = current;
   out.order = static_cast<int>(current.model.order());
   out.target_reached = true;
-  out.reason = fmt::format("order {} meets the target {:.1e} (relative RMS error {:.3e}){}", out.order,
-                           target, current.summary.relative_rms_error,
-                           failed_smaller.empty()
-                               ? (out.order == options.initial_order
-                                      ? std::string("; it is the initial order")
-                                      : std::string())
-                               : "; the next smaller model, " + failed_smaller +
-                                     ", does not");
+  out.reason = fmt::format(
+      "order {} meets the target {:.1e} (relative RMS error {:.3e}){}", out.order, target,
+      current.summary.relative_rms_error,
+      failed_smaller.empty()
+          ? (out.order == options.initial_order ? std::string("; it is the initial order")
+                                                : std::string())
+          : "; the next smaller model, " + failed_smaller + ", does not");
   return out;
 }
 

@@ -11,7 +11,8 @@ namespace lvstab::fit {
 
 BandSampling BandSampling::withMargin(double fmin_hz, double fmax_hz, double margin) {
   if (!(margin >= 0.0) || !std::isfinite(margin)) {
-    throw InputError(fmt::format("BandSampling::withMargin: expected margin >= 0, found {}", margin));
+    throw InputError(
+        fmt::format("BandSampling::withMargin: expected margin >= 0, found {}", margin));
   }
   BandSampling band;
   band.fmin_hz = fmin_hz / (1.0 + margin);
@@ -24,8 +25,8 @@ void BandSampling::validate() const {
   const auto fail = [](const std::string& what) { throw InputError("BandSampling." + what); };
   const bool log = spacing == FrequencySpacing::kLogarithmic;
   if (!std::isfinite(fmin_hz) || (log ? !(fmin_hz > 0.0) : !(fmin_hz >= 0.0))) {
-    fail(fmt::format("fmin_hz: expected a finite frequency {} 0, found {}", log ? ">" : ">=",
-                     fmin_hz));
+    fail(fmt::format("fmin_hz: expected a finite frequency {} 0, found {}",
+                     log ? ">" : ">=", fmin_hz));
   }
   if (!std::isfinite(fmax_hz) || !(fmax_hz > fmin_hz)) {
     fail(fmt::format("fmax_hz: expected a finite frequency > fmin_hz ({}), found {}", fmin_hz,
@@ -48,15 +49,16 @@ VectorXd BandSampling::frequenciesHz() const {
   }
   const double decades = std::log10(fmax_hz / fmin_hz);
   const double wanted = std::ceil(decades * samples_per_decade) + 1.0;
-  const auto count = static_cast<Eigen::Index>(
-      std::min(static_cast<double>(max_samples), std::max(wanted, static_cast<double>(min_samples))));
+  const auto count = static_cast<Eigen::Index>(std::min(
+      static_cast<double>(max_samples), std::max(wanted, static_cast<double>(min_samples))));
   VectorXd f(count);
   for (Eigen::Index k = 0; k < count; ++k) {
     // Both ends exactly as given.
-    f[k] = k == 0           ? fmin_hz
-           : k == count - 1 ? fmax_hz
-                            : fmin_hz * std::pow(fmax_hz / fmin_hz, static_cast<double>(k) /
-                                                                        static_cast<double>(count - 1));
+    f[k] = k == 0 ? fmin_hz
+           : k == count - 1
+               ? fmax_hz
+               : fmin_hz * std::pow(fmax_hz / fmin_hz,
+                                    static_cast<double>(k) / static_cast<double>(count - 1));
   }
   return f;
 }
@@ -73,8 +75,8 @@ FrequencyResponse sampleFunction(const MatrixFunction& f, const BandSampling& ba
       rows = h.rows();
       cols = h.cols();
       if (rows < 1 || cols < 1) {
-        throw InputError(fmt::format("sampleFunction: the function returned a {} x {} matrix at {} Hz",
-                                     rows, cols, hz[k]));
+        throw InputError(fmt::format(
+            "sampleFunction: the function returned a {} x {} matrix at {} Hz", rows, cols, hz[k]));
       }
       samples.resize(hz.size(), rows * cols);
     } else if (h.rows() != rows || h.cols() != cols) {

@@ -774,6 +774,17 @@ VectorFitResult vectorFit(const FrequencyResponse& data, const VectorFitOptions&
       best_error = pass.relative_error;
       best_poles = poles;
     }
+    if (options.target_relative_rms_error > 0.0 &&
+        pass.relative_error <= options.target_relative_rms_error &&
+        previous_error <= options.target_relative_rms_error) {
+      // The goal is met by the current poles and was by the previous ones: stop here,
+      // without relocating (surplus poles of an over-ordered fit need not settle).
+      converged = true;
+      reason =
+          fmt::format("the relative RMS error ({:.3e}, then {:.3e}) stayed below the target {:.1e}",
+                      previous_error, pass.relative_error, options.target_relative_rms_error);
+      break;
+    }
     const VectorXcd relocated = fitter.relocate(poles, record);
     if (relocated.size() != poles.size() || !relocated.allFinite()) {
       failed = true;

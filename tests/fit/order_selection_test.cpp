@@ -10,7 +10,9 @@ namespace {
 
 constexpr double kTarget = 1e-10;
 
-FrequencyResponse t1Data() { return testcases::caseT1().sample(testcases::linearHz(1.0, 500.0, 200)); }
+FrequencyResponse t1Data() {
+  return testcases::caseT1().sample(testcases::linearHz(1.0, 500.0, 200));
+}
 
 TEST(OrderSelection, FindsTheTrueOrderOfT1ByGrowing) {
   OrderSelectionOptions options;

@@ -103,8 +103,8 @@ TEST(SampledFit, FitsACallable) {
   EXPECT_EQ(result.summary.status, VectorFitStatus::kConverged) << result.summary.fullReport();
   EXPECT_LT(result.summary.relative_rms_error, 1e-12);
   const Complex s(0.0, kTwoPi * 77.0);
-  EXPECT_TRUE(testing::matricesNear(result.model.evaluate(s), f(s), 1e-11,
-                                    testing::Tolerance::kRelative));
+  EXPECT_TRUE(
+      testing::matricesNear(result.model.evaluate(s), f(s), 1e-11, testing::Tolerance::kRelative));
 }
 
 TEST(SampledFit, BadFunctionsAreInputErrors) {
@@ -160,9 +160,9 @@ TEST(FitThroughS, RebuildsTheImpedanceInEquation13Form) {
   EXPECT_EQ(fitted.relative_error.size(), fitted.frequency_hz.size());
   EXPECT_NO_THROW(fitted.model.validate());
   // Eq. 13: E' is the D of the R/s fit, D' = sum of its residues.
-  EXPECT_TRUE(testing::matricesNear(fitted.model.E, MatrixXd(Eigen::Map<const MatrixXd>(
-                                                        h.d.data(), 2, 4).transpose()),
-                                    1e-9, testing::Tolerance::kRelative));
+  EXPECT_TRUE(testing::matricesNear(
+      fitted.model.E, MatrixXd(Eigen::Map<const MatrixXd>(h.d.data(), 2, 4).transpose()), 1e-9,
+      testing::Tolerance::kRelative));
   for (const double f_hz : {3.0, 33.3, 140.0}) {
     const Complex s(0.0, kTwoPi * f_hz);
     EXPECT_TRUE(testing::matricesNear(fitted.model.evaluate(s), r(s), 1e-10,

@@ -510,3 +510,28 @@ TEST(VectorFitInput, ZeroResponseIsRejected) {
 
 }  // namespace
 }  // namespace lvstab::fit
+
+namespace lvstab::fit {
+namespace {
+
+TEST(VectorFit, OverOrderedFitsStopOnceExact) {
+  const FrequencyResponse data = caseT1().sample(linearHz(1.0, 500.0, 200));
+  VectorFitOptions options;
+  options.order = 10;
+  options.asymptote = Asymptote::kDE;
+  // Without a target: the surplus poles wander but the error sits at rounding level.
+  const VectorFitResult exact = vectorFit(data, options);
+  EXPECT_EQ(exact.summary.status, VectorFitStatus::kConverged) << exact.summary.fullReport();
+  EXPECT_LT(exact.summary.relative_rms_error, kT1RelativeRms);
+  EXPECT_LT(exact.summary.iterations, options.max_iterations);
+  // With a target: stops once two successive pole sets meet it.
+  options.target_relative_rms_error = 1e-8;
+  const VectorFitResult target = vectorFit(data, options);
+  EXPECT_EQ(target.summary.status, VectorFitStatus::kConverged) << target.summary.fullReport();
+  EXPECT_LT(target.summary.relative_rms_error, 1e-8);
+  EXPECT_NE(target.summary.message.find("below the target"), std::string::npos)
+      << target.summary.message;
+}
+
+}  // namespace
+}  // namespace lvstab::fit

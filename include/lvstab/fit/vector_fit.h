@@ -96,8 +96,9 @@ struct VectorFitOptions {
   /// improving, as for noisy data, too low an order, or an exact fit whose surplus poles
   /// wander). In (0, 1).
   double error_change_tolerance = 1e-6;
-  /// Optional goal for the relative RMS error (0 = none). When set and the converged fit
-  /// does not reach it, the status is kToleranceNotReached. >= 0.
+  /// Optional goal for the relative RMS error (0 = none). When set, the iteration also
+  /// stops (converged) once the error of two successive pole sets is below it; when the
+  /// converged fit does not reach it, the status is kToleranceNotReached. >= 0.
   double target_relative_rms_error = 0.0;
   /// Status kIllConditioned when the condition number of the (column-scaled) residue
   /// least-squares problem exceeds this. > 1.

@@ -1,0 +1,239 @@
+// lvstab fit — rational fit (vector fitting) of a sampled frequency response in a CSV file.
+//
+//   lvstab fit DATA.csv [--order N | --tolerance TOL [--max-order M]]
+//                       [--asymptote none|D|DE] [--json FILE]
+//
+// DATA.csv: a header, then rows `frequency_hz, re_1, im_1, re_2, im_2, ...` (one pair per
+// matrix entry). --order fits exactly N common poles; --tolerance (default 1e-3) searches
+// the smallest order whose relative RMS error meets TOL (fit::selectOrder).
+//
+// Exit codes: 0 converged (and, with --tolerance, the target met); 3 (numerical failure)
+// when the fit did not converge, is ill-conditioned or missed the tolerance — the model
+// found is still printed and written; 1 for bad input (no file written).
+#include <algorithm>
+#include <cmath>
+#include <iostream>
+#include <memory>
+#include <optional>
+#include <string>
+
+#include <CLI/CLI.hpp>
+#include <fmt/format.h>
+#include <nlohmann/json.hpp>
+
+#include "cli_common.h"
+#include "command_registry.h"
+#include "lvstab/core/error.h"
+#include "lvstab/core/numeric.h"
+#include "lvstab/fit.h"
+#include "lvstab/io/csv.h"
+#include "lvstab/report/json.h"
+#include "lvstab/report/table.h"
+
+namespace {
+
+using namespace lvstab;
+using nlohmann::json;
+
+struct FitArgs {
+  std::string data;
+  int order = 0;
+  double tolerance = 1e-3;
+  int max_order = 60;
+  std::string asymptote = "D";
+  std::string json_path;
+};
+
+/// Reads the CSV into a 1 x entries response; errors name the file and the column/row.
+fit::FrequencyResponse readResponse(const std::string& path) {
+  const io::CsvTable table = io::readCsv(path);
+  const auto ncols = static_cast<Eigen::Index>(table.columns.size());
+  if (ncols < 3 || ncols % 2 == 0) {
+    throw InputError(fmt::format(
+        "{}: expected the columns frequency_hz, re_1, im_1, re_2, im_2, ... (an odd number, at "
+        "least 3), found {}",
+        path, ncols));
+  }
+  if (table.columns[0] != "frequency_hz") {
+    throw InputError(
+        fmt::format("{}: column 1: expected 'frequency_hz', found '{}'", path, table.columns[0]));
+  }
+  const Eigen::Index entries = (ncols - 1) / 2;
+  for (Eigen::Index e = 0; e < entries; ++e) {
+    const std::string re = fmt::format("re_{}", e + 1);
+    const std::string im = fmt::format("im_{}", e + 1);
+    const std::string& found_re = table.columns[static_cast<std::size_t>(1 + 2 * e)];
+    const std::string& found_im = table.columns[static_cast<std::size_t>(2 + 2 * e)];
+    if (found_re != re || found_im != im) {
+      throw InputError(fmt::format("{}: columns {} and {}: expected '{}' and '{}', found '{}' and '{}'",
+                                   path, 2 + 2 * e, 3 + 2 * e, re, im, found_re, found_im));
+    }
+  }
+  const Eigen::Index k = table.values.rows();
+  MatrixXcd samples(k, entries);
+  for (Eigen::Index e = 0; e < entries; ++e) {
+    for (Eigen::Index i = 0; i < k; ++i) {
+      samples(i, e) = Complex(table.values(i, 1 + 2 * e), table.values(i, 2 + 2 * e));
+    }
+  }
+  try {
+    return fit::FrequencyResponse::fromHz(table.values.col(0), samples, 1, entries);
+  } catch (const InputError& e) {
+    // "sample N" is the N-th data row of the file.
+    throw InputError(fmt::format("{}: {} (samples are numbered by data row)", path, e.what()));
+  }
+}
+
+fit::Asymptote parseAsymptote(const std::string& text) {
+  if (text == "none") return fit::Asymptote::kNone;
+  if (text == "D") return fit::Asymptote::kD;
+  return fit::Asymptote::kDE;  // CLI11 checked the set
+}
+
+bool finite(const fit::RationalModel& m) {
+  if (!m.poles.allFinite() || !m.D.allFinite() || !m.E.allFinite()) return false;
+  for (const MatrixXcd& c : m.residues) {
+    if (!c.allFinite()) return false;
+  }
+  return true;
+}
+
+json modelJson(const fit::RationalModel& model, const fit::VectorFitSummary& summary) {
+  json poles = json::array();
+  json residues = json::array();
+  for (Eigen::Index n = 0; n < model.order(); ++n) {
+    poles.push_back(report::complexToJson(model.poles[n]));
+    json per_entry = json::array();
+    const MatrixXcd& c = model.residues[static_cast<std::size_t>(n)];
+    for (Eigen::Index e = 0; e < model.rows * model.cols; ++e) {
+      per_entry.push_back(report::complexToJson(c(e / model.cols, e % model.cols)));
+    }
+    residues.push_back(per_entry);
+  }
+  json d = json::array();
+  json e_terms = json::array();
+  json entry_errors = json::array();
+  for (Eigen::Index e = 0; e < model.rows * model.cols; ++e) {
+    d.push_back(model.D(e / model.cols, e % model.cols));
+    e_terms.push_back(model.E(e / model.cols, e % model.cols));
+    entry_errors.push_back(summary.entry_relative_rms_error[e]);
+  }
+  return json{{"order", model.order()},
+              {"poles", poles},
+              {"residues", residues},
+              {"D", d},
+              {"E", e_terms},
+              {"rms_error", summary.rms_error},
+              {"relative_rms_error", summary.relative_rms_error},
+              {"worst_relative_error", summary.worst_relative_error},
+              {"entry_relative_rms_error", entry_errors},
+              {"iterations", summary.iterations},
+              {"converged", summary.status == fit::VectorFitStatus::kConverged ||
+                                summary.status == fit::VectorFitStatus::kToleranceNotReached},
+              {"status", fit::toString(summary.status)},
+              {"message", summary.message},
+              {"residue_condition_number", summary.residue_condition_number},
+              {"pole_condition_number", summary.pole_condition_number}};
+}
+
+void printPoles(const fit::RationalModel& model) {
+  report::Table table({"pole", "real (rad/s)", "imag (rad/s)", "frequency (Hz)", "damping ratio"},
+                      {report::Align::kRight, report::Align::kRight, report::Align::kRight,
+                       report::Align::kRight, report::Align::kRight});
+  for (Eigen::Index n = 0; n < model.order(); ++n) {
+    const Complex a = model.poles[n];
+    const double magnitude = std::abs(a);
+    const bool real = a.imag() == 0.0;
+    table.addRow({std::to_string(n + 1), cli::formatNumber(a.real(), 6),
+                  cli::formatNumber(a.imag(), 6),
+                  real ? "(real)" : cli::formatNumber(hzFromRadPerSecond(a.imag()), 6),
+                  real || !(magnitude > 0.0) ? "-" : cli::formatNumber(-a.real() / magnitude, 6)});
+  }
+  std::cout << table.render();
+}
+
+int runFit(const FitArgs& args) {
+  const fit::FrequencyResponse data = readResponse(args.data);
+  fit::VectorFitOptions vf;
+  vf.asymptote = parseAsymptote(args.asymptote);
+  fit::VectorFitResult result;
+  std::string order_reason;
+  bool target_reached = true;
+  if (args.order > 0) {
+    vf.order = args.order;
+    result = fit::vectorFit(data, vf);
+  } else {
+    fit::OrderSelectionOptions selection;
+    selection.target_relative_rms_error = args.tolerance;
+    selection.max_order = args.max_order;
+    selection.initial_order = std::min(selection.initial_order, args.max_order);
+    selection.fit = vf;
+    const fit::OrderSelectionResult chosen = fit::selectOrder(data, selection);
+    result = chosen.fit;
+    order_reason = chosen.reason;
+    target_reached = chosen.target_reached;
+  }
+  const fit::VectorFitSummary& s = result.summary;
+  std::cout << fmt::format("{}: {} samples ({} to {} Hz), {} entries, asymptote {}\n", args.data,
+                           data.sampleCount(), cli::formatNumber(data.frequencyHz()[0], 6),
+                           cli::formatNumber(data.frequencyHz()[data.sampleCount() - 1], 6),
+                           data.entryCount(), args.asymptote);
+  std::cout << s.briefReport() << "\n";
+  if (!order_reason.empty()) std::cout << "order: " << order_reason << "\n";
+  std::cout << "status: " << s.message << "\n";
+  std::cout << fmt::format("RMS error {}, relative RMS error {}, worst relative error {}\n",
+                           cli::formatNumber(s.rms_error, 3), cli::formatNumber(s.relative_rms_error, 3),
+                           cli::formatNumber(s.worst_relative_error, 3));
+  const bool ok = s.status == fit::VectorFitStatus::kConverged && target_reached;
+  if (!finite(result.model)) {
+    std::cout << "FIT FAILED: the model is not finite; nothing written\n";
+    return cli::kExitNumericalFailure;
+  }
+  printPoles(result.model);
+  if (!ok) {
+    std::cout << (s.status == fit::VectorFitStatus::kMaxIterations ||
+                          s.status == fit::VectorFitStatus::kIllConditioned
+                      ? "NOT CONVERGED: "
+                      : "TOLERANCE NOT MET: ")
+              << s.message << "\n";
+  }
+  if (!args.json_path.empty()) {
+    json j = modelJson(result.model, s);
+    if (!order_reason.empty()) {
+      j["order_reason"] = order_reason;
+      j["target_relative_rms_error"] = args.tolerance;
+      j["target_reached"] = target_reached;
+    }
+    report::writeJsonFile(args.json_path, j);
+    std::cout << "wrote " << args.json_path << "\n";
+  }
+  return ok ? cli::kExitOk : cli::kExitNumericalFailure;
+}
+
+const bool kRegistered = cli::registerCommand(
+    {"fit", 50, [](CLI::App& app) -> cli::CommandRunner {
+       auto args = std::make_shared<FitArgs>();
+       CLI::App* cmd = app.add_subcommand(
+           "fit", "rational fit (vector fitting, common poles) of a frequency response CSV");
+       cmd->add_option("DATA", args->data,
+                       "CSV with header frequency_hz, re_1, im_1, re_2, im_2, ...")
+           ->required()
+           ->check(CLI::ExistingFile);
+       CLI::Option* order =
+           cmd->add_option("--order", args->order, "fit exactly N common poles")
+               ->check(CLI::Range(1, 1000));
+       cmd->add_option("--tolerance", args->tolerance,
+                       "smallest order with relative RMS error <= TOL (default 1e-3)")
+           ->check(CLI::Range(1e-300, 0.999999))
+           ->excludes(order);
+       cmd->add_option("--max-order", args->max_order,
+                       "largest order tried with --tolerance (default 60)")
+           ->check(CLI::Range(1, 1000))
+           ->excludes(order);
+       cmd->add_option("--asymptote", args->asymptote, "none, D or DE (D + sE); default D")
+           ->check(CLI::IsMember({"none", "D", "DE"}));
+       cmd->add_option("--json", args->json_path, "write the model and errors as JSON");
+       return [args]() { return runFit(*args); };
+     }});
+
+}  // namespace

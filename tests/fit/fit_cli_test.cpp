@@ -1,0 +1,138 @@
+// Command-line tests of `lvstab fit` (they run the built program, build/lvstab).
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include <fmt/format.h>
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include "fit_cases.h"
+#include "test_support.h"
+
+namespace lvstab::fit {
+namespace {
+
+using testing::runLvstab;
+
+/// Writes a response as DATA.csv (17 significant digits).
+std::filesystem::path writeCsv(const std::filesystem::path& path, const FrequencyResponse& data) {
+  std::ostringstream out;
+  out << "frequency_hz";
+  for (Eigen::Index e = 0; e < data.entryCount(); ++e) out << ",re_" << e + 1 << ",im_" << e + 1;
+  out << "\n# a comment line\n";
+  const VectorXd f = data.frequencyHz();
+  for (Eigen::Index k = 0; k < data.sampleCount(); ++k) {
+    out << fmt::format("{:.17g}", f[k]);
+    for (Eigen::Index e = 0; e < data.entryCount(); ++e) {
+      out << fmt::format(",{:.17g},{:.17g}", data.samples(k, e).real(), data.samples(k, e).imag());
+    }
+    out << "\n";
+  }
+  return testing::writeTextFile(path, out.str());
+}
+
+nlohmann::json readJson(const std::filesystem::path& path) {
+  std::ifstream in(path);
+  return nlohmann::json::parse(in);
+}
+
+FrequencyResponse t1() { return testcases::caseT1().sample(testcases::linearHz(1.0, 500.0, 200)); }
+
+TEST(FitCli, ToleranceFindsT1AndWritesJson) {
+  const std::filesystem::path dir = testing::makeTempDir("fit_cli");
+  const std::filesystem::path csv = writeCsv(dir / "t1.csv", t1());
+  const std::filesystem::path json_path = dir / "out.json";
+  const testing::ProgramRun run = runLvstab(
+      {"fit", csv.string(), "--tolerance", "1e-10", "--asymptote", "DE", "--json", json_path.string()});
+  ASSERT_EQ(run.exit_code, 0) << run.out << run.err;
+  EXPECT_NE(run.out.find("order 6"), std::string::npos) << run.out;
+  EXPECT_NE(run.out.find("60.000000"), std::string::npos) << run.out;  // a pole in Hz
+  const nlohmann::json j = readJson(json_path);
+  for (const char* key : {"poles", "residues", "D", "E", "rms_error", "relative_rms_error",
+                          "iterations", "converged"}) {
+    EXPECT_TRUE(j.contains(key)) << key;
+  }
+  ASSERT_EQ(j["poles"].size(), 6u);
+  ASSERT_EQ(j["residues"].size(), 6u);
+  EXPECT_EQ(j["residues"][0].size(), 4u);
+  EXPECT_EQ(j["residues"][0][0].size(), 2u);
+  EXPECT_EQ(j["D"].size(), 4u);
+  EXPECT_EQ(j["E"].size(), 4u);
+  EXPECT_TRUE(j["converged"].get<bool>());
+  EXPECT_LT(j["relative_rms_error"].get<double>(), 1e-12);
+  EXPECT_NEAR(j["D"][3].get<double>(), 1.0, 1e-9);
+  EXPECT_NEAR(j["E"][0].get<double>(), 1e-4, 1e-12);
+}
+
+TEST(FitCli, FixedOrderBelowTheTruthConvergesWithExitZero) {
+  const std::filesystem::path dir = testing::makeTempDir("fit_cli_order");
+  const std::filesystem::path csv = writeCsv(dir / "t1.csv", t1());
+  const testing::ProgramRun run = runLvstab({"fit", csv.string(), "--order", "4"});
+  EXPECT_EQ(run.exit_code, 0) << run.out << run.err;
+  EXPECT_NE(run.out.find("order 4"), std::string::npos) << run.out;
+}
+
+TEST(FitCli, MissedToleranceIsANumericalFailureButWritesTheModel) {
+  const std::filesystem::path dir = testing::makeTempDir("fit_cli_missed");
+  const std::filesystem::path csv = writeCsv(dir / "t1.csv", t1());
+  const std::filesystem::path json_path = dir / "out.json";
+  // Without D and s E terms T1 cannot be fitted to 1e-9 with at most 6 poles.
+  const testing::ProgramRun run =
+      runLvstab({"fit", csv.string(), "--tolerance", "1e-9", "--max-order", "6", "--asymptote",
+                 "none", "--json", json_path.string()});
+  EXPECT_EQ(run.exit_code, 3) << run.out << run.err;
+  EXPECT_NE(run.out.find("TOLERANCE NOT MET"), std::string::npos) << run.out;
+  ASSERT_TRUE(std::filesystem::exists(json_path));
+  EXPECT_FALSE(readJson(json_path)["target_reached"].get<bool>());
+}
+
+TEST(FitCli, BadInputsFailWithoutWritingAFile) {
+  const std::filesystem::path dir = testing::makeTempDir("fit_cli_bad");
+  const std::filesystem::path json_path = dir / "out.json";
+  {  // wrong header
+    const std::filesystem::path csv =
+        testing::writeTextFile(dir / "header.csv", "frequency_hz,re_1,imag_1\n1,2,3\n");
+    const testing::ProgramRun run = runLvstab({"fit", csv.string(), "--json", json_path.string()});
+    EXPECT_EQ(run.exit_code, 1);
+    EXPECT_NE(run.err.find("header.csv: columns 2 and 3: expected 're_1' and 'im_1'"),
+              std::string::npos)
+        << run.err;
+  }
+  {  // duplicate frequency
+    FrequencyResponse data = t1();
+    std::ostringstream text;
+    text << "frequency_hz,re_1,im_1\n";
+    for (int k = 0; k < 20; ++k) text << (k == 5 ? 5 : k + 1) << "," << k << ",1\n";
+    const std::filesystem::path csv = testing::writeTextFile(dir / "dup.csv", text.str());
+    const testing::ProgramRun run = runLvstab({"fit", csv.string(), "--json", json_path.string()});
+    EXPECT_EQ(run.exit_code, 1);
+    EXPECT_NE(run.err.find("dup.csv"), std::string::npos) << run.err;
+    EXPECT_NE(run.err.find("strictly increasing"), std::string::npos) << run.err;
+  }
+  {  // NaN is refused by the CSV reader with its line
+    const std::filesystem::path csv = testing::writeTextFile(
+        dir / "nan.csv", "frequency_hz,re_1,im_1\n1,2,3\n2,nan,3\n3,1,1\n");
+    const testing::ProgramRun run = runLvstab({"fit", csv.string(), "--json", json_path.string()});
+    EXPECT_EQ(run.exit_code, 1);
+    EXPECT_NE(run.err.find("nan.csv:3"), std::string::npos) << run.err;
+  }
+  {  // too few samples for the order
+    const std::filesystem::path csv = testing::writeTextFile(
+        dir / "few.csv", "frequency_hz,re_1,im_1\n1,2,3\n2,1,3\n3,1,1\n");
+    const testing::ProgramRun run =
+        runLvstab({"fit", csv.string(), "--order", "6", "--json", json_path.string()});
+    EXPECT_EQ(run.exit_code, 1);
+    EXPECT_NE(run.err.find("need at least 8 frequency samples, found 3"), std::string::npos)
+        << run.err;
+  }
+  {  // usage errors
+    const std::filesystem::path csv = writeCsv(dir / "t1.csv", t1());
+    EXPECT_EQ(runLvstab({"fit", csv.string(), "--order", "4", "--tolerance", "1e-3"}).exit_code, 2);
+    EXPECT_EQ(runLvstab({"fit", csv.string(), "--asymptote", "E"}).exit_code, 2);
+  }
+  EXPECT_FALSE(std::filesystem::exists(json_path));
+}
+
+}  // namespace
+}  // namespace lvstab::fit
