@@ -43,8 +43,8 @@ TEST(FitCli, ToleranceFindsT1AndWritesJson) {
   const std::filesystem::path dir = testing::makeTempDir("fit_cli");
   const std::filesystem::path csv = writeCsv(dir / "t1.csv", t1());
   const std::filesystem::path json_path = dir / "out.json";
-  const testing::ProgramRun run = runLvstab(
-      {"fit", csv.string(), "--tolerance", "1e-10", "--asymptote", "DE", "--json", json_path.string()});
+  const testing::ProgramRun run = runLvstab({"fit", csv.string(), "--tolerance", "1e-10",
+                                             "--asymptote", "DE", "--json", json_path.string()});
   ASSERT_EQ(run.exit_code, 0) << run.out << run.err;
   EXPECT_NE(run.out.find("order 6"), std::string::npos) << run.out;
   EXPECT_NE(run.out.find("60.000000"), std::string::npos) << run.out;  // a pole in Hz
@@ -111,15 +111,15 @@ TEST(FitCli, BadInputsFailWithoutWritingAFile) {
     EXPECT_NE(run.err.find("strictly increasing"), std::string::npos) << run.err;
   }
   {  // NaN is refused by the CSV reader with its line
-    const std::filesystem::path csv = testing::writeTextFile(
-        dir / "nan.csv", "frequency_hz,re_1,im_1\n1,2,3\n2,nan,3\n3,1,1\n");
+    const std::filesystem::path csv =
+        testing::writeTextFile(dir / "nan.csv", "frequency_hz,re_1,im_1\n1,2,3\n2,nan,3\n3,1,1\n");
     const testing::ProgramRun run = runLvstab({"fit", csv.string(), "--json", json_path.string()});
     EXPECT_EQ(run.exit_code, 1);
     EXPECT_NE(run.err.find("nan.csv:3"), std::string::npos) << run.err;
   }
   {  // too few samples for the order
-    const std::filesystem::path csv = testing::writeTextFile(
-        dir / "few.csv", "frequency_hz,re_1,im_1\n1,2,3\n2,1,3\n3,1,1\n");
+    const std::filesystem::path csv =
+        testing::writeTextFile(dir / "few.csv", "frequency_hz,re_1,im_1\n1,2,3\n2,1,3\n3,1,1\n");
     const testing::ProgramRun run =
         runLvstab({"fit", csv.string(), "--order", "6", "--json", json_path.string()});
     EXPECT_EQ(run.exit_code, 1);

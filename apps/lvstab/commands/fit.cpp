@@ -17,8 +17,8 @@
 #include <optional>
 #include <string>
 
-#include <CLI/CLI.hpp>
 #include <fmt/format.h>
+#include <CLI/CLI.hpp>
 #include <nlohmann/json.hpp>
 
 #include "cli_common.h"
@@ -65,8 +65,9 @@ fit::FrequencyResponse readResponse(const std::string& path) {
     const std::string& found_re = table.columns[static_cast<std::size_t>(1 + 2 * e)];
     const std::string& found_im = table.columns[static_cast<std::size_t>(2 + 2 * e)];
     if (found_re != re || found_im != im) {
-      throw InputError(fmt::format("{}: columns {} and {}: expected '{}' and '{}', found '{}' and '{}'",
-                                   path, 2 + 2 * e, 3 + 2 * e, re, im, found_re, found_im));
+      throw InputError(
+          fmt::format("{}: columns {} and {}: expected '{}' and '{}', found '{}' and '{}'", path,
+                      2 + 2 * e, 3 + 2 * e, re, im, found_re, found_im));
     }
   }
   const Eigen::Index k = table.values.rows();
@@ -182,7 +183,8 @@ int runFit(const FitArgs& args) {
   if (!order_reason.empty()) std::cout << "order: " << order_reason << "\n";
   std::cout << "status: " << s.message << "\n";
   std::cout << fmt::format("RMS error {}, relative RMS error {}, worst relative error {}\n",
-                           cli::formatNumber(s.rms_error, 3), cli::formatNumber(s.relative_rms_error, 3),
+                           cli::formatNumber(s.rms_error, 3),
+                           cli::formatNumber(s.relative_rms_error, 3),
                            cli::formatNumber(s.worst_relative_error, 3));
   const bool ok = s.status == fit::VectorFitStatus::kConverged && target_reached;
   if (!finite(result.model)) {
@@ -219,9 +221,8 @@ const bool kRegistered = cli::registerCommand(
                        "CSV with header frequency_hz, re_1, im_1, re_2, im_2, ...")
            ->required()
            ->check(CLI::ExistingFile);
-       CLI::Option* order =
-           cmd->add_option("--order", args->order, "fit exactly N common poles")
-               ->check(CLI::Range(1, 1000));
+       CLI::Option* order = cmd->add_option("--order", args->order, "fit exactly N common poles")
+                                ->check(CLI::Range(1, 1000));
        cmd->add_option("--tolerance", args->tolerance,
                        "smallest order with relative RMS error <= TOL (default 1e-3)")
            ->check(CLI::Range(1e-300, 0.999999))
