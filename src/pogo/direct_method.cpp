@@ -61,17 +61,20 @@ DirectResult solveDirect(const CoupledProblem& problem, const Band& band,
       out.evaluations += r.iterations + 1;
       if (!r.converged) continue;
       ++out.converged_starts;
-      if (classify(r.s, band) != RootKind::kBand) continue;
+      const Complex root_s = r.s.imag() < 0.0 ? std::conj(r.s) : r.s;  // T(conj s) = conj T(s)
+      if (classify(root_s, band) != RootKind::kBand) continue;
       const bool dup = std::any_of(found.begin(), found.end(), [&](Complex d) {
-        return std::abs(d - r.s) <= 1e-7 * std::abs(r.s);
+        return std::abs(d - root_s) <= 1e-7 * std::abs(root_s);
       });
       if (dup) continue;
-      found.push_back(r.s);
+      const detail::ResidualResult res = detail::residualAt(problem, root_s, omega_ref);
+      if (!(res.relative <= 1e-8)) continue;  // a false convergence
+      found.push_back(root_s);
+      found.push_back(std::conj(root_s));
       Root root;
-      root.s = r.s;
+      root.s = root_s;
       root.iterations = r.iterations;
       root.further_change = r.further_change;
-      const detail::ResidualResult res = detail::residualAt(problem, r.s, omega_ref);
       root.residual = res.relative;
       root.structure_share = res.structure_share;
       root.kind = RootKind::kBand;

@@ -61,6 +61,9 @@ bool inside(Complex s, double re0, double re1, double im0, double im1) {
   return s.real() > re0 && s.real() < re1 && s.imag() > im0 && s.imag() < im1;
 }
 
+// A converged Newton iterate is accepted as a root only below this backward error.
+constexpr double kAcceptResidual = 1e-8;
+
 bool sameRoot(Complex a, Complex b, double omega_ref) {
   return std::abs(a - b) <= 1e-7 * std::max(std::abs(a), 1e-3 * omega_ref);
 }
@@ -197,18 +200,20 @@ ExactResult refineAndCount(const CoupledProblem& problem, const std::vector<Comp
   });
   std::vector<Root> roots;
   auto addRoot = [&](const detail::NewtonResult& r) {
+    const detail::ResidualResult res = detail::residualAt(problem, r.s, omega_ref);
+    if (!(res.relative <= kAcceptResidual)) return false;  // a false convergence
     Root root;
     root.s = r.s;
     if (std::abs(root.s.imag()) <= 1e-11 * std::abs(root.s)) root.s = Complex(root.s.real(), 0.0);
     root.converged = r.converged;
     root.iterations = r.iterations;
     root.further_change = r.further_change;
-    const detail::ResidualResult res = detail::residualAt(problem, root.s, omega_ref);
     root.residual = res.relative;
     root.structure_share = res.structure_share;
     root.kind = classify(root.s, band);
     roots.push_back(root);
     distinct.push_back(root.s);
+    return true;
   };
   std::vector<std::size_t> rerun;
   for (std::size_t i : order) {
@@ -219,11 +224,7 @@ ExactResult refineAndCount(const CoupledProblem& problem, const std::vector<Comp
     }
     const bool dup = std::any_of(distinct.begin(), distinct.end(),
                                  [&](Complex d) { return sameRoot(d, r.s, omega_ref); });
-    if (dup) {
-      rerun.push_back(i);
-    } else {
-      addRoot(r);
-    }
+    if (dup || !addRoot(r)) rerun.push_back(i);
   }
   for (std::size_t i : rerun) {
     const detail::NewtonResult r =
@@ -231,9 +232,8 @@ ExactResult refineAndCount(const CoupledProblem& problem, const std::vector<Comp
                                     options.max_iterations, options.tolerance, max_step);
     const bool dup = std::any_of(distinct.begin(), distinct.end(),
                                  [&](Complex d) { return sameRoot(d, r.s, omega_ref); });
-    if (r.converged && !dup && r.s.imag() >= -1e-9 * std::abs(r.s)) {
-      addRoot(r);
-    } else if (!r.converged && classify(starts[i].s0, band) == RootKind::kBand) {
+    const bool added = r.converged && !dup && r.s.imag() >= -1e-9 * std::abs(r.s) && addRoot(r);
+    if (!added && !dup && classify(starts[i].s0, band) == RootKind::kBand) {
       ++out.not_converged;
     }
   }
@@ -259,16 +259,22 @@ ExactResult refineAndCount(const CoupledProblem& problem, const std::vector<Comp
     const VectorXcd v = svd.matrixV().col(0);
     Complex p = p0;
     bool ok = false;
+    // Newton on rho(s) = 1 / (u^H R(s) v), which is analytic with a simple zero at the pole.
+    const auto rho = [&](Complex z) { return 1.0 / u.dot(problem.impedance(z) * v); };
     for (int it = 0; it < 50; ++it) {
-      const Complex g = u.dot(problem.impedance(p) * v);
-      const Complex dg = u.dot(problem.impedanceDerivative(p, omega_ref) * v);
-      if (!std::isfinite(std::abs(g)) || dg == Complex(0.0)) {
-        ok = true;  // exactly at the pole
+      const Complex f = rho(p);
+      if (f == Complex(0.0)) {
+        ok = true;
         break;
       }
-      const Complex step = g / dg;
-      p += step;
-      if (std::abs(step) <= 1e-13 * std::abs(p)) {
+      const double h = 1e-6 * std::abs(p);
+      const Complex ih(0.0, h);
+      const Complex df =
+          ((rho(p + h) - rho(p - h)) - Complex(0.0, 1.0) * (rho(p + ih) - rho(p - ih))) / (4.0 * h);
+      if (!std::isfinite(std::abs(f)) || !std::isfinite(std::abs(df)) || df == Complex(0.0)) break;
+      const Complex step = f / df;
+      p -= step;
+      if (std::abs(step) <= 1e-12 * std::abs(p)) {
         ok = true;
         break;
       }
@@ -384,7 +390,24 @@ ExactResult refineAndCount(const CoupledProblem& problem, const std::vector<Comp
         if (std::any_of(distinct.begin(), distinct.end(),
                         [&](Complex d) { return sameRoot(d, r.s, omega_ref); }))
           continue;
-        addRoot(r);
+        if (!addRoot(r)) continue;
+        ++c.recovered;
+        c.found = countFound();
+      }
+    }
+    // Roots close to a pole of R (a feed-line mode barely coupled): start next to each pole.
+    for (const Complex& p : c.poles) {
+      for (const Complex& offset : {Complex(1e-3, 0.0), Complex(0.0, 1e-3), Complex(-1e-3, 0.0),
+                                    Complex(0.0, -1e-3), Complex(1e-2, 1e-2)}) {
+        if (c.found >= c.count) break;
+        const detail::NewtonResult r =
+            detail::newtonOnDeterminant(problem, p + std::abs(p) * offset, omega_ref, distinct,
+                                        options.max_iterations, options.tolerance, max_step);
+        if (!r.converged || !inside(r.s, re0, re1, im0, im1)) continue;
+        if (std::any_of(distinct.begin(), distinct.end(),
+                        [&](Complex d) { return sameRoot(d, r.s, omega_ref); }))
+          continue;
+        if (!addRoot(r)) continue;
         ++c.recovered;
         c.found = countFound();
       }

@@ -122,15 +122,26 @@ ImpedanceFit impedanceFitFromModel(const fit::RationalModel& h, double rank_tole
   out.M_pq = h.D.size() > 0 ? h.D : MatrixXd::Zero(4, 2);
   MatrixXcd sum = MatrixXcd::Zero(4, 2);
   out.poles = h.poles;
+  // Peak size of each pole's term on the imaginary axis, |chat| / |Re a|: singular values
+  // below rank_tolerance x the largest peak are dropped (a pole whose residue is negligible
+  // gets rank 0 and no auxiliary variable).
+  std::vector<MatrixXcd> chats;
+  double peak = 0.0;
   for (Eigen::Index k = 0; k < h.poles.size(); ++k) {
     const MatrixXcd& c = h.residues[static_cast<std::size_t>(k)];
     sum += c;
-    const MatrixXcd chat = h.poles(k) * c;  // s c/(s-a) = c + a c/(s-a)
+    chats.push_back(h.poles(k) * c);  // s c/(s-a) = c + a c/(s-a)
+    const double width = std::max(std::abs(h.poles(k).real()), 1e-6 * std::abs(h.poles(k)));
+    peak = std::max(peak, chats.back().norm() / width);
+  }
+  for (Eigen::Index k = 0; k < h.poles.size(); ++k) {
+    const MatrixXcd& chat = chats[static_cast<std::size_t>(k)];
+    const double width = std::max(std::abs(h.poles(k).real()), 1e-6 * std::abs(h.poles(k)));
     const Eigen::JacobiSVD<MatrixXcd> svd(chat, Eigen::ComputeThinU | Eigen::ComputeThinV);
     const VectorXd& sv = svd.singularValues();
     int rank = 0;
     for (Eigen::Index i = 0; i < sv.size(); ++i)
-      if (sv(i) > rank_tolerance * sv(0)) ++rank;
+      if (sv(i) > rank_tolerance * sv(0) && sv(i) / width > rank_tolerance * peak) ++rank;
     const MatrixXcd truncated = svd.matrixU().leftCols(rank) *
                                 sv.head(rank).cast<Complex>().asDiagonal() *
                                 svd.matrixV().leftCols(rank).adjoint();
