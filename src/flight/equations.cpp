@@ -2,9 +2,9 @@
 
 #include <cmath>
 
+#include <fmt/format.h>
 #include <Eigen/Cholesky>
 #include <Eigen/LU>
-#include <fmt/format.h>
 
 #include "lvstab/core/error.h"
 
@@ -268,8 +268,8 @@ SecondOrderEquations buildEquations(const FrozenPlane& plane) {
 StateSpace airframeStateSpace(const SecondOrderEquations& eq) {
   const int n = eq.size();
   const Eigen::LLT<Eigen::MatrixXd> llt(0.5 * (eq.mass + eq.mass.transpose()));
-  if (llt.info() != Eigen::Success || (eq.mass - eq.mass.transpose()).norm() >
-                                          1e-12 * eq.mass.norm()) {
+  if (llt.info() != Eigen::Success ||
+      (eq.mass - eq.mass.transpose()).norm() > 1e-12 * eq.mass.norm()) {
     throw ModelInconsistencyError(
         "flight: the mass matrix of the rigid body, slosh masses and bending modes is not "
         "symmetric positive definite (are the slosh masses larger than the vehicle mass, or "
@@ -310,7 +310,8 @@ StateSpace padeDelay(double tau_s, int order) {
     s.D = Eigen::MatrixXd::Ones(1, 1);
     return s;
   }
-  if (order < 0 || order > 10) throw InputError(fmt::format("pade_order: expected 0..10, found {}", order));
+  if (order < 0 || order > 10)
+    throw InputError(fmt::format("pade_order: expected 0..10, found {}", order));
   // [N/N] Pade of e^{-sigma}, sigma = s tau: p(-sigma)/p(sigma), p = sum c_k sigma^k,
   // c_k = (2N-k)! N! / ((2N)! k! (N-k)!). Realized in sigma, then A/tau, B/tau.
   const int N = order;

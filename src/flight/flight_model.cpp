@@ -42,14 +42,38 @@ void widen(std::optional<std::pair<double, double>>& range, const Scheduled& s) 
 
 std::optional<std::pair<double, double>> PlaneModel::timeRange() const {
   std::optional<std::pair<double, double>> range;
-  for (const Scheduled* s :
-       {&mass_kg, &inertia_kg_m2, &cg_station_m, &cg_offset_m, &velocity_m_s, &dynamic_pressure_pa,
-        &normal_force_slope_n_per_rad, &drag_n, &gimballed_thrust_n, &fixed_thrust_n,
-        &gimbal_station_m, &engine_mass_kg, &engine_cg_from_gimbal_m,
-        &engine_inertia_about_gimbal_kg_m2, &coef_mu_c, &coef_a1, &coef_a3, &coef_a4,
-        &actuator_omega_rad_s, &actuator_damping, &actuator_delay_s, &attitude_station_m,
-        &rate_station_m, &drift_station_m, &k_theta, &k_theta_dot, &k_z, &k_z_dot,
-        &gust_amplitude_m_s, &gust_duration_s, &shear_amplitude_m_s, &shear_rise_time_s}) {
+  for (const Scheduled* s : {&mass_kg,
+                             &inertia_kg_m2,
+                             &cg_station_m,
+                             &cg_offset_m,
+                             &velocity_m_s,
+                             &dynamic_pressure_pa,
+                             &normal_force_slope_n_per_rad,
+                             &drag_n,
+                             &gimballed_thrust_n,
+                             &fixed_thrust_n,
+                             &gimbal_station_m,
+                             &engine_mass_kg,
+                             &engine_cg_from_gimbal_m,
+                             &engine_inertia_about_gimbal_kg_m2,
+                             &coef_mu_c,
+                             &coef_a1,
+                             &coef_a3,
+                             &coef_a4,
+                             &actuator_omega_rad_s,
+                             &actuator_damping,
+                             &actuator_delay_s,
+                             &attitude_station_m,
+                             &rate_station_m,
+                             &drift_station_m,
+                             &k_theta,
+                             &k_theta_dot,
+                             &k_z,
+                             &k_z_dot,
+                             &gust_amplitude_m_s,
+                             &gust_duration_s,
+                             &shear_amplitude_m_s,
+                             &shear_rise_time_s}) {
     widen(range, *s);
   }
   if (center_of_pressure_station_m) widen(range, *center_of_pressure_station_m);
@@ -75,8 +99,7 @@ std::optional<std::pair<double, double>> PlaneModel::timeRange() const {
   return range;
 }
 
-double cylindricalTankSloshOmega(double axial_acceleration_m_s2, double radius_m,
-                                 double depth_m) {
+double cylindricalTankSloshOmega(double axial_acceleration_m_s2, double radius_m, double depth_m) {
   // First antisymmetric mode of a flat-bottom cylindrical tank, xi_11 = 1.841 (SP-106).
   constexpr double kXi11 = 1.841;
   return std::sqrt(kXi11 * axial_acceleration_m_s2 / radius_m *
@@ -109,6 +132,15 @@ std::optional<double> FrozenPlane::tailWagsDogOmega() const {
   const double denominator = engine_inertia_kg_m2 + engine_mass_kg * engine_l_e_m * l_c_m;
   const double numerator = gimballed_thrust_n * l_c_m;
   if (denominator <= 0.0 || numerator <= 0.0) return std::nullopt;
+  return std::sqrt(numerator / denominator);
+}
+
+std::optional<double> FrozenPlane::tailWagsDogOmegaExact() const {
+  if (!tailWagsDogOmega()) return std::nullopt;
+  const double denominator = engine_inertia_kg_m2 + engine_mass_kg * engine_l_e_m * l_c_m;
+  const double numerator =
+      gimballed_thrust_n * l_c_m + engine_mass_kg * engine_l_e_m * axialAcceleration();
+  if (numerator <= 0.0) return std::nullopt;
   return std::sqrt(numerator / denominator);
 }
 
@@ -252,13 +284,12 @@ FrozenPlane evaluate(const PlaneModel& m, double t) {
   f.k_z = m.k_z.at(t);
   f.k_z_dot = m.k_z_dot.at(t);
   for (const FilterSection& s : m.filter) {
-    FrozenPlane::Section fs{s.b2.at(t), s.b1.at(t), s.b0.at(t),
-                            s.a2.at(t), s.a1.at(t), s.a0.at(t)};
+    FrozenPlane::Section fs{s.b2.at(t), s.b1.at(t), s.b0.at(t), s.a2.at(t), s.a1.at(t), s.a0.at(t)};
     // Hurwitz test of a2 s^2 + a1 s + a0 (or a1 s + a0): every coefficient of one sign.
     const bool second = fs.a2 != 0.0;
     const double sign = second ? (fs.a2 > 0 ? 1.0 : -1.0) : (fs.a1 > 0 ? 1.0 : -1.0);
-    const bool stable = second ? (sign * fs.a1 > 0 && sign * fs.a0 > 0)
-                               : (sign * fs.a1 > 0 && sign * fs.a0 > 0);
+    const bool stable =
+        second ? (sign * fs.a1 > 0 && sign * fs.a0 > 0) : (sign * fs.a1 > 0 && sign * fs.a0 > 0);
     if (!stable) {
       fail(s.path, fmt::format("the section's denominator {} s^2 + {} s + {} has a pole in the "
                                "closed right half-plane or on the imaginary axis at t = {} s "

@@ -51,8 +51,8 @@ Scheduled readValue(const io::NodeView& node, io::Check check) {
     const std::vector<double> v = node.requiredNumberList("value", check);
     for (std::size_t i = 0; i < v.size(); ++i) {
       if (std::isfinite(v[i]) && !passes(v[i], check)) {
-        node.problemAt("value", fmt::format("value[{}]: expected {}, found {}", i,
-                                            checkText(check), v[i]));
+        node.problemAt("value",
+                       fmt::format("value[{}]: expected {}, found {}", i, checkText(check), v[i]));
       }
     }
     if (t.size() != v.size()) {
@@ -253,8 +253,7 @@ void readPlane(const io::NodeView& n, PlaneModel& m) {
     n.allowOnlyKeys({"form", "vehicle", "aero", "propulsion", "bending", "slosh", "actuator",
                      "sensors", "autopilot", "wind"});
   } else {
-    n.allowOnlyKeys(
-        {"form", "coefficients", "bending", "actuator", "autopilot", "wind"});
+    n.allowOnlyKeys({"form", "coefficients", "bending", "actuator", "autopilot", "wind"});
   }
   bool aero_present = false;
   if (m.form == Form::kPhysical) {
@@ -266,8 +265,8 @@ void readPlane(const io::NodeView& n, PlaneModel& m) {
     m.cg_offset_m = optional(v, "cg_offset", 0.0, io::Check::kAny);
     const std::optional<io::NodeView> a = n.optionalChild("aero");
     if (a) {
-      a->allowOnlyKeys({"velocity", "dynamic_pressure", "normal_force_slope",
-                        "center_of_pressure", "mu_alpha", "drag"});
+      a->allowOnlyKeys({"velocity", "dynamic_pressure", "normal_force_slope", "center_of_pressure",
+                        "mu_alpha", "drag"});
       m.velocity_m_s = required(*a, "velocity", io::Check::kNonNegative);
       m.dynamic_pressure_pa = optional(*a, "dynamic_pressure", 0.0, io::Check::kNonNegative);
       m.normal_force_slope_n_per_rad = required(*a, "normal_force_slope", io::Check::kNonNegative);
@@ -275,8 +274,9 @@ void readPlane(const io::NodeView& n, PlaneModel& m) {
       const bool has_cp = a->has("center_of_pressure");
       const bool has_mu = a->has("mu_alpha");
       if (has_cp == has_mu) {
-        a->problem("expected exactly one of `center_of_pressure` (station, m) or `mu_alpha` "
-                   "(1/s^2)");
+        a->problem(
+            "expected exactly one of `center_of_pressure` (station, m) or `mu_alpha` "
+            "(1/s^2)");
       } else if (has_cp) {
         m.center_of_pressure_station_m = required(*a, "center_of_pressure", io::Check::kAny);
       } else {
@@ -309,8 +309,8 @@ void readPlane(const io::NodeView& n, PlaneModel& m) {
     }
   } else {
     const io::NodeView c = n.child("coefficients");
-    c.allowOnlyKeys({"velocity", "dynamic_pressure", "mu_alpha", "mu_c", "a1", "a3", "a4",
-                     "gimballed_thrust"});
+    c.allowOnlyKeys(
+        {"velocity", "dynamic_pressure", "mu_alpha", "mu_c", "a1", "a3", "a4", "gimballed_thrust"});
     m.velocity_m_s = required(c, "velocity", io::Check::kNonNegative);
     m.dynamic_pressure_pa = optional(c, "dynamic_pressure", 0.0, io::Check::kNonNegative);
     m.mu_alpha_per_s2 = required(c, "mu_alpha", io::Check::kAny);
@@ -349,8 +349,9 @@ void readPlane(const io::NodeView& n, PlaneModel& m) {
       const int sources = (s.has("omega") || s.has("frequency_hz") ? 1 : 0) +
                           (s.has("pendulum_length") ? 1 : 0) + (s.has("tank") ? 1 : 0);
       if (sources != 1) {
-        s.problem("expected exactly one of `omega`/`frequency_hz`, `pendulum_length` or `tank` "
-                  "{radius, fill_depth}");
+        s.problem(
+            "expected exactly one of `omega`/`frequency_hz`, `pendulum_length` or `tank` "
+            "{radius, fill_depth}");
       } else if (s.has("pendulum_length")) {
         spec.source = SloshFrequencySource::kPendulumLength;
         spec.pendulum_length_m = required(s, "pendulum_length", io::Check::kPositive);
@@ -423,8 +424,7 @@ void readPlane(const io::NodeView& n, PlaneModel& m) {
         b.allowOnlyKeys({"name", "omega", "frequency_hz", "damping", "generalized_mass", "at"});
         spec.generalized_mass_kg = required(b, "generalized_mass", io::Check::kPositive);
       } else {
-        b.allowOnlyKeys(
-            {"name", "omega", "frequency_hz", "damping", "phi_gimbal_per_mass", "at"});
+        b.allowOnlyKeys({"name", "omega", "frequency_hz", "damping", "phi_gimbal_per_mass", "at"});
         spec.generalized_mass_kg = Scheduled::constant(1.0, b.path());
         ModeStation g;
         g.station = "gimbal";

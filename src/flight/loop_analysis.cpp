@@ -6,9 +6,9 @@
 #include <numbers>
 #include <sstream>
 
+#include <fmt/format.h>
 #include <Eigen/Eigenvalues>
 #include <Eigen/LU>
-#include <fmt/format.h>
 
 #include "lvstab/core/error.h"
 
@@ -62,9 +62,10 @@ void AnalysisOptions::validate() const {
     throw InputError(fmt::format("omega_min_rad_s: expected > 0, found {}", omega_min_rad_s));
   }
   if (!(omega_max_rad_s == 0.0 || omega_max_rad_s > omega_min_rad_s)) {
-    throw InputError(fmt::format("omega_max_rad_s: expected 0 (automatic) or > omega_min ({}), "
-                                 "found {}",
-                                 omega_min_rad_s, omega_max_rad_s));
+    throw InputError(
+        fmt::format("omega_max_rad_s: expected 0 (automatic) or > omega_min ({}), "
+                    "found {}",
+                    omega_min_rad_s, omega_max_rad_s));
   }
   if (points < 50 || points > 1000000) {
     throw InputError(fmt::format("points: expected 50..1000000, found {}", points));
@@ -72,9 +73,10 @@ void AnalysisOptions::validate() const {
   for (double v : {gain_margin_required_db, phase_margin_required_deg,
                    bending_attenuation_required_db, bending_phase_required_deg}) {
     if (!std::isfinite(v) || v < 0.0) {
-      throw InputError(fmt::format("requirement thresholds: expected finite values >= 0, "
-                                   "found {}",
-                                   v));
+      throw InputError(
+          fmt::format("requirement thresholds: expected finite values >= 0, "
+                      "found {}",
+                      v));
     }
   }
 }
@@ -150,18 +152,17 @@ std::vector<Pole> computePoles(const Eigen::Ref<const Eigen::MatrixXd>& A_in,
                           ? groups[static_cast<std::size_t>(k)]
                           : fmt::format("x{}", k);
       const double w = std::abs(V(k, i) * W(i, k));
-      auto it = std::find_if(weight.begin(), weight.end(),
-                             [&](const auto& e) { return e.first == g; });
+      auto it =
+          std::find_if(weight.begin(), weight.end(), [&](const auto& e) { return e.first == g; });
       if (it == weight.end()) {
         weight.emplace_back(g, w);
       } else {
         it->second += w;
       }
     }
-    const auto best = std::max_element(weight.begin(), weight.end(), [](const auto& a,
-                                                                        const auto& b) {
-      return a.second < b.second;
-    });
+    const auto best =
+        std::max_element(weight.begin(), weight.end(),
+                         [](const auto& a, const auto& b) { return a.second < b.second; });
     p.dominant = std::isfinite(best->second) ? best->first : "";
     poles.push_back(p);
   }
@@ -281,8 +282,7 @@ std::complex<double> openLoopResponse(const StateSpace& loop_no_delay, double de
   return ev.at({0.0, omega_rad_s});
 }
 
-int nyquistEncirclements(const StateSpace& loop_no_delay, double delay_s,
-                         double omega_max_rad_s) {
+int nyquistEncirclements(const StateSpace& loop_no_delay, double delay_s, double omega_max_rad_s) {
   bool unresolved = false;
   return nyquistImpl(loop_no_delay, delay_s, omega_max_rad_s, unresolved);
 }
@@ -456,16 +456,15 @@ LoopAnalysis analyze(const FrozenPlane& plane, const AnalysisOptions& options) {
   }
   for (const Crossing& c : r.crossings) {
     if (c.kind == MarginKind::kRigidGain) {
-      r.rigid_gain_margin_db = r.rigid_gain_margin_db ? std::min(*r.rigid_gain_margin_db, c.gain_db)
-                                                      : c.gain_db;
+      r.rigid_gain_margin_db =
+          r.rigid_gain_margin_db ? std::min(*r.rigid_gain_margin_db, c.gain_db) : c.gain_db;
     } else if (c.kind == MarginKind::kRigidPhase) {
-      r.rigid_phase_margin_deg = r.rigid_phase_margin_deg
-                                     ? std::min(*r.rigid_phase_margin_deg, c.phase_deg)
-                                     : c.phase_deg;
+      r.rigid_phase_margin_deg =
+          r.rigid_phase_margin_deg ? std::min(*r.rigid_phase_margin_deg, c.phase_deg) : c.phase_deg;
     } else if (c.kind == MarginKind::kAeroGain) {
       // The gain reduction allowed: the aero crossing closest to 0 dB.
-      r.aero_gain_margin_db = r.aero_gain_margin_db ? std::max(*r.aero_gain_margin_db, c.gain_db)
-                                                    : c.gain_db;
+      r.aero_gain_margin_db =
+          r.aero_gain_margin_db ? std::max(*r.aero_gain_margin_db, c.gain_db) : c.gain_db;
     }
     if (c.gain_crossing) {
       const double pm = c.phase_deg > 0.0 ? c.phase_deg : c.phase_deg + 360.0;
@@ -507,6 +506,7 @@ LoopAnalysis analyze(const FrozenPlane& plane, const AnalysisOptions& options) {
   }
 
   r.tail_wags_dog_omega_rad_s = plane.tailWagsDogOmega();
+  r.tail_wags_dog_exact_omega_rad_s = plane.tailWagsDogOmegaExact();
   r.trim_gimbal_angle_rad = plane.trimGimbalAngle();
 
   // --- requirements ---------------------------------------------------------------------------
@@ -531,8 +531,8 @@ LoopAnalysis analyze(const FrozenPlane& plane, const AnalysisOptions& options) {
          fmt::format("{:.2f} deg", *r.rigid_phase_margin_deg)});
   } else {
     r.requirements.push_back(
-        {fmt::format("rigid-body phase margin >= {} deg", options.phase_margin_required_deg),
-         false, "no rigid-body gain crossover"});
+        {fmt::format("rigid-body phase margin >= {} deg", options.phase_margin_required_deg), false,
+         "no rigid-body gain crossover"});
   }
   for (const FlexibleModeSummary& m : r.flexible_modes) {
     if (m.slosh) continue;
@@ -561,8 +561,8 @@ std::string LoopAnalysis::fullReport() const {
   std::ostringstream out;
   out << briefReport() << "\n";
   for (const Crossing& c : crossings) {
-    out << fmt::format("  {:12s} {:10s} omega {:10.4f} rad/s  {}\n", marginKindName(c.kind),
-                       c.mode, c.omega_rad_s,
+    out << fmt::format("  {:12s} {:10s} omega {:10.4f} rad/s  {}\n", marginKindName(c.kind), c.mode,
+                       c.omega_rad_s,
                        c.gain_crossing ? fmt::format("phase margin {:8.2f} deg", c.phase_deg)
                                        : fmt::format("gain margin {:8.2f} dB", c.gain_db));
   }

@@ -17,8 +17,8 @@ Scheduled Scheduled::constant(double value, std::string path) {
   return s;
 }
 
-Scheduled Scheduled::table(std::vector<double> time_s, std::vector<double> values,
-                           std::string path, std::string file) {
+Scheduled Scheduled::table(std::vector<double> time_s, std::vector<double> values, std::string path,
+                           std::string file) {
   const std::string where = file.empty() ? path : file + ": " + path;
   if (time_s.size() != values.size()) {
     throw InputError(fmt::format("{}: time and value tables differ in length: {} times, {} values",
@@ -27,9 +27,9 @@ Scheduled Scheduled::table(std::vector<double> time_s, std::vector<double> value
   if (time_s.empty()) throw InputError(fmt::format("{}: empty table", where));
   for (std::size_t i = 1; i < time_s.size(); ++i) {
     if (!(time_s[i] > time_s[i - 1])) {
-      throw InputError(fmt::format(
-          "{}: times must be strictly increasing: time[{}] = {} after time[{}] = {}", where, i,
-          time_s[i], i - 1, time_s[i - 1]));
+      throw InputError(
+          fmt::format("{}: times must be strictly increasing: time[{}] = {} after time[{}] = {}",
+                      where, i, time_s[i], i - 1, time_s[i - 1]));
     }
   }
   Scheduled s;
@@ -49,8 +49,8 @@ double Scheduled::at(double time_s) const {
   const double slack = 1e-12 * std::max(1.0, t1 - t0);
   if (!(time_s >= t0 - slack && time_s <= t1 + slack)) {
     const std::string where = file_.empty() ? path_ : file_ + ": " + path_;
-    throw InputError(fmt::format("{}: flight time {} s is outside the table [{}, {}] s", where,
-                                 time_s, t0, t1));
+    throw InputError(
+        fmt::format("{}: flight time {} s is outside the table [{}, {}] s", where, time_s, t0, t1));
   }
   const double t = std::clamp(time_s, t0, t1);
   const auto it = std::upper_bound(time_s_.begin(), time_s_.end(), t);

@@ -32,22 +32,23 @@ void ResponseOptions::validate() const {
     throw InputError(fmt::format("duration: expected > 0 s, found {}", duration_s));
   }
   if (!(step_s > 0.0) || step_s > duration_s) {
-    throw InputError(fmt::format("step: expected in (0, duration = {}] s, found {}", duration_s,
-                                 step_s));
+    throw InputError(
+        fmt::format("step: expected in (0, duration = {}] s, found {}", duration_s, step_s));
   }
   if (duration_s / step_s > 5e6) {
-    throw InputError(fmt::format("duration/step: expected at most 5e6 steps, found {}",
-                                 duration_s / step_s));
+    throw InputError(
+        fmt::format("duration/step: expected at most 5e6 steps, found {}", duration_s / step_s));
   }
   if (!std::isfinite(attitude_step_rad)) {
-    throw InputError(fmt::format("attitude step: expected a finite angle, found {}",
-                                 attitude_step_rad));
+    throw InputError(
+        fmt::format("attitude step: expected a finite angle, found {}", attitude_step_rad));
   }
 }
 
 double TimeResponse::peak(const std::string& column) const {
   for (std::size_t k = 0; k < columns.size(); ++k) {
-    if (columns[k] == column) return samples.col(static_cast<Eigen::Index>(k)).cwiseAbs().maxCoeff();
+    if (columns[k] == column)
+      return samples.col(static_cast<Eigen::Index>(k)).cwiseAbs().maxCoeff();
   }
   throw InternalError("TimeResponse::peak: no column " + column);
 }
@@ -87,9 +88,10 @@ TimeResponse simulate(const FrozenPlane& plane, ResponseInput input,
                       const ResponseOptions& options) {
   options.validate();
   if (input != ResponseInput::kAttitudeStep && !(plane.velocity_m_s > 0.0)) {
-    throw InputError(fmt::format("{} response at t = {} s: the wind angle of attack w/V needs a "
-                                 "velocity > 0, found {} m/s",
-                                 responseInputName(input), plane.time_s, plane.velocity_m_s));
+    throw InputError(
+        fmt::format("{} response at t = {} s: the wind angle of attack w/V needs a "
+                    "velocity > 0, found {} m/s",
+                    responseInputName(input), plane.time_s, plane.velocity_m_s));
   }
   const SecondOrderEquations eq = buildEquations(plane);
   const StateSpace loop = loopStateSpace(plane, eq, plane.pade_order);
@@ -106,8 +108,9 @@ TimeResponse simulate(const FrozenPlane& plane, ResponseInput input,
 
   TimeResponse r;
   r.input = input;
-  r.columns = {"time_s",      "theta_rad",   "theta_gyro_rad", "alpha_rad", "delta_rad",
-               "delta_c_rad", "q_alpha_pa_rad", "z_m",       "wind_m_s"};
+  r.columns = {"time_s",         "theta_rad", "theta_gyro_rad",
+               "alpha_rad",      "delta_rad", "delta_c_rad",
+               "q_alpha_pa_rad", "z_m",       "wind_m_s"};
   const int nc = eq.size();
   for (int k = 2; k < nc; ++k) {
     const std::string& c = eq.coordinates[static_cast<std::size_t>(k)];

@@ -105,6 +105,7 @@ json analysisJson(const flight::LoopAnalysis& r) {
   j["aero_gain_margin_db"] = optionalJson(r.aero_gain_margin_db);
   j["delay_margin_s"] = optionalJson(r.delay_margin_s);
   j["tail_wags_dog_omega_rad_s"] = optionalJson(r.tail_wags_dog_omega_rad_s);
+  j["tail_wags_dog_exact_omega_rad_s"] = optionalJson(r.tail_wags_dog_exact_omega_rad_s);
   j["trim_gimbal_angle_rad"] = r.trim_gimbal_angle_rad;
   json modes = json::array();
   for (const flight::FlexibleModeSummary& m : r.flexible_modes) {
@@ -148,10 +149,10 @@ void printAnalysis(const flight::LoopAnalysis& r) {
   printPoles("open-loop (airframe) poles", r.airframe_poles);
   printPoles("closed-loop poles (actuator, Pade delay, filter)", r.closed_loop_poles);
   std::cout << "loop broken at the actuator input, exact delay:\n";
-  report::Table t({"kind", "mode", "crossing", "omega (rad/s)", "gain margin (dB)",
-                   "phase margin (deg)"},
-                  {report::Align::kLeft, report::Align::kLeft, report::Align::kLeft,
-                   report::Align::kRight, report::Align::kRight, report::Align::kRight});
+  report::Table t(
+      {"kind", "mode", "crossing", "omega (rad/s)", "gain margin (dB)", "phase margin (deg)"},
+      {report::Align::kLeft, report::Align::kLeft, report::Align::kLeft, report::Align::kRight,
+       report::Align::kRight, report::Align::kRight});
   for (const flight::Crossing& c : r.crossings) {
     t.addRow({flight::marginKindName(c.kind), c.mode, c.gain_crossing ? "gain" : "phase",
               num(c.omega_rad_s), c.gain_crossing ? "" : num(c.gain_db, 2),
@@ -163,8 +164,11 @@ void printAnalysis(const flight::LoopAnalysis& r) {
       optNum(r.rigid_gain_margin_db, "dB"), optNum(r.rigid_phase_margin_deg, "deg"),
       optNum(r.aero_gain_margin_db, "dB"), optNum(r.delay_margin_s, "s", 4));
   if (r.tail_wags_dog_omega_rad_s) {
-    std::cout << fmt::format("tail-wags-dog zero omega_TWD = {} rad/s\n",
-                             num(*r.tail_wags_dog_omega_rad_s));
+    std::cout << fmt::format(
+        "tail-wags-dog zero omega_TWD = {} rad/s (T_c l_c / (I_E + m_E l_E l_c)); exact zero "
+        "of theta/delta with m_E l_E a_x: {} rad/s\n",
+        num(*r.tail_wags_dog_omega_rad_s),
+        r.tail_wags_dog_exact_omega_rad_s ? num(*r.tail_wags_dog_exact_omega_rad_s) : "none");
   }
   if (r.trim_gimbal_angle_rad != 0.0) {
     std::cout << fmt::format("trim gimbal angle for the CG offset: {} rad\n",
@@ -210,8 +214,8 @@ std::vector<double> parseSweep(const std::string& text) {
   }
   if (parts.size() != 3 || !(parts[1] > 0.0) || !(parts[2] >= parts[0]) ||
       !std::isfinite(parts[0]) || !std::isfinite(parts[2])) {
-    throw InputError(fmt::format("--sweep: expected T0:DT:T1 with DT > 0 and T1 >= T0, found `{}`",
-                                 text));
+    throw InputError(
+        fmt::format("--sweep: expected T0:DT:T1 with DT > 0 and T1 >= T0, found `{}`", text));
   }
   std::vector<double> times;
   const double n = std::floor((parts[2] - parts[0]) / parts[1] + 1e-9);
@@ -233,7 +237,8 @@ int runFlight(const FlightArgs& args) {
   if (!args.plane.empty()) {
     plane = model->find(args.plane == "yaw" ? flight::Plane::kYaw : flight::Plane::kPitch);
     if (plane == nullptr) {
-      throw InputError(fmt::format("--plane {}: the model has no {} plane", args.plane, args.plane));
+      throw InputError(
+          fmt::format("--plane {}: the model has no {} plane", args.plane, args.plane));
     }
   }
   flight::AnalysisOptions options;
@@ -257,20 +262,22 @@ int runFlight(const FlightArgs& args) {
       for (const flight::FlexibleModeSummary& m : r.flexible_modes) {
         if (!m.slosh) peak += (peak.empty() ? "" : " ") + num(m.peak_gain_db, 2);
       }
-      t.addRow({num(time, 2), std::to_string(r.open_loop_unstable),
-                std::to_string(r.closed_loop_unstable_eigen), std::to_string(r.nyquist_unstable),
-                r.closed_loop_stable ? "yes" : (r.status == flight::AnalysisStatus::kOk ? "NO" : "?"),
-                r.rigid_gain_margin_db ? num(*r.rigid_gain_margin_db, 2) : "-",
-                r.rigid_phase_margin_deg ? num(*r.rigid_phase_margin_deg, 2) : "-",
-                r.aero_gain_margin_db ? num(*r.aero_gain_margin_db, 2) : "-",
-                r.delay_margin_s ? num(*r.delay_margin_s, 4) : "-", peak.empty() ? "-" : peak});
+      t.addRow(
+          {num(time, 2), std::to_string(r.open_loop_unstable),
+           std::to_string(r.closed_loop_unstable_eigen), std::to_string(r.nyquist_unstable),
+           r.closed_loop_stable ? "yes" : (r.status == flight::AnalysisStatus::kOk ? "NO" : "?"),
+           r.rigid_gain_margin_db ? num(*r.rigid_gain_margin_db, 2) : "-",
+           r.rigid_phase_margin_deg ? num(*r.rigid_phase_margin_deg, 2) : "-",
+           r.aero_gain_margin_db ? num(*r.aero_gain_margin_db, 2) : "-",
+           r.delay_margin_s ? num(*r.delay_margin_s, 4) : "-", peak.empty() ? "-" : peak});
       sweep.push_back(analysisJson(r));
     }
     std::cout << fmt::format("flight-time sweep, {} plane\n", flight::planeName(plane->plane));
     std::cout << t.render();
-    std::cout << fmt::format("closed loop stable at every time: {}; eigenvalues and Nyquist "
-                             "agree at every time: {}\n",
-                             all_stable ? "yes" : "NO", all_agree ? "yes" : "NO");
+    std::cout << fmt::format(
+        "closed loop stable at every time: {}; eigenvalues and Nyquist "
+        "agree at every time: {}\n",
+        all_stable ? "yes" : "NO", all_agree ? "yes" : "NO");
     if (!args.json_path.empty()) {
       json j = {{"plane", flight::planeName(plane->plane)},
                 {"all_closed_loop_stable", all_stable},
@@ -285,9 +292,10 @@ int runFlight(const FlightArgs& args) {
   if (args.time_s) {
     time = *args.time_s;
   } else if (range) {
-    throw InputError(fmt::format("{}: the model has tables over flight time [{}, {}] s: give "
-                                 "--time T or --sweep T0:DT:T1",
-                                 args.model, range->first, range->second));
+    throw InputError(
+        fmt::format("{}: the model has tables over flight time [{}, {}] s: give "
+                    "--time T or --sweep T0:DT:T1",
+                    args.model, range->first, range->second));
   }
   const flight::FrozenPlane frozen = flight::evaluate(*plane, time);
   const flight::LoopAnalysis r = flight::analyze(frozen, options);
@@ -301,8 +309,9 @@ int runFlight(const FlightArgs& args) {
   std::cout << fmt::format("\nclosed-loop time responses ({} s):\n", num(ropt.duration_s, 2));
   report::Table rt({"input", "theta peak (rad)", "alpha peak (rad)", "delta peak (rad)",
                     "q*alpha peak (Pa rad)", "final theta (rad)"});
-  for (flight::ResponseInput input : {flight::ResponseInput::kAttitudeStep,
-                                      flight::ResponseInput::kGust, flight::ResponseInput::kShear}) {
+  for (flight::ResponseInput input :
+       {flight::ResponseInput::kAttitudeStep, flight::ResponseInput::kGust,
+        flight::ResponseInput::kShear}) {
     if (input != flight::ResponseInput::kAttitudeStep && !(frozen.velocity_m_s > 0.0)) {
       std::cout << fmt::format("  {}: skipped (velocity 0: no wind angle of attack)\n",
                                flight::responseInputName(input));
@@ -354,14 +363,13 @@ const bool kRegistered = cli::registerCommand(
            "flight",
            "short-period (attitude) stability: poles, margins, Nyquist, time responses, sweeps");
        cli::addModelArgument(*cmd, args->model);
-       CLI::Option* time = cmd->add_option("--time", args->time_s,
-                                           "flight time (s) of the frozen-time analysis");
+       CLI::Option* time =
+           cmd->add_option("--time", args->time_s, "flight time (s) of the frozen-time analysis");
        cmd->add_option("--sweep", args->sweep, "flight-time sweep T0:DT:T1 (s)")->excludes(time);
        cmd->add_option("--plane", args->plane, "pitch or yaw (default: the first in the file)")
            ->check(CLI::IsMember({"pitch", "yaw"}));
        cmd->add_option("--json", args->json_path, "write the results as JSON");
-       cmd->add_option("--csv", args->csv_prefix,
-                       "write the time responses to PREFIX_<input>.csv");
+       cmd->add_option("--csv", args->csv_prefix, "write the time responses to PREFIX_<input>.csv");
        cmd->add_option("--frequency-csv", args->frequency_csv,
                        "write the open-loop frequency response L(j omega)");
        cmd->add_option("--duration", args->duration_s, "time-response duration (s)")

@@ -59,8 +59,7 @@ StateSpace airframeStateSpace(const SecondOrderEquations& eq);
 /// theta_g]. The closed loop is u = delta_c; the open-loop transfer function is
 /// L(s) = -delta_c/u (theta_c = alpha_w = 0), with e^{-s tau} applied outside when
 /// pade_order = 0.
-StateSpace loopStateSpace(const FrozenPlane& plane, const SecondOrderEquations& eq,
-                          int pade_order);
+StateSpace loopStateSpace(const FrozenPlane& plane, const SecondOrderEquations& eq, int pade_order);
 
 /// Closes the loop u = delta_c: inputs [theta_c, alpha_w], outputs as loopStateSpace.
 StateSpace closeLoop(const StateSpace& loop);

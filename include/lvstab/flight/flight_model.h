@@ -28,7 +28,8 @@ const char* planeName(Plane plane);
 /// Mode deflection phi (m per unit generalized coordinate) and slope sigma = dphi/dx
 /// (rad per unit coordinate, x forward) at one station.
 struct ModeStation {
-  std::string station;  ///< "gimbal", "center_of_pressure", "attitude", "rate", "drift" or a slosh name
+  std::string
+      station;  ///< "gimbal", "center_of_pressure", "attitude", "rate", "drift" or a slosh name
   Scheduled phi;
   Scheduled sigma;
 };
@@ -154,6 +155,9 @@ struct FrozenPlane {
   [[nodiscard]] double muC() const;
   /// Tail-wags-dog zero omega_TWD^2 = T_c l_c / (I_E + m_E l_E l_c); nullopt without engine.
   [[nodiscard]] std::optional<double> tailWagsDogOmega() const;
+  /// The exact zero of theta/delta without aerodynamics, including the engine-weight moment:
+  /// omega^2 = (T_c l_c + m_E l_E a_x) / (I_E + m_E l_E l_c).
+  [[nodiscard]] std::optional<double> tailWagsDogOmegaExact() const;
   /// Trim gimbal angle for the lateral CG offset: T_c l_c delta = F cg_offset (rad).
   [[nodiscard]] double trimGimbalAngle() const;
 };

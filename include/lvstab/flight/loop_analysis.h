@@ -97,7 +97,8 @@ struct LoopAnalysis {
   std::vector<FlexibleModeSummary> flexible_modes;
   std::optional<double> rigid_gain_margin_db, rigid_phase_margin_deg, aero_gain_margin_db;
   std::optional<double> delay_margin_s;
-  std::optional<double> tail_wags_dog_omega_rad_s;
+  std::optional<double> tail_wags_dog_omega_rad_s;        ///< T_c l_c / (I_E + m_E l_E l_c)
+  std::optional<double> tail_wags_dog_exact_omega_rad_s;  ///< with m_E l_E a_x
   double trim_gimbal_angle_rad = 0;
   std::vector<Requirement> requirements;
   std::vector<FrequencyPoint> frequency_response;
