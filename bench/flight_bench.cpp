@@ -1,0 +1,66 @@
+// lvstab flight benchmarks: one frozen-time analysis and a full 0-150 s sweep of the
+// Greensite fictitious launch vehicle (examples/greensite_lv.yaml).
+#include <filesystem>
+
+#include <benchmark/benchmark.h>
+
+#include "lvstab/flight.h"
+#include "lvstab/model/vehicle_file.h"
+
+namespace {
+
+lvstab::flight::FlightModel loadModel(const char* relative) {
+  const std::filesystem::path path = std::filesystem::path(LVSTAB_SOURCE_DIR) / relative;
+  const std::unique_ptr<lvstab::io::Document> doc = lvstab::model::openVehicleFile(path);
+  const std::optional<lvstab::flight::FlightModel> m =
+      lvstab::flight::readFlight(doc->root().child("flight"));
+  doc->throwIfProblems();
+  return *m;
+}
+
+void BM_FlightFrozenTimeAnalysis(benchmark::State& state) {
+  const lvstab::flight::FlightModel m = loadModel("examples/greensite_lv.yaml");
+  const lvstab::flight::FrozenPlane p = lvstab::flight::evaluate(m.planes[0], 50.0);
+  for (auto _ : state) {
+    const lvstab::flight::LoopAnalysis r = lvstab::flight::analyze(p);
+    benchmark::DoNotOptimize(r.closed_loop_stable);
+  }
+}
+BENCHMARK(BM_FlightFrozenTimeAnalysis)->Unit(benchmark::kMillisecond);
+
+void BM_FlightSloshEngineAnalysis(benchmark::State& state) {
+  const lvstab::flight::FlightModel m = loadModel("examples/flight_slosh_engine.yaml");
+  const lvstab::flight::FrozenPlane p = lvstab::flight::evaluate(m.planes[0], 0.0);
+  for (auto _ : state) {
+    const lvstab::flight::LoopAnalysis r = lvstab::flight::analyze(p);
+    benchmark::DoNotOptimize(r.closed_loop_stable);
+  }
+}
+BENCHMARK(BM_FlightSloshEngineAnalysis)->Unit(benchmark::kMillisecond);
+
+void BM_FlightSweep0To150(benchmark::State& state) {
+  const lvstab::flight::FlightModel m = loadModel("examples/greensite_lv.yaml");
+  for (auto _ : state) {
+    int stable = 0;
+    for (int t = 0; t <= 150; ++t) {
+      const lvstab::flight::LoopAnalysis r =
+          lvstab::flight::analyze(lvstab::flight::evaluate(m.planes[0], t));
+      stable += r.closed_loop_stable ? 1 : 0;
+    }
+    benchmark::DoNotOptimize(stable);
+  }
+}
+BENCHMARK(BM_FlightSweep0To150)->Unit(benchmark::kMillisecond);
+
+void BM_FlightGustResponse(benchmark::State& state) {
+  const lvstab::flight::FlightModel m = loadModel("examples/greensite_lv.yaml");
+  const lvstab::flight::FrozenPlane p = lvstab::flight::evaluate(m.planes[0], 50.0);
+  for (auto _ : state) {
+    const lvstab::flight::TimeResponse r =
+        lvstab::flight::simulate(p, lvstab::flight::ResponseInput::kGust);
+    benchmark::DoNotOptimize(r.samples.data());
+  }
+}
+BENCHMARK(BM_FlightGustResponse)->Unit(benchmark::kMillisecond);
+
+}  // namespace
