@@ -135,6 +135,15 @@ std::optional<double> FrozenPlane::tailWagsDogOmega() const {
   return std::sqrt(numerator / denominator);
 }
 
+std::optional<double> FrozenPlane::tailWagsDogOmegaExact() const {
+  if (!tailWagsDogOmega()) return std::nullopt;
+  const double denominator = engine_inertia_kg_m2 + engine_mass_kg * engine_l_e_m * l_c_m;
+  const double numerator =
+      gimballed_thrust_n * l_c_m + engine_mass_kg * engine_l_e_m * axialAcceleration();
+  if (numerator <= 0.0) return std::nullopt;
+  return std::sqrt(numerator / denominator);
+}
+
 double FrozenPlane::trimGimbalAngle() const {
   if (form == Form::kCoefficients || gimballed_thrust_n * l_c_m == 0.0) return 0.0;
   return (gimballed_thrust_n + fixed_thrust_n) * cg_offset_m / (gimballed_thrust_n * l_c_m);

@@ -506,6 +506,7 @@ LoopAnalysis analyze(const FrozenPlane& plane, const AnalysisOptions& options) {
   }
 
   r.tail_wags_dog_omega_rad_s = plane.tailWagsDogOmega();
+  r.tail_wags_dog_exact_omega_rad_s = plane.tailWagsDogOmegaExact();
   r.trim_gimbal_angle_rad = plane.trimGimbalAngle();
 
   // --- requirements ---------------------------------------------------------------------------

@@ -105,6 +105,7 @@ json analysisJson(const flight::LoopAnalysis& r) {
   j["aero_gain_margin_db"] = optionalJson(r.aero_gain_margin_db);
   j["delay_margin_s"] = optionalJson(r.delay_margin_s);
   j["tail_wags_dog_omega_rad_s"] = optionalJson(r.tail_wags_dog_omega_rad_s);
+  j["tail_wags_dog_exact_omega_rad_s"] = optionalJson(r.tail_wags_dog_exact_omega_rad_s);
   j["trim_gimbal_angle_rad"] = r.trim_gimbal_angle_rad;
   json modes = json::array();
   for (const flight::FlexibleModeSummary& m : r.flexible_modes) {
@@ -163,8 +164,11 @@ void printAnalysis(const flight::LoopAnalysis& r) {
       optNum(r.rigid_gain_margin_db, "dB"), optNum(r.rigid_phase_margin_deg, "deg"),
       optNum(r.aero_gain_margin_db, "dB"), optNum(r.delay_margin_s, "s", 4));
   if (r.tail_wags_dog_omega_rad_s) {
-    std::cout << fmt::format("tail-wags-dog zero omega_TWD = {} rad/s\n",
-                             num(*r.tail_wags_dog_omega_rad_s));
+    std::cout << fmt::format(
+        "tail-wags-dog zero omega_TWD = {} rad/s (T_c l_c / (I_E + m_E l_E l_c)); exact zero "
+        "of theta/delta with m_E l_E a_x: {} rad/s\n",
+        num(*r.tail_wags_dog_omega_rad_s),
+        r.tail_wags_dog_exact_omega_rad_s ? num(*r.tail_wags_dog_exact_omega_rad_s) : "none");
   }
   if (r.trim_gimbal_angle_rad != 0.0) {
     std::cout << fmt::format("trim gimbal angle for the CG offset: {} rad\n",

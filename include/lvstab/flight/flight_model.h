@@ -155,6 +155,9 @@ struct FrozenPlane {
   [[nodiscard]] double muC() const;
   /// Tail-wags-dog zero omega_TWD^2 = T_c l_c / (I_E + m_E l_E l_c); nullopt without engine.
   [[nodiscard]] std::optional<double> tailWagsDogOmega() const;
+  /// The exact zero of theta/delta without aerodynamics, including the engine-weight moment:
+  /// omega^2 = (T_c l_c + m_E l_E a_x) / (I_E + m_E l_E l_c).
+  [[nodiscard]] std::optional<double> tailWagsDogOmegaExact() const;
   /// Trim gimbal angle for the lateral CG offset: T_c l_c delta = F cg_offset (rad).
   [[nodiscard]] double trimGimbalAngle() const;
 };
