@@ -202,7 +202,14 @@ TEST_F(MeasuredTable, InterpolatesOnTheAxisAndRefusesOffAxis) {
     const Complex s(0.0, kTwoPi * f);
     const Matrix2cd t = feed->elementTransferMatrix(5, s);
     EXPECT_NEAR(std::abs(t(1, 0) - (-s * c)), 0.0, 1e-12 * std::abs(s * c));
-    EXPECT_TRUE(feed->velocityImpedance(s).allFinite());
+    // R with the table equals R with the compliance it samples (a second path through the
+    // general transfer-matrix updates of the sweeps).
+    FeedSystemDescription d = feed->description();
+    d.feedline[5] = ComplianceElement{c};
+    const FeedSystem reference(d);
+    EXPECT_TRUE(testing::matricesNear(Eigen::MatrixXcd(feed->velocityImpedance(s)),
+                                      Eigen::MatrixXcd(reference.velocityImpedance(s)), 1e-12,
+                                      testing::Tolerance::kRelative));
   }
   try {
     (void)feed->velocityImpedance(Complex(-1.0, 50.0));

@@ -1,0 +1,43 @@
+// velocityImpedance() must not allocate: it runs in the inner loops of the POGO solvers.
+// This file replaces the global operator new of the test program to count allocations.
+#include <gtest/gtest.h>
+
+#include <atomic>
+#include <cstdlib>
+#include <new>
+
+#include "lvstab/model/vehicle_file.h"
+#include "lvstab/propulsion/reader.h"
+#include "test_support.h"
+
+namespace {
+std::atomic<long> g_allocations{0};
+}  // namespace
+
+void* operator new(std::size_t size) {
+  g_allocations.fetch_add(1, std::memory_order_relaxed);
+  if (void* p = std::malloc(size == 0 ? 1 : size)) return p;
+  throw std::bad_alloc();
+}
+void operator delete(void* p) noexcept { std::free(p); }
+void operator delete(void* p, std::size_t) noexcept { std::free(p); }
+
+namespace lvstab::propulsion {
+namespace {
+
+TEST(FeedSystemAllocation, VelocityImpedanceDoesNotAllocate) {
+  const std::unique_ptr<io::Document> doc =
+      model::openVehicleFile(testing::testDataPath("propulsion/lox_four_engines.yaml"));
+  std::optional<FeedSystem> feed = readPropulsion(doc->root().child("propulsion"), nullptr);
+  doc->throwIfProblems();
+  ASSERT_TRUE(feed.has_value());
+  Matrix42cd sum = Matrix42cd::Zero();
+  const long before = g_allocations.load();
+  for (int k = 1; k <= 100; ++k) sum += feed->velocityImpedance(Complex(-1.0, 10.0 * k));
+  const long after = g_allocations.load();
+  EXPECT_EQ(after - before, 0);
+  EXPECT_TRUE(sum.allFinite());
+}
+
+}  // namespace
+}  // namespace lvstab::propulsion
