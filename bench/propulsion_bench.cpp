@@ -1,0 +1,56 @@
+// Benchmarks of the propulsion module: R(s) evaluations per second (the POGO solvers call
+// FeedSystem::velocityImpedance thousands of times per analysis).
+#include <benchmark/benchmark.h>
+
+#include <complex>
+
+#include "lvstab/model/vehicle_file.h"
+#include "lvstab/propulsion/reader.h"
+#include "lvstab/propulsion/state_space.h"
+
+namespace {
+
+lvstab::propulsion::FeedSystem exampleFeed(int first_line_segments) {
+  const std::string path =
+      std::string(LVSTAB_SOURCE_DIR) + "/tests/data/propulsion/lox_four_engines.yaml";
+  const std::unique_ptr<lvstab::io::Document> doc = lvstab::model::openVehicleFile(path);
+  std::optional<lvstab::propulsion::FeedSystem> feed =
+      lvstab::propulsion::readPropulsion(doc->root().child("propulsion"), nullptr);
+  doc->throwIfProblems();
+  lvstab::propulsion::FeedSystemDescription d = feed->description();
+  std::get<lvstab::propulsion::LineElement>(d.feedline[0]).segments = first_line_segments;
+  return lvstab::propulsion::FeedSystem(d);
+}
+
+// One R(s) evaluation of the LOX example (lumped, 4 + 1 + 1 line segments).
+void BM_VelocityImpedance(benchmark::State& state) {
+  const lvstab::propulsion::FeedSystem feed = exampleFeed(static_cast<int>(state.range(0)));
+  std::complex<double> s(-1.0, 2.0 * 3.14159 * 10.0);
+  for (auto _ : state) {
+    benchmark::DoNotOptimize(feed.velocityImpedance(s));
+    s += std::complex<double>(0.0, 1e-3);
+  }
+  state.SetItemsProcessed(state.iterations());
+}
+BENCHMARK(BM_VelocityImpedance)->Arg(4)->Arg(40);
+
+// The state-space route, for comparison (dense LU per evaluation).
+void BM_StateSpaceEvaluate(benchmark::State& state) {
+  const lvstab::propulsion::FeedSystem feed = exampleFeed(4);
+  const lvstab::propulsion::StateSpaceResult ss = lvstab::propulsion::lumpedStateSpace(feed);
+  std::complex<double> s(-1.0, 2.0 * 3.14159 * 10.0);
+  for (auto _ : state) {
+    benchmark::DoNotOptimize(ss.model.evaluate(s));
+    s += std::complex<double>(0.0, 1e-3);
+  }
+  state.SetItemsProcessed(state.iterations());
+}
+BENCHMARK(BM_StateSpaceEvaluate);
+
+void BM_PropulsionModes(benchmark::State& state) {
+  const lvstab::propulsion::FeedSystem feed = exampleFeed(4);
+  for (auto _ : state) benchmark::DoNotOptimize(lvstab::propulsion::propulsionModes(feed));
+}
+BENCHMARK(BM_PropulsionModes);
+
+}  // namespace
