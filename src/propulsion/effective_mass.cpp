@@ -12,6 +12,7 @@
 namespace lvstab::propulsion {
 
 std::string EffectiveMassReport::briefReport() const {
+  if (!checked) return "effective mass not checked: " + note;
   return fmt::format(
       "effective mass positive definite: tank node {:.6g} kg structural - {:.6g} kg added, "
       "pump node {:.6g} kg structural - {:.6g} kg added (smallest pivot ratio {:.3g})",
@@ -137,6 +138,17 @@ EffectiveMassReport checkEffectiveMass(const FeedSystem& feed, const SparseMatri
 
 EffectiveMassReport checkEffectiveMass(const FeedSystem& feed, const SparseMatrixd& structural_mass,
                                        const CouplingDofs& dofs) {
+  if (feed.hasMeasuredElements()) {
+    checkDofs(structural_mass, dofs);
+    EffectiveMassReport report;
+    report.checked = false;
+    report.note =
+        "the feed line has a measured element, so the added mass lim R(s)/s is not known "
+        "analytically; the fast method checks M_ss with the s-coefficient of its rational fit";
+    report.structural_tank_mass = structural_mass.coeff(dofs.tank, dofs.tank);
+    report.structural_pump_mass = structural_mass.coeff(dofs.pump, dofs.pump);
+    return report;
+  }
   return checkEffectiveMass(feed, structural_mass, dofs, feed.asymptoticAddedMass());
 }
 

@@ -92,5 +92,25 @@ TEST(EffectiveMass, IndefiniteOnlyThroughTheCouplingBlock) {
   EXPECT_THROW((void)checkEffectiveMass(feed, s, CouplingDofs{1, 2, 7}, m), InputError);
 }
 
+TEST(EffectiveMass, MeasuredElementIsReportedAsNotChecked) {
+  FeedSystemDescription d = exampleSystem().description();
+  MeasuredElement m;
+  m.source = "table";
+  for (int k = 0; k < 5; ++k) {
+    m.frequency_hz.push_back(10.0 * k);
+    m.transfer.push_back(Matrix2cd::Identity());
+  }
+  d.feedline.back() = m;
+  const FeedSystem feed(d);
+  const EffectiveMassReport r = checkEffectiveMass(feed, chainMass(5000.0), CouplingDofs{1, 2, 3});
+  EXPECT_FALSE(r.checked);
+  EXPECT_THAT(r.briefReport(), HasSubstr("not checked"));
+  // With an M_pq given (e.g. from a fit) the check is made.
+  Matrix42d fitted = Matrix42d::Zero();
+  fitted(0, 0) = 9000.0;
+  EXPECT_THROW((void)checkEffectiveMass(feed, chainMass(5000.0), CouplingDofs{1, 2, 3}, fitted),
+               ModelInconsistencyError);
+}
+
 }  // namespace
 }  // namespace lvstab::propulsion

@@ -29,6 +29,10 @@ struct CouplingDofs {
 
 /// What the check found (when it did not throw).
 struct EffectiveMassReport {
+  /// False when the check could not be made: the 3-argument checkEffectiveMass() on a model
+  /// with a measured element (no analytic M_pq); `note` says so.
+  bool checked = true;
+  std::string note;
   double structural_tank_mass = 0.0;  ///< M_s(tank, tank), kg
   double added_tank_mass = 0.0;       ///< (L_sp M_pq L_qs)(tank, tank) = M_pq(0,0) + M_pq(1,0)
   double structural_pump_mass = 0.0;  ///< M_s(pump, pump), kg
@@ -51,7 +55,9 @@ SparseMatrixd effectiveMass(const SparseMatrixd& structural_mass, const Coupling
 /// rational fit of R(s).
 EffectiveMassReport checkEffectiveMass(const FeedSystem& feed, const SparseMatrixd& structural_mass,
                                        const CouplingDofs& dofs, const Matrix42d& added_mass);
-/// The same with M_pq = feed.asymptoticAddedMass().
+/// The same with M_pq = feed.asymptoticAddedMass(). A model with a measured element has no
+/// analytic M_pq: the report then has checked = false and a note (call the 4-argument form
+/// with the s-coefficient of the rational fit of R(j omega)).
 EffectiveMassReport checkEffectiveMass(const FeedSystem& feed, const SparseMatrixd& structural_mass,
                                        const CouplingDofs& dofs);
 
