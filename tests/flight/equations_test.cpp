@@ -47,7 +47,8 @@ TEST(FlightEquations, RigidVehicleWithoutAeroIsMuCOverSSquared) {
 // Aerodynamics only (zdot/V negligible): theta poles at +/- sqrt(mu_alpha).
 TEST(FlightEquations, AeroOnlyPolesArePlusMinusSqrtMuAlpha) {
   const FrozenPlane p = evaluate(
-      readText(rigidVehicle("", "{velocity: 1.0e9, normal_force_slope: 5.0e5, center_of_pressure: 28.0}"))
+      readText(rigidVehicle(
+                   "", "{velocity: 1.0e9, normal_force_slope: 5.0e5, center_of_pressure: 28.0}"))
           .planes[0],
       0.0);
   const double mu_alpha = 5.0e5 * 8.0 / 4.0e6;
@@ -134,10 +135,11 @@ TEST(FlightEquations, RigidRotationPseudoModeReproducesTheRotationEquation) {
 // the usual omega_TWD^2 = T_c l_c / (I_E + m_E l_E l_c) neglects m_E l_E a_x.
 TEST(FlightEquations, TailWagsDogZero) {
   const double Tc = 1.5e6, lc = 20.0, mE = 800.0, lE = 0.5, IE = 900.0;
-  const FrozenPlane p =
-      evaluate(readText(rigidVehicle("", "", "{mass: 800.0, cg_from_gimbal: 0.5, inertia_about_gimbal: 900.0}"))
-                   .planes[0],
-               0.0);
+  const FrozenPlane p = evaluate(
+      readText(
+          rigidVehicle("", "", "{mass: 800.0, cg_from_gimbal: 0.5, inertia_about_gimbal: 900.0}"))
+          .planes[0],
+      0.0);
   const double w_twd = std::sqrt(Tc * lc / (IE + mE * lE * lc));
   const double a_x = Tc / 1.0e5;
   const double w_exact = std::sqrt((Tc * lc + mE * lE * a_x) / (IE + mE * lE * lc));
@@ -165,8 +167,7 @@ TEST(FlightEquations, PadeDelayApproximatesTheExponential) {
       const cd s(0.0, w);
       Eigen::MatrixXcd M = -d.A.cast<cd>();
       M.diagonal().array() += s;
-      const cd value =
-          d.D(0, 0) + (d.C.cast<cd>() * M.partialPivLu().solve(d.B.cast<cd>()))(0, 0);
+      const cd value = d.D(0, 0) + (d.C.cast<cd>() * M.partialPivLu().solve(d.B.cast<cd>()))(0, 0);
       EXPECT_NEAR(std::abs(value), 1.0, 1e-12) << "all-pass, order " << order;
       // Error of the [N/N] approximant ~ (w tau)^(2N+1) / ((2N)! (2N+1)!)-ish: bound loosely.
       const double x = w * tau;

@@ -50,8 +50,8 @@ TEST(FlightCli, SweepReportsStabilityAtEveryTime) {
   const auto dir = testing::makeTempDir("flight_sweep");
   const auto json_path = dir / "sweep.json";
   const testing::ProgramRun run =
-      runLvstab({"flight", sourcePath("examples/greensite_lv.yaml").string(), "--sweep",
-                 "0:25:150", "--json", json_path.string()});
+      runLvstab({"flight", sourcePath("examples/greensite_lv.yaml").string(), "--sweep", "0:25:150",
+                 "--json", json_path.string()});
   ASSERT_EQ(run.exit_code, 0) << run.err;
   EXPECT_THAT(run.out, HasSubstr("closed loop stable at every time: yes"));
   const nlohmann::json j = readJson(json_path);
@@ -91,8 +91,8 @@ TEST(FlightCli, BadModelReportsFieldPathAndWritesNoJson) {
 }
 
 TEST(FlightCli, BadSweepIsAnInputError) {
-  const testing::ProgramRun run = runLvstab(
-      {"flight", sourcePath("examples/greensite_lv.yaml").string(), "--sweep", "0:0:10"});
+  const testing::ProgramRun run =
+      runLvstab({"flight", sourcePath("examples/greensite_lv.yaml").string(), "--sweep", "0:0:10"});
   EXPECT_EQ(run.exit_code, 1);
   EXPECT_THAT(run.err, HasSubstr("--sweep"));
 }
@@ -103,6 +103,37 @@ TEST(FlightCli, SloshEngineExampleShowsTailWagsDog) {
   ASSERT_EQ(run.exit_code, 0) << run.err;
   EXPECT_THAT(run.out, HasSubstr("tail-wags-dog zero omega_TWD = 38.85"));
   EXPECT_THAT(run.out, HasSubstr("slosh        lox"));
+}
+
+}  // namespace
+}  // namespace lvstab
+
+namespace lvstab {
+namespace {
+
+// The slosh modes of the example cost rigid-body margin compared with frozen propellant.
+TEST(FlightCli, SloshReducesTheRigidMarginsOfTheExample) {
+  const auto dir = testing::makeTempDir("flight_slosh");
+  const auto with = dir / "with.json";
+  const auto without = dir / "without.json";
+  ASSERT_EQ(runLvstab({"flight", sourcePath("examples/flight_slosh_engine.yaml").string(), "--json",
+                       with.string()})
+                .exit_code,
+            0);
+  ASSERT_EQ(runLvstab({"flight", sourcePath("examples/flight_slosh_engine_frozen.yaml").string(),
+                       "--json", without.string()})
+                .exit_code,
+            0);
+  const nlohmann::json a = readJson(with);
+  const nlohmann::json b = readJson(without);
+  EXPECT_LT(a["rigid_phase_margin_deg"].get<double>(), b["rigid_phase_margin_deg"].get<double>());
+  EXPECT_LT(a["rigid_gain_margin_db"].get<double>(), b["rigid_gain_margin_db"].get<double>());
+  EXPECT_LT(a["delay_margin_s"].get<double>(), b["delay_margin_s"].get<double>());
+  int slosh = 0;
+  for (const auto& m : a["margins"]) slosh += m["kind"] == "slosh" ? 1 : 0;
+  EXPECT_GE(slosh, 1);
+  for (const auto& m : b["margins"]) EXPECT_NE(m["kind"], "slosh");
+  EXPECT_EQ(a["open_loop_poles"].size(), 10u);  // 5 coordinates, 2 states each
 }
 
 }  // namespace

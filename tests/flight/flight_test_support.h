@@ -41,9 +41,8 @@ inline std::string rigidVehicle(const std::string& extra, const std::string& aer
       "    gimbal_station: 0.0\n";
   if (!engine.empty()) s += "    engine: " + engine + "\n";
   if (!aero.empty()) s += "  aero: " + aero + "\n";
-  s +=
-      "  sensors: {attitude: {station: 25.0}, rate: {station: 25.0}}\n"
-      "  actuator: {omega: 60.0, damping: 0.7, delay: 0.0}\n";
+  s += "  sensors: {attitude: {station: 25.0}, rate: {station: 25.0}}\n"
+       "  actuator: {omega: 60.0, damping: 0.7, delay: 0.0}\n";
   if (extra.find("autopilot") == std::string::npos) {
     s += "  autopilot: {k_theta: 1.0, k_theta_dot: 0.3}\n";
   }

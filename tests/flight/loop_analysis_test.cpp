@@ -29,7 +29,8 @@ TEST(FlightLoop, MarginsOfAKnownLoop) {
                "{omega: 1.0e5, damping: 0.7, delay: 0.04, pade_order: 6}");
   const FrozenPlane p = evaluate(readText(text).planes[0], 0.0);
   const double mu = p.muC();
-  const double w2 = 0.5 * (mu * mu * Kd * Kd + std::sqrt(std::pow(mu * Kd, 4) + 4 * mu * mu * K * K));
+  const double w2 =
+      0.5 * (mu * mu * Kd * Kd + std::sqrt(std::pow(mu * Kd, 4) + 4 * mu * mu * K * K));
   const double wc = std::sqrt(w2);
   const double pm_deg = (std::atan(Kd * wc / K) - wc * tau) * 180.0 / kPi;
   // Phase crossover by bisection on g(w) = atan(Kd w / K) - w tau (root above wc).
@@ -88,13 +89,15 @@ TEST(FlightLoop, StateSpaceLoopMatchesDirectTransferFunctionAlgebra) {
     const cd zd = (eq.drift.cast<cd>() * xs)(0);
     const cd zdd = (eq.drift_rate.cast<cd>() * xs)(0);
     const double wa = p.actuator_omega_rad_s, za = p.actuator_damping;
-    const cd actuator = wa * wa / (s * s + 2.0 * za * wa * s + wa * wa) * std::exp(-s * p.actuator_delay_s);
+    const cd actuator =
+        wa * wa / (s * s + 2.0 * za * wa * s + wa * wa) * std::exp(-s * p.actuator_delay_s);
     cd filter = 1.0;
     for (const FrozenPlane::Section& f : p.filter) {
       filter *= (f.b2 * s * s + f.b1 * s + f.b0) / (f.a2 * s * s + f.a1 * s + f.a0);
     }
     const cd expected =
-        filter * (p.k_theta * theta_g + p.k_theta_dot * rate + p.k_z * zd + p.k_z_dot * zdd) * actuator;
+        filter * (p.k_theta * theta_g + p.k_theta_dot * rate + p.k_z * zd + p.k_z_dot * zdd) *
+        actuator;
     const cd got = openLoopResponse(loop, p.actuator_delay_s, w);
     EXPECT_TRUE(lvstab::testing::relativelyNear(got, expected, 1e-9)) << "w = " << w;
   }
@@ -166,8 +169,8 @@ TEST(FlightLoop, FilterSectionsRealizeTheirTransferFunction) {
     Eigen::MatrixXcd M = -f.A.cast<cd>();
     M.diagonal().array() += s;
     const cd got = f.D(0, 0) + (f.C.cast<cd>() * M.partialPivLu().solve(f.B.cast<cd>()))(0, 0);
-    const cd expected = (s * s - 8.0 * s + 400.0) / (s * s + 20.0 * s + 400.0) *
-                        (2.0 * s + 30.0) / (s + 15.0);
+    const cd expected =
+        (s * s - 8.0 * s + 400.0) / (s * s + 20.0 * s + 400.0) * (2.0 * s + 30.0) / (s + 15.0);
     EXPECT_TRUE(lvstab::testing::relativelyNear(got, expected, 1e-12));
   }
 }

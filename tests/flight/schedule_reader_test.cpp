@@ -102,15 +102,15 @@ TEST(FlightReader, UnknownKeyIsAnError) {
 }
 
 TEST(FlightReader, MissingStationDataForAModeIsAnError) {
-  const std::string err = readError(rigidVehicle(
-      "  bending:\n"
-      "    - name: first\n"
-      "      omega: 20.0\n"
-      "      damping: 0.01\n"
-      "      generalized_mass: 1000.0\n"
-      "      at:\n"
-      "        gimbal: {phi: 1.0, sigma: -0.1}\n"
-      "        attitude: {sigma: 0.05}\n"));
+  const std::string err =
+      readError(rigidVehicle("  bending:\n"
+                             "    - name: first\n"
+                             "      omega: 20.0\n"
+                             "      damping: 0.01\n"
+                             "      generalized_mass: 1000.0\n"
+                             "      at:\n"
+                             "        gimbal: {phi: 1.0, sigma: -0.1}\n"
+                             "        attitude: {sigma: 0.05}\n"));
   EXPECT_THAT(err, HasSubstr("flight.bending[0].at"));
   EXPECT_THAT(err, HasSubstr("missing station data for mode `first` at `rate` (expected sigma)"));
 }
@@ -129,29 +129,30 @@ TEST(FlightReader, SloshStationIsRequiredInEveryMode) {
       "  slosh: [{name: lox, mass: 1000.0, station: 25.0, omega: 3.0, damping: 0.01}]\n"
       "  bending:\n"
       "    - {name: b1, omega: 20.0, damping: 0.01, generalized_mass: 1000.0,\n"
-      "       at: {gimbal: {phi: 1.0, sigma: 0.1}, attitude: {sigma: 0.05}, rate: {sigma: 0.05}}}\n"));
+      "       at: {gimbal: {phi: 1.0, sigma: 0.1}, attitude: {sigma: 0.05}, rate: {sigma: "
+      "0.05}}}\n"));
   EXPECT_THAT(err, HasSubstr("missing station data for mode `b1` at `lox`"));
 }
 
 TEST(FlightReader, FilterWithRightHalfPlanePoleIsAnError) {
-  const std::string err = readError(rigidVehicle(
-      "  autopilot:\n"
-      "    k_theta: 1.0\n"
-      "    k_theta_dot: 0.3\n"
-      "    filter:\n"
-      "      - {numerator: [1.0, 0.0, 400.0], denominator: [1.0, -5.0, 400.0]}\n"));
+  const std::string err = readError(
+      rigidVehicle("  autopilot:\n"
+                   "    k_theta: 1.0\n"
+                   "    k_theta_dot: 0.3\n"
+                   "    filter:\n"
+                   "      - {numerator: [1.0, 0.0, 400.0], denominator: [1.0, -5.0, 400.0]}\n"));
   EXPECT_THAT(err, HasSubstr("flight.autopilot.filter[0].denominator"));
   EXPECT_THAT(err, HasSubstr("right half-plane"));
 }
 
 TEST(FlightReader, FilterPoleDampingMustBePositive) {
-  const std::string err = readError(rigidVehicle(
-      "  autopilot:\n"
-      "    k_theta: 1.0\n"
-      "    k_theta_dot: 0.3\n"
-      "    filter:\n"
-      "      - zero: {omega: 20.0, damping: -0.2}\n"
-      "        pole: {omega: 20.0, damping: -0.5}\n"));
+  const std::string err =
+      readError(rigidVehicle("  autopilot:\n"
+                             "    k_theta: 1.0\n"
+                             "    k_theta_dot: 0.3\n"
+                             "    filter:\n"
+                             "      - zero: {omega: 20.0, damping: -0.2}\n"
+                             "        pole: {omega: 20.0, damping: -0.5}\n"));
   EXPECT_THAT(err, HasSubstr("flight.autopilot.filter[0].pole.damping"));
   EXPECT_THAT(err, HasSubstr("right half-plane"));
 }
@@ -175,6 +176,18 @@ TEST(FlightReader, SloshFrequencyNeedsExactlyOneSource) {
       "           damping: 0.01}]\n"));
   EXPECT_THAT(err, HasSubstr("flight.slosh[0]"));
   EXPECT_THAT(err, HasSubstr("exactly one of"));
+}
+
+TEST(FlightEquationsInput, SloshHeavierThanTheVehicleIsInconsistent) {
+  const FlightModel m = readText(rigidVehicle(
+      "  slosh: [{name: s, mass: 2.0e5, station: 25.0, omega: 3.0, damping: 0.01}]\n"));
+  const FrozenPlane p = evaluate(m.planes[0], 0.0);
+  try {
+    (void)airframeStateSpace(buildEquations(p));
+    FAIL() << "no error";
+  } catch (const ModelInconsistencyError& e) {
+    EXPECT_THAT(e.what(), HasSubstr("not symmetric positive definite"));
+  }
 }
 
 TEST(FlightReader, PitchAndYawPlanes) {
