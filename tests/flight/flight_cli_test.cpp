@@ -90,6 +90,38 @@ TEST(FlightCli, BadModelReportsFieldPathAndWritesNoJson) {
   EXPECT_FALSE(std::filesystem::exists(json_path));
 }
 
+TEST(FlightCli, YawPlaneIsAnalysedOnRequest) {
+  const auto dir = testing::makeTempDir("flight_yaw");
+  const std::string plane =
+      "    form: coefficients\n"
+      "    coefficients: {velocity: 400, mu_alpha: MU, mu_c: 4.0, a1: -0.01, a3: 10, a4: -12,\n"
+      "                   gimballed_thrust: 1.0e6}\n"
+      "    actuator: {omega: 60.0, damping: 0.7, delay: 0.01}\n"
+      "    autopilot: {k_theta: 1.0, k_theta_dot: 0.3}\n";
+  std::string pitch = plane, yaw = plane;
+  pitch.replace(pitch.find("MU"), 2, "1.0");
+  yaw.replace(yaw.find("MU"), 2, "2.25");
+  const auto model =
+      testing::writeTextFile(dir / "two.yaml", "flight:\n  pitch:\n" + pitch + "  yaw:\n" + yaw);
+  const auto json_path = dir / "yaw.json";
+  const testing::ProgramRun run =
+      runLvstab({"flight", model.string(), "--plane", "yaw", "--json", json_path.string()});
+  ASSERT_EQ(run.exit_code, 0) << run.err;
+  EXPECT_THAT(run.out, HasSubstr("yaw plane"));
+  const nlohmann::json j = readJson(json_path);
+  EXPECT_EQ(j["plane"], "yaw");
+  // The yaw data has mu_alpha = 2.25: an aerodynamic pole near +1.5 (z coupling is weak).
+  bool found = false;
+  for (const auto& p : j["open_loop_poles"]) {
+    found = found || std::abs(p[0].get<double>() - 1.5) < 0.05;
+  }
+  EXPECT_TRUE(found);
+  const auto pitch_only = testing::writeTextFile(dir / "pitch.yaml", "flight:\n  pitch:\n" + pitch);
+  const testing::ProgramRun missing = runLvstab({"flight", pitch_only.string(), "--plane", "yaw"});
+  EXPECT_EQ(missing.exit_code, 1);
+  EXPECT_THAT(missing.err, HasSubstr("no yaw plane"));
+}
+
 TEST(FlightCli, BadSweepIsAnInputError) {
   const testing::ProgramRun run =
       runLvstab({"flight", sourcePath("examples/greensite_lv.yaml").string(), "--sweep", "0:0:10"});

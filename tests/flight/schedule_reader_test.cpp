@@ -204,6 +204,20 @@ TEST(FlightReader, PitchAndYawPlanes) {
   EXPECT_EQ(m.planes[0].form, Form::kCoefficients);
 }
 
+TEST(FlightReader, MuAlphaGivenDirectlyPlacesTheCentreOfPressure) {
+  const FlightModel m =
+      readText(rigidVehicle("", "{velocity: 400.0, normal_force_slope: 5.0e5, mu_alpha: 1.5}"));
+  const FrozenPlane p = evaluate(m.planes[0], 0.0);
+  EXPECT_NEAR(p.muAlpha(), 1.5, 1e-12);
+  EXPECT_NEAR(p.x_cp_m, 1.5 * 4.0e6 / 5.0e5, 1e-9);
+  const std::string err =
+      readError(rigidVehicle("",
+                             "{velocity: 400.0, normal_force_slope: 5.0e5, mu_alpha: 1.5, "
+                             "center_of_pressure: 30.0}"));
+  EXPECT_THAT(err, HasSubstr("flight.aero"));
+  EXPECT_THAT(err, HasSubstr("exactly one of `center_of_pressure`"));
+}
+
 TEST(FlightReader, CoefficientFormRejectsSlosh) {
   const std::string err = readError(
       "flight:\n"
