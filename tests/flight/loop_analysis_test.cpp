@@ -70,16 +70,12 @@ TEST(FlightLoop, MarginsOfAKnownLoop) {
 }
 
 // The loop transfer function from the state space against the transfer-function algebra
-// evaluated directly at s = j omega, on the slosh / engine / bending example.
-TEST(FlightLoop, StateSpaceLoopMatchesDirectTransferFunctionAlgebra) {
-  const std::unique_ptr<io::Document> doc =
-      model::openVehicleFile(lvstab::testing::sourcePath("examples/flight_slosh_engine.yaml"));
-  const FlightModel m = *readFlight(doc->root().child("flight"));
-  const FrozenPlane p = evaluate(m.planes[0], 0.0);
+// evaluated directly at s = j omega.
+void expectLoopMatchesDirectAlgebra(const FrozenPlane& p, const std::vector<double>& omegas) {
   const SecondOrderEquations eq = buildEquations(p);
   const StateSpace loop = loopStateSpace(p, eq, 0);
   const int n = eq.size();
-  for (double w : {0.05, 0.7, 3.3, 3.76, 12.0, 25.0, 26.15, 80.0}) {
+  for (double w : omegas) {
     const cd s(0.0, w);
     const Eigen::VectorXcd X = directResponse(eq, s);  // per unit delta
     Eigen::VectorXcd xs(2 * n);
@@ -100,6 +96,29 @@ TEST(FlightLoop, StateSpaceLoopMatchesDirectTransferFunctionAlgebra) {
         actuator;
     const cd got = openLoopResponse(loop, p.actuator_delay_s, w);
     EXPECT_TRUE(lvstab::testing::relativelyNear(got, expected, 1e-9)) << "w = " << w;
+  }
+}
+
+FlightModel loadExample(const char* relative) {
+  const std::unique_ptr<io::Document> doc =
+      model::openVehicleFile(lvstab::testing::sourcePath(relative));
+  const std::optional<FlightModel> m = readFlight(doc->root().child("flight"));
+  doc->throwIfProblems();
+  return *m;
+}
+
+TEST(FlightLoop, StateSpaceLoopMatchesDirectAlgebraWithSloshEngineBending) {
+  const FrozenPlane p = evaluate(loadExample("examples/flight_slosh_engine.yaml").planes[0], 0.0);
+  expectLoopMatchesDirectAlgebra(p, {0.05, 0.7, 3.3, 3.76, 12.0, 25.0, 26.15, 80.0});
+}
+
+TEST(FlightLoop, StateSpaceLoopMatchesDirectAlgebraForGreensiteWithDriftLoop) {
+  const FlightModel m = loadExample("examples/greensite_lv.yaml");
+  for (double t : {5.0, 50.0, 145.0}) {
+    const FrozenPlane p = evaluate(m.planes[0], t);
+    ASSERT_NE(p.k_z, 0.0);
+    ASSERT_EQ(p.filter.size(), 1u);
+    expectLoopMatchesDirectAlgebra(p, {0.01, 0.5, 2.5, 11.0, 17.0, 18.2, 40.0});
   }
 }
 
