@@ -122,6 +122,27 @@ TEST(FlightCli, YawPlaneIsAnalysedOnRequest) {
   EXPECT_THAT(missing.err, HasSubstr("no yaw plane"));
 }
 
+TEST(FlightCli, FrequencyCsvAndDuration) {
+  const auto dir = testing::makeTempDir("flight_freq");
+  const auto freq = dir / "L.csv";
+  const testing::ProgramRun run = runLvstab(
+      {"flight", sourcePath("examples/flight_slosh_engine.yaml").string(), "--frequency-csv",
+       freq.string(), "--duration", "2", "--csv", (dir / "r").string(), "--points", "400"});
+  ASSERT_EQ(run.exit_code, 0) << run.err;
+  EXPECT_THAT(run.out, HasSubstr("time responses (2.00 s)"));
+  std::ifstream in(freq);
+  std::string header;
+  std::getline(in, header);
+  EXPECT_EQ(header, "omega_rad_s,re,im,gain_db,phase_deg");
+  int lines = 0;
+  for (std::string line; std::getline(in, line);) ++lines;
+  EXPECT_GE(lines, 400);
+  std::ifstream step(dir / "r_attitude_step.csv");
+  int samples = -1;  // header
+  for (std::string line; std::getline(step, line);) ++samples;
+  EXPECT_EQ(samples, 2001);  // 2 s at 1 ms, both ends
+}
+
 TEST(FlightCli, BadSweepIsAnInputError) {
   const testing::ProgramRun run =
       runLvstab({"flight", sourcePath("examples/greensite_lv.yaml").string(), "--sweep", "0:0:10"});

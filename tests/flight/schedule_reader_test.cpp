@@ -53,6 +53,14 @@ TEST(FlightReader, ReadsRigidVehicleAndEvaluates) {
   EXPECT_NEAR(f.x_attitude_m, 5.0, kExact);
 }
 
+TEST(FlightReader, CgOffsetGivesTheTrimGimbalAngle) {
+  std::string text = rigidVehicle("");
+  text.replace(text.find("cg_station: 20.0}"), 17, "cg_station: 20.0, cg_offset: 0.02}");
+  const FrozenPlane f = evaluate(readText(text).planes[0], 0.0);
+  // Moment balance T_c l_c delta = F z_cg (F = T_c here).
+  EXPECT_NEAR(f.trimGimbalAngle(), 1.5e6 * 0.02 / (1.5e6 * 20.0), kExact);
+}
+
 TEST(FlightReader, TableValuesInterpolateThroughEvaluate) {
   std::string text = rigidVehicle("");
   text.replace(text.find("inertia: 4.0e6"), 14, "inertia: {time: [0, 100], value: [4.0e6, 2.0e6]}");
