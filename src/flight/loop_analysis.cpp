@@ -364,7 +364,11 @@ LoopAnalysis analyze(const FrozenPlane& plane, const AnalysisOptions& options) {
   std::sort(grid.begin(), grid.end());
   grid.erase(std::unique(grid.begin(), grid.end()), grid.end());
   r.frequency_response.reserve(grid.size());
-  for (double w : grid) r.frequency_response.push_back({w, ev.at({0.0, w})});
+  for (double w : grid) {
+    // A grid point exactly on an undamped pole gives a singular solve: skip it.
+    const std::complex<double> L = ev.at({0.0, w});
+    if (std::isfinite(L.real()) && std::isfinite(L.imag())) r.frequency_response.push_back({w, L});
+  }
 
   // --- bands of the flexible modes -----------------------------------------------------------
   std::vector<BandInfo> bands;
