@@ -50,8 +50,8 @@ TEST(FlightCli, SweepReportsStabilityAtEveryTime) {
   const auto dir = testing::makeTempDir("flight_sweep");
   const auto json_path = dir / "sweep.json";
   const testing::ProgramRun run =
-      runLvstab({"flight", sourcePath("examples/greensite_lv.yaml").string(), "--sweep",
-                 "0:25:150", "--json", json_path.string()});
+      runLvstab({"flight", sourcePath("examples/greensite_lv.yaml").string(), "--sweep", "0:25:150",
+                 "--json", json_path.string()});
   ASSERT_EQ(run.exit_code, 0) << run.err;
   EXPECT_THAT(run.out, HasSubstr("closed loop stable at every time: yes"));
   const nlohmann::json j = readJson(json_path);
@@ -90,9 +90,62 @@ TEST(FlightCli, BadModelReportsFieldPathAndWritesNoJson) {
   EXPECT_FALSE(std::filesystem::exists(json_path));
 }
 
-TEST(FlightCli, BadSweepIsAnInputError) {
+TEST(FlightCli, YawPlaneIsAnalysedOnRequest) {
+  const auto dir = testing::makeTempDir("flight_yaw");
+  const std::string plane =
+      "    form: coefficients\n"
+      "    coefficients: {velocity: 400, mu_alpha: MU, mu_c: 4.0, a1: -0.01, a3: 10, a4: -12,\n"
+      "                   gimballed_thrust: 1.0e6}\n"
+      "    actuator: {omega: 60.0, damping: 0.7, delay: 0.01}\n"
+      "    autopilot: {k_theta: 1.0, k_theta_dot: 0.3}\n";
+  std::string pitch = plane, yaw = plane;
+  pitch.replace(pitch.find("MU"), 2, "1.0");
+  yaw.replace(yaw.find("MU"), 2, "2.25");
+  const auto model =
+      testing::writeTextFile(dir / "two.yaml", "flight:\n  pitch:\n" + pitch + "  yaw:\n" + yaw);
+  const auto json_path = dir / "yaw.json";
+  const testing::ProgramRun run =
+      runLvstab({"flight", model.string(), "--plane", "yaw", "--json", json_path.string()});
+  ASSERT_EQ(run.exit_code, 0) << run.err;
+  EXPECT_THAT(run.out, HasSubstr("yaw plane"));
+  const nlohmann::json j = readJson(json_path);
+  EXPECT_EQ(j["plane"], "yaw");
+  // The yaw data has mu_alpha = 2.25: an aerodynamic pole near +1.5 (z coupling is weak).
+  bool found = false;
+  for (const auto& p : j["open_loop_poles"]) {
+    found = found || std::abs(p[0].get<double>() - 1.5) < 0.05;
+  }
+  EXPECT_TRUE(found);
+  const auto pitch_only = testing::writeTextFile(dir / "pitch.yaml", "flight:\n  pitch:\n" + pitch);
+  const testing::ProgramRun missing = runLvstab({"flight", pitch_only.string(), "--plane", "yaw"});
+  EXPECT_EQ(missing.exit_code, 1);
+  EXPECT_THAT(missing.err, HasSubstr("no yaw plane"));
+}
+
+TEST(FlightCli, FrequencyCsvAndDuration) {
+  const auto dir = testing::makeTempDir("flight_freq");
+  const auto freq = dir / "L.csv";
   const testing::ProgramRun run = runLvstab(
-      {"flight", sourcePath("examples/greensite_lv.yaml").string(), "--sweep", "0:0:10"});
+      {"flight", sourcePath("examples/flight_slosh_engine.yaml").string(), "--frequency-csv",
+       freq.string(), "--duration", "2", "--csv", (dir / "r").string(), "--points", "400"});
+  ASSERT_EQ(run.exit_code, 0) << run.err;
+  EXPECT_THAT(run.out, HasSubstr("time responses (2.00 s)"));
+  std::ifstream in(freq);
+  std::string header;
+  std::getline(in, header);
+  EXPECT_EQ(header, "omega_rad_s,re,im,gain_db,phase_deg");
+  int lines = 0;
+  for (std::string line; std::getline(in, line);) ++lines;
+  EXPECT_GE(lines, 400);
+  std::ifstream step(dir / "r_attitude_step.csv");
+  int samples = -1;  // header
+  for (std::string line; std::getline(step, line);) ++samples;
+  EXPECT_EQ(samples, 2001);  // 2 s at 1 ms, both ends
+}
+
+TEST(FlightCli, BadSweepIsAnInputError) {
+  const testing::ProgramRun run =
+      runLvstab({"flight", sourcePath("examples/greensite_lv.yaml").string(), "--sweep", "0:0:10"});
   EXPECT_EQ(run.exit_code, 1);
   EXPECT_THAT(run.err, HasSubstr("--sweep"));
 }
@@ -103,6 +156,37 @@ TEST(FlightCli, SloshEngineExampleShowsTailWagsDog) {
   ASSERT_EQ(run.exit_code, 0) << run.err;
   EXPECT_THAT(run.out, HasSubstr("tail-wags-dog zero omega_TWD = 38.85"));
   EXPECT_THAT(run.out, HasSubstr("slosh        lox"));
+}
+
+}  // namespace
+}  // namespace lvstab
+
+namespace lvstab {
+namespace {
+
+// The slosh modes of the example cost rigid-body margin compared with frozen propellant.
+TEST(FlightCli, SloshReducesTheRigidMarginsOfTheExample) {
+  const auto dir = testing::makeTempDir("flight_slosh");
+  const auto with = dir / "with.json";
+  const auto without = dir / "without.json";
+  ASSERT_EQ(runLvstab({"flight", sourcePath("examples/flight_slosh_engine.yaml").string(), "--json",
+                       with.string()})
+                .exit_code,
+            0);
+  ASSERT_EQ(runLvstab({"flight", sourcePath("examples/flight_slosh_engine_frozen.yaml").string(),
+                       "--json", without.string()})
+                .exit_code,
+            0);
+  const nlohmann::json a = readJson(with);
+  const nlohmann::json b = readJson(without);
+  EXPECT_LT(a["rigid_phase_margin_deg"].get<double>(), b["rigid_phase_margin_deg"].get<double>());
+  EXPECT_LT(a["rigid_gain_margin_db"].get<double>(), b["rigid_gain_margin_db"].get<double>());
+  EXPECT_LT(a["delay_margin_s"].get<double>(), b["delay_margin_s"].get<double>());
+  int slosh = 0;
+  for (const auto& m : a["margins"]) slosh += m["kind"] == "slosh" ? 1 : 0;
+  EXPECT_GE(slosh, 1);
+  for (const auto& m : b["margins"]) EXPECT_NE(m["kind"], "slosh");
+  EXPECT_EQ(a["open_loop_poles"].size(), 10u);  // 5 coordinates, 2 states each
 }
 
 }  // namespace
