@@ -88,15 +88,23 @@ OrderSelectionResult selectOrder(const FrequencyResponse& data,
   const double rms_norm = data.samples.norm() / std::sqrt(static_cast<double>(k));
 
   OrderSelectionResult out;
+  const bool worst_entry = options.measure == ErrorMeasure::kWorstEntryRelativeRms;
+  const auto measured = [&](const VectorFitResult& r) {
+    return worst_entry ? r.summary.entry_relative_rms_error.maxCoeff()
+                       : r.summary.relative_rms_error;
+  };
   const auto run = [&](int order, const VectorXcd& initial, const std::string& action) {
     VectorFitOptions fo = options.fit;
     fo.order = order;
     fo.initial_poles = initial;
-    fo.target_relative_rms_error = target;
+    // The fit's own target (early stop, status) is on the overall error; for the
+    // worst-entry measure the search judges the result itself.
+    fo.target_relative_rms_error = worst_entry ? 0.0 : target;
     VectorFitResult r = vectorFit(data, fo);
     OrderSelectionStep step;
     step.order = order;
     step.relative_rms_error = r.summary.relative_rms_error;
+    step.measured_error = measured(r);
     step.status = r.summary.status;
     step.iterations = r.summary.iterations;
     step.action = action;
@@ -104,8 +112,31 @@ OrderSelectionResult selectOrder(const FrequencyResponse& data,
     return r;
   };
   const auto meets = [&](const VectorFitResult& r) {
-    return r.summary.relative_rms_error <= target &&
-           r.summary.status != VectorFitStatus::kIllConditioned;
+    return measured(r) <= target && r.summary.status != VectorFitStatus::kIllConditioned;
+  };
+  // Where to add a pair: the sample of largest error (weighted as fitted) of the worst
+  // entry, or of the whole matrix.
+  const auto worstSample = [&](const VectorFitResult& r) {
+    const MatrixXcd diff = evaluateAtSamples(r.model, data.s) - data.samples;
+    Eigen::Index entry = 0;
+    if (worst_entry) r.summary.entry_relative_rms_error.maxCoeff(&entry);
+    const bool relative = options.fit.weighting == Weighting::kInverseMagnitude;
+    Eigen::Index worst = 0;
+    double worst_value = -1.0;
+    for (Eigen::Index i = 0; i < k; ++i) {
+      double value = 0.0;
+      if (worst_entry) {
+        const double scale = std::abs(data.samples(i, entry));
+        value = std::abs(diff(i, entry)) / (relative && scale > 0.0 ? scale : 1.0);
+      } else {
+        value = diff.row(i).norm() / (relative && sample_norm[i] > 0.0 ? sample_norm[i] : 1.0);
+      }
+      if (value > worst_value) {
+        worst_value = value;
+        worst = i;
+      }
+    }
+    return worst;
   };
 
   // Growth.
@@ -113,19 +144,7 @@ OrderSelectionResult selectOrder(const FrequencyResponse& data,
   int order = options.initial_order;
   VectorFitResult best = current;
   while (!meets(current) && order + 2 <= max_order) {
-    // The sample with the largest (weighted as fitted) error.
-    Eigen::Index worst = 0;
-    double worst_value = -1.0;
-    for (Eigen::Index i = 0; i < k; ++i) {
-      const double rel = current.summary.sample_relative_error[i];
-      const double value = options.fit.weighting == Weighting::kInverseMagnitude
-                               ? rel
-                               : rel * (sample_norm[i] > 0.0 ? sample_norm[i] : rms_norm);
-      if (value > worst_value) {
-        worst_value = value;
-        worst = i;
-      }
-    }
+    const Eigen::Index worst = worstSample(current);
     double beta = omega[worst];
     if (!(beta > 0.0)) beta = k > 1 ? omega[1] : 1.0;
     std::vector<Complex> u = units(current.model.poles);
@@ -134,22 +153,27 @@ OrderSelectionResult selectOrder(const FrequencyResponse& data,
     current =
         run(order, arrange(u),
             fmt::format("added a pair at {:.6g} Hz (largest error)", hzFromRadPerSecond(beta)));
-    if (current.summary.relative_rms_error < best.summary.relative_rms_error) best = current;
+    if (measured(current) < measured(best)) best = current;
   }
 
   if (!meets(current)) {
-    out.fit = meets(best) ? best
-                          : (best.summary.relative_rms_error < current.summary.relative_rms_error
-                                 ? best
-                                 : current);
+    out.fit = measured(best) < measured(current) ? best : current;
     out.order = static_cast<int>(out.fit.model.order());
-    out.target_reached = meets(out.fit);
+    out.target_reached = false;
+    if (out.fit.summary.status == VectorFitStatus::kConverged) {
+      out.fit.summary.status = VectorFitStatus::kToleranceNotReached;
+      out.fit.summary.message +=
+          fmt::format("; the {} {:.3e} is above the target {:.1e}",
+                      worst_entry ? "worst entry's relative RMS error" : "relative RMS error",
+                      measured(out.fit), target);
+    }
     out.reason = fmt::format(
         "target {:.1e} not reached up to order {} (max_order {}{}); the best fit, order {}, has "
-        "a relative RMS error of {:.3e}",
+        "a {} of {:.3e}",
         target, order, options.max_order,
         max_order < options.max_order ? fmt::format(", {} allowed by the samples", max_order) : "",
-        out.order, out.fit.summary.relative_rms_error);
+        out.order, worst_entry ? "worst-entry relative RMS error" : "relative RMS error",
+        measured(out.fit));
     return out;
   }
 
@@ -183,7 +207,7 @@ OrderSelectionResult selectOrder(const FrequencyResponse& data,
                           describe(u[least]), least_value / rms_norm));
       if (!meets(trial)) {
         failed_smaller = fmt::format("order {} (without {}) gave {:.3e}", smaller_order,
-                                     describe(u[least]), trial.summary.relative_rms_error);
+                                     describe(u[least]), measured(trial));
         break;
       }
       current = trial;
@@ -193,8 +217,8 @@ OrderSelectionResult selectOrder(const FrequencyResponse& data,
   out.order = static_cast<int>(current.model.order());
   out.target_reached = true;
   out.reason = fmt::format(
-      "order {} meets the target {:.1e} (relative RMS error {:.3e}){}", out.order, target,
-      current.summary.relative_rms_error,
+      "order {} meets the target {:.1e} ({} {:.3e}){}", out.order, target,
+      worst_entry ? "worst-entry relative RMS error" : "relative RMS error", measured(current),
       failed_smaller.empty()
           ? (out.order == options.initial_order ? std::string("; it is the initial order")
                                                 : std::string())
@@ -211,8 +235,11 @@ std::string OrderSelectionResult::fullReport() const {
   std::ostringstream o;
   o << briefReport() << "\n  " << reason << "\n";
   for (const OrderSelectionStep& s : steps) {
-    o << fmt::format("  order {:3d}: relative RMS error {:.3e}, {} ({} iterations): {}\n", s.order,
-                     s.relative_rms_error, toString(s.status), s.iterations, s.action);
+    o << fmt::format(
+        "  order {:3d}: relative RMS error {:.3e} (measured {:.3e}), {} ({} "
+        "iterations): {}\n",
+        s.order, s.relative_rms_error, s.measured_error, toString(s.status), s.iterations,
+        s.action);
   }
   return o.str();
 }

@@ -466,10 +466,11 @@ class Fitter {
       coefficients_.col(e) = -r.col(last).head(nb_);
       r.topLeftCorner(nb_, nb_).triangularView<Eigen::Upper>().solveInPlace(coefficients_.col(e));
       entry_error2_[e] = r.col(last).segment(nb_, n_ + 1).squaredNorm();
-      pass.residue_condition =
-          std::max(pass.residue_condition,
-                   scaledConditionNumber(r.topLeftCorner(nb_, nb_).triangularView<Eigen::Upper>()));
-      if (relocate) {
+      if (!relocate) {  // only the final residue problem's conditioning is reported
+        pass.residue_condition = std::max(
+            pass.residue_condition,
+            scaledConditionNumber(r.topLeftCorner(nb_, nb_).triangularView<Eigen::Upper>()));
+      } else {
         stacked_.middleRows(e * (n_ + 1), n_ + 1) =
             r.block(nb_, nb_, n_ + 1, n_ + 1).triangularView<Eigen::Upper>();
       }

@@ -82,3 +82,41 @@ TEST(OrderSelection, OptionsAreValidated) {
 
 }  // namespace
 }  // namespace lvstab::fit
+
+namespace lvstab::fit {
+namespace {
+
+/// Entry 2 is 1e8 times smaller than entry 1 and has one more pair (200 Hz).
+FrequencyResponse unequalEntries() {
+  testcases::KnownResponse r;
+  r.rows = 1;
+  r.cols = 2;
+  const double small = 1e-8;
+  r.add(kTwoPi * Complex(-1.0, 20.0),
+        {kTwoPi * Complex(1.0, 0.5), small * kTwoPi * Complex(2.0, -1.0)});
+  r.add(kTwoPi * Complex(-3.0, 80.0),
+        {kTwoPi * Complex(-2.0, 1.0), small * kTwoPi * Complex(1.0, 1.0)});
+  r.add(kTwoPi * Complex(-6.0, 200.0), {Complex(0.0, 0.0), small * kTwoPi * Complex(5.0, 2.0)});
+  r.d = {1.0, small};
+  r.e = {0.0, 0.0};
+  return r.sample(testcases::linearHz(1.0, 300.0, 300));
+}
+
+TEST(OrderSelection, WorstEntryMeasureFitsTheSmallEntryToo) {
+  const FrequencyResponse data = unequalEntries();
+  OrderSelectionOptions options;
+  options.target_relative_rms_error = 1e-6;
+  const OrderSelectionResult overall = selectOrder(data, options);
+  EXPECT_TRUE(overall.target_reached) << overall.fullReport();
+  EXPECT_EQ(overall.order, 4) << overall.fullReport();
+  EXPECT_GT(overall.fit.summary.entry_relative_rms_error[1], 1e-3);  // entry 2 is poor
+  options.measure = ErrorMeasure::kWorstEntryRelativeRms;
+  const OrderSelectionResult worst = selectOrder(data, options);
+  EXPECT_TRUE(worst.target_reached) << worst.fullReport();
+  EXPECT_EQ(worst.order, 6) << worst.fullReport();
+  EXPECT_LT(worst.fit.summary.entry_relative_rms_error.maxCoeff(), 1e-6);
+  EXPECT_NE(worst.reason.find("worst-entry"), std::string::npos) << worst.reason;
+}
+
+}  // namespace
+}  // namespace lvstab::fit

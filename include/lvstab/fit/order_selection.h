@@ -1,7 +1,8 @@
 // lvstab — choosing the order of a vector fit for a target relative RMS error.
 //
 // Starting from initial_order, the search grows the model by one complex pair at a time,
-// placed at the frequency where the current fit's error is largest (a = -d beta +/- j beta,
+// placed at the frequency where the current fit's error is largest (of the worst entry
+// for ErrorMeasure::kWorstEntryRelativeRms) (a = -d beta +/- j beta,
 // d = fit.initial_damping), refitting from the converged poles plus the new pair, until
 // the relative RMS error meets the target or max_order is reached. Then it prunes: it
 // removes the least significant pole (a real pole or a pair, by the peak of its term,
@@ -23,9 +24,16 @@
 
 namespace lvstab::fit {
 
+/// The error the target applies to.
+enum class ErrorMeasure {
+  kRelativeRms,            ///< ||H_fit - H||_F / ||H||_F over all samples and entries
+  kWorstEntryRelativeRms,  ///< max over entries of ||h_fit,e - h_e|| / ||h_e||
+};
+
 struct OrderSelectionOptions {
-  /// Target ||H_fit - H||_F / ||H||_F. In (0, 1).
+  /// Target of `measure`. In (0, 1).
   double target_relative_rms_error = 1e-3;
+  ErrorMeasure measure = ErrorMeasure::kRelativeRms;
   /// First order tried (>= 1) and the largest allowed (>= initial_order). The largest is
   /// also limited by the sample count (minimumSampleCount).
   int initial_order = 2;
@@ -44,6 +52,7 @@ struct OrderSelectionOptions {
 struct OrderSelectionStep {
   int order = 0;
   double relative_rms_error = 0.0;
+  double measured_error = 0.0;  ///< the error of OrderSelectionOptions::measure
   VectorFitStatus status = VectorFitStatus::kMaxIterations;
   int iterations = 0;
   std::string action;  ///< "initial", "added a pair at 12.3 Hz", "removed the pole ..."
@@ -63,7 +72,8 @@ struct OrderSelectionResult {
 };
 
 /// Searches the smallest order meeting the target (see the file comment). The chosen
-/// fit's status is kToleranceNotReached when no order up to max_order met the target.
+/// fit's status is kToleranceNotReached when no order up to max_order met the target
+/// (and its iteration converged).
 /// Throws InputError for invalid options or data (as vectorFit).
 OrderSelectionResult selectOrder(const FrequencyResponse& data,
                                  const OrderSelectionOptions& options);
