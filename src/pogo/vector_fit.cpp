@@ -161,9 +161,9 @@ VectorFitResult vectorFit(const VectorXd& omega_rad_s, const std::vector<MatrixX
 
   VectorFitResult best;
   best.relative_rms_error = std::numeric_limits<double>::infinity();
-  const int first = options.order > 0 ? options.order : 1;
+  const int first = options.order > 0 ? options.order : 2;
   const int last = options.order > 0 ? options.order : options.max_order;
-  for (int order = first; order <= last; order += (order < 8 ? 1 : 2)) {
+  for (int order = first; order <= last; order += 2) {
     ++best.orders_tried;
     std::vector<Complex> poles = startingPoles(order, w_min, 1.0);
     Identified fitted;
