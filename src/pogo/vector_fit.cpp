@@ -91,7 +91,8 @@ std::vector<Complex> relocate(const std::vector<Complex>& poles, const VectorXd&
     }
   }
   std::sort(out.begin(), out.end(), [](Complex x, Complex y) { return x.real() > y.real(); });
-  std::sort(upper.begin(), upper.end(), [](Complex x, Complex y) { return x.imag() < y.imag(); });
+  std::sort(upper.begin(), upper.end(),
+            [](Complex x, Complex y) { return x.imag() < y.imag(); });
   for (const Complex& z : upper) {
     out.push_back(z);
     out.push_back(std::conj(z));

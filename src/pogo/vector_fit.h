@@ -14,19 +14,19 @@
 namespace lvstab::pogo::detail {
 
 struct VectorFitOptions {
-  int order = 0;                  ///< > 0: fixed order; 0: smallest order meeting tolerance
-  int max_order = 40;             ///< cap of the automatic order search
-  double tolerance = 1e-8;        ///< target worst per-entry relative RMS error
-  int max_iterations = 30;        ///< pole-relocation iterations per order
+  int order = 0;                ///< > 0: fixed order; 0: smallest order meeting tolerance
+  int max_order = 40;           ///< cap of the automatic order search
+  double tolerance = 1e-8;      ///< target worst per-entry relative RMS error
+  int max_iterations = 30;      ///< pole-relocation iterations per order
   double pole_tolerance = 1e-12;  ///< relative pole change that ends the relocation
 };
 
 struct VectorFitResult {
-  fit::RationalModel model;       ///< poles in rad/s
-  double relative_rms_error = 0;  ///< worst over entries of ||H - fit|| / ||H||
-  int iterations = 0;             ///< relocation iterations at the chosen order
+  fit::RationalModel model;        ///< poles in rad/s
+  double relative_rms_error = 0;   ///< worst over entries of ||H - fit|| / ||H||
+  int iterations = 0;              ///< relocation iterations at the chosen order
   int orders_tried = 0;
-  bool converged = false;  ///< error <= tolerance
+  bool converged = false;          ///< error <= tolerance
 };
 
 /// Samples: omega_rad_s (n), values H(j omega) (one rows x cols matrix per sample).
