@@ -32,6 +32,10 @@ function(lvstab_add_test_suite)
   add_executable(${target} ${sources})
   target_link_libraries(${target} PRIVATE ${ARG_DEPS} lvstab_test_support GTest::gtest_main
                                           GTest::gmock lvstab_warnings)
+  # CLI tests in any suite run build/lvstab (tests/support runLvstab): build it first.
+  if(TARGET lvstab)
+    add_dependencies(${target} lvstab)
+  endif()
   gtest_discover_tests(${target} DISCOVERY_TIMEOUT 60
                        WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}
                        PROPERTIES LABELS ${ARG_NAME})

@@ -17,11 +17,8 @@ lvstab_add_test_suite(NAME fit DEPS lvstab::fit)
 lvstab_add_test_suite(NAME pogo DEPS lvstab::pogo lvstab::model)
 lvstab_add_test_suite(NAME flight DEPS lvstab::flight lvstab::model)
 lvstab_add_test_suite(NAME model DEPS lvstab::model)
-# Command-line tests run the built program; they need it built first.
+# Command-line tests of the program as a whole.
 lvstab_add_test_suite(NAME apps DEPS lvstab::core)
-if(TARGET lvstab_apps_tests)
-  add_dependencies(lvstab_apps_tests lvstab)
-endif()
 
 add_test(NAME format_check COMMAND ${PROJECT_SOURCE_DIR}/scripts/check-format.sh
          WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})

@@ -21,9 +21,8 @@ constexpr double kResidualTolerance = 1e-10;  // sigma_min / sigma_max of T at a
 constexpr double kFastVsExact = 1e-2;         // the 1 % criterion
 
 Complex nearest(const std::vector<Complex>& set, Complex z) {
-  return *std::min_element(set.begin(), set.end(), [z](Complex a, Complex b) {
-    return std::abs(a - z) < std::abs(b - z);
-  });
+  return *std::min_element(set.begin(), set.end(),
+                           [z](Complex a, Complex b) { return std::abs(a - z) < std::abs(b - z); });
 }
 
 std::vector<Complex> values(const std::vector<Root>& roots, RootKind kind) {
@@ -57,8 +56,7 @@ TEST(ExactMethod, OneModeLineRootsAndCount) {
       EXPECT_LE(r.residual, kResidualTolerance);
     }
   }
-  EXPECT_EQ(exact.completeness.status, CompletenessStatus::kComplete)
-      << exact.completeness.message;
+  EXPECT_EQ(exact.completeness.status, CompletenessStatus::kComplete) << exact.completeness.message;
   EXPECT_EQ(exact.completeness.poles_inside, 1);  // the feed-line mode, a pole of R
   EXPECT_EQ(exact.completeness.count, 2);
   EXPECT_EQ(exact.completeness.winding, 1);  // Z - P
@@ -132,10 +130,9 @@ TEST(ExactMethod, DecoupledLimitGivesStructuralEigenvalues) {
   band.fmax_hz = 60.0;
   const double w2 = k * (1.0 / m1 + 1.0 / m2);
   const std::vector<Complex> expected = testing::polynomialRoots({w2, beta * w2, 1.0});
-  const FastResult fast = solveWithFit(problem, ImpedanceFit{MatrixXd::Zero(4, 2),
-                                                             MatrixXd::Zero(4, 2), VectorXcd(),
-                                                             {}, {}},
-                                       band.omegaMax());
+  const FastResult fast = solveWithFit(
+      problem, ImpedanceFit{MatrixXd::Zero(4, 2), MatrixXd::Zero(4, 2), VectorXcd(), {}, {}},
+      band.omegaMax());
   ASSERT_EQ(fast.eigenvalues.size(), 4u);
   for (const Complex& z : expected) {
     EXPECT_TRUE(relativelyNear(nearest(fast.eigenvalues, z), z, kRootTolerance));
