@@ -109,6 +109,9 @@ StructuralModel StructuralModel::assemble(SparseMatrixd M, SparseMatrixd K,
   model.M_.swap(M);  // Eigen 3.4's SparseMatrix has no move assignment
   model.K_.swap(K);
   model.labels_ = std::move(dof_labels);
+  for (std::size_t i = 0; i < model.labels_.size(); ++i) {
+    model.index_of_label_.emplace(model.labels_[i], static_cast<Eigen::Index>(i));
+  }
   model.damping_ = std::move(damping);
   switch (model.damping_.kind) {
     case DampingKind::kNone:
@@ -161,10 +164,9 @@ const SparseMatrixd& StructuralModel::C() const {
 }
 
 std::optional<Eigen::Index> StructuralModel::findDof(std::string_view label) const {
-  for (std::size_t i = 0; i < labels_.size(); ++i) {
-    if (labels_[i] == label) return static_cast<Eigen::Index>(i);
-  }
-  return std::nullopt;
+  const auto it = index_of_label_.find(std::string(label));
+  if (it == index_of_label_.end()) return std::nullopt;
+  return it->second;
 }
 
 Eigen::Index StructuralModel::dofIndex(std::string_view label) const {

@@ -29,6 +29,7 @@
 #include <optional>
 #include <string>
 #include <string_view>
+#include <unordered_map>
 #include <vector>
 
 #include "lvstab/core/eigen_types.h"
@@ -110,6 +111,7 @@ class StructuralModel {
   SparseMatrixd K_;
   SparseMatrixd C_;
   std::vector<std::string> labels_;
+  std::unordered_map<std::string, Eigen::Index> index_of_label_;
   DampingDescription damping_;
   bool damping_assembled_ = true;
 };
