@@ -5,4 +5,4 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 build_dir="${1:-build}"
 mapfile -t files < <(git ls-files -- 'src/*.cpp' 'apps/*.cpp')
-clang-tidy -p "$build_dir" --quiet "${files[@]}"
+clang-tidy -p "$build_dir" --quiet --extra-arg=-Wno-unknown-warning-option "${files[@]}"
