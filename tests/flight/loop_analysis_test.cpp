@@ -29,7 +29,8 @@ TEST(FlightLoop, MarginsOfAKnownLoop) {
                "{omega: 1.0e5, damping: 0.7, delay: 0.04, pade_order: 6}");
   const FrozenPlane p = evaluate(readText(text).planes[0], 0.0);
   const double mu = p.muC();
-  const double w2 = 0.5 * (mu * mu * Kd * Kd + std::sqrt(std::pow(mu * Kd, 4) + 4 * mu * mu * K * K));
+  const double w2 =
+      0.5 * (mu * mu * Kd * Kd + std::sqrt(std::pow(mu * Kd, 4) + 4 * mu * mu * K * K));
   const double wc = std::sqrt(w2);
   const double pm_deg = (std::atan(Kd * wc / K) - wc * tau) * 180.0 / kPi;
   // Phase crossover by bisection on g(w) = atan(Kd w / K) - w tau (root above wc).
@@ -69,16 +70,12 @@ TEST(FlightLoop, MarginsOfAKnownLoop) {
 }
 
 // The loop transfer function from the state space against the transfer-function algebra
-// evaluated directly at s = j omega, on the slosh / engine / bending example.
-TEST(FlightLoop, StateSpaceLoopMatchesDirectTransferFunctionAlgebra) {
-  const std::unique_ptr<io::Document> doc =
-      model::openVehicleFile(lvstab::testing::sourcePath("examples/flight_slosh_engine.yaml"));
-  const FlightModel m = *readFlight(doc->root().child("flight"));
-  const FrozenPlane p = evaluate(m.planes[0], 0.0);
+// evaluated directly at s = j omega.
+void expectLoopMatchesDirectAlgebra(const FrozenPlane& p, const std::vector<double>& omegas) {
   const SecondOrderEquations eq = buildEquations(p);
   const StateSpace loop = loopStateSpace(p, eq, 0);
   const int n = eq.size();
-  for (double w : {0.05, 0.7, 3.3, 3.76, 12.0, 25.0, 26.15, 80.0}) {
+  for (double w : omegas) {
     const cd s(0.0, w);
     const Eigen::VectorXcd X = directResponse(eq, s);  // per unit delta
     Eigen::VectorXcd xs(2 * n);
@@ -88,15 +85,40 @@ TEST(FlightLoop, StateSpaceLoopMatchesDirectTransferFunctionAlgebra) {
     const cd zd = (eq.drift.cast<cd>() * xs)(0);
     const cd zdd = (eq.drift_rate.cast<cd>() * xs)(0);
     const double wa = p.actuator_omega_rad_s, za = p.actuator_damping;
-    const cd actuator = wa * wa / (s * s + 2.0 * za * wa * s + wa * wa) * std::exp(-s * p.actuator_delay_s);
+    const cd actuator =
+        wa * wa / (s * s + 2.0 * za * wa * s + wa * wa) * std::exp(-s * p.actuator_delay_s);
     cd filter = 1.0;
     for (const FrozenPlane::Section& f : p.filter) {
       filter *= (f.b2 * s * s + f.b1 * s + f.b0) / (f.a2 * s * s + f.a1 * s + f.a0);
     }
     const cd expected =
-        filter * (p.k_theta * theta_g + p.k_theta_dot * rate + p.k_z * zd + p.k_z_dot * zdd) * actuator;
+        filter * (p.k_theta * theta_g + p.k_theta_dot * rate + p.k_z * zd + p.k_z_dot * zdd) *
+        actuator;
     const cd got = openLoopResponse(loop, p.actuator_delay_s, w);
     EXPECT_TRUE(lvstab::testing::relativelyNear(got, expected, 1e-9)) << "w = " << w;
+  }
+}
+
+FlightModel loadExample(const char* relative) {
+  const std::unique_ptr<io::Document> doc =
+      model::openVehicleFile(lvstab::testing::sourcePath(relative));
+  const std::optional<FlightModel> m = readFlight(doc->root().child("flight"));
+  doc->throwIfProblems();
+  return *m;
+}
+
+TEST(FlightLoop, StateSpaceLoopMatchesDirectAlgebraWithSloshEngineBending) {
+  const FrozenPlane p = evaluate(loadExample("examples/flight_slosh_engine.yaml").planes[0], 0.0);
+  expectLoopMatchesDirectAlgebra(p, {0.05, 0.7, 3.3, 3.76, 12.0, 25.0, 26.15, 80.0});
+}
+
+TEST(FlightLoop, StateSpaceLoopMatchesDirectAlgebraForGreensiteWithDriftLoop) {
+  const FlightModel m = loadExample("examples/greensite_lv.yaml");
+  for (double t : {5.0, 50.0, 145.0}) {
+    const FrozenPlane p = evaluate(m.planes[0], t);
+    ASSERT_NE(p.k_z, 0.0);
+    ASSERT_EQ(p.filter.size(), 1u);
+    expectLoopMatchesDirectAlgebra(p, {0.01, 0.5, 2.5, 11.0, 17.0, 18.2, 40.0});
   }
 }
 
@@ -166,8 +188,8 @@ TEST(FlightLoop, FilterSectionsRealizeTheirTransferFunction) {
     Eigen::MatrixXcd M = -f.A.cast<cd>();
     M.diagonal().array() += s;
     const cd got = f.D(0, 0) + (f.C.cast<cd>() * M.partialPivLu().solve(f.B.cast<cd>()))(0, 0);
-    const cd expected = (s * s - 8.0 * s + 400.0) / (s * s + 20.0 * s + 400.0) *
-                        (2.0 * s + 30.0) / (s + 15.0);
+    const cd expected =
+        (s * s - 8.0 * s + 400.0) / (s * s + 20.0 * s + 400.0) * (2.0 * s + 30.0) / (s + 15.0);
     EXPECT_TRUE(lvstab::testing::relativelyNear(got, expected, 1e-12));
   }
 }

@@ -53,6 +53,14 @@ TEST(FlightReader, ReadsRigidVehicleAndEvaluates) {
   EXPECT_NEAR(f.x_attitude_m, 5.0, kExact);
 }
 
+TEST(FlightReader, CgOffsetGivesTheTrimGimbalAngle) {
+  std::string text = rigidVehicle("");
+  text.replace(text.find("cg_station: 20.0}"), 17, "cg_station: 20.0, cg_offset: 0.02}");
+  const FrozenPlane f = evaluate(readText(text).planes[0], 0.0);
+  // Moment balance T_c l_c delta = F z_cg (F = T_c here).
+  EXPECT_NEAR(f.trimGimbalAngle(), 1.5e6 * 0.02 / (1.5e6 * 20.0), kExact);
+}
+
 TEST(FlightReader, TableValuesInterpolateThroughEvaluate) {
   std::string text = rigidVehicle("");
   text.replace(text.find("inertia: 4.0e6"), 14, "inertia: {time: [0, 100], value: [4.0e6, 2.0e6]}");
@@ -102,15 +110,15 @@ TEST(FlightReader, UnknownKeyIsAnError) {
 }
 
 TEST(FlightReader, MissingStationDataForAModeIsAnError) {
-  const std::string err = readError(rigidVehicle(
-      "  bending:\n"
-      "    - name: first\n"
-      "      omega: 20.0\n"
-      "      damping: 0.01\n"
-      "      generalized_mass: 1000.0\n"
-      "      at:\n"
-      "        gimbal: {phi: 1.0, sigma: -0.1}\n"
-      "        attitude: {sigma: 0.05}\n"));
+  const std::string err =
+      readError(rigidVehicle("  bending:\n"
+                             "    - name: first\n"
+                             "      omega: 20.0\n"
+                             "      damping: 0.01\n"
+                             "      generalized_mass: 1000.0\n"
+                             "      at:\n"
+                             "        gimbal: {phi: 1.0, sigma: -0.1}\n"
+                             "        attitude: {sigma: 0.05}\n"));
   EXPECT_THAT(err, HasSubstr("flight.bending[0].at"));
   EXPECT_THAT(err, HasSubstr("missing station data for mode `first` at `rate` (expected sigma)"));
 }
@@ -129,29 +137,30 @@ TEST(FlightReader, SloshStationIsRequiredInEveryMode) {
       "  slosh: [{name: lox, mass: 1000.0, station: 25.0, omega: 3.0, damping: 0.01}]\n"
       "  bending:\n"
       "    - {name: b1, omega: 20.0, damping: 0.01, generalized_mass: 1000.0,\n"
-      "       at: {gimbal: {phi: 1.0, sigma: 0.1}, attitude: {sigma: 0.05}, rate: {sigma: 0.05}}}\n"));
+      "       at: {gimbal: {phi: 1.0, sigma: 0.1}, attitude: {sigma: 0.05}, rate: {sigma: "
+      "0.05}}}\n"));
   EXPECT_THAT(err, HasSubstr("missing station data for mode `b1` at `lox`"));
 }
 
 TEST(FlightReader, FilterWithRightHalfPlanePoleIsAnError) {
-  const std::string err = readError(rigidVehicle(
-      "  autopilot:\n"
-      "    k_theta: 1.0\n"
-      "    k_theta_dot: 0.3\n"
-      "    filter:\n"
-      "      - {numerator: [1.0, 0.0, 400.0], denominator: [1.0, -5.0, 400.0]}\n"));
+  const std::string err = readError(
+      rigidVehicle("  autopilot:\n"
+                   "    k_theta: 1.0\n"
+                   "    k_theta_dot: 0.3\n"
+                   "    filter:\n"
+                   "      - {numerator: [1.0, 0.0, 400.0], denominator: [1.0, -5.0, 400.0]}\n"));
   EXPECT_THAT(err, HasSubstr("flight.autopilot.filter[0].denominator"));
   EXPECT_THAT(err, HasSubstr("right half-plane"));
 }
 
 TEST(FlightReader, FilterPoleDampingMustBePositive) {
-  const std::string err = readError(rigidVehicle(
-      "  autopilot:\n"
-      "    k_theta: 1.0\n"
-      "    k_theta_dot: 0.3\n"
-      "    filter:\n"
-      "      - zero: {omega: 20.0, damping: -0.2}\n"
-      "        pole: {omega: 20.0, damping: -0.5}\n"));
+  const std::string err =
+      readError(rigidVehicle("  autopilot:\n"
+                             "    k_theta: 1.0\n"
+                             "    k_theta_dot: 0.3\n"
+                             "    filter:\n"
+                             "      - zero: {omega: 20.0, damping: -0.2}\n"
+                             "        pole: {omega: 20.0, damping: -0.5}\n"));
   EXPECT_THAT(err, HasSubstr("flight.autopilot.filter[0].pole.damping"));
   EXPECT_THAT(err, HasSubstr("right half-plane"));
 }
@@ -177,6 +186,18 @@ TEST(FlightReader, SloshFrequencyNeedsExactlyOneSource) {
   EXPECT_THAT(err, HasSubstr("exactly one of"));
 }
 
+TEST(FlightEquationsInput, SloshHeavierThanTheVehicleIsInconsistent) {
+  const FlightModel m = readText(rigidVehicle(
+      "  slosh: [{name: s, mass: 2.0e5, station: 25.0, omega: 3.0, damping: 0.01}]\n"));
+  const FrozenPlane p = evaluate(m.planes[0], 0.0);
+  try {
+    (void)airframeStateSpace(buildEquations(p));
+    FAIL() << "no error";
+  } catch (const ModelInconsistencyError& e) {
+    EXPECT_THAT(e.what(), HasSubstr("not symmetric positive definite"));
+  }
+}
+
 TEST(FlightReader, PitchAndYawPlanes) {
   const std::string plane =
       "    form: coefficients\n"
@@ -189,6 +210,20 @@ TEST(FlightReader, PitchAndYawPlanes) {
   EXPECT_EQ(m.planes[1].plane, Plane::kYaw);
   EXPECT_NE(m.find(Plane::kYaw), nullptr);
   EXPECT_EQ(m.planes[0].form, Form::kCoefficients);
+}
+
+TEST(FlightReader, MuAlphaGivenDirectlyPlacesTheCentreOfPressure) {
+  const FlightModel m =
+      readText(rigidVehicle("", "{velocity: 400.0, normal_force_slope: 5.0e5, mu_alpha: 1.5}"));
+  const FrozenPlane p = evaluate(m.planes[0], 0.0);
+  EXPECT_NEAR(p.muAlpha(), 1.5, 1e-12);
+  EXPECT_NEAR(p.x_cp_m, 1.5 * 4.0e6 / 5.0e5, 1e-9);
+  const std::string err =
+      readError(rigidVehicle("",
+                             "{velocity: 400.0, normal_force_slope: 5.0e5, mu_alpha: 1.5, "
+                             "center_of_pressure: 30.0}"));
+  EXPECT_THAT(err, HasSubstr("flight.aero"));
+  EXPECT_THAT(err, HasSubstr("exactly one of `center_of_pressure`"));
 }
 
 TEST(FlightReader, CoefficientFormRejectsSlosh) {
