@@ -80,5 +80,37 @@ TEST(Vehicle, LightTankNodeIsPhysicallyInconsistent) {
   }
 }
 
+TEST(Vehicle, JsonFileWithTabsReadsLikeYaml) {
+  // The same two-node structure in JSON (tab-indented, as JSON writers often emit) and YAML.
+  const auto dir = testing::makeTempDir("json");
+  const auto json = testing::writeTextFile(
+      dir / "v.json",
+      "{\n\t\"structure\": {\n\t\t\"nodes\": [{\"id\": \"a\", \"mass\": 10.0}, "
+      "{\"id\": \"b\", \"mass\": 5.0}],\n\t\t\"springs\": [{\"between\": [\"a\", "
+      "\"b\"], \"stiffness\": 1e6}]\n\t}\n}\n");
+  const auto yaml = testing::writeTextFile(dir / "v.yaml", R"(structure:
+  nodes: [{id: a, mass: 10.0}, {id: b, mass: 5.0}]
+  springs: [{between: [a, b], stiffness: 1.0e6}]
+)");
+  const Vehicle from_json = loadVehicle(json);
+  const Vehicle from_yaml = loadVehicle(yaml);
+  ASSERT_TRUE(from_json.structure && from_yaml.structure);
+  EXPECT_EQ(from_json.structure->dofLabels(), from_yaml.structure->dofLabels());
+  EXPECT_TRUE(testing::matricesNear(Eigen::MatrixXd(from_json.structure->K()),
+                                    Eigen::MatrixXd(from_yaml.structure->K()), 0.0,
+                                    testing::Tolerance::kAbsolute));
+  // A JSON error is located by line too.
+  const auto bad =
+      testing::writeTextFile(dir / "bad.json", "{\n\t\"structure\": {\n\t\t\"nodes\": 3\n\t}\n}\n");
+  try {
+    (void)loadVehicle(bad);
+    FAIL() << "expected ModelFileError";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("bad.json:3:"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("structure.nodes"), std::string::npos) << e.what();
+  }
+  std::filesystem::remove_all(dir);
+}
+
 }  // namespace
 }  // namespace lvstab::model
