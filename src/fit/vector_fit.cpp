@@ -1,5 +1,7 @@
 #include "lvstab/fit/vector_fit.h"
 
+#include "lvstab/core/balance.h"
+
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -108,37 +110,6 @@ double poleChange(const VectorXcd& before, const VectorXcd& after) {
     return worst;
   };
   return std::max(oneWay(after, before, false), oneWay(before, after, true));
-}
-
-/// Diagonal similarity balancing (Parlett and Reinsch) of a small real matrix, in place.
-void balance(MatrixXd& a) {
-  const Eigen::Index n = a.rows();
-  constexpr double kRadix = 2.0;
-  bool changed = true;
-  for (int sweep = 0; changed && sweep < 100; ++sweep) {
-    changed = false;
-    for (Eigen::Index i = 0; i < n; ++i) {
-      const double c = a.col(i).cwiseAbs().sum() - std::abs(a(i, i));
-      const double r = a.row(i).cwiseAbs().sum() - std::abs(a(i, i));
-      if (c == 0.0 || r == 0.0) continue;
-      double f = 1.0;
-      double cc = c;
-      const double s = c + r;
-      while (cc < r / kRadix) {
-        cc *= kRadix;
-        f *= kRadix;
-      }
-      while (cc >= r * kRadix) {
-        cc /= kRadix;
-        f /= kRadix;
-      }
-      if ((cc + r / f) < 0.95 * s * 1.0 && f != 1.0) {
-        changed = true;
-        a.row(i) /= f;
-        a.col(i) *= f;
-      }
-    }
-  }
 }
 
 /// 2-norm condition number of a square matrix. A cheap estimate from the eigenvalues of
@@ -300,7 +271,7 @@ class Fitter {
     MatrixXd z = a;
     z.noalias() -= b * (x.head(n_).transpose() / d_sigma);
     if (!z.allFinite()) return VectorXcd();
-    balance(z);
+    (void)balanceInPlace(z);
     const Eigen::EigenSolver<MatrixXd> eig(z, false);
     if (eig.info() != Eigen::Success) return VectorXcd();
     return arrangePoles(eig.eigenvalues(), options_.enforce_stable_poles);

@@ -1,5 +1,7 @@
 #include "lvstab/flight/loop_analysis.h"
 
+#include "lvstab/core/balance.h"
+
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -86,41 +88,6 @@ namespace {
 constexpr double kPi = std::numbers::pi;
 constexpr double kDeg = 180.0 / kPi;
 
-/// Diagonal similarity scaling by powers of two (Parlett-Reinsch balancing).
-Eigen::VectorXd balance(Eigen::MatrixXd& A) {
-  const Eigen::Index n = A.rows();
-  Eigen::VectorXd d = Eigen::VectorXd::Ones(n);
-  bool converged = false;
-  for (int sweep = 0; sweep < 100 && !converged; ++sweep) {
-    converged = true;
-    for (Eigen::Index i = 0; i < n; ++i) {
-      const double c = A.col(i).lpNorm<1>() - std::abs(A(i, i));
-      const double r = A.row(i).lpNorm<1>() - std::abs(A(i, i));
-      if (c == 0.0 || r == 0.0) continue;
-      double f = 1.0;
-      double cc = c, rr = r;
-      const double s = c + r;
-      while (cc < rr / 2.0) {
-        cc *= 2.0;
-        rr /= 2.0;
-        f *= 2.0;
-      }
-      while (cc >= rr * 2.0) {
-        cc /= 2.0;
-        rr *= 2.0;
-        f /= 2.0;
-      }
-      if ((cc + rr) < 0.95 * s) {
-        converged = false;
-        d(i) *= f;
-        A.col(i) *= f;
-        A.row(i) /= f;
-      }
-    }
-  }
-  return d;
-}
-
 double dampingOf(std::complex<double> s) {
   const double m = std::abs(s);
   return m == 0.0 ? 1.0 : -s.real() / m;
@@ -134,7 +101,7 @@ std::vector<Pole> computePoles(const Eigen::Ref<const Eigen::MatrixXd>& A_in,
   const Eigen::Index n = A_in.rows();
   if (n == 0) return poles;
   Eigen::MatrixXd A = A_in;
-  const Eigen::VectorXd d = balance(A);
+  const Eigen::VectorXd d = balanceInPlace(A);
   const Eigen::EigenSolver<Eigen::MatrixXd> es(A, true);
   if (es.info() != Eigen::Success) throw InternalError("eigen solver failed on the loop matrix");
   const Eigen::MatrixXcd V = es.eigenvectors();
@@ -211,7 +178,7 @@ class LoopEvaluator {
 double spectralScale(const Eigen::MatrixXd& A) {
   if (A.rows() == 0) return 1.0;
   Eigen::MatrixXd B = A;
-  balance(B);
+  balanceInPlace(B);
   return std::max(1.0, B.lpNorm<Eigen::Infinity>());
 }
 

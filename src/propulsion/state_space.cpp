@@ -1,6 +1,8 @@
 // lvstab — time-domain state-space of a lumped feed line; propulsion-only modes.
 #include "lvstab/propulsion/state_space.h"
 
+#include "lvstab/core/balance.h"
+
 #include <algorithm>
 #include <cmath>
 
@@ -119,42 +121,6 @@ Eigen::MatrixXd solveScaled(const Eigen::MatrixXd& m, const Eigen::MatrixXd& r) 
     rs.row(i) /= scale;
   }
   return Eigen::FullPivLU<Eigen::MatrixXd>(ms).solve(rs);
-}
-
-// Diagonal similarity balancing (Parlett-Reinsch, powers of 2): returns d with
-// A_balanced = D^-1 A D.
-Eigen::VectorXd balance(Eigen::MatrixXd& a) {
-  const Eigen::Index n = a.rows();
-  Eigen::VectorXd d = Eigen::VectorXd::Ones(n);
-  bool converged = false;
-  for (int sweep = 0; sweep < 100 && !converged; ++sweep) {
-    converged = true;
-    for (Eigen::Index i = 0; i < n; ++i) {
-      const double c = a.col(i).cwiseAbs().sum() - std::abs(a(i, i));
-      const double r = a.row(i).cwiseAbs().sum() - std::abs(a(i, i));
-      if (c == 0.0 || r == 0.0) continue;
-      double f = 1.0;
-      double cc = c;
-      double rr = r;
-      while (cc < rr / 2.0) {
-        cc *= 2.0;
-        rr /= 2.0;
-        f *= 2.0;
-      }
-      while (cc > rr * 2.0) {
-        cc /= 2.0;
-        rr *= 2.0;
-        f /= 2.0;
-      }
-      if (f != 1.0 && (cc + rr) < 0.95 * (c + r)) {
-        converged = false;
-        d(i) *= f;
-        a.row(i) /= f;
-        a.col(i) *= f;
-      }
-    }
-  }
-  return d;
 }
 
 }  // namespace
@@ -461,7 +427,7 @@ ModesSummary propulsionModes(const FeedSystem& feed) {
   }
   Eigen::MatrixXd a = ss.model.A;
   if (a.rows() == 0) return summary;
-  (void)balance(a);
+  (void)balanceInPlace(a);
   const Eigen::EigenSolver<Eigen::MatrixXd> solver(a, false);
   if (solver.info() != Eigen::Success) {
     summary.status = ModesStatus::kEigenSolverFailed;
