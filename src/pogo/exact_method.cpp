@@ -259,10 +259,22 @@ ExactResult refineAndCount(const CoupledProblem& problem, const std::vector<Comp
     const VectorXcd v = svd.matrixV().col(0);
     Complex p = p0;
     bool ok = false;
+    double last_step = 0.0;
     // Newton on rho(s) = 1 / (u^H R(s) v), which is analytic with a simple zero at the pole.
     const auto rho = [&](Complex z) { return 1.0 / u.dot(problem.impedance(z) * v); };
     for (int it = 0; it < 50; ++it) {
       const Complex f = rho(p);
+      if (!std::isfinite(std::abs(f))) {
+        // R overflows exactly on its pole (and inf * e^{-s tau} is NaN): an iterate after a
+        // small step has landed on the pole; a fitted pole exactly on it restarts next to it.
+        if (it > 0 && last_step <= 1e-6 * std::abs(p)) {
+          ok = true;
+          break;
+        }
+        if (it > 0) break;
+        p += Complex(1e-9, 1e-9) * std::abs(p);
+        continue;
+      }
       if (f == Complex(0.0)) {
         ok = true;
         break;
@@ -274,6 +286,7 @@ ExactResult refineAndCount(const CoupledProblem& problem, const std::vector<Comp
       if (!std::isfinite(std::abs(f)) || !std::isfinite(std::abs(df)) || df == Complex(0.0)) break;
       const Complex step = f / df;
       p -= step;
+      last_step = std::abs(step);
       if (std::abs(step) <= 1e-12 * std::abs(p)) {
         ok = true;
         break;

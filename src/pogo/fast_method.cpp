@@ -11,7 +11,9 @@
 
 #include "lvstab/core/error.h"
 #include "lvstab/core/numeric.h"
-#include "vector_fit.h"
+#include "lvstab/fit/order_selection.h"
+#include "lvstab/fit/sampled_fit.h"
+#include "lvstab/fit/vector_fit.h"
 
 namespace lvstab::pogo {
 namespace {
@@ -281,37 +283,71 @@ FastResult solveFast(const CoupledProblem& problem, const Band& band, const Fast
   const auto t0 = std::chrono::steady_clock::now();
   const double f_lo = options.fit_fmin_hz > 0.0 ? options.fit_fmin_hz : 0.5 * band.fmin_hz;
   const double f_hi = options.fit_fmax_hz > 0.0 ? options.fit_fmax_hz : 1.5 * band.fmax_hz;
-  const int ns = options.fit_samples;
-  VectorXd omega(ns);
-  std::vector<MatrixXcd> samples;
-  samples.reserve(static_cast<std::size_t>(ns));
-  for (int i = 0; i < ns; ++i) {
-    omega(i) = radPerSecondFromHz(f_lo + (f_hi - f_lo) * i / (ns - 1.0));
-    const Complex s(0.0, omega(i));
-    const Matrix42cd r = problem.impedance(s);
-    if (!r.allFinite()) {
-      throw InputError(fmt::format("pogo: R(s) is not finite at {} Hz (a pole on the axis?)",
-                                   hzFromRadPerSecond(omega(i))));
-    }
-    samples.emplace_back(r / s);
+  // Step 1 (eqs 13-14): sample H(s) = R(s)/s on the imaginary axis and fit it with the fit
+  // module (relaxed vector fitting, order chosen for the worst entry's relative RMS error).
+  fit::BandSampling sampling;
+  sampling.fmin_hz = f_lo;
+  sampling.fmax_hz = f_hi;
+  sampling.spacing = fit::FrequencySpacing::kLinear;
+  sampling.min_samples = options.fit_samples;
+  sampling.max_samples = std::max(options.fit_samples, sampling.max_samples);
+  const fit::MatrixFunction over_s = [&problem](Complex s) -> MatrixXcd {
+    return problem.impedance(s) / s;
+  };
+  fit::FrequencyResponse data = fit::sampleFunction(over_s, sampling);
+  // Each entry scaled to unit RMS: the unweighted least squares then weighs every entry by
+  // 1/||h_e|| (entries of R differ by orders of magnitude), and keeps the fit's fast path
+  // (one factorization of the basis per iteration for all entries).
+  const Eigen::Index entries = data.samples.cols();
+  VectorXd entry_scale = VectorXd::Ones(entries);
+  const double sample_count = static_cast<double>(data.samples.rows());
+  const double overall_rms = data.samples.norm() / std::sqrt(sample_count * entries);
+  for (Eigen::Index e = 0; e < entries; ++e) {
+    const double rms = data.samples.col(e).norm() / std::sqrt(sample_count);
+    entry_scale(e) = rms > 1e-300 * overall_rms ? rms : overall_rms;
+    data.samples.col(e) /= entry_scale(e);
   }
-  detail::VectorFitOptions vf;
-  vf.order = options.fit_order;
-  vf.max_order = options.max_fit_order;
-  vf.tolerance = options.fit_tolerance;
-  const detail::VectorFitResult fitted = detail::vectorFit(omega, samples, vf);
+  fit::OrderSelectionOptions selection;
+  selection.target_relative_rms_error = options.fit_tolerance;
+  selection.measure = fit::ErrorMeasure::kWorstEntryRelativeRms;
+  selection.max_order = options.max_fit_order;
+  selection.fit.asymptote = fit::Asymptote::kD;
+  fit::VectorFitResult fitted;
+  std::string order_reason;
+  if (options.fit_order > 0) {
+    fit::VectorFitOptions vf = selection.fit;
+    vf.order = options.fit_order;
+    fitted = fit::vectorFit(data, vf);
+  } else {
+    const fit::OrderSelectionResult chosen = fit::selectOrder(data, selection);
+    fitted = chosen.fit;
+    order_reason = chosen.reason;
+  }
+  // Undo the entry scaling (entry e is (e / cols, e % cols), see frequency_response.h).
+  fit::RationalModel& model = fitted.model;
+  for (Eigen::Index e = 0; e < entries; ++e) {
+    const Eigen::Index i = e / model.cols;
+    const Eigen::Index j = e % model.cols;
+    for (MatrixXcd& c : model.residues) c(i, j) *= entry_scale(e);
+    if (model.D.size() > 0) model.D(i, j) *= entry_scale(e);
+    if (model.E.size() > 0) model.E(i, j) *= entry_scale(e);
+  }
+  const double worst_entry_error = fitted.summary.entry_relative_rms_error.size() > 0
+                                       ? fitted.summary.entry_relative_rms_error.maxCoeff()
+                                       : fitted.summary.relative_rms_error;
   const ImpedanceFit fit = impedanceFitFromModel(fitted.model, options.rank_tolerance);
   const double fit_seconds = secondsSince(t0);
   FastResult out = solveWithFit(problem, fit, band.omegaMax());
   out.fit_order = static_cast<int>(fitted.model.order());
-  out.fit_error = fitted.relative_rms_error;
-  out.fit_iterations = fitted.iterations;
+  out.fit_error = worst_entry_error;
+  out.fit_iterations = fitted.summary.iterations;
   out.fit_seconds = fit_seconds;
-  if (out.status == FastStatus::kOk && !fitted.converged && options.fit_order == 0) {
+  if (out.status == FastStatus::kOk && options.fit_order == 0 &&
+      !(worst_entry_error <= options.fit_tolerance)) {
     out.status = FastStatus::kFitNotConverged;
     out.message =
-        fmt::format("fit error {:.2e} above tolerance {:.2e} at the maximum order {}",
-                    fitted.relative_rms_error, options.fit_tolerance, options.max_fit_order);
+        fmt::format("fit error {:.2e} above tolerance {:.2e} at the maximum order {} ({})",
+                    worst_entry_error, options.fit_tolerance, options.max_fit_order, order_reason);
   }
   return out;
 }

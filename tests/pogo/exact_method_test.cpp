@@ -102,7 +102,7 @@ TEST(ExactMethod, ThreeMassRationalAndDelayedAgreeWithFast) {
     ASSERT_NE(fast.status, FastStatus::kIllConditioned) << fast.briefReport();
     const ExactResult exact = refineAndCount(problem, fast.eigenvalues, fast.fit, band, {});
     EXPECT_EQ(exact.completeness.status, CompletenessStatus::kComplete)
-        << "delay " << delay << ": " << exact.completeness.message;
+        << "delay " << delay << ": " << exact.completeness.message << "; " << fast.briefReport();
     int band_roots = 0;
     for (const Root& r : exact.roots) {
       if (r.kind != RootKind::kBand) continue;
