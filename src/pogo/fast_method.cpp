@@ -319,6 +319,18 @@ FastResult solveFast(const CoupledProblem& problem, const Band& band, const Fast
     vf.order = options.fit_order;
     fitted = fit::vectorFit(data, vf);
   } else {
+    // Starting order from the response: one pair per resonance peak of the (entry-scaled)
+    // ||H(j omega)||, plus one pair for what the peaks do not show (heavily damped
+    // propulsion modes, poles beyond the band). The search adds pairs from there and prunes.
+    const VectorXd level = data.samples.rowwise().norm();
+    int peaks = 0;
+    for (Eigen::Index k = 1; k + 1 < level.size(); ++k)
+      if (level(k) > level(k - 1) && level(k) >= level(k + 1)) ++peaks;
+    selection.initial_order = std::clamp(2 * peaks + 2, 2, selection.max_order);
+    // A fit of the search that stopped improving by 0.1 % per iteration is done: the search
+    // then adds a pair (the error is always measured on the final model, so a loose stop
+    // costs at most a larger order, never a wrong error).
+    selection.fit.error_change_tolerance = 1e-3;
     const fit::OrderSelectionResult chosen = fit::selectOrder(data, selection);
     fitted = chosen.fit;
     order_reason = chosen.reason;
