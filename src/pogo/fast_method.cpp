@@ -1,6 +1,8 @@
 // lvstab pogo — the fast method of seed 000 (eqs 13–28); see fast_method.h, docs/pogo.md.
 #include "lvstab/pogo/fast_method.h"
 
+#include "lvstab/core/balance.h"
+
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -20,41 +22,6 @@ namespace {
 
 double secondsSince(std::chrono::steady_clock::time_point t0) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-}
-
-// Parlett–Reinsch balancing (radix 2, no permutation): a <- D^-1 a D with row and column
-// off-diagonal 1-norms made comparable. Eigenvalues are unchanged (similarity).
-void balance(MatrixXd& a) {
-  const double radix = 2.0;
-  const double sqrdx = radix * radix;
-  const Eigen::Index n = a.rows();
-  bool done = false;
-  for (int sweep = 0; sweep < 100 && !done; ++sweep) {
-    done = true;
-    for (Eigen::Index i = 0; i < n; ++i) {
-      const double c = a.col(i).cwiseAbs().sum() - std::abs(a(i, i));
-      const double r = a.row(i).cwiseAbs().sum() - std::abs(a(i, i));
-      if (c == 0.0 || r == 0.0) continue;
-      double g = r / radix;
-      double f = 1.0;
-      double cc = c;
-      const double s = c + r;
-      while (cc < g) {
-        f *= radix;
-        cc *= sqrdx;
-      }
-      g = r * radix;
-      while (cc > g) {
-        f /= radix;
-        cc /= sqrdx;
-      }
-      if ((cc + r) / f < 0.95 * s) {
-        done = false;
-        a.row(i) /= f;
-        a.col(i) *= f;
-      }
-    }
-  }
 }
 
 }  // namespace
@@ -257,7 +224,7 @@ FastResult solveWithFit(const CoupledProblem& problem, const ImpedanceFit& fit, 
   comp.topRightCorner(m, m).setIdentity();
   comp.bottomLeftCorner(m, m) = -lu.solve(kh);
   comp.bottomRightCorner(m, m) = -lu.solve(ch);
-  balance(comp);
+  (void)balanceInPlace(comp);
   const Eigen::EigenSolver<MatrixXd> eig(comp, false);
   if (eig.info() != Eigen::Success) {
     out.status = FastStatus::kEigenFailed;
