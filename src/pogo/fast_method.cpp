@@ -298,6 +298,11 @@ FastResult solveFast(const CoupledProblem& problem, const Band& band, const Fast
     // then adds a pair (the error is always measured on the final model, so a loose stop
     // costs at most a larger order, never a wrong error).
     selection.fit.error_change_tolerance = 1e-3;
+    // No pruning: a pole the fit does not need has a negligible residue, which
+    // impedanceFitFromModel truncates to rank 0 (no auxiliary variable, no root), so the
+    // pruning fits (one removal that succeeds on a negligible pole, one that fails) would
+    // cost 15-20 % of the fit iterations and change no root.
+    selection.prune = false;
     const fit::OrderSelectionResult chosen = fit::selectOrder(data, selection);
     fitted = chosen.fit;
     order_reason = chosen.reason;
