@@ -2,6 +2,7 @@
 // structures of 200, 1,000 and 5,000 DOFs with the default example's feed line (the larger
 // two after Craig–Bampton reduction keeping the coupling DOFs).
 #include <chrono>
+#include <fstream>
 #include <limits>
 #include <memory>
 #include <optional>
@@ -97,21 +98,13 @@ std::string barVehicle(int dofs) {
      << e3 << ", mass: 110000.0}\n"
      << "      - {id: nose, position: 40.0, mass: 6000.0}\n"
      << "  damping: {rayleigh: {alpha: 0.0, beta: 1.0e-4}}\n";
-  os << R"(propulsion:
-  density: 1140.0
-  engines: 4
-  tank: {node: lox_tank_bottom, liquid_height: 10.5, area: 9.1, outlet_area: 0.13}
-  feedline:
-    - {type: line, length: 12.0, area: 0.13, wave_speed: 900.0, resistance: 1.5e5, segments: 4}
-    - {type: junction, branches: 4}
-    - {type: line, length: 3.0, area: 0.03, wave_speed: 1050.0, resistance: 6.0e5}
-    - {type: accumulator, compliance: 5.0e-8, inertance: 1.5e4, resistance: 8.0e5}
-    - {type: pump, node: lox_pump, inlet_area: 0.03, cavitation_compliance: 1.0e-8, gain: 1.1,
-       resistance: 2.5e6, inertance: 5.0e4, steady_flow: 0.14}
-    - {type: line, length: 2.0, area: 0.02, wave_speed: 1100.0, resistance: 1.2e7}
-  chamber: {node: engine_mount, cstar: 1780.0, throat_area: 0.07, thrust_coefficient: 1.8,
-            time_lag: 0.002, delay: 0.0}
-)";
+  // The feed system of issue 3's reference example, from the shipped test data.
+  std::ifstream feed(std::string(LVSTAB_SOURCE_DIR) +
+                     "/tests/data/propulsion/lox_four_engines.yaml");
+  std::ostringstream feed_buffer;
+  feed_buffer << feed.rdbuf();
+  const std::string feed_text = feed_buffer.str();
+  os << feed_text.substr(feed_text.find("propulsion:"));
   return os.str();
 }
 
