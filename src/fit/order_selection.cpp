@@ -62,9 +62,12 @@ void OrderSelectionOptions::validate() const {
     fail(fmt::format("max_order: expected >= initial_order ({}), found {}", initial_order,
                      max_order));
   }
+  if (fit.initial_poles.size() > 0 && fit.initial_poles.size() != initial_order) {
+    fail(fmt::format("fit.initial_poles: expected initial_order = {} poles, found {}",
+                     initial_order, fit.initial_poles.size()));
+  }
   VectorFitOptions probe = fit;
   probe.order = initial_order;
-  probe.initial_poles.resize(0);
   probe.validate();
 }
 
@@ -140,7 +143,9 @@ OrderSelectionResult selectOrder(const FrequencyResponse& data,
   };
 
   // Growth.
-  VectorFitResult current = run(options.initial_order, VectorXcd(), "initial poles");
+  VectorFitResult current =
+      run(options.initial_order, options.fit.initial_poles,
+          options.fit.initial_poles.size() > 0 ? "given initial poles" : "initial poles");
   int order = options.initial_order;
   VectorFitResult best = current;
   while (!meets(current) && order + 2 <= max_order) {

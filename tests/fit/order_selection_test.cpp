@@ -62,6 +62,35 @@ TEST(OrderSelection, UnreachableTargetSaysSo) {
   EXPECT_NE(result.briefReport().find("NOT reached"), std::string::npos);
 }
 
+TEST(OrderSelection, GivenInitialPolesStartTheSearch) {
+  // Started from the converged poles of a first search, a second search needs no growth:
+  // one fit, from exactly the given poles, at the true order.
+  OrderSelectionOptions options;
+  options.target_relative_rms_error = kTarget;
+  options.initial_order = 2;
+  options.prune = false;
+  options.fit.asymptote = Asymptote::kDE;
+  const OrderSelectionResult first = selectOrder(t1Data(), options);
+  ASSERT_TRUE(first.target_reached) << first.fullReport();
+  options.fit.initial_poles = first.fit.model.poles;
+  options.initial_order = static_cast<int>(first.fit.model.poles.size());
+  const OrderSelectionResult second = selectOrder(t1Data(), options);
+  ASSERT_EQ(second.steps.size(), 1u) << second.fullReport();
+  EXPECT_EQ(second.steps[0].action, "given initial poles");
+  EXPECT_TRUE(second.target_reached);
+  EXPECT_EQ(second.order, first.order);
+  // A count that does not match initial_order is refused, naming both.
+  options.initial_order = 2;
+  try {
+    (void)selectOrder(t1Data(), options);
+    FAIL() << "expected InputError";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("fit.initial_poles: expected initial_order = 2 poles"),
+              std::string::npos)
+        << e.what();
+  }
+}
+
 TEST(OrderSelection, OptionsAreValidated) {
   const FrequencyResponse data = t1Data();
   OrderSelectionOptions options;

@@ -40,8 +40,10 @@ struct OrderSelectionOptions {
   int max_order = 60;
   /// Try to remove poles once the target is met.
   bool prune = true;
-  /// Options of every fit (asymptote, weighting, tolerances, ...). `order`,
-  /// `initial_poles` and `target_relative_rms_error` are set by the search.
+  /// Options of every fit (asymptote, weighting, tolerances, ...). `order` and
+  /// `target_relative_rms_error` are set by the search. `initial_poles`, when given, start
+  /// the first fit (exactly initial_order of them, e.g. the poles of an earlier fit); the
+  /// later fits start from the poles the search found.
   VectorFitOptions fit;
 
   /// Throws InputError naming the option, expected and found.
