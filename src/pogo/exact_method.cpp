@@ -183,10 +183,21 @@ ExactResult refineAndCount(const CoupledProblem& problem, const std::vector<Comp
     detail::NewtonResult r;
   };
   std::vector<Start> starts;
+  // Near-zero candidates (the free-free rigid-body motion, |s| < 2 pi rigid_body_hz) are
+  // not refined: T(0) = K is singular, so s = 0 is a multiple root there, on which Newton
+  // converges only linearly (it took 40 iterations per start, twice, and most of the
+  // refinement time); they do not decide POGO stability and are listed as the fast method
+  // gives them, with their residual on the exact T.
+  std::vector<Complex> near_zero;
+  const double rigid_radius = radPerSecondFromHz(band.rigid_body_hz);
   for (const Complex& c : candidates) {
     if (c.imag() < -1e-12 * std::abs(c)) continue;
     if (std::abs(c) > 2.0 * omega_ref) continue;
     const Complex c0(c.real(), std::max(c.imag(), 0.0));
+    if (std::abs(c0) < rigid_radius) {
+      near_zero.push_back(c0);
+      continue;
+    }
     starts.push_back(
         {c0, detail::newtonOnDeterminant(problem, c0, omega_ref, {}, options.max_iterations,
                                          options.tolerance, max_step)});
@@ -237,6 +248,20 @@ ExactResult refineAndCount(const CoupledProblem& problem, const std::vector<Comp
       ++out.not_converged;
     }
   }
+  for (const Complex& z : near_zero) {
+    if (std::any_of(distinct.begin(), distinct.end(),
+                    [&](Complex d) { return sameRoot(d, z, omega_ref); }))
+      continue;
+    const detail::ResidualResult res = detail::residualAt(problem, z, omega_ref);
+    Root root;
+    root.s = std::abs(z.imag()) <= 1e-11 * std::abs(z) ? Complex(z.real(), 0.0) : z;
+    root.converged = false;  // not refined
+    root.residual = res.relative;
+    root.structure_share = res.structure_share;
+    root.kind = RootKind::kRigidBody;
+    roots.push_back(root);
+    distinct.push_back(root.s);
+  }
   out.refine_seconds = secondsSince(t0);
   t0 = std::chrono::steady_clock::now();
 
@@ -252,6 +277,8 @@ ExactResult refineAndCount(const CoupledProblem& problem, const std::vector<Comp
   for (Eigen::Index k = 0; k < fit.poles.size(); ++k) {
     const Complex p0 = fit.poles(k);
     if (p0.imag() <= 0.0) continue;
+    // A surplus pole of the fit (negligible residue, truncated to rank 0) is no pole of R.
+    if (fit.ranks[static_cast<std::size_t>(k)] == 0) continue;
     if (!inside(p0, 1.2 * re0, 1.2 * re1, 0.8 * im0, 1.2 * im1)) continue;
     const Eigen::JacobiSVD<MatrixXcd> svd(fit.residues[static_cast<std::size_t>(k)],
                                           Eigen::ComputeThinU | Eigen::ComputeThinV);

@@ -2,11 +2,17 @@
 #include "newton.h"
 
 #include <cmath>
+#include <limits>
 
 #include <Eigen/Dense>
 #include <Eigen/SVD>
 
 namespace lvstab::pogo::detail {
+
+namespace {
+// Backward errors above this come from an SVD (s is not a root; see residualAt).
+constexpr double kSharpResidual = 1e-8;
+}  // namespace
 
 NewtonResult newtonOnDeterminant(const CoupledProblem& problem, Complex s0, double omega_ref,
                                  const std::vector<Complex>& deflate, int max_iterations,
@@ -50,9 +56,7 @@ ResidualResult residualAt(const CoupledProblem& problem, Complex s, double omega
   MatrixXcd t;
   const Matrix42cd r = problem.impedance(s);
   problem.assembleScaled(s, omega_ref, r, t);
-  const Eigen::BDCSVD<MatrixXcd> svd(t, Eigen::ComputeThinV);
-  const VectorXd& sv = svd.singularValues();
-  const Eigen::Index n = sv.size();
+  const Eigen::Index n = t.rows();
   // Backward-error normalisation (Tisseur 2000): sigma_min(T) over the sum of the norms of
   // the terms of T, all in the scaled form.
   const double w2 = omega_ref * omega_ref;
@@ -68,8 +72,34 @@ ResidualResult residualAt(const CoupledProblem& problem, Complex s, double omega
   const double scale = z * z * problem.scaledMassNorm() +
                        z * problem.scaledDampingNorm() / omega_ref +
                        problem.scaledStiffnessNorm() / w2 + std::sqrt(coupling_norm);
-  out.relative = scale > 0.0 ? sv(n - 1) / scale : 0.0;
-  const VectorXcd v = svd.matrixV().col(n - 1);
+  // The approximate null vector v by two steps of inverse iteration with one LU of T(s)
+  // from a fixed start; ||T v|| / ||v|| is the backward error of the pair (s, v), an upper
+  // bound on sigma_min(T) that is sharp at a root (there sigma_min / sigma_2 ~ 1e-14, so
+  // the iteration settles in one step). Only when it is not small (s is no root) is
+  // sigma_min itself computed, by an SVD.
+  VectorXcd v(n);
+  for (Eigen::Index i = 0; i < n; ++i) {
+    const double angle = 2.399963229728653 * static_cast<double>(i);  // the golden angle
+    v(i) = Complex(std::cos(angle), std::sin(angle));
+  }
+  double residual = std::numeric_limits<double>::infinity();
+  const Eigen::PartialPivLU<MatrixXcd> lu(t);
+  for (int step = 0; step < 2; ++step) {
+    VectorXcd w = lu.solve(v);
+    const double norm = w.norm();
+    if (!(norm > 0.0) || !std::isfinite(norm)) break;
+    v = w / norm;
+    const VectorXcd tv = t * v;
+    double sum = 0.0;  // ||T v||, summed by hand (GCC 12 -Wnull-dereference on .norm() here)
+    for (Eigen::Index i = 0; i < n; ++i) sum += std::norm(tv(i));
+    residual = std::sqrt(sum);
+  }
+  if (!(residual <= kSharpResidual * scale)) {
+    const Eigen::BDCSVD<MatrixXcd> svd(t, Eigen::ComputeThinV);
+    residual = svd.singularValues()(n - 1);
+    v = svd.matrixV().col(n - 1);
+  }
+  out.relative = scale > 0.0 ? residual / scale : 0.0;
   out.x = problem.dofScale().cast<Complex>().asDiagonal() * v;
   const Complex kinetic = out.x.dot(problem.mass().cast<Complex>() * out.x);
   Complex coupling(0.0);

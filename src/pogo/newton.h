@@ -25,7 +25,7 @@ NewtonResult newtonOnDeterminant(const CoupledProblem& problem, Complex s0, doub
 
 struct ResidualResult {
   double relative = 0.0;  ///< backward error, see root.h
-  VectorXcd x;            ///< right singular vector of sigma_min, physical DOFs (x = D v)
+  VectorXcd x;            ///< approximate null vector of T(s), physical DOFs (x = D v)
   double structure_share = 1.0;
 };
 

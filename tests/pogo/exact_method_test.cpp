@@ -143,6 +143,14 @@ TEST(ExactMethod, DecoupledLimitGivesStructuralEigenvalues) {
   EXPECT_TRUE(relativelyNear(in_band[0], expected[0].imag() > 0 ? expected[0] : expected[1],
                              kRootTolerance));
   EXPECT_EQ(values(exact.roots, RootKind::kRigidBody).size(), 1u);  // s = 0 (upper half)
+  for (const Root& r : exact.roots) {
+    if (r.kind != RootKind::kRigidBody) continue;
+    // Near zero: listed as the fast method gives it (a double root of det T at s = 0, on
+    // which Newton would converge only linearly), not refined, with its exact residual.
+    EXPECT_EQ(r.iterations, 0);
+    EXPECT_FALSE(r.converged);
+    EXPECT_LE(r.residual, 1e-12);
+  }
   EXPECT_EQ(exact.completeness.status, CompletenessStatus::kComplete);
 }
 

@@ -34,8 +34,10 @@ enum class RootKind {
 /// apparent mass carried by the structure, |x^H M x| / (|x^H M x| + |x^H L_sp R(s)/s L_qs x|).
 struct Root {
   Complex s;  ///< rad/s
-  /// Backward error sigma_min(T(s)) / (|s|^2 ||M|| + |s| ||C|| + ||K|| + |s| ||L_sp R L_qs||)
-  /// in the scaled form (Frobenius norms).
+  /// Backward error ||T(s) v|| / (|s|^2 ||M|| + |s| ||C|| + ||K|| + |s| ||L_sp R L_qs||) of
+  /// the eigenpair (s, v), ||v|| = 1, v the null vector of T(s) by inverse iteration, in the
+  /// scaled form (Frobenius norms); >= sigma_min(T(s)) / (...), and sigma_min itself when
+  /// that is above 1e-8.
   double residual = 0.0;
   double further_change = 0.0;  ///< |s change| / |s| of one more Newton step (exact only)
   bool converged = true;
