@@ -51,6 +51,11 @@ void FastOptions::validate() const {
     throw InputError(fmt::format(
         "pogo option fit_samples: expected an integer in [20, 100000], found {}", fit_samples));
   }
+  if (max_fit_samples < fit_samples || max_fit_samples > 100000) {
+    throw InputError(fmt::format(
+        "pogo option max_fit_samples: expected an integer in [fit_samples = {}, 100000], found {}",
+        fit_samples, max_fit_samples));
+  }
   if (!(rank_tolerance > 0.0 && rank_tolerance < 1.0)) {
     throw InputError(fmt::format("pogo option rank_tolerance: expected a value in (0, 1), found {}",
                                  rank_tolerance));
@@ -244,6 +249,36 @@ FastResult solveWithFit(const CoupledProblem& problem, const ImpedanceFit& fit, 
   return out;
 }
 
+namespace {
+
+/// H(j 2 pi f) = R(j 2 pi f)/(j 2 pi f) at n frequencies linear over [f0, f1] (Hz).
+fit::FrequencyResponse sampleOverS(const CoupledProblem& problem, double f0, double f1, int n) {
+  fit::BandSampling sampling;
+  sampling.fmin_hz = f0;
+  sampling.fmax_hz = f1;
+  sampling.spacing = fit::FrequencySpacing::kLinear;
+  sampling.min_samples = n;
+  sampling.max_samples = std::max(n, sampling.max_samples);
+  const fit::MatrixFunction over_s = [&problem](Complex s) -> MatrixXcd {
+    return problem.impedance(s) / s;
+  };
+  return fit::sampleFunction(over_s, sampling);
+}
+
+/// max over entries of ||h_fit,e - h_e|| / ||h_e|| at the samples of `data`.
+double worstEntryError(const fit::RationalModel& model, const fit::FrequencyResponse& data) {
+  const MatrixXcd diff = fit::evaluateAtSamples(model, data.s) - data.samples;
+  const double overall = data.samples.norm() / std::sqrt(static_cast<double>(data.entryCount()));
+  double worst = 0.0;
+  for (Eigen::Index e = 0; e < diff.cols(); ++e) {
+    const double norm = data.samples.col(e).norm();
+    worst = std::max(worst, diff.col(e).norm() / (norm > 0.0 ? norm : overall));
+  }
+  return worst;
+}
+
+}  // namespace
+
 FastResult solveFast(const CoupledProblem& problem, const Band& band, const FastOptions& options) {
   band.validate();
   options.validate();
@@ -252,60 +287,88 @@ FastResult solveFast(const CoupledProblem& problem, const Band& band, const Fast
   const double f_hi = options.fit_fmax_hz > 0.0 ? options.fit_fmax_hz : 1.5 * band.fmax_hz;
   // Step 1 (eqs 13-14): sample H(s) = R(s)/s on the imaginary axis and fit it with the fit
   // module (relaxed vector fitting, order chosen for the worst entry's relative RMS error).
-  fit::BandSampling sampling;
-  sampling.fmin_hz = f_lo;
-  sampling.fmax_hz = f_hi;
-  sampling.spacing = fit::FrequencySpacing::kLinear;
-  sampling.min_samples = options.fit_samples;
-  sampling.max_samples = std::max(options.fit_samples, sampling.max_samples);
-  const fit::MatrixFunction over_s = [&problem](Complex s) -> MatrixXcd {
-    return problem.impedance(s) / s;
-  };
-  fit::FrequencyResponse data = fit::sampleFunction(over_s, sampling);
+  // The fit starts from fit_samples samples, linear in frequency, and is checked at the
+  // midpoints between them, which it has not seen. When the check misses the tolerance
+  // (a response the grid under-resolves), the grid is doubled (the samples plus the
+  // midpoints) and the search restarts from the poles found, up to max_fit_samples.
+  int samples = options.fit_samples;
+  fit::FrequencyResponse data = sampleOverS(problem, f_lo, f_hi, samples);
   // Each entry scaled to unit RMS: the unweighted least squares then weighs every entry by
   // 1/||h_e|| (entries of R differ by orders of magnitude), and keeps the fit's fast path
-  // (one factorization of the basis per iteration for all entries).
+  // (one factorization of the basis per iteration for all entries). The scale is fixed
+  // from the first grid.
   const Eigen::Index entries = data.samples.cols();
   VectorXd entry_scale = VectorXd::Ones(entries);
-  const double sample_count = static_cast<double>(data.samples.rows());
-  const double overall_rms = data.samples.norm() / std::sqrt(sample_count * entries);
-  for (Eigen::Index e = 0; e < entries; ++e) {
-    const double rms = data.samples.col(e).norm() / std::sqrt(sample_count);
-    entry_scale(e) = rms > 1e-300 * overall_rms ? rms : overall_rms;
-    data.samples.col(e) /= entry_scale(e);
+  {
+    const double sample_count = static_cast<double>(data.samples.rows());
+    const double overall_rms = data.samples.norm() / std::sqrt(sample_count * entries);
+    for (Eigen::Index e = 0; e < entries; ++e) {
+      const double rms = data.samples.col(e).norm() / std::sqrt(sample_count);
+      entry_scale(e) = rms > 1e-300 * overall_rms ? rms : overall_rms;
+    }
   }
+  const auto scaleEntries = [&](fit::FrequencyResponse& d) {
+    for (Eigen::Index e = 0; e < entries; ++e) d.samples.col(e) /= entry_scale(e);
+  };
+  scaleEntries(data);
   fit::OrderSelectionOptions selection;
   selection.target_relative_rms_error = options.fit_tolerance;
   selection.measure = fit::ErrorMeasure::kWorstEntryRelativeRms;
   selection.max_order = options.max_fit_order;
   selection.fit.asymptote = fit::Asymptote::kD;
-  fit::VectorFitResult fitted;
-  std::string order_reason;
-  if (options.fit_order > 0) {
-    fit::VectorFitOptions vf = selection.fit;
-    vf.order = options.fit_order;
-    fitted = fit::vectorFit(data, vf);
-  } else {
+  // A fit of the search that stopped improving by 0.1 % per iteration is done: the search
+  // then adds a pair (the error is always measured on the final model, so a loose stop
+  // costs at most a larger order, never a wrong error).
+  selection.fit.error_change_tolerance = 1e-3;
+  // No pruning: a pole the fit does not need has a negligible residue, which
+  // impedanceFitFromModel truncates to rank 0 (no auxiliary variable, no root), so the
+  // pruning fits (one removal that succeeds on a negligible pole, one that fails) would
+  // cost 15-20 % of the fit iterations and change no root.
+  selection.prune = false;
+  {
     // Starting order from the response: one pair per resonance peak of the (entry-scaled)
-    // ||H(j omega)||, plus one pair for what the peaks do not show (heavily damped
-    // propulsion modes, poles beyond the band). The search adds pairs from there and prunes.
+    // ||H(j omega)||, plus what the peaks do not show: two real poles (H = R/s has one at
+    // s = 0 when R(0) != 0) and three pairs (heavily damped propulsion modes, poles beyond
+    // each end of the fitted band). The search adds pairs from there.
     const VectorXd level = data.samples.rowwise().norm();
     int peaks = 0;
     for (Eigen::Index k = 1; k + 1 < level.size(); ++k)
       if (level(k) > level(k - 1) && level(k) >= level(k + 1)) ++peaks;
-    selection.initial_order = std::clamp(2 * peaks + 2, 2, selection.max_order);
-    // A fit of the search that stopped improving by 0.1 % per iteration is done: the search
-    // then adds a pair (the error is always measured on the final model, so a loose stop
-    // costs at most a larger order, never a wrong error).
-    selection.fit.error_change_tolerance = 1e-3;
-    // No pruning: a pole the fit does not need has a negligible residue, which
-    // impedanceFitFromModel truncates to rank 0 (no auxiliary variable, no root), so the
-    // pruning fits (one removal that succeeds on a negligible pole, one that fails) would
-    // cost 15-20 % of the fit iterations and change no root.
-    selection.prune = false;
-    const fit::OrderSelectionResult chosen = fit::selectOrder(data, selection);
-    fitted = chosen.fit;
-    order_reason = chosen.reason;
+    selection.initial_order = std::clamp(2 * peaks + 8, 2, selection.max_order);
+  }
+  fit::VectorFitResult fitted;
+  std::string order_reason;
+  double worst_entry_error = 0.0;
+  int refits = 0;
+  for (;;) {
+    if (options.fit_order > 0) {
+      fit::VectorFitOptions vf = selection.fit;
+      vf.order = options.fit_order;
+      fitted = fit::vectorFit(data, vf);
+    } else {
+      const fit::OrderSelectionResult chosen = fit::selectOrder(data, selection);
+      fitted = chosen.fit;
+      order_reason = chosen.reason;
+    }
+    const double step = (f_hi - f_lo) / (samples - 1);
+    fit::FrequencyResponse check =
+        sampleOverS(problem, f_lo + 0.5 * step, f_hi - 0.5 * step, samples - 1);
+    scaleEntries(check);
+    worst_entry_error =
+        std::max(worstEntryError(fitted.model, data), worstEntryError(fitted.model, check));
+    const int doubled = 2 * samples - 1;
+    if (options.fit_order > 0 || worst_entry_error <= options.fit_tolerance ||
+        doubled > options.max_fit_samples)
+      break;
+    samples = doubled;
+    data = sampleOverS(problem, f_lo, f_hi, samples);
+    scaleEntries(data);
+    selection.fit.initial_poles = fitted.model.poles;
+    selection.initial_order =
+        std::min(static_cast<int>(fitted.model.poles.size()), selection.max_order);
+    if (selection.fit.initial_poles.size() != selection.initial_order)
+      selection.fit.initial_poles.resize(0);
+    ++refits;
   }
   // Undo the entry scaling (entry e is (e / cols, e % cols), see frequency_response.h).
   fit::RationalModel& model = fitted.model;
@@ -316,22 +379,22 @@ FastResult solveFast(const CoupledProblem& problem, const Band& band, const Fast
     if (model.D.size() > 0) model.D(i, j) *= entry_scale(e);
     if (model.E.size() > 0) model.E(i, j) *= entry_scale(e);
   }
-  const double worst_entry_error = fitted.summary.entry_relative_rms_error.size() > 0
-                                       ? fitted.summary.entry_relative_rms_error.maxCoeff()
-                                       : fitted.summary.relative_rms_error;
   const ImpedanceFit fit = impedanceFitFromModel(fitted.model, options.rank_tolerance);
   const double fit_seconds = secondsSince(t0);
   FastResult out = solveWithFit(problem, fit, band.omegaMax());
   out.fit_order = static_cast<int>(fitted.model.order());
   out.fit_error = worst_entry_error;
   out.fit_iterations = fitted.summary.iterations;
+  out.fit_samples = samples;
+  out.fit_refits = refits;
   out.fit_seconds = fit_seconds;
   if (out.status == FastStatus::kOk && options.fit_order == 0 &&
       !(worst_entry_error <= options.fit_tolerance)) {
     out.status = FastStatus::kFitNotConverged;
-    out.message =
-        fmt::format("fit error {:.2e} above tolerance {:.2e} at the maximum order {} ({})",
-                    worst_entry_error, options.fit_tolerance, options.max_fit_order, order_reason);
+    out.message = fmt::format(
+        "fit error {:.2e} (fitted samples and their midpoints) above tolerance {:.2e} with up "
+        "to {} samples and order {} ({})",
+        worst_entry_error, options.fit_tolerance, samples, options.max_fit_order, order_reason);
   }
   return out;
 }

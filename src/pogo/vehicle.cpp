@@ -14,8 +14,8 @@ std::optional<PogoSettings> readPogoSettings(const io::NodeView& section) {
   const std::size_t before = section.document().diagnostics().count();
   section.allowOnlyKeys({"method", "fmin_hz", "fmax_hz", "decay_limit_rad_s", "fit_order",
                          "max_fit_order", "fit_tolerance", "fit_fmin_hz", "fit_fmax_hz",
-                         "fit_samples", "refine_tolerance", "refine_max_iterations",
-                         "direct_grid_hz", "reduction_cutoff_hz"});
+                         "fit_samples", "max_fit_samples", "refine_tolerance",
+                         "refine_max_iterations", "direct_grid_hz", "reduction_cutoff_hz"});
   PogoOptions& o = out.options;
   const std::string method =
       section.choiceOr("method", "exact", {"direct", "fast", "exact", "all"});
@@ -31,7 +31,10 @@ std::optional<PogoSettings> readPogoSettings(const io::NodeView& section) {
       section.numberOr("fit_tolerance", o.fast.fit_tolerance, io::Check::kPositive);
   o.fast.fit_fmin_hz = section.numberOr("fit_fmin_hz", 0.0, io::Check::kNonNegative);
   o.fast.fit_fmax_hz = section.numberOr("fit_fmax_hz", 0.0, io::Check::kNonNegative);
-  o.fast.fit_samples = static_cast<int>(section.integerOr("fit_samples", 200, 20, 100000));
+  o.fast.fit_samples =
+      static_cast<int>(section.integerOr("fit_samples", o.fast.fit_samples, 20, 100000));
+  o.fast.max_fit_samples =
+      static_cast<int>(section.integerOr("max_fit_samples", o.fast.max_fit_samples, 20, 100000));
   o.refine.tolerance =
       section.numberOr("refine_tolerance", o.refine.tolerance, io::Check::kPositive);
   o.refine.max_iterations =

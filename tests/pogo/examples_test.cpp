@@ -3,6 +3,7 @@
 
 #include <gtest/gtest.h>
 
+#include "lvstab/core/numeric.h"
 #include "lvstab/model/vehicle_file.h"
 #include "lvstab/pogo/analysis.h"
 #include "lvstab/pogo/vehicle.h"
@@ -58,6 +59,38 @@ TEST_P(ExampleTest, FastAgreesWithExactAndExactIsComplete) {
 INSTANTIATE_TEST_SUITE_P(Examples, ExampleTest,
                          ::testing::Values("stage1_60s.yaml", "stage1_60s_distributed.yaml",
                                            "stage1_60s_unstable.yaml"));
+
+TEST(Examples, CoarseGridIsDoubledUntilTheFitMeetsItsTolerance) {
+  // 20 samples allow at most order 18 (fit::minimumSampleCount); the distributed line needs
+  // more for 1e-8, so the first grid fails and is doubled (20 -> 39 -> ...). The final fit is
+  // compared with the exact R(s)/s on 2001 frequencies it never saw.
+  const Loaded m = load("stage1_60s_distributed.yaml");
+  const CoupledProblem problem = coupledProblem(*m.structure, *m.feed);
+  FastOptions options = m.settings.options.fast;
+  options.fit_samples = 20;
+  // The fit itself is checked: with the default rank_tolerance (1e-9 of the largest term)
+  // the truncated residues move the small tank-force / pump-velocity entries by ~4e-5 of
+  // their size (the roots by 4e-9).
+  options.rank_tolerance = 1e-15;
+  const FastResult fast = solveFast(problem, m.settings.options.band, options);
+  ASSERT_EQ(fast.status, FastStatus::kOk) << fast.briefReport();
+  EXPECT_GE(fast.fit_refits, 1);
+  EXPECT_EQ(fast.fit_samples, 1 + 19 * (1 << fast.fit_refits));
+  EXPECT_GT(fast.fit_order, 18);
+  Eigen::Matrix<double, 8, 1> error2 = Eigen::Matrix<double, 8, 1>::Zero();
+  Eigen::Matrix<double, 8, 1> norm2 = Eigen::Matrix<double, 8, 1>::Zero();
+  for (int k = 0; k <= 2000; ++k) {
+    const Complex s(0.0, kTwoPi * (0.5 + 89.5 * k / 2000.0));
+    const Matrix42cd exact = problem.impedance(s) / s;
+    const Matrix42cd fitted = fast.fit.evaluate(s) / s;
+    for (Eigen::Index e = 0; e < 8; ++e) {
+      error2(e) += std::norm(fitted(e / 2, e % 2) - exact(e / 2, e % 2));
+      norm2(e) += std::norm(exact(e / 2, e % 2));
+    }
+  }
+  const double worst_entry = error2.cwiseQuotient(norm2).cwiseSqrt().maxCoeff();
+  EXPECT_LE(worst_entry, 10.0 * options.fit_tolerance);
+}
 
 TEST(Examples, VerdictsOfTheShippedVehicles) {
   for (const auto& [file, stable] :

@@ -1,6 +1,7 @@
 // lvstab pogo — the fast method of seed 000 (sections 3–4, eqs 13–28).
 //
-// 1. Fit H(s) = R(s)/s on the imaginary axis with common poles (vector fitting):
+// 1. Fit H(s) = R(s)/s on the imaginary axis with common poles (vector fitting), the
+//    error checked at the midpoints of the grid (the grid doubles while the check fails):
 //      H(s) ~ sum_k c_k/(s - a_k) + D0,
 //    so that R(s) = s M_pq + D_pq + sum_k chat_k/(s - a_k) (eq. 13/14) with
 //      M_pq = D0,  D_pq = sum_k c_k,  chat_k = a_k c_k.
@@ -32,7 +33,8 @@ struct FastOptions {
   double fit_tolerance = 1e-8;   ///< worst per-entry relative RMS error of the fit of R/s
   double fit_fmin_hz = 0.0;      ///< <= 0: fmin / 2
   double fit_fmax_hz = 0.0;      ///< <= 0: 1.5 fmax
-  int fit_samples = 200;         ///< samples of R(j omega)/(j omega), linear in frequency
+  int fit_samples = 64;          ///< first grid of R(j omega)/(j omega), linear in frequency
+  int max_fit_samples = 1024;    ///< the grid doubles up to this while the midpoint check fails
   double rank_tolerance = 1e-9;  ///< singular values below this x sigma_1 are dropped
 
   void validate() const;
@@ -68,8 +70,11 @@ struct FastResult {
   std::string message;
   ImpedanceFit fit;
   int fit_order = 0;
-  double fit_error = 0.0;  ///< worst relative RMS error of the fit of R/s
+  double fit_error =
+      0.0;  ///< worst entry relative RMS error of the fit of R/s (samples + midpoints)
   int fit_iterations = 0;
+  int fit_samples = 0;  ///< samples of the final fit (its midpoints checked too)
+  int fit_refits = 0;   ///< grid doublings after a failed midpoint check
   Eigen::Index augmented_dofs = 0;
   std::vector<Complex> eigenvalues;  ///< every eigenvalue of eq. 28, spurious zeros removed
   double fit_seconds = 0.0;
