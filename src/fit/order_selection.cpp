@@ -100,9 +100,9 @@ OrderSelectionResult selectOrder(const FrequencyResponse& data,
     VectorFitOptions fo = options.fit;
     fo.order = order;
     fo.initial_poles = initial;
-    // The fit's own target (early stop, status) is on the overall error; for the
-    // worst-entry measure the search judges the result itself.
-    fo.target_relative_rms_error = worst_entry ? 0.0 : target;
+    // The fit's own target (early stop, status) on the search's measure.
+    fo.target_relative_rms_error = target;
+    fo.target_measure = options.measure;
     VectorFitResult r = vectorFit(data, fo);
     OrderSelectionStep step;
     step.order = order;

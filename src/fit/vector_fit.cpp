@@ -190,15 +190,21 @@ class Fitter {
     }
     // Relaxation scale (Gustavsen 2006): sqrt(sum_e ||w_e h_e||^2) / K.
     weighted_norm2_ = 0.0;
+    entry_norm2_.resize(nc_);
     for (Eigen::Index e = 0; e < nc_; ++e) {
-      weighted_norm2_ += (weightColumn(e).cast<Complex>().cwiseProduct(h_.col(e))).squaredNorm();
+      entry_norm2_[e] = (weightColumn(e).cast<Complex>().cwiseProduct(h_.col(e))).squaredNorm();
+      weighted_norm2_ += entry_norm2_[e];
     }
+    // An entry that is zero everywhere is measured against the average entry.
+    for (Eigen::Index e = 0; e < nc_; ++e)
+      if (!(entry_norm2_[e] > 0.0)) entry_norm2_[e] = weighted_norm2_ / static_cast<double>(nc_);
     relaxation_scale_ = std::sqrt(weighted_norm2_) / static_cast<double>(k_);
   }
 
   /// Result of one least-squares pass for the current poles.
   struct Pass {
     double relative_error = 0.0;     ///< weighted relative RMS error of the current poles
+    double worst_entry_error = 0.0;  ///< max over entries of the same, per entry
     double residue_condition = 0.0;  ///< of the residue problem of the current poles
   };
 
@@ -213,6 +219,7 @@ class Fitter {
       passPerEntry(relocate, pass);
     }
     pass.relative_error = std::sqrt(entry_error2_.sum() / weighted_norm2_);
+    pass.worst_entry_error = std::sqrt(entry_error2_.cwiseQuotient(entry_norm2_).maxCoeff());
     return pass;
   }
 
@@ -462,7 +469,7 @@ class Fitter {
   double relaxation_scale_ = 0.0;
   MatrixXcd basis_;
   MatrixXd phi_, q1_, work_, projection_, block_, stacked_, coefficients_;
-  VectorXd entry_error2_, householder_workspace_;
+  VectorXd entry_error2_, entry_norm2_, householder_workspace_;
   Eigen::HouseholderQR<MatrixXd> qr_phi_, qr_block_;
 };
 
@@ -738,8 +745,11 @@ VectorFitResult vectorFit(const FrequencyResponse& data, const VectorFitOptions&
   VectorXcd best_poles = poles;
   double best_error = std::numeric_limits<double>::infinity();
   double previous_error = std::numeric_limits<double>::quiet_NaN();
+  double previous_target_error = std::numeric_limits<double>::quiet_NaN();
+  const bool worst_entry_target = options.target_measure == ErrorMeasure::kWorstEntryRelativeRms;
   for (int it = 1; it <= options.max_iterations; ++it) {
     const Fitter::Pass pass = fitter.identify(poles, true);
+    const double target_error = worst_entry_target ? pass.worst_entry_error : pass.relative_error;
     VectorFitIteration record;
     record.relative_rms_error = pass.relative_error;
     if (pass.relative_error < best_error) {
@@ -747,16 +757,18 @@ VectorFitResult vectorFit(const FrequencyResponse& data, const VectorFitOptions&
       best_poles = poles;
     }
     if (options.target_relative_rms_error > 0.0 &&
-        pass.relative_error <= options.target_relative_rms_error &&
-        previous_error <= options.target_relative_rms_error) {
+        target_error <= options.target_relative_rms_error &&
+        previous_target_error <= options.target_relative_rms_error) {
       // The goal is met by the current poles and was by the previous ones: stop here,
       // without relocating (surplus poles of an over-ordered fit need not settle).
       converged = true;
-      reason =
-          fmt::format("the relative RMS error ({:.3e}, then {:.3e}) stayed below the target {:.1e}",
-                      previous_error, pass.relative_error, options.target_relative_rms_error);
+      reason = fmt::format(
+          "the {} ({:.3e}, then {:.3e}) stayed below the target {:.1e}",
+          worst_entry_target ? "worst entry's relative RMS error" : "relative RMS error",
+          previous_target_error, target_error, options.target_relative_rms_error);
       break;
     }
+    previous_target_error = target_error;
     const VectorXcd relocated = fitter.relocate(poles, record);
     if (relocated.size() != poles.size() || !relocated.allFinite()) {
       failed = true;
@@ -816,12 +828,17 @@ VectorFitResult vectorFit(const FrequencyResponse& data, const VectorFitOptions&
         summary.iterations, summary.final_pole_change, options.pole_tolerance,
         reason.empty() ? "" : "; " + reason);
   } else if (options.target_relative_rms_error > 0.0 &&
-             summary.relative_rms_error > options.target_relative_rms_error) {
+             (worst_entry_target
+                  ? summary.entry_relative_rms_error.maxCoeff()
+                  : summary.relative_rms_error) > options.target_relative_rms_error) {
     summary.status = VectorFitStatus::kToleranceNotReached;
     summary.message = fmt::format(
-        "converged ({}), but the relative RMS error {:.3e} is above the target {:.1e}: the "
-        "order {} is too low or the data are noisy",
-        reason, summary.relative_rms_error, options.target_relative_rms_error, options.order);
+        "converged ({}), but the {} {:.3e} is above the target {:.1e}: the order {} is too low "
+        "or the data are noisy",
+        reason, worst_entry_target ? "worst entry's relative RMS error" : "relative RMS error",
+        worst_entry_target ? summary.entry_relative_rms_error.maxCoeff()
+                           : summary.relative_rms_error,
+        options.target_relative_rms_error, options.order);
   } else {
     summary.status = VectorFitStatus::kConverged;
     summary.message = "converged: " + reason;

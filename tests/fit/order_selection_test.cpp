@@ -147,5 +147,30 @@ TEST(OrderSelection, WorstEntryMeasureFitsTheSmallEntryToo) {
   EXPECT_NE(worst.reason.find("worst-entry"), std::string::npos) << worst.reason;
 }
 
+TEST(OrderSelection, VectorFitTargetOnTheWorstEntry) {
+  // Order 4 misses the 200 Hz pair that only the small entry has: the overall error meets
+  // 1e-6, the worst entry's does not, and the fit's status follows the measure asked for.
+  const FrequencyResponse data = unequalEntries();
+  VectorFitOptions options;
+  options.order = 4;
+  options.target_relative_rms_error = 1e-6;
+  const VectorFitResult overall = vectorFit(data, options);
+  EXPECT_EQ(overall.summary.status, VectorFitStatus::kConverged) << overall.summary.fullReport();
+  options.target_measure = ErrorMeasure::kWorstEntryRelativeRms;
+  const VectorFitResult worst = vectorFit(data, options);
+  EXPECT_EQ(worst.summary.status, VectorFitStatus::kToleranceNotReached)
+      << worst.summary.fullReport();
+  EXPECT_NE(worst.summary.message.find("worst entry's relative RMS error"), std::string::npos)
+      << worst.summary.message;
+  // At order 6 both entries are exact: the early stop (two pole sets below the target)
+  // ends the iteration on the worst entry's error.
+  options.order = 6;
+  const VectorFitResult six = vectorFit(data, options);
+  EXPECT_EQ(six.summary.status, VectorFitStatus::kConverged) << six.summary.fullReport();
+  EXPECT_LT(six.summary.entry_relative_rms_error.maxCoeff(), 1e-6);
+  EXPECT_NE(six.summary.message.find("worst entry's relative RMS error"), std::string::npos)
+      << six.summary.message;
+}
+
 }  // namespace
 }  // namespace lvstab::fit

@@ -24,12 +24,6 @@
 
 namespace lvstab::fit {
 
-/// The error the target applies to.
-enum class ErrorMeasure {
-  kRelativeRms,            ///< ||H_fit - H||_F / ||H||_F over all samples and entries
-  kWorstEntryRelativeRms,  ///< max over entries of ||h_fit,e - h_e|| / ||h_e||
-};
-
 struct OrderSelectionOptions {
   /// Target of `measure`. In (0, 1).
   double target_relative_rms_error = 1e-3;

@@ -65,6 +65,12 @@ enum class InitialPoleSpacing {
   kLogarithmic,  ///< logarithmically spaced imaginary parts
 };
 
+/// The error a target applies to (VectorFitOptions, OrderSelectionOptions).
+enum class ErrorMeasure {
+  kRelativeRms,            ///< ||H_fit - H||_F / ||H||_F over all samples and entries
+  kWorstEntryRelativeRms,  ///< max over entries of ||h_fit,e - h_e|| / ||h_e||
+};
+
 struct VectorFitOptions {
   /// Number of poles N (a conjugate pair counts two). >= 1.
   int order = 6;
@@ -100,6 +106,8 @@ struct VectorFitOptions {
   /// stops (converged) once the error of two successive pole sets is below it; when the
   /// converged fit does not reach it, the status is kToleranceNotReached. >= 0.
   double target_relative_rms_error = 0.0;
+  /// What target_relative_rms_error applies to (errors weighted as fitted).
+  ErrorMeasure target_measure = ErrorMeasure::kRelativeRms;
   /// Status kIllConditioned when the condition number of the (column-scaled) residue
   /// least-squares problem exceeds this. > 1.
   double max_condition_number = 1e13;
