@@ -1,6 +1,7 @@
 // lvstab pogo — benchmarks: direct, fast and exact on the shipped examples, and on bar
 // structures of 200, 1,000 and 5,000 DOFs with the default example's feed line (the larger
 // two after Craig–Bampton reduction keeping the coupling DOFs).
+#include <algorithm>
 #include <chrono>
 #include <fstream>
 #include <limits>
@@ -8,6 +9,7 @@
 #include <optional>
 #include <sstream>
 #include <string>
+#include <vector>
 
 #include <benchmark/benchmark.h>
 
@@ -78,6 +80,38 @@ void BM_PogoDirect(benchmark::State& state) { runMethod(state, pogo::Method::kDi
 BENCHMARK(BM_PogoFast)->DenseRange(0, 2)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_PogoExact)->DenseRange(0, 2)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_PogoDirect)->DenseRange(0, 2)->Unit(benchmark::kMillisecond);
+
+// The ratio: direct time / exact time on each example, both the median of 9 runs
+// (counter direct_over_exact); the benchmark's own time is one exact + one direct run.
+void BM_PogoDirectOverExact(benchmark::State& state) {
+  const Vehicle v = loadExample(kExamples[state.range(0)]);
+  const pogo::CoupledProblem problem = pogo::coupledProblem(*v.structure, *v.feed);
+  const auto median = [&](pogo::Method method) {
+    pogo::PogoOptions options = v.options;
+    options.method = method;
+    std::vector<double> seconds;
+    for (int k = 0; k < 9; ++k) {
+      const auto t0 = std::chrono::steady_clock::now();
+      const pogo::PogoResult r = pogo::analyze(problem, options);
+      benchmark::DoNotOptimize(r.bandRootCount());
+      seconds.push_back(
+          std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
+    }
+    std::nth_element(seconds.begin(), seconds.begin() + 4, seconds.end());
+    return seconds[4];
+  };
+  double exact_s = 0.0;
+  double direct_s = 0.0;
+  for (auto _ : state) {
+    exact_s = median(pogo::Method::kExact);
+    direct_s = median(pogo::Method::kDirect);
+  }
+  state.SetLabel(kExamples[state.range(0)]);
+  state.counters["exact_ms"] = 1e3 * exact_s;
+  state.counters["direct_ms"] = 1e3 * direct_s;
+  state.counters["direct_over_exact"] = direct_s / exact_s;
+}
+BENCHMARK(BM_PogoDirectOverExact)->DenseRange(0, 2)->Unit(benchmark::kMillisecond)->Iterations(1);
 
 // A uniform bar of 40 m (aft end at the engines), n DOFs, with the default feed line: the
 // tank bottom at 40 %, the pump next to the engine mount. Liquid mass lumped on the tank
