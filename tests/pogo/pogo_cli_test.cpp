@@ -56,6 +56,10 @@ TEST(PogoCli, JsonHasTheDocumentedKeys) {
   for (const char* key : {"fast", "exact", "direct"}) EXPECT_TRUE(j["timing_s"].contains(key));
   EXPECT_TRUE(j.contains("comparison"));
   EXPECT_EQ(j["completeness"]["count"], j["completeness"]["found"]);
+  // 64 samples, or a doubling of them (64 -> 127 -> 253 ...).
+  const int samples = j["fit"]["samples"].get<int>();
+  EXPECT_EQ((samples - 1) % 63, 0) << samples;
+  EXPECT_GE(samples, 64);
 }
 
 TEST(PogoCli, BadOptionsAreRejected) {
@@ -87,6 +91,16 @@ TEST(PogoCli, BadPogoSectionNamesTheField) {
   const auto run = runLvstab({"pogo", file.string()});
   EXPECT_EQ(run.exit_code, 1);
   EXPECT_NE(run.err.find("pogo.fit_samplez"), std::string::npos) << run.err;
+  // A cap below the first grid is refused, naming both.
+  std::string capped = buffer.str();
+  const std::string line = "  fmax_hz: 60.0\n";
+  capped.replace(capped.find(line), line.size(), line + "  max_fit_samples: 32\n");
+  const auto capped_run =
+      runLvstab({"pogo", lvstab::testing::writeTextFile(dir / "cap.yaml", capped).string()});
+  EXPECT_EQ(capped_run.exit_code, 1) << capped_run.err;
+  EXPECT_NE(capped_run.err.find("max_fit_samples: expected an integer in [fit_samples = 64"),
+            std::string::npos)
+      << capped_run.err;
 }
 
 }  // namespace

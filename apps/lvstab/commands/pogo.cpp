@@ -83,7 +83,9 @@ void printOtherRoots(const pogo::PogoResult& r) {
   std::cout << "\nOther roots (they do not decide POGO stability in the band):\n";
   list(pogo::RootKind::kOutsideBand, "outside the band (rad/s)");
   list(pogo::RootKind::kReal, "real (non-oscillatory feed-line / damping dynamics, rad/s)");
-  list(pogo::RootKind::kRigidBody, "near zero (free-free rigid-body motion of the vehicle)");
+  list(pogo::RootKind::kRigidBody,
+       "near zero (|s| < 2 pi x 0.05 Hz: the free-free rigid-body motion of the vehicle; "
+       "not refined, shown as the fast method gives them)");
 }
 
 void printComparison(const pogo::PogoResult& r) {
@@ -139,6 +141,7 @@ json resultJson(const pogo::PogoResult& r) {
   if (r.fast) {
     j["fit"] = {{"order", r.fast->fit_order},
                 {"relative_rms_error", r.fast->fit_error},
+                {"samples", r.fast->fit_samples},
                 {"coupled_dofs", r.fast->augmented_dofs}};
   }
   if (r.exact) {
@@ -237,9 +240,9 @@ int runPogo(const PogoArgs& args) {
   std::cout << "\n";
   if (r.fast) {
     std::cout << fmt::format(
-        "fast method: rational fit of R(s)/s of order {} (relative RMS error {:.1e}), "
-        "{} coupled DOFs\n",
-        r.fast->fit_order, r.fast->fit_error, r.fast->augmented_dofs);
+        "fast method: rational fit of R(s)/s of order {} from {} samples (worst entry's "
+        "relative RMS error {:.1e}, there and at the midpoints), {} coupled DOFs\n",
+        r.fast->fit_order, r.fast->fit_samples, r.fast->fit_error, r.fast->augmented_dofs);
   }
   if (r.exact) {
     const pogo::Completeness& c = r.exact->completeness;
