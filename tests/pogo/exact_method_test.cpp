@@ -62,6 +62,43 @@ TEST(ExactMethod, OneModeLineRootsAndCount) {
   EXPECT_EQ(exact.completeness.winding, 1);  // Z - P
 }
 
+TEST(ExactMethod, WindingNumberCountsClosedFormRootsMinusPoles) {
+  // det T of the one-mode line is T(s) = m s^2 + c s + k - s R(s): its zeros are the closed-
+  // form quartic roots and its poles the two poles of R. Rectangles around each root (and
+  // pole) with edges from 1e-3 to 0.5 of its modulus away, with the fewest initial contour
+  // points (8 per edge, the rest adaptive), must wind exactly (zeros - poles inside) times.
+  const testing::OneModeLine line;
+  const CoupledProblem problem = line.problem();
+  const std::vector<Complex> zeros = line.exactRoots();
+  const std::vector<Complex> poles =
+      testing::polynomialRoots({line.wp * line.wp, 2.0 * line.zp * line.wp, 1.0});
+  std::vector<Complex> centres = zeros;
+  centres.insert(centres.end(), poles.begin(), poles.end());
+  const double omega_ref = 2.0 * line.wp;
+  int checked = 0;
+  for (const Complex& c : centres) {
+    const double r = std::abs(c);
+    for (const double near : {1e-3, 2e-2, 0.5}) {
+      for (const double far : {3e-3, 0.3}) {
+        const double re0 = c.real() - near * r;
+        const double re1 = c.real() + far * r;
+        const double im0 = c.imag() - far * r;
+        const double im1 = c.imag() + near * r;
+        const auto inside = [&](Complex z) {
+          return z.real() > re0 && z.real() < re1 && z.imag() > im0 && z.imag() < im1;
+        };
+        const int expected = static_cast<int>(std::count_if(zeros.begin(), zeros.end(), inside)) -
+                             static_cast<int>(std::count_if(poles.begin(), poles.end(), inside));
+        const Winding w = windingNumber(problem, re0, re1, im0, im1, omega_ref, 8);
+        ASSERT_TRUE(w.ok) << c << " " << near << " " << far;
+        EXPECT_EQ(w.winding, expected) << c << " " << near << " " << far;
+        ++checked;
+      }
+    }
+  }
+  EXPECT_EQ(checked, 36);
+}
+
 TEST(ExactMethod, MissingCandidateIsFoundBySearch) {
   const testing::OneModeLine line;
   const CoupledProblem problem = line.problem();

@@ -28,7 +28,7 @@ namespace lvstab::pogo {
 struct RefineOptions {
   double tolerance = 1e-12;  ///< Newton stops when |step| <= tolerance |s|
   int max_iterations = 40;
-  int contour_points = 64;       ///< initial samples per edge of the contour (adaptive after)
+  int contour_points = 16;       ///< initial samples per edge of the contour (adaptive after)
   int search_points_per_hz = 1;  ///< grid of the search for missing roots (per Hz and row)
   void validate() const;
 };
