@@ -141,7 +141,8 @@ PogoResult analyze(const CoupledProblem& problem, const PogoOptions& options) {
   if (out.method == Method::kExact) {
     const Completeness& c = out.exact->completeness;
     if (c.status == CompletenessStatus::kMismatch ||
-        c.status == CompletenessStatus::kContourFailed) {
+        c.status == CompletenessStatus::kContourFailed ||
+        c.status == CompletenessStatus::kPoleUnconfirmed) {
       out.status = PogoStatus::kIncomplete;
       out.message = fmt::format("completeness: {} ({})", toString(c.status), c.message);
     } else if (out.exact->not_converged > 0) {

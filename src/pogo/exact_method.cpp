@@ -103,6 +103,8 @@ const char* toString(CompletenessStatus status) {
       return "count mismatch";
     case CompletenessStatus::kContourFailed:
       return "contour failed";
+    case CompletenessStatus::kPoleUnconfirmed:
+      return "pole count unconfirmed";
     case CompletenessStatus::kNotChecked:
       return "not checked";
   }
@@ -272,6 +274,7 @@ ExactResult refineAndCount(const CoupledProblem& problem, const std::vector<Comp
   double im0 = band.omegaMin();
   double im1 = band.omegaMax();
   // Poles of R inside (refined from the fitted poles).
+  int unconfirmed_inside = 0;
   std::vector<Complex> poles;
   std::vector<int> pole_order;
   for (Eigen::Index k = 0; k < fit.poles.size(); ++k) {
@@ -322,6 +325,7 @@ ExactResult refineAndCount(const CoupledProblem& problem, const std::vector<Comp
     if (!ok || std::abs(p - p0) > 0.05 * std::abs(p0)) {
       c.message +=
           fmt::format("fitted pole {:.4g}{:+.4g}j not confirmed on R(s); ", p0.real(), p0.imag());
+      if (inside(p0, re0, re1, im0, im1)) ++unconfirmed_inside;
       continue;
     }
     // Order: rank of the residue of L_sp R L_qs (compressed to distinct DOFs).
@@ -460,6 +464,16 @@ ExactResult refineAndCount(const CoupledProblem& problem, const std::vector<Comp
       c.status = CompletenessStatus::kMismatch;
       c.message += fmt::format("argument principle counts {} roots, {} found; ", c.count, c.found);
     }
+  }
+  if (unconfirmed_inside > 0 &&
+      (c.status == CompletenessStatus::kComplete || c.status == CompletenessStatus::kRecovered)) {
+    // P may be wrong (a pole of the fit that R does not have, or one of R placed too far
+    // off): the count proves nothing.
+    c.status = CompletenessStatus::kPoleUnconfirmed;
+    c.message += fmt::format(
+        "{} fitted pole(s) of R(s) in the region could not be confirmed on the exact R, so the "
+        "pole count P is uncertain; ",
+        unconfirmed_inside);
   }
   out.completeness_seconds = secondsSince(t0);
   for (const Root& r : roots)

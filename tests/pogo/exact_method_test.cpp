@@ -62,6 +62,34 @@ TEST(ExactMethod, OneModeLineRootsAndCount) {
   EXPECT_EQ(exact.completeness.winding, 1);  // Z - P
 }
 
+TEST(ExactMethod, AFittedPoleThatRDoesNotHaveMakesTheCountUnproven) {
+  // The fit is given an extra pair at -5 +/- 100j (inside the band region) with a rank-1
+  // residue; the exact R has no pole there, so P (and the count) cannot be trusted.
+  const testing::OneModeLine line;
+  const CoupledProblem problem = line.problem();
+  const Band band = band30();
+  const FastResult fast = solveFast(problem, band, FastOptions{});
+  ImpedanceFit fit = fast.fit;
+  const Complex fake(-5.0, 100.0);
+  const Eigen::Index n = fit.poles.size();
+  fit.poles.conservativeResize(n + 2);
+  fit.poles(n) = fake;
+  fit.poles(n + 1) = std::conj(fake);
+  MatrixXcd residue = MatrixXcd::Zero(4, 2);
+  residue(3, 0) = Complex(1e3, 2e2);
+  fit.residues.push_back(residue);
+  fit.residues.push_back(residue.conjugate());
+  fit.ranks.push_back(1);
+  fit.ranks.push_back(1);
+  const ExactResult exact = refineAndCount(problem, fast.eigenvalues, fit, band, {});
+  EXPECT_EQ(exact.completeness.status, CompletenessStatus::kPoleUnconfirmed)
+      << exact.completeness.message;
+  EXPECT_NE(exact.completeness.message.find("could not be confirmed"), std::string::npos)
+      << exact.completeness.message;
+  // The same roots are still found and refined.
+  EXPECT_EQ(values(exact.roots, RootKind::kBand).size(), 2u);
+}
+
 TEST(ExactMethod, WindingNumberCountsClosedFormRootsMinusPoles) {
   // det T of the one-mode line is T(s) = m s^2 + c s + k - s R(s): its zeros are the closed-
   // form quartic roots and its poles the two poles of R. Rectangles around each root (and

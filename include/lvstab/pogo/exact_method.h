@@ -34,10 +34,11 @@ struct RefineOptions {
 };
 
 enum class CompletenessStatus {
-  kComplete,       ///< count matches the roots found
-  kRecovered,      ///< count matched after a search found the missing roots
-  kMismatch,       ///< count and roots found still differ
-  kContourFailed,  ///< the contour could not be resolved (root on the boundary?)
+  kComplete,         ///< count matches the roots found
+  kRecovered,        ///< count matched after a search found the missing roots
+  kMismatch,         ///< count and roots found still differ
+  kContourFailed,    ///< the contour could not be resolved (root on the boundary?)
+  kPoleUnconfirmed,  ///< a fitted pole of R in the region is not one of the exact R: P uncertain
   kNotChecked,
 };
 const char* toString(CompletenessStatus status);
