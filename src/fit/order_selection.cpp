@@ -58,6 +58,9 @@ void OrderSelectionOptions::validate() const {
                      target_relative_rms_error));
   }
   if (initial_order < 1) fail(fmt::format("initial_order: expected >= 1, found {}", initial_order));
+  if (growth_iterations < 0) {
+    fail(fmt::format("growth_iterations: expected >= 0 (0: no cap), found {}", growth_iterations));
+  }
   if (max_order < initial_order) {
     fail(fmt::format("max_order: expected >= initial_order ({}), found {}", initial_order,
                      max_order));
@@ -96,10 +99,12 @@ OrderSelectionResult selectOrder(const FrequencyResponse& data,
     return worst_entry ? r.summary.entry_relative_rms_error.maxCoeff()
                        : r.summary.relative_rms_error;
   };
-  const auto run = [&](int order, const VectorXcd& initial, const std::string& action) {
+  const auto run = [&](int order, const VectorXcd& initial, const std::string& action,
+                       int max_iterations) {
     VectorFitOptions fo = options.fit;
     fo.order = order;
     fo.initial_poles = initial;
+    if (max_iterations > 0) fo.max_iterations = std::min(fo.max_iterations, max_iterations);
     // The fit's own target (early stop, status) on the search's measure.
     fo.target_relative_rms_error = target;
     fo.target_measure = options.measure;
@@ -142,11 +147,24 @@ OrderSelectionResult selectOrder(const FrequencyResponse& data,
     return worst;
   };
 
-  // Growth.
+  // Growth. With growth_iterations the fits on the way are capped (their poles only seed
+  // the next order); the one that meets the target, or the last, is then run to convergence.
+  const int cap = options.growth_iterations;
   VectorFitResult current =
       run(options.initial_order, options.fit.initial_poles,
-          options.fit.initial_poles.size() > 0 ? "given initial poles" : "initial poles");
+          options.fit.initial_poles.size() > 0 ? "given initial poles" : "initial poles", cap);
   int order = options.initial_order;
+  const auto finish = [&]() {
+    if (cap > 0 && current.summary.status == VectorFitStatus::kMaxIterations &&
+        current.summary.iterations >= cap) {
+      const VectorFitResult continued =
+          run(order, current.model.poles, "continued to convergence", 0);
+      // Relocation does not lower the error monotonically: a capped fit that meets the target
+      // is kept when continuing it loses the target.
+      if (meets(continued) || !meets(current)) current = continued;
+    }
+  };
+  if (meets(current) || order + 2 > max_order) finish();
   VectorFitResult best = current;
   while (!meets(current) && order + 2 <= max_order) {
     const Eigen::Index worst = worstSample(current);
@@ -155,9 +173,10 @@ OrderSelectionResult selectOrder(const FrequencyResponse& data,
     std::vector<Complex> u = units(current.model.poles);
     u.emplace_back(-options.fit.initial_damping * beta, beta);
     order += 2;
-    current =
-        run(order, arrange(u),
-            fmt::format("added a pair at {:.6g} Hz (largest error)", hzFromRadPerSecond(beta)));
+    current = run(
+        order, arrange(u),
+        fmt::format("added a pair at {:.6g} Hz (largest error)", hzFromRadPerSecond(beta)), cap);
+    if (meets(current) || order + 2 > max_order) finish();
     if (measured(current) < measured(best)) best = current;
   }
 
@@ -209,7 +228,8 @@ OrderSelectionResult selectOrder(const FrequencyResponse& data,
       const VectorFitResult trial =
           run(smaller_order, poles,
               fmt::format("removed {} (least significant, peak {:.2e} of the RMS response)",
-                          describe(u[least]), least_value / rms_norm));
+                          describe(u[least]), least_value / rms_norm),
+              0);
       if (!meets(trial)) {
         failed_smaller = fmt::format("order {} (without {}) gave {:.3e}", smaller_order,
                                      describe(u[least]), measured(trial));

@@ -325,6 +325,10 @@ FastResult solveFast(const CoupledProblem& problem, const Band& band, const Fast
   // pruning fits (one removal that succeeds on a negligible pole, one that fails) would
   // cost 15-20 % of the fit iterations and change no root.
   selection.prune = false;
+  // One relocation per order on the way up (the poles only start the next order); the fit
+  // that meets the target is then continued to convergence. On the distributed example this
+  // takes the search from 35 to 7 iterations (14 -> 22 poles) at the same final error.
+  selection.growth_iterations = 1;
   {
     // Starting order from the response: one pair per resonance peak of the (entry-scaled)
     // ||H(j omega)||, plus what the peaks do not show: two real poles (H = R/s has one at

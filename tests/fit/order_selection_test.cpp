@@ -91,6 +91,32 @@ TEST(OrderSelection, GivenInitialPolesStartTheSearch) {
   }
 }
 
+TEST(OrderSelection, CappedGrowthFitsReachTheSameOrderInFewerIterations) {
+  OrderSelectionOptions options;
+  options.target_relative_rms_error = kTarget;
+  options.initial_order = 2;
+  options.prune = false;
+  options.fit.asymptote = Asymptote::kDE;
+  const OrderSelectionResult full = selectOrder(t1Data(), options);
+  options.growth_iterations = 1;
+  const OrderSelectionResult capped = selectOrder(t1Data(), options);
+  ASSERT_TRUE(full.target_reached) << full.fullReport();
+  ASSERT_TRUE(capped.target_reached) << capped.fullReport();
+  EXPECT_EQ(capped.order, full.order) << capped.fullReport();
+  EXPECT_LT(capped.fit.summary.relative_rms_error, kTarget);
+  const auto total = [](const OrderSelectionResult& r) {
+    int n = 0;
+    for (const OrderSelectionStep& s : r.steps) n += s.iterations;
+    return n;
+  };
+  EXPECT_LT(total(capped), total(full)) << capped.fullReport() << full.fullReport();
+  // Every growth fit but the finishing one stopped at the cap.
+  for (std::size_t i = 0; i + 1 < capped.steps.size(); ++i)
+    EXPECT_LE(capped.steps[i].iterations, 1);
+  options.growth_iterations = -1;
+  EXPECT_THROW((void)selectOrder(t1Data(), options), InputError);
+}
+
 TEST(OrderSelection, OptionsAreValidated) {
   const FrequencyResponse data = t1Data();
   OrderSelectionOptions options;

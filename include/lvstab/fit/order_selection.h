@@ -34,6 +34,10 @@ struct OrderSelectionOptions {
   int max_order = 60;
   /// Try to remove poles once the target is met.
   bool prune = true;
+  /// > 0: the fits of the growth stop after at most this many iterations (their poles only
+  /// start the next order); the fit that meets the target, or the last one, is continued
+  /// from its poles to convergence. 0: every fit runs to its own convergence.
+  int growth_iterations = 0;
   /// Options of every fit (asymptote, weighting, tolerances, ...). `order` and
   /// `target_relative_rms_error` are set by the search. `initial_poles`, when given, start
   /// the first fit (exactly initial_order of them, e.g. the poles of an earlier fit); the
