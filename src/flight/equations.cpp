@@ -84,11 +84,11 @@ void allocate(SecondOrderEquations& eq, const FrozenPlane& p) {
 void sensorRows(SecondOrderEquations& eq, const FrozenPlane& p) {
   const int n = eq.size();
   const int b0 = 2 + eq.slosh_count;
-  eq.attitude = Eigen::RowVectorXd::Zero(2 * n);
-  eq.rate = Eigen::RowVectorXd::Zero(2 * n);
-  eq.drift = Eigen::RowVectorXd::Zero(2 * n);
-  eq.drift_rate = Eigen::RowVectorXd::Zero(2 * n);
-  eq.alpha = Eigen::RowVectorXd::Zero(2 * n);
+  eq.attitude = Eigen::RowVectorXd::Zero(2 * static_cast<Eigen::Index>(n));
+  eq.rate = Eigen::RowVectorXd::Zero(2 * static_cast<Eigen::Index>(n));
+  eq.drift = Eigen::RowVectorXd::Zero(2 * static_cast<Eigen::Index>(n));
+  eq.drift_rate = Eigen::RowVectorXd::Zero(2 * static_cast<Eigen::Index>(n));
+  eq.alpha = Eigen::RowVectorXd::Zero(2 * static_cast<Eigen::Index>(n));
   // theta_g = theta - sum sigma_i(x_g) q_i; z_d = z - x_d theta + sum phi_i(x_d) q_i.
   eq.attitude(1) = 1.0;
   eq.rate(n + 1) = 1.0;
@@ -276,15 +276,16 @@ StateSpace airframeStateSpace(const SecondOrderEquations& eq) {
         "x_j^2 m_j larger than the inertia?)");
   }
   StateSpace s;
-  s.A = Eigen::MatrixXd::Zero(2 * n, 2 * n);
+  const Eigen::Index states = 2 * static_cast<Eigen::Index>(n);
+  s.A = Eigen::MatrixXd::Zero(states, states);
   s.A.topRightCorner(n, n) = Eigen::MatrixXd::Identity(n, n);
   s.A.bottomLeftCorner(n, n) = -llt.solve(eq.stiffness);
   s.A.bottomRightCorner(n, n) = -llt.solve(eq.damping);
-  s.B = Eigen::MatrixXd::Zero(2 * n, 3);
+  s.B = Eigen::MatrixXd::Zero(states, 3);
   s.B.block(n, 0, n, 1) = llt.solve(eq.b_delta);
   s.B.block(n, 1, n, 1) = llt.solve(eq.b_delta_ddot);
   s.B.block(n, 2, n, 1) = llt.solve(eq.b_wind);
-  s.C = Eigen::MatrixXd::Zero(5, 2 * n);
+  s.C = Eigen::MatrixXd::Zero(5, states);
   s.C.row(0) = eq.attitude;
   s.C.row(1) = eq.rate;
   s.C.row(2) = eq.drift;

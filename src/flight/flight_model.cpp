@@ -288,8 +288,8 @@ FrozenPlane evaluate(const PlaneModel& m, double t) {
     // Hurwitz test of a2 s^2 + a1 s + a0 (or a1 s + a0): every coefficient of one sign.
     const bool second = fs.a2 != 0.0;
     const double sign = second ? (fs.a2 > 0 ? 1.0 : -1.0) : (fs.a1 > 0 ? 1.0 : -1.0);
-    const bool stable =
-        second ? (sign * fs.a1 > 0 && sign * fs.a0 > 0) : (sign * fs.a1 > 0 && sign * fs.a0 > 0);
+    // (sign a2 > 0 by the choice of sign; for first order sign a1 > 0 likewise, unless a1 = 0.)
+    const bool stable = sign * fs.a1 > 0 && sign * fs.a0 > 0;
     if (!stable) {
       fail(s.path, fmt::format("the section's denominator {} s^2 + {} s + {} has a pole in the "
                                "closed right half-plane or on the imaginary axis at t = {} s "

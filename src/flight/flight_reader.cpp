@@ -126,7 +126,7 @@ FilterSection readSection(const io::NodeView& node) {
     const std::vector<double> a = node.requiredNumberList("denominator");
     auto coefficients = [&](const std::vector<double>& c, const char* key) {
       std::vector<double> out(3, 0.0);
-      if (c.size() < 1 || c.size() > 3) {
+      if (c.empty() || c.size() > 3) {
         node.problemAt(key, fmt::format("expected 1 to 3 coefficients [c2, c1, c0] (highest "
                                         "power first), found {}",
                                         c.size()));
@@ -438,6 +438,7 @@ void readPlane(const io::NodeView& n, PlaneModel& m) {
       const io::NodeView at = b.child("at");
       if (!at.isAbsent()) {
         std::vector<std::string> allowed;
+        allowed.reserve(needs.size() + 3);
         for (const StationNeed& need : needs) allowed.push_back(need.name);
         if (m.form == Form::kPhysical) {
           for (const char* extra : {"gimbal", "center_of_pressure", "drift"}) {

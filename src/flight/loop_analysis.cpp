@@ -314,6 +314,7 @@ LoopAnalysis analyze(const FrozenPlane& plane, const AnalysisOptions& options) {
   // --- frequency response on a log grid refined near lightly damped poles ----------------
   LoopEvaluator ev(loop0, plane.actuator_delay_s);
   std::vector<double> grid;
+  grid.reserve(static_cast<std::size_t>(options.points));
   const double lw0 = std::log(options.omega_min_rad_s);
   const double lw1 = std::log(omega_max);
   for (int i = 0; i < options.points; ++i) {

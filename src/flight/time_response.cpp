@@ -129,7 +129,7 @@ TimeResponse simulate(const FrozenPlane& plane, ResponseInput input,
     u(1) = V > 0.0 ? windSpeed(plane, input, t) / V : 0.0;
     return u;
   };
-  const Eigen::Index delta_index = 2 * nc;
+  const Eigen::Index delta_index = 2 * static_cast<Eigen::Index>(nc);
   for (Eigen::Index i = 0; i <= steps; ++i) {
     const double t = static_cast<double>(i) * options.step_s;
     const Eigen::Vector2d u = inputAt(t);

@@ -70,7 +70,7 @@ std::string joinChoices(std::initializer_list<std::string_view> choices) {
 // ----------------------------------------------------------------------------- NodeView
 
 NodeView::NodeView(const Document* document, YAML::Node node, std::string path, bool absent)
-    : document_(document), node_(std::move(node)), path_(std::move(path)), absent_(absent) {}
+    : document_(document), node_(node), path_(std::move(path)), absent_(absent) {}
 
 const std::string& NodeView::file() const { return document_->fileName(); }
 
@@ -130,7 +130,7 @@ bool NodeView::allowOnlyKeys(const std::vector<std::string>& keys) const {
     if (std::find(keys.begin(), keys.end(), key) == keys.end()) {
       std::string allowed;
       for (const auto& k : keys) allowed += (allowed.empty() ? "" : ", ") + k;
-      key_view.problem("unknown key '" + key + "' (allowed here: " + allowed + ")");
+      key_view.problem(fmt::format("unknown key '{}' (allowed here: {})", key, allowed));
       ok = false;
     }
   }
@@ -145,7 +145,7 @@ bool NodeView::allowOnlyKeys(std::initializer_list<std::string_view> keys) const
 
 NodeView NodeView::child(std::string_view key) const {
   // A missing field is reported at the parent's line, under the child's path.
-  const NodeView missing(document_, node_, childPath(key), true);
+  NodeView missing(document_, node_, childPath(key), true);
   if (absent_) return missing;  // the parent's absence was reported already
   if (!node_.IsMap()) {
     if (!isNull()) {
@@ -302,7 +302,7 @@ std::string NodeView::requiredChoice(std::string_view key,
                                      std::initializer_list<std::string_view> choices) const {
   const NodeView c = child(key);
   if (c.isAbsent()) return {};
-  const std::string value = c.asString();
+  std::string value = c.asString();
   for (std::string_view choice : choices) {
     if (value == choice) return value;
   }
@@ -338,7 +338,7 @@ std::filesystem::path NodeView::requiredFilePath(std::string_view key) const {
 // ----------------------------------------------------------------------------- Document
 
 Document::Document(YAML::Node root, std::string file_name)
-    : root_(std::move(root)),
+    : root_(root),
       file_name_(std::move(file_name)),
       diagnostics_(std::make_unique<Diagnostics>()) {}
 

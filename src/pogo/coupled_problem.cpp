@@ -78,7 +78,7 @@ Matrix42cd CoupledProblem::impedanceDerivative(Complex s, double omega_ref) cons
   Matrix42cd coarse = stencil(h);
   const double h_min = 1e-11 * std::max(std::abs(s), 1e-2 * omega_ref);
   while (h > h_min) {
-    const Matrix42cd fine = stencil(h / 8.0);
+    Matrix42cd fine = stencil(h / 8.0);
     if ((fine - coarse).norm() <= 1e-7 * fine.norm() || !fine.allFinite()) return fine;
     coarse = fine;
     h /= 8.0;

@@ -104,7 +104,7 @@ ImpedanceFit impedanceFitFromModel(const fit::RationalModel& h, double rank_tole
   for (Eigen::Index k = 0; k < h.poles.size(); ++k) {
     const MatrixXcd& c = h.residues[static_cast<std::size_t>(k)];
     sum += c;
-    chats.push_back(h.poles(k) * c);  // s c/(s-a) = c + a c/(s-a)
+    chats.emplace_back(h.poles(k) * c);  // s c/(s-a) = c + a c/(s-a)
     const double width = std::max(std::abs(h.poles(k).real()), 1e-6 * std::abs(h.poles(k)));
     peak = std::max(peak, chats.back().norm() / width);
   }

@@ -526,7 +526,7 @@ Matrix2cd elementTransferMatrix(const Element& element, double density, Complex 
     PumpElement placeholder;
     placeholder.node = "pump";
     placeholder.inlet_area = 1.0;
-    d.feedline.push_back(placeholder);
+    d.feedline.emplace_back(placeholder);
   }
   d.feedline.push_back(element);
   const FeedSystem f(std::move(d));

@@ -149,7 +149,7 @@ StateSpaceResult lumpedStateSpace(const FeedSystem& feed) {
   Eigen::Index bound = 8;
   for (const Element& e : d.feedline) {
     if (const auto* line = std::get_if<LineElement>(&e)) {
-      bound += 2 * line->segments;
+      bound += 2 * static_cast<Eigen::Index>(line->segments);
     } else {
       bound += 3;
     }
@@ -318,7 +318,7 @@ StateSpaceResult lumpedStateSpace(const FeedSystem& feed) {
   for (Eigen::Index j = 0; j < nd; ++j) col_scale(j) = 1.0 / es.col(j).cwiseAbs().maxCoeff();
   es = es * col_scale.asDiagonal();
   const Eigen::JacobiSVD<Eigen::MatrixXd> svd(es, Eigen::ComputeFullU);
-  const Eigen::VectorXd sv = svd.singularValues();
+  const Eigen::VectorXd& sv = svd.singularValues();
   Eigen::Index rank = 0;
   for (Eigen::Index i = 0; i < sv.size(); ++i) {
     if (sv(i) > 1e-10 * sv(0)) ++rank;
@@ -434,7 +434,7 @@ ModesSummary propulsionModes(const FeedSystem& feed) {
     summary.message = "the eigenvalue solver did not converge";
     return summary;
   }
-  const Eigen::VectorXcd lambda = solver.eigenvalues();
+  const Eigen::VectorXcd& lambda = solver.eigenvalues();
   for (Eigen::Index i = 0; i < lambda.size(); ++i) {
     const Complex s = lambda(i);
     if (s.imag() < 0.0) continue;  // listed with its conjugate
