@@ -142,13 +142,16 @@ std::string barVehicle(int dofs) {
   return os.str();
 }
 
-// state.range(0): DOFs; range(1): 1 = Craig–Bampton reduction (cut-off 150 Hz), 0 = full.
-void BM_PogoExactBar(benchmark::State& state) {
+// state.range(0): DOFs; range(1): 1 = Craig–Bampton reduction (cut-off 150 Hz), 0 = full;
+// range(2): method (0 fast, 1 exact, 2 direct).
+void BM_PogoBar(benchmark::State& state) {
   const int dofs = static_cast<int>(state.range(0));
   const bool reduce = state.range(1) != 0;
+  const pogo::Method methods[] = {pogo::Method::kFast, pogo::Method::kExact, pogo::Method::kDirect};
+  const pogo::Method method = methods[state.range(2)];
   const Vehicle v = loadText(barVehicle(dofs), "bar" + std::to_string(dofs));
   pogo::PogoOptions options;
-  options.method = pogo::Method::kExact;
+  options.method = method;
   int roots = 0;
   double reduce_s = 0.0;
   for (auto _ : state) {
@@ -168,14 +171,13 @@ void BM_PogoExactBar(benchmark::State& state) {
     roots = r.bandRootCount();
     benchmark::DoNotOptimize(roots);
   }
+  state.SetLabel(pogo::toString(method));
   state.counters["band_roots"] = roots;
   state.counters["reduction_s"] = reduce_s;
 }
-BENCHMARK(BM_PogoExactBar)
-    ->Args({200, 0})
-    ->Args({200, 1})
-    ->Args({1000, 1})
-    ->Args({5000, 1})
+BENCHMARK(BM_PogoBar)
+    ->ArgsProduct({{200}, {0}, {0, 1, 2}})
+    ->ArgsProduct({{200, 1000, 5000}, {1}, {0, 1, 2}})
     ->Unit(benchmark::kMillisecond)
     ->Iterations(1);
 
