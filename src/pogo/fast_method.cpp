@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <utility>
 
 #include <fmt/format.h>
 #include <Eigen/Dense>
@@ -364,9 +365,20 @@ FastResult solveFast(const CoupledProblem& problem, const Band& band, const Fast
     if (options.fit_order > 0 || worst_entry_error <= options.fit_tolerance ||
         doubled > options.max_fit_samples)
       break;
+    // The doubled grid is the samples and the midpoints, both already evaluated (and
+    // scaled): interleave them.
+    fit::FrequencyResponse merged;
+    merged.rows = data.rows;
+    merged.cols = data.cols;
+    merged.s.resize(doubled);
+    merged.samples.resize(doubled, entries);
+    for (Eigen::Index k = 0; k < doubled; ++k) {
+      const fit::FrequencyResponse& from = k % 2 == 0 ? data : check;
+      merged.s(k) = from.s(k / 2);
+      merged.samples.row(k) = from.samples.row(k / 2);
+    }
+    data = std::move(merged);
     samples = doubled;
-    data = sampleOverS(problem, f_lo, f_hi, samples);
-    scaleEntries(data);
     selection.fit.initial_poles = fitted.model.poles;
     selection.initial_order =
         std::min(static_cast<int>(fitted.model.poles.size()), selection.max_order);
