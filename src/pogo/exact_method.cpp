@@ -418,6 +418,18 @@ ExactResult refineAndCount(const CoupledProblem& problem, const std::vector<Comp
   } else if (c.count == c.found) {
     c.status = CompletenessStatus::kComplete;
   } else {
+    // Deflated Newton from s0; a new root inside the region is added and counted.
+    const auto searchFrom = [&](Complex s0) {
+      const detail::NewtonResult r = detail::newtonOnDeterminant(
+          problem, s0, omega_ref, distinct, options.max_iterations, options.tolerance, max_step);
+      if (!r.converged || !inside(r.s, re0, re1, im0, im1)) return;
+      if (std::any_of(distinct.begin(), distinct.end(),
+                      [&](Complex d) { return sameRoot(d, r.s, omega_ref); }))
+        return;
+      if (!addRoot(r)) return;
+      ++c.recovered;
+      c.found = countFound();
+    };
     // Search the region for the missing roots: deflated Newton from a grid.
     const double f0 = hzFromRadPerSecond(im0);
     const double f1 = hzFromRadPerSecond(im1);
@@ -427,16 +439,7 @@ ExactResult refineAndCount(const CoupledProblem& problem, const std::vector<Comp
       const double wv = im0 + (im1 - im0) * i / nf;
       for (double zeta : levels) {
         if (c.found >= c.count) break;
-        const Complex s0(std::max(re0, -zeta * wv), wv);
-        const detail::NewtonResult r = detail::newtonOnDeterminant(
-            problem, s0, omega_ref, distinct, options.max_iterations, options.tolerance, max_step);
-        if (!r.converged || !inside(r.s, re0, re1, im0, im1)) continue;
-        if (std::any_of(distinct.begin(), distinct.end(),
-                        [&](Complex d) { return sameRoot(d, r.s, omega_ref); }))
-          continue;
-        if (!addRoot(r)) continue;
-        ++c.recovered;
-        c.found = countFound();
+        searchFrom(Complex(std::max(re0, -zeta * wv), wv));
       }
     }
     // Roots close to a pole of R (a feed-line mode barely coupled): start next to each pole.
@@ -444,16 +447,7 @@ ExactResult refineAndCount(const CoupledProblem& problem, const std::vector<Comp
       for (const Complex& offset : {Complex(1e-3, 0.0), Complex(0.0, 1e-3), Complex(-1e-3, 0.0),
                                     Complex(0.0, -1e-3), Complex(1e-2, 1e-2)}) {
         if (c.found >= c.count) break;
-        const detail::NewtonResult r =
-            detail::newtonOnDeterminant(problem, p + std::abs(p) * offset, omega_ref, distinct,
-                                        options.max_iterations, options.tolerance, max_step);
-        if (!r.converged || !inside(r.s, re0, re1, im0, im1)) continue;
-        if (std::any_of(distinct.begin(), distinct.end(),
-                        [&](Complex d) { return sameRoot(d, r.s, omega_ref); }))
-          continue;
-        if (!addRoot(r)) continue;
-        ++c.recovered;
-        c.found = countFound();
+        searchFrom(p + std::abs(p) * offset);
       }
     }
     if (c.found == c.count) {
