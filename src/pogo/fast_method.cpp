@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <limits>
 #include <utility>
 
 #include <fmt/format.h>
@@ -359,8 +360,12 @@ FastResult solveFast(const CoupledProblem& problem, const Band& band, const Fast
     fit::FrequencyResponse check =
         sampleOverS(problem, f_lo + 0.5 * step, f_hi - 0.5 * step, samples - 1);
     scaleEntries(check);
-    worst_entry_error =
-        std::max(worstEntryError(fitted.model, data), worstEntryError(fitted.model, check));
+    // On the fitted samples the fit's summary has the per-entry errors already (none when
+    // the fitted model is not finite).
+    const VectorXd& fitted_errors = fitted.summary.entry_relative_rms_error;
+    worst_entry_error = fitted_errors.size() > 0 ? std::max(fitted_errors.maxCoeff(),
+                                                            worstEntryError(fitted.model, check))
+                                                 : std::numeric_limits<double>::infinity();
     const int doubled = 2 * samples - 1;
     if (options.fit_order > 0 || worst_entry_error <= options.fit_tolerance ||
         doubled > options.max_fit_samples)
