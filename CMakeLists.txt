@@ -10,6 +10,12 @@ if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
 endif()
 
+# Use ccache when it is installed (faster rebuilds; no effect on the result).
+find_program(LVSTAB_CCACHE ccache)
+if(LVSTAB_CCACHE AND NOT CMAKE_CXX_COMPILER_LAUNCHER)
+  set(CMAKE_CXX_COMPILER_LAUNCHER ${LVSTAB_CCACHE})
+endif()
+
 option(LVSTAB_WERROR "Treat compiler warnings as errors" OFF)
 option(LVSTAB_BUILD_TESTS "Build the test suite" ON)
 option(LVSTAB_BUILD_BENCH "Build the benchmarks" ON)

@@ -8,7 +8,7 @@ packages=(
   build-essential make cmake ninja-build pkg-config git
   libeigen3-dev libspectra-dev libyaml-cpp-dev nlohmann-json3-dev libcli11-dev libfmt-dev
   libgtest-dev libgmock-dev libbenchmark-dev
-  clang-format clang-tidy
+  clang-format clang-tidy ccache
 )
 
 missing=()
