@@ -3,7 +3,8 @@ find_package(GTest REQUIRED)
 
 add_library(lvstab_test_support STATIC support/test_support.cpp)
 target_include_directories(lvstab_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/support)
-target_link_libraries(lvstab_test_support PUBLIC lvstab::core GTest::gtest PRIVATE lvstab_warnings)
+target_link_libraries(lvstab_test_support PUBLIC lvstab::core GTest::gtest nlohmann_json::nlohmann_json
+                                          PRIVATE lvstab_warnings)
 target_compile_definitions(lvstab_test_support PRIVATE
   LVSTAB_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   LVSTAB_BINARY_DIR="${PROJECT_BINARY_DIR}")
@@ -22,3 +23,15 @@ lvstab_add_test_suite(NAME apps DEPS lvstab::core)
 
 add_test(NAME format_check COMMAND ${PROJECT_SOURCE_DIR}/scripts/check-format.sh
          WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+
+# The installed package: cmake --install into a temporary prefix, then a consumer project
+# (tests/consumer and the README's C++ snippet) built and run against it.
+if(LVSTAB_INSTALL)
+  set(consumer_args -DBUILD_DIR=${PROJECT_BINARY_DIR} -DSOURCE_DIR=${PROJECT_SOURCE_DIR}
+                    -DWORK_DIR=${PROJECT_BINARY_DIR}/consumer_test -DGENERATOR=${CMAKE_GENERATOR}
+                    -DCXX=${CMAKE_CXX_COMPILER})
+  add_test(NAME consumer_package
+           COMMAND ${CMAKE_COMMAND} ${consumer_args} -P
+                   ${CMAKE_CURRENT_SOURCE_DIR}/consumer/run_consumer_test.cmake)
+  set_tests_properties(consumer_package PROPERTIES LABELS package TIMEOUT 600)
+endif()

@@ -8,7 +8,7 @@
 
 #include "command_registry.h"
 #include "lvstab/core/error.h"
-#include "lvstab/core/version.h"
+#include "lvstab/version.h"
 
 int main(int argc, char** argv) {
   using namespace lvstab;
@@ -16,7 +16,7 @@ int main(int argc, char** argv) {
       "lvstab — coupled dynamics and stability of liquid launch vehicles:\n"
       "POGO (structure-propulsion coupling) and short-period (attitude) dynamics.",
       "lvstab"};
-  app.set_version_flag("--version", "lvstab " + versionString());
+  app.set_version_flag("--version", std::string("lvstab ") + kVersion);
   app.require_subcommand(1);
   app.fallthrough(false);
 

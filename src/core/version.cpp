@@ -1,7 +1,9 @@
 #include "lvstab/core/version.h"
 
+#include "lvstab/version.h"
+
 namespace lvstab {
 
-std::string versionString() { return "0.1.0"; }
+std::string versionString() { return kVersion; }
 
 }  // namespace lvstab

@@ -5,13 +5,24 @@
 #include <sstream>
 
 #include <fmt/format.h>
+#include <yaml-cpp/yaml.h>
 
 namespace lvstab::io {
 
+namespace detail {
+struct YamlNode {
+  YAML::Node node;
+};
+}  // namespace detail
+
 namespace {
 
+std::shared_ptr<const detail::YamlNode> wrap(const YAML::Node& node) {
+  return std::make_shared<const detail::YamlNode>(detail::YamlNode{node});
+}
+
 /// A short rendering of a node for "found ..." in messages.
-std::string describe(const YAML::Node& node) {
+std::string describeNode(const YAML::Node& node) {
   if (!node.IsDefined() || node.IsNull()) return "nothing (null)";
   if (node.IsScalar()) {
     std::string text = node.Scalar();
@@ -69,15 +80,25 @@ std::string joinChoices(std::initializer_list<std::string_view> choices) {
 
 // ----------------------------------------------------------------------------- NodeView
 
-NodeView::NodeView(const Document* document, YAML::Node node, std::string path, bool absent)
-    : document_(document), node_(node), path_(std::move(path)), absent_(absent) {}
+NodeView::NodeView(const Document* document, std::shared_ptr<const detail::YamlNode> node,
+                   std::string path, bool absent)
+    : document_(document), node_(std::move(node)), path_(std::move(path)), absent_(absent) {}
+
+bool NodeView::isMap() const { return node_->node.IsMap(); }
+bool NodeView::isSequence() const { return node_->node.IsSequence(); }
+bool NodeView::isScalar() const { return node_->node.IsScalar(); }
+bool NodeView::isNull() const {
+  return absent_ || !node_->node.IsDefined() || node_->node.IsNull();
+}
+std::size_t NodeView::size() const { return node_->node.size(); }
+std::string NodeView::describe() const { return io::describeNode(node_->node); }
 
 const std::string& NodeView::file() const { return document_->fileName(); }
 
 SourceLocation NodeView::location() const {
   SourceLocation loc{document_->fileName(), 0, 0};
-  if (node_.IsDefined()) {
-    const YAML::Mark mark = node_.Mark();
+  if (node_->node.IsDefined()) {
+    const YAML::Mark mark = node_->node.Mark();
     if (mark.line >= 0) {
       loc.line = mark.line + 1;
       loc.column = mark.column + 1;
@@ -87,8 +108,8 @@ SourceLocation NodeView::location() const {
 }
 
 bool NodeView::has(std::string_view key) const {
-  if (absent_ || !node_.IsMap()) return false;
-  for (const auto& item : node_) {
+  if (absent_ || !node_->node.IsMap()) return false;
+  for (const auto& item : node_->node) {
     if (item.first.IsScalar() && item.first.Scalar() == key) return true;
   }
   return false;
@@ -112,15 +133,15 @@ std::string NodeView::childPath(std::string_view key) const {
 
 bool NodeView::allowOnlyKeys(const std::vector<std::string>& keys) const {
   if (absent_) return false;  // already reported
-  if (!node_.IsMap()) {
-    problem("expected a map (key: value pairs), found " + describe(node_));
+  if (!node_->node.IsMap()) {
+    problem("expected a map (key: value pairs), found " + describeNode(node_->node));
     return false;
   }
   bool ok = true;
   std::vector<std::string> seen;
-  for (const auto& item : node_) {
+  for (const auto& item : node_->node) {
     const std::string key = item.first.IsScalar() ? item.first.Scalar() : std::string("?");
-    const NodeView key_view(document_, item.first, childPath(key));
+    const NodeView key_view(document_, wrap(item.first), childPath(key));
     if (std::find(seen.begin(), seen.end(), key) != seen.end()) {
       key_view.problem("duplicate key '" + key + "'");
       ok = false;
@@ -147,17 +168,17 @@ NodeView NodeView::child(std::string_view key) const {
   // A missing field is reported at the parent's line, under the child's path.
   NodeView missing(document_, node_, childPath(key), true);
   if (absent_) return missing;  // the parent's absence was reported already
-  if (!node_.IsMap()) {
+  if (!node_->node.IsMap()) {
     if (!isNull()) {
-      problem("expected a map (key: value pairs), found " + describe(node_));
+      problem("expected a map (key: value pairs), found " + describeNode(node_->node));
     } else {
       missing.problem("missing required field '" + std::string(key) + "'");
     }
     return missing;
   }
-  for (const auto& item : node_) {
+  for (const auto& item : node_->node) {
     if (item.first.IsScalar() && item.first.Scalar() == key) {
-      return NodeView(document_, item.second, childPath(key));
+      return NodeView(document_, wrap(item.second), childPath(key));
     }
   }
   missing.problem("missing required field '" + std::string(key) + "'");
@@ -172,21 +193,21 @@ std::optional<NodeView> NodeView::optionalChild(std::string_view key) const {
 std::vector<NodeView> NodeView::elements() const {
   std::vector<NodeView> out;
   if (absent_) return out;  // absence was reported by child()
-  if (!node_.IsSequence()) {
-    problem("expected a list, found " + describe(node_));
+  if (!node_->node.IsSequence()) {
+    problem("expected a list, found " + describeNode(node_->node));
     return out;
   }
-  out.reserve(node_.size());
-  for (std::size_t i = 0; i < node_.size(); ++i) {
-    out.emplace_back(document_, node_[i], path_ + "[" + std::to_string(i) + "]");
+  out.reserve(node_->node.size());
+  for (std::size_t i = 0; i < node_->node.size(); ++i) {
+    out.emplace_back(document_, wrap(node_->node[i]), path_ + "[" + std::to_string(i) + "]");
   }
   return out;
 }
 
 std::vector<std::string> NodeView::keys() const {
   std::vector<std::string> out;
-  if (absent_ || !node_.IsMap()) return out;
-  for (const auto& item : node_) {
+  if (absent_ || !node_->node.IsMap()) return out;
+  for (const auto& item : node_->node) {
     if (item.first.IsScalar()) out.push_back(item.first.Scalar());
   }
   return out;
@@ -195,19 +216,19 @@ std::vector<std::string> NodeView::keys() const {
 double NodeView::asNumber(Check check) const {
   const double nan = std::numeric_limits<double>::quiet_NaN();
   if (absent_) return nan;  // absence was reported by child()
-  if (!node_.IsScalar()) {
-    problem(std::string("expected ") + checkText(check) + ", found " + describe(node_));
+  if (!node_->node.IsScalar()) {
+    problem(std::string("expected ") + checkText(check) + ", found " + describeNode(node_->node));
     return nan;
   }
   double value = nan;
   try {
-    value = node_.as<double>();
+    value = node_->node.as<double>();
   } catch (const YAML::Exception&) {
-    problem(std::string("expected ") + checkText(check) + ", found " + describe(node_));
+    problem(std::string("expected ") + checkText(check) + ", found " + describeNode(node_->node));
     return nan;
   }
   if (!passes(value, check)) {
-    problem(std::string("expected ") + checkText(check) + ", found " + describe(node_));
+    problem(std::string("expected ") + checkText(check) + ", found " + describeNode(node_->node));
     return nan;
   }
   return value;
@@ -216,19 +237,19 @@ double NodeView::asNumber(Check check) const {
 long long NodeView::asInteger(long long min_value, long long max_value) const {
   if (absent_) return min_value;
   const std::string expected = fmt::format("an integer in [{}, {}]", min_value, max_value);
-  if (!node_.IsScalar()) {
-    problem("expected " + expected + ", found " + describe(node_));
+  if (!node_->node.IsScalar()) {
+    problem("expected " + expected + ", found " + describeNode(node_->node));
     return min_value;
   }
   long long value = 0;
   try {
-    value = node_.as<long long>();
+    value = node_->node.as<long long>();
   } catch (const YAML::Exception&) {
-    problem("expected " + expected + ", found " + describe(node_));
+    problem("expected " + expected + ", found " + describeNode(node_->node));
     return min_value;
   }
   if (value < min_value || value > max_value) {
-    problem("expected " + expected + ", found " + describe(node_));
+    problem("expected " + expected + ", found " + describeNode(node_->node));
     return min_value;
   }
   return value;
@@ -236,20 +257,20 @@ long long NodeView::asInteger(long long min_value, long long max_value) const {
 
 std::string NodeView::asString() const {
   if (absent_) return {};
-  if (!node_.IsScalar()) {
-    problem("expected a string, found " + describe(node_));
+  if (!node_->node.IsScalar()) {
+    problem("expected a string, found " + describeNode(node_->node));
     return {};
   }
-  return node_.Scalar();
+  return node_->node.Scalar();
 }
 
 bool NodeView::asBool() const {
   if (absent_) return false;
   try {
-    if (node_.IsScalar()) return node_.as<bool>();
+    if (node_->node.IsScalar()) return node_->node.as<bool>();
   } catch (const YAML::Exception&) {
   }
-  problem("expected true or false, found " + describe(node_));
+  problem("expected true or false, found " + describeNode(node_->node));
   return false;
 }
 
@@ -306,7 +327,7 @@ std::string NodeView::requiredChoice(std::string_view key,
   for (std::string_view choice : choices) {
     if (value == choice) return value;
   }
-  c.problem("expected one of " + joinChoices(choices) + ", found " + describe(c.raw()));
+  c.problem("expected one of " + joinChoices(choices) + ", found " + c.describe());
   return {};
 }
 
@@ -337,8 +358,8 @@ std::filesystem::path NodeView::requiredFilePath(std::string_view key) const {
 
 // ----------------------------------------------------------------------------- Document
 
-Document::Document(YAML::Node root, std::string file_name)
-    : root_(root),
+Document::Document(std::shared_ptr<const detail::YamlNode> root, std::string file_name)
+    : root_(std::move(root)),
       file_name_(std::move(file_name)),
       diagnostics_(std::make_unique<Diagnostics>()) {}
 
@@ -362,7 +383,7 @@ Document Document::fromString(const std::string& text, const std::string& name) 
   if (!root.IsDefined() || root.IsNull()) {
     throw ModelFileError({Problem{SourceLocation{name, 0, 0}, "", "the file is empty"}});
   }
-  return Document(root, name);
+  return Document(wrap(root), name);
 }
 
 Document Document::loadFile(const std::filesystem::path& path) {
@@ -375,6 +396,10 @@ Document Document::loadFile(const std::filesystem::path& path) {
   text << in.rdbuf();
   return fromString(text.str(), path.string());
 }
+
+Document::Document(Document&&) noexcept = default;
+Document& Document::operator=(Document&&) noexcept = default;
+Document::~Document() = default;
 
 NodeView Document::root() const { return NodeView(this, root_, ""); }
 

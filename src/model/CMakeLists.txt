@@ -1,2 +1,2 @@
 lvstab_add_module(NAME model DEPS lvstab::core lvstab::io lvstab::structure lvstab::propulsion
-                  lvstab::flight)
+                  lvstab::flight lvstab::pogo)

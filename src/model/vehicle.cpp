@@ -2,6 +2,7 @@
 
 #include <fmt/format.h>
 
+#include "lvstab/core/error.h"
 #include "lvstab/flight/flight_reader.h"
 #include "lvstab/model/vehicle_file.h"
 #include "lvstab/propulsion/reader.h"
@@ -11,8 +12,9 @@ namespace lvstab::model {
 
 namespace {
 
-Vehicle readSections(std::unique_ptr<io::Document> document) {
+Vehicle readSections(const std::unique_ptr<io::Document>& document) {
   Vehicle vehicle;
+  vehicle.source = document->fileName();
   const io::NodeView root = document->root();
   vehicle.name = root.stringOr("name", "");
   vehicle.description = root.stringOr("description", "");
@@ -29,25 +31,33 @@ Vehicle readSections(std::unique_ptr<io::Document> document) {
   if (const std::optional<io::NodeView> section = root.optionalChild("flight")) {
     vehicle.flight = flight::readFlight(*section);
   }
+  std::optional<pogo::PogoSettings> pogo_settings = pogo::PogoSettings{};
+  if (const std::optional<io::NodeView> section = root.optionalChild("pogo")) {
+    pogo_settings = pogo::readPogoSettings(*section);
+  }
   document->throwIfProblems();
+  if (!pogo_settings) throw InternalError("readPogoSettings returned nothing without a problem");
+  vehicle.pogo = *pogo_settings;
 
   if (vehicle.structure && vehicle.propulsion) {
     const structure::StructuralModel& s = *vehicle.structure;
     const propulsion::FeedSystem& p = *vehicle.propulsion;
-    propulsion::CouplingDofs dofs;
-    dofs.tank = s.dofIndex(p.tankNode());
-    dofs.pump = s.dofIndex(p.pumpNode());
-    dofs.chamber = s.dofIndex(p.chamberNode());
+    const CouplingDofs dofs = couplingDofs(s, p);
     vehicle.coupling_dofs = dofs;
     // Throws ModelInconsistencyError (naming the node and both masses) when M_ss is not
     // positive definite (seed eq. 25).
     vehicle.effective_mass = propulsion::checkEffectiveMass(p, s.M(), dofs);
   }
-  vehicle.document = std::move(document);
   return vehicle;
 }
 
 }  // namespace
+
+CouplingDofs couplingDofs(const structure::StructuralModel& structure,
+                          const propulsion::FeedSystem& feed) {
+  return CouplingDofs{structure.dofIndex(feed.tankNode()), structure.dofIndex(feed.pumpNode()),
+                      structure.dofIndex(feed.chamberNode())};
+}
 
 Vehicle loadVehicle(const std::filesystem::path& path) {
   return readSections(openVehicleFile(path));

@@ -37,15 +37,15 @@ CoupledProblem::CoupledProblem(MatrixXd mass, MatrixXd damping, MatrixXd stiffne
   check(damping_, "damping");
   check(stiffness_, "stiffness");
   for (std::size_t k = 0; k < 4; ++k) {
-    if (dofs_.force[k] < 0 || dofs_.force[k] >= n) {
+    if (dofs_.forceDofs()[k] < 0 || dofs_.forceDofs()[k] >= n) {
       throw InputError(fmt::format("pogo: force DOF of F{} must be in [0, {}), found {}", k + 1, n,
-                                   dofs_.force[k]));
+                                   dofs_.forceDofs()[k]));
     }
   }
   for (std::size_t k = 0; k < 2; ++k) {
-    if (dofs_.velocity[k] < 0 || dofs_.velocity[k] >= n) {
+    if (dofs_.velocityDofs()[k] < 0 || dofs_.velocityDofs()[k] >= n) {
       throw InputError(fmt::format("pogo: velocity DOF {} must be in [0, {}), found {}", k + 1, n,
-                                   dofs_.velocity[k]));
+                                   dofs_.velocityDofs()[k]));
     }
   }
   if (!impedance_) throw InputError("pogo: the impedance function R(s) is empty");
@@ -94,9 +94,9 @@ void CoupledProblem::assembleScaled(Complex s, double omega_ref, const Matrix42c
   t = (z * z) * mass_s_.cast<Complex>() + (z / omega_ref) * damping_s_.cast<Complex>() +
       (1.0 / w2) * stiffness_s_.cast<Complex>();
   for (std::size_t i = 0; i < 4; ++i) {
-    const Eigen::Index row = dofs_.force[i];
+    const Eigen::Index row = dofs_.forceDofs()[i];
     for (std::size_t j = 0; j < 2; ++j) {
-      const Eigen::Index col = dofs_.velocity[j];
+      const Eigen::Index col = dofs_.velocityDofs()[j];
       t(row, col) -= s * r(static_cast<Eigen::Index>(i), static_cast<Eigen::Index>(j)) *
                      scale_(row) * scale_(col) / w2;
     }
@@ -116,9 +116,9 @@ void CoupledProblem::assembleScaledWithDerivative(Complex s, double omega_ref, M
   dt.resize(size(), size());
   dt = (2.0 * s / w2) * mass_s_.cast<Complex>() + (1.0 / w2) * damping_s_.cast<Complex>();
   for (std::size_t i = 0; i < 4; ++i) {
-    const Eigen::Index row = dofs_.force[i];
+    const Eigen::Index row = dofs_.forceDofs()[i];
     for (std::size_t j = 0; j < 2; ++j) {
-      const Eigen::Index col = dofs_.velocity[j];
+      const Eigen::Index col = dofs_.velocityDofs()[j];
       const Eigen::Index ii = static_cast<Eigen::Index>(i);
       const Eigen::Index jj = static_cast<Eigen::Index>(j);
       dt(row, col) -= (r(ii, jj) + s * dr(ii, jj)) * scale_(row) * scale_(col) / w2;

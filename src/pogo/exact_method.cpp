@@ -340,16 +340,17 @@ ExactResult refineAndCount(const CoupledProblem& problem, const std::vector<Comp
     }
     std::vector<Eigen::Index> fd;
     std::vector<Eigen::Index> vd;
-    for (Eigen::Index d : problem.dofs().force)
+    for (Eigen::Index d : problem.dofs().forceDofs())
       if (std::find(fd.begin(), fd.end(), d) == fd.end()) fd.push_back(d);
-    for (Eigen::Index d : problem.dofs().velocity)
+    for (Eigen::Index d : problem.dofs().velocityDofs())
       if (std::find(vd.begin(), vd.end(), d) == vd.end()) vd.push_back(d);
     MatrixXcd b =
         MatrixXcd::Zero(static_cast<Eigen::Index>(fd.size()), static_cast<Eigen::Index>(vd.size()));
     for (std::size_t i = 0; i < 4; ++i) {
       for (std::size_t j = 0; j < 2; ++j) {
-        const auto fi = std::find(fd.begin(), fd.end(), problem.dofs().force[i]) - fd.begin();
-        const auto vj = std::find(vd.begin(), vd.end(), problem.dofs().velocity[j]) - vd.begin();
+        const auto fi = std::find(fd.begin(), fd.end(), problem.dofs().forceDofs()[i]) - fd.begin();
+        const auto vj =
+            std::find(vd.begin(), vd.end(), problem.dofs().velocityDofs()[j]) - vd.begin();
         b(fi, vj) += res(static_cast<Eigen::Index>(i), static_cast<Eigen::Index>(j));
       }
     }

@@ -144,9 +144,9 @@ AugmentedSystem buildAugmentedSystem(const CoupledProblem& problem, const Impeda
   MatrixXd lsp = MatrixXd::Zero(n, 4);
   MatrixXd lqs = MatrixXd::Zero(2, n);
   for (std::size_t i = 0; i < 4; ++i)
-    lsp(problem.dofs().force[i], static_cast<Eigen::Index>(i)) = 1.0;
+    lsp(problem.dofs().forceDofs()[i], static_cast<Eigen::Index>(i)) = 1.0;
   for (std::size_t j = 0; j < 2; ++j)
-    lqs(static_cast<Eigen::Index>(j), problem.dofs().velocity[j]) = 1.0;
+    lqs(static_cast<Eigen::Index>(j), problem.dofs().velocityDofs()[j]) = 1.0;
 
   AugmentedSystem a;
   a.structure_dofs = n;

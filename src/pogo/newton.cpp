@@ -66,7 +66,8 @@ ResidualResult residualAt(const CoupledProblem& problem, Complex s, double omega
   for (std::size_t i = 0; i < 4; ++i)
     for (std::size_t j = 0; j < 2; ++j) {
       const double e = std::abs(s * r(static_cast<Eigen::Index>(i), static_cast<Eigen::Index>(j))) *
-                       problem.dofScale()(dd.force[i]) * problem.dofScale()(dd.velocity[j]) / w2;
+                       problem.dofScale()(dd.forceDofs()[i]) *
+                       problem.dofScale()(dd.velocityDofs()[j]) / w2;
       coupling_norm += e * e;
     }
   const double scale = z * z * problem.scaledMassNorm() +
@@ -107,9 +108,9 @@ ResidualResult residualAt(const CoupledProblem& problem, Complex s, double omega
   if (std::abs(s) > 0.0)
     for (std::size_t i = 0; i < 4; ++i) {
       for (std::size_t j = 0; j < 2; ++j) {
-        coupling += std::conj(out.x(d.force[i])) *
+        coupling += std::conj(out.x(d.forceDofs()[i])) *
                     r(static_cast<Eigen::Index>(i), static_cast<Eigen::Index>(j)) / s *
-                    out.x(d.velocity[j]);
+                    out.x(d.velocityDofs()[j]);
       }
     }
   const double a = std::abs(kinetic);

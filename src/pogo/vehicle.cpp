@@ -64,14 +64,14 @@ CoupledProblem coupledProblem(const structure::StructuralModel& structure,
   const Eigen::Index tank = structure.dofIndex(feed.tankNode());
   const Eigen::Index pump = structure.dofIndex(feed.pumpNode());
   const Eigen::Index chamber = structure.dofIndex(feed.chamberNode());
-  propulsion::checkEffectiveMass(feed, structure.M(),
-                                 propulsion::CouplingDofs{tank, pump, chamber});
+  const CouplingDofs dofs{tank, pump, chamber};
+  propulsion::checkEffectiveMass(feed, structure.M(), dofs);
   const MatrixXd m = MatrixXd(structure.M());
   const MatrixXd k = MatrixXd(structure.K());
   const MatrixXd c = MatrixXd(structure.C());
   return CoupledProblem(
-      m, c, k, CouplingDofs{{tank, tank, pump, chamber}, {tank, pump}},
-      [feed](Complex s) { return feed.velocityImpedance(s); }, structure.dofLabels());
+      m, c, k, dofs, [feed](Complex s) { return feed.velocityImpedance(s); },
+      structure.dofLabels());
 }
 
 }  // namespace lvstab::pogo

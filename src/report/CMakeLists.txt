@@ -1,1 +1,2 @@
-lvstab_add_module(NAME report DEPS lvstab::core lvstab::io nlohmann_json::nlohmann_json)
+lvstab_add_module(NAME report DEPS lvstab::core lvstab::io lvstab::pogo
+                  nlohmann_json::nlohmann_json)

@@ -1,7 +1,3 @@
 lvstab_add_module(NAME structure DEPS lvstab::core lvstab::io)
-get_target_property(_type lvstab_structure TYPE)
-if(_type STREQUAL "INTERFACE_LIBRARY")
-  target_include_directories(lvstab_structure SYSTEM INTERFACE ${SPECTRA_INCLUDE_DIR})
-else()
-  target_include_directories(lvstab_structure SYSTEM PUBLIC ${SPECTRA_INCLUDE_DIR})
-endif()
+# Spectra (header-only) is used by the sources only.
+target_include_directories(lvstab_structure SYSTEM PRIVATE ${SPECTRA_INCLUDE_DIR})

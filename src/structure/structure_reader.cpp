@@ -187,10 +187,9 @@ void readSprings(const io::NodeView& springs, const DofTable& dofs, Triplets& st
     const io::NodeView between = spring.child("between");
     if (between.isAbsent()) continue;
     if (!between.isSequence() || between.size() != 2) {
-      between.problem(fmt::format("expected a list of 2 node ids, found {}",
-                                  between.isSequence()
-                                      ? fmt::format("{} item(s)", between.size())
-                                      : std::string("'") + between.raw().Scalar() + "'"));
+      between.problem(fmt::format(
+          "expected a list of 2 node ids, found {}",
+          between.isSequence() ? fmt::format("{} item(s)", between.size()) : between.describe()));
       continue;
     }
     const std::vector<io::NodeView> ends = between.elements();

@@ -188,7 +188,7 @@ TEST(ExactMethod, DecoupledLimitGivesStructuralEigenvalues) {
   m.diagonal() << m1, m2;
   MatrixXd kk(2, 2);
   kk << k, -k, -k, k;
-  const CoupledProblem problem(m, beta * kk, kk, CouplingDofs{{0, 0, 1, 1}, {0, 1}},
+  const CoupledProblem problem(m, beta * kk, kk, CouplingDofs{0, 1, 1},
                                [](Complex) { return Matrix42cd::Zero().eval(); });
   Band band;
   band.fmin_hz = 1.0;

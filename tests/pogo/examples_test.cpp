@@ -4,11 +4,9 @@
 #include <gtest/gtest.h>
 
 #include "lvstab/core/numeric.h"
-#include "lvstab/model/vehicle_file.h"
+#include "lvstab/model/pogo_analysis.h"
+#include "lvstab/model/vehicle.h"
 #include "lvstab/pogo/analysis.h"
-#include "lvstab/pogo/vehicle.h"
-#include "lvstab/propulsion/reader.h"
-#include "lvstab/structure/structure_reader.h"
 #include "test_support.h"
 
 namespace lvstab::pogo {
@@ -18,32 +16,17 @@ constexpr double kFastVsExact = 1e-2;     // the issue's criterion (paper: 1.13 
 constexpr double kResidual = 1e-10;       // exact roots: backward error
 constexpr double kFurtherChange = 1e-10;  // or change under one more Newton step
 
-struct Loaded {
-  std::optional<structure::StructuralModel> structure;
-  std::optional<propulsion::FeedSystem> feed;
-  PogoSettings settings;
-};
-
-Loaded load(const std::string& example) {
-  const auto doc = model::openVehicleFile(lvstab::testing::sourcePath("examples/" + example));
-  Loaded out;
-  out.structure = structure::readStructure(doc->root().child("structure"));
-  out.feed = propulsion::readPropulsion(doc->root().child("propulsion"),
-                                        out.structure ? &out.structure->dofLabels() : nullptr);
-  std::optional<PogoSettings> s = readPogoSettings(doc->root().child("pogo"));
-  doc->throwIfProblems();
-  out.settings = *s;
-  return out;
+model::Vehicle load(const std::string& example) {
+  return model::loadVehicle(lvstab::testing::sourcePath("examples/" + example));
 }
 
 class ExampleTest : public ::testing::TestWithParam<std::string> {};
 
 TEST_P(ExampleTest, FastAgreesWithExactAndExactIsComplete) {
-  const Loaded m = load(GetParam());
-  const CoupledProblem problem = coupledProblem(*m.structure, *m.feed);
-  PogoOptions options = m.settings.options;
-  options.method = Method::kExact;
-  const PogoResult r = analyze(problem, options);
+  const model::Vehicle v = load(GetParam());
+  Overrides exact;
+  exact.method = Method::kExact;
+  const PogoResult r = analyze(v, exact).result;
   ASSERT_EQ(r.status, PogoStatus::kOk) << r.fullReport();
   EXPECT_EQ(r.exact->completeness.status, CompletenessStatus::kComplete) << r.fullReport();
   EXPECT_EQ(r.exact->completeness.count, r.bandRootCount());
@@ -64,15 +47,15 @@ TEST(Examples, CoarseGridIsDoubledUntilTheFitMeetsItsTolerance) {
   // 20 samples allow at most order 18 (fit::minimumSampleCount); the distributed line needs
   // more for 1e-8, so the first grid fails and is doubled (20 -> 39 -> ...). The final fit is
   // compared with the exact R(s)/s on 2001 frequencies it never saw.
-  const Loaded m = load("stage1_60s_distributed.yaml");
-  const CoupledProblem problem = coupledProblem(*m.structure, *m.feed);
-  FastOptions options = m.settings.options.fast;
+  const model::Vehicle v = load("stage1_60s_distributed.yaml");
+  const CoupledProblem problem = coupledProblem(v);
+  FastOptions options = v.pogo.options.fast;
   options.fit_samples = 20;
   // The fit itself is checked: with the default rank_tolerance (1e-9 of the largest term)
   // the truncated residues move the small tank-force / pump-velocity entries by ~4e-5 of
   // their size (the roots by 4e-9).
   options.rank_tolerance = 1e-15;
-  const FastResult fast = solveFast(problem, m.settings.options.band, options);
+  const FastResult fast = solveFast(problem, v.pogo.options.band, options);
   ASSERT_EQ(fast.status, FastStatus::kOk) << fast.briefReport();
   EXPECT_GE(fast.fit_refits, 1);
   EXPECT_EQ(fast.fit_samples, 1 + 19 * (1 << fast.fit_refits));
@@ -97,17 +80,15 @@ TEST(Examples, VerdictsOfTheShippedVehicles) {
        std::vector<std::pair<std::string, bool>>{{"stage1_60s.yaml", true},
                                                  {"stage1_60s_distributed.yaml", true},
                                                  {"stage1_60s_unstable.yaml", false}}) {
-    const Loaded m = load(file);
-    const PogoResult r = analyze(coupledProblem(*m.structure, *m.feed), m.settings.options);
+    const PogoResult r = analyze(load(file)).result;
     EXPECT_EQ(r.stable, stable) << file << "\n" << r.fullReport();
   }
 }
 
 TEST(Examples, DirectMethodFindsRootsOfTheDefaultExample) {
-  const Loaded m = load("stage1_60s.yaml");
-  PogoOptions options = m.settings.options;
-  options.method = Method::kAll;
-  const PogoResult r = analyze(coupledProblem(*m.structure, *m.feed), options);
+  Overrides all;
+  all.method = Method::kAll;
+  const PogoResult r = analyze(load("stage1_60s.yaml"), all).result;
   ASSERT_FALSE(r.comparison.empty());
   // Whatever the direct method finds must be exact roots (it may miss some).
   EXPECT_EQ(r.direct_spurious, 0) << r.fullReport();

@@ -48,7 +48,7 @@ TEST(FastMethod, FitFromACoarseGridHoldsOnAGridItNeverSaw) {
   const double b = line.b, z = line.zp, w = line.wp, mu = line.mu, tau = 0.1;
   const CoupledProblem problem(
       MatrixXd::Constant(1, 1, line.m), MatrixXd::Constant(1, 1, line.c),
-      MatrixXd::Constant(1, 1, line.k), CouplingDofs{{0, 0, 0, 0}, {0, 0}}, [=](Complex s) {
+      MatrixXd::Constant(1, 1, line.k), CouplingDofs{0, 0, 0}, [=](Complex s) {
         Matrix42cd r = Matrix42cd::Zero();
         r(3, 0) = b * s * std::exp(-s * tau) / (s * s + 2.0 * z * w * s + w * w) + mu * s;
         return r;

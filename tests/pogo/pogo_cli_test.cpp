@@ -75,9 +75,19 @@ TEST(PogoCli, BadOptionsAreRejected) {
       "structure:\n  nodes: [{id: a, mass: 1.0}, {id: b, mass: 1.0}]\n"
       "  springs: [{between: [a, b], stiffness: 1.0e6}]\n"
       "pogo:\n  fit_tolerance: -1.0\n  fmaxhz: 3\n");
+  // Every problem of the file is reported (the vehicle is read whole before the analysis).
   const auto bad_file = runLvstab({"pogo", file.string()});
   EXPECT_EQ(bad_file.exit_code, 1);
-  EXPECT_NE(bad_file.err.find("propulsion"), std::string::npos) << bad_file.err;
+  EXPECT_NE(bad_file.err.find("pogo.fit_tolerance"), std::string::npos) << bad_file.err;
+  EXPECT_NE(bad_file.err.find("pogo.fmaxhz"), std::string::npos) << bad_file.err;
+  const auto no_propulsion = lvstab::testing::writeTextFile(
+      dir / "structure_only.yaml",
+      "structure:\n  nodes: [{id: a, mass: 1.0}, {id: b, mass: 1.0}]\n"
+      "  springs: [{between: [a, b], stiffness: 1.0e6}]\n");
+  const auto missing = runLvstab({"pogo", no_propulsion.string()});
+  EXPECT_EQ(missing.exit_code, 1);
+  EXPECT_NE(missing.err.find("needs the 'structure' and 'propulsion' sections"), std::string::npos)
+      << missing.err;
 }
 
 TEST(PogoCli, BadPogoSectionNamesTheField) {

@@ -45,8 +45,7 @@ struct OneModeLine {
   }
   [[nodiscard]] CoupledProblem problem() const {
     return CoupledProblem(MatrixXd::Constant(1, 1, m), MatrixXd::Constant(1, 1, c),
-                          MatrixXd::Constant(1, 1, k), CouplingDofs{{0, 0, 0, 0}, {0, 0}},
-                          impedance());
+                          MatrixXd::Constant(1, 1, k), CouplingDofs{0, 0, 0}, impedance());
   }
   /// (m s^2 + c s + k)(s^2 + 2 zp wp s + wp^2) - b s^2 - mu s^2 (s^2 + 2 zp wp s + wp^2) = 0
   [[nodiscard]] std::vector<Complex> exactRoots() const {
@@ -72,7 +71,7 @@ struct RealPoleLine {
   [[nodiscard]] CoupledProblem problem() const {
     const double bb = b, aa = a, u = mu;
     return CoupledProblem(MatrixXd::Constant(1, 1, m), MatrixXd::Constant(1, 1, c),
-                          MatrixXd::Constant(1, 1, k), CouplingDofs{{0, 0, 0, 0}, {0, 0}},
+                          MatrixXd::Constant(1, 1, k), CouplingDofs{0, 0, 0},
                           [bb, aa, u](Complex s) {
                             Matrix42cd r = Matrix42cd::Zero();
                             r(3, 0) = bb * s / (s + aa) + u * s;
@@ -124,7 +123,7 @@ inline CoupledProblem threeMassProblem(double delay_s = 0.0) {
     if (delay_s > 0.0) out.row(3) *= std::exp(-s * delay_s);
     return out;
   };
-  return CoupledProblem(m, c, k, CouplingDofs{{0, 0, 1, 2}, {0, 1}}, r);
+  return CoupledProblem(m, c, k, CouplingDofs{0, 1, 2}, r);
 }
 
 }  // namespace lvstab::pogo::testing

@@ -22,12 +22,10 @@
 #include "lvstab/core/error.h"
 #include "lvstab/core/numeric.h"
 #include "lvstab/io/atomic_file.h"
-#include "lvstab/model/vehicle_file.h"
-#include "lvstab/propulsion/reader.h"
+#include "lvstab/model/vehicle.h"
 #include "lvstab/propulsion/state_space.h"
 #include "lvstab/report/json.h"
 #include "lvstab/report/table.h"
-#include "lvstab/structure/structure_reader.h"
 
 namespace {
 
@@ -123,21 +121,11 @@ nlohmann::json jsonDocument(const std::vector<double>& f, const std::vector<Matr
 
 int run(const ImpedanceArgs& args) {
   validate(args);
-  const std::unique_ptr<lvstab::io::Document> doc = lvstab::model::openVehicleFile(args.model);
-  const lvstab::io::NodeView root = doc->root();
-  const std::optional<lvstab::io::NodeView> section = root.optionalChild("propulsion");
-  if (!section) {
+  const lvstab::model::Vehicle vehicle = lvstab::model::loadVehicle(args.model);
+  if (!vehicle.propulsion) {
     throw InputError(args.model + ": no 'propulsion' section: nothing to compute");
   }
-  // Node names are checked against the structure when the file has one.
-  std::optional<lvstab::structure::StructuralModel> structure;
-  if (const std::optional<lvstab::io::NodeView> s = root.optionalChild("structure")) {
-    structure = lvstab::structure::readStructure(*s);
-  }
-  const std::optional<lvstab::propulsion::FeedSystem> feed =
-      lvstab::propulsion::readPropulsion(*section, structure ? &structure->dofLabels() : nullptr);
-  doc->throwIfProblems();
-  if (!feed) throw lvstab::InternalError("readPropulsion returned nothing without a problem");
+  const std::optional<lvstab::propulsion::FeedSystem>& feed = vehicle.propulsion;
 
   const std::vector<double> f = grid(args);
   std::vector<Matrix42cd> r;

@@ -18,14 +18,12 @@
 #include "command_registry.h"
 #include "lvstab/core/error.h"
 #include "lvstab/core/numeric.h"
-#include "lvstab/model/vehicle_file.h"
+#include "lvstab/model/pogo_analysis.h"
+#include "lvstab/model/vehicle.h"
 #include "lvstab/pogo/analysis.h"
-#include "lvstab/pogo/vehicle.h"
-#include "lvstab/propulsion/reader.h"
 #include "lvstab/report/json.h"
+#include "lvstab/report/pogo_json.h"
 #include "lvstab/report/table.h"
-#include "lvstab/structure/craig_bampton.h"
-#include "lvstab/structure/structure_reader.h"
 
 namespace {
 
@@ -109,125 +107,28 @@ void printComparison(const pogo::PogoResult& r) {
       r.direct->starts, r.direct->converged_starts, r.max_fast_vs_exact);
 }
 
-json rootJson(const pogo::Root& root) {
-  return {{"real", root.s.real()},
-          {"imag", root.s.imag()},
-          {"frequency_hz", root.frequencyHz()},
-          {"damping_ratio", root.dampingRatio()},
-          {"stable", root.stable()},
-          {"residual", root.residual},
-          {"kind", pogo::toString(root.kind)},
-          {"in_band", root.kind == pogo::RootKind::kBand},
-          {"dominated_by", root.dominatedBy()},
-          {"structure_share", root.structure_share},
-          {"converged", root.converged}};
-}
-
-json resultJson(const pogo::PogoResult& r) {
-  json j;
-  j["method"] = pogo::toString(r.options.method);
-  j["band_hz"] = {r.options.band.fmin_hz, r.options.band.fmax_hz};
-  j["stable"] = r.stable;
-  j["status"] = pogo::toString(r.status);
-  j["message"] = r.message;
-  json ev = json::array();
-  for (const pogo::Root& root : r.roots) ev.push_back(rootJson(root));
-  j["eigenvalues"] = ev;
-  json timing = json::object();
-  if (r.fast) timing["fast"] = r.fast_seconds;
-  if (r.exact) timing["exact"] = r.exact_seconds;
-  if (r.direct) timing["direct"] = r.direct_seconds;
-  j["timing_s"] = timing;
-  if (r.fast) {
-    j["fit"] = {{"order", r.fast->fit_order},
-                {"relative_rms_error", r.fast->fit_error},
-                {"samples", r.fast->fit_samples},
-                {"coupled_dofs", r.fast->augmented_dofs}};
-  }
-  if (r.exact) {
-    const pogo::Completeness& c = r.exact->completeness;
-    j["completeness"] = {{"status", pogo::toString(c.status)},
-                         {"winding", c.winding},
-                         {"poles_inside", c.poles_inside},
-                         {"count", c.count},
-                         {"found", c.found},
-                         {"recovered", c.recovered},
-                         {"region_re_rad_s", {c.region_re_min, c.region_re_max}},
-                         {"region_im_rad_s", {c.region_im_min, c.region_im_max}}};
-    j["max_band_residual"] = r.exact->max_band_residual;
-  }
-  if (r.fast && r.exact) j["max_fast_vs_exact"] = r.max_fast_vs_exact;
-  if (!r.comparison.empty()) {
-    json cmp = json::array();
-    for (const pogo::Comparison& c : r.comparison) {
-      json e = {{"exact", report::complexToJson(c.exact)},
-                {"fast", report::complexToJson(c.fast)},
-                {"fast_vs_exact", c.fast_vs_exact}};
-      e["direct"] = c.direct ? report::complexToJson(*c.direct) : json(nullptr);
-      cmp.push_back(e);
-    }
-    j["comparison"] = cmp;
-    j["direct_found"] = static_cast<int>(r.comparison.size()) - r.direct_missed;
-    j["direct_missed"] = r.direct_missed;
-  }
-  return j;
-}
-
 int runPogo(const PogoArgs& args) {
   const auto t0 = std::chrono::steady_clock::now();
-  const std::unique_ptr<io::Document> doc = model::openVehicleFile(args.model);
-  const io::NodeView top = doc->root();
-  if (!top.has("structure") || !top.has("propulsion")) {
-    throw InputError(fmt::format(
-        "{}: a POGO analysis needs the 'structure' and 'propulsion' sections", args.model));
-  }
-  std::optional<structure::StructuralModel> structure_model =
-      structure::readStructure(top.child("structure"));
-  const std::vector<std::string>* labels =
-      structure_model ? &structure_model->dofLabels() : nullptr;
-  std::optional<propulsion::FeedSystem> feed =
-      propulsion::readPropulsion(top.child("propulsion"), labels);
-  std::optional<pogo::PogoSettings> settings = pogo::PogoSettings{};
-  if (const std::optional<io::NodeView> section = top.optionalChild("pogo")) {
-    settings = pogo::readPogoSettings(*section);
-  }
-  doc->throwIfProblems();
-  pogo::PogoOptions options = settings->options;
-  if (!args.method.empty()) options.method = pogo::methodFromString(args.method);
-  if (args.fmin_hz) options.band.fmin_hz = *args.fmin_hz;
-  if (args.fmax_hz) options.band.fmax_hz = *args.fmax_hz;
-  if (args.fit_order) options.fast.fit_order = *args.fit_order;
-  if (args.fit_tolerance) options.fast.fit_tolerance = *args.fit_tolerance;
-  options.validate();
-  if (feed->hasMeasuredElements() && options.method != pogo::Method::kFast) {
-    throw InputError(fmt::format(
-        "{}: the feed system has a measured element (R(s) known only on the imaginary axis); "
-        "only --method fast can use it, found --method {}",
-        args.model, pogo::toString(options.method)));
-  }
-  const structure::StructuralModel* used = &*structure_model;
-  std::optional<structure::ReducedStructure> reduced;
-  if (settings->reduction_cutoff_hz > 0.0) {
-    std::vector<std::string> kept = {feed->tankNode()};
-    for (const std::string& n : {feed->pumpNode(), feed->chamberNode()})
-      if (std::find(kept.begin(), kept.end(), n) == kept.end()) kept.push_back(n);
-    structure::ReductionOptions ro;
-    ro.cutoff_frequency_hz = settings->reduction_cutoff_hz;
-    reduced = structure::reduceCraigBampton(*structure_model, kept, ro);
-    used = &reduced->model;
-  }
-  const pogo::CoupledProblem problem = pogo::coupledProblem(*used, *feed);
-  const pogo::PogoResult r = pogo::analyze(problem, options);
+  const model::Vehicle vehicle = model::loadVehicle(args.model);
+  pogo::Overrides overrides;
+  if (!args.method.empty()) overrides.method = pogo::methodFromString(args.method);
+  overrides.fmin_hz = args.fmin_hz;
+  overrides.fmax_hz = args.fmax_hz;
+  overrides.fit_order = args.fit_order;
+  overrides.fit_tolerance = args.fit_tolerance;
+  const pogo::VehicleAnalysis analysis = pogo::analyze(vehicle, overrides);
+  const pogo::PogoResult& r = analysis.result;
+  const pogo::PogoOptions& options = r.options;
   const double total = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 
-  const std::string name = top.has("name") ? top.child("name").asString() : args.model;
+  const std::string name = vehicle.name.empty() ? args.model : vehicle.name;
   std::cout << fmt::format("POGO stability of {}: method {}, band {}-{} Hz, {} structural DOFs{}\n",
                            name, pogo::toString(options.method), num(options.band.fmin_hz, 2),
-                           num(options.band.fmax_hz, 2), problem.size(),
-                           feed->isTranscendental() ? ", transcendental R(s)" : "");
-  if (reduced) {
+                           num(options.band.fmax_hz, 2), analysis.coupled_dofs,
+                           vehicle.propulsion->isTranscendental() ? ", transcendental R(s)" : "");
+  if (analysis.reduced) {
     std::cout << fmt::format("(Craig-Bampton reduction to {} DOFs, cut-off {} Hz)\n",
-                             reduced->model.size(), num(settings->reduction_cutoff_hz, 1));
+                             analysis.coupled_dofs, num(vehicle.pogo.reduction_cutoff_hz, 1));
   }
   if (r.status == pogo::PogoStatus::kFailed) {
     std::cout << "analysis failed: " << r.message << "\n";
@@ -283,7 +184,7 @@ int runPogo(const PogoArgs& args) {
   if (r.direct) std::cout << fmt::format(", direct {:.2f} ms", 1e3 * r.direct_seconds);
   std::cout << "\n";
   if (!args.json_path.empty()) {
-    json j = resultJson(r);
+    json j = report::pogoResultJson(r);
     j["timing_s"]["total"] = total;
     report::writeJsonFile(args.json_path, j);
   }

@@ -5,7 +5,8 @@
 
 namespace lvstab {
 
-/// "MAJOR.MINOR.PATCH".
+/// "MAJOR.MINOR.PATCH" of the compiled library (lvstab/version.h has the one of the headers;
+/// both come from project(VERSION) in the top-level CMakeLists.txt).
 std::string versionString();
 
 }  // namespace lvstab

@@ -25,8 +25,6 @@
 #include <string_view>
 #include <vector>
 
-#include <yaml-cpp/yaml.h>
-
 #include "lvstab/io/diagnostics.h"
 
 namespace lvstab::io {
@@ -42,22 +40,29 @@ enum class Check {
 
 class Document;
 
+namespace detail {
+/// The parser's node behind a NodeView (defined in src/io: the parser stays out of the API).
+struct YamlNode;
+}  // namespace detail
+
 /// A view of one node of a Document, with its field path. Cheap to copy.
 class NodeView {
  public:
-  NodeView(const Document* document, YAML::Node node, std::string path, bool absent = false);
+  /// Views are made by Document::root() and by the accessors below.
+  NodeView(const Document* document, std::shared_ptr<const detail::YamlNode> node, std::string path,
+           bool absent = false);
 
   [[nodiscard]] const std::string& path() const { return path_; }
   [[nodiscard]] SourceLocation location() const;
   [[nodiscard]] const std::string& file() const;
-  [[nodiscard]] bool isMap() const { return node_.IsMap(); }
-  [[nodiscard]] bool isSequence() const { return node_.IsSequence(); }
-  [[nodiscard]] bool isScalar() const { return node_.IsScalar(); }
-  [[nodiscard]] bool isNull() const { return absent_ || !node_.IsDefined() || node_.IsNull(); }
+  [[nodiscard]] bool isMap() const;
+  [[nodiscard]] bool isSequence() const;
+  [[nodiscard]] bool isScalar() const;
+  [[nodiscard]] bool isNull() const;
   /// True for the placeholder returned by child() when the key is missing.
   [[nodiscard]] bool isAbsent() const { return absent_; }
   [[nodiscard]] bool has(std::string_view key) const;
-  [[nodiscard]] std::size_t size() const { return node_.size(); }
+  [[nodiscard]] std::size_t size() const;
 
   /// Records a problem at this node.
   void problem(const std::string& message) const;
@@ -110,13 +115,15 @@ class NodeView {
   /// A path given in the file, resolved against the directory of the file.
   [[nodiscard]] std::filesystem::path requiredFilePath(std::string_view key) const;
 
-  [[nodiscard]] const YAML::Node& raw() const { return node_; }
+  /// A short rendering of the value for "found ..." in messages: 'text' for a scalar (cut
+  /// at 40 characters), "a list of N item(s)", "a map", "nothing (null)".
+  [[nodiscard]] std::string describe() const;
   [[nodiscard]] const Document& document() const { return *document_; }
 
  private:
   [[nodiscard]] std::string childPath(std::string_view key) const;
   const Document* document_;
-  YAML::Node node_;
+  std::shared_ptr<const detail::YamlNode> node_;  // immutable, shared by copies
   std::string path_;
   bool absent_ = false;
 };
@@ -130,6 +137,12 @@ class Document {
   /// Parses text; `name` is used in messages in place of a file name.
   static Document fromString(const std::string& text, const std::string& name);
 
+  Document(Document&&) noexcept;
+  Document& operator=(Document&&) noexcept;
+  Document(const Document&) = delete;
+  Document& operator=(const Document&) = delete;
+  ~Document();
+
   [[nodiscard]] NodeView root() const;
   [[nodiscard]] const std::string& fileName() const { return file_name_; }
   [[nodiscard]] std::filesystem::path directory() const;
@@ -138,8 +151,8 @@ class Document {
   void throwIfProblems() const { diagnostics_->throwIfAny(); }
 
  private:
-  Document(YAML::Node root, std::string file_name);
-  YAML::Node root_;
+  Document(std::shared_ptr<const detail::YamlNode> root, std::string file_name);
+  std::shared_ptr<const detail::YamlNode> root_;
   std::string file_name_;
   std::unique_ptr<Diagnostics> diagnostics_;
 };

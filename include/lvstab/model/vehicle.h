@@ -1,4 +1,9 @@
 // lvstab — the whole vehicle model: every section of a vehicle file, read and cross-checked.
+//
+// A Vehicle comes from a file (loadVehicle) or is built in code (fill the sections; set
+// coupling_dofs with couplingDofs()). The analyses take it whole:
+//   const model::Vehicle v = model::loadVehicle("examples/stage1_60s.yaml");
+//   const pogo::VehicleAnalysis a = pogo::analyze(v);          // lvstab/model/pogo_analysis.h
 #pragma once
 
 #include <filesystem>
@@ -6,8 +11,9 @@
 #include <optional>
 #include <string>
 
+#include "lvstab/core/coupling_dofs.h"
 #include "lvstab/flight/flight_model.h"
-#include "lvstab/io/document.h"
+#include "lvstab/pogo/vehicle.h"
 #include "lvstab/propulsion/effective_mass.h"
 #include "lvstab/propulsion/feed_system.h"
 #include "lvstab/structure/structural_model.h"
@@ -22,16 +28,24 @@ struct Vehicle {
   std::optional<propulsion::FeedSystem> propulsion;
   /// The structural DOFs of the propulsion's tank, pump and chamber nodes (when the file has
   /// both a structure and a propulsion section).
-  std::optional<propulsion::CouplingDofs> coupling_dofs;
+  std::optional<CouplingDofs> coupling_dofs;
   /// The effective-mass check of seed eq. 25 (when coupling_dofs is set); it passed, or
   /// loadVehicle would have thrown.
   std::optional<propulsion::EffectiveMassReport> effective_mass;
   std::optional<flight::FlightModel> flight;
-  /// The parsed file, kept for readers of further sections (e.g. `pogo`).
-  std::unique_ptr<io::Document> document;
+  /// The `pogo:` section (its defaults when the file has none).
+  pogo::PogoSettings pogo;
+  /// The file it was read from ("" when built in code); named in messages.
+  std::string source;
 };
 
-/// Reads every section of a vehicle file and cross-checks them: propulsion nodes must be
+/// The structural DOFs of the feed system's tank, pump and chamber nodes. Throws InputError
+/// naming the node when one is not a DOF of the structure.
+CouplingDofs couplingDofs(const structure::StructuralModel& structure,
+                          const propulsion::FeedSystem& feed);
+
+/// Reads every section of a vehicle file (structure, propulsion, flight, pogo) and
+/// cross-checks them: propulsion nodes must be
 /// structural DOFs, and the effective mass M_s - L_sp M_pq L_qs must be positive definite.
 /// Throws io::ModelFileError listing every problem of the file (file:line:col: path: ...),
 /// or ModelInconsistencyError for a physically inconsistent model.

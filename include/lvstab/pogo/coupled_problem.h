@@ -4,8 +4,8 @@
 //
 // M, C, K: structural matrices (n x n, SI). R(s): the 4 x 2 velocity impedance of the feed
 // system (F = R(s) [xdot_T; xdot_pump], seed eq. 8). L_sp puts the forces F1..F4 on
-// `force_dofs` (F1, F2 on the tank-bottom DOF, F3 on the pump DOF, F4 on the thrust DOF);
-// L_qs picks the velocities of `velocity_dofs` (tank bottom, pump).
+// CouplingDofs::forceDofs() (F1, F2 on the tank-bottom DOF, F3 on the pump DOF, F4 on the
+// thrust DOF); L_qs picks the velocities of velocityDofs() (tank bottom, pump).
 //
 // The problem is an immutable description; solvers (direct_method.h, fast_method.h,
 // exact_method.h) work on it. Internally every evaluation is done in scaled form,
@@ -18,17 +18,13 @@
 #include <string>
 #include <vector>
 
+#include "lvstab/core/coupling_dofs.h"
 #include "lvstab/core/eigen_types.h"
 
 namespace lvstab::pogo {
 
 /// R(s): 4 x 2 velocity impedance, for any complex s (seed eq. 8).
 using ImpedanceFunction = std::function<Matrix42cd(Complex)>;
-
-struct CouplingDofs {
-  std::array<Eigen::Index, 4> force{};     ///< DOF of F1, F2 (tank), F3 (pump), F4 (thrust)
-  std::array<Eigen::Index, 2> velocity{};  ///< DOF of xdot_T (tank), xdot_pump
-};
 
 class CoupledProblem {
  public:

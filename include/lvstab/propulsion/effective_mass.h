@@ -15,17 +15,11 @@
 
 #include <Eigen/Core>
 
+#include "lvstab/core/coupling_dofs.h"
 #include "lvstab/core/eigen_types.h"
 #include "lvstab/propulsion/feed_system.h"
 
 namespace lvstab::propulsion {
-
-/// Indices of the coupling DOFs in the structural matrices (axial DOF of each node).
-struct CouplingDofs {
-  Eigen::Index tank = -1;     ///< DOF of FeedSystem::tankNode()
-  Eigen::Index pump = -1;     ///< DOF of FeedSystem::pumpNode()
-  Eigen::Index chamber = -1;  ///< DOF of FeedSystem::chamberNode()
-};
 
 /// What the check found (when it did not throw).
 struct EffectiveMassReport {
