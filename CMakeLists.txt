@@ -8,7 +8,8 @@ set(CMAKE_CXX_STANDARD 20)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
 set(CMAKE_CXX_EXTENSIONS OFF)
 set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
-# The static libraries may be linked into consumers' shared libraries.
+# The static libraries are linked into the Python extension module and into consumers' shared
+# libraries.
 set(CMAKE_POSITION_INDEPENDENT_CODE ON)
 if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
@@ -20,11 +21,12 @@ if(LVSTAB_CCACHE AND NOT CMAKE_CXX_COMPILER_LAUNCHER)
   set(CMAKE_CXX_COMPILER_LAUNCHER ${LVSTAB_CCACHE})
 endif()
 
-# Tests and benchmarks are built when lvstab is the top-level project (not
+# Tests, benchmarks and the Python module are built when lvstab is the top-level project (not
 # when a parent project adds it with add_subdirectory / FetchContent), or when asked for.
 option(LVSTAB_WERROR "Treat compiler warnings as errors" OFF)
 option(LVSTAB_BUILD_TESTS "Build the test suite" ${PROJECT_IS_TOP_LEVEL})
 option(LVSTAB_BUILD_BENCH "Build the benchmarks" ${PROJECT_IS_TOP_LEVEL})
+option(LVSTAB_BUILD_PYTHON "Build the Python module (pybind11)" ${PROJECT_IS_TOP_LEVEL})
 option(LVSTAB_BUILD_APP "Build the lvstab command-line program" ON)
 option(LVSTAB_INSTALL "Generate the install rules" ON)
 
@@ -71,6 +73,9 @@ add_library(lvstab::lvstab ALIAS lvstab_library)
 if(LVSTAB_BUILD_APP)
   find_package(CLI11 REQUIRED)
   add_subdirectory(apps/lvstab)
+endif()
+if(LVSTAB_BUILD_PYTHON)
+  add_subdirectory(python)
 endif()
 if(LVSTAB_INSTALL)
   include(cmake/LvstabInstall.cmake)

@@ -30,8 +30,22 @@ if(LVSTAB_INSTALL)
   set(consumer_args -DBUILD_DIR=${PROJECT_BINARY_DIR} -DSOURCE_DIR=${PROJECT_SOURCE_DIR}
                     -DWORK_DIR=${PROJECT_BINARY_DIR}/consumer_test -DGENERATOR=${CMAKE_GENERATOR}
                     -DCXX=${CMAKE_CXX_COMPILER})
+  if(LVSTAB_BUILD_PYTHON)
+    list(APPEND consumer_args -DPYTHON=${Python3_EXECUTABLE}
+                              -DPYTHON_DIR=${LVSTAB_PYTHON_INSTALL_DIR})
+  endif()
   add_test(NAME consumer_package
            COMMAND ${CMAKE_COMMAND} ${consumer_args} -P
                    ${CMAKE_CURRENT_SOURCE_DIR}/consumer/run_consumer_test.cmake)
   set_tests_properties(consumer_package PROPERTIES LABELS package TIMEOUT 600)
+endif()
+
+# The Python module (pytest), against the built package in build/python.
+if(LVSTAB_BUILD_PYTHON)
+  add_test(NAME python_tests
+           COMMAND ${Python3_EXECUTABLE} -m pytest -q -p no:cacheprovider
+                   ${CMAKE_CURRENT_SOURCE_DIR}/python
+           WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+  set_tests_properties(python_tests PROPERTIES LABELS python TIMEOUT 600
+    ENVIRONMENT "PYTHONPATH=${PROJECT_BINARY_DIR}/python;LVSTAB_SOURCE_DIR=${PROJECT_SOURCE_DIR};LVSTAB_EXECUTABLE=$<TARGET_FILE:lvstab>")
 endif()
