@@ -1,6 +1,7 @@
 # CTest driver (cmake -P): installs the lvstab build into a temporary prefix, then configures,
-# builds and runs tests/consumer (and the README's C++ snippet) against it, checks the
-# pkg-config file, and imports the installed Python package.
+# builds and runs tests/consumer (and the README's C++ snippet) against it, builds it again
+# with pkg-config alone, configures lvstab as a subproject (tests/consumer/subproject), and
+# imports the installed Python package.
 #
 #   -DBUILD_DIR=<lvstab build> -DSOURCE_DIR=<lvstab source> -DWORK_DIR=<scratch>
 #   -DGENERATOR=<generator> [-DCXX=<compiler>] [-DPYTHON=<python3>]
@@ -82,6 +83,10 @@ if(PKG_CONFIG AND CXX)
     message(FATAL_ERROR "the pkg-config consumer: ${run_output}")
   endif()
 endif()
+
+# lvstab added with add_subdirectory: no tests, benchmarks or Python module (configure only).
+run(${CMAKE_COMMAND} -S ${SOURCE_DIR}/tests/consumer/subproject -B ${WORK_DIR}/subproject
+    -G ${GENERATOR} -DLVSTAB_SOURCE_DIR=${SOURCE_DIR})
 
 # The installed Python package, from the prefix on PYTHONPATH.
 if(PYTHON AND PYTHON_DIR)
