@@ -42,7 +42,7 @@ endif()
 include(cmake/LvstabModule.cmake)
 
 # Library modules, in dependency order.
-foreach(module core io report structure propulsion fit pogo flight model)
+foreach(module core io report structure propulsion fit pogo flight model view)
   add_subdirectory(src/${module})
 endforeach()
 

@@ -17,8 +17,15 @@ lvstab_add_test_suite(NAME fit DEPS lvstab::fit)
 lvstab_add_test_suite(NAME pogo DEPS lvstab::pogo lvstab::model)
 lvstab_add_test_suite(NAME flight DEPS lvstab::flight lvstab::model)
 lvstab_add_test_suite(NAME model DEPS lvstab::model)
+lvstab_add_test_suite(NAME view DEPS lvstab::view lvstab::model)
 # Command-line tests of the program as a whole.
 lvstab_add_test_suite(NAME apps DEPS lvstab::core)
 
 add_test(NAME format_check COMMAND ${PROJECT_SOURCE_DIR}/scripts/check-format.sh
          WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+
+# The HTML report in a real browser (headless Chromium; skipped only without the browser).
+add_test(NAME report_browser
+         COMMAND ${PROJECT_SOURCE_DIR}/tests/view/browser_test.sh $<TARGET_FILE:lvstab>
+                 ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR}/report_browser)
+set_tests_properties(report_browser PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 300 LABELS view)

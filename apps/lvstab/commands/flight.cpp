@@ -199,31 +199,6 @@ void printAnalysis(const flight::LoopAnalysis& r) {
   }
 }
 
-std::vector<double> parseSweep(const std::string& text) {
-  std::vector<double> parts;
-  std::stringstream ss(text);
-  std::string item;
-  while (std::getline(ss, item, ':')) {
-    try {
-      std::size_t used = 0;
-      parts.push_back(std::stod(item, &used));
-      if (used != item.size()) throw std::invalid_argument(item);
-    } catch (const std::exception&) {
-      throw InputError(fmt::format("--sweep: expected T0:DT:T1 (numbers), found `{}`", text));
-    }
-  }
-  if (parts.size() != 3 || !(parts[1] > 0.0) || !(parts[2] >= parts[0]) ||
-      !std::isfinite(parts[0]) || !std::isfinite(parts[2])) {
-    throw InputError(
-        fmt::format("--sweep: expected T0:DT:T1 with DT > 0 and T1 >= T0, found `{}`", text));
-  }
-  std::vector<double> times;
-  const double n = std::floor((parts[2] - parts[0]) / parts[1] + 1e-9);
-  if (n > 100000) throw InputError("--sweep: more than 100000 flight times");
-  for (int i = 0; i <= static_cast<int>(n); ++i) times.push_back(parts[0] + i * parts[1]);
-  return times;
-}
-
 int runFlight(const FlightArgs& args) {
   const std::unique_ptr<io::Document> doc = model::openVehicleFile(args.model);
   const io::NodeView root = doc->root();
@@ -247,7 +222,7 @@ int runFlight(const FlightArgs& args) {
   const std::optional<std::pair<double, double>> range = plane->timeRange();
 
   if (!args.sweep.empty()) {
-    const std::vector<double> times = parseSweep(args.sweep);
+    const std::vector<double> times = cli::parseTimeSweep(args.sweep);
     report::Table t({"t (s)", "OL unstable", "CL eig", "Nyquist Z", "stable", "rigid GM (dB)",
                      "rigid PM (deg)", "aero GM (dB)", "delay margin (s)", "bending peak (dB)"});
     json sweep = json::array();

@@ -1,0 +1,246 @@
+// lvstab report — one self-contained HTML file with the verdicts, tables and plots of the
+// POGO and flight analyses of a vehicle (plotly.js inlined; works offline).
+//
+//   lvstab report MODEL [--time T | --sweep T0:DT:T1] [--plane pitch|yaw] [--fmin HZ]
+//                       [--fmax HZ] [--output FILE.html] [--json FILE]
+//
+// The page is a view of the report's data: --json writes exactly what the page plots.
+#include <filesystem>
+#include <iostream>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <fmt/format.h>
+
+#include "cli_common.h"
+#include "command_registry.h"
+#include "lvstab/core/error.h"
+#include "lvstab/flight/flight_reader.h"
+#include "lvstab/io/atomic_file.h"
+#include "lvstab/model/vehicle_file.h"
+#include "lvstab/pogo/analysis.h"
+#include "lvstab/pogo/vehicle.h"
+#include "lvstab/propulsion/reader.h"
+#include "lvstab/report/json.h"
+#include "lvstab/structure/craig_bampton.h"
+#include "lvstab/structure/structure_reader.h"
+#include "lvstab/view/flight_figures.h"
+#include "lvstab/view/html.h"
+#include "lvstab/view/pogo_figures.h"
+
+namespace {
+
+using namespace lvstab;
+
+struct ReportArgs {
+  std::string model;
+  std::optional<double> time_s;
+  std::string sweep;
+  std::string plane;
+  std::optional<double> fmin_hz, fmax_hz;
+  std::string output;
+  std::string json_path;
+};
+
+std::string num(double v, int digits = 4) { return cli::formatNumber(v, digits); }
+
+std::string complexText(Complex s) {
+  return fmt::format("{} {} {}j", num(s.real()), s.imag() < 0.0 ? "-" : "+",
+                     num(std::abs(s.imag())));
+}
+
+// TODO(merge issue 15): replace by the library's vehicle assembly (pogo::analyze(vehicle)).
+struct PogoRun {
+  std::optional<pogo::CoupledProblem> problem;
+  pogo::PogoResult result;
+};
+
+PogoRun runPogo(const io::NodeView& top, const ReportArgs& args, const io::Document& doc) {
+  std::optional<structure::StructuralModel> structure_model =
+      structure::readStructure(top.child("structure"));
+  const std::vector<std::string>* labels =
+      structure_model ? &structure_model->dofLabels() : nullptr;
+  std::optional<propulsion::FeedSystem> feed =
+      propulsion::readPropulsion(top.child("propulsion"), labels);
+  std::optional<pogo::PogoSettings> settings = pogo::PogoSettings{};
+  if (const std::optional<io::NodeView> section = top.optionalChild("pogo"))
+    settings = pogo::readPogoSettings(*section);
+  doc.throwIfProblems();
+  pogo::PogoOptions options = settings->options;
+  options.method = pogo::Method::kExact;
+  if (args.fmin_hz) options.band.fmin_hz = *args.fmin_hz;
+  if (args.fmax_hz) options.band.fmax_hz = *args.fmax_hz;
+  options.validate();
+  if (feed->hasMeasuredElements()) options.method = pogo::Method::kFast;
+  const structure::StructuralModel* used = &*structure_model;
+  std::optional<structure::ReducedStructure> reduced;
+  if (settings->reduction_cutoff_hz > 0.0) {
+    std::vector<std::string> kept = {feed->tankNode()};
+    for (const std::string& n : {feed->pumpNode(), feed->chamberNode()})
+      if (std::find(kept.begin(), kept.end(), n) == kept.end()) kept.push_back(n);
+    structure::ReductionOptions ro;
+    ro.cutoff_frequency_hz = settings->reduction_cutoff_hz;
+    reduced = structure::reduceCraigBampton(*structure_model, kept, ro);
+    used = &reduced->model;
+  }
+  PogoRun run{pogo::coupledProblem(*used, *feed), {}};
+  run.result = pogo::analyze(*run.problem, options);
+  return run;
+}
+
+view::Table rootTable(const pogo::PogoResult& r) {
+  view::Table t{{"kind", "s (rad/s)", "f (Hz)", "damping", "growing", "residual", "dominated by"},
+                {}};
+  for (const pogo::Root& root : r.roots) {
+    t.rows.push_back(
+        {pogo::toString(root.kind), complexText(root.s), num(root.frequencyHz(), 3),
+         num(root.dampingRatio()), root.stable() ? "no" : "YES",
+         fmt::format("{:.1e}", root.residual),
+         fmt::format("{} ({:.0f}% structure)", root.dominatedBy(), 100.0 * root.structure_share)});
+  }
+  return t;
+}
+
+view::Section pogoSection(const PogoRun& run) {
+  const pogo::PogoResult& r = run.result;
+  view::Section s;
+  s.title = fmt::format("POGO: {} - {} Hz", num(r.options.band.fmin_hz, 2),
+                        num(r.options.band.fmax_hz, 2));
+  s.text = r.fullReport();
+  s.tables.push_back(rootTable(r));
+  if (r.status != pogo::PogoStatus::kFailed) s.figures = view::pogoFigures(*run.problem, r);
+  return s;
+}
+
+const flight::PlaneModel& choosePlane(const flight::FlightModel& model, const std::string& name) {
+  if (name.empty()) return model.planes.front();
+  const flight::PlaneModel* p =
+      model.find(name == "yaw" ? flight::Plane::kYaw : flight::Plane::kPitch);
+  if (p == nullptr)
+    throw InputError(fmt::format("--plane {}: the model has no {} plane", name, name));
+  return *p;
+}
+
+view::Table crossingTable(const flight::LoopAnalysis& a) {
+  view::Table t{
+      {"kind", "mode", "crossing", "omega (rad/s)", "gain margin (dB)", "phase margin (deg)"}, {}};
+  for (const flight::Crossing& c : a.crossings) {
+    t.rows.push_back({flight::marginKindName(c.kind), c.mode, c.gain_crossing ? "gain" : "phase",
+                      num(c.omega_rad_s), c.gain_crossing ? "" : num(c.gain_db, 2),
+                      c.gain_crossing ? num(c.phase_deg, 2) : ""});
+  }
+  return t;
+}
+
+view::Section flightSection(const flight::PlaneModel& plane, double time_s) {
+  const flight::FrozenPlane frozen = flight::evaluate(plane, time_s);
+  const flight::LoopAnalysis a = flight::analyze(frozen);
+  std::vector<flight::TimeResponse> responses;
+  for (const flight::ResponseInput input :
+       {flight::ResponseInput::kAttitudeStep, flight::ResponseInput::kGust,
+        flight::ResponseInput::kShear}) {
+    if (input != flight::ResponseInput::kAttitudeStep && !(frozen.velocity_m_s > 0.0)) continue;
+    responses.push_back(flight::simulate(frozen, input));
+  }
+  view::Section s;
+  s.title =
+      fmt::format("Flight: {} plane at t = {} s", flight::planeName(plane.plane), num(time_s, 2));
+  s.text = a.fullReport();
+  s.tables.push_back(crossingTable(a));
+  s.figures = view::flightFigures(a, responses);
+  return s;
+}
+
+view::Section flightSweepSection(const flight::PlaneModel& plane,
+                                 const std::vector<double>& times) {
+  std::vector<flight::LoopAnalysis> sweep;
+  view::Table t{{"t (s)", "closed loop", "rigid GM (dB)", "rigid PM (deg)", "aero GM (dB)",
+                 "delay margin (s)"},
+                {}};
+  const auto opt = [](const std::optional<double>& v, int d) { return v ? num(*v, d) : "-"; };
+  for (const double time : times) {
+    sweep.push_back(flight::analyze(flight::evaluate(plane, time)));
+    const flight::LoopAnalysis& a = sweep.back();
+    t.rows.push_back({num(time, 2), a.closed_loop_stable ? "stable" : "UNSTABLE",
+                      opt(a.rigid_gain_margin_db, 2), opt(a.rigid_phase_margin_deg, 2),
+                      opt(a.aero_gain_margin_db, 2), opt(a.delay_margin_s, 4)});
+  }
+  view::Section s;
+  s.title =
+      fmt::format("Flight: {} plane, sweep {} - {} s ({} times)", flight::planeName(plane.plane),
+                  num(times.front(), 2), num(times.back(), 2), times.size());
+  s.tables.push_back(std::move(t));
+  s.figures = view::flightSweepFigures(sweep);
+  return s;
+}
+
+std::string defaultOutput(const std::string& model) {
+  return std::filesystem::path(model).stem().string() + "-report.html";
+}
+
+int runReport(const ReportArgs& args) {
+  const std::unique_ptr<io::Document> doc = model::openVehicleFile(args.model);
+  const io::NodeView top = doc->root();
+  const bool has_pogo = top.has("structure") && top.has("propulsion");
+  const bool has_flight = top.has("flight");
+  if (!has_pogo && !has_flight) {
+    throw InputError(fmt::format(
+        "{}: a report needs a POGO model (structure and propulsion) or a flight section",
+        args.model));
+  }
+  view::Report report;
+  report.model_path = args.model;
+  report.title =
+      fmt::format("lvstab report: {}", top.has("name") ? top.child("name").asString() : args.model);
+  int exit_code = cli::kExitOk;
+  if (has_pogo) {
+    const PogoRun run = runPogo(top, args, *doc);
+    if (run.result.status != pogo::PogoStatus::kOk) exit_code = cli::kExitNumericalFailure;
+    report.sections.push_back(pogoSection(run));
+  }
+  if (has_flight) {
+    const std::optional<flight::FlightModel> model = flight::readFlight(top.child("flight"));
+    doc->throwIfProblems();
+    const flight::PlaneModel& plane = choosePlane(*model, args.plane);
+    if (!args.sweep.empty()) {
+      report.sections.push_back(flightSweepSection(plane, cli::parseTimeSweep(args.sweep)));
+    } else {
+      const std::optional<std::pair<double, double>> range = plane.timeRange();
+      if (!args.time_s && range) {
+        throw InputError(fmt::format(
+            "{}: the flight section has tables over [{}, {}] s: give --time T or --sweep "
+            "T0:DT:T1",
+            args.model, range->first, range->second));
+      }
+      report.sections.push_back(flightSection(plane, args.time_s.value_or(0.0)));
+    }
+  }
+  const std::string output = args.output.empty() ? defaultOutput(args.model) : args.output;
+  if (!args.json_path.empty()) report::writeJsonFile(args.json_path, report.toJson());
+  io::writeFileAtomically(output, view::renderHtml(report));
+  std::cout << fmt::format("wrote {} ({} figures, {} section(s))\n", output, report.figureCount(),
+                           report.sections.size());
+  return exit_code;
+}
+
+const bool kRegistered = cli::registerCommand(
+    {"report", 70, [](CLI::App& app) -> cli::CommandRunner {
+       auto args = std::make_shared<ReportArgs>();
+       CLI::App* cmd = app.add_subcommand(
+           "report", "self-contained HTML report with the verdicts, tables and plots");
+       cli::addModelArgument(*cmd, args->model);
+       CLI::Option* time =
+           cmd->add_option("--time", args->time_s, "flight time of the flight analysis, s");
+       cmd->add_option("--sweep", args->sweep, "flight sweep T0:DT:T1, s")->excludes(time);
+       cmd->add_option("--plane", args->plane, "pitch (default: the first plane) | yaw")
+           ->check(CLI::IsMember({"pitch", "yaw"}));
+       cmd->add_option("--fmin", args->fmin_hz, "lower end of the POGO band, Hz (default 1)");
+       cmd->add_option("--fmax", args->fmax_hz, "upper end of the POGO band, Hz (default 60)");
+       cmd->add_option("--output", args->output,
+                       "HTML file to write (default: MODEL's stem + -report.html, here)");
+       cmd->add_option("--json", args->json_path, "also write the report's data (what it plots)");
+       return [args]() { return runReport(*args); };
+     }});
+
+}  // namespace

@@ -1,0 +1,94 @@
+// Opens lvstab reports in headless Chromium (Debian `chromium`, driven by the pinned
+// playwright-core of third_party/npm) and checks each one against the report's JSON:
+// no console error, no page error, no network request, every figure present with the
+// expected number of traces and, in each trace, the same number of points as the JSON.
+// Takes a screenshot of the page's top (SHOT_PREFIX.png) and of every figure
+// (SHOT_PREFIX-<figure id>.png), and measures the time from navigation to the last plot.
+//
+//   node browser_check.mjs CHROMIUM REPORT.html REPORT.json SHOT_PREFIX [...]
+// (triples after the browser path). Prints one JSON line per report; exit 1 on a failure.
+import { createRequire } from 'node:module';
+import path from 'node:path';
+import { fileURLToPath, pathToFileURL } from 'node:url';
+import fs from 'node:fs';
+
+const here = path.dirname(fileURLToPath(import.meta.url));
+const require = createRequire(path.join(here, '../../third_party/npm/package.json'));
+const { chromium } = require('playwright-core');
+
+const [browserPath, ...rest] = process.argv.slice(2);
+if (!browserPath || rest.length === 0 || rest.length % 3 !== 0) {
+  console.error('usage: node browser_check.mjs CHROMIUM (REPORT.html REPORT.json SHOT_PREFIX)...');
+  process.exit(2);
+}
+
+const pointCount = (trace) => {
+  if (trace.z !== undefined) return trace.z.length * (trace.z[0] ? trace.z[0].length : 0);
+  return trace.x ? trace.x.length : 0;
+};
+
+async function checkReport(browser, htmlPath, jsonPath, shotPath) {
+  const expected = JSON.parse(fs.readFileSync(jsonPath, 'utf8'));
+  const problems = [];
+  const context = await browser.newContext({ viewport: { width: 1280, height: 900 } });
+  const page = await context.newPage();
+  page.on('console', (m) => { if (m.type() === 'error') problems.push(`console error: ${m.text()}`); });
+  page.on('pageerror', (e) => problems.push(`page error: ${e.message}`));
+  const pageUrl = pathToFileURL(path.resolve(htmlPath)).href;
+  await page.route('**/*', (route) => {
+    const url = route.request().url();
+    if (url === pageUrl) return route.continue();
+    problems.push(`network request: ${url}`);
+    return route.abort();
+  });
+  const t0 = Date.now();
+  await page.goto(pageUrl, { waitUntil: 'load' });
+  await page.waitForFunction(() => window.lvstabRendered === true, null, { timeout: 30000 });
+  const renderMs = Date.now() - t0;
+  const figures = expected.sections.flatMap((s) => s.figures);
+  const drawn = await page.evaluate((ids) => ids.map((id) => {
+    const gd = document.getElementById(id);
+    if (!gd || !gd.data) return null;
+    return gd.data.map((t) => (t.z !== undefined
+      ? t.z.length * (t.z[0] ? t.z[0].length : 0) : (t.x ? t.x.length : 0)));
+  }), figures.map((f) => f.id));
+  figures.forEach((f, k) => {
+    const got = drawn[k];
+    if (got === null) { problems.push(`figure ${f.id} missing`); return; }
+    if (got.length !== f.traces.length) {
+      problems.push(`figure ${f.id}: ${got.length} traces drawn, ${f.traces.length} in the JSON`);
+      return;
+    }
+    f.traces.forEach((t, i) => {
+      if (got[i] !== pointCount(t)) {
+        problems.push(`figure ${f.id} trace ${i} (${t.name}): ${got[i]} points drawn, ${pointCount(t)} in the JSON`);
+      }
+    });
+  });
+  await page.screenshot({ path: `${shotPath}.png`, fullPage: false });
+  for (const f of figures) {
+    const box = await page.$(`#${f.id}`);
+    if (box) await box.screenshot({ path: `${shotPath}-${f.id}.png` });
+  }
+  await context.close();
+  const bytes = fs.statSync(htmlPath).size;
+  return { report: htmlPath, figures: figures.length, bytes, render_ms: renderMs, problems };
+}
+
+const browser = await chromium.launch({
+  executablePath: browserPath,
+  headless: true,
+  args: ['--no-sandbox', '--disable-gpu', '--disable-quic', '--no-first-run',
+         '--disable-background-networking', '--disable-component-update', '--disable-sync'],
+});
+let failed = false;
+try {
+  for (let k = 0; k < rest.length; k += 3) {
+    const result = await checkReport(browser, rest[k], rest[k + 1], rest[k + 2]);
+    console.log(JSON.stringify(result));
+    if (result.problems.length > 0 || result.figures === 0) failed = true;
+  }
+} finally {
+  await browser.close();
+}
+process.exit(failed ? 1 : 0);

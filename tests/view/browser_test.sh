@@ -1,0 +1,36 @@
+#!/usr/bin/env bash
+# CTest `report_browser`: the reports of the default POGO example, of the Greensite vehicle
+# at 70 s and of a Greensite sweep, opened in headless Chromium and checked against their
+# JSON (tests/view/browser_check.mjs). Skipped (exit 77) only when the browser or Node.js
+# cannot be found; scripts/install-report-deps.sh installs both.
+#   browser_test.sh LVSTAB_BINARY SOURCE_DIR OUTPUT_DIR
+set -euo pipefail
+lvstab="$1"; src="$2"; out="$3"
+chromium="$(command -v chromium || true)"
+if [ -z "$chromium" ] || ! command -v node >/dev/null 2>&1 ||
+   [ ! -d "$src/third_party/npm/node_modules/playwright-core" ]; then
+  echo "SKIPPED: headless Chromium, Node.js or playwright-core is not installed"
+  echo "(run scripts/install-report-deps.sh, which make test runs first)"
+  exit 77
+fi
+mkdir -p "$out"
+"$lvstab" report "$src/examples/stage1_60s.yaml" --output "$out/stage1_60s.html" \
+  --json "$out/stage1_60s.json"
+"$lvstab" report "$src/examples/greensite_lv.yaml" --time 70 --output "$out/greensite_70s.html" \
+  --json "$out/greensite_70s.json"
+"$lvstab" report "$src/examples/greensite_lv.yaml" --sweep 0:5:150 \
+  --output "$out/greensite_sweep.html" --json "$out/greensite_sweep.json"
+node "$src/tests/view/browser_check.mjs" "$chromium" \
+  "$out/stage1_60s.html" "$out/stage1_60s.json" "$out/stage1_60s" \
+  "$out/greensite_70s.html" "$out/greensite_70s.json" "$out/greensite_70s" \
+  "$out/greensite_sweep.html" "$out/greensite_sweep.json" "$out/greensite_sweep" |
+  tee "$out/browser_check.jsonl"
+# The default example's report is under 5 MB. (Its drawing time is printed above as render_ms;
+# speed is measured, not asserted, in a test: see docs/report.md.)
+node -e '
+const lines = require("fs").readFileSync(process.argv[1], "utf8").trim().split("\n");
+const r = JSON.parse(lines[0]);
+const problems = [];
+if (r.bytes >= 5e6) problems.push(`default report is ${r.bytes} bytes (limit 5 MB)`);
+if (problems.length) { console.error(problems.join("\n")); process.exit(1); }
+' "$out/browser_check.jsonl"
