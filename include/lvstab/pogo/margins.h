@@ -1,0 +1,51 @@
+// How far a POGO root is from instability. For a root s of det T(s) = 0,
+//   T(s; g, phi, c) = s^2 M + c s C + K - g e^{j phi} s L_sp R(s) L_qs,
+// the gain margin is the factor g on the propulsion coupling (phi = 0, c = 1) at which that
+// root reaches the imaginary axis; the phase margin the rotation phi (g = 1, c = 1); the
+// critical damping factor the scale c of the structural damping (g = 1, phi = 0). g < 1 (or
+// c > 1) for a growing root. Each is found by Newton on Re s(p) = 0 from the root, with
+// ds/dp = -(u^H T_p v) / (u^H T'(s) v) from the left and right null vectors of the exact T,
+// and s(p) refined by Newton on det T at every step — no scanning.
+#pragma once
+
+#include <optional>
+#include <string>
+
+#include "lvstab/pogo/coupled_problem.h"
+
+namespace lvstab::pogo {
+
+enum class MarginParameter { kGain, kPhase, kDamping };
+const char* toString(MarginParameter parameter);
+
+struct MarginOptions {
+  int max_steps = 60;               ///< Newton steps on Re s(p) = 0
+  int max_root_iterations = 40;     ///< Newton iterations on det T at each step
+  double tolerance = 1e-12;         ///< |Re s| <= tolerance |s| at the neutral point
+  double max_gain = 1e4;            ///< beyond: no gain margin (the root does not cross)
+  double max_damping_factor = 1e4;  ///< beyond: no critical damping
+  void validate() const;
+};
+
+struct Margin {
+  MarginParameter parameter = MarginParameter::kGain;
+  bool found = false;
+  double value = 0.0;                 ///< g, phi (rad, in (-pi, pi]) or c at the neutral point
+  double neutral_frequency_hz = 0.0;  ///< Im s / 2 pi there
+  int steps = 0;
+  std::string message;  ///< why none was found
+};
+
+struct RootMargins {
+  Margin gain, phase, damping;
+};
+
+/// The three margins of one root (s: a converged root of the problem, Im s > 0).
+RootMargins rootMargins(const CoupledProblem& problem, Complex s, double omega_ref,
+                        const MarginOptions& options = {});
+
+/// One margin.
+Margin rootMargin(const CoupledProblem& problem, Complex s, double omega_ref,
+                  MarginParameter parameter, const MarginOptions& options = {});
+
+}  // namespace lvstab::pogo
