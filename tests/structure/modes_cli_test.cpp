@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
+#include "lvstab/model/vehicle.h"
 #include "test_support.h"
 
 namespace lvstab {
@@ -37,6 +38,46 @@ TEST(ModesCommand, TableAndJsonForTwoDofChain) {
   EXPECT_NEAR(doc["modes"][1]["frequency_hz"].get<double>(), f, 1e-10 * f);
   EXPECT_NEAR(doc["modes"][0]["generalized_mass"].get<double>(), 15000.0, 1e-8);
   EXPECT_FALSE(doc["modes"][1]["rigid"].get<bool>());
+}
+
+// The shapes of the default example, read back from the JSON, against the mass and stiffness
+// matrices that the library assembles from the same file: Phi^T M Phi = I and
+// Phi^T K Phi = diag(omega^2) (to 1e-10 of the scale).
+TEST(ModesCommand, ShapesAreMassOrthonormal) {
+  const std::filesystem::path dir = testing::makeTempDir("modes-shapes");
+  const std::filesystem::path json = dir / "modes.json";
+  const std::filesystem::path csv = dir / "shapes.csv";
+  const std::filesystem::path example = testing::sourcePath("examples/stage1_60s.yaml");
+  const testing::ProgramRun run = testing::runLvstab(
+      {"modes", example.string(), "--shapes", "--json", json.string(), "--csv", csv.string()});
+  ASSERT_EQ(run.exit_code, 0) << run.err;
+  EXPECT_THAT(run.out, HasSubstr("Mode shapes (mass-normalised"));
+  std::ifstream in(json);
+  const nlohmann::json doc = nlohmann::json::parse(in);
+  const model::Vehicle v = model::loadVehicle(example);
+  const Eigen::MatrixXd m = Eigen::MatrixXd(v.structure->M());
+  const Eigen::MatrixXd k = Eigen::MatrixXd(v.structure->K());
+  const Eigen::Index n = m.rows();
+  ASSERT_EQ(doc["dof_labels"].size(), static_cast<std::size_t>(n));
+  Eigen::MatrixXd phi(n, static_cast<Eigen::Index>(doc["modes"].size()));
+  Eigen::VectorXd w2(phi.cols());
+  for (Eigen::Index j = 0; j < phi.cols(); ++j) {
+    const nlohmann::json& mode = doc["modes"][static_cast<std::size_t>(j)];
+    for (Eigen::Index i = 0; i < n; ++i) phi(i, j) = mode["shape"][static_cast<std::size_t>(i)];
+    w2(j) = std::pow(mode["omega_rad_s"].get<double>(), 2);
+  }
+  constexpr double kOrthonormality = 1e-10;
+  const Eigen::MatrixXd gm = phi.transpose() * m * phi;
+  EXPECT_LT((gm - Eigen::MatrixXd::Identity(phi.cols(), phi.cols())).cwiseAbs().maxCoeff(),
+            kOrthonormality);
+  const Eigen::MatrixXd gk = phi.transpose() * k * phi;
+  EXPECT_LT((gk - Eigen::MatrixXd(w2.asDiagonal())).cwiseAbs().maxCoeff(),
+            kOrthonormality * w2.maxCoeff());
+  std::ifstream csv_in(csv);
+  std::string header;
+  std::getline(csv_in, header);
+  EXPECT_THAT(header, HasSubstr("mode_1_"));
+  EXPECT_THAT(header, HasSubstr("kg^-0.5"));
 }
 
 TEST(ModesCommand, FmaxKeepsModesBelowCutoff) {

@@ -1,4 +1,4 @@
-// lvstab modes MODEL [--fmax HZ] [--json FILE]
+// lvstab modes MODEL [--fmax HZ] [--json FILE] [--shapes [--shape-modes N]] [--csv FILE]
 //
 // Undamped normal modes of the free–free structure of a vehicle model: a table (index,
 // frequency in Hz, generalized mass normalised to unit maximum displacement, rigid/elastic) and
@@ -19,6 +19,7 @@
 #include "cli_common.h"
 #include "command_registry.h"
 #include "lvstab/core/error.h"
+#include "lvstab/io/atomic_file.h"
 #include "lvstab/model/vehicle_file.h"
 #include "lvstab/report/json.h"
 #include "lvstab/report/table.h"
@@ -32,7 +33,56 @@ struct ModesArguments {
   std::string model_path;
   double fmax_hz = std::numeric_limits<double>::infinity();
   std::string json_path;
+  bool shapes = false;
+  int shape_modes = 6;
+  std::string csv_path;
 };
+
+/// Mode shapes as reported: mass-normalised (Phi^T M Phi = I, units kg^-1/2), the sign chosen
+/// so that the largest-magnitude entry of each shape is positive.
+MatrixXd reportedShapes(const structure::ModalResult& modes) {
+  MatrixXd shapes = modes.shapes;
+  for (Eigen::Index k = 0; k < shapes.cols(); ++k) {
+    Eigen::Index at = 0;
+    shapes.col(k).cwiseAbs().maxCoeff(&at);
+    if (shapes(at, k) < 0.0) shapes.col(k) *= -1.0;
+  }
+  return shapes;
+}
+
+void printShapes(const structure::StructuralModel& model, const MatrixXd& shapes, int count) {
+  const Eigen::Index shown = std::min<Eigen::Index>(count, shapes.cols());
+  std::vector<std::string> header = {"DOF"};
+  std::vector<report::Align> align = {report::Align::kLeft};
+  for (Eigen::Index k = 0; k < shown; ++k) {
+    header.push_back(fmt::format("mode {}", k + 1));
+    align.push_back(report::Align::kRight);
+  }
+  report::Table table(header, align);
+  for (Eigen::Index i = 0; i < shapes.rows(); ++i) {
+    std::vector<std::string> row = {model.dofLabels()[static_cast<std::size_t>(i)]};
+    for (Eigen::Index k = 0; k < shown; ++k) row.push_back(fmt::format("{:.6g}", shapes(i, k)));
+    table.addRow(row);
+  }
+  std::cout << "\nMode shapes (mass-normalised: Phi^T M Phi = I, kg^-1/2; largest entry "
+               "positive), first "
+            << shown << " of " << shapes.cols() << " modes:\n"
+            << table.render();
+}
+
+std::string shapesCsv(const structure::StructuralModel& model, const structure::ModalResult& modes,
+                      const MatrixXd& shapes) {
+  std::string out = "dof";
+  for (Eigen::Index k = 0; k < shapes.cols(); ++k)
+    out += fmt::format(",mode_{}_{}hz_kg^-0.5", k + 1, modes.frequency_hz(k));
+  out += "\n";
+  for (Eigen::Index i = 0; i < shapes.rows(); ++i) {
+    out += model.dofLabels()[static_cast<std::size_t>(i)];
+    for (Eigen::Index k = 0; k < shapes.cols(); ++k) out += fmt::format(",{}", shapes(i, k));
+    out += "\n";
+  }
+  return out;
+}
 
 int runModes(const ModesArguments& args) {
   const std::unique_ptr<io::Document> doc = model::openVehicleFile(args.model_path);
@@ -68,6 +118,8 @@ int runModes(const ModesArguments& args) {
   }
   std::cout << table.render();
   std::cout << "(generalized mass of each mode shape scaled to a unit maximum displacement)\n";
+  const MatrixXd shapes = reportedShapes(modes);
+  if (args.shapes) printShapes(*model, shapes, args.shape_modes);
 
   if (!modes.ok()) {
     std::cerr << "lvstab: error: the modal analysis did not succeed\n" << modes.fullReport();
@@ -80,16 +132,29 @@ int runModes(const ModesArguments& args) {
     if (std::isfinite(args.fmax_hz)) out["cutoff_frequency_hz"] = args.fmax_hz;
     out["method"] = structure::toString(modes.method_used);
     out["modes"] = nlohmann::json::array();
+    if (args.shapes) {
+      out["dof_labels"] = model->dofLabels();
+      out["shape_normalization"] = "mass: Phi^T M Phi = I (kg^-1/2); largest entry positive";
+    }
     for (Eigen::Index k = 0; k < modes.size(); ++k) {
-      out["modes"].push_back(
-          {{"index", k + 1},
-           {"frequency_hz", modes.frequency_hz(k)},
-           {"omega_rad_s", modes.omega_rad_s(k)},
-           {"generalized_mass", modes.generalized_mass_kg(k)},
-           {"rigid", static_cast<bool>(modes.rigid[static_cast<std::size_t>(k)])}});
+      nlohmann::json mode = {
+          {"index", k + 1},
+          {"frequency_hz", modes.frequency_hz(k)},
+          {"omega_rad_s", modes.omega_rad_s(k)},
+          {"generalized_mass", modes.generalized_mass_kg(k)},
+          {"rigid", static_cast<bool>(modes.rigid[static_cast<std::size_t>(k)])}};
+      if (args.shapes) {
+        const VectorXd column = shapes.col(k);
+        mode["shape"] = std::vector<double>(column.data(), column.data() + column.size());
+      }
+      out["modes"].push_back(mode);
     }
     report::writeJsonFile(args.json_path, out);
     std::cout << "wrote " << args.json_path << "\n";
+  }
+  if (!args.csv_path.empty()) {
+    io::writeFileAtomically(args.csv_path, shapesCsv(*model, modes, shapes));
+    std::cout << "wrote " << args.csv_path << "\n";
   }
   return kExitOk;
 }
@@ -120,6 +185,14 @@ const bool kRegistered = registerCommand(
                },
                "HZ > 0"));
        command->add_option("--json", args->json_path, "also write the modes to this JSON file");
+       command->add_flag("--shapes", args->shapes,
+                         "print the mode shapes at every DOF (and add them to the JSON)");
+       command
+           ->add_option("--shape-modes", args->shape_modes,
+                        "number of modes in the printed shape table (default 6)")
+           ->check(CLI::Range(1, 1000));
+       command->add_option("--csv", args->csv_path,
+                           "write every mode shape to this CSV file (one row per DOF)");
        return [args]() { return runModes(*args); };
      }});
 
