@@ -20,7 +20,9 @@ constexpr double kRadToDeg = 180.0 / std::numbers::pi;
 constexpr int kMinGridPoints = 8;
 constexpr int kMaxGridPoints = 2000;
 constexpr double kMinNearAxisWidth = 0.02;  ///< fine grid: at least this share of the region
-constexpr double kNearAxisMargin = 1.5;  ///< ... and this times the largest |Re s| of a band root
+constexpr double kNearAxisMargin = 3.0;     ///< ... and this times the largest |Re s| of a
+                                            ///< lightly damped band root
+constexpr double kLightDampingRatio = 0.1;
 
 std::vector<double> logSpaced(double lo, double hi, int n) {
   std::vector<double> v(static_cast<std::size_t>(n));
@@ -171,14 +173,22 @@ std::vector<Complex> rootsOfKind(const pogo::PogoResult& r, pogo::RootKind kind)
   return z;
 }
 
-/// Re s of the map: a coarse grid over the whole counting region and a fine one around the
-/// band roots (lightly damped roots are narrow peaks close to the imaginary axis).
-std::vector<double> mapGridRe(const pogo::PogoResult& result, int points) {
+/// Half-width of the strip along the imaginary axis that holds the lightly damped band roots.
+double nearAxisHalfWidth(const pogo::PogoResult& result) {
   const pogo::Completeness& c = result.exact->completeness;
   double near = kMinNearAxisWidth * (c.region_re_max - c.region_re_min);
-  for (const pogo::Root& r : result.roots)
-    if (r.kind == pogo::RootKind::kBand)
+  for (const pogo::Root& r : result.roots) {
+    if (r.kind == pogo::RootKind::kBand && r.dampingRatio() < kLightDampingRatio)
       near = std::max(near, kNearAxisMargin * std::abs(r.s.real()));
+  }
+  return near;
+}
+
+/// Re s of the map: a coarse grid over the whole counting region and a fine one around the
+/// lightly damped band roots (narrow peaks close to the imaginary axis).
+std::vector<double> mapGridRe(const pogo::PogoResult& result, int points) {
+  const pogo::Completeness& c = result.exact->completeness;
+  const double near = nearAxisHalfWidth(result);
   const double lo = std::max(c.region_re_min, -near);
   const double hi = std::min(c.region_re_max, near);
   std::vector<double> re = linSpaced(c.region_re_min, c.region_re_max, points / 3);
@@ -211,8 +221,23 @@ Figure determinantMap(const pogo::CoupledProblem& problem, const pogo::PogoResul
   fig.caption =
       "log10 |det T(s)|^-1 (of the scaled T of the exact method: a constant offset from the "
       "physical T) over the region where the argument principle counts the roots; the roots "
-      "are the peaks. Markers: band roots, the poles of R(s) inside the region, the contour.";
+      "are the peaks. Markers: band roots, the poles of R(s) inside the region, the contour. The "
+      "view "
+      "opens on the strip that holds the lightly damped roots; zoom out (double-click) for the "
+      "whole region and the heavily damped roots.";
+  // Colour scale over the strip that the view opens on.
+  const double near = nearAxisHalfWidth(result);
+  double z_lo = 1e300, z_hi = -1e300;
+  for (std::size_t i = 0; i < im.size(); ++i) {
+    for (std::size_t k = 0; k < re.size(); ++k) {
+      if (std::abs(re[k]) > near) continue;
+      z_lo = std::min(z_lo, static_cast<double>(z[i][k]));
+      z_hi = std::max(z_hi, static_cast<double>(z[i][k]));
+    }
+  }
   json heat = {{"type", "heatmap"},
+               {"zmin", z_lo},
+               {"zmax", z_hi},
                {"name", "log10 |det T|^-1"},
                {"x", re},
                {"y", im},
@@ -231,9 +256,10 @@ Figure determinantMap(const pogo::CoupledProblem& problem, const pogo::PogoResul
   json poles = markerTrace("poles of R(s)", reals(c.poles), imags(c.poles), rootTexts(c.poles));
   poles["marker"] = {{"color", "white"}, {"size", 8}, {"symbol", "circle-open"}};
   fig.traces = json::array({heat, contour, roots, poles});
-  fig.layout = {{"xaxis", {{"title", {{"text", "Re s (1/s)"}}}}},
-                {"yaxis", {{"title", {{"text", "Im s (rad/s)"}}}}},
-                {"legend", {{"orientation", "h"}, {"y", 1.12}}}};
+  fig.layout = {
+      {"xaxis", {{"title", {{"text", "Re s (1/s)"}}}, {"range", json::array({-near, near})}}},
+      {"yaxis", {{"title", {{"text", "Im s (rad/s)"}}}}},
+      {"legend", {{"orientation", "h"}, {"y", 1.12}}}};
   return fig;
 }
 

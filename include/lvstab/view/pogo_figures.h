@@ -15,7 +15,7 @@ struct PogoFigureOptions {
   int response_points = 300;  ///< log-spaced frequencies over the band for R(jω)
   int map_points_re =
       90;  ///< grid of the det T map along Re s (a third coarse, the rest near the axis)
-  int map_points_im = 200;  ///< ... along Im s
+  int map_points_im = 300;  ///< ... along Im s
   void validate() const;
 };
 
