@@ -34,7 +34,7 @@ struct OneDof {
     kk << k;
     const OneDof self = *this;
     // Only entry (1,1) of R is non-zero; every coupling DOF is the single DOF.
-    return CoupledProblem(mm, cc, kk, CouplingDofs{{0, 0, 0, 0}, {0, 0}}, [self](Complex s) {
+    return CoupledProblem(mm, cc, kk, CouplingDofs{0, 0, 0}, [self](Complex s) {
       Matrix42cd rr = Matrix42cd::Zero();
       rr(0, 0) = self.coupling(s);
       return rr;

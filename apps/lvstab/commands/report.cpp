@@ -16,15 +16,11 @@
 #include "cli_common.h"
 #include "command_registry.h"
 #include "lvstab/core/error.h"
-#include "lvstab/flight/flight_reader.h"
 #include "lvstab/io/atomic_file.h"
-#include "lvstab/model/vehicle_file.h"
+#include "lvstab/model/pogo_analysis.h"
+#include "lvstab/model/vehicle.h"
 #include "lvstab/pogo/analysis.h"
-#include "lvstab/pogo/vehicle.h"
-#include "lvstab/propulsion/reader.h"
 #include "lvstab/report/json.h"
-#include "lvstab/structure/craig_bampton.h"
-#include "lvstab/structure/structure_reader.h"
 #include "lvstab/view/flight_figures.h"
 #include "lvstab/view/html.h"
 #include "lvstab/view/pogo_figures.h"
@@ -50,43 +46,22 @@ std::string complexText(Complex s) {
                      num(std::abs(s.imag())));
 }
 
-// TODO(merge issue 15): replace by the library's vehicle assembly (pogo::analyze(vehicle)).
 struct PogoRun {
-  std::optional<pogo::CoupledProblem> problem;
+  pogo::CoupledProblem problem;
   pogo::PogoResult result;
 };
 
-PogoRun runPogo(const io::NodeView& top, const ReportArgs& args, const io::Document& doc) {
-  std::optional<structure::StructuralModel> structure_model =
-      structure::readStructure(top.child("structure"));
-  const std::vector<std::string>* labels =
-      structure_model ? &structure_model->dofLabels() : nullptr;
-  std::optional<propulsion::FeedSystem> feed =
-      propulsion::readPropulsion(top.child("propulsion"), labels);
-  std::optional<pogo::PogoSettings> settings = pogo::PogoSettings{};
-  if (const std::optional<io::NodeView> section = top.optionalChild("pogo"))
-    settings = pogo::readPogoSettings(*section);
-  doc.throwIfProblems();
-  pogo::PogoOptions options = settings->options;
-  options.method = pogo::Method::kExact;
-  if (args.fmin_hz) options.band.fmin_hz = *args.fmin_hz;
-  if (args.fmax_hz) options.band.fmax_hz = *args.fmax_hz;
-  options.validate();
-  if (feed->hasMeasuredElements()) options.method = pogo::Method::kFast;
-  const structure::StructuralModel* used = &*structure_model;
-  std::optional<structure::ReducedStructure> reduced;
-  if (settings->reduction_cutoff_hz > 0.0) {
-    std::vector<std::string> kept = {feed->tankNode()};
-    for (const std::string& n : {feed->pumpNode(), feed->chamberNode()})
-      if (std::find(kept.begin(), kept.end(), n) == kept.end()) kept.push_back(n);
-    structure::ReductionOptions ro;
-    ro.cutoff_frequency_hz = settings->reduction_cutoff_hz;
-    reduced = structure::reduceCraigBampton(*structure_model, kept, ro);
-    used = &reduced->model;
-  }
-  PogoRun run{pogo::coupledProblem(*used, *feed), {}};
-  run.result = pogo::analyze(*run.problem, options);
-  return run;
+/// The exact method (fast where the feed system has a measured element) on the vehicle.
+PogoRun runPogo(const model::Vehicle& vehicle, const ReportArgs& args) {
+  pogo::Overrides overrides;
+  const bool measured = vehicle.propulsion->hasMeasuredElements();
+  overrides.method = measured ? pogo::Method::kFast : pogo::Method::kExact;
+  overrides.fmin_hz = args.fmin_hz;
+  overrides.fmax_hz = args.fmax_hz;
+  const pogo::PogoOptions options = pogo::resolveOptions(vehicle, overrides);
+  pogo::CoupledProblem problem = pogo::coupledProblem(vehicle);
+  pogo::PogoResult result = pogo::analyze(problem, options);
+  return {std::move(problem), std::move(result)};
 }
 
 view::Table rootTable(const pogo::PogoResult& r) {
@@ -109,7 +84,7 @@ view::Section pogoSection(const PogoRun& run) {
                         num(r.options.band.fmax_hz, 2));
   s.text = r.fullReport();
   s.tables.push_back(rootTable(r));
-  if (r.status != pogo::PogoStatus::kFailed) s.figures = view::pogoFigures(*run.problem, r);
+  if (r.status != pogo::PogoStatus::kFailed) s.figures = view::pogoFigures(run.problem, r);
   return s;
 }
 
@@ -180,29 +155,24 @@ std::string defaultOutput(const std::string& model) {
 }
 
 int runReport(const ReportArgs& args) {
-  const std::unique_ptr<io::Document> doc = model::openVehicleFile(args.model);
-  const io::NodeView top = doc->root();
-  const bool has_pogo = top.has("structure") && top.has("propulsion");
-  const bool has_flight = top.has("flight");
-  if (!has_pogo && !has_flight) {
+  const model::Vehicle vehicle = model::loadVehicle(args.model);
+  const bool has_pogo = vehicle.structure && vehicle.propulsion;
+  if (!has_pogo && !vehicle.flight) {
     throw InputError(fmt::format(
         "{}: a report needs a POGO model (structure and propulsion) or a flight section",
         args.model));
   }
   view::Report report;
   report.model_path = args.model;
-  report.title =
-      fmt::format("lvstab report: {}", top.has("name") ? top.child("name").asString() : args.model);
+  report.title = fmt::format("lvstab report: {}", vehicle.name.empty() ? args.model : vehicle.name);
   int exit_code = cli::kExitOk;
   if (has_pogo) {
-    const PogoRun run = runPogo(top, args, *doc);
+    const PogoRun run = runPogo(vehicle, args);
     if (run.result.status != pogo::PogoStatus::kOk) exit_code = cli::kExitNumericalFailure;
     report.sections.push_back(pogoSection(run));
   }
-  if (has_flight) {
-    const std::optional<flight::FlightModel> model = flight::readFlight(top.child("flight"));
-    doc->throwIfProblems();
-    const flight::PlaneModel& plane = choosePlane(*model, args.plane);
+  if (vehicle.flight) {
+    const flight::PlaneModel& plane = choosePlane(*vehicle.flight, args.plane);
     if (!args.sweep.empty()) {
       report.sections.push_back(flightSweepSection(plane, cli::parseTimeSweep(args.sweep)));
     } else {
