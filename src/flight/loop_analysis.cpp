@@ -31,6 +31,8 @@ const char* marginKindName(MarginKind kind) {
       return "slosh";
     case MarginKind::kBending:
       return "bending";
+    case MarginKind::kDelay:
+      return "delay";
   }
   return "";
 }
@@ -55,6 +57,8 @@ const char* analysisStatusName(AnalysisStatus status) {
       return "eigenvalues and Nyquist disagree";
     case AnalysisStatus::kNyquistUnresolved:
       return "Nyquist count not resolved (a closed-loop pole on the contour?)";
+    case AnalysisStatus::kNyquistIterationLimit:
+      return "Nyquist phase tracking hit its evaluation limit (badly scaled model?)";
   }
   return "";
 }
@@ -188,24 +192,60 @@ double wrap(double a) {
   return a;
 }
 
-/// Accumulated argument change of 1 + L(eps + j w) from w0 to w1, subdividing until each
-/// step turns less than 0.25 rad.
+/// Outcome of one Nyquist count.
+struct NyquistCount {
+  int clockwise = 0;
+  bool unresolved = false;  ///< turns not an integer, or an interval not resolved
+  bool limit_hit = false;   ///< the evaluation budget was used up
+};
+
+constexpr double kMaxPhaseStepRad = 0.25;
+constexpr int kMaxSubdivisionDepth = 40;
+
+/// Accumulated argument change of 1 + L(eps + j w) from w0 to w1, subdividing (iteratively,
+/// with an explicit stack) until each step turns less than kMaxPhaseStepRad. `budget` counts
+/// the evaluations left; when it runs out the remaining intervals are summed unrefined and
+/// `count.limit_hit` is set.
 double argChange(LoopEvaluator& ev, double eps, double w0, std::complex<double> f0, double w1,
-                 std::complex<double> f1, int depth, bool& unresolved) {
-  const double step = wrap(std::arg(f1) - std::arg(f0));
-  if (std::abs(step) < 0.25 || depth > 40) {
-    if (depth > 40 && std::abs(step) >= 0.25) unresolved = true;
-    return step;
+                 std::complex<double> f1, int& budget, NyquistCount& count) {
+  struct Interval {
+    double w0, w1;
+    std::complex<double> f0, f1;
+    int depth;
+  };
+  std::vector<Interval> stack{{w0, w1, f0, f1, 0}};
+  double total = 0.0;
+  while (!stack.empty()) {
+    const Interval iv = stack.back();
+    stack.pop_back();
+    const double step = wrap(std::arg(iv.f1) - std::arg(iv.f0));
+    if (std::abs(step) < kMaxPhaseStepRad) {
+      total += step;
+      continue;
+    }
+    if (iv.depth >= kMaxSubdivisionDepth || budget <= 0) {
+      if (budget <= 0) {
+        count.limit_hit = true;
+      } else {
+        count.unresolved = true;
+      }
+      total += step;
+      continue;
+    }
+    const double wm =
+        (iv.w0 > 0.0 && iv.w1 / iv.w0 > 1.5) ? std::sqrt(iv.w0 * iv.w1) : 0.5 * (iv.w0 + iv.w1);
+    const std::complex<double> fm = 1.0 + ev.at({eps, wm});
+    --budget;
+    stack.push_back({wm, iv.w1, fm, iv.f1, iv.depth + 1});
+    stack.push_back({iv.w0, wm, iv.f0, fm, iv.depth + 1});
   }
-  const double wm = (w0 > 0.0 && w1 / w0 > 1.5) ? std::sqrt(w0 * w1) : 0.5 * (w0 + w1);
-  const std::complex<double> fm = 1.0 + ev.at({eps, wm});
-  return argChange(ev, eps, w0, f0, wm, fm, depth + 1, unresolved) +
-         argChange(ev, eps, wm, fm, w1, f1, depth + 1, unresolved);
+  return total;
 }
 
 double nyquistEps(const StateSpace& loop) { return 1e-9 * spectralScale(loop.A); }
 
-int nyquistImpl(const StateSpace& loop, double delay_s, double omega_max, bool& unresolved) {
+NyquistCount nyquistImpl(const StateSpace& loop, double delay_s, double omega_max) {
+  NyquistCount count;
   LoopEvaluator ev(loop, delay_s);
   const double eps = nyquistEps(loop);
   const double scale = spectralScale(loop.A);
@@ -214,25 +254,28 @@ int nyquistImpl(const StateSpace& loop, double delay_s, double omega_max, bool& 
   std::vector<double> grid{0.0};
   const double w_lo = eps * 1e-3;
   const int per_decade = 50;
-  const int count = static_cast<int>(std::ceil(std::log10(w_top / w_lo) * per_decade));
-  for (int i = 0; i <= count; ++i) {
+  const int points = static_cast<int>(std::ceil(std::log10(w_top / w_lo) * per_decade));
+  for (int i = 0; i <= points; ++i) {
     grid.push_back(w_lo * std::pow(10.0, static_cast<double>(i) / per_decade));
   }
+  int budget = kNyquistEvaluationLimit;
   double total = 0.0;
   std::complex<double> f_prev = 1.0 + ev.at({eps, 0.0});
   for (std::size_t i = 1; i < grid.size(); ++i) {
     const std::complex<double> f = 1.0 + ev.at({eps, grid[i]});
-    total += argChange(ev, eps, grid[i - 1], f_prev, grid[i], f, 0, unresolved);
+    total += argChange(ev, eps, grid[i - 1], f_prev, grid[i], f, budget, count);
     f_prev = f;
   }
   // Counter-clockwise turns over the whole contour: twice the half (conjugate symmetry);
   // the large arc adds nothing (L strictly proper, |L| -> 0).
   const double turns = 2.0 * total / (2.0 * kPi);
   const double rounded = std::round(turns);
-  if (std::abs(turns - rounded) > 0.05 || std::abs(std::abs(f_prev) - 1.0) > 0.1) {
-    unresolved = true;
+  if (!std::isfinite(turns) || std::abs(turns - rounded) > 0.05 ||
+      !(std::abs(std::abs(f_prev) - 1.0) <= 0.1)) {
+    count.unresolved = true;
   }
-  return -static_cast<int>(rounded);  // clockwise
+  count.clockwise = std::isfinite(rounded) ? -static_cast<int>(rounded) : 0;
+  return count;
 }
 
 struct BandInfo {
@@ -240,6 +283,114 @@ struct BandInfo {
   bool slosh;
   double omega, lo, hi;
 };
+
+/// A phase crossing above the rigid crossover (or, without one, where |L| < 1).
+bool aboveCrossover(double omega, bool gain_above_one, const std::optional<double>& crossover) {
+  return crossover ? omega > *crossover : !gain_above_one;
+}
+
+/// A phase crossing outside the bands and above the crossover is delay-induced when the
+/// delay's own phase lag omega tau there exceeds 90 deg: the delay, not the rigid body,
+/// actuator or filter, brings the phase to -180 deg (mod 360) there.
+constexpr double kDelayLagThresholdRad = 0.5 * kPi;
+
+/// Rigid GM/PM, aero GM, lower and upper rigid gain margins and the delay margin from the
+/// grouped crossings.
+void aggregateMargins(LoopAnalysis& r) {
+  auto keepMin = [](std::optional<double>& v, double x) { v = v ? std::min(*v, x) : x; };
+  auto keepMax = [](std::optional<double>& v, double x) { v = v ? std::max(*v, x) : x; };
+  for (const Crossing& c : r.crossings) {
+    if (c.kind == MarginKind::kRigidGain) {
+      keepMin(r.rigid_gain_margin_db, c.gain_db);
+    } else if (c.kind == MarginKind::kRigidPhase) {
+      keepMin(r.rigid_phase_margin_deg, c.phase_deg);
+    } else if (c.kind == MarginKind::kAeroGain) {
+      // The gain reduction allowed: the aero crossing closest to 0 dB.
+      keepMax(r.aero_gain_margin_db, c.gain_db);
+    }
+    if (c.kind == MarginKind::kRigidGain || c.kind == MarginKind::kAeroGain) {
+      if (c.gain_db < 0.0) keepMax(r.rigid_lower_gain_margin_db, c.gain_db);
+      if (c.gain_db > 0.0) keepMin(r.rigid_upper_gain_margin_db, c.gain_db);
+    }
+    if (c.gain_crossing) {
+      const double pm = c.phase_deg > 0.0 ? c.phase_deg : c.phase_deg + 360.0;
+      keepMin(r.delay_margin_s, pm / kDeg / c.omega_rad_s);
+    }
+  }
+}
+
+constexpr int kGoldenIterations = 100;
+
+/// The minimum over omega of `f(L(j omega))`: the smallest grid value, every grid-local
+/// minimum refined by golden-section search in log omega between its neighbours.
+template <class F>
+std::pair<double, double> minimizeOverFrequency(const std::vector<FrequencyPoint>& fr,
+                                                LoopEvaluator& ev, F f) {
+  double best = std::numeric_limits<double>::infinity();
+  double best_w = 0.0;
+  if (fr.empty()) return {best, best_w};
+  std::vector<double> v(fr.size());
+  for (std::size_t i = 0; i < fr.size(); ++i) v[i] = f(fr[i].L);
+  for (std::size_t i = 0; i < fr.size(); ++i) {
+    if (v[i] < best) {
+      best = v[i];
+      best_w = fr[i].omega_rad_s;
+    }
+  }
+  const double phi = 0.5 * (std::sqrt(5.0) - 1.0);
+  auto at = [&](double log_w) { return f(ev.at({0.0, std::exp(log_w)})); };
+  for (std::size_t i = 1; i + 1 < fr.size(); ++i) {
+    if (!(v[i] <= v[i - 1] && v[i] <= v[i + 1])) continue;
+    double a = std::log(fr[i - 1].omega_rad_s);
+    double b = std::log(fr[i + 1].omega_rad_s);
+    double x1 = b - phi * (b - a), x2 = a + phi * (b - a);
+    double f1 = at(x1), f2 = at(x2);
+    for (int it = 0; it < kGoldenIterations && b - a > 1e-15 * std::abs(b); ++it) {
+      if (f1 < f2) {
+        b = x2;
+        x2 = x1;
+        f2 = f1;
+        x1 = b - phi * (b - a);
+        f1 = at(x1);
+      } else {
+        a = x1;
+        x1 = x2;
+        f1 = f2;
+        x2 = a + phi * (b - a);
+        f2 = at(x2);
+      }
+    }
+    const double x = f1 < f2 ? x1 : x2;
+    const double fx = std::min(f1, f2);
+    if (fx < best) {
+      best = fx;
+      best_w = std::exp(x);
+    }
+  }
+  return {best, best_w};
+}
+
+constexpr double kUnboundedDiskAlpha = 2.0;
+
+void nyquistDistanceAndDiskMargin(LoopAnalysis& r, LoopEvaluator& ev) {
+  const std::vector<FrequencyPoint>& fr = r.frequency_response;
+  const auto [distance, w_distance] =
+      minimizeOverFrequency(fr, ev, [](std::complex<double> L) { return std::abs(1.0 + L); });
+  r.nyquist_distance = std::isfinite(distance) ? distance : 0.0;
+  r.nyquist_distance_omega_rad_s = w_distance;
+  if (!r.closed_loop_stable) return;  // disk margin 0
+  const auto [ratio, w_disk] = minimizeOverFrequency(
+      fr, ev, [](std::complex<double> L) { return std::abs(1.0 + L) / std::abs(1.0 - L); });
+  if (!std::isfinite(ratio)) return;
+  const double alpha = 2.0 * ratio;
+  r.disk_margin = alpha;
+  r.disk_margin_omega_rad_s = w_disk;
+  r.disk_phase_margin_deg = 2.0 * std::atan(alpha / 2.0) * kDeg;
+  if (alpha < kUnboundedDiskAlpha) {
+    r.disk_gain_margin_low_db = 20.0 * std::log10((2.0 - alpha) / (2.0 + alpha));
+    r.disk_gain_margin_high_db = -*r.disk_gain_margin_low_db;
+  }
+}
 
 }  // namespace
 
@@ -250,8 +401,7 @@ std::complex<double> openLoopResponse(const StateSpace& loop_no_delay, double de
 }
 
 int nyquistEncirclements(const StateSpace& loop_no_delay, double delay_s, double omega_max_rad_s) {
-  bool unresolved = false;
-  return nyquistImpl(loop_no_delay, delay_s, omega_max_rad_s, unresolved);
+  return nyquistImpl(loop_no_delay, delay_s, omega_max_rad_s).clockwise;
 }
 
 LoopAnalysis analyze(const FrozenPlane& plane, const AnalysisOptions& options) {
@@ -299,13 +449,15 @@ LoopAnalysis analyze(const FrozenPlane& plane, const AnalysisOptions& options) {
   const double omega_max =
       options.omega_max_rad_s > 0.0 ? options.omega_max_rad_s : std::max(200.0, 20.0 * top_model);
 
-  bool unresolved = false;
-  r.nyquist_encirclements = nyquistImpl(loop0, plane.actuator_delay_s, omega_max, unresolved);
+  const NyquistCount count = nyquistImpl(loop0, plane.actuator_delay_s, omega_max);
+  r.nyquist_encirclements = count.clockwise;
   r.nyquist_unstable = r.nyquist_encirclements + r.open_loop_unstable;
   r.stable_eigen = r.closed_loop_unstable_eigen == 0;
-  r.stable_nyquist = r.nyquist_unstable == 0 && !unresolved;
+  r.stable_nyquist = r.nyquist_unstable == 0 && !count.unresolved && !count.limit_hit;
   r.closed_loop_stable = r.stable_eigen && r.stable_nyquist;
-  if (unresolved) {
+  if (count.limit_hit) {
+    r.status = AnalysisStatus::kNyquistIterationLimit;
+  } else if (count.unresolved) {
     r.status = AnalysisStatus::kNyquistUnresolved;
   } else if (r.stable_eigen != r.stable_nyquist) {
     r.status = AnalysisStatus::kStabilityDisagreement;
@@ -420,30 +572,17 @@ LoopAnalysis analyze(const FrozenPlane& plane, const AnalysisOptions& options) {
       c.mode = b->name;
     } else if (c.gain_crossing) {
       c.kind = MarginKind::kRigidPhase;
+    } else if (!aboveCrossover(c.omega_rad_s, c.gain_db < 0.0, rigid_crossover)) {
+      c.kind = MarginKind::kAeroGain;
+    } else if (c.omega_rad_s * plane.actuator_delay_s > kDelayLagThresholdRad) {
+      c.kind = MarginKind::kDelay;
     } else {
-      const bool below = rigid_crossover ? c.omega_rad_s < *rigid_crossover : c.gain_db < 0.0;
-      c.kind = below ? MarginKind::kAeroGain : MarginKind::kRigidGain;
+      c.kind = MarginKind::kRigidGain;
     }
     r.crossings.push_back(c);
   }
-  for (const Crossing& c : r.crossings) {
-    if (c.kind == MarginKind::kRigidGain) {
-      r.rigid_gain_margin_db =
-          r.rigid_gain_margin_db ? std::min(*r.rigid_gain_margin_db, c.gain_db) : c.gain_db;
-    } else if (c.kind == MarginKind::kRigidPhase) {
-      r.rigid_phase_margin_deg =
-          r.rigid_phase_margin_deg ? std::min(*r.rigid_phase_margin_deg, c.phase_deg) : c.phase_deg;
-    } else if (c.kind == MarginKind::kAeroGain) {
-      // The gain reduction allowed: the aero crossing closest to 0 dB.
-      r.aero_gain_margin_db =
-          r.aero_gain_margin_db ? std::max(*r.aero_gain_margin_db, c.gain_db) : c.gain_db;
-    }
-    if (c.gain_crossing) {
-      const double pm = c.phase_deg > 0.0 ? c.phase_deg : c.phase_deg + 360.0;
-      const double dm = pm / kDeg / c.omega_rad_s;
-      r.delay_margin_s = r.delay_margin_s ? std::min(*r.delay_margin_s, dm) : dm;
-    }
-  }
+  aggregateMargins(r);
+  nyquistDistanceAndDiskMargin(r, ev);
 
   // --- flexible modes: peak gain and phase distance in each band ------------------------------
   const double threshold = std::pow(10.0, -options.bending_attenuation_required_db / 20.0);
@@ -519,14 +658,18 @@ LoopAnalysis analyze(const FrozenPlane& plane, const AnalysisOptions& options) {
 }
 
 std::string LoopAnalysis::briefReport() const {
+  auto db = [](const std::optional<double>& v) {
+    return v ? fmt::format("{:.2f} dB", *v) : std::string("none");
+  };
   return fmt::format(
       "t = {} s ({}): closed loop {} (eigenvalues: {} unstable; Nyquist Z = N + P = {} + {} = "
-      "{}), rigid GM {}, PM {}, status: {}",
+      "{}), rigid GM {} (lower {}, upper {}), PM {}, Nyquist distance {:.4f}, disk margin "
+      "{:.4f}, status: {}",
       time_s, planeName(plane), closed_loop_stable ? "stable" : "UNSTABLE",
       closed_loop_unstable_eigen, nyquist_encirclements, open_loop_unstable, nyquist_unstable,
-      rigid_gain_margin_db ? fmt::format("{:.2f} dB", *rigid_gain_margin_db) : "none",
+      db(rigid_gain_margin_db), db(rigid_lower_gain_margin_db), db(rigid_upper_gain_margin_db),
       rigid_phase_margin_deg ? fmt::format("{:.2f} deg", *rigid_phase_margin_deg) : "none",
-      analysisStatusName(status));
+      nyquist_distance, disk_margin, analysisStatusName(status));
 }
 
 std::string LoopAnalysis::fullReport() const {
@@ -538,6 +681,11 @@ std::string LoopAnalysis::fullReport() const {
                        c.gain_crossing ? fmt::format("phase margin {:8.2f} deg", c.phase_deg)
                                        : fmt::format("gain margin {:8.2f} dB", c.gain_db));
   }
+  out << fmt::format(
+      "  Nyquist distance min|1 + L| = {:.6f} at {:.4f} rad/s; disk margin alpha = {:.6f} at "
+      "{:.4f} rad/s (phase +-{:.2f} deg)\n",
+      nyquist_distance, nyquist_distance_omega_rad_s, disk_margin, disk_margin_omega_rad_s,
+      disk_phase_margin_deg);
   for (const Requirement& q : requirements) {
     out << fmt::format("  [{}] {}: {}\n", q.passed ? "PASS" : "FAIL", q.name, q.detail);
   }

@@ -36,6 +36,16 @@ TEST(FlightCli, FrozenTimeAnalysisWritesJson) {
     EXPECT_TRUE(m.contains("kind") && m.contains("frequency_rad_s") && m.contains("gain_db") &&
                 m.contains("phase_deg"));
   }
+  ASSERT_TRUE(j.contains("rigid_lower_gain_margin_db") && j.contains("rigid_upper_gain_margin_db"));
+  EXPECT_LT(j["rigid_lower_gain_margin_db"].get<double>(), 0.0);
+  EXPECT_GT(j["rigid_upper_gain_margin_db"].get<double>(), 0.0);
+  EXPECT_GT(j["nyquist_distance"]["value"].get<double>(), 0.0);
+  EXPECT_GT(j["disk_margin"]["alpha"].get<double>(), 0.0);
+  EXPECT_TRUE(j["disk_margin"].contains("gain_high_db") && j["disk_margin"].contains("phase_deg"));
+  bool delay_kind = false;
+  for (const auto& m : j["margins"]) delay_kind = delay_kind || m["kind"] == "delay";
+  EXPECT_TRUE(delay_kind);
+  EXPECT_THAT(run.out, HasSubstr("Nyquist distance min|1 + L|"));
   EXPECT_TRUE(std::filesystem::exists(dir / "resp_attitude_step.csv"));
   EXPECT_TRUE(std::filesystem::exists(dir / "resp_gust.csv"));
   std::ifstream csv(dir / "resp_shear.csv");
@@ -56,6 +66,11 @@ TEST(FlightCli, SweepReportsStabilityAtEveryTime) {
   EXPECT_THAT(run.out, HasSubstr("closed loop stable at every time: yes"));
   const nlohmann::json j = readJson(json_path);
   EXPECT_EQ(j["sweep"].size(), 7u);
+  EXPECT_THAT(run.out, HasSubstr("GM lower (dB)"));
+  EXPECT_THAT(run.out, HasSubstr("min|1+L|"));
+  for (const auto& row : j["sweep"]) {
+    EXPECT_TRUE(row.contains("nyquist_distance") && row.contains("disk_margin"));
+  }
   EXPECT_TRUE(j["all_closed_loop_stable"].get<bool>());
 }
 

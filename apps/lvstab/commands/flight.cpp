@@ -104,6 +104,15 @@ json analysisJson(const flight::LoopAnalysis& r) {
   j["rigid_phase_margin_deg"] = optionalJson(r.rigid_phase_margin_deg);
   j["aero_gain_margin_db"] = optionalJson(r.aero_gain_margin_db);
   j["delay_margin_s"] = optionalJson(r.delay_margin_s);
+  j["rigid_lower_gain_margin_db"] = optionalJson(r.rigid_lower_gain_margin_db);
+  j["rigid_upper_gain_margin_db"] = optionalJson(r.rigid_upper_gain_margin_db);
+  j["nyquist_distance"] = {{"value", r.nyquist_distance},
+                           {"frequency_rad_s", r.nyquist_distance_omega_rad_s}};
+  j["disk_margin"] = {{"alpha", r.disk_margin},
+                      {"frequency_rad_s", r.disk_margin_omega_rad_s},
+                      {"gain_low_db", optionalJson(r.disk_gain_margin_low_db)},
+                      {"gain_high_db", optionalJson(r.disk_gain_margin_high_db)},
+                      {"phase_deg", r.disk_phase_margin_deg}};
   j["tail_wags_dog_omega_rad_s"] = optionalJson(r.tail_wags_dog_omega_rad_s);
   j["tail_wags_dog_exact_omega_rad_s"] = optionalJson(r.tail_wags_dog_exact_omega_rad_s);
   j["trim_gimbal_angle_rad"] = r.trim_gimbal_angle_rad;
@@ -163,6 +172,13 @@ void printAnalysis(const flight::LoopAnalysis& r) {
       "rigid-body gain margin {}, phase margin {}, aero gain margin {}, delay margin {}\n",
       optNum(r.rigid_gain_margin_db, "dB"), optNum(r.rigid_phase_margin_deg, "deg"),
       optNum(r.aero_gain_margin_db, "dB"), optNum(r.delay_margin_s, "s", 4));
+  std::cout << fmt::format(
+      "rigid gain margins: lower {}, upper {}; Nyquist distance min|1 + L| = {} at {} rad/s; "
+      "disk margin alpha = {} at {} rad/s (gain {} .. {}, phase +-{} deg)\n",
+      optNum(r.rigid_lower_gain_margin_db, "dB"), optNum(r.rigid_upper_gain_margin_db, "dB"),
+      num(r.nyquist_distance), num(r.nyquist_distance_omega_rad_s), num(r.disk_margin),
+      num(r.disk_margin_omega_rad_s), optNum(r.disk_gain_margin_low_db, "dB"),
+      optNum(r.disk_gain_margin_high_db, "dB"), num(r.disk_phase_margin_deg, 2));
   if (r.tail_wags_dog_omega_rad_s) {
     std::cout << fmt::format(
         "tail-wags-dog zero omega_TWD = {} rad/s (T_c l_c / (I_E + m_E l_E l_c)); exact zero "
@@ -249,7 +265,8 @@ int runFlight(const FlightArgs& args) {
   if (!args.sweep.empty()) {
     const std::vector<double> times = parseSweep(args.sweep);
     report::Table t({"t (s)", "OL unstable", "CL eig", "Nyquist Z", "stable", "rigid GM (dB)",
-                     "rigid PM (deg)", "aero GM (dB)", "delay margin (s)", "bending peak (dB)"});
+                     "GM lower (dB)", "GM upper (dB)", "rigid PM (deg)", "aero GM (dB)",
+                     "delay margin (s)", "min|1+L|", "disk alpha", "bending peak (dB)"});
     json sweep = json::array();
     bool all_stable = true;
     bool all_agree = true;
@@ -267,9 +284,12 @@ int runFlight(const FlightArgs& args) {
            std::to_string(r.closed_loop_unstable_eigen), std::to_string(r.nyquist_unstable),
            r.closed_loop_stable ? "yes" : (r.status == flight::AnalysisStatus::kOk ? "NO" : "?"),
            r.rigid_gain_margin_db ? num(*r.rigid_gain_margin_db, 2) : "-",
+           r.rigid_lower_gain_margin_db ? num(*r.rigid_lower_gain_margin_db, 2) : "-",
+           r.rigid_upper_gain_margin_db ? num(*r.rigid_upper_gain_margin_db, 2) : "-",
            r.rigid_phase_margin_deg ? num(*r.rigid_phase_margin_deg, 2) : "-",
            r.aero_gain_margin_db ? num(*r.aero_gain_margin_db, 2) : "-",
-           r.delay_margin_s ? num(*r.delay_margin_s, 4) : "-", peak.empty() ? "-" : peak});
+           r.delay_margin_s ? num(*r.delay_margin_s, 4) : "-", num(r.nyquist_distance, 4),
+           num(r.disk_margin, 4), peak.empty() ? "-" : peak});
       sweep.push_back(analysisJson(r));
     }
     std::cout << fmt::format("flight-time sweep, {} plane\n", flight::planeName(plane->plane));

@@ -39,7 +39,10 @@ struct Pole {
   std::string dominant;    ///< coordinate with the largest participation factor
 };
 
-enum class MarginKind { kAeroGain, kRigidPhase, kRigidGain, kSlosh, kBending };
+/// Grouping of a crossing. `kDelay`: a phase crossing outside the flexible bands and above the
+/// rigid crossover where the delay's own phase lag omega tau exceeds 90 deg (the repeated
+/// crossings e^{-j omega tau} brings in at high frequency; see docs/flight.md).
+enum class MarginKind { kAeroGain, kRigidPhase, kRigidGain, kSlosh, kBending, kDelay };
 const char* marginKindName(MarginKind kind);
 
 /// One crossing of the open-loop frequency response L(j omega).
@@ -65,7 +68,14 @@ struct FlexibleModeSummary {
   ModeStabilization stabilization = ModeStabilization::kGainStabilized;
 };
 
-enum class AnalysisStatus { kOk, kStabilityDisagreement, kNyquistUnresolved };
+/// kNyquistIterationLimit: the adaptive phase tracking of the Nyquist count used up its
+/// evaluation budget (a badly scaled model); the count is not trusted.
+enum class AnalysisStatus {
+  kOk,
+  kStabilityDisagreement,
+  kNyquistUnresolved,
+  kNyquistIterationLimit
+};
 const char* analysisStatusName(AnalysisStatus status);
 
 struct Requirement {
@@ -97,6 +107,23 @@ struct LoopAnalysis {
   std::vector<FlexibleModeSummary> flexible_modes;
   std::optional<double> rigid_gain_margin_db, rigid_phase_margin_deg, aero_gain_margin_db;
   std::optional<double> delay_margin_s;
+  /// Rigid-body gain margins of the loop k L: the closed loop stays stable for k between
+  /// 10^(lower/20) and 10^(upper/20). Lower: the aero_gain / rigid_gain phase crossing with
+  /// |L| > 1 closest to 0 dB (negative dB; none for an aerodynamically stable loop); upper: the
+  /// one with |L| < 1 closest to 0 dB.
+  std::optional<double> rigid_lower_gain_margin_db, rigid_upper_gain_margin_db;
+  /// Nyquist distance (python-control's `sm`): min over omega of |1 + L(j omega)|.
+  double nyquist_distance = 0;
+  double nyquist_distance_omega_rad_s = 0;
+  /// Balanced (sigma = 0) disk margin alpha = min 2 |1 + L| / |1 - L| (MATLAB diskmargin): the
+  /// loop tolerates simultaneous gain in [(2 - alpha)/(2 + alpha), (2 + alpha)/(2 - alpha)]
+  /// and phase +-2 atan(alpha / 2).
+  double disk_margin = 0;
+  double disk_margin_omega_rad_s = 0;
+  /// 20 log10 (2 -+ alpha)/(2 +- alpha); nullopt when alpha >= 2 (unbounded). alpha = 0 when
+  /// the closed loop is unstable.
+  std::optional<double> disk_gain_margin_low_db, disk_gain_margin_high_db;
+  double disk_phase_margin_deg = 0;                       ///< 2 atan(alpha / 2)
   std::optional<double> tail_wags_dog_omega_rad_s;        ///< T_c l_c / (I_E + m_E l_E l_c)
   std::optional<double> tail_wags_dog_exact_omega_rad_s;  ///< with m_E l_E a_x
   double trim_gimbal_angle_rad = 0;
@@ -119,6 +146,9 @@ std::complex<double> openLoopResponse(const StateSpace& loop_no_delay, double de
 /// Clockwise encirclements of -1 by L over the Nyquist contour (indented to the right of
 /// imaginary-axis poles), counted by adaptive phase tracking of 1 + L(eps + j omega).
 int nyquistEncirclements(const StateSpace& loop_no_delay, double delay_s, double omega_max_rad_s);
+
+/// The evaluation budget of the adaptive phase tracking (per Nyquist count).
+inline constexpr int kNyquistEvaluationLimit = 400000;
 
 /// Full analysis of one frozen plane.
 LoopAnalysis analyze(const FrozenPlane& plane, const AnalysisOptions& options = {});
