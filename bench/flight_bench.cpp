@@ -38,19 +38,24 @@ void BM_FlightSloshEngineAnalysis(benchmark::State& state) {
 }
 BENCHMARK(BM_FlightSloshEngineAnalysis)->Unit(benchmark::kMillisecond);
 
+// The Greensite 0-150 s sweep every second. Arg 1: L(j omega) in modal form (the default);
+// arg 0: one LU of (j omega I - A) per frequency, the former evaluation, as the baseline
+// measured in the same run.
 void BM_FlightSweep0To150(benchmark::State& state) {
   const lvstab::flight::FlightModel m = loadModel("examples/greensite_lv.yaml");
+  lvstab::flight::AnalysisOptions options;
+  options.modal_evaluation = state.range(0) != 0;
   for (auto _ : state) {
     int stable = 0;
     for (int t = 0; t <= 150; ++t) {
       const lvstab::flight::LoopAnalysis r =
-          lvstab::flight::analyze(lvstab::flight::evaluate(m.planes[0], t));
+          lvstab::flight::analyze(lvstab::flight::evaluate(m.planes[0], t), options);
       stable += r.closed_loop_stable ? 1 : 0;
     }
     benchmark::DoNotOptimize(stable);
   }
 }
-BENCHMARK(BM_FlightSweep0To150)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_FlightSweep0To150)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);
 
 void BM_FlightGustResponse(benchmark::State& state) {
   const lvstab::flight::FlightModel m = loadModel("examples/greensite_lv.yaml");

@@ -146,37 +146,92 @@ std::vector<Pole> computePoles(const Eigen::Ref<const Eigen::MatrixXd>& A_in,
 
 namespace {
 
-/// Evaluates L(s) = -C_y (sI - A)^{-1} B_u (delay-free), preallocated.
+constexpr double kModalRcondMin = 1e-10;      ///< eigenvector matrix conditioning for modal form
+constexpr double kModalCheckRelative = 1e-9;  ///< modal vs LU at the check frequencies
+
+/// Evaluates L(s) = -(D + C_y (sI - A)^{-1} B_u) e^{-s tau}. Modal form (default): A balanced,
+/// diagonalized once, L(s) = -(D + sum_i r_i / (s - lambda_i)) e^{-s tau}, O(n) per point;
+/// used only when the eigenvector matrix is well conditioned and the modal sum agrees with
+/// the LU solve at check frequencies. Otherwise (a defective A, e.g. a double integrator)
+/// and with `modal = false`: one LU of (sI - A) per point, workspaces preallocated.
 class LoopEvaluator {
  public:
-  LoopEvaluator(const StateSpace& loop, double delay_s)
+  LoopEvaluator(const StateSpace& loop, double delay_s, bool modal = true)
       : A_(loop.A.cast<std::complex<double>>()),
         b_(loop.B.col(0).cast<std::complex<double>>()),
         c_(loop.C.row(0).cast<std::complex<double>>()),
         d_(loop.D(0, 0)),
         tau_(delay_s),
-        M_(loop.A.rows(), loop.A.rows()) {}
-
-  std::complex<double> at(std::complex<double> s) {
-    const Eigen::Index n = A_.rows();
-    std::complex<double> value = d_;
-    if (n > 0) {
-      M_ = -A_;
-      M_.diagonal().array() += s;
-      const Eigen::PartialPivLU<Eigen::MatrixXcd> lu(M_);
-      const Eigen::VectorXcd x = lu.solve(b_);
-      value += (c_ * x)(0);
-    }
-    return -value * std::exp(-s * tau_);
+        M_(loop.A.rows(), loop.A.rows()),
+        lu_(loop.A.rows()) {
+    if (modal && loop.A.rows() > 0) modal_ = tryModal(loop);
   }
 
+  std::complex<double> at(std::complex<double> s) {
+    return -delayFree(s, modal_) * std::exp(-s * tau_);
+  }
+  /// Eigenvalues of A when the modal form is in use (empty otherwise).
+  [[nodiscard]] const Eigen::VectorXcd& eigenvalues() const { return lambda_; }
+  [[nodiscard]] bool modal() const { return modal_; }
+
  private:
+  std::complex<double> delayFree(std::complex<double> s, bool modal) {
+    std::complex<double> value = d_;
+    if (A_.rows() == 0) return value;
+    if (modal) {
+      // r / z = r conj(z) / |z|^2: no overflow guard needed (|z| is of the order of the
+      // model's frequencies), and several times cheaper than the library's complex division.
+      for (Eigen::Index i = 0; i < lambda_.size(); ++i) {
+        const std::complex<double> z = s - lambda_(i);
+        value += residue_(i) * std::conj(z) / std::norm(z);
+      }
+      return value;
+    }
+    M_ = -A_;
+    M_.diagonal().array() += s;
+    lu_.compute(M_);
+    x_ = lu_.solve(b_);
+    value += (c_ * x_)(0);
+    return value;
+  }
+
+  bool tryModal(const StateSpace& loop) {
+    Eigen::MatrixXd balanced = loop.A;
+    const Eigen::VectorXd d = balanceInPlace(balanced);  // D^-1 A D
+    const Eigen::EigenSolver<Eigen::MatrixXd> es(balanced, true);
+    if (es.info() != Eigen::Success) return false;
+    const Eigen::MatrixXcd V = es.eigenvectors();
+    const Eigen::PartialPivLU<Eigen::MatrixXcd> lu(V);
+    if (!(lu.rcond() > kModalRcondMin)) return false;
+    const Eigen::VectorXcd bb = loop.B.col(0).cwiseQuotient(d).cast<std::complex<double>>();
+    const Eigen::RowVectorXcd cb =
+        loop.C.row(0).cwiseProduct(d.transpose()).cast<std::complex<double>>();
+    const Eigen::VectorXcd w = lu.solve(bb);
+    const Eigen::RowVectorXcd cv = cb * V;
+    residue_ = cv.transpose().cwiseProduct(w);
+    lambda_ = es.eigenvalues();
+    for (double omega : {1e-2, 1.0, 10.0, 100.0}) {
+      const std::complex<double> s(0.0, omega);
+      const std::complex<double> exact = delayFree(s, false);
+      const std::complex<double> fast = delayFree(s, true);
+      if (!(std::abs(fast - exact) <= kModalCheckRelative * std::abs(exact) + 1e-300)) {
+        lambda_.resize(0);
+        return false;
+      }
+    }
+    return true;
+  }
+
   Eigen::MatrixXcd A_;
   Eigen::VectorXcd b_;
   Eigen::RowVectorXcd c_;
   double d_;
   double tau_;
   Eigen::MatrixXcd M_;
+  Eigen::PartialPivLU<Eigen::MatrixXcd> lu_;
+  Eigen::VectorXcd x_;
+  bool modal_ = false;
+  Eigen::VectorXcd lambda_, residue_;
 };
 
 double spectralScale(const Eigen::MatrixXd& A) {
@@ -242,13 +297,10 @@ double argChange(LoopEvaluator& ev, double eps, double w0, std::complex<double> 
   return total;
 }
 
-double nyquistEps(const StateSpace& loop) { return 1e-9 * spectralScale(loop.A); }
-
-NyquistCount nyquistImpl(const StateSpace& loop, double delay_s, double omega_max) {
+/// `scale`: the balanced spectral scale of the loop matrix (sets eps and the top frequency).
+NyquistCount nyquistImpl(LoopEvaluator& ev, double scale, double omega_max) {
   NyquistCount count;
-  LoopEvaluator ev(loop, delay_s);
-  const double eps = nyquistEps(loop);
-  const double scale = spectralScale(loop.A);
+  const double eps = 1e-9 * scale;
   const double w_top = std::max(omega_max, 1e3 * scale);
   // Log grid from eps*1e-3 to w_top, 50 points per decade, starting at w = 0.
   std::vector<double> grid{0.0};
@@ -374,13 +426,16 @@ constexpr double kUnboundedDiskAlpha = 2.0;
 
 void nyquistDistanceAndDiskMargin(LoopAnalysis& r, LoopEvaluator& ev) {
   const std::vector<FrequencyPoint>& fr = r.frequency_response;
-  const auto [distance, w_distance] =
-      minimizeOverFrequency(fr, ev, [](std::complex<double> L) { return std::abs(1.0 + L); });
+  // Minimized as squares (monotone; std::norm avoids hypot), square roots taken at the end.
+  const auto [distance2, w_distance] =
+      minimizeOverFrequency(fr, ev, [](std::complex<double> L) { return std::norm(1.0 + L); });
+  const double distance = std::sqrt(distance2);
   r.nyquist_distance = std::isfinite(distance) ? distance : 0.0;
   r.nyquist_distance_omega_rad_s = w_distance;
   if (!r.closed_loop_stable) return;  // disk margin 0
-  const auto [ratio, w_disk] = minimizeOverFrequency(
-      fr, ev, [](std::complex<double> L) { return std::abs(1.0 + L) / std::abs(1.0 - L); });
+  const auto [ratio2, w_disk] = minimizeOverFrequency(
+      fr, ev, [](std::complex<double> L) { return std::norm(1.0 + L) / std::norm(1.0 - L); });
+  const double ratio = std::sqrt(ratio2);
   if (!std::isfinite(ratio)) return;
   const double alpha = 2.0 * ratio;
   r.disk_margin = alpha;
@@ -401,7 +456,8 @@ std::complex<double> openLoopResponse(const StateSpace& loop_no_delay, double de
 }
 
 int nyquistEncirclements(const StateSpace& loop_no_delay, double delay_s, double omega_max_rad_s) {
-  return nyquistImpl(loop_no_delay, delay_s, omega_max_rad_s).clockwise;
+  LoopEvaluator ev(loop_no_delay, delay_s);
+  return nyquistImpl(ev, spectralScale(loop_no_delay.A), omega_max_rad_s).clockwise;
 }
 
 LoopAnalysis analyze(const FrozenPlane& plane, const AnalysisOptions& options) {
@@ -436,9 +492,16 @@ LoopAnalysis analyze(const FrozenPlane& plane, const AnalysisOptions& options) {
 
   // Stability threshold: the Nyquist contour runs at Re s = eps; the eigenvalue count uses
   // the same eps, so the two decisions are comparable.
-  const double eps = nyquistEps(loop0);
-  const std::vector<Pole> loop0_poles = computePoles(loop0.A, groupsOf(loop0.states));
-  for (const Pole& p : loop0_poles) r.open_loop_unstable += p.s.real() > eps ? 1 : 0;
+  const double scale = spectralScale(loop0.A);
+  const double eps = 1e-9 * scale;
+  LoopEvaluator ev(loop0, plane.actuator_delay_s, options.modal_evaluation);
+  std::vector<std::complex<double>> loop0_poles;
+  if (ev.modal()) {
+    loop0_poles.assign(ev.eigenvalues().begin(), ev.eigenvalues().end());
+  } else {
+    for (const Pole& p : computePoles(loop0.A, groupsOf(loop0.states))) loop0_poles.push_back(p.s);
+  }
+  for (const std::complex<double>& p : loop0_poles) r.open_loop_unstable += p.real() > eps ? 1 : 0;
   for (const Pole& p : r.closed_loop_poles) {
     r.closed_loop_unstable_eigen += p.s.real() > eps ? 1 : 0;
   }
@@ -449,7 +512,7 @@ LoopAnalysis analyze(const FrozenPlane& plane, const AnalysisOptions& options) {
   const double omega_max =
       options.omega_max_rad_s > 0.0 ? options.omega_max_rad_s : std::max(200.0, 20.0 * top_model);
 
-  const NyquistCount count = nyquistImpl(loop0, plane.actuator_delay_s, omega_max);
+  const NyquistCount count = nyquistImpl(ev, scale, omega_max);
   r.nyquist_encirclements = count.clockwise;
   r.nyquist_unstable = r.nyquist_encirclements + r.open_loop_unstable;
   r.stable_eigen = r.closed_loop_unstable_eigen == 0;
@@ -464,7 +527,6 @@ LoopAnalysis analyze(const FrozenPlane& plane, const AnalysisOptions& options) {
   }
 
   // --- frequency response on a log grid refined near lightly damped poles ----------------
-  LoopEvaluator ev(loop0, plane.actuator_delay_s);
   std::vector<double> grid;
   grid.reserve(static_cast<std::size_t>(options.points));
   const double lw0 = std::log(options.omega_min_rad_s);
@@ -472,10 +534,10 @@ LoopAnalysis analyze(const FrozenPlane& plane, const AnalysisOptions& options) {
   for (int i = 0; i < options.points; ++i) {
     grid.push_back(std::exp(lw0 + (lw1 - lw0) * i / (options.points - 1)));
   }
-  for (const Pole& p : loop0_poles) {
-    const double wi = std::abs(p.s.imag());
+  for (const std::complex<double>& p : loop0_poles) {
+    const double wi = std::abs(p.imag());
     if (wi <= options.omega_min_rad_s || wi >= omega_max) continue;
-    const double half = std::max(10.0 * std::abs(p.s.real()), 1e-4 * wi);
+    const double half = std::max(10.0 * std::abs(p.real()), 1e-4 * wi);
     for (int k = -40; k <= 40; ++k) {
       const double w = wi + half * k / 40.0;
       if (w > options.omega_min_rad_s && w < omega_max) grid.push_back(w);
@@ -535,7 +597,7 @@ LoopAnalysis analyze(const FrozenPlane& plane, const AnalysisOptions& options) {
   for (std::size_t i = 1; i < fr.size(); ++i) {
     const std::complex<double> L0 = fr[i - 1].L;
     const std::complex<double> L1 = fr[i].L;
-    if ((std::abs(L0) - 1.0) * (std::abs(L1) - 1.0) < 0.0) {
+    if ((std::norm(L0) - 1.0) * (std::norm(L1) - 1.0) < 0.0) {
       const double w = refine(fr[i - 1].omega_rad_s, fr[i].omega_rad_s, logGain);
       const std::complex<double> L = ev.at({0.0, w});
       Crossing c;
@@ -594,7 +656,7 @@ LoopAnalysis analyze(const FrozenPlane& plane, const AnalysisOptions& options) {
     double peak = 0.0;
     for (const FrequencyPoint& p : fr) {
       if (p.omega_rad_s < b.lo || p.omega_rad_s > b.hi) continue;
-      const double g = std::abs(p.L);
+      const double g = std::sqrt(std::norm(p.L));  // |L| without hypot's scaling
       if (g > peak) {
         peak = g;
         m.peak_omega_rad_s = p.omega_rad_s;

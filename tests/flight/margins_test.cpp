@@ -212,5 +212,40 @@ TEST(FlightMargins, NyquistPhaseTrackingIsCappedOnBadlyScaledModels) {
                "Nyquist phase tracking hit its evaluation limit (badly scaled model?)");
 }
 
+// The modal evaluation of L(j omega) against the LU solve per frequency: the same analysis.
+void expectModalMatchesLu(const FrozenPlane& p) {
+  AnalysisOptions lu_options;
+  lu_options.modal_evaluation = false;
+  const LoopAnalysis fast = analyze(p);
+  const LoopAnalysis lu = analyze(p, lu_options);
+  ASSERT_EQ(fast.frequency_response.size(), lu.frequency_response.size());
+  // The modal sum cancels at high frequency (|L| ~ 1e-4 .. 1e-6 above 200 rad/s): its error
+  // is absolute, ~1e-13 against the O(1) values that decide stability (|1 + L|).
+  constexpr double kRelative = 1e-9, kAbsolute = 1e-11;
+  for (std::size_t i = 0; i < lu.frequency_response.size(); ++i) {
+    const std::complex<double> a = fast.frequency_response[i].L, b = lu.frequency_response[i].L;
+    EXPECT_LE(std::abs(a - b), kRelative * std::abs(b) + kAbsolute)
+        << lu.frequency_response[i].omega_rad_s;
+  }
+  ASSERT_EQ(fast.crossings.size(), lu.crossings.size());
+  for (std::size_t i = 0; i < lu.crossings.size(); ++i) {
+    EXPECT_EQ(fast.crossings[i].kind, lu.crossings[i].kind);
+    EXPECT_NEAR(fast.crossings[i].omega_rad_s, lu.crossings[i].omega_rad_s,
+                1e-7 * lu.crossings[i].omega_rad_s);
+  }
+  EXPECT_NEAR(fast.nyquist_distance, lu.nyquist_distance, 1e-9);
+  EXPECT_EQ(fast.nyquist_encirclements, lu.nyquist_encirclements);
+  EXPECT_EQ(fast.open_loop_unstable, lu.open_loop_unstable);
+}
+
+TEST(FlightMargins, ModalEvaluationMatchesTheLuSolve) {
+  const FlightModel m = loadExample("examples/greensite_lv.yaml");
+  for (double t : {0.0, 70.0, 150.0}) expectModalMatchesLu(evaluate(m.planes[0], t));
+  expectModalMatchesLu(evaluate(loadExample("examples/flight_slosh_engine.yaml").planes[0], 0.0));
+  // A rigid vehicle without aerodynamics: theta and z are double integrators (a defective
+  // matrix), where the modal form is refused and the LU solve used.
+  expectModalMatchesLu(evaluate(testing::readText(testing::rigidVehicle("")).planes[0], 0.0));
+}
+
 }  // namespace
 }  // namespace lvstab::flight

@@ -28,6 +28,9 @@ struct AnalysisOptions {
   double phase_margin_required_deg = 30.0;
   double bending_attenuation_required_db = 6.0;
   double bending_phase_required_deg = 30.0;
+  /// L(j omega) in modal form (O(n) per frequency, checked against the LU solve, LU when the
+  /// eigenvectors are ill-conditioned); false: one LU of (j omega I - A) per frequency.
+  bool modal_evaluation = true;
   /// Throws InputError naming the option, expected and found.
   void validate() const;
 };
