@@ -38,18 +38,21 @@ void BM_FlightSloshEngineAnalysis(benchmark::State& state) {
 }
 BENCHMARK(BM_FlightSloshEngineAnalysis)->Unit(benchmark::kMillisecond);
 
-// The Greensite 0-150 s sweep every second. Arg 1: L(j omega) in modal form (the default);
-// arg 0: one LU of (j omega I - A) per frequency, the former evaluation, as the baseline
-// measured in the same run.
+// The Greensite 0-150 s sweep every second. Arg 1: L(j omega) in modal form (the default)
+// and the frequency grid reused between frozen times; arg 0: one LU of (j omega I - A) per
+// frequency and no reuse, the former analysis, as the baseline measured in the same run.
 void BM_FlightSweep0To150(benchmark::State& state) {
   const lvstab::flight::FlightModel m = loadModel("examples/greensite_lv.yaml");
   lvstab::flight::AnalysisOptions options;
-  options.modal_evaluation = state.range(0) != 0;
+  const bool fast = state.range(0) != 0;
+  options.modal_evaluation = fast;
   for (auto _ : state) {
     int stable = 0;
+    lvstab::flight::AnalysisWorkspace workspace;
     for (int t = 0; t <= 150; ++t) {
-      const lvstab::flight::LoopAnalysis r =
-          lvstab::flight::analyze(lvstab::flight::evaluate(m.planes[0], t), options);
+      const lvstab::flight::FrozenPlane p = lvstab::flight::evaluate(m.planes[0], t);
+      const lvstab::flight::LoopAnalysis r = fast ? lvstab::flight::analyze(p, options, workspace)
+                                                  : lvstab::flight::analyze(p, options);
       stable += r.closed_loop_stable ? 1 : 0;
     }
     benchmark::DoNotOptimize(stable);

@@ -460,7 +460,30 @@ int nyquistEncirclements(const StateSpace& loop_no_delay, double delay_s, double
   return nyquistImpl(ev, spectralScale(loop_no_delay.A), omega_max_rad_s).clockwise;
 }
 
+const std::vector<double>& AnalysisWorkspace::baseGrid(double omega_min_rad_s,
+                                                       double omega_max_rad_s, int points) {
+  if (omega_min_rad_s == omega_min_ && omega_max_rad_s == omega_max_ && points == points_) {
+    return grid_;
+  }
+  omega_min_ = omega_min_rad_s;
+  omega_max_ = omega_max_rad_s;
+  points_ = points;
+  grid_.resize(static_cast<std::size_t>(points));
+  const double lw0 = std::log(omega_min_rad_s);
+  const double lw1 = std::log(omega_max_rad_s);
+  for (int i = 0; i < points; ++i) {
+    grid_[static_cast<std::size_t>(i)] = std::exp(lw0 + (lw1 - lw0) * i / (points - 1));
+  }
+  return grid_;
+}
+
 LoopAnalysis analyze(const FrozenPlane& plane, const AnalysisOptions& options) {
+  AnalysisWorkspace workspace;
+  return analyze(plane, options, workspace);
+}
+
+LoopAnalysis analyze(const FrozenPlane& plane, const AnalysisOptions& options,
+                     AnalysisWorkspace& workspace) {
   options.validate();
   LoopAnalysis r;
   r.time_s = plane.time_s;
@@ -527,23 +550,23 @@ LoopAnalysis analyze(const FrozenPlane& plane, const AnalysisOptions& options) {
   }
 
   // --- frequency response on a log grid refined near lightly damped poles ----------------
-  std::vector<double> grid;
-  grid.reserve(static_cast<std::size_t>(options.points));
-  const double lw0 = std::log(options.omega_min_rad_s);
-  const double lw1 = std::log(omega_max);
-  for (int i = 0; i < options.points; ++i) {
-    grid.push_back(std::exp(lw0 + (lw1 - lw0) * i / (options.points - 1)));
-  }
+  // The log-spaced base grid is reused between frozen times (same range and count); the
+  // points around the poles are sorted on their own and merged into it.
+  const std::vector<double>& base =
+      workspace.baseGrid(options.omega_min_rad_s, omega_max, options.points);
+  std::vector<double> extra;
   for (const std::complex<double>& p : loop0_poles) {
     const double wi = std::abs(p.imag());
     if (wi <= options.omega_min_rad_s || wi >= omega_max) continue;
     const double half = std::max(10.0 * std::abs(p.real()), 1e-4 * wi);
     for (int k = -40; k <= 40; ++k) {
       const double w = wi + half * k / 40.0;
-      if (w > options.omega_min_rad_s && w < omega_max) grid.push_back(w);
+      if (w > options.omega_min_rad_s && w < omega_max) extra.push_back(w);
     }
   }
-  std::sort(grid.begin(), grid.end());
+  std::sort(extra.begin(), extra.end());
+  std::vector<double> grid(base.size() + extra.size());
+  std::merge(base.begin(), base.end(), extra.begin(), extra.end(), grid.begin());
   grid.erase(std::unique(grid.begin(), grid.end()), grid.end());
   r.frequency_response.reserve(grid.size());
   for (double w : grid) {

@@ -247,5 +247,22 @@ TEST(FlightMargins, ModalEvaluationMatchesTheLuSolve) {
   expectModalMatchesLu(evaluate(testing::readText(testing::rigidVehicle("")).planes[0], 0.0));
 }
 
+// A workspace reused along a sweep gives the analyses of fresh calls, bit for bit.
+TEST(FlightMargins, WorkspaceReusedAlongASweepGivesTheSameAnalyses) {
+  const FlightModel m = loadExample("examples/greensite_lv.yaml");
+  AnalysisWorkspace workspace;
+  for (double t : {0.0, 33.0, 70.0, 71.0, 150.0}) {
+    const FrozenPlane p = evaluate(m.planes[0], t);
+    const LoopAnalysis reused = analyze(p, AnalysisOptions{}, workspace);
+    const LoopAnalysis fresh = analyze(p);
+    ASSERT_EQ(reused.frequency_response.size(), fresh.frequency_response.size());
+    for (std::size_t i = 0; i < fresh.frequency_response.size(); ++i) {
+      EXPECT_EQ(reused.frequency_response[i].omega_rad_s, fresh.frequency_response[i].omega_rad_s);
+      EXPECT_EQ(reused.frequency_response[i].L, fresh.frequency_response[i].L);
+    }
+    EXPECT_EQ(reused.briefReport(), fresh.briefReport());
+  }
+}
+
 }  // namespace
 }  // namespace lvstab::flight

@@ -270,9 +270,10 @@ int runFlight(const FlightArgs& args) {
     json sweep = json::array();
     bool all_stable = true;
     bool all_agree = true;
+    flight::AnalysisWorkspace workspace;
     for (double time : times) {
       const flight::FrozenPlane frozen = flight::evaluate(*plane, time);
-      const flight::LoopAnalysis r = flight::analyze(frozen, options);
+      const flight::LoopAnalysis r = flight::analyze(frozen, options, workspace);
       all_stable = all_stable && r.closed_loop_stable;
       all_agree = all_agree && r.status == flight::AnalysisStatus::kOk;
       std::string peak;

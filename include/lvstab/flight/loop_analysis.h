@@ -153,7 +153,23 @@ int nyquistEncirclements(const StateSpace& loop_no_delay, double delay_s, double
 /// The evaluation budget of the adaptive phase tracking (per Nyquist count).
 inline constexpr int kNyquistEvaluationLimit = 400000;
 
+/// What a sweep reuses between frozen times: the log-spaced base frequency grid (rebuilt
+/// only when the range or the point count changes). Not thread-safe; one per thread.
+class AnalysisWorkspace {
+ public:
+  /// `points` frequencies log-spaced over [omega_min, omega_max].
+  const std::vector<double>& baseGrid(double omega_min_rad_s, double omega_max_rad_s, int points);
+
+ private:
+  double omega_min_ = 0, omega_max_ = 0;
+  int points_ = 0;
+  std::vector<double> grid_;
+};
+
 /// Full analysis of one frozen plane.
 LoopAnalysis analyze(const FrozenPlane& plane, const AnalysisOptions& options = {});
+/// The same, reusing `workspace` between the frozen times of a sweep (identical results).
+LoopAnalysis analyze(const FrozenPlane& plane, const AnalysisOptions& options,
+                     AnalysisWorkspace& workspace);
 
 }  // namespace lvstab::flight
