@@ -31,6 +31,8 @@ const char* marginKindName(MarginKind kind) {
       return "slosh";
     case MarginKind::kBending:
       return "bending";
+    case MarginKind::kDelay:
+      return "delay";
   }
   return "";
 }
@@ -55,6 +57,8 @@ const char* analysisStatusName(AnalysisStatus status) {
       return "eigenvalues and Nyquist disagree";
     case AnalysisStatus::kNyquistUnresolved:
       return "Nyquist count not resolved (a closed-loop pole on the contour?)";
+    case AnalysisStatus::kNyquistIterationLimit:
+      return "Nyquist phase tracking hit its evaluation limit (badly scaled model?)";
   }
   return "";
 }
@@ -142,37 +146,92 @@ std::vector<Pole> computePoles(const Eigen::Ref<const Eigen::MatrixXd>& A_in,
 
 namespace {
 
-/// Evaluates L(s) = -C_y (sI - A)^{-1} B_u (delay-free), preallocated.
+constexpr double kModalRcondMin = 1e-10;      ///< eigenvector matrix conditioning for modal form
+constexpr double kModalCheckRelative = 1e-9;  ///< modal vs LU at the check frequencies
+
+/// Evaluates L(s) = -(D + C_y (sI - A)^{-1} B_u) e^{-s tau}. Modal form (default): A balanced,
+/// diagonalized once, L(s) = -(D + sum_i r_i / (s - lambda_i)) e^{-s tau}, O(n) per point;
+/// used only when the eigenvector matrix is well conditioned and the modal sum agrees with
+/// the LU solve at check frequencies. Otherwise (a defective A, e.g. a double integrator)
+/// and with `modal = false`: one LU of (sI - A) per point, workspaces preallocated.
 class LoopEvaluator {
  public:
-  LoopEvaluator(const StateSpace& loop, double delay_s)
+  LoopEvaluator(const StateSpace& loop, double delay_s, bool modal = true)
       : A_(loop.A.cast<std::complex<double>>()),
         b_(loop.B.col(0).cast<std::complex<double>>()),
         c_(loop.C.row(0).cast<std::complex<double>>()),
         d_(loop.D(0, 0)),
         tau_(delay_s),
-        M_(loop.A.rows(), loop.A.rows()) {}
-
-  std::complex<double> at(std::complex<double> s) {
-    const Eigen::Index n = A_.rows();
-    std::complex<double> value = d_;
-    if (n > 0) {
-      M_ = -A_;
-      M_.diagonal().array() += s;
-      const Eigen::PartialPivLU<Eigen::MatrixXcd> lu(M_);
-      const Eigen::VectorXcd x = lu.solve(b_);
-      value += (c_ * x)(0);
-    }
-    return -value * std::exp(-s * tau_);
+        M_(loop.A.rows(), loop.A.rows()),
+        lu_(loop.A.rows()) {
+    if (modal && loop.A.rows() > 0) modal_ = tryModal(loop);
   }
 
+  std::complex<double> at(std::complex<double> s) {
+    return -delayFree(s, modal_) * std::exp(-s * tau_);
+  }
+  /// Eigenvalues of A when the modal form is in use (empty otherwise).
+  [[nodiscard]] const Eigen::VectorXcd& eigenvalues() const { return lambda_; }
+  [[nodiscard]] bool modal() const { return modal_; }
+
  private:
+  std::complex<double> delayFree(std::complex<double> s, bool modal) {
+    std::complex<double> value = d_;
+    if (A_.rows() == 0) return value;
+    if (modal) {
+      // r / z = r conj(z) / |z|^2: no overflow guard needed (|z| is of the order of the
+      // model's frequencies), and several times cheaper than the library's complex division.
+      for (Eigen::Index i = 0; i < lambda_.size(); ++i) {
+        const std::complex<double> z = s - lambda_(i);
+        value += residue_(i) * std::conj(z) / std::norm(z);
+      }
+      return value;
+    }
+    M_ = -A_;
+    M_.diagonal().array() += s;
+    lu_.compute(M_);
+    x_ = lu_.solve(b_);
+    value += (c_ * x_)(0);
+    return value;
+  }
+
+  bool tryModal(const StateSpace& loop) {
+    Eigen::MatrixXd balanced = loop.A;
+    const Eigen::VectorXd d = balanceInPlace(balanced);  // D^-1 A D
+    const Eigen::EigenSolver<Eigen::MatrixXd> es(balanced, true);
+    if (es.info() != Eigen::Success) return false;
+    const Eigen::MatrixXcd V = es.eigenvectors();
+    const Eigen::PartialPivLU<Eigen::MatrixXcd> lu(V);
+    if (!(lu.rcond() > kModalRcondMin)) return false;
+    const Eigen::VectorXcd bb = loop.B.col(0).cwiseQuotient(d).cast<std::complex<double>>();
+    const Eigen::RowVectorXcd cb =
+        loop.C.row(0).cwiseProduct(d.transpose()).cast<std::complex<double>>();
+    const Eigen::VectorXcd w = lu.solve(bb);
+    const Eigen::RowVectorXcd cv = cb * V;
+    residue_ = cv.transpose().cwiseProduct(w);
+    lambda_ = es.eigenvalues();
+    for (double omega : {1e-2, 1.0, 10.0, 100.0}) {
+      const std::complex<double> s(0.0, omega);
+      const std::complex<double> exact = delayFree(s, false);
+      const std::complex<double> fast = delayFree(s, true);
+      if (!(std::abs(fast - exact) <= kModalCheckRelative * std::abs(exact) + 1e-300)) {
+        lambda_.resize(0);
+        return false;
+      }
+    }
+    return true;
+  }
+
   Eigen::MatrixXcd A_;
   Eigen::VectorXcd b_;
   Eigen::RowVectorXcd c_;
   double d_;
   double tau_;
   Eigen::MatrixXcd M_;
+  Eigen::PartialPivLU<Eigen::MatrixXcd> lu_;
+  Eigen::VectorXcd x_;
+  bool modal_ = false;
+  Eigen::VectorXcd lambda_, residue_;
 };
 
 double spectralScale(const Eigen::MatrixXd& A) {
@@ -188,51 +247,87 @@ double wrap(double a) {
   return a;
 }
 
-/// Accumulated argument change of 1 + L(eps + j w) from w0 to w1, subdividing until each
-/// step turns less than 0.25 rad.
+/// Outcome of one Nyquist count.
+struct NyquistCount {
+  int clockwise = 0;
+  bool unresolved = false;  ///< turns not an integer, or an interval not resolved
+  bool limit_hit = false;   ///< the evaluation budget was used up
+};
+
+constexpr double kMaxPhaseStepRad = 0.25;
+constexpr int kMaxSubdivisionDepth = 40;
+
+/// Accumulated argument change of 1 + L(eps + j w) from w0 to w1, subdividing (iteratively,
+/// with an explicit stack) until each step turns less than kMaxPhaseStepRad. `budget` counts
+/// the evaluations left; when it runs out the remaining intervals are summed unrefined and
+/// `count.limit_hit` is set.
 double argChange(LoopEvaluator& ev, double eps, double w0, std::complex<double> f0, double w1,
-                 std::complex<double> f1, int depth, bool& unresolved) {
-  const double step = wrap(std::arg(f1) - std::arg(f0));
-  if (std::abs(step) < 0.25 || depth > 40) {
-    if (depth > 40 && std::abs(step) >= 0.25) unresolved = true;
-    return step;
+                 std::complex<double> f1, int& budget, NyquistCount& count) {
+  struct Interval {
+    double w0, w1;
+    std::complex<double> f0, f1;
+    int depth;
+  };
+  std::vector<Interval> stack{{w0, w1, f0, f1, 0}};
+  double total = 0.0;
+  while (!stack.empty()) {
+    const Interval iv = stack.back();
+    stack.pop_back();
+    const double step = wrap(std::arg(iv.f1) - std::arg(iv.f0));
+    if (std::abs(step) < kMaxPhaseStepRad) {
+      total += step;
+      continue;
+    }
+    if (iv.depth >= kMaxSubdivisionDepth || budget <= 0) {
+      if (budget <= 0) {
+        count.limit_hit = true;
+      } else {
+        count.unresolved = true;
+      }
+      total += step;
+      continue;
+    }
+    const double wm =
+        (iv.w0 > 0.0 && iv.w1 / iv.w0 > 1.5) ? std::sqrt(iv.w0 * iv.w1) : 0.5 * (iv.w0 + iv.w1);
+    const std::complex<double> fm = 1.0 + ev.at({eps, wm});
+    --budget;
+    stack.push_back({wm, iv.w1, fm, iv.f1, iv.depth + 1});
+    stack.push_back({iv.w0, wm, iv.f0, fm, iv.depth + 1});
   }
-  const double wm = (w0 > 0.0 && w1 / w0 > 1.5) ? std::sqrt(w0 * w1) : 0.5 * (w0 + w1);
-  const std::complex<double> fm = 1.0 + ev.at({eps, wm});
-  return argChange(ev, eps, w0, f0, wm, fm, depth + 1, unresolved) +
-         argChange(ev, eps, wm, fm, w1, f1, depth + 1, unresolved);
+  return total;
 }
 
-double nyquistEps(const StateSpace& loop) { return 1e-9 * spectralScale(loop.A); }
-
-int nyquistImpl(const StateSpace& loop, double delay_s, double omega_max, bool& unresolved) {
-  LoopEvaluator ev(loop, delay_s);
-  const double eps = nyquistEps(loop);
-  const double scale = spectralScale(loop.A);
+/// `scale`: the balanced spectral scale of the loop matrix (sets eps and the top frequency).
+NyquistCount nyquistImpl(LoopEvaluator& ev, double scale, double omega_max) {
+  NyquistCount count;
+  const double eps = 1e-9 * scale;
   const double w_top = std::max(omega_max, 1e3 * scale);
   // Log grid from eps*1e-3 to w_top, 50 points per decade, starting at w = 0.
   std::vector<double> grid{0.0};
   const double w_lo = eps * 1e-3;
   const int per_decade = 50;
-  const int count = static_cast<int>(std::ceil(std::log10(w_top / w_lo) * per_decade));
-  for (int i = 0; i <= count; ++i) {
+  const int points = static_cast<int>(std::ceil(std::log10(w_top / w_lo) * per_decade));
+  for (int i = 0; i <= points; ++i) {
     grid.push_back(w_lo * std::pow(10.0, static_cast<double>(i) / per_decade));
   }
+  int budget = kNyquistEvaluationLimit;
   double total = 0.0;
   std::complex<double> f_prev = 1.0 + ev.at({eps, 0.0});
   for (std::size_t i = 1; i < grid.size(); ++i) {
     const std::complex<double> f = 1.0 + ev.at({eps, grid[i]});
-    total += argChange(ev, eps, grid[i - 1], f_prev, grid[i], f, 0, unresolved);
+    total += argChange(ev, eps, grid[i - 1], f_prev, grid[i], f, budget, count);
     f_prev = f;
   }
   // Counter-clockwise turns over the whole contour: twice the half (conjugate symmetry);
   // the large arc adds nothing (L strictly proper, |L| -> 0).
   const double turns = 2.0 * total / (2.0 * kPi);
   const double rounded = std::round(turns);
-  if (std::abs(turns - rounded) > 0.05 || std::abs(std::abs(f_prev) - 1.0) > 0.1) {
-    unresolved = true;
+  if (!std::isfinite(turns) || std::abs(turns - rounded) > 0.05 ||
+      !(std::abs(std::abs(f_prev) - 1.0) <= 0.1)) {
+    count.unresolved = true;
   }
-  return -static_cast<int>(rounded);  // clockwise
+  count.clockwise = std::isfinite(rounded) ? -static_cast<int>(rounded) : 0;
+  return count;
 }
 
 struct BandInfo {
@@ -240,6 +335,117 @@ struct BandInfo {
   bool slosh;
   double omega, lo, hi;
 };
+
+/// A phase crossing above the rigid crossover (or, without one, where |L| < 1).
+bool aboveCrossover(double omega, bool gain_above_one, const std::optional<double>& crossover) {
+  return crossover ? omega > *crossover : !gain_above_one;
+}
+
+/// A phase crossing outside the bands and above the crossover is delay-induced when the
+/// delay's own phase lag omega tau there exceeds 90 deg: the delay, not the rigid body,
+/// actuator or filter, brings the phase to -180 deg (mod 360) there.
+constexpr double kDelayLagThresholdRad = 0.5 * kPi;
+
+/// Rigid GM/PM, aero GM, lower and upper rigid gain margins and the delay margin from the
+/// grouped crossings.
+void aggregateMargins(LoopAnalysis& r) {
+  auto keepMin = [](std::optional<double>& v, double x) { v = v ? std::min(*v, x) : x; };
+  auto keepMax = [](std::optional<double>& v, double x) { v = v ? std::max(*v, x) : x; };
+  for (const Crossing& c : r.crossings) {
+    if (c.kind == MarginKind::kRigidGain) {
+      keepMin(r.rigid_gain_margin_db, c.gain_db);
+    } else if (c.kind == MarginKind::kRigidPhase) {
+      keepMin(r.rigid_phase_margin_deg, c.phase_deg);
+    } else if (c.kind == MarginKind::kAeroGain) {
+      // The gain reduction allowed: the aero crossing closest to 0 dB.
+      keepMax(r.aero_gain_margin_db, c.gain_db);
+    }
+    if (c.kind == MarginKind::kRigidGain || c.kind == MarginKind::kAeroGain) {
+      if (c.gain_db < 0.0) keepMax(r.rigid_lower_gain_margin_db, c.gain_db);
+      if (c.gain_db > 0.0) keepMin(r.rigid_upper_gain_margin_db, c.gain_db);
+    }
+    if (c.gain_crossing) {
+      const double pm = c.phase_deg > 0.0 ? c.phase_deg : c.phase_deg + 360.0;
+      keepMin(r.delay_margin_s, pm / kDeg / c.omega_rad_s);
+    }
+  }
+}
+
+constexpr int kGoldenIterations = 100;
+
+/// The minimum over omega of `f(L(j omega))`: the smallest grid value, every grid-local
+/// minimum refined by golden-section search in log omega between its neighbours.
+template <class F>
+std::pair<double, double> minimizeOverFrequency(const std::vector<FrequencyPoint>& fr,
+                                                LoopEvaluator& ev, F f) {
+  double best = std::numeric_limits<double>::infinity();
+  double best_w = 0.0;
+  if (fr.empty()) return {best, best_w};
+  std::vector<double> v(fr.size());
+  for (std::size_t i = 0; i < fr.size(); ++i) v[i] = f(fr[i].L);
+  for (std::size_t i = 0; i < fr.size(); ++i) {
+    if (v[i] < best) {
+      best = v[i];
+      best_w = fr[i].omega_rad_s;
+    }
+  }
+  const double phi = 0.5 * (std::sqrt(5.0) - 1.0);
+  auto at = [&](double log_w) { return f(ev.at({0.0, std::exp(log_w)})); };
+  for (std::size_t i = 1; i + 1 < fr.size(); ++i) {
+    if (!(v[i] <= v[i - 1] && v[i] <= v[i + 1])) continue;
+    double a = std::log(fr[i - 1].omega_rad_s);
+    double b = std::log(fr[i + 1].omega_rad_s);
+    double x1 = b - phi * (b - a), x2 = a + phi * (b - a);
+    double f1 = at(x1), f2 = at(x2);
+    for (int it = 0; it < kGoldenIterations && b - a > 1e-15 * std::abs(b); ++it) {
+      if (f1 < f2) {
+        b = x2;
+        x2 = x1;
+        f2 = f1;
+        x1 = b - phi * (b - a);
+        f1 = at(x1);
+      } else {
+        a = x1;
+        x1 = x2;
+        f1 = f2;
+        x2 = a + phi * (b - a);
+        f2 = at(x2);
+      }
+    }
+    const double x = f1 < f2 ? x1 : x2;
+    const double fx = std::min(f1, f2);
+    if (fx < best) {
+      best = fx;
+      best_w = std::exp(x);
+    }
+  }
+  return {best, best_w};
+}
+
+constexpr double kUnboundedDiskAlpha = 2.0;
+
+void nyquistDistanceAndDiskMargin(LoopAnalysis& r, LoopEvaluator& ev) {
+  const std::vector<FrequencyPoint>& fr = r.frequency_response;
+  // Minimized as squares (monotone; std::norm avoids hypot), square roots taken at the end.
+  const auto [distance2, w_distance] =
+      minimizeOverFrequency(fr, ev, [](std::complex<double> L) { return std::norm(1.0 + L); });
+  const double distance = std::sqrt(distance2);
+  r.nyquist_distance = std::isfinite(distance) ? distance : 0.0;
+  r.nyquist_distance_omega_rad_s = w_distance;
+  if (!r.closed_loop_stable) return;  // disk margin 0
+  const auto [ratio2, w_disk] = minimizeOverFrequency(
+      fr, ev, [](std::complex<double> L) { return std::norm(1.0 + L) / std::norm(1.0 - L); });
+  const double ratio = std::sqrt(ratio2);
+  if (!std::isfinite(ratio)) return;
+  const double alpha = 2.0 * ratio;
+  r.disk_margin = alpha;
+  r.disk_margin_omega_rad_s = w_disk;
+  r.disk_phase_margin_deg = 2.0 * std::atan(alpha / 2.0) * kDeg;
+  if (alpha < kUnboundedDiskAlpha) {
+    r.disk_gain_margin_low_db = 20.0 * std::log10((2.0 - alpha) / (2.0 + alpha));
+    r.disk_gain_margin_high_db = -*r.disk_gain_margin_low_db;
+  }
+}
 
 }  // namespace
 
@@ -250,11 +456,34 @@ std::complex<double> openLoopResponse(const StateSpace& loop_no_delay, double de
 }
 
 int nyquistEncirclements(const StateSpace& loop_no_delay, double delay_s, double omega_max_rad_s) {
-  bool unresolved = false;
-  return nyquistImpl(loop_no_delay, delay_s, omega_max_rad_s, unresolved);
+  LoopEvaluator ev(loop_no_delay, delay_s);
+  return nyquistImpl(ev, spectralScale(loop_no_delay.A), omega_max_rad_s).clockwise;
+}
+
+const std::vector<double>& AnalysisWorkspace::baseGrid(double omega_min_rad_s,
+                                                       double omega_max_rad_s, int points) {
+  if (omega_min_rad_s == omega_min_ && omega_max_rad_s == omega_max_ && points == points_) {
+    return grid_;
+  }
+  omega_min_ = omega_min_rad_s;
+  omega_max_ = omega_max_rad_s;
+  points_ = points;
+  grid_.resize(static_cast<std::size_t>(points));
+  const double lw0 = std::log(omega_min_rad_s);
+  const double lw1 = std::log(omega_max_rad_s);
+  for (int i = 0; i < points; ++i) {
+    grid_[static_cast<std::size_t>(i)] = std::exp(lw0 + (lw1 - lw0) * i / (points - 1));
+  }
+  return grid_;
 }
 
 LoopAnalysis analyze(const FrozenPlane& plane, const AnalysisOptions& options) {
+  AnalysisWorkspace workspace;
+  return analyze(plane, options, workspace);
+}
+
+LoopAnalysis analyze(const FrozenPlane& plane, const AnalysisOptions& options,
+                     AnalysisWorkspace& workspace) {
   options.validate();
   LoopAnalysis r;
   r.time_s = plane.time_s;
@@ -286,9 +515,16 @@ LoopAnalysis analyze(const FrozenPlane& plane, const AnalysisOptions& options) {
 
   // Stability threshold: the Nyquist contour runs at Re s = eps; the eigenvalue count uses
   // the same eps, so the two decisions are comparable.
-  const double eps = nyquistEps(loop0);
-  const std::vector<Pole> loop0_poles = computePoles(loop0.A, groupsOf(loop0.states));
-  for (const Pole& p : loop0_poles) r.open_loop_unstable += p.s.real() > eps ? 1 : 0;
+  const double scale = spectralScale(loop0.A);
+  const double eps = 1e-9 * scale;
+  LoopEvaluator ev(loop0, plane.actuator_delay_s, options.modal_evaluation);
+  std::vector<std::complex<double>> loop0_poles;
+  if (ev.modal()) {
+    loop0_poles.assign(ev.eigenvalues().begin(), ev.eigenvalues().end());
+  } else {
+    for (const Pole& p : computePoles(loop0.A, groupsOf(loop0.states))) loop0_poles.push_back(p.s);
+  }
+  for (const std::complex<double>& p : loop0_poles) r.open_loop_unstable += p.real() > eps ? 1 : 0;
   for (const Pole& p : r.closed_loop_poles) {
     r.closed_loop_unstable_eigen += p.s.real() > eps ? 1 : 0;
   }
@@ -299,37 +535,38 @@ LoopAnalysis analyze(const FrozenPlane& plane, const AnalysisOptions& options) {
   const double omega_max =
       options.omega_max_rad_s > 0.0 ? options.omega_max_rad_s : std::max(200.0, 20.0 * top_model);
 
-  bool unresolved = false;
-  r.nyquist_encirclements = nyquistImpl(loop0, plane.actuator_delay_s, omega_max, unresolved);
+  const NyquistCount count = nyquistImpl(ev, scale, omega_max);
+  r.nyquist_encirclements = count.clockwise;
   r.nyquist_unstable = r.nyquist_encirclements + r.open_loop_unstable;
   r.stable_eigen = r.closed_loop_unstable_eigen == 0;
-  r.stable_nyquist = r.nyquist_unstable == 0 && !unresolved;
+  r.stable_nyquist = r.nyquist_unstable == 0 && !count.unresolved && !count.limit_hit;
   r.closed_loop_stable = r.stable_eigen && r.stable_nyquist;
-  if (unresolved) {
+  if (count.limit_hit) {
+    r.status = AnalysisStatus::kNyquistIterationLimit;
+  } else if (count.unresolved) {
     r.status = AnalysisStatus::kNyquistUnresolved;
   } else if (r.stable_eigen != r.stable_nyquist) {
     r.status = AnalysisStatus::kStabilityDisagreement;
   }
 
   // --- frequency response on a log grid refined near lightly damped poles ----------------
-  LoopEvaluator ev(loop0, plane.actuator_delay_s);
-  std::vector<double> grid;
-  grid.reserve(static_cast<std::size_t>(options.points));
-  const double lw0 = std::log(options.omega_min_rad_s);
-  const double lw1 = std::log(omega_max);
-  for (int i = 0; i < options.points; ++i) {
-    grid.push_back(std::exp(lw0 + (lw1 - lw0) * i / (options.points - 1)));
-  }
-  for (const Pole& p : loop0_poles) {
-    const double wi = std::abs(p.s.imag());
+  // The log-spaced base grid is reused between frozen times (same range and count); the
+  // points around the poles are sorted on their own and merged into it.
+  const std::vector<double>& base =
+      workspace.baseGrid(options.omega_min_rad_s, omega_max, options.points);
+  std::vector<double> extra;
+  for (const std::complex<double>& p : loop0_poles) {
+    const double wi = std::abs(p.imag());
     if (wi <= options.omega_min_rad_s || wi >= omega_max) continue;
-    const double half = std::max(10.0 * std::abs(p.s.real()), 1e-4 * wi);
+    const double half = std::max(10.0 * std::abs(p.real()), 1e-4 * wi);
     for (int k = -40; k <= 40; ++k) {
       const double w = wi + half * k / 40.0;
-      if (w > options.omega_min_rad_s && w < omega_max) grid.push_back(w);
+      if (w > options.omega_min_rad_s && w < omega_max) extra.push_back(w);
     }
   }
-  std::sort(grid.begin(), grid.end());
+  std::sort(extra.begin(), extra.end());
+  std::vector<double> grid(base.size() + extra.size());
+  std::merge(base.begin(), base.end(), extra.begin(), extra.end(), grid.begin());
   grid.erase(std::unique(grid.begin(), grid.end()), grid.end());
   r.frequency_response.reserve(grid.size());
   for (double w : grid) {
@@ -383,7 +620,7 @@ LoopAnalysis analyze(const FrozenPlane& plane, const AnalysisOptions& options) {
   for (std::size_t i = 1; i < fr.size(); ++i) {
     const std::complex<double> L0 = fr[i - 1].L;
     const std::complex<double> L1 = fr[i].L;
-    if ((std::abs(L0) - 1.0) * (std::abs(L1) - 1.0) < 0.0) {
+    if ((std::norm(L0) - 1.0) * (std::norm(L1) - 1.0) < 0.0) {
       const double w = refine(fr[i - 1].omega_rad_s, fr[i].omega_rad_s, logGain);
       const std::complex<double> L = ev.at({0.0, w});
       Crossing c;
@@ -420,30 +657,17 @@ LoopAnalysis analyze(const FrozenPlane& plane, const AnalysisOptions& options) {
       c.mode = b->name;
     } else if (c.gain_crossing) {
       c.kind = MarginKind::kRigidPhase;
+    } else if (!aboveCrossover(c.omega_rad_s, c.gain_db < 0.0, rigid_crossover)) {
+      c.kind = MarginKind::kAeroGain;
+    } else if (c.omega_rad_s * plane.actuator_delay_s > kDelayLagThresholdRad) {
+      c.kind = MarginKind::kDelay;
     } else {
-      const bool below = rigid_crossover ? c.omega_rad_s < *rigid_crossover : c.gain_db < 0.0;
-      c.kind = below ? MarginKind::kAeroGain : MarginKind::kRigidGain;
+      c.kind = MarginKind::kRigidGain;
     }
     r.crossings.push_back(c);
   }
-  for (const Crossing& c : r.crossings) {
-    if (c.kind == MarginKind::kRigidGain) {
-      r.rigid_gain_margin_db =
-          r.rigid_gain_margin_db ? std::min(*r.rigid_gain_margin_db, c.gain_db) : c.gain_db;
-    } else if (c.kind == MarginKind::kRigidPhase) {
-      r.rigid_phase_margin_deg =
-          r.rigid_phase_margin_deg ? std::min(*r.rigid_phase_margin_deg, c.phase_deg) : c.phase_deg;
-    } else if (c.kind == MarginKind::kAeroGain) {
-      // The gain reduction allowed: the aero crossing closest to 0 dB.
-      r.aero_gain_margin_db =
-          r.aero_gain_margin_db ? std::max(*r.aero_gain_margin_db, c.gain_db) : c.gain_db;
-    }
-    if (c.gain_crossing) {
-      const double pm = c.phase_deg > 0.0 ? c.phase_deg : c.phase_deg + 360.0;
-      const double dm = pm / kDeg / c.omega_rad_s;
-      r.delay_margin_s = r.delay_margin_s ? std::min(*r.delay_margin_s, dm) : dm;
-    }
-  }
+  aggregateMargins(r);
+  nyquistDistanceAndDiskMargin(r, ev);
 
   // --- flexible modes: peak gain and phase distance in each band ------------------------------
   const double threshold = std::pow(10.0, -options.bending_attenuation_required_db / 20.0);
@@ -455,7 +679,7 @@ LoopAnalysis analyze(const FrozenPlane& plane, const AnalysisOptions& options) {
     double peak = 0.0;
     for (const FrequencyPoint& p : fr) {
       if (p.omega_rad_s < b.lo || p.omega_rad_s > b.hi) continue;
-      const double g = std::abs(p.L);
+      const double g = std::sqrt(std::norm(p.L));  // |L| without hypot's scaling
       if (g > peak) {
         peak = g;
         m.peak_omega_rad_s = p.omega_rad_s;
@@ -519,14 +743,18 @@ LoopAnalysis analyze(const FrozenPlane& plane, const AnalysisOptions& options) {
 }
 
 std::string LoopAnalysis::briefReport() const {
+  auto db = [](const std::optional<double>& v) {
+    return v ? fmt::format("{:.2f} dB", *v) : std::string("none");
+  };
   return fmt::format(
       "t = {} s ({}): closed loop {} (eigenvalues: {} unstable; Nyquist Z = N + P = {} + {} = "
-      "{}), rigid GM {}, PM {}, status: {}",
+      "{}), rigid GM {} (lower {}, upper {}), PM {}, Nyquist distance {:.4f}, disk margin "
+      "{:.4f}, status: {}",
       time_s, planeName(plane), closed_loop_stable ? "stable" : "UNSTABLE",
       closed_loop_unstable_eigen, nyquist_encirclements, open_loop_unstable, nyquist_unstable,
-      rigid_gain_margin_db ? fmt::format("{:.2f} dB", *rigid_gain_margin_db) : "none",
+      db(rigid_gain_margin_db), db(rigid_lower_gain_margin_db), db(rigid_upper_gain_margin_db),
       rigid_phase_margin_deg ? fmt::format("{:.2f} deg", *rigid_phase_margin_deg) : "none",
-      analysisStatusName(status));
+      nyquist_distance, disk_margin, analysisStatusName(status));
 }
 
 std::string LoopAnalysis::fullReport() const {
@@ -538,6 +766,11 @@ std::string LoopAnalysis::fullReport() const {
                        c.gain_crossing ? fmt::format("phase margin {:8.2f} deg", c.phase_deg)
                                        : fmt::format("gain margin {:8.2f} dB", c.gain_db));
   }
+  out << fmt::format(
+      "  Nyquist distance min|1 + L| = {:.6f} at {:.4f} rad/s; disk margin alpha = {:.6f} at "
+      "{:.4f} rad/s (phase +-{:.2f} deg)\n",
+      nyquist_distance, nyquist_distance_omega_rad_s, disk_margin, disk_margin_omega_rad_s,
+      disk_phase_margin_deg);
   for (const Requirement& q : requirements) {
     out << fmt::format("  [{}] {}: {}\n", q.passed ? "PASS" : "FAIL", q.name, q.detail);
   }
