@@ -58,6 +58,13 @@ class LeadingOrderNetwork {
     p_.u *= g;
   }
   void flowSource(double area) { q_.u(1) += area; }
+  // A joint where the duct's node changes: the relative flow gains A (u_to - u_from).
+  void joint(double area, int to, int from) {
+    q_.u(to) += area;
+    q_.u(from) -= area;
+  }
+  // The inertial pressure rho l xddot of a moving axial duct (order s: rho l u).
+  void pressureSource(int column, double rho_l) { p_.u(column) += rho_l; }
   // P = 0 here; a fresh island starts after it (unless `last`).
   void ground(bool last) {
     const Eigen::Index row = equations_++;
@@ -141,10 +148,13 @@ Matrix42d FeedSystem::asymptoticAddedMass() const {
   const double rho = d.density;
   for (std::size_t i = 0; i < d.feedline.size(); ++i) {
     const Element& e = d.feedline[i];
+    const DuctMotion& motion = motion_[i];
+    if (motion.joint_area != 0.0) net.joint(motion.joint_area, motion.column, motion.joint_from);
     if (const auto* line = std::get_if<LineElement>(&e)) {
       const double l = rho * (line->length / line->segments) / line->area;
       for (int k = 0; k < line->segments; ++k) {
         net.seriesInertance(l);
+        net.pressureSource(motion.column, motion.inertial_mass);
         net.ground(false);  // the segment's compliance
       }
     } else if (std::holds_alternative<DistributedLineElement>(e) ||
@@ -162,7 +172,7 @@ Matrix42d FeedSystem::asymptoticAddedMass() const {
       p_pin = net.pressure();
       if (pump->cavitation_compliance > 0.0) net.ground(false);
       net.gain(1.0 + pump->gain);
-      net.flowSource(pump->inlet_area);
+      net.flowSource(pump_injection_);
       net.seriesInertance(pump->inertance);
     }
   }
@@ -175,7 +185,7 @@ Matrix42d FeedSystem::asymptoticAddedMass() const {
 
   Matrix42d m = Matrix42d::Zero();
   const double rho_h = rho * d.tank.liquid_height;
-  m(0, 0) = rho_h * (q1v(0) + d.tank.outlet_area);  // F1 / s
+  m(0, 0) = rho_h * (q1v(0) + f1_area_);  // F1 / s
   m(0, 1) = rho_h * q1v(1);
   m.row(1) = d.tank.outlet_area * p1v.transpose();                   // F2 / s
   m.row(2) = -parallel_pumps_ * pump.inlet_area * pinv.transpose();  // F3 / s

@@ -170,6 +170,7 @@ FeedSystem::FeedSystem(FeedSystemDescription description) : description_(std::mo
       p.c[0] = dl->resistance;
       p.c[1] = rho * dl->length / dl->area;
       p.c[2] = dl->area * dl->length / (rho * dl->wave_speed * dl->wave_speed);
+      p.c[3] = dl->area;
       transcendental_ = true;
     } else if (const auto* c = std::get_if<ComplianceElement>(&e)) {
       requirePositive(c->compliance, w + ".compliance");
@@ -239,9 +240,87 @@ FeedSystem::FeedSystem(FeedSystemDescription description) : description_(std::mo
   }
   if (d.chamber.delay > 0.0) transcendental_ = true;
 
-  tank_a_ = rho * d.tank.liquid_height * (1.0 - d.tank.outlet_area / d.tank.area);
+  const bool seed = d.kinematics == Kinematics::kSeed;
+  tank_a_ = rho * d.tank.liquid_height * (seed ? 1.0 - d.tank.outlet_area / d.tank.area : 1.0);
   tank_b_ = rho * d.tank.liquid_height / d.tank.area;
+  f1_area_ = seed ? d.tank.outlet_area : 0.0;
+  pump_injection_ = seed ? std::get<PumpElement>(d.feedline[pump_index_]).inlet_area : 0.0;
   chamber_k_ = rho * d.chamber.cstar / d.chamber.throat_area;
+  prepareMotion();
+}
+
+namespace {
+
+// Inlet area of a duct element (0 for point elements: they take the area of the duct
+// before them).
+double inletArea(const Element& e) {
+  if (const auto* line = std::get_if<LineElement>(&e)) return line->area;
+  if (const auto* dl = std::get_if<DistributedLineElement>(&e)) return dl->area;
+  if (const auto* pump = std::get_if<PumpElement>(&e)) return pump->inlet_area;
+  return 0.0;
+}
+
+}  // namespace
+
+void FeedSystem::prepareMotion() {
+  const FeedSystemDescription& d = description_;
+  motion_.assign(d.feedline.size(), DuctMotion{});
+  if (!d.element_nodes.empty() && d.element_nodes.size() != d.feedline.size()) {
+    throw InputError(fmt::format("propulsion: {} element nodes for {} feedline elements",
+                                 d.element_nodes.size(), d.feedline.size()));
+  }
+  for (std::size_t i = 0; i < d.element_nodes.size(); ++i) {
+    const std::string& node = d.element_nodes[i];
+    if (!node.empty() && node != tankNode() && node != pumpNode()) {
+      throw InputError(fmt::format(
+          "propulsion.{}.node: expected the tank node '{}' or the pump node '{}' (the two "
+          "velocity columns of R(s)), found '{}'",
+          where(i, d.feedline[i]), tankNode(), pumpNode(), node));
+    }
+  }
+  if (d.kinematics == Kinematics::kSeed) return;
+  const double rho = d.density;
+  int current = 0;  // the tank outlet moves with the tank node
+  double duct_area = d.tank.outlet_area;
+  for (std::size_t i = 0; i < d.feedline.size(); ++i) {
+    const Element& e = d.feedline[i];
+    DuctMotion& m = motion_[i];
+    m.column = columnOf(i);
+    const double inlet = inletArea(e) > 0.0 ? inletArea(e) : duct_area;
+    if (m.column != current) {
+      m.joint_area = inlet;
+      m.joint_from = current;
+      current = m.column;
+    }
+    if (const auto* line = std::get_if<LineElement>(&e)) {
+      m.inertial_mass = rho * line->length / line->segments;
+    } else if (const auto* dl = std::get_if<DistributedLineElement>(&e)) {
+      m.inertial_mass = rho * dl->length;
+    }
+    duct_area = inlet;
+    if (const auto* line = std::get_if<LineElement>(&e)) duct_area = line->area;
+    if (const auto* dl = std::get_if<DistributedLineElement>(&e)) duct_area = dl->area;
+  }
+}
+
+int FeedSystem::columnOf(std::size_t index) const {
+  const int by_rule = index < pump_index_ ? 0 : 1;
+  if (index == pump_index_ || description_.element_nodes.empty()) return by_rule;
+  const std::string& node = description_.element_nodes[index];
+  if (node.empty() || tankNode() == pumpNode()) return by_rule;
+  return node == tankNode() ? 0 : 1;
+}
+
+const std::string& FeedSystem::elementNode(std::size_t index) const {
+  if (index >= description_.feedline.size()) {
+    throw InputError(fmt::format("elementNode: index {} out of range (0..{})", index,
+                                 description_.feedline.size()));
+  }
+  return columnOf(index) == 0 ? tankNode() : pumpNode();
+}
+
+std::string kinematicsName(Kinematics kinematics) {
+  return kinematics == Kinematics::kSeed ? "seed" : "relative";
 }
 
 const std::string& FeedSystem::pumpNode() const {
@@ -346,32 +425,46 @@ LineFunctions lineFunctions(Complex series, Complex shunt) {
   return {tanh_w / w, sech_w};
 }
 
+// Particular solution of a distributed line with the uniform inertial pressure
+// s rho l xdot along it: p = 0, q = k xdot with k = s rho l / (R + sL) (= A lossless).
+Complex particularFlow(double rho_l, double area, Complex series, Complex s) {
+  if (rho_l == 0.0) return Complex(0.0, 0.0);
+  if (std::abs(series) == 0.0) return Complex(area, 0.0);  // s = 0 and R = 0: the limit
+  return s * rho_l / series;
+}
+
 }  // namespace
 
 Matrix42cd FeedSystem::velocityImpedance(Complex s) const {
   // Seed eq. 3 solved by two stable sweeps instead of forming T = T_n ... T_1 (whose entries
   // grow like cosh of the electrical length and cancel in the boundary conditions):
-  //  * backward, from the chamber: the chain downstream of a station as p = Z q + g xdot_p;
-  //  * forward, from the tank: the chain upstream as p = hT xdot_T + hp xdot_p - Zu q.
-  // The two meet at the tank outlet (q_1), at the pump inlet and at the chamber.
+  //  * backward, from the chamber: the chain downstream of a station as
+  //    p = Z q + g_T xdot_T + g_p xdot_p;
+  //  * forward, from the tank: the chain upstream as p = h_T xdot_T + h_p xdot_p - Zu q.
+  // The two meet at the tank outlet (q_1), at the pump inlet and at the chamber. Under
+  // kRelative q is the flow relative to the current duct; the lines' inertial pressures and
+  // the joints where the node changes enter g and h (docs/propulsion.md, "Kinematics").
   const Complex one(1.0, 0.0);
   const Complex zc = chamberImpedance(s);
-  const Prepared& pump = prepared_[pump_index_];
 
   // ---- backward sweep
   Complex z = zc;
-  Complex g(0.0, 0.0);
-  Complex zd_pin, gd_pin;  // downstream equivalent at the pump inlet
+  Complex g[2] = {Complex(0.0, 0.0), Complex(0.0, 0.0)};
+  Complex zd_pin, gd_pin[2];  // downstream equivalent at the pump inlet (pump side)
   for (std::size_t k = prepared_.size(); k-- > 0;) {
     const Prepared& e = prepared_[k];
+    const DuctMotion& mo = motion_[k];
     switch (e.kind) {
       case kLine: {
         const Complex zs = e.c[0] + s * e.c[1];
         const Complex y = s * e.c[2];
+        const Complex source = s * mo.inertial_mass;
         for (int i = 0; i < e.count; ++i) {
           const Complex d = one + y * z;  // shunt at the segment outlet, then the series Z
           z = z / d + zs;
-          g = g / d;
+          g[0] /= d;
+          g[1] /= d;
+          g[mo.column] -= source;
         }
         break;
       }
@@ -379,9 +472,14 @@ Matrix42cd FeedSystem::velocityImpedance(Complex s) const {
         const Complex series = e.c[0] + s * e.c[1];
         const Complex shunt = s * e.c[2];
         const LineFunctions f = lineFunctions(series, shunt);
+        // Uniform inertial pressure: the particular solution q = k xdot, p = 0.
+        const Complex k_part = particularFlow(mo.inertial_mass, e.c[3], series, s);
+        g[mo.column] += z * k_part;
         const Complex d = one + z * shunt * f.tanhc;
         z = (z + series * f.tanhc) / d;
-        g = g * f.sech / d;
+        g[0] = g[0] * f.sech / d;
+        g[1] = g[1] * f.sech / d;
+        g[mo.column] -= z * k_part;
         break;
       }
       case kCompliance:
@@ -390,7 +488,8 @@ Matrix42cd FeedSystem::velocityImpedance(Complex s) const {
             e.kind == kCompliance ? s * e.c[0] : s * e.c[0] / (one + s * e.c[1] + s * s * e.c[2]);
         const Complex d = one + y * z;
         z = z / d;
-        g = g / d;
+        g[0] /= d;
+        g[1] /= d;
         break;
       }
       case kJunction:
@@ -399,41 +498,55 @@ Matrix42cd FeedSystem::velocityImpedance(Complex s) const {
       case kPump: {
         const Complex zz = z + e.c[0] + s * e.c[1];  // Z + Z_p
         const Complex d = e.c[3] + s * e.c[2] * zz;  // (1 + m) + s C_b (Z + Z_p)
-        g = (zz * e.c[4] + g) / d;
+        g[0] /= d;
+        g[1] = (zz * pump_injection_ + g[1]) / d;
         z = zz / d;
         zd_pin = z;
-        gd_pin = g;
+        gd_pin[0] = g[0];
+        gd_pin[1] = g[1];
         break;
       }
       case kMeasured: {
         const Matrix2cd t = transfer(e, s);
         const Complex d = t(0, 0) - z * t(1, 0);
         z = (z * t(1, 1) - t(0, 1)) / d;
-        g = g / d;
+        g[0] /= d;
+        g[1] /= d;
         break;
       }
       default:
         throw InternalError("velocityImpedance: unknown element kind");
     }
+    // The joint at the element's inlet: q_before = q_after - A (xdot_new - xdot_old).
+    if (mo.joint_area != 0.0) {
+      g[mo.column] += z * mo.joint_area;
+      g[mo.joint_from] -= z * mo.joint_area;
+    }
   }
 
   // ---- forward sweep
   Complex zu = s * tank_b_;
-  Complex ht = s * tank_a_;
-  Complex hp(0.0, 0.0);
-  Complex zu_pin, ht_pin;  // upstream equivalent at the pump inlet (hp = 0 there)
+  Complex h[2] = {s * tank_a_, Complex(0.0, 0.0)};
+  Complex zu_pin, hu_pin[2];  // upstream equivalent at the pump inlet (pump side)
   for (std::size_t k = 0; k < prepared_.size(); ++k) {
     const Prepared& e = prepared_[k];
+    const DuctMotion& mo = motion_[k];
+    if (mo.joint_area != 0.0) {  // q_after = q_before + A (xdot_new - xdot_old)
+      h[mo.column] += zu * mo.joint_area;
+      h[mo.joint_from] -= zu * mo.joint_area;
+    }
     switch (e.kind) {
       case kLine: {
         const Complex zs = e.c[0] + s * e.c[1];
         const Complex y = s * e.c[2];
+        const Complex source = s * mo.inertial_mass;
         for (int i = 0; i < e.count; ++i) {
+          h[mo.column] += source;
           zu += zs;
           const Complex d = one + zu * y;
           zu /= d;
-          ht /= d;
-          hp /= d;
+          h[0] /= d;
+          h[1] /= d;
         }
         break;
       }
@@ -441,10 +554,13 @@ Matrix42cd FeedSystem::velocityImpedance(Complex s) const {
         const Complex series = e.c[0] + s * e.c[1];
         const Complex shunt = s * e.c[2];
         const LineFunctions f = lineFunctions(series, shunt);
+        const Complex k_part = particularFlow(mo.inertial_mass, e.c[3], series, s);
+        h[mo.column] -= zu * k_part;
         const Complex d = one + zu * shunt * f.tanhc;
         zu = (zu + series * f.tanhc) / d;
-        ht = ht * f.sech / d;
-        hp = hp * f.sech / d;
+        h[0] = h[0] * f.sech / d;
+        h[1] = h[1] * f.sech / d;
+        h[mo.column] += zu * k_part;
         break;
       }
       case kCompliance:
@@ -453,8 +569,8 @@ Matrix42cd FeedSystem::velocityImpedance(Complex s) const {
             e.kind == kCompliance ? s * e.c[0] : s * e.c[0] / (one + s * e.c[1] + s * s * e.c[2]);
         const Complex d = one + zu * y;
         zu /= d;
-        ht /= d;
-        hp /= d;
+        h[0] /= d;
+        h[1] /= d;
         break;
       }
       case kJunction:
@@ -462,10 +578,11 @@ Matrix42cd FeedSystem::velocityImpedance(Complex s) const {
         break;
       case kPump: {
         zu_pin = zu;
-        ht_pin = ht;
+        hu_pin[0] = h[0];
+        hu_pin[1] = h[1];
         const Complex d = one + s * e.c[2] * zu;  // 1 + s C_b Zu
-        ht = e.c[3] * ht / d;
-        hp = e.c[3] * (hp + zu * e.c[4]) / d;
+        h[0] = e.c[3] * h[0] / d;
+        h[1] = e.c[3] * (h[1] + zu * pump_injection_) / d;
         zu = e.c[3] * zu / d + e.c[0] + s * e.c[1];
         break;
       }
@@ -474,8 +591,8 @@ Matrix42cd FeedSystem::velocityImpedance(Complex s) const {
         const Complex det = t(0, 0) * t(1, 1) - t(0, 1) * t(1, 0);
         const Complex d = t(1, 1) - zu * t(1, 0);
         zu = (zu * t(0, 0) - t(0, 1)) / d;
-        ht = det * ht / d;
-        hp = det * hp / d;
+        h[0] = det * h[0] / d;
+        h[1] = det * h[1] / d;
         break;
       }
       default:
@@ -485,14 +602,16 @@ Matrix42cd FeedSystem::velocityImpedance(Complex s) const {
 
   const FeedSystemDescription& d = description_;
   const double rho = d.density;
-  const double h = d.tank.liquid_height;
-  const double a1 = d.tank.outlet_area;
-  const double ap = pump.c[4];
+  const double rho_h = rho * d.tank.liquid_height;
+  const double ap = prepared_[pump_index_].c[4];
   const double qs = std::get<PumpElement>(d.feedline[pump_index_]).steady_flow;
   const double np = parallel_pumps_;
   const double thrust = d.engines * d.chamber.throat_area * d.chamber.thrust_coefficient;
+  // Seed eq. 6 has rho Q_s (2 q_pin / A_p + xdot_pump); the consistent momentum flux is
+  // 2 rho Q_s q_rel / A_p with q_rel relative to the pump (the chain's q under kRelative).
+  const double pump_velocity_term = d.kinematics == Kinematics::kSeed ? 1.0 : 0.0;
 
-  // Tank outlet: p1 = s a xT - s b q1 (seed eq. 1) = Z1 q1 + g1 xp.
+  // Tank outlet: p1 = s a xT - s b q1 (seed eq. 1) = Z1 q1 + g1 . x.
   const Complex den1 = z + s * tank_b_;
   const Complex den_pin = zu_pin + zd_pin;
   const Complex den_c = zu + zc;
@@ -500,15 +619,16 @@ Matrix42cd FeedSystem::velocityImpedance(Complex s) const {
   for (int col = 0; col < 2; ++col) {
     const double xt = col == 0 ? 1.0 : 0.0;
     const double xp = col == 1 ? 1.0 : 0.0;
-    const Complex q1 = (s * tank_a_ * xt - g * xp) / den1;
+    const Complex q1 = (s * tank_a_ * xt - g[col]) / den1;
     const Complex p1 = s * tank_a_ * xt - s * tank_b_ * q1;
-    const Complex q_pin = (ht_pin * xt - gd_pin * xp) / den_pin;
-    const Complex p_pin = zd_pin * q_pin + gd_pin * xp;
-    const Complex p_c = zc * (ht * xt + hp * xp) / den_c;
-    r(0, col) = rho * h * s * (q1 + a1 * xt);                             // F1, seed eq. 4
-    r(1, col) = a1 * p1;                                                  // F2, seed eq. 5
-    r(2, col) = np * (-ap * p_pin - rho * qs * (2.0 * q_pin / ap + xp));  // F3, seed eq. 6
-    r(3, col) = thrust * p_c;                                             // F4, seed eq. 7
+    const Complex q_pin = (hu_pin[col] - gd_pin[col]) / den_pin;
+    const Complex p_pin = zd_pin * q_pin + gd_pin[col];
+    const Complex p_c = zc * h[col] / den_c;
+    r(0, col) = rho_h * s * (q1 + f1_area_ * xt);  // F1, seed eq. 4
+    r(1, col) = d.tank.outlet_area * p1;           // F2, seed eq. 5
+    r(2, col) =
+        np * (-ap * p_pin - rho * qs * (2.0 * q_pin / ap + pump_velocity_term * xp));  // F3, eq. 6
+    r(3, col) = thrust * p_c;                                                          // F4, eq. 7
   }
   return r;
 }

@@ -46,7 +46,7 @@ std::optional<Element> readElement(const NodeView& e, int& pumps,
       "type",
       {"line", "distributed_line", "compliance", "accumulator", "junction", "pump", "measured"});
   if (type == "line") {
-    e.allowOnlyKeys({"type", "length", "area", "wave_speed", "resistance", "segments"});
+    e.allowOnlyKeys({"type", "node", "length", "area", "wave_speed", "resistance", "segments"});
     LineElement l;
     l.length = e.requiredNumber("length", Check::kPositive);
     l.area = e.requiredNumber("area", Check::kPositive);
@@ -56,7 +56,7 @@ std::optional<Element> readElement(const NodeView& e, int& pumps,
     return l;
   }
   if (type == "distributed_line") {
-    e.allowOnlyKeys({"type", "length", "area", "wave_speed", "resistance"});
+    e.allowOnlyKeys({"type", "node", "length", "area", "wave_speed", "resistance"});
     DistributedLineElement l;
     l.length = e.requiredNumber("length", Check::kPositive);
     l.area = e.requiredNumber("area", Check::kPositive);
@@ -65,11 +65,11 @@ std::optional<Element> readElement(const NodeView& e, int& pumps,
     return l;
   }
   if (type == "compliance") {
-    e.allowOnlyKeys({"type", "compliance"});
+    e.allowOnlyKeys({"type", "node", "compliance"});
     return ComplianceElement{e.requiredNumber("compliance", Check::kPositive)};
   }
   if (type == "accumulator") {
-    e.allowOnlyKeys({"type", "compliance", "inertance", "resistance"});
+    e.allowOnlyKeys({"type", "node", "compliance", "inertance", "resistance"});
     AccumulatorElement a;
     a.compliance = e.requiredNumber("compliance", Check::kPositive);
     a.inertance = e.numberOr("inertance", 0.0, Check::kNonNegative);
@@ -77,7 +77,7 @@ std::optional<Element> readElement(const NodeView& e, int& pumps,
     return a;
   }
   if (type == "junction") {
-    e.allowOnlyKeys({"type", "branches"});
+    e.allowOnlyKeys({"type", "node", "branches"});
     return JunctionElement{static_cast<int>(e.requiredInteger("branches", 1, kMaxBranches))};
   }
   if (type == "pump") {
@@ -106,7 +106,7 @@ std::optional<Element> readElement(const NodeView& e, int& pumps,
     return p;
   }
   if (type == "measured") {
-    e.allowOnlyKeys({"type", "file"});
+    e.allowOnlyKeys({"type", "node", "file"});
     const std::filesystem::path path = e.requiredFilePath("file");
     if (path.empty() || !std::filesystem::exists(path)) return std::nullopt;
     try {
@@ -117,6 +117,20 @@ std::optional<Element> readElement(const NodeView& e, int& pumps,
     }
   }
   return std::nullopt;  // unknown type: already reported by requiredChoice
+}
+
+// A feed element's `node` names the tank node or the pump node (R(s) has these two
+// velocity columns).
+void checkElementNodes(const std::vector<NodeView>& elements, const std::string& tank_node,
+                       const std::string& pump_node) {
+  for (const NodeView& e : elements) {
+    const std::string node = e.stringOr("node", "");
+    if (node == tank_node || node == pump_node) continue;
+    e.problemAt("node", fmt::format("expected the tank node '{}' or the pump node '{}' (a feed "
+                                    "element moves with one of the two velocity columns of "
+                                    "R(s)), found '{}'",
+                                    tank_node, pump_node, node));
+  }
 }
 
 }  // namespace
@@ -161,9 +175,12 @@ std::optional<FeedSystem> readPropulsion(const io::NodeView& section,
                                          const std::vector<std::string>* structure_nodes) {
   io::Diagnostics& diagnostics = section.document().diagnostics();
   const std::size_t problems_before = diagnostics.count();
-  section.allowOnlyKeys({"density", "engines", "tank", "feedline", "chamber"});
+  section.allowOnlyKeys({"density", "engines", "kinematics", "tank", "feedline", "chamber"});
 
   FeedSystemDescription d;
+  d.kinematics = section.choiceOr("kinematics", "relative", {"relative", "seed"}) == "seed"
+                     ? Kinematics::kSeed
+                     : Kinematics::kRelative;
   d.density = section.requiredNumber("density", Check::kPositive);
   d.engines = static_cast<int>(section.requiredInteger("engines", 1, kMaxEngines));
 
@@ -183,6 +200,7 @@ std::optional<FeedSystem> readPropulsion(const io::NodeView& section,
   }
 
   const NodeView feedline = section.child("feedline");
+  std::string pump_node;
   int pumps = 0;
   long long branches = 1;
   if (!feedline.isAbsent()) {
@@ -190,12 +208,18 @@ std::optional<FeedSystem> readPropulsion(const io::NodeView& section,
     if (feedline.isSequence() && elements.empty()) {
       feedline.problem("expected at least one element (the feed line needs a pump)");
     }
+    std::vector<NodeView> with_node;
     for (const NodeView& e : elements) {
       std::optional<Element> element = readElement(e, pumps, structure_nodes);
       if (!element) continue;
       if (const auto* j = std::get_if<JunctionElement>(&*element)) branches *= j->branches;
+      const bool is_pump = std::holds_alternative<PumpElement>(*element);
+      if (const auto* p = std::get_if<PumpElement>(&*element)) pump_node = p->node;
       d.feedline.push_back(std::move(*element));
+      d.element_nodes.push_back(is_pump ? std::string() : e.stringOr("node", ""));
+      if (!is_pump && e.has("node")) with_node.push_back(e);
     }
+    checkElementNodes(with_node, d.tank.node, pump_node);
     if (feedline.isSequence() && !elements.empty() && pumps == 0) {
       feedline.problem(
           "no pump element: exactly one {type: pump, node: ..., ...} is required (the pump "

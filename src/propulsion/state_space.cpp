@@ -156,7 +156,10 @@ StateSpaceResult lumpedStateSpace(const FeedSystem& feed) {
   }
   Network net(bound);
   const double h = d.tank.liquid_height;
-  const double tank_a = rho * h * (1.0 - d.tank.outlet_area / d.tank.area);
+  const bool seed = d.kinematics == Kinematics::kSeed;
+  // Seed eq. 1 with the absolute outlet flow q_1; with the flow relative to the moving tank
+  // (q_rel = q_1 + A_1 xdot_T) it is p1 = rho h xddot_T - L_T q_rel'.
+  const double tank_a = rho * h * (seed ? 1.0 - d.tank.outlet_area / d.tank.area : 1.0);
   const double tank_l = rho * h / d.tank.area;
 
   // Tank outlet (seed eq. 1): p1 = a xddot_T - L_T q1', q1 the flow leaving the tank.
@@ -189,6 +192,11 @@ StateSpaceResult lumpedStateSpace(const FeedSystem& feed) {
   for (std::size_t i = 0; i < d.feedline.size(); ++i) {
     const Element& e = d.feedline[i];
     const std::string tag = fmt::format("feedline[{}]", i);
+    const DuctMotion& motion = feed.elementMotion(i);
+    if (motion.joint_area != 0.0) {  // the relative flow gains A (xdot_new - xdot_old)
+      q.u(motion.column) += motion.joint_area;
+      q.u(motion.joint_from) -= motion.joint_area;
+    }
     if (const auto* line = std::get_if<LineElement>(&e)) {
       const double n = line->segments;
       const double l = rho * (line->length / n) / line->area;
@@ -198,6 +206,8 @@ StateSpaceResult lumpedStateSpace(const FeedSystem& feed) {
         const std::string seg =
             line->segments == 1 ? tag : fmt::format("{} segment {}", tag, k + 1);
         series(line->resistance / n, l, seg);
+        // Inertial pressure of the accelerated duct: + rho (l/n) xddot_node.
+        p.ud(motion.column) += rho * line->length / n;
         shuntC(c, "at the outlet of " + seg);
       }
     } else if (const auto* c = std::get_if<ComplianceElement>(&e)) {
@@ -230,7 +240,7 @@ StateSpaceResult lumpedStateSpace(const FeedSystem& feed) {
         p_pin = p;  // the same pressure, now a state
       }
       p *= 1.0 + pump->gain;
-      q.u(1) += pump->inlet_area;
+      if (seed) q.u(1) += pump->inlet_area;  // seed T^S (kRelative: the joint above)
       series(pump->resistance, pump->inertance, "the pump " + tag);
     }
   }
@@ -263,11 +273,11 @@ StateSpaceResult lumpedStateSpace(const FeedSystem& feed) {
   };
   // F1 = rho h (q1' + A_1 xdot_T'): q1 is the pure variable f0.
   cd(0, f0) += rho * h;
-  dd(0, 0) += rho * h * d.tank.outlet_area;
-  addOutput(1, d.tank.outlet_area, p1);                                                // F2
-  addOutput(2, -np * pump.inlet_area, p_pin);                                          // F3
-  addOutput(2, -np * rho * pump.steady_flow * 2.0 / pump.inlet_area, q_pin);           //
-  du(2, 1) += -np * rho * pump.steady_flow;                                            //
+  if (seed) dd(0, 0) += rho * h * d.tank.outlet_area;
+  addOutput(1, d.tank.outlet_area, p1);                                       // F2
+  addOutput(2, -np * pump.inlet_area, p_pin);                                 // F3
+  addOutput(2, -np * rho * pump.steady_flow * 2.0 / pump.inlet_area, q_pin);  //
+  if (seed) du(2, 1) += -np * rho * pump.steady_flow;  // seed: rho Q_s xdot_pump
   addOutput(3, d.engines * d.chamber.throat_area * d.chamber.thrust_coefficient, pc);  // F4
   (void)q1;
 

@@ -178,6 +178,7 @@ TEST(FeedSystem, ConjugateSymmetry) {
 // conditions, the force definitions (eqs 4-7) and the N engines of a junction.
 TEST(FeedSystem, ForcesOfAMinimalChainByHand) {
   FeedSystemDescription d = baseDescription();
+  d.kinematics = Kinematics::kSeed;  // the paper's equations
   d.engines = 3;
   d.feedline = {JunctionElement{3}, simplePump(2e-8, 0.8, 1e6, 2e4)};
   const FeedSystem feed(d);
@@ -242,6 +243,7 @@ double peakFrequency(const FeedSystem& feed, double expected_rad_s) {
 // lumped model places it at the pump inlet; L includes the tank column rho h / A_T.
 TEST(FeedSystem, InertanceAgainstCavitationComplianceResonance) {
   FeedSystemDescription d = baseDescription();
+  d.kinematics = Kinematics::kSeed;  // findPole removes the seed's rho h A_1 s from R_00
   const double l = 10.0, a = 0.01, wave = 1e5, cb = 1e-8;
   d.feedline = {LineElement{l, a, wave, 0.0, 1}, simplePump(cb, 1.1, 1e15, 0.0)};
   const FeedSystem feed(d);

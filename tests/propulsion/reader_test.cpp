@@ -61,6 +61,35 @@ TEST(PropulsionReader, AcceptsTheIssueExample) {
   EXPECT_EQ(readError(kGood, &nodes), "");
 }
 
+// kinematics: relative (default) or seed; node: on an element names the tank or pump node.
+TEST(PropulsionReader, KinematicsAndElementNodes) {
+  const auto read = [](const std::string& text) {
+    const std::unique_ptr<io::Document> doc = model::openVehicleText(text, "model.yaml");
+    std::optional<FeedSystem> feed = readPropulsion(doc->root().child("propulsion"), nullptr);
+    doc->throwIfProblems();
+    return std::move(*feed);
+  };
+  EXPECT_EQ(read(kGood).kinematics(), Kinematics::kRelative);
+  EXPECT_EQ(
+      read(replace(kGood, "  engines: 4\n", "  engines: 4\n  kinematics: seed\n")).kinematics(),
+      Kinematics::kSeed);
+  const std::string bad_choice =
+      readError(replace(kGood, "  engines: 4\n", "  engines: 4\n  kinematics: absolute\n"));
+  EXPECT_THAT(bad_choice, HasSubstr("propulsion.kinematics: expected one of 'relative', 'seed'"));
+  const std::string moved =
+      replace(kGood, "{type: line, length: 3.0,", "{type: line, node: lox_pump, length: 3.0,");
+  const FeedSystem feed = read(moved);
+  EXPECT_EQ(feed.elementNode(0), "lox_tank_bottom");
+  EXPECT_EQ(feed.elementNode(2), "lox_pump");
+  EXPECT_EQ(feed.elementMotion(2).joint_area, 0.03);
+  const std::string bad_node = readError(replace(kGood, "{type: junction, branches: 4}",
+                                                 "{type: junction, node: aft_skirt, branches: 4}"));
+  EXPECT_THAT(bad_node, HasSubstr("model.yaml:8:"));
+  EXPECT_THAT(bad_node, HasSubstr("propulsion.feedline[1].node: expected the tank node "
+                                  "'lox_tank_bottom' or the pump node 'lox_pump'"));
+  EXPECT_THAT(bad_node, HasSubstr("found 'aft_skirt'"));
+}
+
 TEST(PropulsionReader, UnknownElementTypeListsTheAllowedOnes) {
   const std::string e = readError(replace(kGood, "{type: junction,", "{type: manifold,"));
   EXPECT_THAT(e, HasSubstr("model.yaml:8:"));

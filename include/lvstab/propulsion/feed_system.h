@@ -139,6 +139,31 @@ struct Chamber {
   double delay = 0.0;               ///< tau_d, s (>= 0)
 };
 
+/// How the ducts move (docs/propulsion.md, "Kinematics").
+///  * kRelative (default): every element moves with a structural node (its `node`, or the
+///    tank node upstream of the pump and the pump node from the pump on); the chain's flow
+///    q is the flow relative to the duct wall; friction and inertance act on it; every
+///    line (axial, flowing aft) carries the inertial pressure rho l s xdot_node; where the
+///    node changes the relative flow changes by A (xdot_new - xdot_old); the pump's
+///    momentum term is 2 rho Q_s q_rel / A_p. R(s) [1; 1] = O(s) (Galilean invariance).
+///  * kSeed: the seed's equations exactly (ducts fixed in space, absolute flow).
+enum class Kinematics { kRelative, kSeed };
+
+/// "relative" / "seed".
+std::string kinematicsName(Kinematics kinematics);
+
+/// How one element of the chain moves (kRelative; under kSeed every field is zero).
+struct DuctMotion {
+  int column = 0;  ///< velocity column of the element's node: 0 = tank node, 1 = pump node
+  /// Joint at the element's inlet where the node changes: the relative flow gains
+  /// joint_area (xdot[column] - xdot[joint_from]). 0 when the node does not change.
+  double joint_area = 0.0;
+  int joint_from = 0;
+  /// rho l of one segment (line) or of the whole line (distributed line), kg/m^2: the
+  /// inertial pressure s rho l xdot[column] of an axial duct flowing aft. 0 otherwise.
+  double inertial_mass = 0.0;
+};
+
 /// Everything that defines a feed system, as read from a model file.
 struct FeedSystemDescription {
   double density = 0.0;  ///< rho, kg/m^3 (> 0)
@@ -146,6 +171,12 @@ struct FeedSystemDescription {
   Tank tank;
   std::vector<Element> feedline;  ///< in flow order from the tank outlet; exactly one pump
   Chamber chamber;
+  Kinematics kinematics = Kinematics::kRelative;
+  /// `node` of each feedline element (kRelative): "" = the default rule (the tank node
+  /// upstream of the pump, the pump node from the pump on); otherwise the tank node or the
+  /// pump node (the two velocity columns of R). Empty vector = all by the rule. The pump's
+  /// entry is ignored (it moves with PumpElement::node).
+  std::vector<std::string> element_nodes;
 };
 
 /// Rows of R(s) (forces) and columns (velocities).
@@ -167,6 +198,15 @@ class FeedSystem {
   [[nodiscard]] const Tank& tank() const { return description_.tank; }
   [[nodiscard]] const Chamber& chamber() const { return description_.chamber; }
   [[nodiscard]] const std::vector<Element>& feedline() const { return description_.feedline; }
+  [[nodiscard]] Kinematics kinematics() const { return description_.kinematics; }
+  /// The node feedline()[index] moves with: its `node`, or by the default rule the tank
+  /// node upstream of the pump and the pump node from the pump on. Under kSeed only the
+  /// pump moves (the result is still the node the rule names).
+  [[nodiscard]] const std::string& elementNode(std::size_t index) const;
+  /// Motion of feedline()[index] (DuctMotion; all zero under kSeed).
+  [[nodiscard]] const DuctMotion& elementMotion(std::size_t index) const {
+    return motion_.at(index);
+  }
 
   /// Structural node names. R rows 0,1 act at tankNode(), row 2 at pumpNode(), row 3 at
   /// chamberNode(); column 0 is the velocity of tankNode(), column 1 that of pumpNode().
@@ -223,16 +263,21 @@ class FeedSystem {
     std::size_t index = 0;  // position in feedline() (measured elements read their table)
   };
   [[nodiscard]] Matrix2cd transfer(const Prepared& element, Complex s) const;
+  void prepareMotion();
+  [[nodiscard]] int columnOf(std::size_t index) const;
 
   FeedSystemDescription description_;
   std::vector<Prepared> prepared_;
+  std::vector<DuctMotion> motion_;
   std::size_t pump_index_ = 0;
   int parallel_pumps_ = 1;
   bool transcendental_ = false;
   bool measured_ = false;
-  double tank_a_ = 0.0;     // rho h_T (1 - A_1/A_T)
-  double tank_b_ = 0.0;     // rho h_T / A_T
-  double chamber_k_ = 0.0;  // rho c* / A_t
+  double tank_a_ = 0.0;          // rho h_T (1 - A_1/A_T) (seed), rho h_T (relative)
+  double f1_area_ = 0.0;         // A_1 in F1 = rho h_T s (q_1 + A_1 xdot_T) (seed), 0 (relative)
+  double pump_injection_ = 0.0;  // A_p xdot_pump added at the pump outlet (seed only)
+  double tank_b_ = 0.0;          // rho h_T / A_T
+  double chamber_k_ = 0.0;       // rho c* / A_t
 };
 
 /// Transfer matrix of one element at s (density rho); the pump's motion term is not
