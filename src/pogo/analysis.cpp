@@ -135,8 +135,10 @@ PogoResult analyze(const CoupledProblem& problem, const PogoOptions& options) {
       out.roots = out.exact->roots;
       break;
   }
-  for (const Root& r : out.roots)
-    if (r.kind == RootKind::kBand && !r.stable()) out.stable = false;
+  for (const Root& r : out.roots) {
+    if (r.kind == RootKind::kBand && !r.stable()) out.band_stable = false;
+    if (r.growing()) out.stable = false;
+  }
   // Status.
   if (out.method == Method::kExact) {
     const Completeness& c = out.exact->completeness;
@@ -196,11 +198,20 @@ PogoResult analyze(const CoupledProblem& problem, const PogoOptions& options) {
   return out;
 }
 
+std::vector<Root> PogoResult::growingRoots() const {
+  std::vector<Root> growing;
+  for (const Root& r : roots) {
+    if (r.growing()) growing.push_back(r);
+  }
+  return growing;
+}
+
 std::string PogoResult::briefReport() const {
-  return fmt::format("pogo {}: {} band root(s) in {}-{} Hz, {}, status {}{}", toString(method),
-                     bandRootCount(), options.band.fmin_hz, options.band.fmax_hz,
-                     stable ? "stable" : "UNSTABLE", toString(status),
-                     message.empty() ? "" : " (" + message + ")");
+  return fmt::format(
+      "pogo {}: {} band root(s) in {}-{} Hz, {}, status {}{}", toString(method), bandRootCount(),
+      options.band.fmin_hz, options.band.fmax_hz,
+      stable ? "stable" : (band_stable ? "UNSTABLE (growing roots outside the band)" : "UNSTABLE"),
+      toString(status), message.empty() ? "" : " (" + message + ")");
 }
 
 std::string PogoResult::fullReport() const {

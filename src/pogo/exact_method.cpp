@@ -260,7 +260,7 @@ ExactResult refineAndCount(const CoupledProblem& problem, const std::vector<Comp
     root.converged = false;  // not refined
     root.residual = res.relative;
     root.structure_share = res.structure_share;
-    root.kind = RootKind::kRigidBody;
+    root.kind = classify(root.s, band);  // rigid body only within the near-zero tolerance
     roots.push_back(root);
     distinct.push_back(root.s);
   }

@@ -35,6 +35,12 @@ void Band::validate() const {
         "pogo option rigid_body_hz: expected a positive frequency below fmin = {}, found {}",
         fmin_hz, rigid_body_hz));
   }
+  if (!(std::isfinite(near_zero_relative) && near_zero_relative > 0.0 &&
+        near_zero_relative < 1e-2)) {
+    throw InputError(
+        fmt::format("pogo option near_zero_relative: expected a number in (0, 0.01), found {}",
+                    near_zero_relative));
+  }
 }
 
 double Root::frequencyHz() const { return hzFromRadPerSecond(std::abs(s.imag())); }
@@ -45,7 +51,7 @@ double Root::dampingRatio() const {
 
 RootKind classify(Complex s, const Band& band) {
   const double m = std::abs(s);
-  if (m < radPerSecondFromHz(band.rigid_body_hz)) return RootKind::kRigidBody;
+  if (m < band.nearZeroRadius()) return RootKind::kRigidBody;
   if (std::abs(s.imag()) <= 1e-9 * m) return RootKind::kReal;
   const double w = std::abs(s.imag());
   if (w >= band.omegaMin() && w <= band.omegaMax() && std::abs(s.real()) <= band.decayLimit()) {

@@ -1,4 +1,6 @@
 // lvstab pogo — the command line: table, verdict, JSON, bad options.
+#include <cmath>
+#include <filesystem>
 #include <fstream>
 #include <sstream>
 
@@ -25,6 +27,83 @@ TEST(PogoCli, UnstableExampleIsReportedUnstable) {
   const auto run = runLvstab({"pogo", sourcePath("examples/stage1_60s_unstable.yaml").string()});
   ASSERT_EQ(run.exit_code, 0) << run.err;
   EXPECT_NE(run.out.find("VERDICT: POGO UNSTABLE"), std::string::npos) << run.out;
+}
+
+// Writes `examples/NAME` with `kinematics: seed` added to its propulsion section.
+std::filesystem::path seedVersion(const std::string& name) {
+  std::ifstream in(sourcePath("examples/" + name));
+  std::stringstream text;
+  text << in.rdbuf();
+  std::string yaml = text.str();
+  const std::string key = "propulsion:\n";
+  yaml.insert(yaml.find(key) + key.size(), "  kinematics: seed\n");
+  return lvstab::testing::writeTextFile(lvstab::testing::makeTempDir("pogo_seed") / name, yaml);
+}
+
+nlohmann::json runJson(const std::filesystem::path& model, const std::vector<std::string>& extra,
+                       std::string* out) {
+  const auto path = lvstab::testing::makeTempDir("pogo_verdict") / "out.json";
+  std::vector<std::string> args = {"pogo", model.string(), "--json", path.string()};
+  args.insert(args.end(), extra.begin(), extra.end());
+  const auto run = runLvstab(args);
+  EXPECT_EQ(run.exit_code, 0) << run.err;
+  *out = run.out;
+  std::ifstream in(path);
+  return nlohmann::json::parse(in);
+}
+
+// The verdict sees every root: growing roots outside the band are named and make the
+// vehicle unstable even when the band alone is stable (issue 10, point 2: the seed's
+// equations, where 18.8 and 59.6 Hz grow and 20-59 Hz holds none; the seed's spurious
+// +0.098 rad/s real root is the third).
+TEST(PogoCli, VerdictNamesGrowingRootsOutsideTheBand) {
+  std::string out;
+  const nlohmann::json j =
+      runJson(seedVersion("stage1_60s_unstable.yaml"), {"--fmin", "20", "--fmax", "59"}, &out);
+  EXPECT_EQ(out.find("POGO STABLE"), std::string::npos) << out;
+  EXPECT_NE(out.find("VERDICT: POGO UNSTABLE: 3 growing root(s)"), std::string::npos) << out;
+  EXPECT_NE(out.find("0.1699 + 118.0234j (18.784 Hz"), std::string::npos) << out;
+  EXPECT_NE(out.find("59.631 Hz"), std::string::npos) << out;
+  EXPECT_NE(out.find("outside the band"), std::string::npos) << out;
+  EXPECT_NE(out.find("the band 20.00-59.00 Hz alone is stable"), std::string::npos) << out;
+  EXPECT_FALSE(j["stable"].get<bool>());
+  EXPECT_TRUE(j["band_stable"].get<bool>());
+  int growing = 0;
+  for (const auto& e : j["eigenvalues"]) {
+    if (e["growing"].get<bool>()) {
+      ++growing;
+      EXPECT_FALSE(e["in_band"].get<bool>());
+      EXPECT_GT(e["real"].get<double>(), 0.0);
+    }
+  }
+  EXPECT_EQ(growing, 3);
+  // The shipped file (kinematics: relative) is unstable too, and says where.
+  const nlohmann::json rel = runJson(sourcePath("examples/stage1_60s_unstable.yaml"),
+                                     {"--fmin", "20", "--fmax", "59"}, &out);
+  EXPECT_FALSE(rel["stable"].get<bool>());
+  EXPECT_NE(out.find("outside the band"), std::string::npos) << out;
+}
+
+// A positive near-zero root beyond the tolerance is growing, not "rigid body": the seed's
+// equations give +0.098 rad/s on the default example; relative kinematics none.
+TEST(PogoCli, PositiveNearZeroRootIsGrowing) {
+  std::string out;
+  const nlohmann::json seed = runJson(seedVersion("stage1_60s.yaml"), {}, &out);
+  EXPECT_FALSE(seed["stable"].get<bool>());
+  EXPECT_TRUE(seed["band_stable"].get<bool>());
+  EXPECT_NE(out.find("0.0978 + 0.0000j"), std::string::npos) << out;
+  EXPECT_NE(out.find("break Galilean invariance"), std::string::npos) << out;
+  const nlohmann::json rel = runJson(sourcePath("examples/stage1_60s.yaml"), {}, &out);
+  EXPECT_TRUE(rel["stable"].get<bool>()) << out;
+  const double radius = rel["near_zero_radius_rad_s"].get<double>();
+  EXPECT_DOUBLE_EQ(radius, 1e-6 * 2.0 * 3.14159265358979323846 * 60.0);
+  for (const auto& e : rel["eigenvalues"]) {
+    const double m = std::hypot(e["real"].get<double>(), e["imag"].get<double>());
+    if (m < 1.0) {
+      EXPECT_LT(m, radius) << e;
+      EXPECT_EQ(e["kind"], "rigid body");
+    }
+  }
 }
 
 TEST(PogoCli, JsonHasTheDocumentedKeys) {

@@ -68,10 +68,12 @@ void printBandTable(const pogo::PogoResult& r) {
 }
 
 void printOtherRoots(const pogo::PogoResult& r) {
-  const auto list = [&](pogo::RootKind kind, const char* title) {
+  const auto list = [&](pogo::RootKind kind, const std::string& title) {
     std::vector<std::string> items;
     for (const pogo::Root& root : r.roots)
-      if (root.kind == kind) items.push_back(complexText(root.s));
+      if (root.kind == kind) {
+        items.push_back(complexText(root.s) + (root.growing() ? " (GROWING)" : ""));
+      }
     if (items.empty()) return;
     std::cout << "  " << title << ":";
     for (const std::string& s : items) std::cout << "  " << s;
@@ -80,12 +82,66 @@ void printOtherRoots(const pogo::PogoResult& r) {
   bool any = std::any_of(r.roots.begin(), r.roots.end(),
                          [](const pogo::Root& x) { return x.kind != pogo::RootKind::kBand; });
   if (!any) return;
-  std::cout << "\nOther roots (they do not decide POGO stability in the band):\n";
+  std::cout << "\nOther roots (outside the band region; a growing one makes the vehicle "
+               "unstable all the same):\n";
   list(pogo::RootKind::kOutsideBand, "outside the band (rad/s)");
   list(pogo::RootKind::kReal, "real (non-oscillatory feed-line / damping dynamics, rad/s)");
   list(pogo::RootKind::kRigidBody,
-       "near zero (|s| < 2 pi x 0.05 Hz: the free-free rigid-body motion of the vehicle; "
-       "not refined, shown as the fast method gives them)");
+       fmt::format("near zero (|s| < {:.1e} rad/s = 1e-6 x 2 pi fmax: the free-free rigid-body "
+                   "motion of the vehicle, s = 0; not refined, shown as the fast method gives "
+                   "them)",
+                   r.options.band.nearZeroRadius()));
+}
+
+std::string whereText(const pogo::Root& root) {
+  switch (root.kind) {
+    case pogo::RootKind::kBand:
+      return "in the band";
+    case pogo::RootKind::kOutsideBand:
+      return "outside the band";
+    case pogo::RootKind::kReal:
+      return "real";
+    default:
+      return "near zero";
+  }
+}
+
+// The verdict: STABLE only when no root found grows; otherwise every growing root, where.
+std::string verdictText(const pogo::PogoResult& r, propulsion::Kinematics kinematics) {
+  const pogo::Band& band = r.options.band;
+  const std::string range = fmt::format("{}-{} Hz", num(band.fmin_hz, 2), num(band.fmax_hz, 2));
+  const pogo::Root* least = nullptr;
+  for (const pogo::Root& root : r.roots) {
+    if (root.kind != pogo::RootKind::kBand) continue;
+    if (!least || root.dampingRatio() < least->dampingRatio()) least = &root;
+  }
+  const std::string least_text =
+      least ? fmt::format("least damped band root {} Hz, damping ratio {}",
+                          num(least->frequencyHz(), 3), num(least->dampingRatio(), 4))
+            : "no root in the band";
+  const std::vector<pogo::Root> growing = r.growingRoots();
+  if (growing.empty()) {
+    return fmt::format("VERDICT: POGO STABLE in {} ({}; no root found grows)", range, least_text);
+  }
+  std::string text = fmt::format("VERDICT: POGO UNSTABLE: {} growing root(s):", growing.size());
+  bool near_zero_positive = false;
+  for (const pogo::Root& root : growing) {
+    text += fmt::format(" {} ({} Hz, damping ratio {}, {});", complexText(root.s),
+                        num(root.frequencyHz(), 3), num(root.dampingRatio(), 4), whereText(root));
+    if (root.kind == pogo::RootKind::kReal && std::abs(root.s) < 2.0 * kTwoPi * band.rigid_body_hz)
+      near_zero_positive = true;
+  }
+  text += fmt::format(" the band {} alone is {} ({})", range, r.band_stable ? "stable" : "UNSTABLE",
+                      least_text);
+  if (near_zero_positive) {
+    text += kinematics == propulsion::Kinematics::kRelative
+                ? "\nnote: a positive root near zero beyond the tolerance: under kinematics: "
+                  "relative this is a sign that the model breaks Galilean invariance (R(s) [1; 1] "
+                  "must be O(s): check the feed elements' nodes)"
+                : "\nnote: a positive root near zero: the seed's fixed-duct equations "
+                  "(kinematics: seed) break Galilean invariance; kinematics: relative removes it";
+  }
+  return text;
 }
 
 void printComparison(const pogo::PogoResult& r) {
@@ -115,6 +171,7 @@ json rootJson(const pogo::Root& root) {
           {"frequency_hz", root.frequencyHz()},
           {"damping_ratio", root.dampingRatio()},
           {"stable", root.stable()},
+          {"growing", root.growing()},
           {"residual", root.residual},
           {"kind", pogo::toString(root.kind)},
           {"in_band", root.kind == pogo::RootKind::kBand},
@@ -128,6 +185,8 @@ json resultJson(const pogo::PogoResult& r) {
   j["method"] = pogo::toString(r.options.method);
   j["band_hz"] = {r.options.band.fmin_hz, r.options.band.fmax_hz};
   j["stable"] = r.stable;
+  j["band_stable"] = r.band_stable;
+  j["near_zero_radius_rad_s"] = r.options.band.nearZeroRadius();
   j["status"] = pogo::toString(r.status);
   j["message"] = r.message;
   json ev = json::array();
@@ -259,21 +318,7 @@ int runPogo(const PogoArgs& args) {
     }
   }
   if (!r.message.empty()) std::cout << "note: " << r.message << "\n";
-  // Verdict.
-  const pogo::Root* least = nullptr;
-  for (const pogo::Root& root : r.roots) {
-    if (root.kind != pogo::RootKind::kBand) continue;
-    if (!least || root.dampingRatio() < least->dampingRatio()) least = &root;
-  }
-  std::string verdict =
-      fmt::format("VERDICT: POGO {} in {}-{} Hz", r.stable ? "STABLE" : "UNSTABLE",
-                  num(options.band.fmin_hz, 2), num(options.band.fmax_hz, 2));
-  if (least) {
-    verdict += fmt::format(" (least damped root {} Hz, damping ratio {})",
-                           num(least->frequencyHz(), 3), num(least->dampingRatio(), 4));
-  } else {
-    verdict += " (no root in the band)";
-  }
+  std::string verdict = verdictText(r, feed->kinematics());
   if (r.status != pogo::PogoStatus::kOk)
     verdict += fmt::format(" [status: {}]", pogo::toString(r.status));
   std::cout << verdict << "\n";

@@ -49,7 +49,10 @@ struct PogoResult {
   PogoOptions options;
   Method method = Method::kExact;  ///< the method whose roots are `roots`
   std::vector<Root> roots;         ///< Im s >= 0, band roots first
-  bool stable = true;              ///< every band root has Re s <= 0
+  /// No root found grows: every root with Re s > 0 (in the band, outside it, real, or
+  /// near zero beyond Band::nearZeroRadius()) makes this false.
+  bool stable = true;
+  bool band_stable = true;  ///< every band root has Re s <= 0 (the band alone)
   PogoStatus status = PogoStatus::kOk;
   std::string message;
   std::optional<FastResult> fast;
@@ -62,6 +65,8 @@ struct PogoResult {
   double fast_seconds = 0.0, exact_seconds = 0.0, direct_seconds = 0.0;
 
   [[nodiscard]] int bandRootCount() const;
+  /// The growing roots (Root::growing()), in the order of `roots`.
+  [[nodiscard]] std::vector<Root> growingRoots() const;
   [[nodiscard]] std::string briefReport() const;
   [[nodiscard]] std::string fullReport() const;
 };

@@ -14,11 +14,17 @@ struct Band {
   double fmin_hz = 1.0;
   double fmax_hz = 60.0;
   double decay_limit_rad_s = 0.0;  ///< <= 0: 2 pi fmax
-  double rigid_body_hz = 0.05;     ///< |s| below 2 pi x this: a near-zero rigid-body root
+  /// |s| below 2 pi x this: near-zero candidates the exact method does not refine.
+  double rigid_body_hz = 0.05;
+  /// A root is the rigid-body motion (s = 0) only when |s| < near_zero_relative x 2 pi fmax;
+  /// beyond it a near-zero root is an ordinary (real or complex) root, growing if Re s > 0.
+  double near_zero_relative = 1e-6;
 
   [[nodiscard]] double omegaMin() const;
   [[nodiscard]] double omegaMax() const;
   [[nodiscard]] double decayLimit() const;
+  /// near_zero_relative x 2 pi fmax, rad/s.
+  [[nodiscard]] double nearZeroRadius() const { return near_zero_relative * omegaMax(); }
   /// Throws InputError naming the option.
   void validate() const;
 };
@@ -27,7 +33,7 @@ enum class RootKind {
   kBand,         ///< complex root inside the band region: decides stability
   kOutsideBand,  ///< complex root with a frequency outside the band (or beyond the decay limit)
   kReal,         ///< real root (non-oscillatory: feed-line / rigid-body dynamics)
-  kRigidBody,    ///< |s| ~ 0: the free–free rigid-body motion
+  kRigidBody,    ///< |s| < Band::nearZeroRadius(): the free–free rigid-body motion (s = 0)
 };
 
 /// What dominates the mode, from the eigenvector x of T(s) x = 0: the share of the modal
@@ -48,6 +54,8 @@ struct Root {
   [[nodiscard]] double frequencyHz() const;
   [[nodiscard]] double dampingRatio() const;  ///< -Re s / |s|
   [[nodiscard]] bool stable() const { return s.real() <= 0.0; }
+  /// Re s > 0 and not the rigid-body motion: a growing root, wherever it is.
+  [[nodiscard]] bool growing() const { return s.real() > 0.0 && kind != RootKind::kRigidBody; }
   [[nodiscard]] const char* dominatedBy() const {
     return structure_share >= 0.5 ? "structure" : "propulsion";
   }
