@@ -33,7 +33,7 @@ propulsion:
   engines: 4
   tank: {node: lox_tank_bottom, liquid_height: 10.5, area: 9.1, outlet_area: 0.13}
   feedline:
-    - {type: line, length: 12.0, area: 0.13, wave_speed: 900.0, resistance: 1.5e5, segments: 4}
+    - {type: line, length: 12.0, area: 0.13, wave_speed: 900.0, resistance: 1.5e5, segments: auto}
     - {type: junction, branches: 4}
     - {type: line, length: 3.0, area: 0.03, wave_speed: 1050.0, resistance: 6.0e5}
     - {type: accumulator, compliance: 5.0e-8, inertance: 1.5e4, resistance: 8.0e5}

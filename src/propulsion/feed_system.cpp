@@ -9,6 +9,7 @@
 #include <Eigen/LU>
 
 #include "lvstab/core/numeric.h"
+#include "lvstab/propulsion/lumping.h"
 
 namespace lvstab::propulsion {
 
@@ -152,6 +153,11 @@ FeedSystem::FeedSystem(FeedSystemDescription description) : description_(std::mo
       requirePositive(line->area, w + ".area");
       requirePositive(line->wave_speed, w + ".wave_speed");
       requireNonNegative(line->resistance, w + ".resistance");
+      if (line->segments == 0) {  // segments: auto
+        requirePositive(d.auto_segments_fmax_hz, "propulsion.lumping_fmax_hz");
+        std::get<LineElement>(description_.feedline[i]).segments =
+            requiredSegments(*line, rho, d.auto_segments_fmax_hz);
+      }
       if (line->segments < 1) {
         throw InputError(
             fmt::format("{}.segments: expected an integer >= 1, found {}", w, line->segments));

@@ -52,7 +52,12 @@ std::optional<Element> readElement(const NodeView& e, int& pumps,
     l.area = e.requiredNumber("area", Check::kPositive);
     l.wave_speed = e.requiredNumber("wave_speed", Check::kPositive);
     l.resistance = e.numberOr("resistance", 0.0, Check::kNonNegative);
-    l.segments = static_cast<int>(e.integerOr("segments", 1, 1, kMaxSegments));
+    if (e.has("segments") && e.child("segments").isScalar() &&
+        e.child("segments").asString() == "auto") {
+      l.segments = 0;  // resolved by FeedSystem (lumping_fmax_hz)
+    } else {
+      l.segments = static_cast<int>(e.integerOr("segments", 1, 1, kMaxSegments));
+    }
     return l;
   }
   if (type == "distributed_line") {
@@ -175,12 +180,23 @@ std::optional<FeedSystem> readPropulsion(const io::NodeView& section,
                                          const std::vector<std::string>* structure_nodes) {
   io::Diagnostics& diagnostics = section.document().diagnostics();
   const std::size_t problems_before = diagnostics.count();
-  section.allowOnlyKeys({"density", "engines", "kinematics", "tank", "feedline", "chamber"});
+  section.allowOnlyKeys(
+      {"density", "engines", "kinematics", "lumping_fmax_hz", "tank", "feedline", "chamber"});
 
   FeedSystemDescription d;
   d.kinematics = section.choiceOr("kinematics", "relative", {"relative", "seed"}) == "seed"
                      ? Kinematics::kSeed
                      : Kinematics::kRelative;
+  // segments: auto meets the lumping check up to this frequency: the key, else the file's
+  // pogo.fmax_hz, else 60 Hz (the pogo default band).
+  double lumping_default_hz = 60.0;
+  if (const std::optional<NodeView> pogo = section.document().root().optionalChild("pogo")) {
+    if (pogo->isMap() && pogo->has("fmax_hz")) {
+      lumping_default_hz = pogo->numberOr("fmax_hz", 60.0, Check::kPositive);
+    }
+  }
+  d.auto_segments_fmax_hz =
+      section.numberOr("lumping_fmax_hz", lumping_default_hz, Check::kPositive);
   d.density = section.requiredNumber("density", Check::kPositive);
   d.engines = static_cast<int>(section.requiredInteger("engines", 1, kMaxEngines));
 

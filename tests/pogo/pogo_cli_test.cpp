@@ -53,18 +53,17 @@ nlohmann::json runJson(const std::filesystem::path& model, const std::vector<std
 }
 
 // The verdict sees every root: growing roots outside the band are named and make the
-// vehicle unstable even when the band alone is stable (issue 10, point 2: the seed's
-// equations, where 18.8 and 59.6 Hz grow and 20-59 Hz holds none; the seed's spurious
-// +0.098 rad/s real root is the third).
+// vehicle unstable even when the band alone is stable (issue 10, point 2).
 TEST(PogoCli, VerdictNamesGrowingRootsOutsideTheBand) {
   std::string out;
-  const nlohmann::json j =
-      runJson(seedVersion("stage1_60s_unstable.yaml"), {"--fmin", "20", "--fmax", "59"}, &out);
+  const nlohmann::json j = runJson(sourcePath("examples/stage1_60s_unstable.yaml"),
+                                   {"--fmin", "20", "--fmax", "59"}, &out);
   EXPECT_EQ(out.find("POGO STABLE"), std::string::npos) << out;
-  EXPECT_NE(out.find("VERDICT: POGO UNSTABLE: 3 growing root(s)"), std::string::npos) << out;
-  EXPECT_NE(out.find("0.1699 + 118.0234j (18.784 Hz"), std::string::npos) << out;
-  EXPECT_NE(out.find("59.631 Hz"), std::string::npos) << out;
-  EXPECT_NE(out.find("outside the band"), std::string::npos) << out;
+  EXPECT_NE(out.find("VERDICT: POGO UNSTABLE: 2 growing root(s)"), std::string::npos) << out;
+  EXPECT_NE(out.find("(18.818 Hz, damping ratio -0.0022, outside the band)"), std::string::npos)
+      << out;
+  EXPECT_NE(out.find("(61.113 Hz, damping ratio -0.0039, outside the band)"), std::string::npos)
+      << out;
   EXPECT_NE(out.find("the band 20.00-59.00 Hz alone is stable"), std::string::npos) << out;
   EXPECT_FALSE(j["stable"].get<bool>());
   EXPECT_TRUE(j["band_stable"].get<bool>());
@@ -76,12 +75,66 @@ TEST(PogoCli, VerdictNamesGrowingRootsOutsideTheBand) {
       EXPECT_GT(e["real"].get<double>(), 0.0);
     }
   }
-  EXPECT_EQ(growing, 3);
-  // The shipped file (kinematics: relative) is unstable too, and says where.
-  const nlohmann::json rel = runJson(sourcePath("examples/stage1_60s_unstable.yaml"),
-                                     {"--fmin", "20", "--fmax", "59"}, &out);
-  EXPECT_FALSE(rel["stable"].get<bool>());
-  EXPECT_NE(out.find("outside the band"), std::string::npos) << out;
+  EXPECT_EQ(growing, 2);
+}
+
+// Writes examples/NAME with `from` replaced by `to`.
+std::filesystem::path variant(const std::string& name, const std::string& from,
+                              const std::string& to) {
+  std::ifstream in(sourcePath("examples/" + name));
+  std::stringstream text;
+  text << in.rdbuf();
+  std::string yaml = text.str();
+  const std::size_t at = yaml.find(from);
+  EXPECT_NE(at, std::string::npos) << from;
+  yaml.replace(at, from.size(), to);
+  return lvstab::testing::writeTextFile(lvstab::testing::makeTempDir("pogo_variant") / name, yaml);
+}
+
+double leastDampedBandFrequencyHz(const nlohmann::json& j) {
+  double zeta = 1e300, f = 0.0;
+  for (const auto& e : j["eigenvalues"]) {
+    if (e["in_band"].get<bool>() && e["damping_ratio"].get<double>() < zeta) {
+      zeta = e["damping_ratio"].get<double>();
+      f = e["frequency_hz"].get<double>();
+    }
+  }
+  return f;
+}
+
+// Honest lumping: the default example's least damped band root agrees with its twin whose
+// suction line is a distributed line within 1 %; the lumping warning fires on the old
+// 4-segment line and is silent on the shipped one (segments: auto).
+TEST(PogoCli, DefaultExampleIsNotALumpingArtefact) {
+  constexpr double kTwinTolerance = 0.01;
+  const std::string line =
+      "{type: line, length: 12.0, area: 0.13, wave_speed: 900.0, "
+      "resistance: 1.5e5, segments: auto}";
+  std::string out;
+  const nlohmann::json shipped = runJson(sourcePath("examples/stage1_60s.yaml"), {}, &out);
+  EXPECT_EQ(out.find("WARNING: lumping"), std::string::npos) << out;
+  EXPECT_NE(out.find("lumped line feedline[0]: 52 segment(s), 65.000 per wavelength at 60.00 Hz"),
+            std::string::npos)
+      << out;
+  const nlohmann::json twin =
+      runJson(variant("stage1_60s.yaml", line,
+                      "{type: distributed_line, length: 12.0, area: 0.13, wave_speed: 900.0, "
+                      "resistance: 1.5e5}"),
+              {}, &out);
+  const double f = leastDampedBandFrequencyHz(shipped), f_twin = leastDampedBandFrequencyHz(twin);
+  EXPECT_NEAR(f / f_twin, 1.0, kTwinTolerance) << f << " Hz against " << f_twin << " Hz";
+  const std::string old_line =
+      "{type: line, length: 12.0, area: 0.13, wave_speed: 900.0, "
+      "resistance: 1.5e5, segments: 4}";
+  const nlohmann::json old = runJson(variant("stage1_60s.yaml", line, old_line), {}, &out);
+  EXPECT_NE(out.find("WARNING: lumping: feedline[0] differs from the distributed line by"),
+            std::string::npos)
+      << out;
+  EXPECT_NE(out.find("Use segments: 52"), std::string::npos) << out;
+  EXPECT_TRUE(old["lumping"][0]["warning"].get<bool>());
+  EXPECT_FALSE(shipped["lumping"][0]["warning"].get<bool>());
+  // The old version's least damped root (55.6 Hz) is the artefact.
+  EXPECT_GT(std::abs(leastDampedBandFrequencyHz(old) / f_twin - 1.0), kTwinTolerance);
 }
 
 // A positive near-zero root beyond the tolerance is growing, not "rigid body": the seed's

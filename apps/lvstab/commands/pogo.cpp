@@ -21,6 +21,7 @@
 #include "lvstab/model/vehicle_file.h"
 #include "lvstab/pogo/analysis.h"
 #include "lvstab/pogo/vehicle.h"
+#include "lvstab/propulsion/lumping.h"
 #include "lvstab/propulsion/reader.h"
 #include "lvstab/report/json.h"
 #include "lvstab/report/table.h"
@@ -104,6 +105,40 @@ std::string whereText(const pogo::Root& root) {
     default:
       return "near zero";
   }
+}
+
+// Segments per wavelength of every lumped line at fmax, and a warning when its own modes in
+// the band are more than 1 % off the distributed line's.
+void printLumping(const std::vector<propulsion::LumpingCheck>& checks, double fmax_hz) {
+  for (const propulsion::LumpingCheck& c : checks) {
+    std::cout << fmt::format(
+        "lumped line feedline[{}]: {} segment(s), {} per wavelength at {} Hz; its own first "
+        "{} mode(s) in the band within {}% of the distributed line's\n",
+        c.index, c.segments, num(c.segments_per_wavelength, 3), num(fmax_hz, 2), c.modes_in_band,
+        num(100.0 * c.worst_difference, 2));
+    if (!c.ok()) {
+      std::cout << fmt::format(
+          "WARNING: lumping: feedline[{}] differs from the distributed line by {}% (> {}%) in its "
+          "own modes below {} Hz; roots near them may be lumping artefacts. Use segments: {} "
+          "(or segments: auto) or a distributed_line\n",
+          c.index, num(100.0 * c.worst_difference, 2),
+          num(100.0 * propulsion::kLumpingTolerance, 2), num(fmax_hz, 2), c.required_segments);
+    }
+  }
+}
+
+json lumpingJson(const std::vector<propulsion::LumpingCheck>& checks) {
+  json out = json::array();
+  for (const propulsion::LumpingCheck& c : checks) {
+    out.push_back({{"feedline_index", c.index},
+                   {"segments", c.segments},
+                   {"segments_per_wavelength", c.segments_per_wavelength},
+                   {"modes_in_band", c.modes_in_band},
+                   {"worst_mode_difference", c.worst_difference},
+                   {"required_segments", c.required_segments},
+                   {"warning", !c.ok()}});
+  }
+  return out;
 }
 
 // The verdict: STABLE only when no root found grows; otherwise every growing root, where.
@@ -318,6 +353,9 @@ int runPogo(const PogoArgs& args) {
     }
   }
   if (!r.message.empty()) std::cout << "note: " << r.message << "\n";
+  const std::vector<propulsion::LumpingCheck> lumping =
+      propulsion::checkLumping(*feed, options.band.fmax_hz);
+  printLumping(lumping, options.band.fmax_hz);
   std::string verdict = verdictText(r, feed->kinematics());
   if (r.status != pogo::PogoStatus::kOk)
     verdict += fmt::format(" [status: {}]", pogo::toString(r.status));
@@ -329,6 +367,7 @@ int runPogo(const PogoArgs& args) {
   std::cout << "\n";
   if (!args.json_path.empty()) {
     json j = resultJson(r);
+    j["lumping"] = lumpingJson(lumping);
     j["timing_s"]["total"] = total;
     report::writeJsonFile(args.json_path, j);
   }

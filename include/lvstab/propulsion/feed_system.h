@@ -67,7 +67,7 @@ struct LineElement {
   double area = 0.0;        ///< A, m^2 (> 0)
   double wave_speed = 0.0;  ///< a, m/s (> 0)
   double resistance = 0.0;  ///< R, Pa s/m^3 (total, >= 0)
-  int segments = 1;         ///< n >= 1
+  int segments = 1;         ///< n >= 1; 0 = auto (see FeedSystemDescription)
 };
 
 /// Distributed (transmission) line, transcendental in s. With the totals L = rho l / A,
@@ -177,6 +177,9 @@ struct FeedSystemDescription {
   /// pump node (the two velocity columns of R). Empty vector = all by the rule. The pump's
   /// entry is ignored (it moves with PumpElement::node).
   std::vector<std::string> element_nodes;
+  /// `segments: auto` (LineElement::segments == 0) picks the smallest count whose own modes
+  /// up to this frequency are within 1 % of the distributed line's (lumping.h).
+  double auto_segments_fmax_hz = 60.0;
 };
 
 /// Rows of R(s) (forces) and columns (velocities).
