@@ -387,7 +387,7 @@ The POGO analysis of a vehicle (lvstab.pogo): the roots of det T(s) = 0 (seed eq
                     "Structural DOFs of the coupled problem (after any reduction).")
       .def(
           "to_dict",
-          [](const pogo::VehicleAnalysis& a) { return toPython(report::pogoResultJson(a.result)); },
+          [](const pogo::VehicleAnalysis& a) { return toPython(report::vehicleAnalysisJson(a)); },
           "The result as `lvstab pogo --json` writes it (without timing_s.total).")
       .def("brief_report", [](const pogo::VehicleAnalysis& a) { return a.result.briefReport(); })
       .def("full_report", [](const pogo::VehicleAnalysis& a) { return a.result.fullReport(); })

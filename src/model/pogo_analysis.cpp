@@ -75,6 +75,7 @@ VehicleAnalysis analyze(const model::Vehicle& vehicle, const Overrides& override
   out.coupled_dofs = problem.size();
   out.reduced = vehicle.pogo.reduction_cutoff_hz > 0.0;
   out.result = analyze(problem, options);
+  out.lumping = propulsion::checkLumping(*vehicle.propulsion, options.band.fmax_hz);
   return out;
 }
 

@@ -14,6 +14,7 @@ nlohmann::json rootJson(const pogo::Root& root) {
           {"frequency_hz", root.frequencyHz()},
           {"damping_ratio", root.dampingRatio()},
           {"stable", root.stable()},
+          {"growing", root.growing()},
           {"residual", root.residual},
           {"kind", pogo::toString(root.kind)},
           {"in_band", root.kind == pogo::RootKind::kBand},
@@ -29,6 +30,8 @@ nlohmann::json pogoResultJson(const pogo::PogoResult& r) {
   j["method"] = pogo::toString(r.options.method);
   j["band_hz"] = {r.options.band.fmin_hz, r.options.band.fmax_hz};
   j["stable"] = r.stable;
+  j["band_stable"] = r.band_stable;
+  j["near_zero_radius_rad_s"] = r.options.band.nearZeroRadius();
   j["status"] = pogo::toString(r.status);
   j["message"] = r.message;
   json ev = json::array();
@@ -71,6 +74,26 @@ nlohmann::json pogoResultJson(const pogo::PogoResult& r) {
     j["direct_found"] = static_cast<int>(r.comparison.size()) - r.direct_missed;
     j["direct_missed"] = r.direct_missed;
   }
+  return j;
+}
+
+nlohmann::json lumpingJson(const std::vector<propulsion::LumpingCheck>& checks) {
+  nlohmann::json out = nlohmann::json::array();
+  for (const propulsion::LumpingCheck& c : checks) {
+    out.push_back({{"feedline_index", c.index},
+                   {"segments", c.segments},
+                   {"segments_per_wavelength", c.segments_per_wavelength},
+                   {"modes_in_band", c.modes_in_band},
+                   {"worst_mode_difference", c.worst_difference},
+                   {"required_segments", c.required_segments},
+                   {"warning", !c.ok()}});
+  }
+  return out;
+}
+
+nlohmann::json vehicleAnalysisJson(const pogo::VehicleAnalysis& analysis) {
+  nlohmann::json j = pogoResultJson(analysis.result);
+  j["lumping"] = lumpingJson(analysis.lumping);
   return j;
 }
 

@@ -138,7 +138,9 @@ TEST(Margins, UnstableExampleGrowingRootsHaveGainBelowOneAndScalingMakesThemNeut
   const double omega_ref = PogoOptions{}.band.omegaMax();
   int growing = 0;
   for (const Root& root : r.roots) {
-    if (root.kind != RootKind::kBand) continue;
+    // Every oscillatory root found (in the band and the one just above it at 61 Hz).
+    if (root.kind != RootKind::kBand && root.kind != RootKind::kOutsideBand) continue;
+    if (root.frequencyHz() > 65.0) continue;
     const Margin g = rootMargin(ex.problem, root.s, omega_ref, MarginParameter::kGain);
     if (!root.stable()) {
       ++growing;

@@ -1,4 +1,6 @@
 // lvstab pogo — the command line: table, verdict, JSON, bad options.
+#include <cmath>
+#include <filesystem>
 #include <fstream>
 #include <sstream>
 
@@ -25,6 +27,136 @@ TEST(PogoCli, UnstableExampleIsReportedUnstable) {
   const auto run = runLvstab({"pogo", sourcePath("examples/stage1_60s_unstable.yaml").string()});
   ASSERT_EQ(run.exit_code, 0) << run.err;
   EXPECT_NE(run.out.find("VERDICT: POGO UNSTABLE"), std::string::npos) << run.out;
+}
+
+// Writes `examples/NAME` with `kinematics: seed` added to its propulsion section.
+std::filesystem::path seedVersion(const std::string& name) {
+  std::ifstream in(sourcePath("examples/" + name));
+  std::stringstream text;
+  text << in.rdbuf();
+  std::string yaml = text.str();
+  const std::string key = "propulsion:\n";
+  yaml.insert(yaml.find(key) + key.size(), "  kinematics: seed\n");
+  return lvstab::testing::writeTextFile(lvstab::testing::makeTempDir("pogo_seed") / name, yaml);
+}
+
+nlohmann::json runJson(const std::filesystem::path& model, const std::vector<std::string>& extra,
+                       std::string* out) {
+  const auto path = lvstab::testing::makeTempDir("pogo_verdict") / "out.json";
+  std::vector<std::string> args = {"pogo", model.string(), "--json", path.string()};
+  args.insert(args.end(), extra.begin(), extra.end());
+  const auto run = runLvstab(args);
+  EXPECT_EQ(run.exit_code, 0) << run.err;
+  *out = run.out;
+  std::ifstream in(path);
+  return nlohmann::json::parse(in);
+}
+
+// The verdict sees every root: growing roots outside the band are named and make the
+// vehicle unstable even when the band alone is stable (issue 10, point 2).
+TEST(PogoCli, VerdictNamesGrowingRootsOutsideTheBand) {
+  std::string out;
+  const nlohmann::json j = runJson(sourcePath("examples/stage1_60s_unstable.yaml"),
+                                   {"--fmin", "20", "--fmax", "59"}, &out);
+  EXPECT_EQ(out.find("POGO STABLE"), std::string::npos) << out;
+  EXPECT_NE(out.find("VERDICT: POGO UNSTABLE: 2 growing root(s)"), std::string::npos) << out;
+  EXPECT_NE(out.find("(18.818 Hz, damping ratio -0.0022, outside the band)"), std::string::npos)
+      << out;
+  EXPECT_NE(out.find("(61.113 Hz, damping ratio -0.0039, outside the band)"), std::string::npos)
+      << out;
+  EXPECT_NE(out.find("the band 20.00-59.00 Hz alone is stable"), std::string::npos) << out;
+  EXPECT_FALSE(j["stable"].get<bool>());
+  EXPECT_TRUE(j["band_stable"].get<bool>());
+  int growing = 0;
+  for (const auto& e : j["eigenvalues"]) {
+    if (e["growing"].get<bool>()) {
+      ++growing;
+      EXPECT_FALSE(e["in_band"].get<bool>());
+      EXPECT_GT(e["real"].get<double>(), 0.0);
+    }
+  }
+  EXPECT_EQ(growing, 2);
+}
+
+// Writes examples/NAME with `from` replaced by `to`.
+std::filesystem::path variant(const std::string& name, const std::string& from,
+                              const std::string& to) {
+  std::ifstream in(sourcePath("examples/" + name));
+  std::stringstream text;
+  text << in.rdbuf();
+  std::string yaml = text.str();
+  const std::size_t at = yaml.find(from);
+  EXPECT_NE(at, std::string::npos) << from;
+  yaml.replace(at, from.size(), to);
+  return lvstab::testing::writeTextFile(lvstab::testing::makeTempDir("pogo_variant") / name, yaml);
+}
+
+double leastDampedBandFrequencyHz(const nlohmann::json& j) {
+  double zeta = 1e300, f = 0.0;
+  for (const auto& e : j["eigenvalues"]) {
+    if (e["in_band"].get<bool>() && e["damping_ratio"].get<double>() < zeta) {
+      zeta = e["damping_ratio"].get<double>();
+      f = e["frequency_hz"].get<double>();
+    }
+  }
+  return f;
+}
+
+// Honest lumping: the default example's least damped band root agrees with its twin whose
+// suction line is a distributed line within 1 %; the lumping warning fires on the old
+// 4-segment line and is silent on the shipped one (segments: auto).
+TEST(PogoCli, DefaultExampleIsNotALumpingArtefact) {
+  constexpr double kTwinTolerance = 0.01;
+  const std::string line =
+      "{type: line, length: 12.0, area: 0.13, wave_speed: 900.0, "
+      "resistance: 1.5e5, segments: auto}";
+  std::string out;
+  const nlohmann::json shipped = runJson(sourcePath("examples/stage1_60s.yaml"), {}, &out);
+  EXPECT_EQ(out.find("WARNING: lumping"), std::string::npos) << out;
+  EXPECT_NE(out.find("lumped line feedline[0]: 52 segment(s), 65.000 per wavelength at 60.00 Hz"),
+            std::string::npos)
+      << out;
+  const nlohmann::json twin =
+      runJson(variant("stage1_60s.yaml", line,
+                      "{type: distributed_line, length: 12.0, area: 0.13, wave_speed: 900.0, "
+                      "resistance: 1.5e5}"),
+              {}, &out);
+  const double f = leastDampedBandFrequencyHz(shipped), f_twin = leastDampedBandFrequencyHz(twin);
+  EXPECT_NEAR(f / f_twin, 1.0, kTwinTolerance) << f << " Hz against " << f_twin << " Hz";
+  const std::string old_line =
+      "{type: line, length: 12.0, area: 0.13, wave_speed: 900.0, "
+      "resistance: 1.5e5, segments: 4}";
+  const nlohmann::json old = runJson(variant("stage1_60s.yaml", line, old_line), {}, &out);
+  EXPECT_NE(out.find("WARNING: lumping: feedline[0] differs from the distributed line by"),
+            std::string::npos)
+      << out;
+  EXPECT_NE(out.find("Use segments: 52"), std::string::npos) << out;
+  EXPECT_TRUE(old["lumping"][0]["warning"].get<bool>());
+  EXPECT_FALSE(shipped["lumping"][0]["warning"].get<bool>());
+  // The old version's least damped root (55.6 Hz) is the artefact.
+  EXPECT_GT(std::abs(leastDampedBandFrequencyHz(old) / f_twin - 1.0), kTwinTolerance);
+}
+
+// A positive near-zero root beyond the tolerance is growing, not "rigid body": the seed's
+// equations give +0.098 rad/s on the default example; relative kinematics none.
+TEST(PogoCli, PositiveNearZeroRootIsGrowing) {
+  std::string out;
+  const nlohmann::json seed = runJson(seedVersion("stage1_60s.yaml"), {}, &out);
+  EXPECT_FALSE(seed["stable"].get<bool>());
+  EXPECT_TRUE(seed["band_stable"].get<bool>());
+  EXPECT_NE(out.find("0.0978 + 0.0000j"), std::string::npos) << out;
+  EXPECT_NE(out.find("break Galilean invariance"), std::string::npos) << out;
+  const nlohmann::json rel = runJson(sourcePath("examples/stage1_60s.yaml"), {}, &out);
+  EXPECT_TRUE(rel["stable"].get<bool>()) << out;
+  const double radius = rel["near_zero_radius_rad_s"].get<double>();
+  EXPECT_DOUBLE_EQ(radius, 1e-6 * 2.0 * 3.14159265358979323846 * 60.0);
+  for (const auto& e : rel["eigenvalues"]) {
+    const double m = std::hypot(e["real"].get<double>(), e["imag"].get<double>());
+    if (m < 1.0) {
+      EXPECT_LT(m, radius) << e;
+      EXPECT_EQ(e["kind"], "rigid body");
+    }
+  }
 }
 
 TEST(PogoCli, JsonHasTheDocumentedKeys) {

@@ -12,10 +12,12 @@
 #pragma once
 
 #include <optional>
+#include <vector>
 
 #include "lvstab/model/vehicle.h"
 #include "lvstab/pogo/analysis.h"
 #include "lvstab/pogo/coupled_problem.h"
+#include "lvstab/propulsion/lumping.h"
 
 namespace lvstab::pogo {
 
@@ -43,6 +45,8 @@ struct VehicleAnalysis {
   PogoResult result;              ///< result.options: the options used
   Eigen::Index coupled_dofs = 0;  ///< structural DOFs of the coupled problem
   bool reduced = false;           ///< the structure was Craig–Bampton reduced
+  /// Each lumped line's own modes against the distributed line's, up to the band's fmax.
+  std::vector<propulsion::LumpingCheck> lumping;
 };
 
 /// resolveOptions(), coupledProblem(), then analyze(problem, options).

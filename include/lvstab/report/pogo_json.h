@@ -2,7 +2,11 @@
 // module's PogoResult.to_dict().
 #pragma once
 
+#include <vector>
+
 #include <nlohmann/json.hpp>
+
+#include "lvstab/model/pogo_analysis.h"
 
 #include "lvstab/pogo/analysis.h"
 
@@ -14,5 +18,11 @@ namespace lvstab::report {
 /// method "fit", "completeness", "max_band_residual", "max_fast_vs_exact", "comparison",
 /// "direct_found", "direct_missed"}. SI units (rad/s, Hz, s).
 nlohmann::json pogoResultJson(const pogo::PogoResult& result);
+
+/// The lumping checks of a vehicle analysis: [{"feedline_index", "segments", ...}].
+nlohmann::json lumpingJson(const std::vector<propulsion::LumpingCheck>& checks);
+
+/// What `lvstab pogo --json` writes (without the total time): the result and the lumping.
+nlohmann::json vehicleAnalysisJson(const pogo::VehicleAnalysis& analysis);
 
 }  // namespace lvstab::report
