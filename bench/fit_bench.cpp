@@ -6,11 +6,13 @@
 // full fit to convergence, under 1 ms on one core. The others show the scaling in the
 // samples, the entries and the order.
 #include <cmath>
+#include <ctime>
 #include <random>
 
 #include <benchmark/benchmark.h>
 
 #include "lvstab/core/numeric.h"
+#include "lvstab/fit/order_selection.h"
 #include "lvstab/fit/vector_fit.h"
 
 namespace {
@@ -101,5 +103,93 @@ void BM_VectorFitOrder(benchmark::State& state) {
   runFit(state, 400, 8, static_cast<int>(state.range(0)));
 }
 BENCHMARK(BM_VectorFitOrder)->DenseRange(2, 12, 2)->Arg(16)->Arg(24)->Unit(benchmark::kMicrosecond);
+
+/// A response with order / 2 pairs of damping ratio 3 % at frequencies spread logarithmically
+/// over [1.5, 0.8 * fmax_hz] Hz, random residues (peaks of order 1) and D, `entries` columns,
+/// sampled at `samples` logarithmically spaced frequencies from 1 Hz to fmax_hz.
+fit::FrequencyResponse wideBandResponse(int samples, int entries, int order, double fmax_hz) {
+  std::mt19937 rng(23);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  const int pairs = order / 2;
+  std::vector<Complex> poles;
+  for (int p = 0; p < pairs; ++p) {
+    const double t = pairs == 1 ? 0.5 : static_cast<double>(p) / (pairs - 1);
+    const double f = 1.5 * std::pow(0.8 * fmax_hz / 1.5, t);
+    poles.push_back(kTwoPi * f * Complex(-0.03, 1.0));
+  }
+  MatrixXcd residues(pairs, entries);
+  for (int p = 0; p < pairs; ++p) {
+    const double scale = 0.03 * std::abs(poles[static_cast<std::size_t>(p)]);
+    for (int e = 0; e < entries; ++e) residues(p, e) = scale * Complex(u(rng), u(rng));
+  }
+  VectorXd f(samples);
+  for (int k = 0; k < samples; ++k)
+    f[k] = std::pow(fmax_hz, static_cast<double>(k) / (samples - 1));
+  MatrixXcd h(samples, entries);
+  for (int k = 0; k < samples; ++k) {
+    const Complex s(0.0, kTwoPi * f[k]);
+    for (int e = 0; e < entries; ++e) {
+      Complex v(0.2 + 0.05 * e, 0.0);
+      for (int p = 0; p < pairs; ++p) {
+        const Complex a = poles[static_cast<std::size_t>(p)];
+        v += residues(p, e) / (s - a) + std::conj(residues(p, e)) / (s - std::conj(a));
+      }
+      h(k, e) = v;
+    }
+  }
+  return fit::FrequencyResponse::fromHz(f, h, 1, entries);
+}
+
+/// CPU time of this process (s): the build machine is shared, so wall time includes waiting.
+double cpuSeconds() { return static_cast<double>(std::clock()) / CLOCKS_PER_SEC; }
+
+/// The automatic order (target `tolerance`, from order 2) against one fit at the true order,
+/// both timed (CPU time) in every iteration: the counter `ratio` is search / fixed-order (the
+/// issue 17 target: <= 3), `order` the order found (the true one on these exact data).
+void runOrderSearch(benchmark::State& state, int samples, int entries, int order, double fmax_hz,
+                    double tolerance) {
+  const fit::FrequencyResponse data = wideBandResponse(samples, entries, order, fmax_hz);
+  fit::VectorFitOptions fixed;
+  fixed.order = order;
+  fit::OrderSelectionOptions search;
+  search.target_relative_rms_error = tolerance;
+  double fixed_s = 0.0;
+  double search_s = 0.0;
+  int found = 0;
+  double error = 0.0;
+  for (auto _ : state) {
+    double t0 = cpuSeconds();
+    const fit::VectorFitResult one = fit::vectorFit(data, fixed);
+    fixed_s += cpuSeconds() - t0;
+    benchmark::DoNotOptimize(one.model.poles.data());
+    t0 = cpuSeconds();
+    const fit::OrderSelectionResult chosen = fit::selectOrder(data, search);
+    search_s += cpuSeconds() - t0;
+    found = chosen.order;
+    if (std::getenv("LVSTAB_BENCH_DEBUG"))
+      fprintf(stderr, "fixed: %s\n%s\n", one.summary.briefReport().c_str(),
+              chosen.fullReport().c_str());
+    error = chosen.fit.summary.relative_rms_error;
+    if (!chosen.target_reached) {
+      state.SkipWithError("the search did not reach the target");
+      break;
+    }
+  }
+  state.counters["fixed_ms"] = 1e3 * fixed_s / static_cast<double>(state.iterations());
+  state.counters["search_ms"] = 1e3 * search_s / static_cast<double>(state.iterations());
+  state.counters["ratio"] = search_s / fixed_s;
+  state.counters["order"] = found;
+  state.counters["rel_rms_error"] = error;
+}
+
+void BM_OrderSearch32x2000x40(benchmark::State& state) {
+  runOrderSearch(state, 2000, 32, 40, 1e4, state.range(0) == 3 ? 1e-3 : 1e-6);
+}
+BENCHMARK(BM_OrderSearch32x2000x40)->Arg(3)->Arg(6)->Unit(benchmark::kMillisecond)->Iterations(2);
+
+void BM_OrderSearch8x1000x20(benchmark::State& state) {
+  runOrderSearch(state, 1000, 8, 20, 1e4, state.range(0) == 3 ? 1e-3 : 1e-6);
+}
+BENCHMARK(BM_OrderSearch8x1000x20)->Arg(3)->Arg(6)->Unit(benchmark::kMillisecond)->Iterations(5);
 
 }  // namespace

@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <optional>
 #include <sstream>
 #include <utility>
 
@@ -33,6 +34,9 @@ constexpr double kErrorChangeFloor = 64.0 * std::numeric_limits<double>::epsilon
 /// Below this condition number of the column-scaled basis, its orthonormal factor is
 /// formed by a triangular solve (orthogonal to ~1e-12); above, from the reflectors.
 constexpr double kTriangularQ1Condition = 1e4;
+
+/// Errors below this are rounding: the accuracy-loss test compares against at least it.
+constexpr double kAccuracyFloor = 1000.0 * std::numeric_limits<double>::epsilon();
 
 int asymptoteTerms(Asymptote asymptote) {
   switch (asymptote) {
@@ -284,6 +288,19 @@ class Fitter {
     return arrangePoles(eig.eigenvalues(), options_.enforce_stable_poles);
   }
 
+  /// Relative RMS error, weighted as fitted, of a model whose misfit at the samples is diff
+  /// (K x entries): comparable with Pass::relative_error.
+  [[nodiscard]] double weightedRelativeError(const MatrixXcd& diff) const {
+    double sum = 0.0;
+    for (Eigen::Index e = 0; e < nc_; ++e) {
+      sum += (weightColumn(e).cast<Complex>().cwiseProduct(diff.col(e))).squaredNorm();
+    }
+    return std::sqrt(sum / weighted_norm2_);
+  }
+
+  /// Every entry has the same weights (one factorization of the basis per pass).
+  [[nodiscard]] bool commonWeights() const { return common_; }
+
   /// Residue coefficients (normalized) of the last identify(): nb x entries.
   [[nodiscard]] const MatrixXd& coefficients() const { return coefficients_; }
 
@@ -511,10 +528,7 @@ bool allFinite(const RationalModel& model) {
   return true;
 }
 
-void fillErrors(const FrequencyResponse& data, const RationalModel& model,
-                VectorFitSummary& summary) {
-  const MatrixXcd fitted = evaluateAtSamples(model, data.s);
-  const MatrixXcd diff = fitted - data.samples;
+void fillErrors(const FrequencyResponse& data, const MatrixXcd& diff, VectorFitSummary& summary) {
   const Eigen::Index k = data.sampleCount();
   const Eigen::Index nc = data.entryCount();
   const double data_norm = data.samples.norm();
@@ -534,6 +548,85 @@ void fillErrors(const FrequencyResponse& data, const RationalModel& model,
     summary.sample_relative_error[i] = diff.row(i).norm() / (norm > 0.0 ? norm : sample_floor);
   }
   summary.worst_relative_error = summary.sample_relative_error.maxCoeff();
+}
+
+/// The error of the last kSettleWindow iterations did not improve by more than
+/// kSettledImprovement on the best error before them: the iteration gains nothing more
+/// (surplus poles of an over-ordered fit wander without changing the error much).
+bool errorSettled(const std::vector<VectorFitIteration>& history) {
+  constexpr std::size_t kSettleWindow = 5;
+  constexpr double kSettledImprovement = 0.1;
+  if (history.size() < 2 * kSettleWindow) return false;
+  double before = std::numeric_limits<double>::infinity();
+  double recent = std::numeric_limits<double>::infinity();
+  for (std::size_t i = 0; i < history.size(); ++i) {
+    double& slot = i + kSettleWindow < history.size() ? before : recent;
+    slot = std::min(slot, history[i].relative_rms_error);
+  }
+  return recent >= (1.0 - kSettledImprovement) * before;
+}
+
+/// The error of the target's measure, from the filled summary.
+double targetError(const VectorFitOptions& options, const VectorFitSummary& summary) {
+  return options.target_measure == ErrorMeasure::kWorstEntryRelativeRms
+             ? summary.entry_relative_rms_error.maxCoeff()
+             : summary.relative_rms_error;
+}
+
+/// Status and message from the iteration outcome and the measured accuracy.
+void classify(const VectorFitOptions& options, const std::string& reason, bool finite,
+              VectorFitSummary& summary) {
+  const std::string why = reason.empty() ? "" : "; " + reason;
+  const bool worst_entry = options.target_measure == ErrorMeasure::kWorstEntryRelativeRms;
+  const char* measure_name =
+      worst_entry ? "worst entry's relative RMS error" : "relative RMS error";
+  const double claimed_floor = std::max(summary.claimed_relative_error, kAccuracyFloor);
+  const bool accuracy_lost =
+      !(summary.evaluated_relative_error <= options.max_accuracy_loss * claimed_floor);
+  const bool high_condition = !(summary.residue_condition_number <= options.max_condition_number);
+  summary.target_set = options.target_relative_rms_error > 0.0;
+  summary.target_met = summary.target_set && finite &&
+                       targetError(options, summary) <= options.target_relative_rms_error;
+  const std::string conditioning =
+      high_condition
+          ? fmt::format(
+                "; residue condition number {:.2e} (above {:.1e}) without loss of accuracy "
+                "(the reported model's error {:.3e}, the least-squares solve's {:.3e})",
+                summary.residue_condition_number, options.max_condition_number,
+                summary.evaluated_relative_error, summary.claimed_relative_error)
+          : std::string();
+  if (!finite || summary.iteration == IterationOutcome::kRelocationFailed || accuracy_lost) {
+    summary.status = VectorFitStatus::kIllConditioned;
+    summary.message = fmt::format(
+        "ill-conditioned: the model evaluated with the reported residues has a weighted relative "
+        "error {:.3e}, the least-squares solve claimed {:.3e} (more than {:g} times, residue "
+        "condition number {:.2e}){}{}",
+        summary.evaluated_relative_error, summary.claimed_relative_error, options.max_accuracy_loss,
+        summary.residue_condition_number, finite ? "" : "; the model is not finite", why);
+  } else if (summary.iteration == IterationOutcome::kMaxIterations) {
+    summary.status = VectorFitStatus::kMaxIterations;
+    summary.message = fmt::format(
+        "not converged: {} iterations (max_iterations) with the error still improving (last pole "
+        "change {:.2e} > pole_tolerance {:.1e}){}{}",
+        summary.iterations, summary.final_pole_change, options.pole_tolerance, why, conditioning);
+  } else if (summary.target_set && !summary.target_met) {
+    summary.status = VectorFitStatus::kToleranceNotReached;
+    summary.message = fmt::format(
+        "converged ({}), but the {} {:.3e} is above the target {:.1e}: the order {} is too low "
+        "or the data are noisy{}",
+        reason, measure_name, targetError(options, summary), options.target_relative_rms_error,
+        options.order, conditioning);
+  } else {
+    summary.status = VectorFitStatus::kConverged;
+    summary.message =
+        summary.iteration == IterationOutcome::kErrorSettled && !summary.history.empty() &&
+                summary.iterations >= options.max_iterations
+            ? fmt::format(
+                  "converged: the error settled at {:.3e} (no improvement over the last "
+                  "iterations) while surplus poles kept moving (last pole change {:.2e}){}{}",
+                  summary.relative_rms_error, summary.final_pole_change, why, conditioning)
+            : "converged: " + reason + conditioning;
+  }
 }
 
 void checkInitialPoles(const VectorXcd& poles, int order) {
@@ -594,6 +687,9 @@ void VectorFitOptions::validate() const {
   }
   if (!(max_condition_number > 1.0)) {
     fail(fmt::format("max_condition_number: expected > 1, found {}", max_condition_number));
+  }
+  if (!(max_accuracy_loss > 1.0)) {
+    fail(fmt::format("max_accuracy_loss: expected > 1, found {}", max_accuracy_loss));
   }
   if (!(initial_damping > 0.0 && initial_damping < 1.0)) {
     fail(fmt::format("initial_damping: expected a value in (0, 1), found {}", initial_damping));
@@ -696,7 +792,10 @@ MatrixXcd evaluateAtSamples(const RationalModel& model, const Eigen::Ref<const V
   return out;
 }
 
-VectorFitResult vectorFit(const FrequencyResponse& data, const VectorFitOptions& options) {
+namespace {
+
+VectorFitResult fitImpl(const FrequencyResponse& data, const VectorFitOptions& options,
+                        bool relocate) {
   data.validate();
   options.validate();
   const Eigen::Index k = data.sampleCount();
@@ -741,13 +840,15 @@ VectorFitResult vectorFit(const FrequencyResponse& data, const VectorFitOptions&
   summary.omega_scale_rad_s = omega_scale;
   bool converged = false;
   bool failed = false;
+  IterationOutcome outcome = IterationOutcome::kMaxIterations;
   std::string reason;
   VectorXcd best_poles = poles;
   double best_error = std::numeric_limits<double>::infinity();
   double previous_error = std::numeric_limits<double>::quiet_NaN();
   double previous_target_error = std::numeric_limits<double>::quiet_NaN();
   const bool worst_entry_target = options.target_measure == ErrorMeasure::kWorstEntryRelativeRms;
-  for (int it = 1; it <= options.max_iterations; ++it) {
+  std::optional<Fitter::Pass> reusable;  // the last pass, when it is that of the final poles
+  for (int it = 1; relocate && it <= options.max_iterations; ++it) {
     const Fitter::Pass pass = fitter.identify(poles, true);
     const double target_error = worst_entry_target ? pass.worst_entry_error : pass.relative_error;
     VectorFitIteration record;
@@ -762,16 +863,21 @@ VectorFitResult vectorFit(const FrequencyResponse& data, const VectorFitOptions&
       // The goal is met by the current poles and was by the previous ones: stop here,
       // without relocating (surplus poles of an over-ordered fit need not settle).
       converged = true;
+      outcome = IterationOutcome::kTargetMet;
       reason = fmt::format(
           "the {} ({:.3e}, then {:.3e}) stayed below the target {:.1e}",
           worst_entry_target ? "worst entry's relative RMS error" : "relative RMS error",
           previous_target_error, target_error, options.target_relative_rms_error);
+      // The same weights for every entry: that pass identified the residues of these poles
+      // (and their conditioning) already.
+      if (fitter.commonWeights()) reusable = pass;
       break;
     }
     previous_target_error = target_error;
     const VectorXcd relocated = fitter.relocate(poles, record);
     if (relocated.size() != poles.size() || !relocated.allFinite()) {
       failed = true;
+      outcome = IterationOutcome::kRelocationFailed;
       summary.history.push_back(record);
       summary.iterations = it;
       reason = fmt::format("iteration {}: the pole relocation failed (non-finite sigma)", it);
@@ -785,6 +891,7 @@ VectorFitResult vectorFit(const FrequencyResponse& data, const VectorFitOptions&
     poles = relocated;
     if (record.pole_change <= options.pole_tolerance) {
       converged = true;
+      outcome = IterationOutcome::kPolesSettled;
       reason = fmt::format("the poles moved by {:.2e} (relative) <= pole_tolerance {:.1e}",
                            record.pole_change, options.pole_tolerance);
       break;
@@ -792,6 +899,7 @@ VectorFitResult vectorFit(const FrequencyResponse& data, const VectorFitOptions&
     if (std::abs(pass.relative_error - previous_error) <=
         options.error_change_tolerance * pass.relative_error + kErrorChangeFloor) {
       converged = true;
+      outcome = IterationOutcome::kErrorSettled;
       reason = fmt::format(
           "the relative RMS error stopped changing ({:.6e} -> {:.6e}, within "
           "error_change_tolerance {:.1e})",
@@ -801,50 +909,70 @@ VectorFitResult vectorFit(const FrequencyResponse& data, const VectorFitOptions&
     previous_error = pass.relative_error;
   }
 
-  Fitter::Pass final_pass = fitter.identify(poles, false);
+  Fitter::Pass final_pass = reusable ? *reusable : fitter.identify(poles, false);
+  if (!relocate) {
+    converged = true;
+    outcome = IterationOutcome::kPolesGiven;
+    reason = "no relocation: the residues of the given poles";
+  }
   if (!converged && best_error < final_pass.relative_error) {
     poles = best_poles;
     final_pass = fitter.identify(poles, false);
     reason +=
         (reason.empty() ? "" : "; ") + std::string("returned the poles of the best iteration");
   }
+  if (!converged && !failed) {
+    outcome = errorSettled(summary.history) ? IterationOutcome::kErrorSettled
+                                            : IterationOutcome::kMaxIterations;
+  }
   VectorFitResult result;
   result.model = buildModel(data, poles, fitter.coefficients(), offs, omega_scale);
   summary.residue_condition_number = final_pass.residue_condition;
+  summary.claimed_relative_error = final_pass.relative_error;
+  summary.iteration = outcome;
   const bool finite = allFinite(result.model);
-  if (finite) fillErrors(data, result.model, summary);
-
-  if (!finite || failed || !(summary.residue_condition_number <= options.max_condition_number)) {
-    summary.status = VectorFitStatus::kIllConditioned;
-    summary.message = fmt::format(
-        "ill-conditioned: residue least-squares condition number {:.2e} (limit {:.1e}){}{}",
-        summary.residue_condition_number, options.max_condition_number,
-        finite ? "" : "; the model is not finite", reason.empty() ? "" : "; " + reason);
-  } else if (!converged) {
-    summary.status = VectorFitStatus::kMaxIterations;
-    summary.message = fmt::format(
-        "not converged: {} iterations (max_iterations) without the poles settling (last change "
-        "{:.2e} > pole_tolerance {:.1e}){}",
-        summary.iterations, summary.final_pole_change, options.pole_tolerance,
-        reason.empty() ? "" : "; " + reason);
-  } else if (options.target_relative_rms_error > 0.0 &&
-             (worst_entry_target
-                  ? summary.entry_relative_rms_error.maxCoeff()
-                  : summary.relative_rms_error) > options.target_relative_rms_error) {
-    summary.status = VectorFitStatus::kToleranceNotReached;
-    summary.message = fmt::format(
-        "converged ({}), but the {} {:.3e} is above the target {:.1e}: the order {} is too low "
-        "or the data are noisy",
-        reason, worst_entry_target ? "worst entry's relative RMS error" : "relative RMS error",
-        worst_entry_target ? summary.entry_relative_rms_error.maxCoeff()
-                           : summary.relative_rms_error,
-        options.target_relative_rms_error, options.order);
+  if (finite) {
+    const MatrixXcd diff = evaluateAtSamples(result.model, data.s) - data.samples;
+    fillErrors(data, diff, summary);
+    summary.evaluated_relative_error = fitter.weightedRelativeError(diff);
   } else {
-    summary.status = VectorFitStatus::kConverged;
-    summary.message = "converged: " + reason;
+    summary.evaluated_relative_error = std::numeric_limits<double>::infinity();
   }
+  classify(options, reason, finite, summary);
   result.summary = std::move(summary);
   return result;
+}
+
+}  // namespace
+
+VectorFitResult vectorFit(const FrequencyResponse& data, const VectorFitOptions& options) {
+  return fitImpl(data, options, true);
+}
+
+VectorFitResult fitResidues(const FrequencyResponse& data, const VectorFitOptions& options) {
+  if (options.initial_poles.size() == 0) {
+    throw InputError(
+        "fitResidues: expected the poles in VectorFitOptions.initial_poles, found none");
+  }
+  return fitImpl(data, options, false);
+}
+
+std::string toString(IterationOutcome outcome) {
+  switch (outcome) {
+    case IterationOutcome::kPolesSettled:
+      return "poles settled";
+    case IterationOutcome::kErrorSettled:
+      return "error settled";
+    case IterationOutcome::kTargetMet:
+      return "target met";
+    case IterationOutcome::kMaxIterations:
+      return "max iterations";
+    case IterationOutcome::kRelocationFailed:
+      return "relocation failed";
+    case IterationOutcome::kPolesGiven:
+      return "poles given";
+  }
+  return "unknown";
 }
 
 std::string VectorFitSummary::briefReport() const {
@@ -860,6 +988,12 @@ std::string VectorFitSummary::fullReport() const {
   out << "  " << message << "\n";
   out << fmt::format("  {} samples x {} entries, omega scale {:.6g} rad/s\n", sample_count,
                      entry_count, omega_scale_rad_s);
+  out << fmt::format(
+      "  iteration: {}; accuracy: {}; weighted relative error of the reported model {:.3e} "
+      "(least-squares solve {:.3e})\n",
+      toString(iteration),
+      target_set ? (target_met ? "target met" : "target NOT met") : "no target",
+      evaluated_relative_error, claimed_relative_error);
   out << fmt::format("  RMS error {:.3e}; condition numbers: residues {:.2e}, poles {:.2e}\n",
                      rms_error, residue_condition_number, pole_condition_number);
   for (Eigen::Index e = 0; e < entry_relative_rms_error.size(); ++e) {

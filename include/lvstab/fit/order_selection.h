@@ -1,14 +1,22 @@
 // lvstab — choosing the order of a vector fit for a target relative RMS error.
 //
-// Starting from initial_order, the search grows the model by one complex pair at a time,
-// placed at the frequency where the current fit's error is largest (of the worst entry
-// for ErrorMeasure::kWorstEntryRelativeRms) (a = -d beta +/- j beta,
-// d = fit.initial_damping), refitting from the converged poles plus the new pair, until
-// the relative RMS error meets the target or max_order is reached. Then it prunes: it
-// removes the least significant pole (a real pole or a pair, by the peak of its term,
-// max_e |C_n,e| / |Re a_n|, relative to the RMS of ||H(s_k)||_F) and refits from the
-// remaining poles, as long as the smaller model still meets the target. The result
-// states the chosen order and why (which smaller order failed, or that max_order was hit).
+// The search (docs/fit.md, "Order selection"), every fit warm-started from the poles of an
+// earlier one:
+//  * Growth: from initial_order, a pair a = -d beta +/- j beta (d = fit.initial_damping) at
+//    each significant peak of the current fit's error (>= 10 % of the largest; of the worst
+//    entry for ErrorMeasure::kWorstEntryRelativeRms), at most doubling the pairs per step,
+//    until the target is met or max_order is reached.
+//  * Noise floor: when the misfit is white (lag-1 correlation over frequency < 0.3, like
+//    noise rather than a missing resonance) only one pair is added; if that does not lower
+//    the error by 10 %, the error no longer improves with order: the search stops, and
+//    reports the smallest order whose error is within 10 % of the best (noise_floor).
+//  * Bisection between the largest order known to miss the target (or the floor) and the
+//    smallest known to meet it, each trial starting from the larger fit's poles without its
+//    least significant ones (peak of the term, max_e |C_n,e| / |Re a_n|).
+//  * Pruning: removes the least significant pole (a real pole or a pair) and refits, as long
+//    as the smaller model still meets the target.
+// The result states the chosen order and why (which smaller order failed, that max_order was
+// hit, or the noise floor).
 //
 //   fit::OrderSelectionOptions options;
 //   options.target_relative_rms_error = 1e-4;
@@ -34,10 +42,12 @@ struct OrderSelectionOptions {
   int max_order = 60;
   /// Try to remove poles once the target is met.
   bool prune = true;
-  /// > 0: the fits of the growth stop after at most this many iterations (their poles only
-  /// start the next order); the fit that meets the target, or the last one, is continued
-  /// from its poles to convergence. 0: every fit runs to its own convergence.
-  int growth_iterations = 0;
+  /// > 0: the fits of the search (growth, bisection and pruning trials) stop after at most
+  /// this many iterations (a missed target is then final for that order; the poles of a
+  /// growth fit only start the next order); the chosen fit is continued from its poles to
+  /// convergence. 0: every fit runs to its own convergence (max_iterations), as a fit far
+  /// from the target may oscillate for all of them, up to 10x slower.
+  int growth_iterations = 3;
   /// Options of every fit (asymptote, weighting, tolerances, ...). `order` and
   /// `target_relative_rms_error` are set by the search. `initial_poles`, when given, start
   /// the first fit (exactly initial_order of them, e.g. the poles of an earlier fit); the
@@ -55,13 +65,20 @@ struct OrderSelectionStep {
   double measured_error = 0.0;  ///< the error of OrderSelectionOptions::measure
   VectorFitStatus status = VectorFitStatus::kMaxIterations;
   int iterations = 0;
-  std::string action;  ///< "initial", "added a pair at 12.3 Hz", "removed the pole ..."
+  double seconds = 0.0;  ///< wall time of the fit
+  std::string action;    ///< "initial", "added a pair at 12.3 Hz", "removed the pole ..."
 };
 
 struct OrderSelectionResult {
   VectorFitResult fit;  ///< the chosen fit
   int order = 0;
   bool target_reached = false;
+  /// The error stopped improving with order (noisy data): the search stopped there.
+  /// noise_floor_order is the smallest order at the floor (the chosen one), its error
+  /// noise_floor_error.
+  bool noise_floor = false;
+  int noise_floor_order = 0;
+  double noise_floor_error = 0.0;
   std::string reason;  ///< why this order, in words
   std::vector<OrderSelectionStep> steps;
 

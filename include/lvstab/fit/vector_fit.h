@@ -108,23 +108,45 @@ struct VectorFitOptions {
   double target_relative_rms_error = 0.0;
   /// What target_relative_rms_error applies to (errors weighted as fitted).
   ErrorMeasure target_measure = ErrorMeasure::kRelativeRms;
-  /// Status kIllConditioned when the condition number of the (column-scaled) residue
-  /// least-squares problem exceeds this. > 1.
+  /// Above this condition number of the (column-scaled) residue least-squares problem the
+  /// message warns; the status is kIllConditioned only when the conditioning actually costs
+  /// accuracy (max_accuracy_loss). > 1.
   double max_condition_number = 1e13;
+  /// Status kIllConditioned when the error of the reported model (evaluated with the reported
+  /// residues, weighted as fitted) exceeds this many times the error the residue
+  /// least-squares solve claims (floored at rounding level, 1000 eps). > 1.
+  double max_accuracy_loss = 10.0;
 
   /// Throws InputError naming the option, the expected range and the value found.
   void validate() const;
 };
 
+/// The overall verdict on a fit: is the model usable, and does it meet the target?
 enum class VectorFitStatus {
-  kConverged,            ///< poles or error settled (and the target, if any, reached)
-  kMaxIterations,        ///< max_iterations reached before the poles settled
-  kIllConditioned,       ///< least-squares problem too ill-conditioned to trust
-  kToleranceNotReached,  ///< converged, but the error is above target_relative_rms_error
+  kConverged,            ///< usable: poles or error settled (and the target, if any, reached)
+  kMaxIterations,        ///< not usable: the error was still improving at max_iterations
+  kIllConditioned,       ///< not usable: the reported residues lose accuracy (or not finite)
+  kToleranceNotReached,  ///< usable, but the error is above target_relative_rms_error
 };
 
 /// "converged", "max iterations", "ill-conditioned", "tolerance not reached".
 std::string toString(VectorFitStatus status);
+
+/// How the pole iteration ended (separate from the accuracy of the model).
+enum class IterationOutcome {
+  kPolesSettled,      ///< the poles moved by at most pole_tolerance
+  kErrorSettled,      ///< the error stopped changing (error_change_tolerance), or it no
+                      ///< longer improved over the last iterations before max_iterations
+                      ///< while surplus poles kept moving
+  kTargetMet,         ///< two successive pole sets met target_relative_rms_error
+  kMaxIterations,     ///< max_iterations reached with the error still improving
+  kRelocationFailed,  ///< the pole relocation gave non-finite poles
+  kPolesGiven,        ///< no relocation (fitResidues): the residues of the given poles
+};
+
+/// "poles settled", "error settled", "target met", "max iterations", "relocation failed",
+/// "poles given".
+std::string toString(IterationOutcome outcome);
 
 /// One pole relocation.
 struct VectorFitIteration {
@@ -136,9 +158,21 @@ struct VectorFitIteration {
 };
 
 struct VectorFitSummary {
+  /// The verdict (usable? target met?); iteration and accuracy below say why.
   VectorFitStatus status = VectorFitStatus::kMaxIterations;
   std::string message;  ///< why it stopped, in words
-  int iterations = 0;   ///< pole relocations performed
+  /// How the iteration ended.
+  IterationOutcome iteration = IterationOutcome::kMaxIterations;
+  /// A target was set (VectorFitOptions::target_relative_rms_error > 0) and is met by the
+  /// reported model (on target_measure). false when no target was set.
+  bool target_set = false;
+  bool target_met = false;
+  /// The weighted relative RMS error the final residue least-squares solve claims, and that
+  /// of the reported model evaluated with the reported residues (same weights). Their ratio
+  /// is the accuracy the conditioning cost.
+  double claimed_relative_error = 0.0;
+  double evaluated_relative_error = 0.0;
+  int iterations = 0;  ///< pole relocations performed
   int order = 0;
   Eigen::Index sample_count = 0;
   Eigen::Index entry_count = 0;
@@ -165,6 +199,11 @@ struct VectorFitSummary {
   std::vector<VectorFitIteration> history;
 
   [[nodiscard]] bool converged() const { return status == VectorFitStatus::kConverged; }
+  /// The model can be used as reported (kConverged or kToleranceNotReached): its error is
+  /// what the summary says.
+  [[nodiscard]] bool usable() const {
+    return status == VectorFitStatus::kConverged || status == VectorFitStatus::kToleranceNotReached;
+  }
   /// One line: status, order, iterations, errors.
   [[nodiscard]] std::string briefReport() const;
   /// Several lines: the brief report, the message, conditioning, per-entry errors and the
@@ -184,6 +223,11 @@ struct VectorFitResult {
 /// that is zero everywhere is also an InputError. Numerical outcomes (no convergence,
 /// ill-conditioning, target missed) are statuses, never exceptions.
 VectorFitResult vectorFit(const FrequencyResponse& data, const VectorFitOptions& options);
+
+/// The residues (and D, E) of the poles options.initial_poles, without relocating them: one
+/// least-squares solve, with the statuses and errors of vectorFit (iteration kPolesGiven).
+/// Throws InputError as vectorFit, and when no initial poles are given.
+VectorFitResult fitResidues(const FrequencyResponse& data, const VectorFitOptions& options);
 
 /// The fitted model evaluated at every sample: K x (rows * cols), same layout as
 /// FrequencyResponse::samples.
