@@ -166,9 +166,6 @@ void runOrderSearch(benchmark::State& state, int samples, int entries, int order
     const fit::OrderSelectionResult chosen = fit::selectOrder(data, search);
     search_s += cpuSeconds() - t0;
     found = chosen.order;
-    if (std::getenv("LVSTAB_BENCH_DEBUG"))
-      fprintf(stderr, "fixed: %s\n%s\n", one.summary.briefReport().c_str(),
-              chosen.fullReport().c_str());
     error = chosen.fit.summary.relative_rms_error;
     if (!chosen.target_reached) {
       state.SkipWithError("the search did not reach the target");

@@ -361,6 +361,7 @@ OrderSelectionResult selectOrder(const FrequencyResponse& data,
     }
     if (at_floor) {
       // Largest tried order below the best one whose error is above the floor band.
+      lo = 0;
       for (const Tried& t : tried)
         if (t.order < current.model.order() && !(t.error <= kFloorMargin * floor_error))
           lo = std::max(lo, t.order);

@@ -588,13 +588,13 @@ void classify(const VectorFitOptions& options, const std::string& reason, bool f
   summary.target_met = summary.target_set && finite &&
                        targetError(options, summary) <= options.target_relative_rms_error;
   const std::string conditioning =
-      high_condition
-          ? fmt::format(
-                "; residue condition number {:.2e} (above {:.1e}) without loss of accuracy "
-                "(the reported model's error {:.3e}, the least-squares solve's {:.3e})",
-                summary.residue_condition_number, options.max_condition_number,
-                summary.evaluated_relative_error, summary.claimed_relative_error)
-          : std::string();
+      high_condition ? fmt::format(
+                           "; residue condition number {:.2e} (above {:.1e}), accuracy kept within "
+                           "max_accuracy_loss "
+                           "(the reported model's error {:.3e}, the least-squares solve's {:.3e})",
+                           summary.residue_condition_number, options.max_condition_number,
+                           summary.evaluated_relative_error, summary.claimed_relative_error)
+                     : std::string();
   if (!finite || summary.iteration == IterationOutcome::kRelocationFailed || accuracy_lost) {
     summary.status = VectorFitStatus::kIllConditioned;
     summary.message = fmt::format(

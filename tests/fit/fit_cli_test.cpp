@@ -1,7 +1,11 @@
 // Command-line tests of `lvstab fit` (they run the built program, build/lvstab).
+#include <algorithm>
+#include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <random>
 #include <sstream>
+#include <utility>
 
 #include <fmt/format.h>
 #include <gtest/gtest.h>
@@ -132,6 +136,100 @@ TEST(FitCli, BadInputsFailWithoutWritingAFile) {
     EXPECT_EQ(runLvstab({"fit", csv.string(), "--asymptote", "E"}).exit_code, 2);
   }
   EXPECT_FALSE(std::filesystem::exists(json_path));
+}
+
+}  // namespace
+}  // namespace lvstab::fit
+
+namespace lvstab::fit {
+namespace {
+
+/// Issue 17: the velocity impedance of examples/stage1_60s_distributed.yaml divided by s,
+/// 400 samples 1-80 Hz (from `lvstab impedance --json`), as a fit CSV.
+std::filesystem::path rocketOverS(const std::filesystem::path& dir) {
+  const std::filesystem::path json_path = dir / "impedance.json";
+  const testing::ProgramRun run =
+      runLvstab({"impedance", testing::sourcePath("examples/stage1_60s_distributed.yaml").string(),
+                 "--fmin", "1", "--fmax", "80", "--points", "400", "--json", json_path.string()});
+  EXPECT_EQ(run.exit_code, 0) << run.out << run.err;
+  const nlohmann::json j = readJson(json_path);
+  const auto& f = j["frequency_hz"];
+  const auto& r = j["R"];
+  const Eigen::Index k = static_cast<Eigen::Index>(f.size());
+  const Eigen::Index rows = static_cast<Eigen::Index>(r[0].size());
+  const Eigen::Index cols = static_cast<Eigen::Index>(r[0][0].size());
+  VectorXd f_hz(k);
+  MatrixXcd samples(k, rows * cols);
+  for (Eigen::Index i = 0; i < k; ++i) {
+    f_hz[i] = f[static_cast<std::size_t>(i)].get<double>();
+    const Complex s(0.0, kTwoPi * f_hz[i]);
+    for (Eigen::Index e = 0; e < rows * cols; ++e) {
+      const auto& z = r[static_cast<std::size_t>(i)][static_cast<std::size_t>(e / cols)]
+                       [static_cast<std::size_t>(e % cols)];
+      samples(i, e) = Complex(z[0].get<double>(), z[1].get<double>()) / s;
+    }
+  }
+  return writeCsv(dir / "rocket_over_s.csv",
+                  FrequencyResponse::fromHz(f_hz, samples, 1, rows * cols));
+}
+
+TEST(FitCli, RocketFitsAtOrders20And24AreUsableAndExitZero) {
+  const std::filesystem::path dir = testing::makeTempDir("fit_cli_rocket");
+  const std::filesystem::path csv = rocketOverS(dir);
+  // Accuracy the fits reach (issue 17: 4.4e-10 at order 20, better at 24), with margin.
+  constexpr double kOrder20Accuracy = 1e-8;
+  constexpr double kOrder24Accuracy = 1e-9;
+  for (const auto& [order, accuracy] :
+       {std::pair{20, kOrder20Accuracy}, std::pair{24, kOrder24Accuracy}}) {
+    const std::filesystem::path json_path = dir / fmt::format("order{}.json", order);
+    const testing::ProgramRun run = runLvstab(
+        {"fit", csv.string(), "--order", std::to_string(order), "--json", json_path.string()});
+    EXPECT_EQ(run.exit_code, 0) << run.out << run.err;
+    EXPECT_NE(run.out.find("model usable"), std::string::npos) << run.out;
+    const nlohmann::json j = readJson(json_path);
+    EXPECT_TRUE(j["usable"].get<bool>()) << j["message"];
+    EXPECT_LT(j["relative_rms_error"].get<double>(), accuracy) << j["message"];
+    // The reported residues keep the accuracy the solve claims.
+    EXPECT_LT(j["evaluated_relative_error"].get<double>(),
+              10.0 * std::max(j["claimed_relative_error"].get<double>(), 1e-13));
+  }
+}
+
+/// Six poles (T1-like, 1 x 1) plus complex noise of 1e-3 of the RMS response, fixed seed.
+FrequencyResponse noisySixPoles() {
+  testcases::KnownResponse r;
+  r.rows = 1;
+  r.cols = 1;
+  r.add(kTwoPi * Complex(-15.0, 0.0), {kTwoPi * Complex(3.0, 0.0)});
+  r.add(kTwoPi * Complex(-120.0, 0.0), {kTwoPi * Complex(10.0, 0.0)});
+  r.add(kTwoPi * Complex(-4.0, 60.0), {kTwoPi * Complex(1.0, 2.0)});
+  r.add(kTwoPi * Complex(-12.0, 250.0), {kTwoPi * Complex(2.0, -3.0)});
+  r.d = {1.0};
+  r.e = {0.0};
+  FrequencyResponse data = r.sample(testcases::linearHz(1.0, 500.0, 400));
+  constexpr double kNoise = 1e-3;
+  const double rms = data.samples.norm() / std::sqrt(static_cast<double>(data.sampleCount()));
+  std::mt19937 rng(17);
+  std::normal_distribution<double> g(0.0, kNoise * rms / std::sqrt(2.0));
+  for (Eigen::Index i = 0; i < data.sampleCount(); ++i)
+    data.samples(i, 0) += Complex(g(rng), g(rng));
+  return data;
+}
+
+TEST(FitCli, NoisyDataStopAtTheNoiseFloor) {
+  const std::filesystem::path dir = testing::makeTempDir("fit_cli_noise");
+  const std::filesystem::path csv = writeCsv(dir / "noisy.csv", noisySixPoles());
+  const std::filesystem::path json_path = dir / "out.json";
+  const testing::ProgramRun run =
+      runLvstab({"fit", csv.string(), "--tolerance", "1e-6", "--json", json_path.string()});
+  EXPECT_EQ(run.exit_code, 3) << run.out << run.err;  // the tolerance is not met
+  EXPECT_NE(run.out.find("noise floor"), std::string::npos) << run.out;
+  const nlohmann::json j = readJson(json_path);
+  EXPECT_TRUE(j["noise_floor"].get<bool>());
+  // The error stops improving at the true order, 6: the search stops within 2 of it.
+  constexpr int kTrueOrder = 6;
+  EXPECT_LE(std::abs(j["noise_floor_order"].get<int>() - kTrueOrder), 2) << run.out;
+  EXPECT_TRUE(j["usable"].get<bool>());
 }
 
 }  // namespace

@@ -535,3 +535,60 @@ TEST(VectorFit, OverOrderedFitsStopOnceExact) {
 
 }  // namespace
 }  // namespace lvstab::fit
+
+namespace lvstab::fit {
+namespace {
+
+// Issue 17: "ill-conditioned" only when the conditioning costs accuracy. T1 fitted with the
+// residues of 12 pairs in two clusters of nearly coincident pairs (residue condition number
+// ~1e16): the model evaluated with the reported residues is measurably worse than the
+// least-squares residual (~1.7x here). With the default max_accuracy_loss (10) the model is
+// usable, its error reported; with a limit below that loss it is ill-conditioned.
+TEST(VectorFitStatus, ClusteredPolesLoseAccuracyAndAreIllConditioned) {
+  const FrequencyResponse data = testcases::caseT1().sample(testcases::linearHz(1.0, 500.0, 200));
+  constexpr int kPairs = 12;
+  constexpr double kClusterSpacing = 1e-9;  // relative spacing of the pairs of a cluster
+  VectorXcd poles(2 * kPairs);
+  for (int p = 0; p < kPairs; ++p) {
+    const double f_hz = (p < kPairs / 2 ? 60.0 : 250.0) * (1.0 + kClusterSpacing * (p % 6));
+    const Complex a = kTwoPi * f_hz * Complex(-0.05, 1.0);
+    poles[2 * p] = a;
+    poles[2 * p + 1] = std::conj(a);
+  }
+  VectorFitOptions options;
+  options.order = 2 * kPairs;
+  options.asymptote = Asymptote::kDE;
+  options.initial_poles = poles;
+  const VectorFitResult usable = fitResidues(data, options);
+  const VectorFitSummary& u = usable.summary;
+  EXPECT_GT(u.residue_condition_number, options.max_condition_number) << u.fullReport();
+  const double loss = u.evaluated_relative_error / u.claimed_relative_error;
+  ASSERT_GT(loss, 1.2) << u.fullReport();
+  ASSERT_LT(loss, options.max_accuracy_loss) << u.fullReport();
+  EXPECT_EQ(u.status, VectorFitStatus::kConverged) << u.fullReport();
+  EXPECT_NE(u.message.find("accuracy kept"), std::string::npos) << u.message;
+  options.max_accuracy_loss = 1.1;
+  const VectorFitSummary s = fitResidues(data, options).summary;
+  EXPECT_EQ(s.status, VectorFitStatus::kIllConditioned) << s.fullReport();
+  EXPECT_FALSE(s.usable());
+  EXPECT_NE(s.message.find("ill-conditioned"), std::string::npos) << s.message;
+}
+
+// A well-conditioned exact fit: the reported model's error equals the claimed one to rounding.
+TEST(VectorFitStatus, ExactFitKeepsItsClaimedAccuracy) {
+  const FrequencyResponse data = testcases::caseT1().sample(testcases::linearHz(1.0, 500.0, 200));
+  VectorFitOptions options;
+  options.order = 6;
+  options.asymptote = Asymptote::kDE;
+  const VectorFitResult result = vectorFit(data, options);
+  constexpr double kRounding = 1e-12;
+  EXPECT_LT(result.summary.evaluated_relative_error, kRounding) << result.summary.fullReport();
+  EXPECT_TRUE(result.summary.usable());
+  EXPECT_EQ(result.summary.iteration == IterationOutcome::kPolesSettled ||
+                result.summary.iteration == IterationOutcome::kErrorSettled,
+            true)
+      << toString(result.summary.iteration);
+}
+
+}  // namespace
+}  // namespace lvstab::fit

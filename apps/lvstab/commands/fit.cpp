@@ -7,9 +7,11 @@
 // matrix entry). --order fits exactly N common poles; --tolerance (default 1e-3) searches
 // the smallest order whose relative RMS error meets TOL (fit::selectOrder).
 //
-// Exit codes: 0 converged (and, with --tolerance, the target met); 3 (numerical failure)
-// when the fit did not converge, is ill-conditioned or missed the tolerance — the model
-// found is still printed and written; 1 for bad input (no file written).
+// Exit codes: 0 for a usable model (its error settled; the reported residues keep the
+// accuracy the solve claims) and, with --tolerance, the target met; 3 (numerical failure)
+// when the model is not usable (error still improving at the iteration cap, or accuracy lost
+// to conditioning) or the tolerance was missed (e.g. a noise floor) — the model found is
+// still printed and written; 1 for bad input (no file written).
 #include <algorithm>
 #include <cmath>
 #include <iostream>
@@ -132,6 +134,10 @@ json modelJson(const fit::RationalModel& model, const fit::VectorFitSummary& sum
               {"converged", summary.status == fit::VectorFitStatus::kConverged ||
                                 summary.status == fit::VectorFitStatus::kToleranceNotReached},
               {"status", fit::toString(summary.status)},
+              {"usable", summary.usable()},
+              {"iteration", fit::toString(summary.iteration)},
+              {"claimed_relative_error", summary.claimed_relative_error},
+              {"evaluated_relative_error", summary.evaluated_relative_error},
               {"message", summary.message},
               {"residue_condition_number", summary.residue_condition_number},
               {"pole_condition_number", summary.pole_condition_number}};
@@ -160,6 +166,8 @@ int runFit(const FitArgs& args) {
   fit::VectorFitResult result;
   std::string order_reason;
   bool target_reached = true;
+  bool noise_floor = false;
+  int noise_floor_order = 0;
   if (args.order > 0) {
     vf.order = args.order;
     result = fit::vectorFit(data, vf);
@@ -173,6 +181,8 @@ int runFit(const FitArgs& args) {
     result = chosen.fit;
     order_reason = chosen.reason;
     target_reached = chosen.target_reached;
+    noise_floor = chosen.noise_floor;
+    noise_floor_order = chosen.noise_floor_order;
   }
   const fit::VectorFitSummary& s = result.summary;
   std::cout << fmt::format("{}: {} samples ({} to {} Hz), {} entries, asymptote {}\n", args.data,
@@ -186,17 +196,24 @@ int runFit(const FitArgs& args) {
                            cli::formatNumber(s.rms_error, 3),
                            cli::formatNumber(s.relative_rms_error, 3),
                            cli::formatNumber(s.worst_relative_error, 3));
-  const bool ok = s.status == fit::VectorFitStatus::kConverged && target_reached;
+  std::cout << fmt::format(
+      "iteration: {}; model {}; error of the reported model {} (least-squares solve {}), residue "
+      "condition number {}\n",
+      fit::toString(s.iteration), s.usable() ? "usable" : "NOT usable",
+      cli::formatNumber(s.evaluated_relative_error, 3),
+      cli::formatNumber(s.claimed_relative_error, 3),
+      cli::formatNumber(s.residue_condition_number, 3));
+  // Exit 0 for a usable model that meets what was asked (the tolerance, with --tolerance).
+  const bool ok = s.usable() && target_reached;
   if (!finite(result.model)) {
     std::cout << "FIT FAILED: the model is not finite; nothing written\n";
     return cli::kExitNumericalFailure;
   }
   printPoles(result.model);
   if (!ok) {
-    std::cout << (s.status == fit::VectorFitStatus::kMaxIterations ||
-                          s.status == fit::VectorFitStatus::kIllConditioned
-                      ? "NOT CONVERGED: "
-                      : "TOLERANCE NOT MET: ")
+    std::cout << (s.status == fit::VectorFitStatus::kMaxIterations    ? "NOT CONVERGED: "
+                  : s.status == fit::VectorFitStatus::kIllConditioned ? "NOT USABLE: "
+                                                                      : "TOLERANCE NOT MET: ")
               << s.message << "\n";
   }
   if (!args.json_path.empty()) {
@@ -205,6 +222,8 @@ int runFit(const FitArgs& args) {
       j["order_reason"] = order_reason;
       j["target_relative_rms_error"] = args.tolerance;
       j["target_reached"] = target_reached;
+      j["noise_floor"] = noise_floor;
+      if (noise_floor) j["noise_floor_order"] = noise_floor_order;
     }
     report::writeJsonFile(args.json_path, j);
     std::cout << "wrote " << args.json_path << "\n";
