@@ -1,5 +1,7 @@
 #include "lvstab/fit/order_selection.h"
 
+#include <cmath>
+
 #include <gtest/gtest.h>
 
 #include "fit_cases.h"
@@ -196,6 +198,47 @@ TEST(OrderSelection, VectorFitTargetOnTheWorstEntry) {
   EXPECT_LT(six.summary.entry_relative_rms_error.maxCoeff(), 1e-6);
   EXPECT_NE(six.summary.message.find("worst entry's relative RMS error"), std::string::npos)
       << six.summary.message;
+}
+
+}  // namespace
+}  // namespace lvstab::fit
+
+namespace lvstab::fit {
+namespace {
+
+/// 10 pairs (damping 3 %) spread logarithmically over 1.5 Hz - 8 kHz, 2 entries, 600
+/// logarithmic samples 1 Hz - 10 kHz: the true order is 20.
+FrequencyResponse twentyPoles() {
+  testcases::KnownResponse r;
+  r.rows = 1;
+  r.cols = 2;
+  constexpr int kPairs = 10;
+  for (int p = 0; p < kPairs; ++p) {
+    const double f_hz = 1.5 * std::pow(8000.0 / 1.5, static_cast<double>(p) / (kPairs - 1));
+    const Complex a = kTwoPi * f_hz * Complex(-0.03, 1.0);
+    const double scale = 0.03 * std::abs(a);
+    r.add(a, {scale * Complex(1.0, 0.3 * p - 1.0), scale * Complex(0.5 - 0.1 * p, 1.0)});
+  }
+  r.d = {0.2, 0.25};
+  r.e = {0.0, 0.0};
+  constexpr Eigen::Index kSamples = 600;
+  VectorXd f(kSamples);
+  for (Eigen::Index k = 0; k < kSamples; ++k)
+    f[k] = std::pow(1e4, static_cast<double>(k) / (kSamples - 1));
+  return r.sample(f);
+}
+
+TEST(OrderSelection, ManyPolesAreFoundInAFewStepsAtTheTrueOrder) {
+  OrderSelectionOptions options;
+  options.target_relative_rms_error = 1e-6;
+  const OrderSelectionResult result = selectOrder(twentyPoles(), options);
+  EXPECT_TRUE(result.target_reached) << result.fullReport();
+  EXPECT_EQ(result.order, 20) << result.fullReport();
+  // One pair per step would need 9 growth fits plus the pruning; several pairs per step,
+  // the negligible poles dropped at once and residues-only trials need far fewer.
+  constexpr std::size_t kMaxSteps = 8;
+  EXPECT_LE(result.steps.size(), kMaxSteps) << result.fullReport();
+  EXPECT_FALSE(result.noise_floor);
 }
 
 }  // namespace
