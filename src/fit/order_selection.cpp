@@ -269,7 +269,10 @@ OrderSelectionResult selectOrder(const FrequencyResponse& data,
     // Far from the target: a pair at each significant error peak (at most kMaxGrowthFactor
     // times the pairs there are); near a noise floor (white misfit): one pair, to confirm.
     const int pairs_now = std::max(1, order / 2);
-    int add = white ? 1 : std::min(static_cast<int>(beta.size()), kMaxGrowthFactor * pairs_now);
+    // Without pruning the search cannot come back down from an overshoot: one pair per step.
+    int add = white || !options.prune
+                  ? 1
+                  : std::min(static_cast<int>(beta.size()), kMaxGrowthFactor * pairs_now);
     add = std::max(1, std::min(add, (max_order - order) / 2));
     std::vector<Complex> u = units(current.model.poles);
     {

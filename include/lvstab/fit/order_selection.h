@@ -40,7 +40,8 @@ struct OrderSelectionOptions {
   /// also limited by the sample count (minimumSampleCount).
   int initial_order = 2;
   int max_order = 60;
-  /// Try to remove poles once the target is met.
+  /// Try to remove poles once the target is met. false also grows one pair per step (the
+  /// search cannot come back down from an overshoot), as the POGO fast method wants.
   bool prune = true;
   /// > 0: the fits of the search (growth, bisection and pruning trials) stop after at most
   /// this many iterations (a missed target is then final for that order; the poles of a
