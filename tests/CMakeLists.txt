@@ -55,3 +55,9 @@ add_test(NAME report_browser
          COMMAND ${PROJECT_SOURCE_DIR}/tests/view/browser_test.sh $<TARGET_FILE:lvstab>
                  ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR}/report_browser)
 set_tests_properties(report_browser PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 300 LABELS view)
+# docs/tutorial.md run as written: its files, its commands, their exit codes and key lines.
+find_package(Python3 3.9 REQUIRED COMPONENTS Interpreter)
+add_test(NAME tutorial
+         COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/docs/tutorial_test.py
+                 $<TARGET_FILE:lvstab> ${PROJECT_SOURCE_DIR})
+set_tests_properties(tutorial PROPERTIES LABELS docs TIMEOUT 300)
