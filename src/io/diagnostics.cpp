@@ -1,5 +1,7 @@
 #include "lvstab/io/diagnostics.h"
 
+#include <algorithm>
+
 #include <fmt/format.h>
 
 namespace lvstab::io {
@@ -14,22 +16,27 @@ std::string Problem::format() const {
 }
 
 namespace {
-std::string joinProblems(const std::vector<Problem>& problems) {
+std::string joinProblems(const std::vector<Problem>& problems, std::size_t total_count) {
+  const std::size_t total = std::max(total_count, problems.size());
   std::string text;
-  if (problems.size() > 1) text = fmt::format("{} problems in the model:\n", problems.size());
-  for (std::size_t i = 0; i < problems.size(); ++i) {
+  if (total > 1) text = fmt::format("{} problems in the model:\n", total);
+  const std::size_t shown = std::min(problems.size(), kMaxReportedProblems);
+  for (std::size_t i = 0; i < shown; ++i) {
     if (i > 0) text += "\n";
     text += problems[i].format();
   }
+  if (total > shown) text += fmt::format("\n... and {} more", total - shown);
   return text;
 }
 }  // namespace
 
-ModelFileError::ModelFileError(std::vector<Problem> problems)
-    : InputError(joinProblems(problems)), problems_(std::move(problems)) {}
+ModelFileError::ModelFileError(std::vector<Problem> problems, std::size_t total_count)
+    : InputError(joinProblems(problems, total_count)),
+      problems_(std::move(problems)),
+      total_count_(std::max(total_count, problems_.size())) {}
 
 void Diagnostics::throwIfAny() const {
-  if (!problems_.empty()) throw ModelFileError(problems_);
+  if (count_ > 0) throw ModelFileError(problems_, count_);
 }
 
 }  // namespace lvstab::io

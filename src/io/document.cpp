@@ -1,10 +1,19 @@
 #include "lvstab/io/document.h"
 
+#include <algorithm>
 #include <cmath>
 #include <fstream>
+#include <limits>
 #include <sstream>
+#include <unordered_set>
+#include <utility>
 
 #include <fmt/format.h>
+
+#include <yaml-cpp/depthguard.h>
+
+#include "lvstab/io/limits.h"
+#include "lvstab/io/ranges.h"
 
 namespace lvstab::io {
 
@@ -55,6 +64,62 @@ bool passes(double value, Check check) {
   }
   return false;
 }
+
+/// True when the model says `allow_implausible: true` at its top level (its type is
+/// checked with the top-level keys).
+bool allowsImplausible(const NodeView& root) {
+  const YAML::Node& node = root.raw();
+  if (!node.IsMap()) return false;
+  for (const auto& item : node) {
+    if (item.first.IsScalar() && item.first.Scalar() == "allow_implausible") {
+      try {
+        return item.second.IsScalar() && item.second.as<bool>();
+      } catch (const YAML::Exception&) {
+        return false;
+      }
+    }
+  }
+  return false;
+}
+
+/// " kg", or nothing for a dimensionless field.
+std::string unitSuffix(const FieldRange& f) {
+  return f.unit == "1" ? std::string() : " " + std::string(f.unit);
+}
+
+std::string rangeText(const FieldRange& f) {
+  return fmt::format("{}{:g}, {:g}]{}", f.valid_min_exclusive ? "(" : "[", f.valid_min, f.valid_max,
+                     unitSuffix(f));
+}
+
+/// Records a problem and returns false when `value` is subnormal or outside the valid or
+/// (unless the model allows it) the plausible range of its field (lvstab/io/ranges.h).
+bool checkFieldRange(const NodeView& view, double value, const std::string& found) {
+  if (value != 0.0 && std::abs(value) < std::numeric_limits<double>::min()) {
+    view.problem("expected a normal number, found the subnormal " + found +
+                 " (below 2.2e-308: no model quantity is that small)");
+    return false;
+  }
+  const FieldRange* f = findRange(view.path());
+  if (f == nullptr) return true;
+  const bool above_min = f->valid_min_exclusive ? value > f->valid_min : value >= f->valid_min;
+  if (!above_min || value > f->valid_max) {
+    view.problem(fmt::format("expected {} in {}, found {}", f->description, rangeText(*f), found));
+    return false;
+  }
+  const bool plausible = value == 0.0 || (value >= f->plausible_min && value <= f->plausible_max);
+  if (!plausible && !allowsImplausible(view.document().root())) {
+    view.problem(fmt::format(
+        "{} is outside the plausible range [{:g}, {:g}]{} of the {}; if it is intended, set "
+        "`allow_implausible: true` at the top of the file",
+        found, f->plausible_min, f->plausible_max, unitSuffix(*f), f->description));
+    return false;
+  }
+  return true;
+}
+
+/// A quoted scalar ('12', "12") is a string in YAML, never a number.
+bool isQuoted(const YAML::Node& node) { return node.IsScalar() && node.Tag() == "!"; }
 
 std::string joinChoices(std::initializer_list<std::string_view> choices) {
   std::string text;
@@ -117,19 +182,19 @@ bool NodeView::allowOnlyKeys(const std::vector<std::string>& keys) const {
     return false;
   }
   bool ok = true;
-  std::vector<std::string> seen;
+  std::unordered_set<std::string> seen;
+  const std::unordered_set<std::string> allowed_keys(keys.begin(), keys.end());
+  std::string allowed;
+  for (const auto& k : keys) allowed += (allowed.empty() ? "" : ", ") + k;
   for (const auto& item : node_) {
     const std::string key = item.first.IsScalar() ? item.first.Scalar() : std::string("?");
     const NodeView key_view(document_, item.first, childPath(key));
-    if (std::find(seen.begin(), seen.end(), key) != seen.end()) {
+    if (!seen.insert(key).second) {
       key_view.problem("duplicate key '" + key + "'");
       ok = false;
       continue;
     }
-    seen.push_back(key);
-    if (std::find(keys.begin(), keys.end(), key) == keys.end()) {
-      std::string allowed;
-      for (const auto& k : keys) allowed += (allowed.empty() ? "" : ", ") + k;
+    if (allowed_keys.count(key) == 0) {
       key_view.problem(fmt::format("unknown key '{}' (allowed here: {})", key, allowed));
       ok = false;
     }
@@ -199,6 +264,11 @@ double NodeView::asNumber(Check check) const {
     problem(std::string("expected ") + checkText(check) + ", found " + describe(node_));
     return nan;
   }
+  if (isQuoted(node_)) {
+    problem(std::string("expected ") + checkText(check) + ", found the quoted string " +
+            describe(node_) + " (write numbers without quotes)");
+    return nan;
+  }
   double value = nan;
   try {
     value = node_.as<double>();
@@ -210,6 +280,7 @@ double NodeView::asNumber(Check check) const {
     problem(std::string("expected ") + checkText(check) + ", found " + describe(node_));
     return nan;
   }
+  if (!checkFieldRange(*this, value, describe(node_))) return nan;
   return value;
 }
 
@@ -222,6 +293,7 @@ long long NodeView::asInteger(long long min_value, long long max_value) const {
   }
   long long value = 0;
   try {
+    if (isQuoted(node_)) throw YAML::Exception(YAML::Mark::null_mark(), "quoted");
     value = node_.as<long long>();
   } catch (const YAML::Exception&) {
     problem("expected " + expected + ", found " + describe(node_));
@@ -231,6 +303,7 @@ long long NodeView::asInteger(long long min_value, long long max_value) const {
     problem("expected " + expected + ", found " + describe(node_));
     return min_value;
   }
+  if (!checkFieldRange(*this, static_cast<double>(value), describe(node_))) return min_value;
   return value;
 }
 
@@ -343,16 +416,100 @@ Document::Document(YAML::Node root, std::string file_name)
       diagnostics_(std::make_unique<Diagnostics>()) {}
 
 namespace {
-[[noreturn]] void throwParseError(const std::string& name, const YAML::Exception& e) {
-  Problem p;
-  p.location = SourceLocation{name, e.mark.line >= 0 ? e.mark.line + 1 : 0,
-                              e.mark.column >= 0 ? e.mark.column + 1 : 0};
-  p.message = "not well-formed YAML/JSON: " + e.msg;
-  throw ModelFileError({p});
+
+[[noreturn]] void throwFileProblem(const std::string& name, int line, int column,
+                                   const std::string& message) {
+  throw ModelFileError({Problem{SourceLocation{name, line, column}, "", message}});
 }
+
+[[noreturn]] void throwParseError(const std::string& name, const YAML::Exception& e) {
+  const int line = e.mark.line >= 0 ? e.mark.line + 1 : 0;
+  const int column = e.mark.column >= 0 ? e.mark.column + 1 : 0;
+  if (dynamic_cast<const YAML::DeepRecursion*>(&e) != nullptr) {
+    throwFileProblem(name, line, column,
+                     fmt::format("nesting deeper than {} levels (a model file nests a few levels)",
+                                 kMaxNestingDepth));
+  }
+  throwFileProblem(name, line, column, "not well-formed YAML/JSON: " + e.msg);
+}
+
+/// Refuses text that is not a text file (NUL or other control bytes) before yaml-cpp
+/// reports it as a puzzling syntax error.
+void checkTextBytes(const std::string& text, const std::string& name) {
+  // UTF-16 and UTF-32 files (with a byte-order mark) hold NUL bytes; yaml-cpp reads them.
+  const bool wide = text.size() >= 2 && ((text[0] == '\xFF' && text[1] == '\xFE') ||
+                                         (text[0] == '\xFE' && text[1] == '\xFF') ||
+                                         (text[0] == '\0' && text[1] == '\0'));
+  if (wide) return;
+  int line = 1;
+  int column = 1;
+  for (const char c : text) {
+    const auto byte = static_cast<unsigned char>(c);
+    if (byte == '\n') {
+      ++line;
+      column = 1;
+      continue;
+    }
+    if (byte < 0x20 && byte != '\t' && byte != '\r') {
+      throwFileProblem(name, line, column,
+                       fmt::format("control byte 0x{:02x} in the file (expected a YAML or JSON "
+                                   "text file)",
+                                   static_cast<unsigned>(byte)));
+    }
+    ++column;
+  }
+}
+
+/// Walks the parsed tree without recursion and refuses nesting deeper than
+/// kMaxNestingDepth, lists or maps longer than kMaxCollectionSize, and more than
+/// kMaxTotalValues values in all (which also stops alias bombs, whose shared nodes would
+/// be expanded by the readers).
+void checkTreeLimits(const YAML::Node& root, const std::string& name) {
+  std::vector<std::pair<YAML::Node, std::size_t>> stack{{root, 1}};
+  std::size_t values = 0;
+  while (!stack.empty()) {
+    const auto [node, depth] = stack.back();
+    stack.pop_back();
+    const YAML::Mark mark = node.Mark();
+    const int line = mark.line >= 0 ? mark.line + 1 : 0;
+    const int column = mark.column >= 0 ? mark.column + 1 : 0;
+    if (++values > kMaxTotalValues) {
+      throwFileProblem(
+          name, line, column,
+          fmt::format("more than {} values in the file (aliases expanded)", kMaxTotalValues));
+    }
+    if (!node.IsSequence() && !node.IsMap()) continue;
+    if (depth >= kMaxNestingDepth) {
+      throwFileProblem(name, line, column,
+                       fmt::format("nesting deeper than {} levels (a model file nests a few "
+                                   "levels)",
+                                   kMaxNestingDepth));
+    }
+    if (node.size() > kMaxCollectionSize) {
+      throwFileProblem(name, line, column,
+                       fmt::format("a {} of {} items (at most {} allowed in a model file)",
+                                   node.IsMap() ? "map" : "list", node.size(), kMaxCollectionSize));
+    }
+    for (const auto& item : node) {
+      if (node.IsMap()) {
+        stack.emplace_back(item.second, depth + 1);
+      } else {
+        stack.emplace_back(item, depth + 1);
+      }
+    }
+  }
+}
+
 }  // namespace
 
 Document Document::fromString(const std::string& text, const std::string& name) {
+  if (text.size() > kMaxFileBytes) {
+    throwFileProblem(name, 0, 0,
+                     fmt::format("the file has {} bytes, above the {} MiB a model file may have "
+                                 "(large structures go in Matrix Market files)",
+                                 text.size(), kMaxFileBytes >> 20U));
+  }
+  checkTextBytes(text, name);
   YAML::Node root;
   try {
     root = YAML::Load(text);
@@ -362,10 +519,23 @@ Document Document::fromString(const std::string& text, const std::string& name) 
   if (!root.IsDefined() || root.IsNull()) {
     throw ModelFileError({Problem{SourceLocation{name, 0, 0}, "", "the file is empty"}});
   }
+  checkTreeLimits(root, name);
   return Document(root, name);
 }
 
 Document Document::loadFile(const std::filesystem::path& path) {
+  std::error_code ec;
+  if (!std::filesystem::exists(path, ec)) {
+    throw ModelFileError({Problem{SourceLocation{path.string(), 0, 0}, "", "no such file"}});
+  }
+  if (std::filesystem::is_regular_file(path, ec) &&
+      std::filesystem::file_size(path, ec) > kMaxFileBytes) {
+    throw ModelFileError(
+        {Problem{SourceLocation{path.string(), 0, 0}, "",
+                 fmt::format("the file has {} bytes, above the {} MiB a model file may have (large "
+                             "structures go in Matrix Market files)",
+                             std::filesystem::file_size(path, ec), kMaxFileBytes >> 20U)}});
+  }
   std::ifstream in(path, std::ios::binary);
   if (!in || std::filesystem::is_directory(path)) {
     throw ModelFileError(

@@ -6,11 +6,13 @@ namespace {
 std::unique_ptr<io::Document> checkTopLevel(io::Document document) {
   auto doc = std::make_unique<io::Document>(std::move(document));
   const io::NodeView root = doc->root();
-  if (root.allowOnlyKeys({"name", "description", "structure", "propulsion", "pogo", "flight"})) {
+  if (root.allowOnlyKeys({"name", "description", "allow_implausible", "structure", "propulsion",
+                          "pogo", "flight"})) {
     if (!root.has("structure") && !root.has("propulsion") && !root.has("flight")) {
       root.problem("a vehicle model needs at least one of 'structure', 'propulsion', 'flight'");
     }
     if (root.has("name")) (void)root.child("name").asString();
+    (void)root.boolOr("allow_implausible", false);
   }
   doc->throwIfProblems();
   return doc;

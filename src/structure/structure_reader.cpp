@@ -198,7 +198,10 @@ void readSprings(const io::NodeView& springs, const DofTable& dofs, Triplets& st
     std::string names[2];
     for (std::size_t e = 0; e < 2; ++e) {
       names[e] = ends[e].asString();
-      if (names[e].empty()) continue;
+      if (names[e].empty()) {
+        if (ends[e].isScalar()) ends[e].problem("expected a node id, found an empty string");
+        continue;
+      }
       index[e] = dofs.find(names[e]);
       if (!index[e]) {
         ends[e].problem("unknown node '" + names[e] + "' (known: " + quotedList(dofs.labels()) +

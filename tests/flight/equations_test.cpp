@@ -47,7 +47,8 @@ TEST(FlightEquations, RigidVehicleWithoutAeroIsMuCOverSSquared) {
 // Aerodynamics only (zdot/V negligible): theta poles at +/- sqrt(mu_alpha).
 TEST(FlightEquations, AeroOnlyPolesArePlusMinusSqrtMuAlpha) {
   const FrozenPlane p = evaluate(
-      readText(rigidVehicle(
+      readText("allow_implausible: true  # the limit V -> infinity\n" +
+               rigidVehicle(
                    "", "{velocity: 1.0e9, normal_force_slope: 5.0e5, center_of_pressure: 28.0}"))
           .planes[0],
       0.0);

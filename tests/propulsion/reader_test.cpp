@@ -125,7 +125,7 @@ TEST(PropulsionReader, OptionalKeysAndUnknownKeys) {
                                 "{type: junction, branches: 4, colour: red}")),
               HasSubstr("propulsion.feedline[1].colour: unknown key 'colour'"));
   EXPECT_THAT(readError(replace(kGood, "gain: 1.1", "gain: -1.5")),
-              HasSubstr("propulsion.feedline[4].gain: expected a number > -1"));
+              HasSubstr("propulsion.feedline[4].gain: expected pump pressure gain m"));
   EXPECT_THAT(readError(replace(kGood, ", delay: 0.0}", ", delay: -0.1}")),
               HasSubstr("propulsion.chamber.delay: expected a non-negative number, found '-0.1'"));
   // A second pump.
