@@ -1,24 +1,69 @@
 // lvstab check MODEL — validate a vehicle file and print a summary of what it contains.
+//
+// Runs every check any command would run on the file: each section's fields and ranges,
+// cross-references and the effective mass (model::loadVehicle), the `pogo:` settings, and
+// the flight checks that are made per flight time (gimbal aft of the CG, positive-definite
+// mass matrix), at kFlightCheckTimes times over the tables' range.
 #include <iostream>
+
+#include <fmt/format.h>
 
 #include "cli_common.h"
 #include "command_registry.h"
+#include "lvstab/flight.h"
 #include "lvstab/model/vehicle.h"
+#include "lvstab/pogo/vehicle.h"
 
 namespace {
 
-const bool kRegistered = lvstab::cli::registerCommand(
-    {"check", 10, [](CLI::App& app) -> lvstab::cli::CommandRunner {
+using namespace lvstab;
+
+/// Flight times at which a scheduled flight model is checked (ends included).
+constexpr int kFlightCheckTimes = 201;
+
+void checkPogoSection(const model::Vehicle& vehicle) {
+  const io::NodeView root = vehicle.document->root();
+  if (!root.has("pogo")) return;
+  (void)pogo::readPogoSettings(root.child("pogo"));
+  vehicle.document->throwIfProblems();
+}
+
+/// evaluate() and the mass matrix, as `flight` does at one time; throws InputError.
+void checkFlightAt(const flight::PlaneModel& plane, double time_s) {
+  const flight::FrozenPlane frozen = flight::evaluate(plane, time_s);
+  (void)flight::airframeStateSpace(flight::buildEquations(frozen));
+}
+
+void checkFlight(const model::Vehicle& vehicle) {
+  if (!vehicle.flight) return;
+  for (const flight::PlaneModel& plane : vehicle.flight->planes) {
+    const std::optional<std::pair<double, double>> range = plane.timeRange();
+    if (!range) {
+      checkFlightAt(plane, 0.0);
+      continue;
+    }
+    for (int i = 0; i < kFlightCheckTimes; ++i) {
+      const double fraction = static_cast<double>(i) / (kFlightCheckTimes - 1);
+      checkFlightAt(plane, range->first + fraction * (range->second - range->first));
+    }
+  }
+}
+
+const bool kRegistered = cli::registerCommand(
+    {"check", 10, [](CLI::App& app) -> cli::CommandRunner {
        CLI::App* command = app.add_subcommand(
            "check",
-           "Validate a vehicle model file (every section, cross-references, effective-mass "
-           "consistency) and print a summary");
+           "Validate a vehicle model file (every section, ranges, cross-references, "
+           "effective-mass consistency, pogo settings, flight checks at every time) and print "
+           "a summary");
        auto model_path = std::make_shared<std::string>();
-       lvstab::cli::addModelArgument(*command, *model_path);
+       cli::addModelArgument(*command, *model_path);
        return [model_path]() -> int {
-         const lvstab::model::Vehicle vehicle = lvstab::model::loadVehicle(*model_path);
-         std::cout << *model_path << ": valid\n" << lvstab::model::summarize(vehicle);
-         return lvstab::cli::kExitOk;
+         const model::Vehicle vehicle = model::loadVehicle(*model_path);
+         checkPogoSection(vehicle);
+         checkFlight(vehicle);
+         std::cout << *model_path << ": valid\n" << model::summarize(vehicle);
+         return cli::kExitOk;
        };
      }});
 

@@ -154,6 +154,8 @@ void printPoles(const fit::RationalModel& model) {
 }
 
 int runFit(const FitArgs& args) {
+  cli::RunOutputs outputs;
+  outputs.declare("--json", args.json_path);
   const fit::FrequencyResponse data = readResponse(args.data);
   fit::VectorFitOptions vf;
   vf.asymptote = parseAsymptote(args.asymptote);
@@ -206,8 +208,8 @@ int runFit(const FitArgs& args) {
       j["target_relative_rms_error"] = args.tolerance;
       j["target_reached"] = target_reached;
     }
-    report::writeJsonFile(args.json_path, j);
-    std::cout << "wrote " << args.json_path << "\n";
+    outputs.stageJson(args.json_path, j);
+    for (const std::string& path : outputs.commit()) std::cout << "wrote " << path << "\n";
   }
   return ok ? cli::kExitOk : cli::kExitNumericalFailure;
 }

@@ -2,6 +2,7 @@
 //
 //   lvstab flight MODEL [--time T | --sweep T0:DT:T1] [--plane pitch|yaw] [--json FILE]
 //                       [--csv PREFIX] [--frequency-csv FILE] [--duration S]
+#include <array>
 #include <cmath>
 #include <iostream>
 #include <memory>
@@ -39,6 +40,10 @@ struct FlightArgs {
   double duration_s = 10.0;
   int points = 3000;
 };
+
+/// Bounds of the options (s): beyond them no vehicle model means anything.
+constexpr double kMaxFlightTimeS = 1e6;
+constexpr double kMaxDurationS = 1e5;
 
 std::string num(double v, int digits = 4) { return cli::formatNumber(v, digits); }
 
@@ -224,7 +229,32 @@ std::vector<double> parseSweep(const std::string& text) {
   return times;
 }
 
+constexpr std::array kResponseInputs{flight::ResponseInput::kAttitudeStep,
+                                     flight::ResponseInput::kGust, flight::ResponseInput::kShear};
+
+std::string responseCsvPath(const FlightArgs& args, flight::ResponseInput input) {
+  return fmt::format("{}_{}.csv", args.csv_prefix, flight::responseInputName(input));
+}
+
+/// Every output target, checked writable before the computation.
+cli::RunOutputs declareOutputs(const FlightArgs& args) {
+  cli::RunOutputs outputs;
+  outputs.declare("--json", args.json_path);
+  outputs.declare("--frequency-csv", args.frequency_csv);
+  if (!args.csv_prefix.empty()) {
+    for (flight::ResponseInput input : kResponseInputs) {
+      outputs.declare("--csv", responseCsvPath(args, input));
+    }
+  }
+  return outputs;
+}
+
+void commitOutputs(cli::RunOutputs& outputs) {
+  for (const std::string& path : outputs.commit()) std::cout << "wrote " << path << "\n";
+}
+
 int runFlight(const FlightArgs& args) {
+  cli::RunOutputs outputs = declareOutputs(args);
   const std::unique_ptr<io::Document> doc = model::openVehicleFile(args.model);
   const io::NodeView root = doc->root();
   if (!root.has("flight")) {
@@ -283,8 +313,9 @@ int runFlight(const FlightArgs& args) {
                 {"all_closed_loop_stable", all_stable},
                 {"eigenvalues_and_nyquist_agree", all_agree},
                 {"sweep", sweep}};
-      report::writeJsonFile(args.json_path, j);
+      outputs.stageJson(args.json_path, j);
     }
+    commitOutputs(outputs);
     return all_agree ? cli::kExitOk : cli::kExitNumericalFailure;
   }
 
@@ -309,9 +340,7 @@ int runFlight(const FlightArgs& args) {
   std::cout << fmt::format("\nclosed-loop time responses ({} s):\n", num(ropt.duration_s, 2));
   report::Table rt({"input", "theta peak (rad)", "alpha peak (rad)", "delta peak (rad)",
                     "q*alpha peak (Pa rad)", "final theta (rad)"});
-  for (flight::ResponseInput input :
-       {flight::ResponseInput::kAttitudeStep, flight::ResponseInput::kGust,
-        flight::ResponseInput::kShear}) {
+  for (flight::ResponseInput input : kResponseInputs) {
     if (input != flight::ResponseInput::kAttitudeStep && !(frozen.velocity_m_s > 0.0)) {
       std::cout << fmt::format("  {}: skipped (velocity 0: no wind angle of attack)\n",
                                flight::responseInputName(input));
@@ -327,12 +356,7 @@ int runFlight(const FlightArgs& args) {
         {"alpha_peak_rad", resp.peak("alpha_rad")},
         {"delta_peak_rad", resp.peak("delta_rad")},
         {"q_alpha_peak_pa_rad", resp.peak("q_alpha_pa_rad")}};
-    if (!args.csv_prefix.empty()) {
-      const std::string path =
-          fmt::format("{}_{}.csv", args.csv_prefix, flight::responseInputName(input));
-      io::writeFileAtomically(path, resp.csv());
-      std::cout << "  wrote " << path << "\n";
-    }
+    if (!args.csv_prefix.empty()) outputs.stage(responseCsvPath(args, input), resp.csv());
   }
   if (!r.closed_loop_stable) std::cout << "  (closed loop unstable: responses diverge)\n";
   std::cout << rt.render();
@@ -344,15 +368,14 @@ int runFlight(const FlightArgs& args) {
                          p.L.imag(), 20.0 * std::log10(std::abs(p.L)),
                          std::arg(p.L) * 180.0 / std::numbers::pi);
     }
-    io::writeFileAtomically(args.frequency_csv, out.str());
-    std::cout << "wrote " << args.frequency_csv << "\n";
+    outputs.stage(args.frequency_csv, out.str());
   }
   if (!args.json_path.empty()) {
     json j = analysisJson(r);
     j["time_responses"] = responses;
-    report::writeJsonFile(args.json_path, j);
-    std::cout << "wrote " << args.json_path << "\n";
+    outputs.stageJson(args.json_path, j);
   }
+  commitOutputs(outputs);
   return r.status == flight::AnalysisStatus::kOk ? cli::kExitOk : cli::kExitNumericalFailure;
 }
 
@@ -364,16 +387,21 @@ const bool kRegistered = cli::registerCommand(
            "short-period (attitude) stability: poles, margins, Nyquist, time responses, sweeps");
        cli::addModelArgument(*cmd, args->model);
        CLI::Option* time =
-           cmd->add_option("--time", args->time_s, "flight time (s) of the frozen-time analysis");
-       cmd->add_option("--sweep", args->sweep, "flight-time sweep T0:DT:T1 (s)")->excludes(time);
+           cmd->add_option("--time", args->time_s, "flight time (s) of the frozen-time analysis")
+               ->check(cli::finiteRange(0.0, kMaxFlightTimeS));
+       CLI::Option* sweep =
+           cmd->add_option("--sweep", args->sweep, "flight-time sweep T0:DT:T1 (s)")
+               ->excludes(time);
        cmd->add_option("--plane", args->plane, "pitch or yaw (default: the first in the file)")
            ->check(CLI::IsMember({"pitch", "yaw"}));
        cmd->add_option("--json", args->json_path, "write the results as JSON");
-       cmd->add_option("--csv", args->csv_prefix, "write the time responses to PREFIX_<input>.csv");
+       cmd->add_option("--csv", args->csv_prefix, "write the time responses to PREFIX_<input>.csv")
+           ->excludes(sweep);
        cmd->add_option("--frequency-csv", args->frequency_csv,
-                       "write the open-loop frequency response L(j omega)");
+                       "write the open-loop frequency response L(j omega)")
+           ->excludes(sweep);
        cmd->add_option("--duration", args->duration_s, "time-response duration (s)")
-           ->check(CLI::PositiveNumber);
+           ->check(cli::finiteRange(0.0, kMaxDurationS, true));
        cmd->add_option("--points", args->points, "frequency points (log-spaced)")
            ->check(CLI::Range(50, 1000000));
        return [args]() { return runFlight(*args); };

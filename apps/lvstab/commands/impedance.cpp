@@ -122,6 +122,9 @@ nlohmann::json jsonDocument(const std::vector<double>& f, const std::vector<Matr
 }
 
 int run(const ImpedanceArgs& args) {
+  lvstab::cli::RunOutputs outputs;
+  outputs.declare("--csv", args.csv);
+  outputs.declare("--json", args.json);
   validate(args);
   const std::unique_ptr<lvstab::io::Document> doc = lvstab::model::openVehicleFile(args.model);
   const lvstab::io::NodeView root = doc->root();
@@ -152,8 +155,9 @@ int run(const ImpedanceArgs& args) {
     }
     r.push_back(rk);
   }
-  if (!args.csv.empty()) lvstab::io::writeFileAtomically(args.csv, csvText(f, r));
-  if (!args.json.empty()) lvstab::report::writeJsonFile(args.json, jsonDocument(f, r));
+  if (!args.csv.empty()) outputs.stage(args.csv, csvText(f, r));
+  if (!args.json.empty()) outputs.stageJson(args.json, jsonDocument(f, r));
+  outputs.commit();
 
   if (args.csv.empty() && args.json.empty()) {
     std::cout << fmt::format(

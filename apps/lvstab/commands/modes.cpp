@@ -35,6 +35,8 @@ struct ModesArguments {
 };
 
 int runModes(const ModesArguments& args) {
+  RunOutputs outputs;
+  outputs.declare("--json", args.json_path);
   const std::unique_ptr<io::Document> doc = model::openVehicleFile(args.model_path);
   if (!doc->root().has("structure")) {
     throw InputError(args.model_path +
@@ -88,8 +90,8 @@ int runModes(const ModesArguments& args) {
            {"generalized_mass", modes.generalized_mass_kg(k)},
            {"rigid", static_cast<bool>(modes.rigid[static_cast<std::size_t>(k)])}});
     }
-    report::writeJsonFile(args.json_path, out);
-    std::cout << "wrote " << args.json_path << "\n";
+    outputs.stageJson(args.json_path, out);
+    for (const std::string& path : outputs.commit()) std::cout << "wrote " << path << "\n";
   }
   return kExitOk;
 }

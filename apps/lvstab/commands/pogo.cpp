@@ -173,8 +173,13 @@ json resultJson(const pogo::PogoResult& r) {
   return j;
 }
 
+/// Highest band edge accepted on the command line (Hz), as in the `pogo:` section's table.
+constexpr double kMaxBandHz = 1e6;
+
 int runPogo(const PogoArgs& args) {
   const auto t0 = std::chrono::steady_clock::now();
+  cli::RunOutputs outputs;
+  outputs.declare("--json", args.json_path);
   const std::unique_ptr<io::Document> doc = model::openVehicleFile(args.model);
   const io::NodeView top = doc->root();
   if (!top.has("structure") || !top.has("propulsion")) {
@@ -285,8 +290,9 @@ int runPogo(const PogoArgs& args) {
   if (!args.json_path.empty()) {
     json j = resultJson(r);
     j["timing_s"]["total"] = total;
-    report::writeJsonFile(args.json_path, j);
+    outputs.stageJson(args.json_path, j);
   }
+  outputs.commit();
   return cli::kExitOk;
 }
 
@@ -298,11 +304,14 @@ const bool kRegistered = cli::registerCommand(
        cli::addModelArgument(*cmd, args->model);
        cmd->add_option("--method", args->method, "direct | fast | exact (default) | all")
            ->check(CLI::IsMember({"direct", "fast", "exact", "all"}));
-       cmd->add_option("--fmin", args->fmin_hz, "lower end of the band, Hz (default 1)");
-       cmd->add_option("--fmax", args->fmax_hz, "upper end of the band, Hz (default 60)");
+       cmd->add_option("--fmin", args->fmin_hz, "lower end of the band, Hz (default 1)")
+           ->check(cli::finiteRange(0.0, kMaxBandHz, true));
+       cmd->add_option("--fmax", args->fmax_hz, "upper end of the band, Hz (default 60)")
+           ->check(cli::finiteRange(0.0, kMaxBandHz, true));
        cmd->add_option("--fit-order", args->fit_order, "order of the fit of R(s)/s (0: automatic)");
        cmd->add_option("--fit-tolerance", args->fit_tolerance,
-                       "target relative RMS error of the fit (default 1e-8)");
+                       "target relative RMS error of the fit (default 1e-8)")
+           ->check(cli::finiteRange(0.0, 1.0, true));
        cmd->add_option("--json", args->json_path, "write the result as JSON");
        return [args]() { return runPogo(*args); };
      }});
