@@ -5,7 +5,13 @@ JOBS ?= $(shell nproc)
 CMAKE_FLAGS ?= -DCMAKE_BUILD_TYPE=Release -DLVSTAB_WERROR=ON
 DEMO_MODEL ?= examples/stage1_60s.yaml
 
-.PHONY: all deps configure build test demo bench lint format clean
+FUZZ_MUTANTS ?= 2000
+FUZZ_SEED ?= 18
+FUZZ_TIME_LIMIT ?= 20
+SANITIZE_DIR ?= build-sanitize
+SANITIZE_FLAGS = -fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer
+
+.PHONY: all deps configure build test demo bench lint format clean fuzz sanitize
 
 all: build
 
@@ -30,6 +36,22 @@ demo: configure
 bench: configure
 	cmake --build $(BUILD_DIR) --target lvstab_bench -j $(JOBS)
 	./$(BUILD_DIR)/lvstab_bench --benchmark_min_time=0.2
+
+# Mutation fuzzing at length: FUZZ_MUTANTS mutants of the examples (make test runs 300).
+fuzz: configure
+	cmake --build $(BUILD_DIR) --target lvstab -j $(JOBS)
+	python3 tests/fuzz/fuzz.py --lvstab $(BUILD_DIR)/lvstab --mutants $(FUZZ_MUTANTS) \
+	  --seed $(FUZZ_SEED) --time-limit $(FUZZ_TIME_LIMIT) --jobs $(JOBS)
+
+# AddressSanitizer + UndefinedBehaviorSanitizer build in $(SANITIZE_DIR): the unit tests and
+# the short fuzz budget.
+sanitize: deps
+	cmake -S . -B $(SANITIZE_DIR) -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo \
+	  -DLVSTAB_BUILD_BENCH=OFF -DCMAKE_CXX_FLAGS="$(SANITIZE_FLAGS)" \
+	  -DCMAKE_EXE_LINKER_FLAGS="$(SANITIZE_FLAGS)"
+	cmake --build $(SANITIZE_DIR) -j $(JOBS)
+	ASAN_OPTIONS=detect_leaks=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
+	  ctest --test-dir $(SANITIZE_DIR) --output-on-failure -j $(JOBS) -E format_check
 
 lint: build
 	bash scripts/lint.sh $(BUILD_DIR)

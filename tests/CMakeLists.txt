@@ -22,3 +22,6 @@ lvstab_add_test_suite(NAME apps DEPS lvstab::core)
 
 add_test(NAME format_check COMMAND ${PROJECT_SOURCE_DIR}/scripts/check-format.sh
          WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+
+# Mutation fuzzing of the shipped examples through the program (tests/fuzz/fuzz.py).
+add_subdirectory(fuzz)
