@@ -528,8 +528,11 @@ def summarize(runs: list[Run], commands: list[str], seconds: float, args) -> int
                 print(f"    reproduce: python3 tests/fuzz/fuzz.py --lvstab {args.lvstab} "
                       f"--seed {args.seed} --only {r.mutant.index} --commands {r.command} "
                       f"--keep /tmp/lvstab-fuzz-{r.mutant.index}")
-    for key in now_pass:
-        print(f"now passes (remove from EXPECTED_FAILURES): {key}")
+    print(f"known failures (EXPECTED_FAILURES, owned elsewhere): {len(EXPECTED_FAILURES)}")
+    for key, owner in EXPECTED_FAILURES.items():
+        state = ("failed again" if key in failing_keys else
+                 "NOW PASSES: remove it" if key in now_pass else "not in this run")
+        print(f"  [{state}] {key[1]} on [{key[0]}] -- {owner}")
     return 1 if unexpected else 0
 
 
