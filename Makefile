@@ -9,7 +9,7 @@ FUZZ_MUTANTS ?= 2000
 FUZZ_SEED ?= 18
 FUZZ_TIME_LIMIT ?= 20
 SANITIZE_DIR ?= build-sanitize
-SANITIZE_FLAGS = -fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer
+SANITIZE_FLAGS = -O1 -fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer
 
 .PHONY: all deps configure build test demo bench lint format clean fuzz sanitize
 
@@ -46,7 +46,7 @@ fuzz: configure
 # AddressSanitizer + UndefinedBehaviorSanitizer build in $(SANITIZE_DIR): the unit tests and
 # the short fuzz budget.
 sanitize: deps
-	cmake -S . -B $(SANITIZE_DIR) -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo \
+	cmake -S . -B $(SANITIZE_DIR) -G Ninja -DCMAKE_BUILD_TYPE=Sanitize \
 	  -DLVSTAB_BUILD_BENCH=OFF -DCMAKE_CXX_FLAGS="$(SANITIZE_FLAGS)" \
 	  -DCMAKE_EXE_LINKER_FLAGS="$(SANITIZE_FLAGS)"
 	cmake --build $(SANITIZE_DIR) -j $(JOBS)
