@@ -61,3 +61,5 @@ add_test(NAME tutorial
          COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/docs/tutorial_test.py
                  $<TARGET_FILE:lvstab> ${PROJECT_SOURCE_DIR})
 set_tests_properties(tutorial PROPERTIES LABELS docs TIMEOUT 300)
+# Mutation fuzzing of the shipped examples through the program (tests/fuzz/fuzz.py).
+add_subdirectory(fuzz)

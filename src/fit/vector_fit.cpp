@@ -552,10 +552,13 @@ void fillErrors(const FrequencyResponse& data, const MatrixXcd& diff, VectorFitS
 
 /// The error of the last kSettleWindow iterations did not improve by more than
 /// kSettledImprovement on the best error before them: the iteration gains nothing more
-/// (surplus poles of an over-ordered fit wander without changing the error much).
+/// (surplus poles of an over-ordered fit wander without changing the error much). An error
+/// at the rounding floor (kRoundingFloorError) has settled too: what it still gains is noise.
 bool errorSettled(const std::vector<VectorFitIteration>& history) {
   constexpr std::size_t kSettleWindow = 5;
   constexpr double kSettledImprovement = 0.1;
+  constexpr double kRoundingFloorError = 1e-12;  ///< relative RMS error: ~5000 eps
+  if (!history.empty() && history.back().relative_rms_error <= kRoundingFloorError) return true;
   if (history.size() < 2 * kSettleWindow) return false;
   double before = std::numeric_limits<double>::infinity();
   double recent = std::numeric_limits<double>::infinity();

@@ -169,6 +169,30 @@ Winding windingNumber(const CoupledProblem& problem, double re_min, double re_ma
   return out;
 }
 
+/// The near-zero candidates are the fast method's, not refined: a rational fit of relative
+/// error e splits the double rigid-body root at s = 0 by about sqrt(e) times the scale of s,
+/// and the augmentation may add an eigenvalue there that the exact T does not have. The
+/// argument principle decides: when a box inside the near-zero tolerance holds as many roots of
+/// the exact det T as a box holding every near-zero candidate, all the exact roots near zero
+/// are within the tolerance, and they are listed as s = 0 (confirmed by the count).
+void confirmNearZeroRoots(const CoupledProblem& problem, const Band& band, double omega_ref,
+                          std::vector<Complex>& near_zero) {
+  if (near_zero.empty()) return;
+  constexpr double kBoxShare = 0.5;     ///< inner half-width: this share of the tolerance
+  constexpr double kOuterMargin = 2.0;  ///< outer half-width: this times the largest candidate
+  constexpr int kBoxPointsPerEdge = 16;
+  const double inner = kBoxShare * band.nearZeroRadius();
+  double outer = inner;
+  for (const Complex& z : near_zero) outer = std::max(outer, kOuterMargin * std::abs(z));
+  const Winding w_inner =
+      windingNumber(problem, -inner, inner, -inner, inner, omega_ref, kBoxPointsPerEdge);
+  const Winding w_outer =
+      windingNumber(problem, -outer, outer, -outer, outer, omega_ref, kBoxPointsPerEdge);
+  if (!w_inner.ok || !w_outer.ok || w_inner.winding != w_outer.winding || w_inner.winding < 1)
+    return;
+  near_zero.assign(1, Complex(0.0, 0.0));
+}
+
 ExactResult refineAndCount(const CoupledProblem& problem, const std::vector<Complex>& candidates,
                            const ImpedanceFit& fit, const Band& band,
                            const RefineOptions& options) {
@@ -250,6 +274,7 @@ ExactResult refineAndCount(const CoupledProblem& problem, const std::vector<Comp
       ++out.not_converged;
     }
   }
+  confirmNearZeroRoots(problem, band, omega_ref, near_zero);
   for (const Complex& z : near_zero) {
     if (std::any_of(distinct.begin(), distinct.end(),
                     [&](Complex d) { return sameRoot(d, z, omega_ref); }))

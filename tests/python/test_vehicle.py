@@ -26,7 +26,7 @@ def test_missing_file_raises_input_error_with_the_file(tmp_path):
         lvstab.load(str(missing))
     assert isinstance(info.value, ValueError)
     assert info.value.file == str(missing)
-    assert "cannot open" in str(info.value)
+    assert "no such file" in str(info.value)
 
 
 def test_bad_field_raises_input_error_with_line_and_field_path(tmp_path, default_example):

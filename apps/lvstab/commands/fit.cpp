@@ -160,6 +160,8 @@ void printPoles(const fit::RationalModel& model) {
 }
 
 int runFit(const FitArgs& args) {
+  cli::RunOutputs outputs;
+  outputs.declare("--json", args.json_path);
   const fit::FrequencyResponse data = readResponse(args.data);
   fit::VectorFitOptions vf;
   vf.asymptote = parseAsymptote(args.asymptote);
@@ -225,8 +227,8 @@ int runFit(const FitArgs& args) {
       j["noise_floor"] = noise_floor;
       if (noise_floor) j["noise_floor_order"] = noise_floor_order;
     }
-    report::writeJsonFile(args.json_path, j);
-    std::cout << "wrote " << args.json_path << "\n";
+    outputs.stageJson(args.json_path, j);
+    for (const std::string& path : outputs.commit()) std::cout << "wrote " << path << "\n";
   }
   return ok ? cli::kExitOk : cli::kExitNumericalFailure;
 }

@@ -120,6 +120,9 @@ nlohmann::json jsonDocument(const std::vector<double>& f, const std::vector<Matr
 }
 
 int run(const ImpedanceArgs& args) {
+  lvstab::cli::RunOutputs outputs;
+  outputs.declare("--csv", args.csv);
+  outputs.declare("--json", args.json);
   validate(args);
   const lvstab::model::Vehicle vehicle = lvstab::model::loadVehicle(args.model);
   if (!vehicle.propulsion) {
@@ -140,8 +143,9 @@ int run(const ImpedanceArgs& args) {
     }
     r.push_back(rk);
   }
-  if (!args.csv.empty()) lvstab::io::writeFileAtomically(args.csv, csvText(f, r));
-  if (!args.json.empty()) lvstab::report::writeJsonFile(args.json, jsonDocument(f, r));
+  if (!args.csv.empty()) outputs.stage(args.csv, csvText(f, r));
+  if (!args.json.empty()) outputs.stageJson(args.json, jsonDocument(f, r));
+  outputs.commit();
 
   if (args.csv.empty() && args.json.empty()) {
     std::cout << fmt::format(

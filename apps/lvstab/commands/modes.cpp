@@ -85,6 +85,8 @@ std::string shapesCsv(const structure::StructuralModel& model, const structure::
 }
 
 int runModes(const ModesArguments& args) {
+  RunOutputs outputs;
+  outputs.declare("--json", args.json_path);
   const std::unique_ptr<io::Document> doc = model::openVehicleFile(args.model_path);
   if (!doc->root().has("structure")) {
     throw InputError(args.model_path +
@@ -149,8 +151,8 @@ int runModes(const ModesArguments& args) {
       }
       out["modes"].push_back(mode);
     }
-    report::writeJsonFile(args.json_path, out);
-    std::cout << "wrote " << args.json_path << "\n";
+    outputs.stageJson(args.json_path, out);
+    for (const std::string& path : outputs.commit()) std::cout << "wrote " << path << "\n";
   }
   if (!args.csv_path.empty()) {
     io::writeFileAtomically(args.csv_path, shapesCsv(*model, modes, shapes));

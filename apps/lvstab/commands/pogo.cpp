@@ -87,8 +87,9 @@ void printOtherRoots(const pogo::PogoResult& r) {
   list(pogo::RootKind::kReal, "real (non-oscillatory feed-line / damping dynamics, rad/s)");
   list(pogo::RootKind::kRigidBody,
        fmt::format("near zero (|s| < {:.1e} rad/s = 1e-6 x 2 pi fmax: the free-free rigid-body "
-                   "motion of the vehicle, s = 0; not refined, shown as the fast method gives "
-                   "them)",
+                   "motion of the vehicle, s = 0; listed as 0 when the argument principle finds "
+                   "every exact root near zero inside half the tolerance, else as the fast method "
+                   "gives them, not refined)",
                    r.options.band.nearZeroRadius()));
 }
 
@@ -184,8 +185,13 @@ void printComparison(const pogo::PogoResult& r) {
       r.direct->starts, r.direct->converged_starts, r.max_fast_vs_exact);
 }
 
+/// Highest band edge accepted on the command line (Hz), as in the `pogo:` section's table.
+constexpr double kMaxBandHz = 1e6;
+
 int runPogo(const PogoArgs& args) {
   const auto t0 = std::chrono::steady_clock::now();
+  cli::RunOutputs outputs;
+  outputs.declare("--json", args.json_path);
   const model::Vehicle vehicle = model::loadVehicle(args.model);
   pogo::Overrides overrides;
   if (!args.method.empty()) overrides.method = pogo::methodFromString(args.method);
@@ -250,8 +256,9 @@ int runPogo(const PogoArgs& args) {
   if (!args.json_path.empty()) {
     json j = report::vehicleAnalysisJson(analysis);
     j["timing_s"]["total"] = total;
-    report::writeJsonFile(args.json_path, j);
+    outputs.stageJson(args.json_path, j);
   }
+  outputs.commit();
   return cli::kExitOk;
 }
 
@@ -263,11 +270,14 @@ const bool kRegistered = cli::registerCommand(
        cli::addModelArgument(*cmd, args->model);
        cmd->add_option("--method", args->method, "direct | fast | exact (default) | all")
            ->check(CLI::IsMember({"direct", "fast", "exact", "all"}));
-       cmd->add_option("--fmin", args->fmin_hz, "lower end of the band, Hz (default 1)");
-       cmd->add_option("--fmax", args->fmax_hz, "upper end of the band, Hz (default 60)");
+       cmd->add_option("--fmin", args->fmin_hz, "lower end of the band, Hz (default 1)")
+           ->check(cli::finiteRange(0.0, kMaxBandHz, true));
+       cmd->add_option("--fmax", args->fmax_hz, "upper end of the band, Hz (default 60)")
+           ->check(cli::finiteRange(0.0, kMaxBandHz, true));
        cmd->add_option("--fit-order", args->fit_order, "order of the fit of R(s)/s (0: automatic)");
        cmd->add_option("--fit-tolerance", args->fit_tolerance,
-                       "target relative RMS error of the fit (default 1e-8)");
+                       "target relative RMS error of the fit (default 1e-8)")
+           ->check(cli::finiteRange(0.0, 1.0, true));
        cmd->add_option("--json", args->json_path, "write the result as JSON");
        return [args]() { return runPogo(*args); };
      }});
