@@ -57,7 +57,7 @@ configure_file(cmake/version.h.in ${LVSTAB_GENERATED_INCLUDE_DIR}/lvstab/version
 include(cmake/LvstabModule.cmake)
 
 # Library modules, in dependency order.
-set(LVSTAB_MODULES core io structure propulsion fit pogo flight model report view)
+set(LVSTAB_MODULES core io structure propulsion fit pogo flight model uncertainty report view)
 foreach(module ${LVSTAB_MODULES})
   add_subdirectory(src/${module})
 endforeach()

@@ -10,6 +10,7 @@ packages=(
   libgtest-dev libgmock-dev libbenchmark-dev
   clang-format clang-tidy ccache
   pybind11-dev python3-dev python3-numpy python3-pytest
+  libtbb-dev libboost-math-dev libopenmpi-dev openmpi-bin
 )
 
 missing=()

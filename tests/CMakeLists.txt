@@ -18,6 +18,7 @@ lvstab_add_test_suite(NAME fit DEPS lvstab::fit)
 lvstab_add_test_suite(NAME pogo DEPS lvstab::pogo lvstab::model)
 lvstab_add_test_suite(NAME flight DEPS lvstab::flight lvstab::model)
 lvstab_add_test_suite(NAME model DEPS lvstab::model)
+lvstab_add_test_suite(NAME uncertainty DEPS lvstab::uncertainty lvstab::model)
 lvstab_add_test_suite(NAME view DEPS lvstab::view lvstab::model)
 # Command-line tests of the program as a whole.
 lvstab_add_test_suite(NAME apps DEPS lvstab::core)

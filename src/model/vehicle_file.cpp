@@ -6,7 +6,8 @@ namespace {
 std::unique_ptr<io::Document> checkTopLevel(io::Document document) {
   auto doc = std::make_unique<io::Document>(std::move(document));
   const io::NodeView root = doc->root();
-  if (root.allowOnlyKeys({"name", "description", "structure", "propulsion", "pogo", "flight"})) {
+  if (root.allowOnlyKeys(
+          {"name", "description", "structure", "propulsion", "pogo", "flight", "dispersions"})) {
     if (!root.has("structure") && !root.has("propulsion") && !root.has("flight")) {
       root.problem("a vehicle model needs at least one of 'structure', 'propulsion', 'flight'");
     }

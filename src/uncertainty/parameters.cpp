@@ -1,0 +1,186 @@
+#include "lvstab/uncertainty/parameters.h"
+
+#include <cmath>
+#include <fstream>
+#include <sstream>
+
+#include <fmt/format.h>
+#include <yaml-cpp/yaml.h>
+
+#include "lvstab/core/error.h"
+
+namespace lvstab::uncertainty {
+
+namespace {
+
+constexpr const char* kDispersionsKey = "dispersions";
+
+/// One step of a field path: a map key or a sequence index.
+struct PathStep {
+  std::string key;
+  long index = -1;  ///< >= 0: a sequence index
+};
+
+std::vector<PathStep> parsePath(const std::string& path, const std::string& file) {
+  std::vector<PathStep> steps;
+  std::size_t i = 0;
+  const auto bad = [&](const char* why) {
+    return InputError(
+        fmt::format("{}: field path '{}': {} (expected e.g. "
+                    "structure.nodes[2].mass)",
+                    file, path, why));
+  };
+  while (i < path.size()) {
+    if (path[i] == '[') {
+      const std::size_t close = path.find(']', i);
+      if (close == std::string::npos || close == i + 1) throw bad("unclosed or empty '['");
+      const std::string digits = path.substr(i + 1, close - i - 1);
+      if (digits.find_first_not_of("0123456789") != std::string::npos) throw bad("bad index");
+      steps.push_back({"", std::stol(digits)});
+      i = close + 1;
+      if (i < path.size() && path[i] == '.') ++i;
+      continue;
+    }
+    const std::size_t end = path.find_first_of(".[", i);
+    const std::string key = path.substr(i, end == std::string::npos ? std::string::npos : end - i);
+    if (key.empty()) throw bad("empty key");
+    steps.push_back({key, -1});
+    i = end == std::string::npos ? path.size() : end;
+    if (i < path.size() && path[i] == '.') ++i;
+  }
+  if (steps.empty()) throw bad("empty path");
+  return steps;
+}
+
+std::optional<double> numericScalar(const YAML::Node& node) {
+  if (!node.IsScalar()) return std::nullopt;
+  try {
+    const double v = node.as<double>();
+    if (!std::isfinite(v)) return std::nullopt;
+    return v;
+  } catch (const YAML::Exception&) {
+    return std::nullopt;
+  }
+}
+
+void collect(const YAML::Node& node, const std::string& prefix, std::vector<Parameter>& out) {
+  if (node.IsMap()) {
+    for (const auto& kv : node) {
+      const std::string key = kv.first.as<std::string>();
+      if (prefix.empty() && key == kDispersionsKey) continue;
+      collect(kv.second, prefix.empty() ? key : prefix + "." + key, out);
+    }
+  } else if (node.IsSequence()) {
+    for (std::size_t k = 0; k < node.size(); ++k) {
+      collect(node[k], fmt::format("{}[{}]", prefix, k), out);
+    }
+  } else if (const std::optional<double> v = numericScalar(node)) {
+    out.push_back({prefix, *v});
+  }
+}
+
+/// The node at `steps` (a handle into `root`); InputError naming the path when it is missing.
+YAML::Node find(YAML::Node root, const std::string& path, const std::string& file) {
+  const std::vector<PathStep> steps = parsePath(path, file);
+  YAML::Node node = root;
+  std::vector<YAML::Node> chain{root};
+  std::string where;
+  for (const PathStep& step : steps) {
+    const YAML::Node& parent = chain.back();
+    YAML::Node child;
+    if (step.index >= 0) {
+      if (!parent.IsSequence() || static_cast<std::size_t>(step.index) >= parent.size()) {
+        throw InputError(fmt::format(
+            "{}: field path '{}': no element [{}] at '{}' (found {})", file, path, step.index,
+            where,
+            parent.IsSequence() ? fmt::format("{} elements", parent.size()) : "no sequence"));
+      }
+      child = parent[static_cast<std::size_t>(step.index)];
+      where += fmt::format("[{}]", step.index);
+    } else {
+      if (!parent.IsMap() || !parent[step.key]) {
+        throw InputError(fmt::format("{}: field path '{}': no field '{}' at '{}'", file, path,
+                                     step.key, where.empty() ? "(top level)" : where));
+      }
+      child = parent[step.key];
+      where += (where.empty() ? "" : ".") + step.key;
+    }
+    chain.push_back(child);
+  }
+  if (!numericScalar(chain.back())) {
+    throw InputError(fmt::format("{}: field path '{}': expected a number, found '{}'", file, path,
+                                 chain.back().IsScalar() ? chain.back().Scalar() : "a section"));
+  }
+  return chain.back();
+}
+
+}  // namespace
+
+struct ModelDocument::Impl {
+  std::string name;
+  std::string text;
+};
+
+ModelDocument ModelDocument::load(const std::filesystem::path& path) {
+  std::ifstream in(path);
+  if (!in) throw InputError(fmt::format("{}: cannot read the file", path.string()));
+  std::ostringstream buffer;
+  buffer << in.rdbuf();
+  return fromText(buffer.str(), path.string());
+}
+
+ModelDocument ModelDocument::fromText(const std::string& text, const std::string& name) {
+  try {
+    const YAML::Node root = YAML::Load(text);
+    if (!root.IsMap()) {
+      throw InputError(fmt::format("{}: expected a mapping of sections at the top level", name));
+    }
+  } catch (const YAML::Exception& e) {
+    throw InputError(fmt::format("{}:{}:{}: {}", name, e.mark.line + 1, e.mark.column + 1, e.msg));
+  }
+  ModelDocument doc;
+  doc.impl_ = std::make_shared<const Impl>(Impl{name, text});
+  return doc;
+}
+
+const std::string& ModelDocument::name() const { return impl_->name; }
+
+std::vector<Parameter> ModelDocument::parameters() const {
+  std::vector<Parameter> out;
+  collect(YAML::Load(impl_->text), "", out);
+  return out;
+}
+
+double ModelDocument::value(const std::string& path) const {
+  return find(YAML::Load(impl_->text), path, impl_->name).as<double>();
+}
+
+std::string ModelDocument::textWith(const std::vector<Assignment>& assignments) const {
+  YAML::Node root = YAML::Load(impl_->text);  // a fresh tree: safe from any thread
+  root.remove(kDispersionsKey);
+  for (const Assignment& a : assignments) {
+    if (!std::isfinite(a.value)) {
+      throw InputError(fmt::format("{}: field path '{}': expected a finite value, found {}",
+                                   impl_->name, a.path, a.value));
+    }
+    YAML::Node node = find(root, a.path, impl_->name);
+    node = fmt::format("{}", a.value);  // shortest text that reads back to the same double
+  }
+  YAML::Emitter out;
+  out << root;
+  return std::string(out.c_str()) + "\n";
+}
+
+model::Vehicle ModelDocument::vehicleWith(const std::vector<Assignment>& assignments) const {
+  return model::loadVehicleText(textWith(assignments), impl_->name);
+}
+
+std::string ModelDocument::dispersionsText() const {
+  const YAML::Node root = YAML::Load(impl_->text);
+  if (!root[kDispersionsKey]) return "";
+  YAML::Emitter out;
+  out << root[kDispersionsKey];
+  return out.c_str();
+}
+
+}  // namespace lvstab::uncertainty

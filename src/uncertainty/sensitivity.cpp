@@ -1,0 +1,138 @@
+#include "lvstab/uncertainty/sensitivity.h"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <numbers>
+
+#include <fmt/format.h>
+#include <Eigen/SVD>
+
+#include "lvstab/core/error.h"
+
+namespace lvstab::uncertainty {
+
+namespace {
+
+/// Weights of the 4-point central difference f'(0) ~ sum w_k f(k h) / h, k = -2, -1, 1, 2.
+constexpr std::array<double, 4> kStepMultiples = {-2.0, -1.0, 1.0, 2.0};
+constexpr std::array<double, 4> kDifferenceWeights = {1.0 / 12.0, -8.0 / 12.0, 8.0 / 12.0,
+                                                      -1.0 / 12.0};
+constexpr double kMinAbsoluteStep = 1e-12;  ///< h floor for a parameter that is zero
+
+/// Left and right null vectors of the scaled T at a root.
+struct NullVectors {
+  VectorXcd u, v;
+};
+
+NullVectors nullVectors(const MatrixXcd& t) {
+  const Eigen::JacobiSVD<MatrixXcd> svd(t, Eigen::ComputeFullU | Eigen::ComputeFullV);
+  const Eigen::Index last = t.cols() - 1;
+  return {svd.matrixU().col(last), svd.matrixV().col(last)};
+}
+
+std::vector<std::string> allPaths(const ModelDocument& document) {
+  std::vector<std::string> paths;
+  for (const Parameter& p : document.parameters()) {
+    if (p.path.rfind("pogo.", 0) == 0) continue;  // analysis settings, not physics
+    paths.push_back(p.path);
+  }
+  return paths;
+}
+
+/// The pieces of ds/dp that do not depend on p: the root, its null vectors, u^H T' v.
+struct RootState {
+  pogo::Root root;
+  NullVectors null;
+  Complex denominator;
+};
+
+void fillDerived(Complex s, ParameterSensitivity& out) {
+  const Complex ds = out.ds_dp;
+  const double m = std::abs(s);
+  const double dm = (std::conj(s) * ds).real() / m;
+  out.dzeta_dp = -(ds.real() * m - s.real() * dm) / (m * m);
+  out.dfreq_dp = (s.imag() >= 0.0 ? ds.imag() : -ds.imag()) / (2.0 * std::numbers::pi);
+  out.normalized = out.value * out.dzeta_dp;
+}
+
+}  // namespace
+
+void SensitivityOptions::validate() const {
+  if (!(relative_step > 0.0 && relative_step < 0.1)) {
+    throw InputError(
+        fmt::format("sensitivity: relative_step: expected in (0, 0.1), found {}", relative_step));
+  }
+}
+
+std::vector<std::size_t> RootSensitivities::ranking() const {
+  std::vector<std::size_t> order(parameters.size());
+  for (std::size_t k = 0; k < order.size(); ++k) order[k] = k;
+  std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) {
+    const ParameterSensitivity& pa = parameters[a];
+    const ParameterSensitivity& pb = parameters[b];
+    if (pa.ok != pb.ok) return pa.ok;
+    return std::abs(pa.normalized) > std::abs(pb.normalized);
+  });
+  return order;
+}
+
+SensitivityResult sensitivities(const ModelDocument& document,
+                                const std::vector<std::string>& paths_in,
+                                const SensitivityOptions& options) {
+  options.validate();
+  const std::vector<std::string> paths = paths_in.empty() ? allPaths(document) : paths_in;
+  for (const std::string& path : paths) (void)document.value(path);  // unknown: InputError
+  const model::Vehicle vehicle = document.vehicleWith({});
+  SensitivityResult result;
+  const pogo::PogoOptions pogo_options = pogo::resolveOptions(vehicle);
+  const pogo::CoupledProblem problem = pogo::coupledProblem(vehicle);
+  result.nominal = pogo::analyze(problem, pogo_options);
+  const double omega_ref = pogo_options.band.omegaMax();
+
+  std::vector<RootState> states;
+  for (const pogo::Root& root : result.nominal.roots) {
+    if (root.kind != pogo::RootKind::kBand) continue;
+    MatrixXcd t, dt;
+    problem.assembleScaledWithDerivative(root.s, omega_ref, t, dt);
+    RootState state{root, nullVectors(t), {}};
+    state.denominator = state.null.u.dot(dt * state.null.v);
+    states.push_back(state);
+    result.roots.push_back({root, {}});
+  }
+  for (const std::string& path : paths) {
+    const double p0 = document.value(path);
+    const double h = std::max(options.relative_step * std::abs(p0), kMinAbsoluteStep);
+    std::vector<Complex> numerators(states.size(), Complex(0.0));
+    std::string failure;
+    try {
+      for (std::size_t k = 0; k < kStepMultiples.size(); ++k) {
+        const model::Vehicle perturbed = document.vehicleWith({{path, p0 + kStepMultiples[k] * h}});
+        const pogo::CoupledProblem pp = pogo::coupledProblem(perturbed);
+        MatrixXcd t;
+        for (std::size_t r = 0; r < states.size(); ++r) {
+          pp.assembleScaled(states[r].root.s, omega_ref, t);
+          numerators[r] += (kDifferenceWeights[k] / h) * states[r].null.u.dot(t * states[r].null.v);
+        }
+      }
+    } catch (const InputError& e) {
+      failure = e.what();
+    }
+    for (std::size_t r = 0; r < states.size(); ++r) {
+      ParameterSensitivity ps;
+      ps.path = path;
+      ps.value = p0;
+      if (!failure.empty()) {
+        ps.ok = false;
+        ps.message = failure;
+      } else {
+        ps.ds_dp = -numerators[r] / states[r].denominator;
+        fillDerived(states[r].root.s, ps);
+      }
+      result.roots[r].parameters.push_back(ps);
+    }
+  }
+  return result;
+}
+
+}  // namespace lvstab::uncertainty
