@@ -1,0 +1,104 @@
+// lvstab uncertainty — dispersions: the probability of POGO from parameter uncertainty.
+//
+// A `dispersions:` section (in the model file or a file of its own) lists entries
+//   - path: propulsion.feedline[4].gain      # a field path of the model (parameters.h)
+//     distribution: normal                   # normal | uniform | lognormal | truncated_normal
+//     parameters: {mean: 1.1, std: 0.05}     # normal, truncated_normal: mean, std
+//                                            # uniform: min, max; lognormal: median, log_std
+//     bounds: [1.0, 1.2]                     # optional (required for truncated_normal):
+//                                            # the distribution conditioned on the interval
+// and optionally `correlations: [{between: [path_a, path_b], coefficient: 0.5}]` (a Gaussian
+// copula: correlated standard normals z = L w, L the Cholesky factor of the correlation).
+// Sample i uses its own random stream from (seed, i) (SplitMix64 -> mt19937_64), so the
+// samples do not depend on how they are distributed over threads or processes. Latin
+// hypercube: the stratum of sample i in dimension j is a permutation (from the seed) of 0..N-1.
+#pragma once
+
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "lvstab/core/eigen_types.h"
+#include "lvstab/pogo/root.h"
+#include "lvstab/uncertainty/parameters.h"
+
+namespace lvstab::uncertainty {
+
+enum class Distribution { kNormal, kUniform, kLognormal, kTruncatedNormal };
+const char* toString(Distribution distribution);
+
+struct DispersionEntry {
+  std::string path;
+  Distribution distribution = Distribution::kNormal;
+  double a = 0.0, b = 0.0;  ///< mean, std | min, max | median, log_std
+  std::optional<double> lower, upper;
+  /// The value at the standard-uniform u in (0, 1) (inverse CDF, conditioned on the bounds).
+  [[nodiscard]] double quantile(double u) const;
+};
+
+struct DispersionSpec {
+  std::vector<DispersionEntry> entries;
+  MatrixXd correlation;  ///< entries x entries, identity when none is given
+};
+
+/// Reads a `dispersions:` section (YAML text of the section, as ModelDocument::dispersionsText
+/// gives, or of a file with a top-level `dispersions:`). Every path must be a parameter of
+/// `document`. InputError: file, field path, expected, found.
+DispersionSpec parseDispersions(const std::string& text, const std::string& file,
+                                const ModelDocument& document);
+
+struct DispersionOptions {
+  long samples = 1000;
+  std::uint64_t seed = 1;
+  bool latin_hypercube = false;
+  int threads = 0;  ///< 0: all cores
+  void validate() const;
+};
+
+/// The parameter values of every sample (deterministic in seed and index only).
+class Sampler {
+ public:
+  Sampler(DispersionSpec spec, const DispersionOptions& options);
+  [[nodiscard]] std::vector<double> values(long index) const;
+  [[nodiscard]] const DispersionSpec& spec() const { return spec_; }
+
+ private:
+  DispersionSpec spec_;
+  DispersionOptions options_;
+  MatrixXd cholesky_;
+  std::vector<std::vector<long>> strata_;  ///< LHS: [dimension][sample]
+};
+
+enum class SampleStatus { kOk, kFailed };
+
+struct SampleResult {
+  long index = 0;
+  std::vector<double> values;
+  SampleStatus status = SampleStatus::kOk;
+  std::string message;
+  bool growing = false;            ///< a band root with Re s > 0
+  double min_damping_ratio = 0.0;  ///< over the band roots
+  /// Per nominal band root: the nearest-frequency band root of the sample (NaN: none).
+  std::vector<double> frequency_hz, damping_ratio;
+};
+
+/// One sample: the model with the values, the exact POGO analysis.
+SampleResult runSample(const ModelDocument& document, const Sampler& sampler, long index,
+                       const std::vector<pogo::Root>& nominal_band_roots);
+
+/// Samples [begin, end) (oneTBB parallel_for over options.threads threads), by index.
+std::vector<SampleResult> runSamples(const ModelDocument& document, const Sampler& sampler,
+                                     const std::vector<pogo::Root>& nominal_band_roots, long begin,
+                                     long end, int threads);
+
+/// 95 % (or `confidence`) Clopper–Pearson interval of a binomial proportion k / n.
+struct Interval {
+  double lower = 0.0, upper = 1.0;
+};
+Interval clopperPearson(long k, long n, double confidence = 0.95);
+
+/// Linear-interpolation percentile (q in [0, 100]) of the finite values.
+double percentile(std::vector<double> values, double q);
+
+}  // namespace lvstab::uncertainty

@@ -1,0 +1,374 @@
+#include "lvstab/uncertainty/dispersion.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <numeric>
+#include <random>
+
+#include <fmt/format.h>
+#include <oneapi/tbb/global_control.h>
+#include <oneapi/tbb/parallel_for.h>
+#include <oneapi/tbb/task_arena.h>
+#include <yaml-cpp/yaml.h>
+#include <Eigen/Cholesky>
+#include <boost/math/distributions/beta.hpp>
+#include <boost/math/distributions/normal.hpp>
+
+#include "lvstab/core/error.h"
+#include "lvstab/model/pogo_analysis.h"
+
+namespace lvstab::uncertainty {
+
+namespace {
+
+constexpr double kTwoPow53 = 9007199254740992.0;
+
+std::uint64_t splitMix64(std::uint64_t x) {
+  x += 0x9e3779b97f4a7c15ULL;
+  x = (x ^ (x >> 30U)) * 0xbf58476d1ce4e5b9ULL;
+  x = (x ^ (x >> 27U)) * 0x94d049bb133111ebULL;
+  return x ^ (x >> 31U);
+}
+
+/// The stream of sample `index` (or of a stream id): independent of any scheduling.
+std::mt19937_64 stream(std::uint64_t seed, std::uint64_t index) {
+  return std::mt19937_64(splitMix64(splitMix64(seed) ^ splitMix64(index + 0x632be59bd9b4e019ULL)));
+}
+
+/// A standard uniform in (0, 1): 53 random bits, centred in their cell (never 0 or 1).
+double uniform01(std::mt19937_64& rng) {
+  return (static_cast<double>(rng() >> 11U) + 0.5) / kTwoPow53;
+}
+
+double normalQuantile(double u) {
+  return boost::math::quantile(boost::math::normal_distribution<double>(), u);
+}
+double normalCdf(double z) {
+  return boost::math::cdf(boost::math::normal_distribution<double>(), z);
+}
+
+Distribution distributionFromString(const std::string& name, const std::string& where) {
+  if (name == "normal") return Distribution::kNormal;
+  if (name == "uniform") return Distribution::kUniform;
+  if (name == "lognormal") return Distribution::kLognormal;
+  if (name == "truncated_normal") return Distribution::kTruncatedNormal;
+  throw InputError(fmt::format(
+      "{}.distribution: expected normal, uniform, lognormal or truncated_normal, found '{}'", where,
+      name));
+}
+
+double requiredNumber(const YAML::Node& map, const std::string& key, const std::string& where) {
+  if (!map.IsMap() || !map[key]) {
+    throw InputError(fmt::format("{}.{}: expected a number, found nothing", where, key));
+  }
+  try {
+    return map[key].as<double>();
+  } catch (const YAML::Exception&) {
+    throw InputError(fmt::format("{}.{}: expected a number, found '{}'", where, key,
+                                 map[key].IsScalar() ? map[key].Scalar() : "a section"));
+  }
+}
+
+DispersionEntry parseEntry(const YAML::Node& node, const std::string& where,
+                           const ModelDocument& document) {
+  DispersionEntry e;
+  if (!node.IsMap() || !node["path"] || !node["distribution"]) {
+    throw InputError(
+        fmt::format("{}: expected a mapping with path, distribution, parameters", where));
+  }
+  e.path = node["path"].as<std::string>();
+  (void)document.value(e.path);  // InputError naming the path when it is not a parameter
+  e.distribution = distributionFromString(node["distribution"].as<std::string>(), where);
+  const YAML::Node p = node["parameters"];
+  const std::string pw = where + ".parameters";
+  switch (e.distribution) {
+    case Distribution::kNormal:
+    case Distribution::kTruncatedNormal:
+      e.a = requiredNumber(p, "mean", pw);
+      e.b = requiredNumber(p, "std", pw);
+      break;
+    case Distribution::kUniform:
+      e.a = requiredNumber(p, "min", pw);
+      e.b = requiredNumber(p, "max", pw);
+      break;
+    case Distribution::kLognormal:
+      e.a = requiredNumber(p, "median", pw);
+      e.b = requiredNumber(p, "log_std", pw);
+      break;
+  }
+  if (e.distribution == Distribution::kUniform ? !(e.b > e.a) : !(e.b > 0.0)) {
+    throw InputError(fmt::format(
+        "{}: expected {} , found {}, {}", pw,
+        e.distribution == Distribution::kUniform ? "max > min" : "a spread > 0", e.a, e.b));
+  }
+  if (e.distribution == Distribution::kLognormal && !(e.a > 0.0)) {
+    throw InputError(fmt::format("{}.median: expected > 0, found {}", pw, e.a));
+  }
+  if (const YAML::Node bounds = node["bounds"]) {
+    if (!bounds.IsSequence() || bounds.size() != 2) {
+      throw InputError(fmt::format("{}.bounds: expected [lower, upper]", where));
+    }
+    e.lower = bounds[0].as<double>();
+    e.upper = bounds[1].as<double>();
+    if (!(*e.upper > *e.lower)) {
+      throw InputError(fmt::format("{}.bounds: expected upper > lower, found [{}, {}]", where,
+                                   *e.lower, *e.upper));
+    }
+  } else if (e.distribution == Distribution::kTruncatedNormal) {
+    throw InputError(
+        fmt::format("{}.bounds: expected [lower, upper] for truncated_normal, "
+                    "found nothing",
+                    where));
+  }
+  return e;
+}
+
+/// CDF of the untruncated distribution.
+double baseCdf(const DispersionEntry& e, double x) {
+  switch (e.distribution) {
+    case Distribution::kNormal:
+    case Distribution::kTruncatedNormal:
+      return normalCdf((x - e.a) / e.b);
+    case Distribution::kUniform:
+      return std::clamp((x - e.a) / (e.b - e.a), 0.0, 1.0);
+    case Distribution::kLognormal:
+      return x <= 0.0 ? 0.0 : normalCdf(std::log(x / e.a) / e.b);
+  }
+  return 0.0;
+}
+
+double baseQuantile(const DispersionEntry& e, double u) {
+  switch (e.distribution) {
+    case Distribution::kNormal:
+    case Distribution::kTruncatedNormal:
+      return e.a + e.b * normalQuantile(u);
+    case Distribution::kUniform:
+      return e.a + u * (e.b - e.a);
+    case Distribution::kLognormal:
+      return e.a * std::exp(e.b * normalQuantile(u));
+  }
+  return 0.0;
+}
+
+}  // namespace
+
+const char* toString(Distribution distribution) {
+  switch (distribution) {
+    case Distribution::kNormal:
+      return "normal";
+    case Distribution::kUniform:
+      return "uniform";
+    case Distribution::kLognormal:
+      return "lognormal";
+    case Distribution::kTruncatedNormal:
+      return "truncated_normal";
+  }
+  return "?";
+}
+
+double DispersionEntry::quantile(double u) const {
+  if (!lower && !upper) return baseQuantile(*this, u);
+  const double lo = lower ? baseCdf(*this, *lower) : 0.0;
+  const double hi = upper ? baseCdf(*this, *upper) : 1.0;
+  const double x = baseQuantile(*this, std::clamp(lo + u * (hi - lo), 1e-300, 1.0 - 1e-16));
+  return std::clamp(x, lower.value_or(x), upper.value_or(x));
+}
+
+DispersionSpec parseDispersions(const std::string& text, const std::string& file,
+                                const ModelDocument& document) {
+  YAML::Node root;
+  try {
+    root = YAML::Load(text);
+  } catch (const YAML::Exception& e) {
+    throw InputError(fmt::format("{}:{}:{}: {}", file, e.mark.line + 1, e.mark.column + 1, e.msg));
+  }
+  YAML::Node entries = root;
+  YAML::Node correlations;
+  if (root.IsMap() && root["dispersions"]) entries = root["dispersions"];
+  if (entries.IsMap()) {
+    correlations = entries["correlations"];
+    entries = entries["parameters"];
+  }
+  if (!entries.IsSequence() || entries.size() == 0) {
+    throw InputError(
+        fmt::format("{}: dispersions: expected a list of entries (or a mapping with "
+                    "'parameters' and 'correlations'), found none",
+                    file));
+  }
+  DispersionSpec spec;
+  for (std::size_t k = 0; k < entries.size(); ++k) {
+    spec.entries.push_back(
+        parseEntry(entries[k], fmt::format("{}: dispersions[{}]", file, k), document));
+  }
+  const auto n = static_cast<Eigen::Index>(spec.entries.size());
+  spec.correlation = MatrixXd::Identity(n, n);
+  if (correlations) {
+    const auto indexOf = [&](const std::string& path, const std::string& where) {
+      for (Eigen::Index k = 0; k < n; ++k) {
+        if (spec.entries[static_cast<std::size_t>(k)].path == path) return k;
+      }
+      throw InputError(
+          fmt::format("{}.between: expected a dispersed path, found '{}'", where, path));
+    };
+    for (std::size_t k = 0; k < correlations.size(); ++k) {
+      const std::string where = fmt::format("{}: dispersions.correlations[{}]", file, k);
+      const YAML::Node c = correlations[k];
+      if (!c["between"] || !c["between"].IsSequence() || c["between"].size() != 2) {
+        throw InputError(fmt::format("{}.between: expected [path_a, path_b]", where));
+      }
+      const Eigen::Index i = indexOf(c["between"][0].as<std::string>(), where);
+      const Eigen::Index j = indexOf(c["between"][1].as<std::string>(), where);
+      const double rho = requiredNumber(c, "coefficient", where);
+      if (i == j || !(std::abs(rho) < 1.0)) {
+        throw InputError(fmt::format(
+            "{}: expected two different paths and |coefficient| < 1, found {}", where, rho));
+      }
+      spec.correlation(i, j) = spec.correlation(j, i) = rho;
+    }
+    const Eigen::LLT<MatrixXd> llt(spec.correlation);
+    if (llt.info() != Eigen::Success) {
+      throw InputError(
+          fmt::format("{}: dispersions.correlations: expected a positive definite "
+                      "correlation matrix, found one that is not",
+                      file));
+    }
+  }
+  return spec;
+}
+
+void DispersionOptions::validate() const {
+  if (samples < 1) throw InputError(fmt::format("--samples: expected >= 1, found {}", samples));
+  if (threads < 0) throw InputError(fmt::format("--threads: expected >= 0, found {}", threads));
+}
+
+Sampler::Sampler(DispersionSpec spec, const DispersionOptions& options)
+    : spec_(std::move(spec)), options_(options) {
+  options_.validate();
+  cholesky_ = Eigen::LLT<MatrixXd>(spec_.correlation).matrixL();
+  if (options_.latin_hypercube) {
+    for (std::size_t j = 0; j < spec_.entries.size(); ++j) {
+      std::vector<long> perm(static_cast<std::size_t>(options_.samples));
+      std::iota(perm.begin(), perm.end(), 0L);
+      std::mt19937_64 rng = stream(options_.seed ^ 0x4c48534c48534c48ULL, j);
+      for (std::size_t k = perm.size(); k > 1; --k) {  // Fisher–Yates, our own uniforms
+        const auto r = static_cast<std::size_t>(uniform01(rng) * static_cast<double>(k));
+        std::swap(perm[k - 1], perm[std::min(r, k - 1)]);
+      }
+      strata_.push_back(std::move(perm));
+    }
+  }
+}
+
+std::vector<double> Sampler::values(long index) const {
+  std::mt19937_64 rng = stream(options_.seed, static_cast<std::uint64_t>(index));
+  const auto n = static_cast<Eigen::Index>(spec_.entries.size());
+  VectorXd w(n);
+  for (Eigen::Index j = 0; j < n; ++j) {
+    double u = uniform01(rng);
+    if (options_.latin_hypercube) {
+      const long stratum = strata_[static_cast<std::size_t>(j)][static_cast<std::size_t>(index)];
+      u = (static_cast<double>(stratum) + u) / static_cast<double>(options_.samples);
+    }
+    w(j) = normalQuantile(u);
+  }
+  const VectorXd z = cholesky_.triangularView<Eigen::Lower>() * w;
+  std::vector<double> out(static_cast<std::size_t>(n));
+  for (Eigen::Index j = 0; j < n; ++j) {
+    out[static_cast<std::size_t>(j)] =
+        spec_.entries[static_cast<std::size_t>(j)].quantile(normalCdf(z(j)));
+  }
+  return out;
+}
+
+SampleResult runSample(const ModelDocument& document, const Sampler& sampler, long index,
+                       const std::vector<pogo::Root>& nominal) {
+  SampleResult r;
+  r.index = index;
+  r.values = sampler.values(index);
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  r.frequency_hz.assign(nominal.size(), nan);
+  r.damping_ratio.assign(nominal.size(), nan);
+  r.min_damping_ratio = nan;
+  std::vector<Assignment> assignments;
+  for (std::size_t j = 0; j < r.values.size(); ++j) {
+    assignments.push_back({sampler.spec().entries[j].path, r.values[j]});
+  }
+  try {
+    const pogo::VehicleAnalysis a = pogo::analyze(document.vehicleWith(assignments));
+    if (a.result.status != pogo::PogoStatus::kOk) {
+      r.status = SampleStatus::kFailed;
+      r.message = fmt::format("{}: {}", pogo::toString(a.result.status), a.result.message);
+    }
+    std::vector<pogo::Root> band;
+    for (const pogo::Root& root : a.result.roots) {
+      if (root.kind == pogo::RootKind::kBand) band.push_back(root);
+    }
+    r.growing = !a.result.stable;
+    r.min_damping_ratio = std::numeric_limits<double>::infinity();
+    for (const pogo::Root& root : band)
+      r.min_damping_ratio = std::min(r.min_damping_ratio, root.dampingRatio());
+    for (std::size_t k = 0; k < nominal.size() && !band.empty(); ++k) {
+      const pogo::Root* best = &band.front();
+      for (const pogo::Root& root : band) {
+        if (std::abs(root.frequencyHz() - nominal[k].frequencyHz()) <
+            std::abs(best->frequencyHz() - nominal[k].frequencyHz())) {
+          best = &root;
+        }
+      }
+      r.frequency_hz[k] = best->frequencyHz();
+      r.damping_ratio[k] = best->dampingRatio();
+    }
+  } catch (const InputError& e) {
+    r.status = SampleStatus::kFailed;
+    r.message = e.what();
+  }
+  return r;
+}
+
+std::vector<SampleResult> runSamples(const ModelDocument& document, const Sampler& sampler,
+                                     const std::vector<pogo::Root>& nominal, long begin, long end,
+                                     int threads) {
+  std::vector<SampleResult> out(static_cast<std::size_t>(std::max(end - begin, 0L)));
+  const int k = threads > 0 ? threads : tbb::task_arena::automatic;
+  tbb::task_arena arena(k);
+  arena.execute([&] {
+    tbb::parallel_for(begin, end, [&](long i) {
+      out[static_cast<std::size_t>(i - begin)] = runSample(document, sampler, i, nominal);
+    });
+  });
+  return out;
+}
+
+Interval clopperPearson(long k, long n, double confidence) {
+  if (n <= 0 || k < 0 || k > n || !(confidence > 0.0 && confidence < 1.0)) {
+    throw InputError(
+        fmt::format("clopperPearson: expected 0 <= k <= n, n > 0, confidence in (0, "
+                    "1), found k = {}, n = {}, {}",
+                    k, n, confidence));
+  }
+  const double alpha = 1.0 - confidence;
+  const auto kd = static_cast<double>(k);
+  const auto nd = static_cast<double>(n);
+  Interval ci;
+  ci.lower = k == 0 ? 0.0
+                    : boost::math::quantile(
+                          boost::math::beta_distribution<double>(kd, nd - kd + 1.0), alpha / 2.0);
+  ci.upper = k == n
+                 ? 1.0
+                 : boost::math::quantile(boost::math::beta_distribution<double>(kd + 1.0, nd - kd),
+                                         1.0 - alpha / 2.0);
+  return ci;
+}
+
+double percentile(std::vector<double> values, double q) {
+  std::erase_if(values, [](double v) { return !std::isfinite(v); });
+  if (values.empty()) return std::numeric_limits<double>::quiet_NaN();
+  std::sort(values.begin(), values.end());
+  const double pos = std::clamp(q, 0.0, 100.0) / 100.0 * static_cast<double>(values.size() - 1);
+  const auto lo = static_cast<std::size_t>(std::floor(pos));
+  const std::size_t hi = std::min(lo + 1, values.size() - 1);
+  return values[lo] + (pos - static_cast<double>(lo)) * (values[hi] - values[lo]);
+}
+
+}  // namespace lvstab::uncertainty

@@ -1,0 +1,153 @@
+#include <gtest/gtest.h>
+
+#include <bit>
+#include <cmath>
+
+#include <fmt/format.h>
+
+#include <boost/math/distributions/normal.hpp>
+
+#include "lvstab/core/error.h"
+#include "lvstab/model/pogo_analysis.h"
+#include "lvstab/pogo/margins.h"
+#include "lvstab/uncertainty/dispersion.h"
+#include "test_support.h"
+
+namespace lvstab::uncertainty {
+namespace {
+
+constexpr const char* kDampingPath = "structure.damping.modal";
+
+std::vector<pogo::Root> bandRoots(const pogo::PogoResult& r) {
+  std::vector<pogo::Root> out;
+  for (const pogo::Root& root : r.roots) {
+    if (root.kind == pogo::RootKind::kBand) out.push_back(root);
+  }
+  return out;
+}
+
+TEST(ClopperPearson, MatchesTheBinomialTailsAtItsEnds) {
+  // At the bounds the binomial tails equal alpha / 2 (the defining property), summed here.
+  const long n = 50, k = 7;
+  const Interval ci = clopperPearson(k, n);
+  const auto tail = [&](double p, long from, long to) {
+    double sum = 0.0;
+    for (long j = from; j <= to; ++j) {
+      sum += std::exp(std::lgamma(n + 1.0) - std::lgamma(j + 1.0) - std::lgamma(n - j + 1.0) +
+                      j * std::log(p) + (n - j) * std::log1p(-p));
+    }
+    return sum;
+  };
+  EXPECT_NEAR(tail(ci.lower, k, n), 0.025, 1e-10);
+  EXPECT_NEAR(tail(ci.upper, 0, k), 0.025, 1e-10);
+  EXPECT_EQ(clopperPearson(0, 10).lower, 0.0);
+  EXPECT_NEAR(clopperPearson(0, 10).upper, 1.0 - std::pow(0.025, 0.1), 1e-12);  // closed form
+  EXPECT_THROW((void)clopperPearson(3, 2), InputError);
+}
+
+TEST(Percentile, LinearInterpolationIgnoresNaN) {
+  EXPECT_DOUBLE_EQ(percentile({3.0, 1.0, NAN, 2.0, 4.0}, 50.0), 2.5);
+  EXPECT_DOUBLE_EQ(percentile({1.0, 2.0}, 100.0), 2.0);
+}
+
+TEST(Distribution, QuantilesMatchClosedForms) {
+  DispersionEntry normal{"x", Distribution::kNormal, 2.0, 0.5, {}, {}};
+  EXPECT_NEAR(normal.quantile(0.975), 2.0 + 0.5 * 1.959963984540054, 1e-12);
+  DispersionEntry uniform{"x", Distribution::kUniform, 1.0, 3.0, {}, {}};
+  EXPECT_DOUBLE_EQ(uniform.quantile(0.25), 1.5);
+  DispersionEntry logn{"x", Distribution::kLognormal, 2.0, 0.3, {}, {}};
+  EXPECT_NEAR(logn.quantile(0.5), 2.0, 1e-14);
+  DispersionEntry trunc{"x", Distribution::kTruncatedNormal, 0.0, 1.0, -1.0, 1.0};
+  EXPECT_NEAR(trunc.quantile(0.5), 0.0, 1e-14);  // symmetric truncation keeps the median
+  EXPECT_GE(trunc.quantile(1e-12), -1.0);
+  EXPECT_LE(trunc.quantile(1.0 - 1e-12), 1.0);
+}
+
+TEST(Dispersion, BadEntriesNameTheFieldPath) {
+  const ModelDocument doc =
+      ModelDocument::load(lvstab::testing::sourcePath("examples/stage1_60s.yaml"));
+  try {
+    (void)parseDispersions("- {path: structure.damping.modal, distribution: gamma}", "d.yaml", doc);
+    FAIL();
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("dispersions[0].distribution"), std::string::npos);
+    EXPECT_NE(std::string(e.what()).find("gamma"), std::string::npos);
+  }
+  EXPECT_THROW((void)parseDispersions("- {path: structure.nope, distribution: normal, "
+                                      "parameters: {mean: 1, std: 1}}",
+                                      "d.yaml", doc),
+               InputError);
+}
+
+TEST(Dispersion, SamplesDoNotDependOnTheThreadCount) {
+  const ModelDocument doc =
+      ModelDocument::load(lvstab::testing::sourcePath("examples/stage1_60s.yaml"));
+  const DispersionSpec spec = parseDispersions(
+      "- {path: structure.damping.modal, distribution: lognormal, parameters: {median: 0.02, "
+      "log_std: 0.3}}\n- {path: \"propulsion.feedline[4].gain\", distribution: uniform, "
+      "parameters: {min: 1.0, max: 1.2}}\n",
+      "d.yaml", doc);
+  DispersionOptions options;
+  options.samples = 12;
+  options.seed = 7;
+  options.latin_hypercube = true;
+  const Sampler sampler(spec, options);
+  const std::vector<pogo::Root> nominal = bandRoots(pogo::analyze(doc.vehicleWith({})).result);
+  const std::vector<SampleResult> one = runSamples(doc, sampler, nominal, 0, 12, 1);
+  const std::vector<SampleResult> two = runSamples(doc, sampler, nominal, 0, 12, 2);
+  for (std::size_t i = 0; i < one.size(); ++i) {
+    EXPECT_EQ(one[i].values, two[i].values);
+    for (std::size_t k = 0; k < nominal.size(); ++k) {
+      EXPECT_EQ(std::bit_cast<std::uint64_t>(one[i].damping_ratio[k]),
+                std::bit_cast<std::uint64_t>(two[i].damping_ratio[k]));
+    }
+  }
+  // Latin hypercube: one sample in each of the 12 strata of the gain.
+  std::vector<int> strata(12, 0);
+  for (const SampleResult& r : one)
+    ++strata[static_cast<std::size_t>((r.values[1] - 1.0) / 0.2 * 12.0)];
+  for (int c : strata) EXPECT_EQ(c, 1);
+}
+
+TEST(Dispersion, StructuralDampingOfTheUnstableExampleHasTheNormalCdfAtItsNeutralValue) {
+  const ModelDocument doc =
+      ModelDocument::load(lvstab::testing::sourcePath("examples/stage1_60s_unstable.yaml"));
+  const model::Vehicle v = doc.vehicleWith({});
+  const pogo::PogoResult nominal = pogo::analyze(v).result;
+  const pogo::CoupledProblem problem = pogo::coupledProblem(v);
+  const double omega_ref = pogo::resolveOptions(v).band.omegaMax();
+  // Growing iff the damping is below the largest neutral value over the band roots.
+  double factor = 0.0;
+  for (const pogo::Root& root : bandRoots(nominal)) {
+    const pogo::Margin m =
+        pogo::rootMargin(problem, root.s, omega_ref, pogo::MarginParameter::kDamping);
+    if (m.found) factor = std::max(factor, m.value);
+  }
+  ASSERT_GT(factor, 1.0);  // the example is unstable: more damping is needed
+  const double zeta0 = doc.value(kDampingPath);
+  const double neutral = factor * zeta0;
+  const double mean = 1.1 * neutral, std_dev = 0.1 * neutral;
+  const DispersionSpec spec = parseDispersions(
+      fmt::format("- {{path: {}, distribution: normal, parameters: {{mean: {}, std: {}}}}}",
+                  kDampingPath, mean, std_dev),
+      "d.yaml", doc);
+  DispersionOptions options;
+  options.samples = 240;
+  options.seed = 2026;
+  const Sampler sampler(spec, options);
+  const std::vector<SampleResult> rs =
+      runSamples(doc, sampler, bandRoots(nominal), 0, options.samples, 2);
+  long growing = 0;
+  for (const SampleResult& r : rs) {
+    ASSERT_EQ(r.status, SampleStatus::kOk) << r.message;
+    growing += r.growing ? 1 : 0;
+  }
+  const Interval ci = clopperPearson(growing, options.samples);
+  const double expected =
+      boost::math::cdf(boost::math::normal_distribution<double>(mean, std_dev), neutral);
+  EXPECT_LE(ci.lower, expected);
+  EXPECT_GE(ci.upper, expected);
+}
+
+}  // namespace
+}  // namespace lvstab::uncertainty
