@@ -57,3 +57,13 @@ add_test(NAME report_browser
          COMMAND ${PROJECT_SOURCE_DIR}/tests/view/browser_test.sh $<TARGET_FILE:lvstab>
                  ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR}/report_browser)
 set_tests_properties(report_browser PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 300 LABELS view)
+# lvstab dispersion: bit-identical for 1 thread, 2 threads and mpirun -n 2 (LVSTAB_MPI).
+set(lvstab_mpirun "")
+if(LVSTAB_MPI AND MPIEXEC_EXECUTABLE)
+  set(lvstab_mpirun ${MPIEXEC_EXECUTABLE})
+endif()
+add_test(NAME dispersion_parallel_identity
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/uncertainty/parallel_identity_test.sh
+                 $<TARGET_FILE:lvstab> ${PROJECT_SOURCE_DIR}
+                 ${PROJECT_BINARY_DIR}/dispersion_identity "${lvstab_mpirun}")
+set_tests_properties(dispersion_parallel_identity PROPERTIES TIMEOUT 300 LABELS uncertainty)

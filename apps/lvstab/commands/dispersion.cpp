@@ -1,0 +1,291 @@
+// lvstab dispersion MODEL --samples N — probability of POGO from the model's dispersions,
+// on oneTBB threads and (built with LVSTAB_MPI, run under mpirun) across MPI ranks.
+#include <algorithm>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <memory>
+#include <sstream>
+
+#include <fmt/format.h>
+#include <nlohmann/json.hpp>
+#ifdef LVSTAB_HAVE_MPI
+#include <mpi.h>
+#endif
+
+#include "cli_common.h"
+#include "command_registry.h"
+#include "lvstab/core/error.h"
+#include "lvstab/io/atomic_file.h"
+#include "lvstab/model/pogo_analysis.h"
+#include "lvstab/uncertainty/dispersion.h"
+
+namespace {
+
+namespace u = lvstab::uncertainty;
+
+constexpr std::array<double, 5> kPercentiles = {0.0, 5.0, 50.0, 95.0, 100.0};
+
+struct Args {
+  std::string model, dispersions, csv, json, worst_dir;
+  long samples = 0;
+  std::uint64_t seed = 1;
+  int threads = 0;
+  bool lhs = false;
+  int worst = 0;
+};
+
+/// Which ranks this process is (1 process without MPI or outside mpirun).
+struct Ranks {
+  int rank = 0, size = 1;
+};
+
+[[maybe_unused]] bool underMpirun() {
+  return std::getenv("OMPI_COMM_WORLD_SIZE") != nullptr || std::getenv("PMI_SIZE") != nullptr;
+}
+
+/// Fixed-width packing of a sample (for MPI_Gatherv): status, growing, min damping, values,
+/// frequencies, damping ratios.
+[[maybe_unused]] std::vector<double> pack(const std::vector<u::SampleResult>& rs) {
+  std::vector<double> out;
+  for (const u::SampleResult& r : rs) {
+    out.push_back(r.status == u::SampleStatus::kOk ? 0.0 : 1.0);
+    out.push_back(r.growing ? 1.0 : 0.0);
+    out.push_back(r.min_damping_ratio);
+    out.insert(out.end(), r.values.begin(), r.values.end());
+    out.insert(out.end(), r.frequency_hz.begin(), r.frequency_hz.end());
+    out.insert(out.end(), r.damping_ratio.begin(), r.damping_ratio.end());
+  }
+  return out;
+}
+
+std::vector<u::SampleResult> runAll(const Args& a, const u::ModelDocument& doc,
+                                    const u::Sampler& sampler,
+                                    const std::vector<lvstab::pogo::Root>& nominal,
+                                    const Ranks& ranks) {
+  const long begin = a.samples * ranks.rank / ranks.size;
+  const long end = a.samples * (ranks.rank + 1) / ranks.size;
+  std::vector<u::SampleResult> mine = u::runSamples(doc, sampler, nominal, begin, end, a.threads);
+  if (ranks.size == 1) return mine;
+#ifdef LVSTAB_HAVE_MPI
+  const std::size_t width = 3 + sampler.spec().entries.size() + 2 * nominal.size();
+  const std::vector<double> local = pack(mine);
+  std::vector<int> counts(static_cast<std::size_t>(ranks.size)), offsets(counts.size());
+  for (int r = 0; r < ranks.size; ++r) {
+    const long b = a.samples * r / ranks.size, e = a.samples * (r + 1) / ranks.size;
+    counts[static_cast<std::size_t>(r)] = static_cast<int>((e - b) * static_cast<long>(width));
+    offsets[static_cast<std::size_t>(r)] = static_cast<int>(b * static_cast<long>(width));
+  }
+  std::vector<double> all(static_cast<std::size_t>(a.samples) * width);
+  MPI_Gatherv(local.data(), static_cast<int>(local.size()), MPI_DOUBLE, all.data(), counts.data(),
+              offsets.data(), MPI_DOUBLE, 0, MPI_COMM_WORLD);
+  if (ranks.rank != 0) return {};
+  std::vector<u::SampleResult> out(static_cast<std::size_t>(a.samples));
+  const std::size_t nv = sampler.spec().entries.size(), nr = nominal.size();
+  for (long i = 0; i < a.samples; ++i) {
+    const double* p = all.data() + static_cast<std::size_t>(i) * width;
+    u::SampleResult& r = out[static_cast<std::size_t>(i)];
+    r.index = i;
+    r.status = p[0] == 0.0 ? u::SampleStatus::kOk : u::SampleStatus::kFailed;
+    r.growing = p[1] != 0.0;
+    r.min_damping_ratio = p[2];
+    r.values.assign(p + 3, p + 3 + nv);
+    r.frequency_hz.assign(p + 3 + nv, p + 3 + nv + nr);
+    r.damping_ratio.assign(p + 3 + nv + nr, p + 3 + nv + 2 * nr);
+    // The message of a failed sample: the sample is deterministic, re-run it here.
+    if (r.status == u::SampleStatus::kFailed)
+      r.message = u::runSample(doc, sampler, i, nominal).message;
+  }
+  return out;
+#else
+  return mine;
+#endif
+}
+
+void writeCsv(const std::string& path, const u::DispersionSpec& spec,
+              const std::vector<lvstab::pogo::Root>& nominal,
+              const std::vector<u::SampleResult>& rs) {
+  std::ostringstream out;
+  out << "sample,status,growing,min_damping_ratio";
+  for (const u::DispersionEntry& e : spec.entries) out << ',' << e.path;
+  for (const lvstab::pogo::Root& r : nominal) {
+    out << fmt::format(",freq_hz@{0:.3f},damping@{0:.3f}", r.frequencyHz());
+  }
+  out << ",message\n";
+  for (const u::SampleResult& r : rs) {
+    out << fmt::format("{},{},{},{}", r.index, r.status == u::SampleStatus::kOk ? "ok" : "failed",
+                       r.growing ? 1 : 0, r.min_damping_ratio);
+    for (double v : r.values) out << fmt::format(",{}", v);
+    for (std::size_t k = 0; k < nominal.size(); ++k) {
+      out << fmt::format(",{},{}", r.frequency_hz[k], r.damping_ratio[k]);
+    }
+    std::string msg = r.message;
+    std::replace(msg.begin(), msg.end(), '"', '\'');
+    std::replace(msg.begin(), msg.end(), '\n', ' ');
+    out << ",\"" << msg << "\"\n";
+  }
+  lvstab::io::writeFileAtomically(path, out.str());
+}
+
+int report(const Args& a, const u::ModelDocument& doc, const u::DispersionSpec& spec,
+           const std::vector<lvstab::pogo::Root>& nominal, const std::vector<u::SampleResult>& rs) {
+  long failed = 0, growing = 0;
+  for (const u::SampleResult& r : rs) {
+    if (r.status != u::SampleStatus::kOk) {
+      ++failed;
+    } else if (r.growing) {
+      ++growing;
+    }
+  }
+  const long ok = a.samples - failed;
+  nlohmann::json j = {{"samples", a.samples},
+                      {"failed", failed},
+                      {"growing", growing},
+                      {"seed", a.seed},
+                      {"lhs", a.lhs}};
+  fmt::print("{} samples ({}), seed {}: {} analysed, {} failed (counted, see the CSV)\n", a.samples,
+             a.lhs ? "Latin hypercube" : "Monte Carlo", a.seed, ok, failed);
+  if (ok > 0) {
+    const u::Interval ci = u::clopperPearson(growing, ok);
+    const double p = static_cast<double>(growing) / static_cast<double>(ok);
+    fmt::print("P(growing root) = {:.5f}  95% Clopper-Pearson [{:.5f}, {:.5f}]  ({} of {})\n", p,
+               ci.lower, ci.upper, growing, ok);
+    j["probability_growing"] = p;
+    j["clopper_pearson_95"] = {ci.lower, ci.upper};
+  }
+  fmt::print("damping ratio of each nominal band root (matched by nearest frequency):\n");
+  fmt::print("  {:>10} {:>10} {:>10} {:>10} {:>10} {:>10} {:>10}\n", "f0 [Hz]", "zeta0", "min",
+             "p5", "p50", "p95", "max");
+  nlohmann::json roots = nlohmann::json::array();
+  for (std::size_t k = 0; k < nominal.size(); ++k) {
+    std::vector<double> z;
+    for (const u::SampleResult& r : rs) {
+      if (r.status == u::SampleStatus::kOk) z.push_back(r.damping_ratio[k]);
+    }
+    nlohmann::json pj = nlohmann::json::object();
+    std::string line =
+        fmt::format("  {:>10.3f} {:>10.5f}", nominal[k].frequencyHz(), nominal[k].dampingRatio());
+    for (double q : kPercentiles) {
+      const double v = u::percentile(z, q);
+      line += fmt::format(" {:>10.5f}", v);
+      pj[fmt::format("p{}", static_cast<int>(q))] = v;
+    }
+    fmt::print("{}\n", line);
+    roots.push_back({{"nominal_frequency_hz", nominal[k].frequencyHz()},
+                     {"nominal_damping_ratio", nominal[k].dampingRatio()},
+                     {"damping_percentiles", pj}});
+  }
+  j["roots"] = roots;
+  if (!a.csv.empty()) writeCsv(a.csv, spec, nominal, rs);
+  if (a.worst > 0) {
+    std::vector<const u::SampleResult*> order;
+    for (const u::SampleResult& r : rs) {
+      if (r.status == u::SampleStatus::kOk) order.push_back(&r);
+    }
+    std::stable_sort(order.begin(), order.end(), [](const auto* x, const auto* y) {
+      return x->min_damping_ratio < y->min_damping_ratio;
+    });
+    std::filesystem::create_directories(a.worst_dir);
+    nlohmann::json worst = nlohmann::json::array();
+    for (std::size_t w = 0; w < order.size() && w < static_cast<std::size_t>(a.worst); ++w) {
+      std::vector<u::Assignment> as;
+      for (std::size_t e = 0; e < spec.entries.size(); ++e) {
+        as.push_back({spec.entries[e].path, order[w]->values[e]});
+      }
+      const std::string file = (std::filesystem::path(a.worst_dir) /
+                                fmt::format("worst_{}_sample_{}.yaml", w + 1, order[w]->index))
+                                   .string();
+      lvstab::io::writeFileAtomically(
+          file, fmt::format("# {} sample {} (seed {}): least damping ratio {}\n", a.model,
+                            order[w]->index, a.seed, order[w]->min_damping_ratio) +
+                    doc.textWith(as));
+      worst.push_back({{"sample", order[w]->index},
+                       {"file", file},
+                       {"min_damping_ratio", order[w]->min_damping_ratio}});
+      fmt::print("worst {}: sample {} (least damping ratio {:.5f}) -> {}\n", w + 1, order[w]->index,
+                 order[w]->min_damping_ratio, file);
+    }
+    j["worst"] = worst;
+  }
+  if (!a.json.empty()) lvstab::io::writeFileAtomically(a.json, j.dump(2) + "\n");
+  return lvstab::cli::kExitOk;
+}
+
+int run(const Args& a) {
+  Ranks ranks;
+#ifdef LVSTAB_HAVE_MPI
+  const bool mpi = underMpirun();
+  if (mpi) {
+    MPI_Init(nullptr, nullptr);
+    MPI_Comm_rank(MPI_COMM_WORLD, &ranks.rank);
+    MPI_Comm_size(MPI_COMM_WORLD, &ranks.size);
+  }
+  struct Finalize {
+    bool on;
+    ~Finalize() {
+      if (on) MPI_Finalize();
+    }
+  } finalize{mpi};
+#endif
+  if (a.worst > 0 && a.worst_dir.empty()) {
+    throw lvstab::InputError("--worst: expected --worst-dir DIR as well, found none");
+  }
+  const u::ModelDocument doc = u::ModelDocument::load(a.model);
+  std::string text = doc.dispersionsText();
+  std::string where = a.model;
+  if (!a.dispersions.empty()) {
+    std::ifstream in(a.dispersions);
+    if (!in) throw lvstab::InputError(fmt::format("{}: cannot read the file", a.dispersions));
+    std::ostringstream b;
+    b << in.rdbuf();
+    text = b.str();
+    where = a.dispersions;
+  }
+  if (text.empty()) {
+    throw lvstab::InputError(
+        fmt::format("{}: dispersions: expected a section (or "
+                    "--dispersions FILE), found none",
+                    a.model));
+  }
+  const u::DispersionSpec spec = u::parseDispersions(text, where, doc);
+  u::DispersionOptions options;
+  options.samples = a.samples;
+  options.seed = a.seed;
+  options.latin_hypercube = a.lhs;
+  options.threads = a.threads;
+  const u::Sampler sampler(spec, options);
+  std::vector<lvstab::pogo::Root> nominal;
+  for (const lvstab::pogo::Root& r : lvstab::pogo::analyze(doc.vehicleWith({})).result.roots) {
+    if (r.kind == lvstab::pogo::RootKind::kBand) nominal.push_back(r);
+  }
+  const std::vector<u::SampleResult> rs = runAll(a, doc, sampler, nominal, ranks);
+  if (ranks.rank != 0) return lvstab::cli::kExitOk;
+  return report(a, doc, spec, nominal, rs);
+}
+
+const bool kRegistered = lvstab::cli::registerCommand(
+    {"dispersion", 46, [](CLI::App& app) -> lvstab::cli::CommandRunner {
+       CLI::App* command = app.add_subcommand(
+           "dispersion",
+           "Monte Carlo / Latin hypercube dispersion of the exact POGO analysis: probability of "
+           "a growing root (Clopper-Pearson), damping percentiles, worst samples (threads; MPI "
+           "under mpirun)");
+       auto a = std::make_shared<Args>();
+       lvstab::cli::addModelArgument(*command, a->model);
+       command->add_option("--samples", a->samples, "number of samples")->required();
+       command->add_option("--seed", a->seed, "seed of the per-sample random streams");
+       command->add_option("--threads", a->threads, "threads per process (0: all cores)");
+       command->add_flag("--lhs", a->lhs, "Latin hypercube instead of plain Monte Carlo");
+       command
+           ->add_option("--dispersions", a->dispersions,
+                        "file with the dispersions: section (default: the model's)")
+           ->check(CLI::ExistingFile);
+       command->add_option("--csv", a->csv, "write every sample as CSV");
+       command->add_option("--json", a->json, "write the summary as JSON");
+       command->add_option("--worst", a->worst, "write the K least-damped samples as models");
+       command->add_option("--worst-dir", a->worst_dir, "directory of the --worst models");
+       return [a]() -> int { return run(*a); };
+     }});
+
+}  // namespace

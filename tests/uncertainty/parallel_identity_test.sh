@@ -1,0 +1,22 @@
+#!/usr/bin/env bash
+# The dispersion result of a fixed seed is bit-identical for 1 thread, 2 threads and (when
+# built with MPI) mpirun -n 2. Usage: parallel_identity_test.sh LVSTAB SOURCE_DIR WORK_DIR MPIRUN
+set -euo pipefail
+lvstab=$1 src=$2 work=$3 mpirun=${4:-}
+mkdir -p "$work"
+args=(dispersion "$src/examples/stage1_60s.yaml" --dispersions
+      "$src/examples/stage1_60s_dispersions.yaml" --samples 60 --seed 11 --lhs)
+"$lvstab" "${args[@]}" --threads 1 --csv "$work/t1.csv" --json "$work/t1.json" >/dev/null
+"$lvstab" "${args[@]}" --threads 2 --csv "$work/t2.csv" --json "$work/t2.json" >/dev/null
+cmp "$work/t1.csv" "$work/t2.csv"
+cmp "$work/t1.json" "$work/t2.json"
+if [ -n "$mpirun" ]; then
+  # One machine, possibly as root (CI): shared-memory transport only, oversubscription allowed.
+  export OMPI_MCA_btl=self,vader OMPI_MCA_btl_vader_single_copy_mechanism=none
+  export OMPI_MCA_rmaps_base_oversubscribe=1
+  "$mpirun" --allow-run-as-root --oversubscribe -n 2 "$lvstab" "${args[@]}" --threads 1 \
+    --csv "$work/m2.csv" --json "$work/m2.json" >/dev/null
+  cmp "$work/t1.csv" "$work/m2.csv"
+  cmp "$work/t1.json" "$work/m2.json"
+fi
+echo "identical: 1 thread, 2 threads${mpirun:+, mpirun -n 2}"
