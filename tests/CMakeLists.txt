@@ -18,6 +18,8 @@ lvstab_add_test_suite(NAME fit DEPS lvstab::fit)
 lvstab_add_test_suite(NAME pogo DEPS lvstab::pogo lvstab::model)
 lvstab_add_test_suite(NAME flight DEPS lvstab::flight lvstab::model)
 lvstab_add_test_suite(NAME model DEPS lvstab::model)
+find_package(Boost 1.74 REQUIRED)
+lvstab_add_test_suite(NAME uncertainty DEPS lvstab::uncertainty lvstab::model Boost::headers)
 lvstab_add_test_suite(NAME view DEPS lvstab::view lvstab::model)
 # Command-line tests of the program as a whole.
 lvstab_add_test_suite(NAME apps DEPS lvstab::core)
@@ -63,3 +65,13 @@ add_test(NAME tutorial
 set_tests_properties(tutorial PROPERTIES LABELS docs TIMEOUT 300)
 # Mutation fuzzing of the shipped examples through the program (tests/fuzz/fuzz.py).
 add_subdirectory(fuzz)
+# lvstab dispersion: bit-identical for 1 thread, 2 threads and mpirun -n 2 (LVSTAB_MPI).
+set(lvstab_mpirun "")
+if(LVSTAB_MPI AND MPIEXEC_EXECUTABLE)
+  set(lvstab_mpirun ${MPIEXEC_EXECUTABLE})
+endif()
+add_test(NAME dispersion_parallel_identity
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/uncertainty/parallel_identity_test.sh
+                 $<TARGET_FILE:lvstab> ${PROJECT_SOURCE_DIR}
+                 ${PROJECT_BINARY_DIR}/dispersion_identity "${lvstab_mpirun}")
+set_tests_properties(dispersion_parallel_identity PROPERTIES TIMEOUT 300 LABELS uncertainty)
