@@ -1,0 +1,130 @@
+#include "lvstab/flight/coupled_equations.h"
+
+#include <Eigen/LU>
+
+#include "lvstab/core/error.h"
+
+#pragma GCC diagnostic ignored "-Wnull-dereference"  // Eigen false positive, as equations.cpp
+
+namespace lvstab::flight {
+namespace {
+
+void placeBlock(CoupledEquations& c, const SecondOrderEquations& e, int offset,
+                const std::string& prefix, int command_column, int wind_column) {
+  const int n = e.size();
+  for (const std::string& name : e.coordinates) c.coordinates.push_back(prefix + name);
+  c.mass.block(offset, offset, n, n) = e.mass;
+  c.damping.block(offset, offset, n, n) = e.damping;
+  c.stiffness.block(offset, offset, n, n) = e.stiffness;
+  c.b_command.block(offset, command_column, n, 1) = e.b_delta;
+  c.b_command_ddot.block(offset, command_column, n, 1) = e.b_delta_ddot;
+  c.b_wind.block(offset, wind_column, n, 1) = e.b_wind;
+}
+
+/// Products of inertia: kinetic energy 1/2 w^T J w with w = (phidot, thetadot, -psidot).
+void addProductsOfInertia(CoupledEquations& c, const CouplingTerms& k) {
+  const int th = c.pitch_offset + 1;
+  const int ps = c.yaw_offset + 1;
+  const int ph = c.roll_index;
+  auto both = [&](int a, int b, double v) {
+    c.mass(a, b) += v;
+    c.mass(b, a) += v;
+  };
+  both(ph, th, -k.i_xy_kg_m2);  // J_xy w_x w_y
+  both(ph, ps, k.i_xz_kg_m2);   // J_xz w_x (-psidot)
+  both(th, ps, k.i_yz_kg_m2);   // J_yz w_y (-psidot)
+}
+
+/// CG offset: every lateral force of a plane acts on the vehicle axis, so it has the roll
+/// moment (arm) * (the plane's lateral force), arm = -y_cg (pitch, z forces) or +z_cg (yaw,
+/// y forces); by the same kinematics the axis points move laterally by arm * phi, which
+/// enters the forces that depend on the axis motion (angle of attack at the centre of
+/// pressure, slosh tank acceleration). `plane` is the block's own equations.
+void addCgOffset(CoupledEquations& c, const SecondOrderEquations& plane, const FrozenPlane& p,
+                 int offset, int command_column, int wind_column, double arm_m) {
+  if (arm_m == 0.0) return;
+  const int n = plane.size();
+  const int ph = c.roll_index;
+  // Roll row: arm times the lateral row without the CG's own inertia m zddot.
+  Eigen::RowVectorXd lateral_mass = plane.mass.row(0);
+  lateral_mass(0) -= p.mass_kg;
+  c.mass.block(ph, offset, 1, n) += arm_m * lateral_mass;
+  c.damping.block(ph, offset, 1, n) += arm_m * plane.damping.row(0);
+  c.stiffness.block(ph, offset, 1, n) += arm_m * plane.stiffness.row(0);
+  c.b_command(ph, command_column) += arm_m * plane.b_delta(0);
+  c.b_command_ddot(ph, command_column) += arm_m * plane.b_delta_ddot(0);
+  c.b_wind(ph, wind_column) += arm_m * plane.b_wind(0);
+  // Axis-point motion arm * phi: the lateral velocity at the centre of pressure adds
+  // arm phidot / V to alpha. The block's zdot column of the damping is the aero force's
+  // d/d(zdot) (its only velocity term on z), so the roll rate enters as arm times it.
+  if (p.velocity_m_s > 0.0 && p.n_alpha_n_per_rad != 0.0) {
+    c.damping.block(offset, ph, n, 1) += arm_m * plane.damping.col(0);
+    c.damping(ph, ph) += arm_m * arm_m * plane.damping(0, 0);
+  }
+  // Slosh tanks on the axis: the relative acceleration of each mass has -arm phiddot, and
+  // the tank reaction (already in the roll row above) is its transpose.
+  for (int j = 0; j < plane.slosh_count; ++j) {
+    const int k = offset + 2 + j;
+    const double m_s = p.slosh[static_cast<std::size_t>(j)].mass_kg;
+    c.mass(k, ph) += arm_m * m_s;
+  }
+}
+
+}  // namespace
+
+CoupledEquations buildCoupledEquations(const FrozenPlane& pitch, const FrozenPlane& yaw,
+                                       const RollChannel& roll, const CouplingTerms& couplings) {
+  if (pitch.form != Form::kPhysical || yaw.form != Form::kPhysical) {
+    throw ModelInconsistencyError(
+        "flight.coupled: the coupled equations need both planes in the physical form "
+        "(coefficient-form planes carry no CG-referenced forces to couple)");
+  }
+  if (!(roll.inertia_kg_m2 > 0.0)) {
+    throw ModelInconsistencyError("flight.coupled: the roll inertia must be positive");
+  }
+  const SecondOrderEquations ep = buildEquations(pitch);
+  const SecondOrderEquations ey = buildEquations(yaw);
+  CoupledEquations c;
+  c.pitch_offset = 0;
+  c.yaw_offset = ep.size();
+  c.roll_index = ep.size() + ey.size();
+  const int n = c.roll_index + 1;
+  c.mass = Eigen::MatrixXd::Zero(n, n);
+  c.damping = Eigen::MatrixXd::Zero(n, n);
+  c.stiffness = Eigen::MatrixXd::Zero(n, n);
+  c.b_command = Eigen::MatrixXd::Zero(n, 3);
+  c.b_command_ddot = Eigen::MatrixXd::Zero(n, 3);
+  c.b_wind = Eigen::MatrixXd::Zero(n, 2);
+  placeBlock(c, ep, c.pitch_offset, "pitch:", 0, 0);
+  placeBlock(c, ey, c.yaw_offset, "yaw:", 1, 1);
+  c.coordinates.emplace_back("phi");
+  c.mass(c.roll_index, c.roll_index) = roll.inertia_kg_m2;
+  c.damping(c.roll_index, c.roll_index) = roll.aero_damping_n_m_s_per_rad;
+  c.b_command(c.roll_index, 2) = roll.control_moment_n_m_per_rad;
+  addProductsOfInertia(c, couplings);
+  addCgOffset(c, ep, pitch, c.pitch_offset, 0, 0, -couplings.cg_offset_y_m);
+  addCgOffset(c, ey, yaw, c.yaw_offset, 1, 1, couplings.cg_offset_z_m);
+  return c;
+}
+
+StateSpace coupledAirframeStateSpace(const CoupledEquations& eq) {
+  const int n = eq.size();
+  const Eigen::PartialPivLU<Eigen::MatrixXd> lu(eq.mass);
+  StateSpace s;
+  const Eigen::Index states = 2 * static_cast<Eigen::Index>(n);
+  s.A = Eigen::MatrixXd::Zero(states, states);
+  s.A.topRightCorner(n, n) = Eigen::MatrixXd::Identity(n, n);
+  s.A.bottomLeftCorner(n, n) = -lu.solve(eq.stiffness);
+  s.A.bottomRightCorner(n, n) = -lu.solve(eq.damping);
+  s.B = Eigen::MatrixXd::Zero(states, 8);
+  s.B.block(n, 0, n, 3) = lu.solve(eq.b_command);
+  s.B.block(n, 3, n, 3) = lu.solve(eq.b_command_ddot);
+  s.B.block(n, 6, n, 2) = lu.solve(eq.b_wind);
+  for (const std::string& c : eq.coordinates) s.states.push_back(c);
+  for (const std::string& c : eq.coordinates) s.states.push_back(c + "_dot");
+  s.inputs = {"delta_pitch",   "delta_yaw",      "delta_roll", "deltaddot_pitch",
+              "deltaddot_yaw", "deltaddot_roll", "alpha_w",    "beta_w"};
+  return s;
+}
+
+}  // namespace lvstab::flight

@@ -1,0 +1,194 @@
+// The coupled three-axis equations: the zero-coupling limit is the decoupled planes, the
+// products of inertia and the CG offset against small independent models (the body inertia
+// tensor and the vector moment r x F written here).
+#include <algorithm>
+#include <complex>
+#include <vector>
+
+#include <gtest/gtest.h>
+
+#include <Eigen/Eigenvalues>
+#include <Eigen/Geometry>
+#include <Eigen/LU>
+
+#include "flight_test_support.h"
+#include "lvstab/flight/coupled_equations.h"
+
+namespace lvstab::flight {
+namespace {
+
+using testing::readText;
+using testing::rigidVehicle;
+using cd = std::complex<double>;
+
+constexpr double kPoleRelative = 1e-12;    // poles, relative to the largest pole magnitude
+constexpr double kMatrixRelative = 1e-12;  // matrix entries, relative to their scale
+constexpr double kGimbalThrustN = 1.5e6;
+constexpr double kLcM = 20.0;  // rigidVehicle: CG at 20 m, gimbal at 0 m
+
+FrozenPlane planeOf(const std::string& text, Plane plane) {
+  FrozenPlane p = evaluate(readText(text).planes[0], 0.0);
+  p.plane = plane;
+  return p;
+}
+
+/// A pitch plane with aerodynamics, a slosh mass and the engine inertia.
+FrozenPlane richPitch() {
+  return planeOf(
+      rigidVehicle("  slosh: [{name: s, mass: 3000.0, station: 30.0, omega: 3.0, damping: 0.01}]\n",
+                   "{velocity: 400.0, normal_force_slope: 5.0e5, center_of_pressure: 28.0}",
+                   "{mass: 800.0, cg_from_gimbal: 0.5, inertia_about_gimbal: 900.0}"),
+      Plane::kPitch);
+}
+/// A yaw plane differing from the pitch plane (other slosh mass, centre of pressure).
+FrozenPlane richYaw() {
+  return planeOf(
+      rigidVehicle("  slosh: [{name: t, mass: 2000.0, station: 25.0, omega: 2.5, damping: 0.02}]\n",
+                   "{velocity: 400.0, normal_force_slope: 4.0e5, center_of_pressure: 26.0}"),
+      Plane::kYaw);
+}
+FrozenPlane bareRigid(Plane plane) { return planeOf(rigidVehicle(""), plane); }
+
+std::vector<cd> sortedEigenvalues(const Eigen::MatrixXd& A) {
+  const Eigen::EigenSolver<Eigen::MatrixXd> es(A, false);
+  std::vector<cd> v(es.eigenvalues().data(), es.eigenvalues().data() + es.eigenvalues().size());
+  std::sort(v.begin(), v.end(), [](cd a, cd b) {
+    return a.real() != b.real() ? a.real() < b.real() : a.imag() < b.imag();
+  });
+  return v;
+}
+
+double relativeDifference(const Eigen::MatrixXd& a, const Eigen::MatrixXd& b) {
+  return (a - b).norm() / std::max(1.0, b.norm());
+}
+
+TEST(FlightCoupled, ZeroCouplingsAreTheDecoupledPlanesAndAFreeRollAxis) {
+  const FrozenPlane pitch = richPitch();
+  const FrozenPlane yaw = richYaw();
+  RollChannel roll;
+  roll.inertia_kg_m2 = 2.0e5;
+  roll.aero_damping_n_m_s_per_rad = 3.0e4;
+  roll.control_moment_n_m_per_rad = 5.0e5;
+  const CoupledEquations c = buildCoupledEquations(pitch, yaw, roll, CouplingTerms{});
+  const SecondOrderEquations ep = buildEquations(pitch);
+  const SecondOrderEquations ey = buildEquations(yaw);
+  ASSERT_EQ(c.size(), ep.size() + ey.size() + 1);
+  // Block structure, exactly.
+  EXPECT_EQ(c.mass.block(0, 0, ep.size(), ep.size()), ep.mass);
+  EXPECT_EQ(c.stiffness.block(c.yaw_offset, c.yaw_offset, ey.size(), ey.size()), ey.stiffness);
+  // Poles: the union of the planes' airframe poles and the roll axis (0, -c/I).
+  std::vector<cd> expected = sortedEigenvalues(airframeStateSpace(ep).A);
+  const std::vector<cd> yaw_poles = sortedEigenvalues(airframeStateSpace(ey).A);
+  expected.insert(expected.end(), yaw_poles.begin(), yaw_poles.end());
+  expected.emplace_back(0.0, 0.0);
+  expected.emplace_back(-roll.aero_damping_n_m_s_per_rad / roll.inertia_kg_m2, 0.0);
+  std::sort(expected.begin(), expected.end(), [](cd a, cd b) {
+    return a.real() != b.real() ? a.real() < b.real() : a.imag() < b.imag();
+  });
+  const std::vector<cd> got = sortedEigenvalues(coupledAirframeStateSpace(c).A);
+  ASSERT_EQ(got.size(), expected.size());
+  double scale = 0.0;
+  for (cd p : expected) scale = std::max(scale, std::abs(p));
+  for (std::size_t i = 0; i < got.size(); ++i) {
+    EXPECT_NEAR(std::abs(got[i] - expected[i]), 0.0, kPoleRelative * scale) << i;
+  }
+}
+
+// Products of inertia: the angular accelerations from rest per unit command equal
+// J^{-1} M of the body inertia tensor, with the body rotation (phi, theta, -psi).
+TEST(FlightCoupled, ProductsOfInertiaMatchTheBodyInertiaTensor) {
+  const FrozenPlane pitch = bareRigid(Plane::kPitch);
+  const FrozenPlane yaw = bareRigid(Plane::kYaw);
+  RollChannel roll;
+  roll.inertia_kg_m2 = 3.0e5;
+  roll.control_moment_n_m_per_rad = 7.0e5;
+  CouplingTerms k;
+  k.i_xy_kg_m2 = 4.0e4;
+  k.i_xz_kg_m2 = -2.5e4;
+  k.i_yz_kg_m2 = 6.0e5;
+  const CoupledEquations c = buildCoupledEquations(pitch, yaw, roll, k);
+  const StateSpace air = coupledAirframeStateSpace(c);
+
+  Eigen::Matrix3d J;                                      // body tensor, written independently
+  J << roll.inertia_kg_m2, -k.i_xy_kg_m2, -k.i_xz_kg_m2,  //
+      -k.i_xy_kg_m2, pitch.inertia_kg_m2, -k.i_yz_kg_m2,  //
+      -k.i_xz_kg_m2, -k.i_yz_kg_m2, yaw.inertia_kg_m2;
+  // Body moments per unit command: a lateral force T_c along +z (pitch) or +y (yaw) at
+  // r = (-l_c, 0, 0); roll command about +x.
+  const Eigen::Vector3d r(-kLcM, 0.0, 0.0);
+  Eigen::Matrix3d moments;
+  moments.col(0) = r.cross(Eigen::Vector3d(0.0, 0.0, kGimbalThrustN));
+  moments.col(1) = r.cross(Eigen::Vector3d(0.0, kGimbalThrustN, 0.0));
+  moments.col(2) = Eigen::Vector3d(roll.control_moment_n_m_per_rad, 0.0, 0.0);
+  const Eigen::Matrix3d omega_dot = J.partialPivLu().solve(moments);
+
+  const int n = c.size();
+  const int th = n + c.pitch_offset + 1;
+  const int ps = n + c.yaw_offset + 1;
+  const int ph = n + c.roll_index;
+  for (int col = 0; col < 3; ++col) {
+    const double s = omega_dot.col(col).norm();
+    EXPECT_NEAR(air.B(ph, col), omega_dot(0, col), kMatrixRelative * s) << col;
+    EXPECT_NEAR(air.B(th, col), omega_dot(1, col), kMatrixRelative * s) << col;
+    EXPECT_NEAR(air.B(ps, col), -omega_dot(2, col), kMatrixRelative * s) << col;
+  }
+  // Pitch command: the translation is T_c/m whatever the products of inertia.
+  EXPECT_NEAR(air.B(n + c.pitch_offset, 0), kGimbalThrustN / pitch.mass_kg,
+              kMatrixRelative * kGimbalThrustN / pitch.mass_kg);
+}
+
+// CG offset: the gimbal forces on the vehicle axis have the roll moment (r x F)_x with
+// r = (x_T, -y_cg, -z_cg), and the tilted axial force (F - D) theta likewise.
+TEST(FlightCoupled, CgOffsetRollMomentIsTheVectorMomentOfTheAxisForces) {
+  const FrozenPlane pitch = bareRigid(Plane::kPitch);
+  const FrozenPlane yaw = bareRigid(Plane::kYaw);
+  RollChannel roll;
+  roll.inertia_kg_m2 = 3.0e5;
+  CouplingTerms k;
+  k.cg_offset_y_m = 0.12;
+  k.cg_offset_z_m = -0.07;
+  const CoupledEquations c = buildCoupledEquations(pitch, yaw, roll, k);
+  const Eigen::Vector3d r(-kLcM, -k.cg_offset_y_m, -k.cg_offset_z_m);
+  const double pitch_roll_moment = r.cross(Eigen::Vector3d(0.0, 0.0, kGimbalThrustN))(0);
+  const double yaw_roll_moment = r.cross(Eigen::Vector3d(0.0, kGimbalThrustN, 0.0))(0);
+  const int ph = c.roll_index;
+  const double moment_scale = kGimbalThrustN * 0.12;
+  EXPECT_NEAR(c.b_command(ph, 0), pitch_roll_moment, kMatrixRelative * moment_scale);
+  EXPECT_NEAR(c.b_command(ph, 1), yaw_roll_moment, kMatrixRelative * moment_scale);
+  // theta tilts the axial thrust F: lateral force F theta (on z) at the axis; the
+  // equation's right-hand side is -stiffness * theta.
+  const double F = pitch.gimballed_thrust_n + pitch.fixed_thrust_n - pitch.drag_n;
+  const double tilt_roll_moment = r.cross(Eigen::Vector3d(0.0, 0.0, -F))(0);
+  EXPECT_NEAR(-c.stiffness(ph, c.pitch_offset + 1), tilt_roll_moment, kMatrixRelative * F * 0.12);
+}
+
+// With slosh masses, products of inertia and a CG offset the mass matrix stays symmetric
+// (kinetic energy) and positive definite.
+TEST(FlightCoupled, CoupledMassMatrixIsSymmetricPositiveDefinite) {
+  RollChannel roll;
+  roll.inertia_kg_m2 = 2.0e5;
+  CouplingTerms k;
+  k.i_xy_kg_m2 = 1.0e4;
+  k.i_yz_kg_m2 = 2.0e5;
+  k.cg_offset_y_m = 0.2;
+  k.cg_offset_z_m = 0.1;
+  const CoupledEquations c = buildCoupledEquations(richPitch(), richYaw(), roll, k);
+  EXPECT_LT(relativeDifference(c.mass, c.mass.transpose()), kMatrixRelative);
+  const Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> es(c.mass);
+  EXPECT_GT(es.eigenvalues().minCoeff(), 0.0);
+}
+
+TEST(FlightCoupled, RejectsCoefficientFormAndNonPositiveRollInertia) {
+  FrozenPlane coef = bareRigid(Plane::kPitch);
+  coef.form = Form::kCoefficients;
+  RollChannel roll;
+  EXPECT_THROW((void)buildCoupledEquations(coef, bareRigid(Plane::kYaw), roll, {}),
+               ModelInconsistencyError);
+  roll.inertia_kg_m2 = 0.0;
+  EXPECT_THROW(
+      (void)buildCoupledEquations(bareRigid(Plane::kPitch), bareRigid(Plane::kYaw), roll, {}),
+      ModelInconsistencyError);
+}
+
+}  // namespace
+}  // namespace lvstab::flight
