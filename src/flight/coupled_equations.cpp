@@ -128,3 +128,135 @@ StateSpace coupledAirframeStateSpace(const CoupledEquations& eq) {
 }
 
 }  // namespace lvstab::flight
+
+namespace lvstab::flight {
+namespace {
+
+/// One channel's controller: actuator, delay and filter blocks and the autopilot error row.
+struct ChannelBlocks {
+  double omega_rad_s = 0, damping = 0;
+  StateSpace delay, filter;
+  Eigen::RowVectorXd error_row;  ///< over the coupled airframe states [x; xdot]
+  Eigen::Index first_state = 0;
+  [[nodiscard]] Eigen::Index states() const { return 2 + delay.A.rows() + filter.A.rows(); }
+};
+
+/// Embeds a plane's output row over its [x; xdot] into the coupled [x; xdot].
+Eigen::RowVectorXd embedRow(const Eigen::RowVectorXd& row, int plane_size, int offset,
+                            int coupled_size) {
+  Eigen::RowVectorXd out = Eigen::RowVectorXd::Zero(2 * static_cast<Eigen::Index>(coupled_size));
+  out.segment(offset, plane_size) = row.head(plane_size);
+  out.segment(coupled_size + offset, plane_size) = row.tail(plane_size);
+  return out;
+}
+
+ChannelBlocks planeChannel(const FrozenPlane& p, int offset, int coupled_size, int pade_order) {
+  const SecondOrderEquations e = buildEquations(p);
+  ChannelBlocks c;
+  c.omega_rad_s = p.actuator_omega_rad_s;
+  c.damping = p.actuator_damping;
+  c.delay = padeDelay(p.actuator_delay_s, pade_order);
+  c.filter = filterStateSpace(p.filter);
+  const Eigen::RowVectorXd local = -(p.k_theta * e.attitude + p.k_theta_dot * e.rate +
+                                     p.k_z * e.drift + p.k_z_dot * e.drift_rate);
+  c.error_row = embedRow(local, e.size(), offset, coupled_size);
+  return c;
+}
+
+ChannelBlocks rollChannel(const RollChannel& r, int roll_index, int coupled_size) {
+  ChannelBlocks c;
+  c.omega_rad_s = r.actuator_omega_rad_s;
+  c.damping = r.actuator_damping;
+  c.delay = padeDelay(0.0, 0);
+  c.filter = filterStateSpace({});
+  c.error_row = Eigen::RowVectorXd::Zero(2 * static_cast<Eigen::Index>(coupled_size));
+  c.error_row(roll_index) = -r.k_phi;
+  c.error_row(coupled_size + roll_index) = -r.k_phi_dot;
+  return c;
+}
+
+/// Writes channel `k`'s blocks into the all-broken system (input k = u_k, output k =
+/// delta_c,k), as loopStateSpace does for one plane.
+void placeChannel(StateSpace& s, const StateSpace& air, const ChannelBlocks& c, int k) {
+  const Eigen::Index na = air.A.rows();
+  const Eigen::Index iact = c.first_state;
+  const Eigen::Index ipade = iact + 2;
+  const Eigen::Index np = c.delay.A.rows();
+  const Eigen::Index ifilt = ipade + np;
+  const Eigen::Index nf = c.filter.A.rows();
+  const Eigen::Index N = s.A.rows();
+  const double wa = c.omega_rad_s;
+  Eigen::RowVectorXd dd_row = Eigen::RowVectorXd::Zero(N);
+  dd_row(iact) = -wa * wa;
+  dd_row(iact + 1) = -2.0 * c.damping * wa;
+  if (np > 0) dd_row.segment(ipade, np) = wa * wa * c.delay.C.row(0);
+  const double dd_u = wa * wa * c.delay.D(0, 0);
+  s.A.block(0, iact, na, 1) += air.B.col(k);
+  s.A.topRows(na) += air.B.col(3 + k) * dd_row;
+  s.B.block(0, k, na, 1) += air.B.col(3 + k) * dd_u;
+  s.A(iact, iact + 1) = 1.0;
+  s.A.row(iact + 1) = dd_row;
+  s.B(iact + 1, k) = dd_u;
+  if (np > 0) {
+    s.A.block(ipade, ipade, np, np) = c.delay.A;
+    s.B.block(ipade, k, np, 1) = c.delay.B;
+  }
+  Eigen::RowVectorXd e_row = Eigen::RowVectorXd::Zero(N);
+  e_row.head(na) = c.error_row;
+  if (nf > 0) {
+    s.A.block(ifilt, ifilt, nf, nf) = c.filter.A;
+    s.A.middleRows(ifilt, nf) += c.filter.B * e_row;
+    s.C.block(k, ifilt, 1, nf) = c.filter.C;
+  }
+  s.C.row(k) += c.filter.D(0, 0) * e_row;
+}
+
+}  // namespace
+
+StateSpace coupledLoopStateSpace(const FrozenPlane& pitch, const FrozenPlane& yaw,
+                                 const RollChannel& roll, const CoupledEquations& eq,
+                                 int pade_order, Channel broken) {
+  const StateSpace air = coupledAirframeStateSpace(eq);
+  const int n = eq.size();
+  const int b = static_cast<int>(broken);
+  // The broken channel's delay is applied outside at pade_order 0; the closed channels
+  // always carry their delay as states (order 4 when pade_order is 0).
+  constexpr int kClosedChannelPadeOrder = 4;
+  const int closed_order = pade_order > 0 ? pade_order : kClosedChannelPadeOrder;
+  std::vector<ChannelBlocks> ch;
+  ch.push_back(planeChannel(pitch, eq.pitch_offset, n, b == 0 ? pade_order : closed_order));
+  ch.push_back(planeChannel(yaw, eq.yaw_offset, n, b == 1 ? pade_order : closed_order));
+  ch.push_back(rollChannel(roll, eq.roll_index, n));
+  Eigen::Index N = air.A.rows();
+  for (ChannelBlocks& c : ch) {
+    c.first_state = N;
+    N += c.states();
+  }
+  StateSpace all;
+  all.A = Eigen::MatrixXd::Zero(N, N);
+  all.B = Eigen::MatrixXd::Zero(N, 3);
+  all.C = Eigen::MatrixXd::Zero(3, N);
+  all.A.topLeftCorner(air.A.rows(), air.A.rows()) = air.A;
+  for (int k = 0; k < 3; ++k) placeChannel(all, air, ch[static_cast<std::size_t>(k)], k);
+  // Close the other two loops: u_k = delta_c,k = C_k x (no feedthrough).
+  StateSpace s;
+  s.A = all.A;
+  for (int k = 0; k < 3; ++k) {
+    if (k != b) s.A.noalias() += all.B.col(k) * all.C.row(k);
+  }
+  s.B = all.B.col(b);
+  s.C = all.C.row(b);
+  s.D = Eigen::MatrixXd::Zero(1, 1);
+  s.states = air.states;
+  const char* const names[] = {"pitch", "yaw", "roll"};
+  for (std::size_t k = 0; k < ch.size(); ++k) {
+    for (Eigen::Index i = 0; i < ch[k].states(); ++i) {
+      s.states.push_back(std::string(names[k]) + ":controller" + std::to_string(i));
+    }
+  }
+  s.inputs = {"u"};
+  s.outputs = {"delta_c"};
+  return s;
+}
+
+}  // namespace lvstab::flight

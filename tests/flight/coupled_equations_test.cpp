@@ -13,6 +13,7 @@
 
 #include "flight_test_support.h"
 #include "lvstab/flight/coupled_equations.h"
+#include "lvstab/flight/loop_analysis.h"
 
 namespace lvstab::flight {
 namespace {
@@ -176,6 +177,74 @@ TEST(FlightCoupled, CoupledMassMatrixIsSymmetricPositiveDefinite) {
   EXPECT_LT(relativeDifference(c.mass, c.mass.transpose()), kMatrixRelative);
   const Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> es(c.mass);
   EXPECT_GT(es.eigenvalues().minCoeff(), 0.0);
+}
+
+constexpr double kLoopRelative = 1e-9;  // L(j omega), relative to |L|
+
+RollChannel rollWithAutopilot() {
+  RollChannel roll;
+  roll.inertia_kg_m2 = 2.0e5;
+  roll.aero_damping_n_m_s_per_rad = 3.0e4;
+  roll.control_moment_n_m_per_rad = 5.0e5;
+  roll.k_phi = 2.0;
+  roll.k_phi_dot = 0.8;
+  roll.actuator_omega_rad_s = 40.0;
+  roll.actuator_damping = 0.6;
+  return roll;
+}
+
+// Zero couplings: the pitch (yaw) loop broken with the other two closed is the plane's own
+// loop, L(j omega) to 1e-9, so every margin (a functional of L) is the same.
+TEST(FlightCoupled, ZeroCouplingLoopsAreThePlanesLoops) {
+  const FrozenPlane pitch = richPitch();
+  const FrozenPlane yaw = richYaw();
+  const RollChannel roll = rollWithAutopilot();
+  const CoupledEquations c = buildCoupledEquations(pitch, yaw, roll, CouplingTerms{});
+  const std::pair<Channel, const FrozenPlane*> cases[] = {{Channel::kPitch, &pitch},
+                                                          {Channel::kYaw, &yaw}};
+  for (const auto& [channel, plane] : cases) {
+    const StateSpace coupled = coupledLoopStateSpace(pitch, yaw, roll, c, 0, channel);
+    const StateSpace single = loopStateSpace(*plane, buildEquations(*plane), 0);
+    for (double w : {0.05, 0.7, 3.0, 11.0, 45.0}) {
+      const cd a = openLoopResponse(coupled, plane->actuator_delay_s, w);
+      const cd e = openLoopResponse(single, plane->actuator_delay_s, w);
+      EXPECT_NEAR(std::abs(a - e), 0.0, kLoopRelative * std::abs(e)) << w;
+    }
+  }
+}
+
+// The roll loop broken alone (no couplings): L = K(s) * A(s) * G(s) written here,
+// G = M_r/(I s^2 + c s), A = wa^2/(s^2 + 2 za wa s + wa^2), K = k_phi + k_phi_dot s.
+TEST(FlightCoupled, RollLoopIsTheClosedFormRollTransferFunction) {
+  const RollChannel roll = rollWithAutopilot();
+  const CoupledEquations c = buildCoupledEquations(richPitch(), richYaw(), roll, CouplingTerms{});
+  const StateSpace loop = coupledLoopStateSpace(richPitch(), richYaw(), roll, c, 4, Channel::kRoll);
+  for (double w : {0.05, 0.7, 3.0, 11.0, 45.0}) {
+    const cd s(0.0, w);
+    const double wa = roll.actuator_omega_rad_s;
+    const cd expected = (roll.k_phi + roll.k_phi_dot * s) * (wa * wa) /
+                        (s * s + 2.0 * roll.actuator_damping * wa * s + wa * wa) *
+                        roll.control_moment_n_m_per_rad /
+                        (roll.inertia_kg_m2 * s * s + roll.aero_damping_n_m_s_per_rad * s);
+    const cd got = openLoopResponse(loop, 0.0, w);
+    EXPECT_NEAR(std::abs(got - expected), 0.0, kLoopRelative * std::abs(expected)) << w;
+  }
+}
+
+// A product of inertia I_yz couples the pitch and yaw loops: the pitch loop with the yaw
+// loop closed differs from the plane's own loop (and is the same with I_yz = 0, above).
+TEST(FlightCoupled, ProductOfInertiaChangesThePitchLoop) {
+  const FrozenPlane pitch = richPitch();
+  const FrozenPlane yaw = richYaw();
+  const RollChannel roll = rollWithAutopilot();
+  CouplingTerms k;
+  k.i_yz_kg_m2 = 8.0e5;
+  const CoupledEquations c = buildCoupledEquations(pitch, yaw, roll, k);
+  const StateSpace coupled = coupledLoopStateSpace(pitch, yaw, roll, c, 0, Channel::kPitch);
+  const StateSpace single = loopStateSpace(pitch, buildEquations(pitch), 0);
+  const cd a = openLoopResponse(coupled, pitch.actuator_delay_s, 3.0);
+  const cd e = openLoopResponse(single, pitch.actuator_delay_s, 3.0);
+  EXPECT_GT(std::abs(a - e), 1e-3 * std::abs(e));
 }
 
 TEST(FlightCoupled, RejectsCoefficientFormAndNonPositiveRollInertia) {

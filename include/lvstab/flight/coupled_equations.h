@@ -35,7 +35,13 @@ struct RollChannel {
   double inertia_kg_m2 = 1;               ///< I_xx about the CG
   double control_moment_n_m_per_rad = 0;  ///< roll moment per rad of roll command
   double aero_damping_n_m_s_per_rad = 0;  ///< roll moment -c phidot
+  /// Roll autopilot delta_r,c = -(k_phi phi + k_phi_dot phidot) and its actuator
+  /// (second order, no delay, no filter).
+  double k_phi = 0, k_phi_dot = 0;
+  double actuator_omega_rad_s = 60, actuator_damping = 0.7;
 };
+
+enum class Channel { kPitch = 0, kYaw = 1, kRoll = 2 };
 
 struct CoupledEquations {
   std::vector<std::string> coordinates;
@@ -58,5 +64,17 @@ CoupledEquations buildCoupledEquations(const FrozenPlane& pitch, const FrozenPla
 /// deltaddot_y, deltaddot_r, alpha_w, beta_w]; no outputs (C, D empty). The mass matrix is
 /// factorized once.
 StateSpace coupledAirframeStateSpace(const CoupledEquations& eq);
+
+/// The multi-loop system broken at one channel's actuator input, the other two loops
+/// closed (u = delta_c on them). States: coupled airframe, then per channel (pitch, yaw,
+/// roll) actuator (delta, deltadot), delay (the plane's, Pade order `pade_order`; roll
+/// none), filter (the plane's; roll none). One input u (the broken channel's actuator
+/// command), one output delta_c (its autopilot output); L(s) = -delta_c/u, with the broken
+/// channel's e^{-s tau} applied outside when pade_order = 0 (as loopStateSpace). The
+/// autopilots are the planes' (theta_g, thetadot_r, z_d, zdot_d of each plane's block) and
+/// the roll channel's.
+StateSpace coupledLoopStateSpace(const FrozenPlane& pitch, const FrozenPlane& yaw,
+                                 const RollChannel& roll, const CoupledEquations& eq,
+                                 int pade_order, Channel broken);
 
 }  // namespace lvstab::flight
