@@ -70,6 +70,30 @@ void addCgOffset(CoupledEquations& c, const SecondOrderEquations& plane, const F
   }
 }
 
+/// Bending-induced local angle of attack at the centre of pressure: the aerodynamic force
+/// -N_alpha alpha (projection on the block's z, theta, q_i and, through the CG offset, on
+/// phi) gains -N_alpha (-sigma_i(x_cp) q_i + phi_i(x_cp) qdot_i / V).
+void addBendingLocalAlpha(CoupledEquations& c, const FrozenPlane& p, int offset, int slosh_count,
+                          double arm_m) {
+  if (p.n_alpha_n_per_rad == 0.0 || p.bending.empty()) return;
+  const int n = c.size();
+  Eigen::VectorXd projection = Eigen::VectorXd::Zero(n);
+  projection(offset) = 1.0;
+  projection(offset + 1) = -p.x_cp_m;
+  const int b0 = offset + 2 + slosh_count;
+  for (std::size_t i = 0; i < p.bending.size(); ++i) {
+    projection(b0 + static_cast<int>(i)) = p.bending[i].phi_cp;
+  }
+  projection(c.roll_index) = arm_m;
+  for (std::size_t i = 0; i < p.bending.size(); ++i) {
+    const int q = b0 + static_cast<int>(i);
+    c.stiffness.col(q) -= p.n_alpha_n_per_rad * p.bending[i].sigma_cp * projection;
+    if (p.velocity_m_s > 0.0) {
+      c.damping.col(q) += p.n_alpha_n_per_rad * p.bending[i].phi_cp / p.velocity_m_s * projection;
+    }
+  }
+}
+
 }  // namespace
 
 CoupledEquations buildCoupledEquations(const FrozenPlane& pitch, const FrozenPlane& yaw,
@@ -104,6 +128,10 @@ CoupledEquations buildCoupledEquations(const FrozenPlane& pitch, const FrozenPla
   addProductsOfInertia(c, couplings);
   addCgOffset(c, ep, pitch, c.pitch_offset, 0, 0, -couplings.cg_offset_y_m);
   addCgOffset(c, ey, yaw, c.yaw_offset, 1, 1, couplings.cg_offset_z_m);
+  if (couplings.bending_local_alpha) {
+    addBendingLocalAlpha(c, pitch, c.pitch_offset, ep.slosh_count, -couplings.cg_offset_y_m);
+    addBendingLocalAlpha(c, yaw, c.yaw_offset, ey.slosh_count, couplings.cg_offset_z_m);
+  }
   return c;
 }
 

@@ -247,6 +247,46 @@ TEST(FlightCoupled, ProductOfInertiaChangesThePitchLoop) {
   EXPECT_GT(std::abs(a - e), 1e-3 * std::abs(e));
 }
 
+// Bending-induced local angle of attack: a rigid rotation used as a pseudo-mode (phi = -x,
+// sigma = -1) gets, through the local alpha, the aerodynamic stiffness column of theta
+// (second assembly: buildEquations with and without aerodynamics) and the damping column
+// N_alpha phi(x_cp)/V times the force's projection.
+TEST(FlightCoupled, BendingLocalAlphaOfARigidPseudoModeIsTheAeroThetaColumn) {
+  const std::string aero = "{velocity: 400.0, normal_force_slope: 5.0e5, center_of_pressure: 28.0}";
+  FrozenPlane with_aero = planeOf(rigidVehicle("", aero), Plane::kPitch);
+  FrozenPlane without_aero = with_aero;
+  without_aero.n_alpha_n_per_rad = 0.0;
+  FrozenMode pseudo;
+  pseudo.name = "rotation";
+  pseudo.generalized_mass_kg = with_aero.inertia_kg_m2;
+  pseudo.phi_gimbal = kLcM;
+  pseudo.sigma_gimbal = -1.0;
+  pseudo.phi_cp = -with_aero.x_cp_m;
+  pseudo.sigma_cp = -1.0;
+  with_aero.bending = {pseudo};
+  RollChannel roll;
+  CouplingTerms k;
+  const CoupledEquations plain = buildCoupledEquations(with_aero, bareRigid(Plane::kYaw), roll, k);
+  k.bending_local_alpha = true;
+  const CoupledEquations local = buildCoupledEquations(with_aero, bareRigid(Plane::kYaw), roll, k);
+  const SecondOrderEquations ea = buildEquations(planeOf(rigidVehicle("", aero), Plane::kPitch));
+  const SecondOrderEquations e0 = buildEquations(without_aero);
+  const Eigen::VectorXd aero_theta_column = ea.stiffness.col(1) - e0.stiffness.col(1);
+  const int q = 2;  // pitch block: z, theta, the pseudo-mode
+  const Eigen::VectorXd added = local.stiffness.col(q) - plain.stiffness.col(q);
+  const double scale = aero_theta_column.norm();
+  EXPECT_NEAR(added(0), aero_theta_column(0), kMatrixRelative * scale);
+  EXPECT_NEAR(added(1), aero_theta_column(1), kMatrixRelative * scale);
+  // On the pseudo-mode's own row the projection is phi(x_cp) = -x_cp, as on theta's.
+  EXPECT_NEAR(added(q), aero_theta_column(1), kMatrixRelative * scale);
+  const Eigen::VectorXd damping_added = local.damping.col(q) - plain.damping.col(q);
+  const double d = with_aero.n_alpha_n_per_rad * pseudo.phi_cp / with_aero.velocity_m_s;
+  EXPECT_NEAR(damping_added(0), d, kMatrixRelative * std::abs(d));
+  EXPECT_NEAR(damping_added(1), -with_aero.x_cp_m * d, kMatrixRelative * std::abs(d) * 28.0);
+  // Off by default: the coupled form is the plane form.
+  EXPECT_EQ(plain.stiffness.block(0, 0, 3, 3), buildEquations(with_aero).stiffness);
+}
+
 TEST(FlightCoupled, RejectsCoefficientFormAndNonPositiveRollInertia) {
   FrozenPlane coef = bareRigid(Plane::kPitch);
   coef.form = Form::kCoefficients;

@@ -27,6 +27,9 @@ struct CouplingTerms {
   /// Lateral CG offset from the vehicle axis (the line of the thrust, the centre of
   /// pressure, the tanks), along body y and z, m.
   double cg_offset_y_m = 0, cg_offset_z_m = 0;
+  /// The angle of attack at the centre of pressure includes the local bending slope and
+  /// velocity: alpha = theta - sum sigma_i(x_cp) q_i + (zdot + sum phi_i(x_cp) qdot_i)/V - alpha_w.
+  bool bending_local_alpha = false;
 };
 
 /// The roll channel: a rigid roll axis driven by a roll command (differential gimballing or
