@@ -287,6 +287,46 @@ TEST(FlightCoupled, BendingLocalAlphaOfARigidPseudoModeIsTheAeroThetaColumn) {
   EXPECT_EQ(plain.stiffness.block(0, 0, 3, 3), buildEquations(with_aero).stiffness);
 }
 
+/// Poles with Re > kZeroPoleRelative * max |pole| (the free translations and roll give
+/// zero poles that come out as +-1e-13 numerically; they are on the axis, not unstable).
+constexpr double kZeroPoleRelative = 1e-9;
+int unstableCount(const Eigen::MatrixXd& A) {
+  const std::vector<cd> poles = sortedEigenvalues(A);
+  double scale = 0.0;
+  for (cd p : poles) scale = std::max(scale, std::abs(p));
+  int count = 0;
+  for (cd p : poles) count += p.real() > kZeroPoleRelative * scale ? 1 : 0;
+  return count;
+}
+
+// With products of inertia and a CG offset, each broken loop's Nyquist count Z = N + P equals
+// the unstable eigenvalues of the fully closed system (an independent algorithm), and closing
+// the broken loop gives the same closed system whichever loop was broken.
+TEST(FlightCoupled, CoupledLoopsNyquistAgreesWithClosedLoopEigenvalues) {
+  const FrozenPlane pitch = richPitch();
+  const FrozenPlane yaw = richYaw();
+  const RollChannel roll = rollWithAutopilot();
+  CouplingTerms k;
+  k.i_xy_kg_m2 = 3.0e4;
+  k.i_yz_kg_m2 = 5.0e5;
+  k.cg_offset_y_m = 0.1;
+  k.cg_offset_z_m = -0.05;
+  const CoupledEquations c = buildCoupledEquations(pitch, yaw, roll, k);
+  constexpr double kNyquistOmegaMaxRadS = 1.0e4;
+  std::vector<int> closed_unstable;
+  for (Channel ch : {Channel::kPitch, Channel::kYaw, Channel::kRoll}) {
+    const StateSpace loop = coupledLoopStateSpace(pitch, yaw, roll, c, 4, ch);
+    const Eigen::MatrixXd closed = loop.A + loop.B * loop.C;
+    closed_unstable.push_back(unstableCount(closed));
+    const int P = unstableCount(loop.A);
+
+    const int N = nyquistEncirclements(loop, 0.0, kNyquistOmegaMaxRadS);
+    EXPECT_EQ(N + P, closed_unstable.back()) << static_cast<int>(ch);
+  }
+  EXPECT_EQ(closed_unstable[0], closed_unstable[1]);
+  EXPECT_EQ(closed_unstable[1], closed_unstable[2]);
+}
+
 TEST(FlightCoupled, RejectsCoefficientFormAndNonPositiveRollInertia) {
   FrozenPlane coef = bareRigid(Plane::kPitch);
   coef.form = Form::kCoefficients;
