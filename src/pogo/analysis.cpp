@@ -1,6 +1,8 @@
 // lvstab pogo — the analysis driver (see analysis.h).
 #include "lvstab/pogo/analysis.h"
 
+#include "lvstab/pogo/margins.h"
+
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -134,6 +136,13 @@ PogoResult analyze(const CoupledProblem& problem, const PogoOptions& options) {
     default:
       out.roots = out.exact->roots;
       break;
+  }
+  if (out.fast) {
+    std::vector<Complex> feed_poles;
+    const ImpedanceFit& fit = out.fast->fit;
+    for (Eigen::Index k = 0; k < fit.poles.size(); ++k)
+      if (fit.ranks[static_cast<std::size_t>(k)] > 0) feed_poles.push_back(fit.poles(k));
+    nameByContinuation(problem, feed_poles, options.band.omegaMax(), out.roots);
   }
   for (const Root& r : out.roots) {
     if (r.kind == RootKind::kBand && !r.stable()) out.band_stable = false;

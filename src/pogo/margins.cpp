@@ -4,6 +4,7 @@
 #include <numbers>
 
 #include <fmt/format.h>
+#include <Eigen/Eigenvalues>
 #include <Eigen/LU>
 
 #include "lvstab/core/error.h"
@@ -199,6 +200,94 @@ RootMargins rootMargins(const CoupledProblem& problem, Complex s, double omega_r
   return {rootMargin(problem, s, omega_ref, MarginParameter::kGain, options),
           rootMargin(problem, s, omega_ref, MarginParameter::kPhase, options),
           rootMargin(problem, s, omega_ref, MarginParameter::kDamping, options)};
+}
+
+std::optional<Complex> followToUncoupled(const CoupledProblem& problem, Complex s, double omega_ref,
+                                         double min_gain, const MarginOptions& options) {
+  constexpr double kGainStep = 0.7;  ///< g <- 0.7 g
+  const Pencil pencil(problem, omega_ref, MarginParameter::kGain);
+  double g = 1.0;
+  while (g > min_gain) {
+    const double next = std::max(min_gain, kGainStep * g);
+    const Complex dsdg = rootSensitivity(pencil, s, g);
+    const Complex predicted = std::isfinite(std::abs(dsdg)) ? s + dsdg * (next - g) : s;
+    const std::optional<Complex> root = refineRoot(pencil, predicted, next, options);
+    if (!root) return std::nullopt;
+    s = *root;
+    g = next;
+  }
+  return s;
+}
+
+namespace {
+
+/// Damped modes of the uncoupled structure (Im > 0, by frequency): eigenvalues of the
+/// companion form of s^2 M + s C + K, M factorized once.
+std::vector<Complex> structuralModes(const CoupledProblem& problem) {
+  const Eigen::Index n = problem.size();
+  const Eigen::PartialPivLU<MatrixXd> m(problem.mass());
+  MatrixXd a = MatrixXd::Zero(2 * n, 2 * n);
+  a.topRightCorner(n, n).setIdentity();
+  a.bottomLeftCorner(n, n) = -m.solve(problem.stiffness());
+  a.bottomRightCorner(n, n) = -m.solve(problem.damping());
+  const Eigen::EigenSolver<MatrixXd> es(a, false);
+  std::vector<Complex> modes;
+  constexpr double kRigidShare = 1e-6;  ///< |s| below this share of the largest: rigid
+  double largest = 0.0;
+  for (Eigen::Index i = 0; i < es.eigenvalues().size(); ++i)
+    largest = std::max(largest, std::abs(es.eigenvalues()(i)));
+  for (Eigen::Index i = 0; i < es.eigenvalues().size(); ++i) {
+    const Complex z = es.eigenvalues()(i);
+    if (z.imag() > 0.0 && std::abs(z) > kRigidShare * largest) modes.push_back(z);
+  }
+  std::sort(modes.begin(), modes.end(),
+            [](Complex a1, Complex b1) { return a1.imag() < b1.imag(); });
+  return modes;
+}
+
+std::string modeText(const char* what, std::size_t index, Complex z) {
+  return fmt::format("{} mode {} ({:.3f} Hz, damping {:.4f})", what, index + 1,
+                     z.imag() / (2.0 * std::numbers::pi), -z.real() / std::abs(z));
+}
+
+}  // namespace
+
+void nameByContinuation(const CoupledProblem& problem, const std::vector<Complex>& feed_poles,
+                        double omega_ref, std::vector<Root>& roots) {
+  const std::vector<Complex> structure = structuralModes(problem);
+  std::vector<Complex> feed;
+  for (const Complex& p : feed_poles)
+    if (p.imag() > 0.0) feed.push_back(p);
+  std::sort(feed.begin(), feed.end(), [](Complex a1, Complex b1) { return a1.imag() < b1.imag(); });
+  const auto nearest = [](const std::vector<Complex>& set, Complex z, std::size_t& at) {
+    double best = std::numeric_limits<double>::infinity();
+    for (std::size_t i = 0; i < set.size(); ++i) {
+      const double d = std::abs(set[i] - z);
+      if (d < best) {
+        best = d;
+        at = i;
+      }
+    }
+    return best;
+  };
+  for (Root& root : roots) {
+    if (root.kind != RootKind::kBand) continue;
+    std::optional<Complex> end;
+    try {
+      end = followToUncoupled(problem, root.s, omega_ref);
+    } catch (const InputError&) {
+      return;  // R(s) known only on the imaginary axis (a measured element): no continuation
+    }
+    if (!end) continue;
+    std::size_t is = 0, jf = 0;
+    const double ds = nearest(structure, *end, is);
+    const double df = nearest(feed, *end, jf);
+    if (!std::isfinite(std::min(ds, df))) continue;
+    root.feed_origin = df < ds;
+    root.origin_s = root.feed_origin ? feed[jf] : structure[is];
+    root.origin = root.feed_origin ? modeText("feed", jf, feed[jf])
+                                   : modeText("structure", is, structure[is]);
+  }
 }
 
 }  // namespace lvstab::pogo

@@ -20,6 +20,9 @@ nlohmann::json rootJson(const pogo::Root& root) {
           {"in_band", root.kind == pogo::RootKind::kBand},
           {"dominated_by", root.dominatedBy()},
           {"structure_share", root.structure_share},
+          {"origin", root.origin},
+          {"origin_kind", root.origin.empty() ? "" : (root.feed_origin ? "feed" : "structure")},
+          {"origin_s", {root.origin_s.real(), root.origin_s.imag()}},
           {"converged", root.converged}};
 }
 

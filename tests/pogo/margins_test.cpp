@@ -3,7 +3,9 @@
 #include "lvstab/pogo/margins.h"
 
 #include <cmath>
+#include <fstream>
 #include <numbers>
+#include <sstream>
 
 #include <gtest/gtest.h>
 #include <Eigen/Eigenvalues>
@@ -162,6 +164,86 @@ TEST(Margins, UnstableExampleGrowingRootsHaveGainBelowOneAndScalingMakesThemNeut
     }
   }
   EXPECT_EQ(growing, 2);
+}
+
+}  // namespace
+}  // namespace lvstab::pogo
+
+namespace lvstab::pogo {
+namespace {
+
+// A structural mode (10 Hz) and a feed mode (10.4 Hz) close in frequency: continuation to
+// zero coupling gives each coupled root its own origin, and the same origin as following the
+// roots of the quartic (m s^2 + c s + k)(s^2 + 2 zp wp s + wp^2) - g r s^2 with g from 1 to 0
+// by nearest-root matching at small steps (an independent continuation).
+TEST(Naming, CrossingStructuralAndFeedModesKeepTheirIdentity) {
+  OneDof d;
+  d.wp = 2 * kPi * 10.4;
+  d.r = 0.05 * d.m * d.wp * d.wp;
+  const CoupledProblem p = d.problem();
+  std::vector<Root> roots;
+  for (const Complex z : d.roots(1.0)) {
+    if (z.imag() <= 0.0) continue;
+    Root root;
+    root.s = z;
+    roots.push_back(root);
+  }
+  ASSERT_EQ(roots.size(), 2u);
+  const Complex pole(-d.zp * d.wp, d.wp * std::sqrt(1 - d.zp * d.zp));
+  nameByContinuation(p, {pole, std::conj(pole)}, 2 * kPi * 60.0, roots);
+  // The polynomial's own continuation.
+  for (const Root& root : roots) {
+    Complex z = root.s;
+    for (double g = 1.0; g > 1e-6; g *= 0.98) {
+      Complex best = z;
+      double distance = 1e300;
+      for (const Complex w : d.roots(g)) {
+        if (std::abs(w - z) < distance) {
+          distance = std::abs(w - z);
+          best = w;
+        }
+      }
+      z = best;
+    }
+    const bool to_feed = std::abs(z - pole) <
+                         std::abs(z - Complex(-d.c / (2 * d.m),
+                                              std::sqrt(d.k / d.m - std::pow(d.c / (2 * d.m), 2))));
+    ASSERT_FALSE(root.origin.empty());
+    EXPECT_EQ(root.feed_origin, to_feed) << root.s << " -> " << root.origin;
+  }
+  EXPECT_NE(roots[0].feed_origin, roots[1].feed_origin);
+}
+
+// The default example with its old 4-segment suction line: the 55 Hz root the verdict used to
+// name is a feed mode (it starts at the feed system's own 55 Hz mode), and every root of the
+// shipped examples that the apparent mass calls all-structure continues from a structural mode.
+TEST(Naming, TheOld55HzRootIsAFeedModeAndStructuralRootsAreNamedByTheirModes) {
+  std::ifstream in(lvstab::testing::sourcePath("examples/stage1_60s.yaml"));
+  std::stringstream text;
+  text << in.rdbuf();
+  std::string old = text.str();
+  const std::size_t at = old.find("segments: auto");
+  ASSERT_NE(at, std::string::npos);
+  old.replace(at, std::string("segments: auto").size(), "segments: 4");
+  const model::Vehicle v = model::loadVehicleText(old, "stage1_60s_4_segments.yaml");
+  const PogoResult r = analyze(coupledProblem(*v.structure, *v.propulsion), PogoOptions{});
+  bool found = false;
+  for (const Root& root : r.roots) {
+    if (root.kind != RootKind::kBand || std::abs(root.frequencyHz() - 55.6) > 0.5) continue;
+    found = true;
+    EXPECT_TRUE(root.feed_origin) << root.origin;
+    EXPECT_NEAR(root.origin_s.imag() / (2 * kPi), 55.25, 0.1) << root.origin;
+  }
+  EXPECT_TRUE(found);
+  for (const std::string name :
+       {"stage1_60s.yaml", "stage1_60s_distributed.yaml", "stage1_60s_unstable.yaml"}) {
+    const Example ex = loadExample(name);
+    for (const Root& root : analyze(ex.problem, PogoOptions{}).roots) {
+      if (root.kind != RootKind::kBand || root.structure_share < 0.95) continue;
+      EXPECT_FALSE(root.feed_origin) << name << ": " << root.s << " " << root.origin;
+      EXPECT_NE(root.origin.find("structure mode"), std::string::npos) << name;
+    }
+  }
 }
 
 }  // namespace

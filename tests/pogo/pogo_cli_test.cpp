@@ -19,7 +19,7 @@ TEST(PogoCli, DefaultExamplePrintsTableAndVerdict) {
   const auto run = runLvstab({"pogo", sourcePath("examples/stage1_60s.yaml").string()});
   ASSERT_EQ(run.exit_code, 0) << run.err;
   EXPECT_NE(run.out.find("VERDICT: POGO STABLE in 1.00-60.00 Hz"), std::string::npos) << run.out;
-  EXPECT_NE(run.out.find("dominated by"), std::string::npos);
+  EXPECT_NE(run.out.find("continues from (coupling -> 0)"), std::string::npos);
   EXPECT_NE(run.out.find("completeness: complete"), std::string::npos) << run.out;
 }
 

@@ -52,16 +52,17 @@ std::string sci(double v) { return fmt::format("{:.1e}", v); }
 
 void printBandTable(const pogo::PogoResult& r) {
   report::Table t(
-      {"#", "s (rad/s)", "f (Hz)", "damping", "stable", "residual", "dominated by"},
+      {"#", "s (rad/s)", "f (Hz)", "damping", "stable", "residual",
+       "continues from (coupling -> 0)", "apparent mass"},
       {report::Align::kRight, report::Align::kRight, report::Align::kRight, report::Align::kRight,
-       report::Align::kLeft, report::Align::kRight, report::Align::kLeft});
+       report::Align::kLeft, report::Align::kRight, report::Align::kLeft, report::Align::kLeft});
   int index = 0;
   for (const pogo::Root& root : r.roots) {
     if (root.kind != pogo::RootKind::kBand) continue;
-    t.addRow(
-        {std::to_string(++index), complexText(root.s), num(root.frequencyHz(), 3),
-         num(root.dampingRatio(), 4), root.stable() ? "yes" : "NO", sci(root.residual),
-         fmt::format("{} ({:.0f}% structure)", root.dominatedBy(), 100.0 * root.structure_share)});
+    t.addRow({std::to_string(++index), complexText(root.s), num(root.frequencyHz(), 3),
+              num(root.dampingRatio(), 4), root.stable() ? "yes" : "NO", sci(root.residual),
+              root.origin.empty() ? "-" : root.origin,
+              fmt::format("{:.0f}% structure", 100.0 * root.structure_share)});
   }
   std::cout << t.render();
 }

@@ -50,6 +50,12 @@ struct Root {
   RootKind kind = RootKind::kBand;
   double structure_share = 1.0;  ///< see above; < 0.5: propulsion-dominated
   int iterations = 0;
+  /// Identity by continuation (pogo/margins.h: the coupling scaled from 1 to 0): "structure
+  /// mode k" or "feed mode j" with the frequency and damping it starts from; "" when not
+  /// followed (roots outside the band, method direct, or the continuation was lost).
+  std::string origin;
+  bool feed_origin = false;    ///< origin is a pole of R (a propulsion-only mode)
+  Complex origin_s{0.0, 0.0};  ///< the uncoupled root it continues from (rad/s)
 
   [[nodiscard]] double frequencyHz() const;
   [[nodiscard]] double dampingRatio() const;  ///< -Re s / |s|
