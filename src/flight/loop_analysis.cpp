@@ -107,7 +107,11 @@ std::vector<Pole> computePoles(const Eigen::Ref<const Eigen::MatrixXd>& A_in,
   Eigen::MatrixXd A = A_in;
   const Eigen::VectorXd d = balanceInPlace(A);
   const Eigen::EigenSolver<Eigen::MatrixXd> es(A, true);
-  if (es.info() != Eigen::Success) throw InternalError("eigen solver failed on the loop matrix");
+  if (es.info() != Eigen::Success) {
+    throw InputError(
+        "flight: the eigenvalues of the loop matrix cannot be computed (a coefficient is not "
+        "finite or the model's scales overflow): check the extreme values of the flight section");
+  }
   const Eigen::MatrixXcd V = es.eigenvectors();
   // Participation factors |v_k w_k| are invariant under the balancing (diagonal) scaling.
   const Eigen::PartialPivLU<Eigen::MatrixXcd> lu(V);

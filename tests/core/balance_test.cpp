@@ -4,6 +4,7 @@
 
 #include <Eigen/Eigenvalues>
 #include <algorithm>
+#include <limits>
 #include <random>
 
 #include "test_support.h"
@@ -59,6 +60,24 @@ TEST(Balance, LeavesADiagonalOrBalancedMatrixAlone) {
   Eigen::MatrixXd sym(2, 2);
   sym << 1.0, 2.0, 2.0, 1.0;
   EXPECT_EQ(balanceInPlace(sym), Eigen::VectorXd::Ones(2));
+}
+
+}  // namespace
+}  // namespace lvstab
+
+namespace lvstab {
+namespace {
+
+// An overflowed or huge entry (the fuzzer's flight mutant with a 1e-300 speed) must not make
+// the scaling loops run for ever: balancing returns, and leaves such a row alone.
+TEST(Balance, ReturnsOnInfiniteAndExtremeEntries) {
+  Eigen::MatrixXd a(3, 3);
+  a << 1.0, std::numeric_limits<double>::infinity(), 0.0,  //
+      1e-300, 2.0, 1e300,                                  //
+      0.0, 1e-300, 3.0;
+  const Eigen::VectorXd d = balanceInPlace(a);
+  EXPECT_EQ(d.size(), 3);
+  for (Eigen::Index i = 0; i < 3; ++i) EXPECT_GT(d(i), 0.0);
 }
 
 }  // namespace

@@ -305,13 +305,9 @@ def mutate_text(rng: random.Random, index: int, examples: dict[str, str]) -> Mut
 # reported in the summary but does not fail the run. The coordinator removes entries as the
 # owners' fixes are merged; an entry that no longer fails is listed as "now passes".
 EXPECTED_FAILURES: dict[tuple[str, str], str] = {
-    # A vehicle mass of 1e-300 kg (inside the valid range (0, 1e12] kg, allowed as
-    # implausible): lvstab flight never returns; the loop is in lvstab::balanceInPlace
-    # (src/core/balance.cpp, the inner `while (cc < rr / kRadix)` scaling loops have no cap
-    # when a row or column norm is 0 or infinite) under flight::computePoles. Owner: the
-    # flight module's numerical guards (issue 18).
-    ("flight_slosh_engine_frozen.yaml:8:11 number 150000.0 -> 1e-300 +allow_implausible",
-     "flight"): "flight numerical guards: balanceInPlace loops without a cap",
+    # (empty: the balanceInPlace hang of a 1e-300 kg vehicle is fixed -- the scaling loops
+    # skip non-finite norms and are capped -- and the eigen failure after it is an input
+    # error naming the flight section.)
 }
 
 # ----------------------------------------------------------------------------- running
