@@ -1,6 +1,7 @@
 #include "command_registry.h"
 
 #include <algorithm>
+#include <utility>
 
 namespace lvstab::cli {
 
@@ -22,6 +23,42 @@ std::vector<CommandSpec> registeredCommands() {
     return a.order != b.order ? a.order < b.order : a.name < b.name;
   });
   return commands;
+}
+
+CommandResult done() { return {}; }
+
+CommandResult finished(Status status, Verdict verdict, std::string verdict_reason) {
+  CommandResult result;
+  result.status = std::move(status);
+  result.verdict = verdict;
+  result.verdict_reason = std::move(verdict_reason);
+  return result;
+}
+
+int exitCode(const CommandResult& result) {
+  const StatusCode code = result.status.code();
+  if (code != StatusCode::kOk && code != StatusCode::kWarning) return kExitNumericalFailure;
+  if (result.gate_on_verdict && result.verdict == Verdict::kUnstable) return kExitUnstable;
+  return kExitOk;
+}
+
+std::string exitMessage(const std::string& command, const CommandResult& result) {
+  const StatusCode code = result.status.code();
+  if (code != StatusCode::kOk && code != StatusCode::kWarning) {
+    return "lvstab " + command + ": " + result.status.briefReport() +
+           (result.status.isUsable() ? "" : " (the result is not usable)");
+  }
+  if (result.gate_on_verdict && result.verdict == Verdict::kUnstable) {
+    return "lvstab " + command + ": --fail-on-unstable: " +
+           (result.verdict_reason.empty() ? std::string("unstable") : result.verdict_reason);
+  }
+  return {};
+}
+
+void addFailOnUnstable(CLI::App& command, bool& flag) {
+  command.add_flag("--fail-on-unstable", flag,
+                   "exit 5 when the analysis is complete and the vehicle is unstable or a "
+                   "requirement fails (default: off, exit 0)");
 }
 
 }  // namespace lvstab::cli

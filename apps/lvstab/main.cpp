@@ -37,7 +37,11 @@ int main(int argc, char** argv) {
   try {
     for (CLI::App* sub : app.get_subcommands()) {
       auto it = runners.find(sub);
-      if (it != runners.end()) return it->second();
+      if (it == runners.end()) continue;
+      const cli::CommandResult result = it->second();
+      const std::string message = cli::exitMessage(sub->get_name(), result);
+      if (!message.empty()) std::cerr << message << "\n";
+      return cli::exitCode(result);
     }
     std::cerr << "lvstab: error: no command given (see lvstab --help)\n";
     return cli::kExitUsage;

@@ -1,2 +1,2 @@
-lvstab_add_module(NAME report DEPS lvstab::core lvstab::io lvstab::pogo lvstab::model
+lvstab_add_module(NAME report DEPS lvstab::core lvstab::io lvstab::pogo lvstab::flight lvstab::model
                   nlohmann_json::nlohmann_json)

@@ -35,4 +35,11 @@ void writeJsonFile(const std::filesystem::path& path, const nlohmann::json& valu
   io::writeFileAtomically(path, value.dump(2) + "\n");
 }
 
+nlohmann::json statusJson(const Status& status) {
+  return {{"code", toString(status.code())},
+          {"detail", status.detail()},
+          {"message", status.message()},
+          {"usable", status.isUsable()}};
+}
+
 }  // namespace lvstab::report

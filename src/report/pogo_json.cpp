@@ -37,6 +37,7 @@ nlohmann::json pogoResultJson(const pogo::PogoResult& r) {
   j["near_zero_radius_rad_s"] = r.options.band.nearZeroRadius();
   j["status"] = pogo::toString(r.status);
   j["message"] = r.message;
+  j["outcome"] = statusJson(r.outcome());
   json ev = json::array();
   for (const pogo::Root& root : r.roots) ev.push_back(rootJson(root));
   j["eigenvalues"] = ev;

@@ -50,11 +50,11 @@ const bool kRegistered = cli::registerCommand(
            "a summary");
        auto model_path = std::make_shared<std::string>();
        cli::addModelArgument(*command, *model_path);
-       return [model_path]() -> int {
+       return [model_path]() {
          const model::Vehicle vehicle = model::loadVehicle(*model_path);
          checkFlight(vehicle);
          std::cout << *model_path << ": valid\n" << model::summarize(vehicle);
-         return cli::kExitOk;
+         return cli::done();
        };
      }});
 

@@ -6,6 +6,7 @@
 #include <fstream>
 #include <iostream>
 #include <memory>
+#include <optional>
 #include <sstream>
 
 #include <fmt/format.h>
@@ -34,7 +35,42 @@ struct Args {
   int threads = 0;
   bool lhs = false;
   int worst = 0;
+  bool fail_on_unstable = false;
+  /// Requirement on P(growing): the 95 % Clopper-Pearson upper bound must not exceed it
+  /// (nullopt: no sample may grow).
+  std::optional<double> max_probability;
 };
+
+/// The verdict of a dispersion: unstable when a sample grows (or, with --max-probability P,
+/// when the 95 % upper bound of P(growing) exceeds P). With --fail-on-unstable a failed sample
+/// counts as growing: what was not analysed is not cleared.
+lvstab::cli::CommandResult dispersionOutcome(const Args& a, long growing, long failed) {
+  const long counted = growing + (a.fail_on_unstable ? failed : 0);
+  std::string reason;
+  if (a.max_probability) {
+    const u::Interval ci = u::clopperPearson(counted, a.samples);
+    if (ci.upper > *a.max_probability) {
+      reason = fmt::format(
+          "P(growing) 95% upper bound {:.5f} exceeds --max-probability {} ({} growing{} of {})",
+          ci.upper, *a.max_probability, growing,
+          failed > 0 ? fmt::format(" + {} failed", failed) : "", a.samples);
+    }
+  } else if (counted > 0) {
+    reason = fmt::format("{} of {} samples grow{}", growing, a.samples,
+                         failed > 0 ? fmt::format(" ({} failed, counted as growing)", failed) : "");
+  }
+  lvstab::Status status;
+  if (failed > 0) {
+    status = {
+        lvstab::StatusCode::kWarning, "failed samples",
+        fmt::format("{} of {} samples could not be analysed (see the CSV)", failed, a.samples)};
+  }
+  lvstab::cli::CommandResult result = lvstab::cli::finished(
+      status, reason.empty() ? lvstab::cli::Verdict::kStable : lvstab::cli::Verdict::kUnstable,
+      reason);
+  result.gate_on_verdict = a.fail_on_unstable;
+  return result;
+}
 
 /// Which ranks this process is (1 process without MPI or outside mpirun).
 struct Ranks {
@@ -128,8 +164,10 @@ void writeCsv(const std::string& path, const u::DispersionSpec& spec,
   lvstab::io::writeFileAtomically(path, out.str());
 }
 
-int report(const Args& a, const u::ModelDocument& doc, const u::DispersionSpec& spec,
-           const std::vector<lvstab::pogo::Root>& nominal, const std::vector<u::SampleResult>& rs) {
+lvstab::cli::CommandResult report(const Args& a, const u::ModelDocument& doc,
+                                  const u::DispersionSpec& spec,
+                                  const std::vector<lvstab::pogo::Root>& nominal,
+                                  const std::vector<u::SampleResult>& rs) {
   long failed = 0, growing = 0;
   for (const u::SampleResult& r : rs) {
     if (r.status != u::SampleStatus::kOk) {
@@ -209,10 +247,10 @@ int report(const Args& a, const u::ModelDocument& doc, const u::DispersionSpec& 
     j["worst"] = worst;
   }
   if (!a.json.empty()) lvstab::io::writeFileAtomically(a.json, j.dump(2) + "\n");
-  return lvstab::cli::kExitOk;
+  return dispersionOutcome(a, growing, failed);
 }
 
-int run(const Args& a) {
+lvstab::cli::CommandResult run(const Args& a) {
   Ranks ranks;
 #ifdef LVSTAB_HAVE_MPI
   const bool mpi = underMpirun();
@@ -260,7 +298,7 @@ int run(const Args& a) {
     if (r.kind == lvstab::pogo::RootKind::kBand) nominal.push_back(r);
   }
   const std::vector<u::SampleResult> rs = runAll(a, doc, sampler, nominal, ranks);
-  if (ranks.rank != 0) return lvstab::cli::kExitOk;
+  if (ranks.rank != 0) return lvstab::cli::done();
   return report(a, doc, spec, nominal, rs);
 }
 
@@ -285,7 +323,13 @@ const bool kRegistered = lvstab::cli::registerCommand(
        command->add_option("--json", a->json, "write the summary as JSON");
        command->add_option("--worst", a->worst, "write the K least-damped samples as models");
        command->add_option("--worst-dir", a->worst_dir, "directory of the --worst models");
-       return [a]() -> int { return run(*a); };
+       command
+           ->add_option("--max-probability", a->max_probability,
+                        "requirement: the 95% upper bound of P(growing) must not exceed this "
+                        "(default: no sample may grow); judged with --fail-on-unstable")
+           ->check(CLI::Range(0.0, 1.0));
+       lvstab::cli::addFailOnUnstable(*command, a->fail_on_unstable);
+       return [a]() { return run(*a); };
      }});
 
 }  // namespace

@@ -159,7 +159,7 @@ void printPoles(const fit::RationalModel& model) {
   std::cout << table.render();
 }
 
-int runFit(const FitArgs& args) {
+cli::CommandResult runFit(const FitArgs& args) {
   cli::RunOutputs outputs;
   outputs.declare("--json", args.json_path);
   const fit::FrequencyResponse data = readResponse(args.data);
@@ -170,9 +170,11 @@ int runFit(const FitArgs& args) {
   bool target_reached = true;
   bool noise_floor = false;
   int noise_floor_order = 0;
+  Status status;
   if (args.order > 0) {
     vf.order = args.order;
     result = fit::vectorFit(data, vf);
+    status = result.outcome();
   } else {
     fit::OrderSelectionOptions selection;
     selection.target_relative_rms_error = args.tolerance;
@@ -185,6 +187,7 @@ int runFit(const FitArgs& args) {
     target_reached = chosen.target_reached;
     noise_floor = chosen.noise_floor;
     noise_floor_order = chosen.noise_floor_order;
+    status = chosen.outcome();
   }
   const fit::VectorFitSummary& s = result.summary;
   std::cout << fmt::format("{}: {} samples ({} to {} Hz), {} entries, asymptote {}\n", args.data,
@@ -209,7 +212,7 @@ int runFit(const FitArgs& args) {
   const bool ok = s.usable() && target_reached;
   if (!finite(result.model)) {
     std::cout << "FIT FAILED: the model is not finite; nothing written\n";
-    return cli::kExitNumericalFailure;
+    return cli::finished({StatusCode::kFailed, "not finite", "the fitted model is not finite"});
   }
   printPoles(result.model);
   if (!ok) {
@@ -230,7 +233,7 @@ int runFit(const FitArgs& args) {
     outputs.stageJson(args.json_path, j);
     for (const std::string& path : outputs.commit()) std::cout << "wrote " << path << "\n";
   }
-  return ok ? cli::kExitOk : cli::kExitNumericalFailure;
+  return cli::finished(status);
 }
 
 const bool kRegistered = cli::registerCommand(

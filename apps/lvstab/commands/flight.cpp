@@ -20,7 +20,9 @@
 #include "lvstab/core/error.h"
 #include "lvstab/flight.h"
 #include "lvstab/io/atomic_file.h"
-#include "lvstab/model/vehicle_file.h"
+#include "lvstab/model/analyses.h"
+#include "lvstab/model/vehicle.h"
+#include "lvstab/report/flight_json.h"
 #include "lvstab/report/json.h"
 #include "lvstab/report/table.h"
 
@@ -39,6 +41,7 @@ struct FlightArgs {
   std::string frequency_csv;
   double duration_s = 10.0;
   int points = 3000;
+  bool fail_on_unstable = false;
 };
 
 /// Bounds of the options (s): beyond them no vehicle model means anything.
@@ -49,96 +52,6 @@ std::string num(double v, int digits = 4) { return cli::formatNumber(v, digits);
 
 std::string optNum(const std::optional<double>& v, const char* unit, int digits = 2) {
   return v ? fmt::format("{} {}", num(*v, digits), unit) : "none";
-}
-
-json poleList(const std::vector<flight::Pole>& poles) {
-  json a = json::array();
-  for (const flight::Pole& p : poles) a.push_back(report::complexToJson(p.s));
-  return a;
-}
-
-json poleDetails(const std::vector<flight::Pole>& poles) {
-  json a = json::array();
-  for (const flight::Pole& p : poles) {
-    a.push_back({{"re", p.s.real()},
-                 {"im", p.s.imag()},
-                 {"omega_rad_s", p.omega_rad_s},
-                 {"frequency_hz", p.omega_rad_s / (2.0 * std::numbers::pi)},
-                 {"damping", p.damping},
-                 {"dominant", p.dominant}});
-  }
-  return a;
-}
-
-json optionalJson(const std::optional<double>& v) { return v ? json(*v) : json(nullptr); }
-
-json analysisJson(const flight::LoopAnalysis& r) {
-  json j;
-  j["time_s"] = r.time_s;
-  j["plane"] = flight::planeName(r.plane);
-  j["open_loop_poles"] = poleList(r.airframe_poles);
-  j["open_loop_pole_details"] = poleDetails(r.airframe_poles);
-  j["loop_poles_with_actuator_delay_filter"] = poleList(r.loop_poles);
-  j["closed_loop_poles"] = poleList(r.closed_loop_poles);
-  j["closed_loop_pole_details"] = poleDetails(r.closed_loop_poles);
-  j["closed_loop_stable"] = r.closed_loop_stable;
-  j["stability"] = {{"eigenvalues_stable", r.stable_eigen},
-                    {"eigenvalues_unstable_count", r.closed_loop_unstable_eigen},
-                    {"nyquist_stable", r.stable_nyquist},
-                    {"nyquist_clockwise_encirclements", r.nyquist_encirclements},
-                    {"open_loop_unstable_poles", r.open_loop_unstable},
-                    {"nyquist_closed_loop_unstable", r.nyquist_unstable},
-                    {"status", flight::analysisStatusName(r.status)}};
-  json margins = json::array();
-  for (const flight::Crossing& c : r.crossings) {
-    json m = {{"kind", flight::marginKindName(c.kind)},
-              {"frequency_rad_s", c.omega_rad_s},
-              {"crossing", c.gain_crossing ? "gain" : "phase"}};
-    if (c.gain_crossing) {
-      m["phase_deg"] = c.phase_deg;
-      m["gain_db"] = 0.0;
-    } else {
-      m["gain_db"] = c.gain_db;
-      m["phase_deg"] = 180.0;
-    }
-    if (!c.mode.empty()) m["mode"] = c.mode;
-    margins.push_back(m);
-  }
-  j["margins"] = margins;
-  j["rigid_gain_margin_db"] = optionalJson(r.rigid_gain_margin_db);
-  j["rigid_phase_margin_deg"] = optionalJson(r.rigid_phase_margin_deg);
-  j["aero_gain_margin_db"] = optionalJson(r.aero_gain_margin_db);
-  j["delay_margin_s"] = optionalJson(r.delay_margin_s);
-  j["rigid_lower_gain_margin_db"] = optionalJson(r.rigid_lower_gain_margin_db);
-  j["rigid_upper_gain_margin_db"] = optionalJson(r.rigid_upper_gain_margin_db);
-  j["nyquist_distance"] = {{"value", r.nyquist_distance},
-                           {"frequency_rad_s", r.nyquist_distance_omega_rad_s}};
-  j["disk_margin"] = {{"alpha", r.disk_margin},
-                      {"frequency_rad_s", r.disk_margin_omega_rad_s},
-                      {"gain_low_db", optionalJson(r.disk_gain_margin_low_db)},
-                      {"gain_high_db", optionalJson(r.disk_gain_margin_high_db)},
-                      {"phase_deg", r.disk_phase_margin_deg}};
-  j["tail_wags_dog_omega_rad_s"] = optionalJson(r.tail_wags_dog_omega_rad_s);
-  j["tail_wags_dog_exact_omega_rad_s"] = optionalJson(r.tail_wags_dog_exact_omega_rad_s);
-  j["trim_gimbal_angle_rad"] = r.trim_gimbal_angle_rad;
-  json modes = json::array();
-  for (const flight::FlexibleModeSummary& m : r.flexible_modes) {
-    modes.push_back({{"name", m.name},
-                     {"kind", m.slosh ? "slosh" : "bending"},
-                     {"omega_rad_s", m.omega_rad_s},
-                     {"peak_gain_db", m.peak_gain_db},
-                     {"peak_frequency_rad_s", m.peak_omega_rad_s},
-                     {"min_phase_distance_deg", m.min_phase_distance_deg},
-                     {"stabilization", flight::modeStabilizationName(m.stabilization)}});
-  }
-  j["flexible_modes"] = modes;
-  json req = json::array();
-  for (const flight::Requirement& q : r.requirements) {
-    req.push_back({{"name", q.name}, {"passed", q.passed}, {"detail", q.detail}});
-  }
-  j["requirements"] = req;
-  j["state_names"] = r.state_names;
-  return j;
 }
 
 void printPoles(const std::string& title, const std::vector<flight::Pole>& poles) {
@@ -244,24 +157,41 @@ void commitOutputs(cli::RunOutputs& outputs) {
   for (const std::string& path : outputs.commit()) std::cout << "wrote " << path << "\n";
 }
 
-int runFlight(const FlightArgs& args) {
-  cli::RunOutputs outputs = declareOutputs(args);
-  const std::unique_ptr<io::Document> doc = model::openVehicleFile(args.model);
-  const io::NodeView root = doc->root();
-  if (!root.has("flight")) {
-    throw InputError(fmt::format("{}: the model has no `flight` section", args.model));
-  }
-  const std::optional<flight::FlightModel> model = flight::readFlight(root.child("flight"));
-  doc->throwIfProblems();
-  if (!model) throw InternalError("readFlight returned nothing without a problem");
-  const flight::PlaneModel* plane = &model->planes.front();
-  if (!args.plane.empty()) {
-    plane = model->find(args.plane == "yaw" ? flight::Plane::kYaw : flight::Plane::kPitch);
-    if (plane == nullptr) {
-      throw InputError(
-          fmt::format("--plane {}: the model has no {} plane", args.plane, args.plane));
+/// The verdict of one or more loop analyses: the worst status, and the first instability or
+/// failed requirement (by time).
+class FlightVerdict {
+ public:
+  void add(const flight::LoopAnalysis& r) {
+    status_ = status_.worse(r.outcome());
+    if (!reason_.empty()) return;
+    if (!r.closed_loop_stable) {
+      reason_ = fmt::format("closed loop UNSTABLE at t = {} s ({} plane)", r.time_s,
+                            flight::planeName(r.plane));
+      return;
+    }
+    for (const flight::Requirement& q : r.requirements) {
+      if (!q.passed) {
+        reason_ = fmt::format("requirement '{}' fails at t = {} s: {}", q.name, r.time_s, q.detail);
+        return;
+      }
     }
   }
+  [[nodiscard]] cli::CommandResult result(bool gate) const {
+    cli::CommandResult out = cli::finished(
+        status_, reason_.empty() ? cli::Verdict::kStable : cli::Verdict::kUnstable, reason_);
+    out.gate_on_verdict = gate;
+    return out;
+  }
+
+ private:
+  Status status_;
+  std::string reason_;
+};
+
+cli::CommandResult runFlight(const FlightArgs& args) {
+  cli::RunOutputs outputs = declareOutputs(args);
+  const model::Vehicle vehicle = model::loadVehicle(args.model);
+  const flight::PlaneModel* plane = &model::flightPlane(vehicle, args.plane);
   flight::AnalysisOptions options;
   options.points = args.points;
   options.validate();
@@ -276,9 +206,11 @@ int runFlight(const FlightArgs& args) {
     bool all_stable = true;
     bool all_agree = true;
     flight::AnalysisWorkspace workspace;
+    FlightVerdict verdict;
     for (double time : times) {
       const flight::FrozenPlane frozen = flight::evaluate(*plane, time);
       const flight::LoopAnalysis r = flight::analyze(frozen, options, workspace);
+      verdict.add(r);
       all_stable = all_stable && r.closed_loop_stable;
       all_agree = all_agree && r.status == flight::AnalysisStatus::kOk;
       std::string peak;
@@ -296,7 +228,7 @@ int runFlight(const FlightArgs& args) {
            r.aero_gain_margin_db ? num(*r.aero_gain_margin_db, 2) : "-",
            r.delay_margin_s ? num(*r.delay_margin_s, 4) : "-", num(r.nyquist_distance, 4),
            num(r.disk_margin, 4), peak.empty() ? "-" : peak});
-      sweep.push_back(analysisJson(r));
+      sweep.push_back(report::loopAnalysisJson(r));
     }
     std::cout << fmt::format("flight-time sweep, {} plane\n", flight::planeName(plane->plane));
     std::cout << t.render();
@@ -312,7 +244,7 @@ int runFlight(const FlightArgs& args) {
       outputs.stageJson(args.json_path, j);
     }
     commitOutputs(outputs);
-    return all_agree ? cli::kExitOk : cli::kExitNumericalFailure;
+    return verdict.result(args.fail_on_unstable);
   }
 
   double time = 0.0;
@@ -367,12 +299,14 @@ int runFlight(const FlightArgs& args) {
     outputs.stage(args.frequency_csv, out.str());
   }
   if (!args.json_path.empty()) {
-    json j = analysisJson(r);
+    json j = report::loopAnalysisJson(r);
     j["time_responses"] = responses;
     outputs.stageJson(args.json_path, j);
   }
   commitOutputs(outputs);
-  return r.status == flight::AnalysisStatus::kOk ? cli::kExitOk : cli::kExitNumericalFailure;
+  FlightVerdict verdict;
+  verdict.add(r);
+  return verdict.result(args.fail_on_unstable);
 }
 
 const bool kRegistered = cli::registerCommand(
@@ -391,6 +325,7 @@ const bool kRegistered = cli::registerCommand(
        cmd->add_option("--plane", args->plane, "pitch or yaw (default: the first in the file)")
            ->check(CLI::IsMember({"pitch", "yaw"}));
        cmd->add_option("--json", args->json_path, "write the results as JSON");
+       cli::addFailOnUnstable(*cmd, args->fail_on_unstable);
        cmd->add_option("--csv", args->csv_prefix, "write the time responses to PREFIX_<input>.csv")
            ->excludes(sweep);
        cmd->add_option("--frequency-csv", args->frequency_csv,

@@ -119,7 +119,7 @@ nlohmann::json jsonDocument(const std::vector<double>& f, const std::vector<Matr
   return doc;
 }
 
-int run(const ImpedanceArgs& args) {
+lvstab::cli::CommandResult run(const ImpedanceArgs& args) {
   lvstab::cli::RunOutputs outputs;
   outputs.declare("--csv", args.csv);
   outputs.declare("--json", args.json);
@@ -190,7 +190,7 @@ int run(const ImpedanceArgs& args) {
   } else {
     std::cout << "  " << modes.message << "\n";
   }
-  return lvstab::cli::kExitOk;
+  return lvstab::cli::done();
 }
 
 const bool kRegistered = lvstab::cli::registerCommand(
@@ -209,7 +209,7 @@ const bool kRegistered = lvstab::cli::registerCommand(
                            "write |R| and phase (deg) of every entry per frequency to FILE");
        command->add_option("--json", args->json,
                            "write {\"frequency_hz\": [...], \"R\": [k][i][j] = [re, im]} to FILE");
-       return [args]() -> int { return run(*args); };
+       return [args]() { return run(*args); };
      }});
 
 }  // namespace

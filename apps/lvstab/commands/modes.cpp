@@ -20,11 +20,11 @@
 #include "command_registry.h"
 #include "lvstab/core/error.h"
 #include "lvstab/io/atomic_file.h"
-#include "lvstab/model/vehicle_file.h"
+#include "lvstab/model/analyses.h"
+#include "lvstab/model/vehicle.h"
 #include "lvstab/report/json.h"
 #include "lvstab/report/table.h"
 #include "lvstab/structure/modal_analysis.h"
-#include "lvstab/structure/structure_reader.h"
 
 namespace lvstab::cli {
 namespace {
@@ -84,31 +84,16 @@ std::string shapesCsv(const structure::StructuralModel& model, const structure::
   return out;
 }
 
-int runModes(const ModesArguments& args) {
+CommandResult runModes(const ModesArguments& args) {
   RunOutputs outputs;
   outputs.declare("--json", args.json_path);
-  const std::unique_ptr<io::Document> doc = model::openVehicleFile(args.model_path);
-  if (!doc->root().has("structure")) {
-    throw InputError(args.model_path +
-                     ": the model has no 'structure' section; `lvstab modes` needs one");
-  }
-  const std::optional<structure::StructuralModel> model =
-      structure::readStructure(doc->root().child("structure"));
-  doc->throwIfProblems();
-  if (!model) throw InternalError("readStructure returned no model and no problem");
+  const model::Vehicle vehicle = model::loadVehicle(args.model_path);
+  const structure::ModalResult modes = model::structuralModes(vehicle, args.fmax_hz);
+  const structure::StructuralModel& structure_model = *vehicle.structure;
 
-  structure::ModalOptions options;
-  options.cutoff_frequency_hz = args.fmax_hz;
-  if (!std::isfinite(args.fmax_hz) && model->size() > options.dense_hard_limit) {
-    throw InputError(fmt::format(
-        "{}: the structure has {} DOFs; computing all its modes needs O(n^3) work: give a "
-        "cut-off frequency with --fmax HZ",
-        args.model_path, model->size()));
-  }
-  const structure::ModalResult modes = structure::computeModes(*model, options);
-
-  std::cout << fmt::format("Structure: {} DOFs, rigid-body mass {} kg, damping {}\n", model->size(),
-                           formatNumber(model->rigidBodyMass(), 1), model->damping().describe());
+  std::cout << fmt::format("Structure: {} DOFs, rigid-body mass {} kg, damping {}\n",
+                           structure_model.size(), formatNumber(structure_model.rigidBodyMass(), 1),
+                           structure_model.damping().describe());
   std::cout << modes.briefReport() << "\n\n";
   report::Table table(
       {"index", "frequency (Hz)", "generalized mass (kg)", "type"},
@@ -121,21 +106,21 @@ int runModes(const ModesArguments& args) {
   std::cout << table.render();
   std::cout << "(generalized mass of each mode shape scaled to a unit maximum displacement)\n";
   const MatrixXd shapes = reportedShapes(modes);
-  if (args.shapes) printShapes(*model, shapes, args.shape_modes);
+  if (args.shapes) printShapes(structure_model, shapes, args.shape_modes);
 
   if (!modes.ok()) {
-    std::cerr << "lvstab: error: the modal analysis did not succeed\n" << modes.fullReport();
-    return kExitNumericalFailure;
+    std::cerr << modes.fullReport();
+    return finished(modes.outcome());
   }
   if (!args.json_path.empty()) {
     nlohmann::json out;
     out["model"] = args.model_path;
-    out["dofs"] = model->size();
+    out["dofs"] = structure_model.size();
     if (std::isfinite(args.fmax_hz)) out["cutoff_frequency_hz"] = args.fmax_hz;
     out["method"] = structure::toString(modes.method_used);
     out["modes"] = nlohmann::json::array();
     if (args.shapes) {
-      out["dof_labels"] = model->dofLabels();
+      out["dof_labels"] = structure_model.dofLabels();
       out["shape_normalization"] = "mass: Phi^T M Phi = I (kg^-1/2); largest entry positive";
     }
     for (Eigen::Index k = 0; k < modes.size(); ++k) {
@@ -155,10 +140,10 @@ int runModes(const ModesArguments& args) {
     for (const std::string& path : outputs.commit()) std::cout << "wrote " << path << "\n";
   }
   if (!args.csv_path.empty()) {
-    io::writeFileAtomically(args.csv_path, shapesCsv(*model, modes, shapes));
+    io::writeFileAtomically(args.csv_path, shapesCsv(structure_model, modes, shapes));
     std::cout << "wrote " << args.csv_path << "\n";
   }
-  return kExitOk;
+  return done();
 }
 
 const bool kRegistered = registerCommand(

@@ -39,6 +39,7 @@ struct PogoArgs {
   std::optional<int> fit_order;
   std::optional<double> fit_tolerance;
   std::string json_path;
+  bool fail_on_unstable = false;
 };
 
 std::string num(double v, int digits = 4) { return cli::formatNumber(v, digits); }
@@ -189,7 +190,21 @@ void printComparison(const pogo::PogoResult& r) {
 /// Highest band edge accepted on the command line (Hz), as in the `pogo:` section's table.
 constexpr double kMaxBandHz = 1e6;
 
-int runPogo(const PogoArgs& args) {
+/// The verdict of the command line: unstable when any root found grows (anywhere).
+cli::CommandResult pogoOutcome(const pogo::PogoResult& r, bool gate) {
+  std::string reason;
+  for (const pogo::Root& root : r.growingRoots()) {
+    reason += fmt::format("{}{} Hz grows (damping ratio {})", reason.empty() ? "" : "; ",
+                          num(root.frequencyHz(), 3), num(root.dampingRatio(), 4));
+  }
+  cli::CommandResult result =
+      cli::finished(r.outcome(), r.stable ? cli::Verdict::kStable : cli::Verdict::kUnstable,
+                    reason.empty() ? "" : "POGO UNSTABLE: " + reason);
+  result.gate_on_verdict = gate;
+  return result;
+}
+
+cli::CommandResult runPogo(const PogoArgs& args) {
   const auto t0 = std::chrono::steady_clock::now();
   cli::RunOutputs outputs;
   outputs.declare("--json", args.json_path);
@@ -216,7 +231,7 @@ int runPogo(const PogoArgs& args) {
   }
   if (r.status == pogo::PogoStatus::kFailed) {
     std::cout << "analysis failed: " << r.message << "\n";
-    return cli::kExitNumericalFailure;
+    return pogoOutcome(r, args.fail_on_unstable);
   }
   std::cout << "\nRoots of det T(s) in the band (s = sigma + j omega):\n";
   printBandTable(r);
@@ -260,7 +275,7 @@ int runPogo(const PogoArgs& args) {
     outputs.stageJson(args.json_path, j);
   }
   outputs.commit();
-  return cli::kExitOk;
+  return pogoOutcome(r, args.fail_on_unstable);
 }
 
 const bool kRegistered = cli::registerCommand(
@@ -280,6 +295,7 @@ const bool kRegistered = cli::registerCommand(
                        "target relative RMS error of the fit (default 1e-8)")
            ->check(cli::finiteRange(0.0, 1.0, true));
        cmd->add_option("--json", args->json_path, "write the result as JSON");
+       cli::addFailOnUnstable(*cmd, args->fail_on_unstable);
        return [args]() { return runPogo(*args); };
      }});
 

@@ -154,7 +154,7 @@ std::string defaultOutput(const std::string& model) {
   return std::filesystem::path(model).stem().string() + "-report.html";
 }
 
-int runReport(const ReportArgs& args) {
+cli::CommandResult runReport(const ReportArgs& args) {
   const model::Vehicle vehicle = model::loadVehicle(args.model);
   const bool has_pogo = vehicle.structure && vehicle.propulsion;
   if (!has_pogo && !vehicle.flight) {
@@ -165,10 +165,10 @@ int runReport(const ReportArgs& args) {
   view::Report report;
   report.model_path = args.model;
   report.title = fmt::format("lvstab report: {}", vehicle.name.empty() ? args.model : vehicle.name);
-  int exit_code = cli::kExitOk;
+  Status status;
   if (has_pogo) {
     const PogoRun run = runPogo(vehicle, args);
-    if (run.result.status != pogo::PogoStatus::kOk) exit_code = cli::kExitNumericalFailure;
+    status = status.worse(run.result.outcome());
     report.sections.push_back(pogoSection(run));
   }
   if (vehicle.flight) {
@@ -191,7 +191,7 @@ int runReport(const ReportArgs& args) {
   io::writeFileAtomically(output, view::renderHtml(report));
   std::cout << fmt::format("wrote {} ({} figures, {} section(s))\n", output, report.figureCount(),
                            report.sections.size());
-  return exit_code;
+  return cli::finished(status);
 }
 
 const bool kRegistered = cli::registerCommand(

@@ -77,7 +77,7 @@ const bool kRegistered = lvstab::cli::registerCommand(
        command->add_option("--parameter", *paths,
                            "field path of a parameter (repeatable; default: every numeric one)");
        command->add_option("--json", *json_path, "write the sensitivities as JSON");
-       return [=]() -> int {
+       return [=]() {
          const lvstab::uncertainty::ModelDocument doc =
              lvstab::uncertainty::ModelDocument::load(*model_path);
          const SensitivityResult result = lvstab::uncertainty::sensitivities(doc, *paths);
@@ -85,7 +85,7 @@ const bool kRegistered = lvstab::cli::registerCommand(
          if (!json_path->empty()) {
            lvstab::io::writeFileAtomically(*json_path, toJson(result).dump(2) + "\n");
          }
-         return lvstab::cli::kExitOk;
+         return lvstab::cli::done();
        };
      }});
 

@@ -27,6 +27,7 @@
 #include <string>
 #include <vector>
 
+#include "lvstab/core/status.h"
 #include "lvstab/fit/frequency_response.h"
 #include "lvstab/fit/vector_fit.h"
 
@@ -83,6 +84,9 @@ struct OrderSelectionResult {
   std::string reason;  ///< why this order, in words
   std::vector<OrderSelectionStep> steps;
 
+  /// The chosen fit's status; a target that was not reached (noise floor included) is
+  /// "target not met".
+  [[nodiscard]] Status outcome() const;
   /// One line: chosen order, error, target.
   [[nodiscard]] std::string briefReport() const;
   /// The brief report, the reason and every step.

@@ -39,6 +39,7 @@
 #include <vector>
 
 #include "lvstab/core/eigen_types.h"
+#include "lvstab/core/status.h"
 #include "lvstab/fit/frequency_response.h"
 #include "lvstab/fit/rational_model.h"
 
@@ -204,6 +205,8 @@ struct VectorFitSummary {
   [[nodiscard]] bool usable() const {
     return status == VectorFitStatus::kConverged || status == VectorFitStatus::kToleranceNotReached;
   }
+  /// The shared status: kToleranceNotReached is usable but "target not met".
+  [[nodiscard]] Status outcome() const;
   /// One line: status, order, iterations, errors.
   [[nodiscard]] std::string briefReport() const;
   /// Several lines: the brief report, the message, conditioning, per-entry errors and the
@@ -214,6 +217,9 @@ struct VectorFitSummary {
 struct VectorFitResult {
   RationalModel model;
   VectorFitSummary summary;
+  [[nodiscard]] Status outcome() const { return summary.outcome(); }
+  [[nodiscard]] std::string briefReport() const { return summary.briefReport(); }
+  [[nodiscard]] std::string fullReport() const { return summary.fullReport(); }
 };
 
 /// Fits `data` with options.order common poles. Validates data and options first

@@ -15,6 +15,7 @@
 
 #include <Eigen/Core>
 
+#include "lvstab/core/status.h"
 #include "lvstab/flight/equations.h"
 #include "lvstab/flight/flight_model.h"
 
@@ -79,6 +80,9 @@ enum class AnalysisStatus {
   kNyquistUnresolved,
   kNyquistIterationLimit
 };
+/// "ok", "eigenvalues and Nyquist disagree", ... (the name every module uses: toString).
+const char* toString(AnalysisStatus status);
+/// The same as toString (kept for existing callers).
 const char* analysisStatusName(AnalysisStatus status);
 
 struct Requirement {
@@ -133,6 +137,9 @@ struct LoopAnalysis {
   std::vector<Requirement> requirements;
   std::vector<FrequencyPoint> frequency_response;
   AnalysisStatus status = AnalysisStatus::kOk;
+  /// The shared status: a Nyquist count that disagrees with the eigenvalues or could not be
+  /// resolved is incomplete, an exhausted phase-tracking budget not converged.
+  [[nodiscard]] Status outcome() const;
   [[nodiscard]] std::string briefReport() const;
   [[nodiscard]] std::string fullReport() const;
 };

@@ -67,6 +67,9 @@ struct PogoResult {
   [[nodiscard]] int bandRootCount() const;
   /// The growing roots (Root::growing()), in the order of `roots`.
   [[nodiscard]] std::vector<Root> growingRoots() const;
+  /// The shared status of the analysis (the method's own outcome folded in: the direct
+  /// method alone is a warning, it cannot prove completeness).
+  [[nodiscard]] Status outcome() const;
   [[nodiscard]] std::string briefReport() const;
   [[nodiscard]] std::string fullReport() const;
 };

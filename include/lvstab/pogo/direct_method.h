@@ -26,6 +26,11 @@ struct DirectResult {
   int converged_starts = 0;
   int evaluations = 0;  ///< Newton iterations (each: one T, T', LU)
   double seconds = 0.0;
+  /// Usable with a warning: Newton from a grid of starts cannot prove that every root was
+  /// found (the exact method's count can); not converged when no start converged.
+  [[nodiscard]] Status outcome() const;
+  [[nodiscard]] std::string briefReport() const;
+  [[nodiscard]] std::string fullReport() const;
 };
 
 DirectResult solveDirect(const CoupledProblem& problem, const Band& band,

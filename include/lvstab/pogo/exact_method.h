@@ -63,6 +63,11 @@ struct ExactResult {
   double max_band_residual = 0.0;
   double refine_seconds = 0.0;
   double completeness_seconds = 0.0;
+  /// Ok when the count proves completeness and every band start converged; incomplete on a
+  /// count mismatch, an unresolved contour or an unconfirmed pole.
+  [[nodiscard]] Status outcome() const;
+  [[nodiscard]] std::string briefReport() const;
+  [[nodiscard]] std::string fullReport() const;
 };
 
 /// Refines the candidates (Im >= 0 used) on the exact T, classifies, counts.

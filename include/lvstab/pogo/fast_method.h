@@ -80,7 +80,10 @@ struct FastResult {
   double fit_seconds = 0.0;
   double eigen_seconds = 0.0;
 
+  [[nodiscard]] Status outcome() const;
   [[nodiscard]] std::string briefReport() const;
+  /// The brief report, the fit's samples and refits, the timings.
+  [[nodiscard]] std::string fullReport() const;
 };
 
 /// Eigenvalues of the coupled system with a given fit (steps 2–4).

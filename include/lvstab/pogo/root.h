@@ -5,6 +5,7 @@
 #include <vector>
 
 #include "lvstab/core/eigen_types.h"
+#include "lvstab/core/status.h"
 
 namespace lvstab::pogo {
 

@@ -6,10 +6,15 @@
 
 #include <nlohmann/json.hpp>
 
+#include "lvstab/core/status.h"
+
 namespace lvstab::report {
 
 /// [re, im].
 nlohmann::json complexToJson(std::complex<double> z);
+
+/// {"code", "detail", "message", "usable"} of a shared status (lvstab/core/status.h).
+nlohmann::json statusJson(const Status& status);
 
 /// Throws InternalError naming the JSON path of the first NaN or infinite number, so
 /// that no NaN is ever written silently.

@@ -39,6 +39,7 @@
 #include <vector>
 
 #include "lvstab/core/eigen_types.h"
+#include "lvstab/core/status.h"
 
 namespace lvstab::structure {
 
@@ -112,6 +113,8 @@ struct ModalResult {
     return static_cast<std::size_t>(size()) - rigidCount();
   }
   [[nodiscard]] bool ok() const { return status == ModalStatus::kConverged; }
+  /// The shared status (lvstab/core/status.h): kInaccurate and kNotConverged are not usable.
+  [[nodiscard]] Status outcome() const;
   /// One line: "12 modes <= 50 Hz (1 rigid, 11 elastic), sparse, converged".
   [[nodiscard]] std::string briefReport() const;
   /// Several lines: status, method, counts, scale, residual, message, frequency list.

@@ -1,0 +1,20 @@
+// lvstab — the JSON document of a flight loop analysis, shared by `lvstab flight --json`, the
+// flight sweep and the report.
+#pragma once
+
+#include <nlohmann/json.hpp>
+
+#include "lvstab/flight/loop_analysis.h"
+
+namespace lvstab::report {
+
+/// {"time_s", "plane", "open_loop_poles", "open_loop_pole_details",
+/// "loop_poles_with_actuator_delay_filter", "closed_loop_poles", "closed_loop_pole_details",
+/// "closed_loop_stable", "stability": {..., "status"}, "outcome": {"code", "detail",
+/// "message", "usable"}, "margins": [{"kind", "frequency_rad_s", "crossing", "gain_db",
+/// "phase_deg", "mode"}], rigid/aero/delay margins, "nyquist_distance", "disk_margin",
+/// "tail_wags_dog_omega_rad_s", "trim_gimbal_angle_rad", "flexible_modes", "requirements",
+/// "state_names"}. SI units (rad/s, s, dB, deg); absent margins are null.
+nlohmann::json loopAnalysisJson(const flight::LoopAnalysis& result);
+
+}  // namespace lvstab::report

@@ -1,0 +1,109 @@
+// lvstab — the JSON document of a flight loop analysis (lvstab/report/flight_json.h).
+#include "lvstab/report/flight_json.h"
+
+#include <numbers>
+#include <optional>
+#include <vector>
+
+#include "lvstab/report/json.h"
+
+namespace lvstab::report {
+
+using nlohmann::json;
+
+namespace {
+
+json poleList(const std::vector<flight::Pole>& poles) {
+  json a = json::array();
+  for (const flight::Pole& p : poles) a.push_back(complexToJson(p.s));
+  return a;
+}
+
+json poleDetails(const std::vector<flight::Pole>& poles) {
+  json a = json::array();
+  for (const flight::Pole& p : poles) {
+    a.push_back({{"re", p.s.real()},
+                 {"im", p.s.imag()},
+                 {"omega_rad_s", p.omega_rad_s},
+                 {"frequency_hz", p.omega_rad_s / (2.0 * std::numbers::pi)},
+                 {"damping", p.damping},
+                 {"dominant", p.dominant}});
+  }
+  return a;
+}
+
+json optionalJson(const std::optional<double>& v) { return v ? json(*v) : json(nullptr); }
+
+}  // namespace
+
+json loopAnalysisJson(const flight::LoopAnalysis& r) {
+  json j;
+  j["time_s"] = r.time_s;
+  j["plane"] = flight::planeName(r.plane);
+  j["open_loop_poles"] = poleList(r.airframe_poles);
+  j["open_loop_pole_details"] = poleDetails(r.airframe_poles);
+  j["loop_poles_with_actuator_delay_filter"] = poleList(r.loop_poles);
+  j["closed_loop_poles"] = poleList(r.closed_loop_poles);
+  j["closed_loop_pole_details"] = poleDetails(r.closed_loop_poles);
+  j["closed_loop_stable"] = r.closed_loop_stable;
+  j["stability"] = {{"eigenvalues_stable", r.stable_eigen},
+                    {"eigenvalues_unstable_count", r.closed_loop_unstable_eigen},
+                    {"nyquist_stable", r.stable_nyquist},
+                    {"nyquist_clockwise_encirclements", r.nyquist_encirclements},
+                    {"open_loop_unstable_poles", r.open_loop_unstable},
+                    {"nyquist_closed_loop_unstable", r.nyquist_unstable},
+                    {"status", flight::toString(r.status)}};
+  json margins = json::array();
+  for (const flight::Crossing& c : r.crossings) {
+    json m = {{"kind", flight::marginKindName(c.kind)},
+              {"frequency_rad_s", c.omega_rad_s},
+              {"crossing", c.gain_crossing ? "gain" : "phase"}};
+    if (c.gain_crossing) {
+      m["phase_deg"] = c.phase_deg;
+      m["gain_db"] = 0.0;
+    } else {
+      m["gain_db"] = c.gain_db;
+      m["phase_deg"] = 180.0;
+    }
+    if (!c.mode.empty()) m["mode"] = c.mode;
+    margins.push_back(m);
+  }
+  j["margins"] = margins;
+  j["rigid_gain_margin_db"] = optionalJson(r.rigid_gain_margin_db);
+  j["rigid_phase_margin_deg"] = optionalJson(r.rigid_phase_margin_deg);
+  j["aero_gain_margin_db"] = optionalJson(r.aero_gain_margin_db);
+  j["delay_margin_s"] = optionalJson(r.delay_margin_s);
+  j["rigid_lower_gain_margin_db"] = optionalJson(r.rigid_lower_gain_margin_db);
+  j["rigid_upper_gain_margin_db"] = optionalJson(r.rigid_upper_gain_margin_db);
+  j["nyquist_distance"] = {{"value", r.nyquist_distance},
+                           {"frequency_rad_s", r.nyquist_distance_omega_rad_s}};
+  j["disk_margin"] = {{"alpha", r.disk_margin},
+                      {"frequency_rad_s", r.disk_margin_omega_rad_s},
+                      {"gain_low_db", optionalJson(r.disk_gain_margin_low_db)},
+                      {"gain_high_db", optionalJson(r.disk_gain_margin_high_db)},
+                      {"phase_deg", r.disk_phase_margin_deg}};
+  j["tail_wags_dog_omega_rad_s"] = optionalJson(r.tail_wags_dog_omega_rad_s);
+  j["tail_wags_dog_exact_omega_rad_s"] = optionalJson(r.tail_wags_dog_exact_omega_rad_s);
+  j["trim_gimbal_angle_rad"] = r.trim_gimbal_angle_rad;
+  json modes = json::array();
+  for (const flight::FlexibleModeSummary& m : r.flexible_modes) {
+    modes.push_back({{"name", m.name},
+                     {"kind", m.slosh ? "slosh" : "bending"},
+                     {"omega_rad_s", m.omega_rad_s},
+                     {"peak_gain_db", m.peak_gain_db},
+                     {"peak_frequency_rad_s", m.peak_omega_rad_s},
+                     {"min_phase_distance_deg", m.min_phase_distance_deg},
+                     {"stabilization", flight::modeStabilizationName(m.stabilization)}});
+  }
+  j["flexible_modes"] = modes;
+  json req = json::array();
+  for (const flight::Requirement& q : r.requirements) {
+    req.push_back({{"name", q.name}, {"passed", q.passed}, {"detail", q.detail}});
+  }
+  j["requirements"] = req;
+  j["state_names"] = r.state_names;
+  j["outcome"] = statusJson(r.outcome());
+  return j;
+}
+
+}  // namespace lvstab::report
