@@ -1,3 +1,4 @@
+# yaml-language-server: $schema=../schema/lvstab-model.schema.json
 # A fictitious liquid launch vehicle at max-q, pitch plane, physical form: two slosh
 # masses (a cylindrical LOX tank and a pendulum-modelled fuel tank), an engine with mass
 # and inertia about the gimbal (tail-wags-dog zero), one bending mode and a bending filter.

@@ -1,3 +1,4 @@
+# yaml-language-server: $schema=../schema/lvstab-model.schema.json
 # The vehicle of flight_slosh_engine.yaml with its propellant frozen (no slosh masses; mass and
 # inertia unchanged): the reference for the slosh modes' effect on the margins.
 # Stations in metres, positive forward, from the gimbal plane. See examples/README-flight.md.

@@ -1,3 +1,4 @@
+# yaml-language-server: $schema=../schema/lvstab-model.schema.json
 # A four-engine liquid first stage at 60 s of flight (after seed 000, section 5).
 # Longitudinal mass-spring model (NASA TN D-5371): the liquid columns are lumped on the tank
 # bottoms. One LOX feed line per engine after a four-way junction. See examples/README.md

@@ -1,3 +1,4 @@
+# yaml-language-server: $schema=../schema/lvstab-model.schema.json
 # Dispersions for examples/stage1_60s.yaml (lvstab dispersion examples/stage1_60s.yaml
 # --dispersions examples/stage1_60s_dispersions.yaml --samples 1000). See docs/uncertainty.md.
 dispersions:

@@ -9,7 +9,7 @@ packages=(
   libeigen3-dev libspectra-dev libyaml-cpp-dev nlohmann-json3-dev libcli11-dev libfmt-dev
   libgtest-dev libgmock-dev libbenchmark-dev
   clang-format clang-tidy ccache
-  pybind11-dev python3-dev python3-numpy python3-pytest
+  pybind11-dev python3-dev python3-numpy python3-pytest python3-jsonschema python3-yaml
   libtbb-dev libboost-math-dev libopenmpi-dev openmpi-bin
 )
 

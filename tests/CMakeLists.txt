@@ -63,6 +63,12 @@ add_test(NAME tutorial
          COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/docs/tutorial_test.py
                  $<TARGET_FILE:lvstab> ${PROJECT_SOURCE_DIR})
 set_tests_properties(tutorial PROPERTIES LABELS docs TIMEOUT 300)
+# The JSON Schema of the model file: fresh, the examples valid, invalid files rejected by the
+# schema and the reader alike (python3-jsonschema, python3-yaml).
+add_test(NAME schema
+         COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/io/schema_test.py
+                 $<TARGET_FILE:lvstab> ${PROJECT_SOURCE_DIR})
+set_tests_properties(schema PROPERTIES LABELS io TIMEOUT 300)
 # Mutation fuzzing of the shipped examples through the program (tests/fuzz/fuzz.py).
 add_subdirectory(fuzz)
 # lvstab dispersion: bit-identical for 1 thread, 2 threads and mpirun -n 2 (LVSTAB_MPI).

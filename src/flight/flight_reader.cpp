@@ -7,6 +7,7 @@
 #include <fmt/format.h>
 
 #include "lvstab/core/error.h"
+#include "lvstab/io/model_keys.h"
 
 namespace lvstab::flight {
 namespace {
@@ -121,7 +122,7 @@ FilterSection readSection(const io::NodeView& node) {
   FilterSection s;
   s.path = node.path();
   if (node.has("numerator") || node.has("denominator")) {
-    node.allowOnlyKeys({"numerator", "denominator"});
+    node.allowOnlyKeys(io::modelKeys("flight.filter_coefficients"));
     const std::vector<double> b = node.requiredNumberList("numerator");
     const std::vector<double> a = node.requiredNumberList("denominator");
     auto coefficients = [&](const std::vector<double>& c, const char* key) {
@@ -157,7 +158,7 @@ FilterSection readSection(const io::NodeView& node) {
   // (s^2 + 2 zeta_z omega_z s + omega_z^2) / (s^2 + 2 zeta_p omega_p s + omega_p^2) as written
   // (DC gain omega_z^2/omega_p^2); zeta_z may be negative (right half-plane zeros, as in the
   // Greensite filter), zeta_p must be > 0.
-  node.allowOnlyKeys({"zero", "pole"});
+  node.allowOnlyKeys(io::modelKeys("flight.filter_zero_pole"));
   const io::NodeView zero = node.child("zero");
   const io::NodeView pole = node.child("pole");
   Scheduled wz = Scheduled::constant(1.0, zero.path());
@@ -165,12 +166,12 @@ FilterSection readSection(const io::NodeView& node) {
   Scheduled wp = Scheduled::constant(1.0, pole.path());
   Scheduled zp = Scheduled::constant(1.0, pole.path());
   if (!zero.isAbsent()) {
-    zero.allowOnlyKeys({"omega", "frequency_hz", "damping"});
+    zero.allowOnlyKeys(io::modelKeys("flight.filter_factor"));
     wz = readOmega(zero);
     zz = required(zero, "damping", io::Check::kAny);
   }
   if (!pole.isAbsent()) {
-    pole.allowOnlyKeys({"omega", "frequency_hz", "damping"});
+    pole.allowOnlyKeys(io::modelKeys("flight.filter_factor"));
     wp = readOmega(pole);
     zp = required(pole, "damping", io::Check::kAny);
     for (double z : zp.values()) {
@@ -237,7 +238,7 @@ ModeStation readStation(const io::NodeView& at, const StationNeed& need) {
     st.sigma = Scheduled::constant(0.0, node.path());
     return st;
   }
-  node.allowOnlyKeys({"phi", "sigma"});
+  node.allowOnlyKeys(io::modelKeys("flight.mode_station"));
   st.phi = need.phi ? required(node, "phi", io::Check::kAny)
                     : optional(node, "phi", 0.0, io::Check::kAny);
   st.sigma = need.sigma ? required(node, "sigma", io::Check::kAny)
@@ -247,26 +248,24 @@ ModeStation readStation(const io::NodeView& at, const StationNeed& need) {
 
 void readPlane(const io::NodeView& n, PlaneModel& m) {
   m.path = n.path();
-  const std::string form = n.choiceOr("form", "physical", {"physical", "coefficients"});
+  const std::string form = n.choiceOr("form", "physical", io::modelChoices("flight.plane", "form"));
   m.form = form == "coefficients" ? Form::kCoefficients : Form::kPhysical;
   if (m.form == Form::kPhysical) {
-    n.allowOnlyKeys({"form", "vehicle", "aero", "propulsion", "bending", "slosh", "actuator",
-                     "sensors", "autopilot", "wind"});
+    n.allowOnlyKeys(io::modelKeys("flight.plane_physical"));
   } else {
-    n.allowOnlyKeys({"form", "coefficients", "bending", "actuator", "autopilot", "wind"});
+    n.allowOnlyKeys(io::modelKeys("flight.plane_coefficients"));
   }
   bool aero_present = false;
   if (m.form == Form::kPhysical) {
     const io::NodeView v = n.child("vehicle");
-    v.allowOnlyKeys({"mass", "inertia", "cg_station", "cg_offset"});
+    v.allowOnlyKeys(io::modelKeys("flight.vehicle"));
     m.mass_kg = required(v, "mass", io::Check::kPositive);
     m.inertia_kg_m2 = required(v, "inertia", io::Check::kPositive);
     m.cg_station_m = required(v, "cg_station", io::Check::kAny);
     m.cg_offset_m = optional(v, "cg_offset", 0.0, io::Check::kAny);
     const std::optional<io::NodeView> a = n.optionalChild("aero");
     if (a) {
-      a->allowOnlyKeys({"velocity", "dynamic_pressure", "normal_force_slope", "center_of_pressure",
-                        "mu_alpha", "drag"});
+      a->allowOnlyKeys(io::modelKeys("flight.aero"));
       m.velocity_m_s = required(*a, "velocity", io::Check::kNonNegative);
       m.dynamic_pressure_pa = optional(*a, "dynamic_pressure", 0.0, io::Check::kNonNegative);
       m.normal_force_slope_n_per_rad = required(*a, "normal_force_slope", io::Check::kNonNegative);
@@ -290,7 +289,7 @@ void readPlane(const io::NodeView& n, PlaneModel& m) {
       m.drag_n = Scheduled::constant(0.0, n.path() + ".aero.drag");
     }
     const io::NodeView p = n.child("propulsion");
-    p.allowOnlyKeys({"gimballed_thrust", "fixed_thrust", "gimbal_station", "engine"});
+    p.allowOnlyKeys(io::modelKeys("flight.propulsion"));
     m.gimballed_thrust_n = required(p, "gimballed_thrust", io::Check::kPositive);
     m.fixed_thrust_n = optional(p, "fixed_thrust", 0.0, io::Check::kNonNegative);
     m.gimbal_station_m = required(p, "gimbal_station", io::Check::kAny);
@@ -300,7 +299,7 @@ void readPlane(const io::NodeView& n, PlaneModel& m) {
     m.engine_inertia_about_gimbal_kg_m2 =
         Scheduled::constant(0.0, p.path() + ".engine.inertia_about_gimbal");
     if (e) {
-      e->allowOnlyKeys({"mass", "cg_from_gimbal", "inertia_about_gimbal"});
+      e->allowOnlyKeys(io::modelKeys("flight.engine"));
       m.has_engine = true;
       m.engine_mass_kg = required(*e, "mass", io::Check::kNonNegative);
       m.engine_cg_from_gimbal_m = required(*e, "cg_from_gimbal", io::Check::kAny);
@@ -309,8 +308,7 @@ void readPlane(const io::NodeView& n, PlaneModel& m) {
     }
   } else {
     const io::NodeView c = n.child("coefficients");
-    c.allowOnlyKeys(
-        {"velocity", "dynamic_pressure", "mu_alpha", "mu_c", "a1", "a3", "a4", "gimballed_thrust"});
+    c.allowOnlyKeys(io::modelKeys("flight.coefficients"));
     m.velocity_m_s = required(c, "velocity", io::Check::kNonNegative);
     m.dynamic_pressure_pa = optional(c, "dynamic_pressure", 0.0, io::Check::kNonNegative);
     m.mu_alpha_per_s2 = required(c, "mu_alpha", io::Check::kAny);
@@ -332,8 +330,7 @@ void readPlane(const io::NodeView& n, PlaneModel& m) {
   std::set<std::string> reserved = {"gimbal", "center_of_pressure", "attitude", "rate", "drift"};
   if (const std::optional<io::NodeView> sl = n.optionalChild("slosh")) {
     for (const io::NodeView& s : sl->elements()) {
-      s.allowOnlyKeys({"name", "mass", "station", "omega", "frequency_hz", "pendulum_length",
-                       "tank", "damping"});
+      s.allowOnlyKeys(io::modelKeys("flight.slosh"));
       SloshSpec spec;
       spec.name = s.requiredString("name");
       if (reserved.count(spec.name) != 0) {
@@ -358,7 +355,7 @@ void readPlane(const io::NodeView& n, PlaneModel& m) {
       } else if (s.has("tank")) {
         spec.source = SloshFrequencySource::kTank;
         const io::NodeView t = s.child("tank");
-        t.allowOnlyKeys({"radius", "fill_depth"});
+        t.allowOnlyKeys(io::modelKeys("flight.slosh_tank"));
         spec.tank_radius_m = required(t, "radius", io::Check::kPositive);
         spec.fill_depth_m = required(t, "fill_depth", io::Check::kPositive);
       } else {
@@ -373,14 +370,14 @@ void readPlane(const io::NodeView& n, PlaneModel& m) {
   bool drift_used = false;
   if (m.form == Form::kPhysical) {
     const io::NodeView s = n.child("sensors");
-    s.allowOnlyKeys({"attitude", "rate", "drift"});
+    s.allowOnlyKeys(io::modelKeys("flight.sensors"));
     auto station = [&](const char* key, bool req) {
       const std::optional<io::NodeView> c = s.optionalChild(key);
       if (!c) {
         if (req) (void)s.child(key);  // records "missing"
         return Scheduled::constant(0.0, s.path() + "." + key);
       }
-      c->allowOnlyKeys({"station"});
+      c->allowOnlyKeys(io::modelKeys("flight.sensor"));
       return required(*c, "station", io::Check::kAny);
     };
     m.attitude_station_m = station("attitude", true);
@@ -397,7 +394,7 @@ void readPlane(const io::NodeView& n, PlaneModel& m) {
     }
   }
   const io::NodeView ap = n.child("autopilot");
-  ap.allowOnlyKeys({"k_theta", "k_theta_dot", "k_z", "k_z_dot", "filter"});
+  ap.allowOnlyKeys(io::modelKeys("flight.autopilot"));
   m.k_theta = required(ap, "k_theta", io::Check::kAny);
   m.k_theta_dot = required(ap, "k_theta_dot", io::Check::kAny);
   m.k_z = optional(ap, "k_z", 0.0, io::Check::kAny);
@@ -421,10 +418,10 @@ void readPlane(const io::NodeView& n, PlaneModel& m) {
       ++index;
       BendingModeSpec spec;
       if (m.form == Form::kPhysical) {
-        b.allowOnlyKeys({"name", "omega", "frequency_hz", "damping", "generalized_mass", "at"});
+        b.allowOnlyKeys(io::modelKeys("flight.bending_physical"));
         spec.generalized_mass_kg = required(b, "generalized_mass", io::Check::kPositive);
       } else {
-        b.allowOnlyKeys({"name", "omega", "frequency_hz", "damping", "phi_gimbal_per_mass", "at"});
+        b.allowOnlyKeys(io::modelKeys("flight.bending_coefficients"));
         spec.generalized_mass_kg = Scheduled::constant(1.0, b.path());
         ModeStation g;
         g.station = "gimbal";
@@ -472,7 +469,7 @@ void readPlane(const io::NodeView& n, PlaneModel& m) {
 
   // --- actuator and wind ---------------------------------------------------------------------
   const io::NodeView act = n.child("actuator");
-  act.allowOnlyKeys({"omega", "frequency_hz", "damping", "delay", "pade_order"});
+  act.allowOnlyKeys(io::modelKeys("flight.actuator"));
   m.actuator_omega_rad_s = readOmega(act);
   m.actuator_damping = required(act, "damping", io::Check::kPositive);
   m.actuator_delay_s = optional(act, "delay", 0.0, io::Check::kNonNegative);
@@ -484,14 +481,14 @@ void readPlane(const io::NodeView& n, PlaneModel& m) {
   m.shear_amplitude_m_s = Scheduled::constant(0.0, wp);
   m.shear_rise_time_s = Scheduled::constant(1.0, wp);
   if (w) {
-    w->allowOnlyKeys({"gust", "shear"});
+    w->allowOnlyKeys(io::modelKeys("flight.wind"));
     if (const std::optional<io::NodeView> g = w->optionalChild("gust")) {
-      g->allowOnlyKeys({"amplitude", "duration"});
+      g->allowOnlyKeys(io::modelKeys("flight.gust"));
       m.gust_amplitude_m_s = required(*g, "amplitude", io::Check::kAny);
       m.gust_duration_s = required(*g, "duration", io::Check::kPositive);
     }
     if (const std::optional<io::NodeView> s = w->optionalChild("shear")) {
-      s->allowOnlyKeys({"amplitude", "rise_time"});
+      s->allowOnlyKeys(io::modelKeys("flight.shear"));
       m.shear_amplitude_m_s = required(*s, "amplitude", io::Check::kAny);
       m.shear_rise_time_s = required(*s, "rise_time", io::Check::kPositive);
     }
@@ -508,7 +505,7 @@ std::optional<FlightModel> readFlight(const io::NodeView& section) {
     return std::nullopt;
   }
   if (section.has("pitch") || section.has("yaw")) {
-    section.allowOnlyKeys({"pitch", "yaw"});
+    section.allowOnlyKeys(io::modelKeys("flight.planes"));
     for (const char* key : {"pitch", "yaw"}) {
       if (const std::optional<io::NodeView> p = section.optionalChild(key)) {
         PlaneModel plane;

@@ -125,9 +125,9 @@ bool checkFieldRange(const NodeView& view, double value, const std::string& foun
 /// A quoted scalar ('12', "12") is a string in YAML, never a number.
 bool isQuoted(const YAML::Node& node) { return node.IsScalar() && node.Tag() == "!"; }
 
-std::string joinChoices(std::initializer_list<std::string_view> choices) {
+std::string joinChoices(const std::vector<std::string>& choices) {
   std::string text;
-  for (std::string_view c : choices) {
+  for (const std::string& c : choices) {
     if (!text.empty()) text += ", ";
     text += "'" + std::string(c) + "'";
   }
@@ -388,10 +388,15 @@ std::string NodeView::stringOr(std::string_view key, std::string default_value) 
 
 std::string NodeView::requiredChoice(std::string_view key,
                                      std::initializer_list<std::string_view> choices) const {
+  return requiredChoice(key, std::vector<std::string>(choices.begin(), choices.end()));
+}
+
+std::string NodeView::requiredChoice(std::string_view key,
+                                     const std::vector<std::string>& choices) const {
   const NodeView c = child(key);
   if (c.isAbsent()) return {};
   std::string value = c.asString();
-  for (std::string_view choice : choices) {
+  for (const std::string& choice : choices) {
     if (value == choice) return value;
   }
   c.problem("expected one of " + joinChoices(choices) + ", found " + c.describe());
@@ -400,6 +405,11 @@ std::string NodeView::requiredChoice(std::string_view key,
 
 std::string NodeView::choiceOr(std::string_view key, std::string default_value,
                                std::initializer_list<std::string_view> choices) const {
+  return has(key) ? requiredChoice(key, choices) : std::move(default_value);
+}
+
+std::string NodeView::choiceOr(std::string_view key, std::string default_value,
+                               const std::vector<std::string>& choices) const {
   return has(key) ? requiredChoice(key, choices) : std::move(default_value);
 }
 

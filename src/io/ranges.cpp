@@ -34,6 +34,7 @@ constexpr std::array kStructure{
 constexpr std::array kPropulsion{
     FieldRange{"propulsion.density", kNum, "kg/m^3", 0, 1e6, kOpen, 1, 30000, "propellant density"},
     FieldRange{"propulsion.engines", kInt, "1", 1, 1000, kClosed, 1, 50, "engines fed by the feed system"},
+    FieldRange{"propulsion.lumping_fmax_hz", kNum, "Hz", 0, 1e6, kOpen, 1e-2, 1e4, "highest frequency that segments: auto resolves"},
     FieldRange{"propulsion.tank.liquid_height", kNum, "m", 0, 1e5, kOpen, 1e-3, 200, "liquid height above the tank outlet"},
     FieldRange{"propulsion.tank.area", kNum, "m^2", 0, 1e6, kOpen, 1e-3, 1000, "tank cross-section"},
     FieldRange{"propulsion.tank.outlet_area", kNum, "m^2", 0, 1e6, kOpen, 1e-6, 100, "tank outlet area"},

@@ -1,13 +1,14 @@
 #include "lvstab/model/vehicle_file.h"
 
+#include "lvstab/io/model_keys.h"
+
 namespace lvstab::model {
 
 namespace {
 std::unique_ptr<io::Document> checkTopLevel(io::Document document) {
   auto doc = std::make_unique<io::Document>(std::move(document));
   const io::NodeView root = doc->root();
-  if (root.allowOnlyKeys({"name", "description", "allow_implausible", "structure", "propulsion",
-                          "pogo", "flight", "dispersions"})) {
+  if (root.allowOnlyKeys(io::modelKeys("model"))) {
     if (!root.has("structure") && !root.has("propulsion") && !root.has("flight")) {
       root.problem("a vehicle model needs at least one of 'structure', 'propulsion', 'flight'");
     }

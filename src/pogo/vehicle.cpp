@@ -4,6 +4,7 @@
 #include <fmt/format.h>
 
 #include "lvstab/core/error.h"
+#include "lvstab/io/model_keys.h"
 #include "lvstab/propulsion/effective_mass.h"
 
 namespace lvstab::pogo {
@@ -12,13 +13,10 @@ std::optional<PogoSettings> readPogoSettings(const io::NodeView& section) {
   PogoSettings out;
   if (section.isNull()) return out;
   const std::size_t before = section.document().diagnostics().count();
-  section.allowOnlyKeys({"method", "fmin_hz", "fmax_hz", "decay_limit_rad_s", "fit_order",
-                         "max_fit_order", "fit_tolerance", "fit_fmin_hz", "fit_fmax_hz",
-                         "fit_samples", "max_fit_samples", "refine_tolerance",
-                         "refine_max_iterations", "direct_grid_hz", "reduction_cutoff_hz"});
+  section.allowOnlyKeys(io::modelKeys("pogo"));
   PogoOptions& o = out.options;
   const std::string method =
-      section.choiceOr("method", "exact", {"direct", "fast", "exact", "all"});
+      section.choiceOr("method", "exact", io::modelChoices("pogo", "method"));
   if (method == "direct" || method == "fast" || method == "exact" || method == "all") {
     o.method = methodFromString(method);
   }

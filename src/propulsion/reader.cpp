@@ -7,6 +7,7 @@
 #include <fmt/format.h>
 
 #include "lvstab/io/csv.h"
+#include "lvstab/io/model_keys.h"
 
 namespace lvstab::propulsion {
 
@@ -42,11 +43,9 @@ std::optional<Element> readElement(const NodeView& e, int& pumps,
     e.problem("expected a map with a 'type' key, e.g. {type: line, length: 12.0, ...}");
     return std::nullopt;
   }
-  const std::string type = e.requiredChoice(
-      "type",
-      {"line", "distributed_line", "compliance", "accumulator", "junction", "pump", "measured"});
+  const std::string type = e.requiredChoice("type", io::modelChoices("propulsion.element", "type"));
   if (type == "line") {
-    e.allowOnlyKeys({"type", "node", "length", "area", "wave_speed", "resistance", "segments"});
+    e.allowOnlyKeys(io::modelKeys("propulsion.line"));
     LineElement l;
     l.length = e.requiredNumber("length", Check::kPositive);
     l.area = e.requiredNumber("area", Check::kPositive);
@@ -61,7 +60,7 @@ std::optional<Element> readElement(const NodeView& e, int& pumps,
     return l;
   }
   if (type == "distributed_line") {
-    e.allowOnlyKeys({"type", "node", "length", "area", "wave_speed", "resistance"});
+    e.allowOnlyKeys(io::modelKeys("propulsion.distributed_line"));
     DistributedLineElement l;
     l.length = e.requiredNumber("length", Check::kPositive);
     l.area = e.requiredNumber("area", Check::kPositive);
@@ -70,11 +69,11 @@ std::optional<Element> readElement(const NodeView& e, int& pumps,
     return l;
   }
   if (type == "compliance") {
-    e.allowOnlyKeys({"type", "node", "compliance"});
+    e.allowOnlyKeys(io::modelKeys("propulsion.compliance"));
     return ComplianceElement{e.requiredNumber("compliance", Check::kPositive)};
   }
   if (type == "accumulator") {
-    e.allowOnlyKeys({"type", "node", "compliance", "inertance", "resistance"});
+    e.allowOnlyKeys(io::modelKeys("propulsion.accumulator"));
     AccumulatorElement a;
     a.compliance = e.requiredNumber("compliance", Check::kPositive);
     a.inertance = e.numberOr("inertance", 0.0, Check::kNonNegative);
@@ -82,12 +81,11 @@ std::optional<Element> readElement(const NodeView& e, int& pumps,
     return a;
   }
   if (type == "junction") {
-    e.allowOnlyKeys({"type", "node", "branches"});
+    e.allowOnlyKeys(io::modelKeys("propulsion.junction"));
     return JunctionElement{static_cast<int>(e.requiredInteger("branches", 1, kMaxBranches))};
   }
   if (type == "pump") {
-    e.allowOnlyKeys({"type", "node", "inlet_area", "cavitation_compliance", "gain", "resistance",
-                     "inertance", "steady_flow"});
+    e.allowOnlyKeys(io::modelKeys("propulsion.pump"));
     ++pumps;
     if (pumps > 1) {
       e.problemAt("type",
@@ -111,7 +109,7 @@ std::optional<Element> readElement(const NodeView& e, int& pumps,
     return p;
   }
   if (type == "measured") {
-    e.allowOnlyKeys({"type", "node", "file"});
+    e.allowOnlyKeys(io::modelKeys("propulsion.measured"));
     const std::filesystem::path path = e.requiredFilePath("file");
     if (path.empty() || !std::filesystem::exists(path)) return std::nullopt;
     try {
@@ -180,11 +178,11 @@ std::optional<FeedSystem> readPropulsion(const io::NodeView& section,
                                          const std::vector<std::string>* structure_nodes) {
   io::Diagnostics& diagnostics = section.document().diagnostics();
   const std::size_t problems_before = diagnostics.count();
-  section.allowOnlyKeys(
-      {"density", "engines", "kinematics", "lumping_fmax_hz", "tank", "feedline", "chamber"});
+  section.allowOnlyKeys(io::modelKeys("propulsion"));
 
   FeedSystemDescription d;
-  d.kinematics = section.choiceOr("kinematics", "relative", {"relative", "seed"}) == "seed"
+  d.kinematics = section.choiceOr("kinematics", "relative",
+                                  io::modelChoices("propulsion", "kinematics")) == "seed"
                      ? Kinematics::kSeed
                      : Kinematics::kRelative;
   // segments: auto meets the lumping check up to this frequency: the key, else the file's
@@ -202,7 +200,7 @@ std::optional<FeedSystem> readPropulsion(const io::NodeView& section,
 
   const NodeView tank = section.child("tank");
   if (!tank.isAbsent()) {
-    tank.allowOnlyKeys({"node", "liquid_height", "area", "outlet_area"});
+    tank.allowOnlyKeys(io::modelKeys("propulsion.tank"));
     d.tank.node = tank.requiredString("node");
     checkNode(tank, "node", d.tank.node, structure_nodes);
     d.tank.liquid_height = tank.requiredNumber("liquid_height", Check::kPositive);
@@ -254,8 +252,7 @@ std::optional<FeedSystem> readPropulsion(const io::NodeView& section,
 
   const NodeView chamber = section.child("chamber");
   if (!chamber.isAbsent()) {
-    chamber.allowOnlyKeys(
-        {"node", "cstar", "throat_area", "thrust_coefficient", "time_lag", "delay"});
+    chamber.allowOnlyKeys(io::modelKeys("propulsion.chamber"));
     d.chamber.node = chamber.requiredString("node");
     checkNode(chamber, "node", d.chamber.node, structure_nodes);
     d.chamber.cstar = chamber.requiredNumber("cstar", Check::kPositive);

@@ -10,6 +10,7 @@
 #include <Eigen/SparseCholesky>
 
 #include "lvstab/core/error.h"
+#include "lvstab/io/model_keys.h"
 #include "lvstab/structure/matrix_market.h"
 #include "lvstab/structure/modal_analysis.h"
 
@@ -84,7 +85,7 @@ struct Assembled {
 
 void readNodes(const io::NodeView& nodes, DofTable& dofs, Triplets& mass) {
   for (const io::NodeView& node : nodes.elements()) {
-    node.allowOnlyKeys({"id", "mass"});
+    node.allowOnlyKeys(io::modelKeys("structure.node"));
     const std::string id = node.requiredString("id");
     const double mass_kg = node.requiredNumber("mass", io::Check::kPositive);
     if (id.empty()) continue;
@@ -96,8 +97,9 @@ void readNodes(const io::NodeView& nodes, DofTable& dofs, Triplets& mass) {
 // Axial bar element of length L, EA, mass per length m' (DESIGN.md 1.1):
 //   K_e = EA/L [1 -1; -1 1],  consistent M_e = m'L/6 [2 1; 1 2],  lumped M_e = m'L/2 I.
 void readBars(const io::NodeView& bars, DofTable& dofs, Triplets& mass, Triplets& stiffness) {
-  if (!bars.allowOnlyKeys({"mass", "stations"})) return;
-  const bool consistent = bars.choiceOr("mass", "consistent", {"consistent", "lumped"}) != "lumped";
+  if (!bars.allowOnlyKeys(io::modelKeys("structure.bars"))) return;
+  const bool consistent =
+      bars.choiceOr("mass", "consistent", io::modelChoices("structure.bars", "mass")) != "lumped";
   const std::vector<io::NodeView> stations = bars.child("stations").elements();
   if (bars.has("stations") && bars.child("stations").isSequence() && stations.size() < 2) {
     bars.child("stations")
@@ -119,7 +121,7 @@ void readBars(const io::NodeView& bars, DofTable& dofs, Triplets& mass, Triplets
   for (std::size_t s = 0; s < stations.size(); ++s) {
     const io::NodeView& st = stations[s];
     const bool last = s + 1 == stations.size();
-    st.allowOnlyKeys({"id", "position", "mass_per_length", "EA", "elements", "mass"});
+    st.allowOnlyKeys(io::modelKeys("structure.station"));
     Station x;
     x.id = st.requiredString("id");
     x.position = st.requiredNumber("position");
@@ -182,7 +184,7 @@ void readBars(const io::NodeView& bars, DofTable& dofs, Triplets& mass, Triplets
 
 void readSprings(const io::NodeView& springs, const DofTable& dofs, Triplets& stiffness) {
   for (const io::NodeView& spring : springs.elements()) {
-    spring.allowOnlyKeys({"between", "stiffness"});
+    spring.allowOnlyKeys(io::modelKeys("structure.spring"));
     const double k = spring.requiredNumber("stiffness", io::Check::kPositive);
     const io::NodeView between = spring.child("between");
     if (between.isAbsent()) continue;
@@ -392,7 +394,7 @@ std::optional<SparseMatrixd> readMatrixFile(const io::NodeView& matrices, const 
 }
 
 std::optional<Assembled> readMatrices(const io::NodeView& matrices) {
-  if (!matrices.allowOnlyKeys({"mass", "stiffness", "damping", "dofs"})) return std::nullopt;
+  if (!matrices.allowOnlyKeys(io::modelKeys("structure.matrices"))) return std::nullopt;
   const std::optional<SparseMatrixd> M = readMatrixFile(matrices, "mass");
   const std::optional<SparseMatrixd> K = readMatrixFile(matrices, "stiffness");
   std::optional<SparseMatrixd> C;
@@ -470,7 +472,7 @@ struct DampingRead {
 
 DampingRead readDamping(const io::NodeView& damping) {
   DampingRead out;
-  if (!damping.allowOnlyKeys({"modal", "rayleigh"})) {
+  if (!damping.allowOnlyKeys(io::modelKeys("structure.damping"))) {
     out.ok = false;
     return out;
   }
@@ -497,7 +499,7 @@ DampingRead readDamping(const io::NodeView& damping) {
     for (double zeta : out.description.modal_ratios) out.ok = out.ok && std::isfinite(zeta);
   } else {
     const io::NodeView rayleigh = damping.child("rayleigh");
-    if (!rayleigh.allowOnlyKeys({"alpha", "beta"})) {
+    if (!rayleigh.allowOnlyKeys(io::modelKeys("structure.rayleigh"))) {
       out.ok = false;
       return out;
     }
@@ -518,7 +520,7 @@ DampingRead readDamping(const io::NodeView& damping) {
 std::optional<StructuralModel> readStructure(const io::NodeView& section) {
   const io::Diagnostics& diagnostics = section.document().diagnostics();
   const std::size_t problems_before = diagnostics.count();
-  if (!section.allowOnlyKeys({"nodes", "springs", "bars", "matrices", "damping"})) {
+  if (!section.allowOnlyKeys(io::modelKeys("structure"))) {
     return std::nullopt;
   }
   const bool network = section.has("nodes") || section.has("springs") || section.has("bars");

@@ -100,7 +100,7 @@ TEST(FlightCli, BadModelReportsFieldPathAndWritesNoJson) {
   const testing::ProgramRun run =
       runLvstab({"flight", model.string(), "--json", json_path.string()});
   EXPECT_EQ(run.exit_code, 1);
-  EXPECT_THAT(run.err, HasSubstr("bad.yaml:10:"));
+  EXPECT_THAT(run.err, HasSubstr("bad.yaml:11:"));
   EXPECT_THAT(run.err, HasSubstr("flight.vehicle.inertia"));
   EXPECT_FALSE(std::filesystem::exists(json_path));
 }

@@ -108,6 +108,11 @@ class NodeView {
                                            std::initializer_list<std::string_view> choices) const;
   [[nodiscard]] std::string choiceOr(std::string_view key, std::string default_value,
                                      std::initializer_list<std::string_view> choices) const;
+  /// The same, with the choices of a table (io::modelChoices).
+  [[nodiscard]] std::string requiredChoice(std::string_view key,
+                                           const std::vector<std::string>& choices) const;
+  [[nodiscard]] std::string choiceOr(std::string_view key, std::string default_value,
+                                     const std::vector<std::string>& choices) const;
   [[nodiscard]] bool boolOr(std::string_view key, bool default_value) const;
   [[nodiscard]] std::vector<double> requiredNumberList(std::string_view key,
                                                        Check check = Check::kAny) const;

@@ -1,0 +1,464 @@
+// lvstab — the shape table of the model file (see lvstab/io/model_keys.h).
+#include "lvstab/io/model_keys.h"
+
+#include <fmt/format.h>
+
+#include "lvstab/core/error.h"
+
+namespace lvstab::io {
+
+namespace {
+
+constexpr bool kRequired = true;
+constexpr bool kOptional = false;
+
+KeySpec number(std::string_view name, bool required) { return {name, KeyKind::kNumber, required}; }
+KeySpec integer(std::string_view name, bool required) {
+  return {name, KeyKind::kInteger, required};
+}
+KeySpec schedule(std::string_view name, bool required) {
+  return {name, KeyKind::kSchedule, required};
+}
+KeySpec id(std::string_view name, bool required, std::string_view description) {
+  return {name, KeyKind::kId, required, {}, description};
+}
+KeySpec text(std::string_view name, std::string_view description) {
+  return {name, KeyKind::kText, kOptional, {}, description};
+}
+KeySpec choice(std::string_view name, bool required, std::string_view choices,
+               std::string_view description) {
+  return {name, KeyKind::kChoice, required, choices, description};
+}
+KeySpec object(std::string_view name, bool required, std::string_view ref) {
+  return {name, KeyKind::kObject, required, ref};
+}
+KeySpec objectList(std::string_view name, bool required, std::string_view ref, int min_items = 0) {
+  return {name, KeyKind::kObjectList, required, ref, {}, min_items};
+}
+KeySpec file(std::string_view name, bool required, std::string_view description) {
+  return {name, KeyKind::kFile, required, {}, description};
+}
+
+/// `node` of a feed element: the structural node the element moves with.
+KeySpec feedNode() {
+  return id("node", kOptional,
+            "structural node the element moves with: the tank node or the pump node");
+}
+
+/// `type` of the feed element variant `name`.
+KeySpec feedType(std::string_view name) {
+  return choice("type", kRequired, name, "kind of feed element");
+}
+
+std::vector<ObjectSpec> topAndStructure() {
+  return {
+      {"model",
+       "",
+       "An lvstab vehicle model file (docs/*.md).",
+       {text("name", "name of the vehicle, used in reports"),
+        text("description", "free text"),
+        {"allow_implausible",
+         KeyKind::kBool,
+         kOptional,
+         {},
+         "accept numbers outside their plausible range (still inside the valid range)"},
+        object("structure", kOptional, "structure"),
+        object("propulsion", kOptional, "propulsion"),
+        object("pogo", kOptional, "pogo"),
+        object("flight", kOptional, "flight"),
+        {"dispersions",
+         KeyKind::kOpaque,
+         kOptional,
+         {},
+         "parameter dispersions read by `lvstab dispersion` (docs/uncertainty.md)"}},
+       {{RuleKind::kAtLeastOne, {"structure", "propulsion", "flight"}}}},
+      {"structure",
+       "structure",
+       "Longitudinal structural model (docs/structure.md): nodes, springs and bars, or matrices.",
+       {objectList("nodes", kOptional, "structure.node"),
+        objectList("springs", kOptional, "structure.spring"),
+        object("bars", kOptional, "structure.bars"),
+        object("matrices", kOptional, "structure.matrices"),
+        object("damping", kOptional, "structure.damping")},
+       {{RuleKind::kExactlyOne, {"nodes|springs|bars", "matrices"}}}},
+      {"structure.node",
+       "structure.nodes[]",
+       "A lumped mass (one axial DOF).",
+       {id("id", kRequired, "node id, unique in the structure"), number("mass", kRequired)}},
+      {"structure.spring",
+       "structure.springs[]",
+       "An axial spring between two nodes.",
+       {{"between", KeyKind::kIdList, kRequired, {}, "the ids of the two nodes", 2, 2},
+        number("stiffness", kRequired)}},
+      {"structure.bars",
+       "structure.bars",
+       "A chain of axial bar elements through stations, aft to forward.",
+       {choice("mass", kOptional, "consistent|lumped", "element mass matrices"),
+        objectList("stations", kRequired, "structure.station", 2)}},
+      {"structure.station",
+       "structure.bars.stations[]",
+       "A station of the bar chain; mass_per_length and EA are required on every station but "
+       "the last, which must not have them (nor elements).",
+       {id("id", kRequired, "node id of the station"), number("position", kRequired),
+        number("mass_per_length", kOptional), number("EA", kOptional),
+        integer("elements", kOptional), number("mass", kOptional)}},
+      {"structure.matrices",
+       "structure.matrices",
+       "Mass, stiffness (and damping) matrices in Matrix Market files.",
+       {file("mass", kRequired, "Matrix Market file of the mass matrix"),
+        file("stiffness", kRequired, "Matrix Market file of the stiffness matrix"),
+        file("damping", kOptional, "Matrix Market file of the damping matrix"),
+        {"dofs", KeyKind::kIdList, kRequired, {}, "one label per row of the matrices"}}},
+      {"structure.damping",
+       "structure.damping",
+       "Structural damping: modal ratios or Rayleigh coefficients.",
+       {{"modal",
+         KeyKind::kNumberOrList,
+         kOptional,
+         {},
+         "one ratio for every elastic mode, or a list with one per elastic mode"},
+        object("rayleigh", kOptional, "structure.rayleigh")},
+       {{RuleKind::kExactlyOne, {"modal", "rayleigh"}}}},
+      {"structure.rayleigh",
+       "structure.damping.rayleigh",
+       "C = alpha M + beta K.",
+       {number("alpha", kOptional), number("beta", kOptional)},
+       {{RuleKind::kAtLeastOne, {"alpha", "beta"}}}},
+  };
+}
+
+std::vector<ObjectSpec> propulsionAndPogo() {
+  return {
+      {"propulsion",
+       "propulsion",
+       "Propellant feed system (docs/propulsion.md): tank, feed line elements, chamber.",
+       {number("density", kRequired), integer("engines", kRequired),
+        choice("kinematics", kOptional, "relative|seed",
+               "which velocities drive the feed line (docs/propulsion.md)"),
+        number("lumping_fmax_hz", kOptional), object("tank", kRequired, "propulsion.tank"),
+        objectList("feedline", kRequired, "propulsion.element", 1),
+        object("chamber", kRequired, "propulsion.chamber")}},
+      {"propulsion.tank",
+       "propulsion.tank",
+       "The tank outlet.",
+       {id("node", kRequired, "structural node of the tank bottom (carries the liquid column)"),
+        number("liquid_height", kRequired), number("area", kRequired),
+        number("outlet_area", kRequired)}},
+      {"propulsion.element",
+       "propulsion.feedline[]",
+       "A feed line element, tank to engine; exactly one is a pump.",
+       {choice("type", kRequired,
+               "line|distributed_line|compliance|accumulator|junction|pump|measured",
+               "kind of feed element")},
+       {},
+       {{"type", "line", "propulsion.line"},
+        {"type", "distributed_line", "propulsion.distributed_line"},
+        {"type", "compliance", "propulsion.compliance"},
+        {"type", "accumulator", "propulsion.accumulator"},
+        {"type", "junction", "propulsion.junction"},
+        {"type", "pump", "propulsion.pump"},
+        {"type", "measured", "propulsion.measured"}}},
+      {"propulsion.line",
+       "propulsion.feedline[]",
+       "A lumped line.",
+       {feedType("line"),
+        feedNode(),
+        number("length", kRequired),
+        number("area", kRequired),
+        number("wave_speed", kRequired),
+        number("resistance", kOptional),
+        {"segments",
+         KeyKind::kIntegerOrAuto,
+         kOptional,
+         {},
+         "lumped segments, or auto (enough for propulsion.lumping_fmax_hz)"}}},
+      {"propulsion.distributed_line",
+       "propulsion.feedline[]",
+       "A distributed (wave) line.",
+       {feedType("distributed_line"), feedNode(), number("length", kRequired),
+        number("area", kRequired), number("wave_speed", kRequired),
+        number("resistance", kOptional)}},
+      {"propulsion.compliance",
+       "propulsion.feedline[]",
+       "A compliance element.",
+       {feedType("compliance"), feedNode(), number("compliance", kRequired)}},
+      {"propulsion.accumulator",
+       "propulsion.feedline[]",
+       "An accumulator.",
+       {feedType("accumulator"), feedNode(), number("compliance", kRequired),
+        number("inertance", kOptional), number("resistance", kOptional)}},
+      {"propulsion.junction",
+       "propulsion.feedline[]",
+       "A junction splitting the flow into equal branches.",
+       {feedType("junction"), feedNode(), integer("branches", kRequired)}},
+      {"propulsion.pump",
+       "propulsion.feedline[]",
+       "The pump (exactly one per feed line).",
+       {feedType("pump"), id("node", kRequired, "structural node the pump is mounted on"),
+        number("inlet_area", kRequired), number("cavitation_compliance", kRequired),
+        number("gain", kRequired), number("resistance", kOptional), number("inertance", kOptional),
+        number("steady_flow", kRequired)}},
+      {"propulsion.measured",
+       "propulsion.feedline[]",
+       "A measured transfer matrix (CSV: frequency_hz, re_T11, im_T11, ...).",
+       {feedType("measured"), feedNode(),
+        file("file", kRequired, "CSV file of the measured transfer matrix")}},
+      {"propulsion.chamber",
+       "propulsion.chamber",
+       "The combustion chamber.",
+       {id("node", kRequired, "structural node of the chamber"), number("cstar", kRequired),
+        number("throat_area", kRequired), number("thrust_coefficient", kRequired),
+        number("time_lag", kRequired), number("delay", kOptional)}},
+      {"pogo",
+       "pogo",
+       "POGO analysis settings (docs/pogo.md); command-line options override them.",
+       {choice("method", kOptional, "direct|fast|exact|all", "eigenvalue method"),
+        number("fmin_hz", kOptional), number("fmax_hz", kOptional),
+        number("decay_limit_rad_s", kOptional), integer("fit_order", kOptional),
+        integer("max_fit_order", kOptional), number("fit_tolerance", kOptional),
+        number("fit_fmin_hz", kOptional), number("fit_fmax_hz", kOptional),
+        integer("fit_samples", kOptional), integer("max_fit_samples", kOptional),
+        number("refine_tolerance", kOptional), integer("refine_max_iterations", kOptional),
+        number("direct_grid_hz", kOptional), number("reduction_cutoff_hz", kOptional)},
+       {},
+       {},
+       true},
+  };
+}
+
+/// `omega` and `frequency_hz` of a frequency given either way.
+std::vector<KeySpec> frequencyKeys(bool required_damping) {
+  return {schedule("omega", kOptional), schedule("frequency_hz", kOptional),
+          schedule("damping", required_damping)};
+}
+
+const KeyRule kOneFrequency{RuleKind::kExactlyOne, {"omega", "frequency_hz"}};
+
+std::vector<ObjectSpec> flightPlanes() {
+  return {
+      {"flight",
+       "flight",
+       "Short-period flight model (docs/flight.md): one plane, or `pitch:` and/or `yaw:`.",
+       {},
+       {},
+       {{"pitch|yaw", "", "flight.planes"}, {"", "", "flight.plane", true}}},
+      {"flight.planes",
+       "flight",
+       "The pitch and yaw planes.",
+       {object("pitch", kOptional, "flight.plane"), object("yaw", kOptional, "flight.plane")}},
+      {"flight.plane",
+       "flight",
+       "One plane: physical quantities, or the coefficients of the equations.",
+       {choice("form", kOptional, "physical|coefficients", "how the plane is given")},
+       {},
+       {{"form", "coefficients", "flight.plane_coefficients"},
+        {"form", "physical", "flight.plane_physical", true}}},
+      {"flight.plane_physical",
+       "flight",
+       "A plane in physical form.",
+       {choice("form", kOptional, "physical", "how the plane is given"),
+        object("vehicle", kRequired, "flight.vehicle"), object("aero", kOptional, "flight.aero"),
+        object("propulsion", kRequired, "flight.propulsion"),
+        objectList("bending", kOptional, "flight.bending_physical"),
+        objectList("slosh", kOptional, "flight.slosh"),
+        object("actuator", kRequired, "flight.actuator"),
+        object("sensors", kRequired, "flight.sensors"),
+        object("autopilot", kRequired, "flight.autopilot"),
+        object("wind", kOptional, "flight.wind")}},
+      {"flight.plane_coefficients",
+       "flight",
+       "A plane in coefficient form.",
+       {choice("form", kRequired, "coefficients", "how the plane is given"),
+        object("coefficients", kRequired, "flight.coefficients"),
+        objectList("bending", kOptional, "flight.bending_coefficients"),
+        object("actuator", kRequired, "flight.actuator"),
+        object("autopilot", kRequired, "flight.autopilot"),
+        object("wind", kOptional, "flight.wind")}},
+      {"flight.vehicle",
+       "flight.vehicle",
+       "Rigid-body mass properties.",
+       {schedule("mass", kRequired), schedule("inertia", kRequired),
+        schedule("cg_station", kRequired), schedule("cg_offset", kOptional)}},
+      {"flight.aero",
+       "flight.aero",
+       "Aerodynamics: centre of pressure or mu_alpha.",
+       {schedule("velocity", kRequired), schedule("dynamic_pressure", kOptional),
+        schedule("normal_force_slope", kRequired), schedule("center_of_pressure", kOptional),
+        schedule("mu_alpha", kOptional), schedule("drag", kOptional)},
+       {{RuleKind::kExactlyOne, {"center_of_pressure", "mu_alpha"}}}},
+      {"flight.propulsion",
+       "flight.propulsion",
+       "Thrust and the gimballed engine.",
+       {schedule("gimballed_thrust", kRequired), schedule("fixed_thrust", kOptional),
+        schedule("gimbal_station", kRequired), object("engine", kOptional, "flight.engine")}},
+      {"flight.engine",
+       "flight.propulsion.engine",
+       "Mass properties of the gimballed engine.",
+       {schedule("mass", kRequired), schedule("cg_from_gimbal", kRequired),
+        schedule("inertia_about_gimbal", kRequired)}},
+      {"flight.coefficients",
+       "flight.coefficients",
+       "The coefficients of the rigid-body equations.",
+       {schedule("velocity", kRequired), schedule("dynamic_pressure", kOptional),
+        schedule("mu_alpha", kRequired), schedule("mu_c", kRequired), schedule("a1", kRequired),
+        schedule("a3", kRequired), schedule("a4", kRequired),
+        schedule("gimballed_thrust", kRequired)}},
+  };
+}
+
+std::vector<ObjectSpec> flightParts() {
+  std::vector<KeySpec> slosh{id("name", kRequired, "name of the slosh mass (a station name)"),
+                             schedule("mass", kRequired), schedule("station", kRequired),
+                             schedule("pendulum_length", kOptional),
+                             object("tank", kOptional, "flight.slosh_tank")};
+  for (const KeySpec& k : frequencyKeys(kRequired)) slosh.push_back(k);
+  std::vector<KeySpec> actuator = frequencyKeys(kRequired);
+  actuator.push_back(schedule("delay", kOptional));
+  actuator.push_back(integer("pade_order", kOptional));
+  const KeySpec at{"at", KeyKind::kObjectMap, kRequired, "flight.mode_station",
+                   "mode shape and slope at each station the model uses (gimbal, "
+                   "center_of_pressure, attitude, rate, drift, slosh names)"};
+  std::vector<KeySpec> bending_physical{text("name", "name of the mode (default mode1, ...)")};
+  std::vector<KeySpec> bending_coefficients = bending_physical;
+  for (const KeySpec& k : frequencyKeys(kRequired)) {
+    bending_physical.push_back(k);
+    bending_coefficients.push_back(k);
+  }
+  bending_physical.push_back(schedule("generalized_mass", kRequired));
+  bending_physical.push_back(at);
+  bending_coefficients.push_back(schedule("phi_gimbal_per_mass", kRequired));
+  bending_coefficients.push_back(at);
+  return {
+      {"flight.slosh",
+       "flight.slosh[]",
+       "A slosh mass (pendulum analogue); its frequency as omega/frequency_hz, "
+       "pendulum_length or tank.",
+       slosh,
+       {{RuleKind::kExactlyOne, {"omega|frequency_hz", "pendulum_length", "tank"}},
+        {RuleKind::kAtMostOne, {"omega", "frequency_hz"}}}},
+      {"flight.slosh_tank",
+       "flight.slosh[].tank",
+       "Cylindrical tank: the frequency of the first slosh mode.",
+       {schedule("radius", kRequired), schedule("fill_depth", kRequired)}},
+      {"flight.sensors",
+       "flight.sensors",
+       "Sensor stations.",
+       {object("attitude", kRequired, "flight.sensor"), object("rate", kRequired, "flight.sensor"),
+        object("drift", kOptional, "flight.sensor")}},
+      {"flight.sensor", "flight.sensors.*", "A sensor.", {schedule("station", kRequired)}},
+      {"flight.autopilot",
+       "flight.autopilot",
+       "Autopilot gains and filter sections.",
+       {schedule("k_theta", kRequired), schedule("k_theta_dot", kRequired),
+        schedule("k_z", kOptional), schedule("k_z_dot", kOptional),
+        objectList("filter", kOptional, "flight.filter_section")}},
+      {"flight.filter_section",
+       "flight.autopilot.filter[]",
+       "A second-order filter section: coefficients, or a zero and a pole.",
+       {},
+       {},
+       {{"numerator|denominator", "", "flight.filter_coefficients"},
+        {"", "", "flight.filter_zero_pole", true}}},
+      {"flight.filter_coefficients",
+       "flight.autopilot.filter[]",
+       "(b2 s^2 + b1 s + b0) / (a2 s^2 + a1 s + a0), highest power first.",
+       {{"numerator", KeyKind::kNumberList, kRequired, {}, "[b2, b1, b0] (1 to 3 items)", 1, 3},
+        {"denominator", KeyKind::kNumberList, kRequired, {}, "[a2, a1, a0] (1 to 3 items)", 1, 3}}},
+      {"flight.filter_zero_pole",
+       "flight.autopilot.filter[]",
+       "(s^2 + 2 zeta_z omega_z s + omega_z^2) / (s^2 + 2 zeta_p omega_p s + omega_p^2).",
+       {object("zero", kRequired, "flight.filter_factor"),
+        object("pole", kRequired, "flight.filter_factor")}},
+      {"flight.filter_factor",
+       "flight.autopilot.filter[].*",
+       "A zero or a pole pair.",
+       frequencyKeys(kRequired),
+       {kOneFrequency}},
+      {"flight.bending_physical",
+       "flight.bending[]",
+       "A bending mode (physical form).",
+       bending_physical,
+       {kOneFrequency}},
+      {"flight.bending_coefficients",
+       "flight.bending[]",
+       "A bending mode (coefficient form).",
+       bending_coefficients,
+       {kOneFrequency}},
+      {"flight.mode_station",
+       "flight.bending[].at.*",
+       "Mode shape phi and slope sigma at a station.",
+       {schedule("phi", kOptional), schedule("sigma", kOptional)}},
+      {"flight.actuator",
+       "flight.actuator",
+       "Second-order actuator with a loop delay.",
+       actuator,
+       {kOneFrequency}},
+      {"flight.wind",
+       "flight.wind",
+       "Wind inputs of the time response.",
+       {object("gust", kOptional, "flight.gust"), object("shear", kOptional, "flight.shear")}},
+      {"flight.gust",
+       "flight.wind.gust",
+       "A 1 - cos gust.",
+       {schedule("amplitude", kRequired), schedule("duration", kRequired)}},
+      {"flight.shear",
+       "flight.wind.shear",
+       "A wind-shear ramp.",
+       {schedule("amplitude", kRequired), schedule("rise_time", kRequired)}},
+  };
+}
+
+std::vector<ObjectSpec> buildTable() {
+  std::vector<ObjectSpec> out = topAndStructure();
+  for (auto part : {propulsionAndPogo(), flightPlanes(), flightParts()}) {
+    for (ObjectSpec& o : part) out.push_back(std::move(o));
+  }
+  return out;
+}
+
+}  // namespace
+
+const std::vector<ObjectSpec>& modelObjects() {
+  static const std::vector<ObjectSpec> table = buildTable();
+  return table;
+}
+
+const ObjectSpec& modelObject(std::string_view object_id) {
+  for (const ObjectSpec& o : modelObjects()) {
+    if (o.id == object_id) return o;
+  }
+  throw InternalError(fmt::format("model_keys: no object '{}' in the table", object_id));
+}
+
+std::vector<std::string> modelKeys(std::string_view object_id) {
+  std::vector<std::string> out;
+  for (const KeySpec& k : modelObject(object_id).keys) out.emplace_back(k.name);
+  return out;
+}
+
+std::vector<std::string> modelChoices(std::string_view object_id, std::string_view key) {
+  for (const KeySpec& k : modelObject(object_id).keys) {
+    if (k.name != key) continue;
+    if (k.kind != KeyKind::kChoice) break;
+    std::vector<std::string> out;
+    for (std::string_view c : splitChoices(k.ref)) out.emplace_back(c);
+    return out;
+  }
+  throw InternalError(
+      fmt::format("model_keys: '{}' of object '{}' is not a choice", key, object_id));
+}
+
+std::vector<std::string_view> splitChoices(std::string_view list) {
+  std::vector<std::string_view> out;
+  std::size_t start = 0;
+  while (start <= list.size()) {
+    const std::size_t bar = list.find('|', start);
+    const std::size_t end = bar == std::string_view::npos ? list.size() : bar;
+    if (end > start) out.push_back(list.substr(start, end - start));
+    if (bar == std::string_view::npos) break;
+    start = bar + 1;
+  }
+  return out;
+}
+
+}  // namespace lvstab::io
