@@ -22,17 +22,17 @@ const bool kRegistered = cli::registerCommand(
        command->add_option("--output,-o", *output,
                            "write the schema to this file instead of standard output "
                            "(default: standard output)");
-       return [output]() -> int {
+       return [output]() {
          cli::RunOutputs outputs;
          outputs.declare("--output", *output);
          const std::string schema = io::modelSchemaJson();
          if (output->empty()) {
            std::cout << schema;
-           return cli::kExitOk;
+           return cli::done();
          }
          outputs.stage(*output, schema);
          for (const std::string& path : outputs.commit()) std::cout << "wrote " << path << "\n";
-         return cli::kExitOk;
+         return cli::done();
        };
      }});
 
