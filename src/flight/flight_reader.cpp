@@ -11,74 +11,9 @@
 namespace lvstab::flight {
 namespace {
 
-bool passes(double v, io::Check check) {
-  switch (check) {
-    case io::Check::kAny:
-      return true;
-    case io::Check::kPositive:
-      return v > 0;
-    case io::Check::kNonNegative:
-      return v >= 0;
-    case io::Check::kFraction:
-      return v >= 0 && v <= 1;
-    case io::Check::kBelowOne:
-      return v >= 0 && v < 1;
-  }
-  return true;
-}
-
-const char* checkText(io::Check check) {
-  switch (check) {
-    case io::Check::kAny:
-      return "a finite number";
-    case io::Check::kPositive:
-      return "a number > 0";
-    case io::Check::kNonNegative:
-      return "a number >= 0";
-    case io::Check::kFraction:
-      return "a number in [0, 1]";
-    case io::Check::kBelowOne:
-      return "a number in [0, 1)";
-  }
-  return "";
-}
-
-/// A number or {time: [...], value: [...]}.
+/// A number or {time: [...], value: [...]} (the reading shared by every section).
 Scheduled readValue(const io::NodeView& node, io::Check check) {
-  if (node.isMap()) {
-    node.allowOnlyKeys({"time", "value"});
-    const std::vector<double> t = node.requiredNumberList("time");
-    const std::vector<double> v = node.requiredNumberList("value", check);
-    for (std::size_t i = 0; i < v.size(); ++i) {
-      if (std::isfinite(v[i]) && !passes(v[i], check)) {
-        node.problemAt("value",
-                       fmt::format("value[{}]: expected {}, found {}", i, checkText(check), v[i]));
-      }
-    }
-    if (t.size() != v.size()) {
-      node.problem(fmt::format("time and value must have the same length: {} times, {} values",
-                               t.size(), v.size()));
-      return Scheduled::constant(0.0, node.path());
-    }
-    if (t.empty()) {
-      node.problem("empty table");
-      return Scheduled::constant(0.0, node.path());
-    }
-    for (std::size_t i = 1; i < t.size(); ++i) {
-      if (!(t[i] > t[i - 1])) {
-        node.problemAt("time", fmt::format("times must be strictly increasing: time[{}] = {} "
-                                           "after time[{}] = {}",
-                                           i, t[i], i - 1, t[i - 1]));
-        return Scheduled::constant(0.0, node.path());
-      }
-    }
-    for (double x : t) {
-      if (!std::isfinite(x)) return Scheduled::constant(0.0, node.path());
-    }
-    return Scheduled::table(t, v, node.path(), node.file());
-  }
-  const double v = node.asNumber(check);
-  return Scheduled::constant(std::isfinite(v) ? v : 0.0, node.path());
+  return io::readScheduled(node, check);
 }
 
 Scheduled required(const io::NodeView& parent, const char* key, io::Check check) {

@@ -15,6 +15,7 @@
 
 #include "lvstab/io/limits.h"
 #include "lvstab/io/ranges.h"
+#include "lvstab/io/schedule.h"
 
 namespace lvstab::io {
 
@@ -41,39 +42,6 @@ std::string describeNode(const YAML::Node& node) {
   if (node.IsSequence()) return fmt::format("a list of {} item(s)", node.size());
   if (node.IsMap()) return "a map";
   return "an unreadable value";
-}
-
-const char* checkText(Check check) {
-  switch (check) {
-    case Check::kAny:
-      return "a finite number";
-    case Check::kPositive:
-      return "a positive number";
-    case Check::kNonNegative:
-      return "a non-negative number";
-    case Check::kFraction:
-      return "a number in [0, 1]";
-    case Check::kBelowOne:
-      return "a number in [0, 1)";
-  }
-  return "a number";
-}
-
-bool passes(double value, Check check) {
-  if (!std::isfinite(value)) return false;
-  switch (check) {
-    case Check::kAny:
-      return true;
-    case Check::kPositive:
-      return value > 0.0;
-    case Check::kNonNegative:
-      return value >= 0.0;
-    case Check::kFraction:
-      return value >= 0.0 && value <= 1.0;
-    case Check::kBelowOne:
-      return value >= 0.0 && value < 1.0;
-  }
-  return false;
 }
 
 /// True when the model says `allow_implausible: true` at its top level (its type is
@@ -135,6 +103,39 @@ std::string joinChoices(std::initializer_list<std::string_view> choices) {
 }
 
 }  // namespace
+
+const char* checkText(Check check) {
+  switch (check) {
+    case Check::kAny:
+      return "a finite number";
+    case Check::kPositive:
+      return "a positive number";
+    case Check::kNonNegative:
+      return "a non-negative number";
+    case Check::kFraction:
+      return "a number in [0, 1]";
+    case Check::kBelowOne:
+      return "a number in [0, 1)";
+  }
+  return "a number";
+}
+
+bool passes(double value, Check check) {
+  if (!std::isfinite(value)) return false;
+  switch (check) {
+    case Check::kAny:
+      return true;
+    case Check::kPositive:
+      return value > 0.0;
+    case Check::kNonNegative:
+      return value >= 0.0;
+    case Check::kFraction:
+      return value >= 0.0 && value <= 1.0;
+    case Check::kBelowOne:
+      return value >= 0.0 && value < 1.0;
+  }
+  return false;
+}
 
 // ----------------------------------------------------------------------------- NodeView
 
@@ -271,9 +272,43 @@ std::vector<std::string> NodeView::keys() const {
   return out;
 }
 
+double NodeView::asScheduledNumber(Check check) const {
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  switch (document_->scheduleMode()) {
+    case ScheduleMode::kRefuse:
+      problem(fmt::format(
+          "expected {}, found a table {{time, value}} over flight time: this command reads the "
+          "model at one time; give the time (lvstab pogo --time T) or read the file with "
+          "model::ScheduledVehicle",
+          checkText(check)));
+      return nan;
+    case ScheduleMode::kCollect: {
+      const std::size_t before = document_->diagnostics().count();
+      const Scheduled s = readScheduled(*this, check);
+      if (document_->diagnostics().count() != before) return nan;
+      document_->recordSchedule(ScheduleRecord{path_, s.times()});
+      return s.values().front();
+    }
+    case ScheduleMode::kAtTime: {
+      const std::size_t before = document_->diagnostics().count();
+      const Scheduled s = readScheduled(*this, check);
+      if (document_->diagnostics().count() != before) return nan;
+      if (!s.covers(document_->scheduleTime())) {
+        const std::pair<double, double> range = s.timeRange();
+        problem(fmt::format("flight time {} s is outside the table [{}, {}] s",
+                            document_->scheduleTime(), range.first, range.second));
+        return nan;
+      }
+      return s.at(document_->scheduleTime());
+    }
+  }
+  return nan;
+}
+
 double NodeView::asNumber(Check check) const {
   const double nan = std::numeric_limits<double>::quiet_NaN();
   if (absent_) return nan;  // absence was reported by child()
+  if (node_->node.IsMap()) return asScheduledNumber(check);
   if (!node_->node.IsScalar()) {
     problem(std::string("expected ") + checkText(check) + ", found " + describeNode(node_->node));
     return nan;
@@ -428,7 +463,21 @@ std::filesystem::path NodeView::requiredFilePath(std::string_view key) const {
 Document::Document(std::shared_ptr<const detail::YamlNode> root, std::string file_name)
     : root_(std::move(root)),
       file_name_(std::move(file_name)),
-      diagnostics_(std::make_unique<Diagnostics>()) {}
+      diagnostics_(std::make_unique<Diagnostics>()),
+      schedules_(std::make_unique<std::vector<ScheduleRecord>>()) {}
+
+Document Document::atTime(double time_s) const {
+  Document d(root_, file_name_);
+  d.schedule_mode_ = ScheduleMode::kAtTime;
+  d.schedule_time_s_ = time_s;
+  return d;
+}
+
+Document Document::collectingSchedules() const {
+  Document d(root_, file_name_);
+  d.schedule_mode_ = ScheduleMode::kCollect;
+  return d;
+}
 
 namespace {
 

@@ -18,6 +18,7 @@ constexpr bool kClosed = false;  ///< the lower bound is included
 // clang-format off
 // path, type, unit, valid min, valid max, lower bound excluded, plausible min, plausible max, description
 constexpr std::array kStructure{
+    FieldRange{"structure.time[]", kNum, "s", -1e6, 1e6, kClosed, 0, 1e4, "flight times of a table {time, value}"},
     FieldRange{"structure.nodes[].mass", kNum, "kg", 0, 1e12, kOpen, 1e-3, 1e7, "lumped mass of a node"},
     FieldRange{"structure.springs[].stiffness", kNum, "N/m", 0, 1e18, kOpen, 1.0, 1e13, "axial stiffness of a spring"},
     FieldRange{"structure.bars.stations[].position", kNum, "m", -1e6, 1e6, kClosed, -1e3, 1e3, "station along the axis"},
@@ -32,11 +33,14 @@ constexpr std::array kStructure{
 };
 
 constexpr std::array kPropulsion{
+    FieldRange{"propulsion.time[]", kNum, "s", -1e6, 1e6, kClosed, 0, 1e4, "flight times of a table {time, value}"},
     FieldRange{"propulsion.density", kNum, "kg/m^3", 0, 1e6, kOpen, 1, 30000, "propellant density"},
     FieldRange{"propulsion.engines", kInt, "1", 1, 1000, kClosed, 1, 50, "engines fed by the feed system"},
     FieldRange{"propulsion.tank.liquid_height", kNum, "m", 0, 1e5, kOpen, 1e-3, 200, "liquid height above the tank outlet"},
     FieldRange{"propulsion.tank.area", kNum, "m^2", 0, 1e6, kOpen, 1e-3, 1000, "tank cross-section"},
     FieldRange{"propulsion.tank.outlet_area", kNum, "m^2", 0, 1e6, kOpen, 1e-6, 100, "tank outlet area"},
+    FieldRange{"propulsion.tank.ullage_pressure", kNum, "Pa", 0, 1e9, kOpen, 1e3, 1e8, "tank ullage pressure p_u (inlet-pressure model)"},
+    FieldRange{"propulsion.axial_acceleration", kNum, "m/s^2", 0, 1e4, kOpen, 0.1, 200, "axial acceleration a_x of the vehicle (inlet-pressure model)"},
     FieldRange{"propulsion.feedline[].length", kNum, "m", 0, 1e5, kOpen, 1e-3, 500, "line length"},
     FieldRange{"propulsion.feedline[].area", kNum, "m^2", 0, 1e6, kOpen, 1e-6, 100, "line flow area"},
     FieldRange{"propulsion.feedline[].wave_speed", kNum, "m/s", 0, 1e6, kOpen, 1, 1e4, "acoustic wave speed in the line"},
@@ -48,6 +52,13 @@ constexpr std::array kPropulsion{
     FieldRange{"propulsion.feedline[].inlet_area", kNum, "m^2", 0, 1e6, kOpen, 1e-6, 100, "pump inlet area"},
     FieldRange{"propulsion.feedline[].cavitation_compliance", kNum, "m^3/Pa", 0, 1, kClosed, 0, 1e-2, "pump cavitation compliance"},
     FieldRange{"propulsion.feedline[].gain", kNum, "1", -1, 1e3, kOpen, 0, 50, "pump pressure gain m (1 + m is the dynamic gain)"},
+    FieldRange{"propulsion.feedline[].inlet_pressure.line_height", kNum, "m", -1e4, 1e4, kClosed, -500, 500, "axial distance dz from the tank outlet down to the pump inlet"},
+    FieldRange{"propulsion.feedline[].inlet_pressure.line_loss", kNum, "Pa", 0, 1e9, kClosed, 0, 1e8, "steady pressure loss dp_loss of the suction line"},
+    FieldRange{"propulsion.feedline[].inlet_pressure.vapor_pressure", kNum, "Pa", 0, 1e9, kClosed, 0, 1e8, "propellant vapour pressure p_v (npsh tables)"},
+    FieldRange{"propulsion.feedline[].inlet_pressure.pressure[]", kNum, "Pa", 0, 1e10, kOpen, 1e2, 1e9, "pump inlet pressure of a table point"},
+    FieldRange{"propulsion.feedline[].inlet_pressure.npsh[]", kNum, "m", -1e6, 1e6, kClosed, -1e3, 1e4, "net positive suction head of a table point"},
+    FieldRange{"propulsion.feedline[].inlet_pressure.cavitation_compliance[]", kNum, "m^3/Pa", 0, 1, kClosed, 0, 1e-2, "cavitation compliance C_b at a table point"},
+    FieldRange{"propulsion.feedline[].inlet_pressure.gain[]", kNum, "1", -1, 1e3, kOpen, 0, 50, "pump gain m at a table point"},
     FieldRange{"propulsion.feedline[].steady_flow", kNum, "m^3/s", 0, 1e4, kClosed, 0, 100, "steady volume flow through the pump"},
     FieldRange{"propulsion.chamber.cstar", kNum, "m/s", 0, 1e5, kOpen, 500, 5000, "characteristic velocity c*"},
     FieldRange{"propulsion.chamber.throat_area", kNum, "m^2", 0, 1e3, kOpen, 1e-6, 10, "nozzle throat area"},
@@ -57,6 +68,7 @@ constexpr std::array kPropulsion{
 };
 
 constexpr std::array kPogo{
+    FieldRange{"pogo.time[]", kNum, "s", -1e6, 1e6, kClosed, 0, 1e4, "flight times of a table {time, value}"},
     FieldRange{"pogo.fmin_hz", kNum, "Hz", 0, 1e6, kOpen, 1e-3, 1e4, "lower end of the analysis band"},
     FieldRange{"pogo.fmax_hz", kNum, "Hz", 0, 1e6, kOpen, 1e-2, 1e4, "upper end of the analysis band"},
     FieldRange{"pogo.decay_limit_rad_s", kNum, "1/s", 0, 1e7, kClosed, 0, 1e5, "|Re s| bound of the band region (0: 2 pi fmax)"},
@@ -185,10 +197,11 @@ std::string rangePath(std::string_view field_path) {
   for (std::string_view plane : {"flight.pitch.", "flight.yaw."}) {
     if (out.starts_with(plane)) out = "flight." + out.substr(plane.size());
   }
-  if (out.starts_with("flight.")) {
-    if (out.ends_with(".time[]")) return "flight.time[]";
-    if (out.ends_with(".value[]")) out.resize(out.size() - std::string_view(".value[]").size());
-  }
+  // A table {time, value} (lvstab/io/schedule.h): its values are checked as the field, its
+  // times as the section's `time[]`.
+  const std::string section = out.substr(0, out.find_first_of(".["));
+  if (out.ends_with(".time[]")) return section + ".time[]";
+  if (out.ends_with(".value[]")) out.resize(out.size() - std::string_view(".value[]").size());
   return out;
 }
 

@@ -7,15 +7,14 @@
 #include "lvstab/model/vehicle_file.h"
 #include "lvstab/propulsion/reader.h"
 #include "lvstab/structure/structure_reader.h"
+#include "vehicle_read.h"
 
 namespace lvstab::model {
 
-namespace {
-
-Vehicle readSections(const std::unique_ptr<io::Document>& document) {
+Vehicle detail::readVehicle(const io::Document& document) {
   Vehicle vehicle;
-  vehicle.source = document->fileName();
-  const io::NodeView root = document->root();
+  vehicle.source = document.fileName();
+  const io::NodeView root = document.root();
   vehicle.name = root.stringOr("name", "");
   vehicle.description = root.stringOr("description", "");
 
@@ -35,7 +34,7 @@ Vehicle readSections(const std::unique_ptr<io::Document>& document) {
   if (const std::optional<io::NodeView> section = root.optionalChild("pogo")) {
     pogo_settings = pogo::readPogoSettings(*section);
   }
-  document->throwIfProblems();
+  document.throwIfProblems();
   if (!pogo_settings) throw InternalError("readPogoSettings returned nothing without a problem");
   vehicle.pogo = *pogo_settings;
 
@@ -51,8 +50,6 @@ Vehicle readSections(const std::unique_ptr<io::Document>& document) {
   return vehicle;
 }
 
-}  // namespace
-
 CouplingDofs couplingDofs(const structure::StructuralModel& structure,
                           const propulsion::FeedSystem& feed) {
   return CouplingDofs{structure.dofIndex(feed.tankNode()), structure.dofIndex(feed.pumpNode()),
@@ -60,11 +57,11 @@ CouplingDofs couplingDofs(const structure::StructuralModel& structure,
 }
 
 Vehicle loadVehicle(const std::filesystem::path& path) {
-  return readSections(openVehicleFile(path));
+  return detail::readVehicle(*openVehicleFile(path));
 }
 
 Vehicle loadVehicleText(const std::string& text, const std::string& name) {
-  return readSections(openVehicleText(text, name));
+  return detail::readVehicle(*openVehicleText(text, name));
 }
 
 std::string summarize(const Vehicle& vehicle) {

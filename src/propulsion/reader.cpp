@@ -3,10 +3,13 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 #include <fmt/format.h>
 
 #include "lvstab/io/csv.h"
+#include "lvstab/io/schedule.h"
+#include "lvstab/propulsion/inlet_pressure.h"
 
 namespace lvstab::propulsion {
 
@@ -36,8 +39,132 @@ void checkNode(const NodeView& parent, const std::string& key, const std::string
                                     known.empty() ? "none" : known));
 }
 
+/// What the pump's inlet pressure is made of, read before the feed line (at the Document's
+/// time). NaN when the file does not give it.
+struct Suction {
+  double density_kg_m3 = std::numeric_limits<double>::quiet_NaN();
+  double liquid_height_m = std::numeric_limits<double>::quiet_NaN();
+  std::optional<double> ullage_pressure_pa;
+  std::optional<double> axial_acceleration_m_s2;
+  bool collecting = false;  ///< the Document only collects its tables (values are not at one time)
+};
+
+/// C_b and m from the pump's `inlet_pressure:` tables (lvstab/propulsion/inlet_pressure.h).
+struct InletValues {
+  std::optional<double> cavitation_compliance;
+  std::optional<double> gain;
+};
+
+/// The abscissa of the tables: `pressure` (Pa) or `npsh` (m), strictly increasing.
+std::vector<double> inletAbscissa(const NodeView& inlet, bool npsh) {
+  const char* key = npsh ? "npsh" : "pressure";
+  const std::vector<double> x =
+      inlet.requiredNumberList(key, npsh ? Check::kAny : Check::kPositive);
+  if (inlet.has(key) && x.size() < 2) {
+    inlet.problemAt(key, fmt::format("expected at least 2 points, found {}", x.size()));
+    return {};
+  }
+  for (std::size_t i = 1; i < x.size(); ++i) {
+    if (!(x[i] > x[i - 1])) {
+      inlet.problemAt(key, fmt::format("expected strictly increasing values: {}[{}] = {} after "
+                                       "{}[{}] = {}",
+                                       key, i, x[i], key, i - 1, x[i - 1]));
+      return {};
+    }
+  }
+  return x;
+}
+
+/// The value of the table `key` (listed against `x`) at `at`, or nullopt when absent.
+std::optional<double> inletTableValue(const NodeView& inlet, const char* key,
+                                      const std::vector<double>& x, double at, Check check) {
+  if (!inlet.has(key)) return std::nullopt;
+  const std::vector<double> y = inlet.requiredNumberList(key, check);
+  if (x.empty() || !std::isfinite(at)) return std::nullopt;
+  if (y.size() != x.size()) {
+    inlet.problemAt(key, fmt::format("expected {} values (one per point of the pressure or npsh "
+                                     "list), found {}",
+                                     x.size(), y.size()));
+    return std::nullopt;
+  }
+  if (!std::all_of(y.begin(), y.end(), [](double v) { return std::isfinite(v); })) {
+    return std::nullopt;
+  }
+  return io::Scheduled::table(x, y, inlet.path() + "." + key).at(at);
+}
+
+InletValues readInletPressure(const NodeView& inlet, const Suction& suction) {
+  inlet.allowOnlyKeys({"line_height", "line_loss", "vapor_pressure", "pressure", "npsh",
+                       "cavitation_compliance", "gain"});
+  const bool npsh = inlet.has("npsh");
+  if (npsh == inlet.has("pressure")) {
+    inlet.problem(
+        "expected exactly one of `pressure` (Pa) or `npsh` (m): the points of the "
+        "cavitation_compliance and gain tables");
+  }
+  if (!suction.ullage_pressure_pa || !suction.axial_acceleration_m_s2) {
+    inlet.problem(
+        "the inlet pressure p_u + rho a_x (h_T + dz) - dp_loss needs "
+        "propulsion.tank.ullage_pressure (p_u, Pa) and "
+        "propulsion.axial_acceleration (a_x, m/s^2)");
+  }
+  InletPressureInputs in;
+  in.outlet_to_pump_height_m = inlet.numberOr("line_height", 0.0);
+  in.line_loss_pa = inlet.numberOr("line_loss", 0.0, Check::kNonNegative);
+  const double vapor_pa = npsh ? inlet.requiredNumber("vapor_pressure", Check::kNonNegative) : 0.0;
+  if (!npsh && inlet.has("vapor_pressure")) {
+    inlet.problemAt("vapor_pressure", "is used only with `npsh` tables");
+  }
+  const std::vector<double> x = inletAbscissa(inlet, npsh);
+  double at = std::numeric_limits<double>::quiet_NaN();
+  if (suction.ullage_pressure_pa && suction.axial_acceleration_m_s2) {
+    in.ullage_pressure_pa = *suction.ullage_pressure_pa;
+    in.density_kg_m3 = suction.density_kg_m3;
+    in.axial_acceleration_m_s2 = *suction.axial_acceleration_m_s2;
+    in.liquid_height_m = suction.liquid_height_m;
+    const double p_in = pumpInletPressure(in);
+    at = npsh ? netPositiveSuctionHead(p_in, vapor_pa, in.density_kg_m3) : p_in;
+    if (!x.empty() && std::isfinite(at) && (at < x.front() || at > x.back())) {
+      if (suction.collecting) {
+        at = std::clamp(at, x.front(), x.back());  // checked at every knot time afterwards
+      } else {
+        inlet.problem(fmt::format(
+            "the inlet {} {:.6g} {} is outside the table [{:g}, {:g}] {}: p_in = p_u + rho a_x "
+            "(h_T + dz) - dp_loss = {:g} + {:g} x {:g} x ({:g} + {:g}) - {:g} = {:.6g} Pa",
+            npsh ? "NPSH" : "pressure", at, npsh ? "m" : "Pa", x.front(), x.back(),
+            npsh ? "m" : "Pa", in.ullage_pressure_pa, in.density_kg_m3, in.axial_acceleration_m_s2,
+            in.liquid_height_m, in.outlet_to_pump_height_m, in.line_loss_pa, p_in));
+        at = std::numeric_limits<double>::quiet_NaN();
+      }
+    }
+  }
+  InletValues out;
+  out.cavitation_compliance =
+      inletTableValue(inlet, "cavitation_compliance", x, at, Check::kNonNegative);
+  out.gain = inletTableValue(inlet, "gain", x, at, Check::kAny);
+  if (!inlet.has("cavitation_compliance") && !inlet.has("gain")) {
+    inlet.problem("expected a `cavitation_compliance` or a `gain` table (or both)");
+  }
+  return out;
+}
+
+/// The pump's `key`: its table of the inlet pressure or the key itself, exactly one.
+double pumpValue(const NodeView& e, const char* key, const std::optional<NodeView>& inlet,
+                 std::optional<double> from_inlet, Check check) {
+  const bool in_table = inlet && inlet->has(key);
+  if (in_table && e.has(key)) {
+    e.problemAt(key, fmt::format("given twice: as the pump's `{}` and as the table "
+                                 "inlet_pressure.{} (keep one)",
+                                 key, key));
+    return 0.0;
+  }
+  if (in_table) return from_inlet.value_or(0.0);
+  return e.requiredNumber(key, check);
+}
+
 std::optional<Element> readElement(const NodeView& e, int& pumps,
-                                   const std::vector<std::string>* structure_nodes) {
+                                   const std::vector<std::string>* structure_nodes,
+                                   const Suction& suction) {
   if (!e.isMap()) {
     e.problem("expected a map with a 'type' key, e.g. {type: line, length: 12.0, ...}");
     return std::nullopt;
@@ -87,7 +214,7 @@ std::optional<Element> readElement(const NodeView& e, int& pumps,
   }
   if (type == "pump") {
     e.allowOnlyKeys({"type", "node", "inlet_area", "cavitation_compliance", "gain", "resistance",
-                     "inertance", "steady_flow"});
+                     "inertance", "steady_flow", "inlet_pressure"});
     ++pumps;
     if (pumps > 1) {
       e.problemAt("type",
@@ -98,8 +225,11 @@ std::optional<Element> readElement(const NodeView& e, int& pumps,
     p.node = e.requiredString("node");
     checkNode(e, "node", p.node, structure_nodes);
     p.inlet_area = e.requiredNumber("inlet_area", Check::kPositive);
-    p.cavitation_compliance = e.requiredNumber("cavitation_compliance", Check::kNonNegative);
-    p.gain = e.requiredNumber("gain");
+    const std::optional<NodeView> inlet = e.optionalChild("inlet_pressure");
+    const InletValues from_inlet = inlet ? readInletPressure(*inlet, suction) : InletValues{};
+    p.cavitation_compliance = pumpValue(e, "cavitation_compliance", inlet,
+                                        from_inlet.cavitation_compliance, Check::kNonNegative);
+    p.gain = pumpValue(e, "gain", inlet, from_inlet.gain, Check::kAny);
     if (std::isfinite(p.gain) && p.gain <= -1.0) {
       e.problemAt("gain", fmt::format("expected a number > -1 (1 + m is the pump pressure "
                                       "gain), found {}",
@@ -180,8 +310,8 @@ std::optional<FeedSystem> readPropulsion(const io::NodeView& section,
                                          const std::vector<std::string>* structure_nodes) {
   io::Diagnostics& diagnostics = section.document().diagnostics();
   const std::size_t problems_before = diagnostics.count();
-  section.allowOnlyKeys(
-      {"density", "engines", "kinematics", "lumping_fmax_hz", "tank", "feedline", "chamber"});
+  section.allowOnlyKeys({"density", "engines", "kinematics", "lumping_fmax_hz",
+                         "axial_acceleration", "tank", "feedline", "chamber"});
 
   FeedSystemDescription d;
   d.kinematics = section.choiceOr("kinematics", "relative", {"relative", "seed"}) == "seed"
@@ -199,15 +329,20 @@ std::optional<FeedSystem> readPropulsion(const io::NodeView& section,
       section.numberOr("lumping_fmax_hz", lumping_default_hz, Check::kPositive);
   d.density = section.requiredNumber("density", Check::kPositive);
   d.engines = static_cast<int>(section.requiredInteger("engines", 1, kMaxEngines));
+  Suction suction;
+  suction.collecting = section.document().scheduleMode() == io::ScheduleMode::kCollect;
+  suction.density_kg_m3 = d.density;
+  suction.axial_acceleration_m_s2 = section.optionalNumber("axial_acceleration", Check::kPositive);
 
   const NodeView tank = section.child("tank");
   if (!tank.isAbsent()) {
-    tank.allowOnlyKeys({"node", "liquid_height", "area", "outlet_area"});
+    tank.allowOnlyKeys({"node", "liquid_height", "area", "outlet_area", "ullage_pressure"});
     d.tank.node = tank.requiredString("node");
     checkNode(tank, "node", d.tank.node, structure_nodes);
     d.tank.liquid_height = tank.requiredNumber("liquid_height", Check::kPositive);
     d.tank.area = tank.requiredNumber("area", Check::kPositive);
     d.tank.outlet_area = tank.requiredNumber("outlet_area", Check::kPositive);
+    suction.ullage_pressure_pa = tank.optionalNumber("ullage_pressure", Check::kPositive);
     if (d.tank.outlet_area > d.tank.area) {
       tank.problemAt("outlet_area",
                      fmt::format("expected at most the tank area ({} m^2), found {} m^2",
@@ -215,6 +350,7 @@ std::optional<FeedSystem> readPropulsion(const io::NodeView& section,
     }
   }
 
+  suction.liquid_height_m = d.tank.liquid_height;
   const NodeView feedline = section.child("feedline");
   std::string pump_node;
   int pumps = 0;
@@ -226,7 +362,7 @@ std::optional<FeedSystem> readPropulsion(const io::NodeView& section,
     }
     std::vector<NodeView> with_node;
     for (const NodeView& e : elements) {
-      std::optional<Element> element = readElement(e, pumps, structure_nodes);
+      std::optional<Element> element = readElement(e, pumps, structure_nodes, suction);
       if (!element) continue;
       if (const auto* j = std::get_if<JunctionElement>(&*element)) branches *= j->branches;
       const bool is_pump = std::holds_alternative<PumpElement>(*element);

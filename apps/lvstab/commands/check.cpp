@@ -11,6 +11,7 @@
 #include "cli_common.h"
 #include "command_registry.h"
 #include "lvstab/flight.h"
+#include "lvstab/model/scheduled_vehicle.h"
 #include "lvstab/model/vehicle.h"
 
 namespace {
@@ -51,9 +52,19 @@ const bool kRegistered = cli::registerCommand(
        auto model_path = std::make_shared<std::string>();
        cli::addModelArgument(*command, *model_path);
        return [model_path]() -> int {
-         const model::Vehicle vehicle = model::loadVehicle(*model_path);
+         // A scheduled model is checked at every knot time of its tables by load().
+         const model::ScheduledVehicle scheduled = model::ScheduledVehicle::load(*model_path);
+         const model::Vehicle vehicle = scheduled.at(scheduled.timeRange().first);
          checkFlight(vehicle);
          std::cout << *model_path << ": valid\n" << model::summarize(vehicle);
+         if (scheduled.isScheduled()) {
+           std::cout << fmt::format(
+               "schedule: {} table(s) over time in structure/propulsion/pogo, {}-{} s, checked "
+               "at each of the {} knot times (summary above at {} s)\n",
+               scheduled.scheduledFields().size(), scheduled.timeRange().first,
+               scheduled.timeRange().second, scheduled.knotTimes().size(),
+               scheduled.timeRange().first);
+         }
          return cli::kExitOk;
        };
      }});

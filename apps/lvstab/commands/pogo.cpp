@@ -19,6 +19,7 @@
 #include "lvstab/core/error.h"
 #include "lvstab/core/numeric.h"
 #include "lvstab/model/pogo_analysis.h"
+#include "lvstab/model/scheduled_vehicle.h"
 #include "lvstab/model/vehicle.h"
 #include "lvstab/pogo/analysis.h"
 #include "lvstab/propulsion/lumping.h"
@@ -39,6 +40,7 @@ struct PogoArgs {
   std::optional<int> fit_order;
   std::optional<double> fit_tolerance;
   std::string json_path;
+  std::optional<double> time_s;  ///< --time: the scheduled model at this flight time
 };
 
 std::string num(double v, int digits = 4) { return cli::formatNumber(v, digits); }
@@ -188,12 +190,16 @@ void printComparison(const pogo::PogoResult& r) {
 
 /// Highest band edge accepted on the command line (Hz), as in the `pogo:` section's table.
 constexpr double kMaxBandHz = 1e6;
+/// Largest |--time| accepted (s), as the tables' `time[]` ranges.
+constexpr double kMaxFlightTimeS = 1e6;
 
 int runPogo(const PogoArgs& args) {
   const auto t0 = std::chrono::steady_clock::now();
   cli::RunOutputs outputs;
   outputs.declare("--json", args.json_path);
-  const model::Vehicle vehicle = model::loadVehicle(args.model);
+  const model::Vehicle vehicle = args.time_s
+                                     ? model::ScheduledVehicle::load(args.model).at(*args.time_s)
+                                     : model::loadVehicle(args.model);
   pogo::Overrides overrides;
   if (!args.method.empty()) overrides.method = pogo::methodFromString(args.method);
   overrides.fmin_hz = args.fmin_hz;
@@ -280,6 +286,9 @@ const bool kRegistered = cli::registerCommand(
                        "target relative RMS error of the fit (default 1e-8)")
            ->check(cli::finiteRange(0.0, 1.0, true));
        cmd->add_option("--json", args->json_path, "write the result as JSON");
+       cmd->add_option("--time", args->time_s,
+                       "flight time, s: the model's tables over time evaluated there")
+           ->check(cli::finiteRange(-kMaxFlightTimeS, kMaxFlightTimeS));
        return [args]() { return runPogo(*args); };
      }});
 

@@ -122,10 +122,26 @@ class NodeView {
 
  private:
   [[nodiscard]] std::string childPath(std::string_view key) const;
+  /// asNumber() of a table {time, value}, as the Document's ScheduleMode says.
+  [[nodiscard]] double asScheduledNumber(Check check) const;
   const Document* document_;
   std::shared_ptr<const detail::YamlNode> node_;  // immutable, shared by copies
   std::string path_;
   bool absent_ = false;
+};
+
+/// How NodeView::asNumber() reads a number written as a table {time: [...], value: [...]}
+/// (lvstab/io/schedule.h). The flight reader keeps its tables whole in every mode.
+enum class ScheduleMode {
+  kRefuse,   ///< a problem: the model is read for one time and no time was given (default)
+  kCollect,  ///< validate the table, record it (Document::schedules()), read its first value
+  kAtTime,   ///< the table's value at Document::scheduleTime() (linear interpolation)
+};
+
+/// A table met while reading in ScheduleMode::kCollect: its field path and its times.
+struct ScheduleRecord {
+  std::string path;
+  std::vector<double> time_s;
 };
 
 /// A parsed model file (YAML, or JSON, which is read as YAML flow style).
@@ -144,6 +160,15 @@ class Document {
   ~Document();
 
   [[nodiscard]] NodeView root() const;
+  /// The same parsed file with fresh diagnostics, reading every table at `time_s` (s).
+  [[nodiscard]] Document atTime(double time_s) const;
+  /// The same parsed file with fresh diagnostics, recording every table it reads.
+  [[nodiscard]] Document collectingSchedules() const;
+  [[nodiscard]] ScheduleMode scheduleMode() const { return schedule_mode_; }
+  [[nodiscard]] double scheduleTime() const { return schedule_time_s_; }
+  /// The tables read so far (ScheduleMode::kCollect), in reading order.
+  [[nodiscard]] const std::vector<ScheduleRecord>& schedules() const { return *schedules_; }
+  void recordSchedule(ScheduleRecord record) const { schedules_->push_back(std::move(record)); }
   [[nodiscard]] const std::string& fileName() const { return file_name_; }
   [[nodiscard]] std::filesystem::path directory() const;
   [[nodiscard]] Diagnostics& diagnostics() const { return *diagnostics_; }
@@ -155,6 +180,9 @@ class Document {
   std::shared_ptr<const detail::YamlNode> root_;
   std::string file_name_;
   std::unique_ptr<Diagnostics> diagnostics_;
+  ScheduleMode schedule_mode_ = ScheduleMode::kRefuse;
+  double schedule_time_s_ = 0.0;
+  std::unique_ptr<std::vector<ScheduleRecord>> schedules_;
 };
 
 }  // namespace lvstab::io
