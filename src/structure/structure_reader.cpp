@@ -391,12 +391,54 @@ std::optional<SparseMatrixd> readMatrixFile(const io::NodeView& matrices, const 
   }
 }
 
-std::optional<Assembled> readMatrices(const io::NodeView& matrices) {
-  if (!matrices.allowOnlyKeys({"mass", "stiffness", "damping", "dofs"})) return std::nullopt;
-  const std::optional<SparseMatrixd> M = readMatrixFile(matrices, "mass");
-  const std::optional<SparseMatrixd> K = readMatrixFile(matrices, "stiffness");
+/// The mass, stiffness and (optional) damping matrices as read from their files.
+struct RawMatrices {
+  std::optional<SparseMatrixd> M;
+  std::optional<SparseMatrixd> K;
   std::optional<SparseMatrixd> C;
-  if (matrices.has("damping")) C = readMatrixFile(matrices, "damping");
+};
+
+/// A Matrix Market file named by a list element (relative to the model file's folder).
+std::optional<SparseMatrixd> readMatrixNode(const io::NodeView& file) {
+  const std::string text = file.asString();
+  if (text.empty()) return std::nullopt;
+  std::filesystem::path path(text);
+  if (path.is_relative()) path = file.document().directory() / path;
+  if (!std::filesystem::exists(path)) {
+    file.problem("file '" + path.string() + "' does not exist");
+    return std::nullopt;
+  }
+  try {
+    return readMatrixMarket(path);
+  } catch (const InputError& e) {
+    file.problem(e.what());
+    return std::nullopt;
+  }
+}
+
+/// The matrix `key` at time index `index` of a structure given per time: the key's
+/// index-th file when it is a list, its one file (the same at every time) otherwise.
+std::optional<SparseMatrixd> readMatrixKey(const io::NodeView& matrices, const char* key,
+                                           std::optional<std::size_t> index) {
+  if (!index || !matrices.child(key).isSequence()) return readMatrixFile(matrices, key);
+  const std::vector<io::NodeView> files = matrices.child(key).elements();
+  if (*index >= files.size()) return std::nullopt;  // the count was checked
+  return readMatrixNode(files[*index]);
+}
+
+RawMatrices readRawMatrices(const io::NodeView& matrices, std::optional<std::size_t> index) {
+  RawMatrices raw;
+  raw.M = readMatrixKey(matrices, "mass", index);
+  raw.K = readMatrixKey(matrices, "stiffness", index);
+  if (matrices.has("damping")) raw.C = readMatrixKey(matrices, "damping", index);
+  return raw;
+}
+
+/// Checks and symmetrizes the matrices read from the files; labels from `dofs`.
+std::optional<Assembled> assembleMatrices(const io::NodeView& matrices, const RawMatrices& raw) {
+  const std::optional<SparseMatrixd>& M = raw.M;
+  const std::optional<SparseMatrixd>& K = raw.K;
+  const std::optional<SparseMatrixd>& C = raw.C;
   std::vector<std::string> labels;
   std::map<std::string, std::size_t> seen;
   const io::NodeView dofs = matrices.child("dofs");
@@ -460,6 +502,122 @@ std::optional<Assembled> readMatrices(const io::NodeView& matrices) {
   }
   if (!ok) return std::nullopt;
   return a;
+}
+
+/// Relative slack (of the time span) accepted at the ends of a structure given per time, as
+/// for the tables of io::Scheduled.
+constexpr double kMatrixTimeSlack = 1e-12;
+
+/// The times of a structure given per time, strictly increasing, with as many files in each
+/// list of files; empty on a problem.
+std::vector<double> matrixTimes(const io::NodeView& matrices) {
+  const std::vector<double> t = matrices.requiredNumberList("time");
+  if (t.size() < 2) {
+    matrices.problemAt("time", fmt::format("expected at least 2 times (one set of matrix files "
+                                           "per time), found {}",
+                                           t.size()));
+    return {};
+  }
+  for (std::size_t i = 0; i < t.size(); ++i) {
+    if (!std::isfinite(t[i])) return {};
+    if (i > 0 && !(t[i] > t[i - 1])) {
+      matrices.problemAt("time", fmt::format("times must be strictly increasing: time[{}] = {} "
+                                             "after time[{}] = {}",
+                                             i, t[i], i - 1, t[i - 1]));
+      return {};
+    }
+  }
+  bool ok = true;
+  for (const char* key : {"mass", "stiffness", "damping"}) {
+    if (!matrices.has(key) || !matrices.child(key).isSequence()) continue;
+    if (matrices.child(key).size() != t.size()) {
+      matrices.problemAt(key, fmt::format("expected {} files (one per time), found {}", t.size(),
+                                          matrices.child(key).size()));
+      ok = false;
+    }
+  }
+  return ok ? t : std::vector<double>{};
+}
+
+/// w A + (1 - w) B for two optional matrices of the same size (nullopt otherwise).
+std::optional<SparseMatrixd> blend(const std::optional<SparseMatrixd>& a,
+                                   const std::optional<SparseMatrixd>& b, double w) {
+  if (!a || !b || a->rows() != b->rows() || a->cols() != b->cols()) return std::nullopt;
+  SparseMatrixd out = (1.0 - w) * *a + w * *b;
+  out.makeCompressed();
+  return out;
+}
+
+/// A structure given per time: every set checked when collecting the tables, the linear
+/// interpolation of the two sets around the Document's time otherwise.
+std::optional<Assembled> readScheduledMatrices(const io::NodeView& matrices) {
+  const std::vector<double> t = matrixTimes(matrices);
+  if (t.empty()) return std::nullopt;
+  const io::Document& document = matrices.document();
+  switch (document.scheduleMode()) {
+    case io::ScheduleMode::kRefuse:
+      matrices.problem(
+          "matrices given per flight time (`time:` and lists of files): this command reads the "
+          "model at one time; give the time (lvstab pogo --time T) or read the file with "
+          "model::ScheduledVehicle");
+      return std::nullopt;
+    case io::ScheduleMode::kCollect: {
+      std::optional<Assembled> first;
+      for (std::size_t i = 0; i < t.size(); ++i) {
+        const std::optional<Assembled> a = assembleMatrices(matrices, readRawMatrices(matrices, i));
+        if (!a) return std::nullopt;
+        if (first && (a->M.rows() != first->M.rows() || a->labels != first->labels)) {
+          matrices.problem(
+              fmt::format("the matrices at time[{}] = {} s are {} x {}, those at "
+                          "time[0] {} x {}: every time needs the same DOFs",
+                          i, t[i], a->M.rows(), a->M.rows(), first->M.rows(), first->M.rows()));
+          return std::nullopt;
+        }
+        if (!first) first = a;
+      }
+      document.recordSchedule(io::ScheduleRecord{matrices.path(), t});
+      return first;
+    }
+    case io::ScheduleMode::kAtTime: {
+      const double time_s = document.scheduleTime();
+      const double slack = kMatrixTimeSlack * std::max(1.0, t.back() - t.front());
+      if (!(time_s >= t.front() - slack && time_s <= t.back() + slack)) {
+        matrices.problem(fmt::format("flight time {} s is outside the matrices' times [{}, {}] s",
+                                     time_s, t.front(), t.back()));
+        return std::nullopt;
+      }
+      // time[i] <= time_s <= time[i + 1]; w = 0 at time[i], 1 at time[i + 1].
+      const double clamped = std::clamp(time_s, t.front(), t.back());
+      const std::size_t above =
+          static_cast<std::size_t>(std::upper_bound(t.begin(), t.end(), clamped) - t.begin());
+      const std::size_t i = std::min(above == 0 ? 0 : above - 1, t.size() - 2);
+      const double w = (clamped - t[i]) / (t[i + 1] - t[i]);
+      const RawMatrices a = readRawMatrices(matrices, i);
+      const RawMatrices b = readRawMatrices(matrices, i + 1);
+      RawMatrices mixed;
+      mixed.M = blend(a.M, b.M, w);
+      mixed.K = blend(a.K, b.K, w);
+      if (matrices.has("damping")) mixed.C = blend(a.C, b.C, w);
+      if (!mixed.M || !mixed.K || (matrices.has("damping") && !mixed.C)) {
+        matrices.problem("the matrices of two consecutive times differ in size");
+        return std::nullopt;
+      }
+      return assembleMatrices(matrices, mixed);
+    }
+  }
+  return std::nullopt;
+}
+
+/// `structure.matrices`: one set of files, or one per time ({time: [...], mass: [files]...}).
+std::optional<Assembled> readMatrices(const io::NodeView& matrices) {
+  if (matrices.isMap() && matrices.has("time")) {
+    if (!matrices.allowOnlyKeys({"time", "mass", "stiffness", "damping", "dofs"})) {
+      return std::nullopt;
+    }
+    return readScheduledMatrices(matrices);
+  }
+  if (!matrices.allowOnlyKeys({"mass", "stiffness", "damping", "dofs"})) return std::nullopt;
+  return assembleMatrices(matrices, readRawMatrices(matrices, std::nullopt));
 }
 
 struct DampingRead {
