@@ -42,7 +42,10 @@ propulsion:
   tank: {node: lox_tank_bottom, liquid_height: {time: [0, 150], value: [17.0, 1.0]}, area: 9.1,
          outlet_area: 0.13, ullage_pressure: {time: [0, 150], value: [3.2e5, 3.0e5]}}
   feedline:
-    - {type: line, length: 12.0, area: 0.13, wave_speed: 900.0, resistance: 1.5e5, segments: auto}
+    # 52 segments = what `segments: auto` chooses for this line and the 60 Hz band (its own modes
+    # within 1 % of the distributed line's); fixed here because the line does not change with
+    # time and the search costs half of ScheduledVehicle::at(t).
+    - {type: line, length: 12.0, area: 0.13, wave_speed: 900.0, resistance: 1.5e5, segments: 52}
     - {type: junction, branches: 4}
     - {type: line, length: 3.0, area: 0.03, wave_speed: 1050.0, resistance: 6.0e5}
     - {type: pump, node: lox_pump, inlet_area: 0.03, resistance: 2.5e6, inertance: 5.0e4,

@@ -2,7 +2,6 @@
 #include "lvstab/io/ranges.h"
 
 #include <array>
-#include <vector>
 
 #include <fmt/format.h>
 
@@ -155,28 +154,27 @@ constexpr std::array kSections{
     SectionRanges{"flight", kFlight},
 };
 
-/// Splits "a.b[].c" into {"a", "b[]", "c"}.
-std::vector<std::string_view> components(std::string_view path) {
-  std::vector<std::string_view> out;
-  std::size_t start = 0;
-  while (start <= path.size()) {
-    const std::size_t dot = path.find('.', start);
-    const std::size_t end = dot == std::string_view::npos ? path.size() : dot;
-    out.push_back(path.substr(start, end - start));
-    if (dot == std::string_view::npos) break;
-    start = dot + 1;
-  }
-  return out;
+/// The next component of a dotted path from `start` ("b[]" of "a.b[].c" from 2); `start`
+/// moves past it and its dot (npos after the last).
+std::string_view nextComponent(std::string_view path, std::size_t& start) {
+  const std::size_t dot = path.find('.', start);
+  const std::size_t end = dot == std::string_view::npos ? path.size() : dot;
+  const std::string_view component = path.substr(start, end - start);
+  start = dot == std::string_view::npos ? std::string_view::npos : dot + 1;
+  return component;
 }
 
+/// True when the path matches the pattern component by component (`*`: any one component).
+/// Called for every number read: no allocation.
 bool matches(std::string_view pattern, std::string_view path) {
-  const std::vector<std::string_view> p = components(pattern);
-  const std::vector<std::string_view> q = components(path);
-  if (p.size() != q.size()) return false;
-  for (std::size_t i = 0; i < p.size(); ++i) {
-    if (p[i] != "*" && p[i] != q[i]) return false;
+  std::size_t p = 0;
+  std::size_t q = 0;
+  while (p != std::string_view::npos && q != std::string_view::npos) {
+    const std::string_view a = nextComponent(pattern, p);
+    const std::string_view b = nextComponent(path, q);
+    if (a != "*" && a != b) return false;
   }
-  return true;
+  return p == std::string_view::npos && q == std::string_view::npos;
 }
 
 std::string bound(double value) { return fmt::format("{:g}", value); }
