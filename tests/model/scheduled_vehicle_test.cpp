@@ -32,6 +32,7 @@ std::string scheduledText() {
   t = replaced(t, "liquid_height: 2.0", "liquid_height: {time: [0, 100], value: [3.0, 1.0]}");
   t = replaced(t, "gain: 0.5", "gain: {time: [0, 100], value: [0.4, 0.9]}");
   t = replaced(t, "modal: 0.02", "modal: {time: [0, 100], value: [0.01, 0.03]}");
+  t = replaced(t, "time_lag: 0.002", "time_lag: {time: [0, 100], value: [0.002, 0.006]}");
   return t + "pogo: {fmax_hz: {time: [0, 100], value: [50, 70]}}\n";
 }
 
@@ -39,11 +40,12 @@ std::string scheduledText() {
 std::string frozenAt25s() {
   std::string t = kTwoNodeVehicle;
   // 26000 + (25/40) (20000 - 26000) = 22250; 3 - 0.25 * 2 = 2.5; 0.4 + 0.25 * 0.5 = 0.525;
-  // 0.01 + 0.25 * 0.02 = 0.015; 50 + 0.25 * 20 = 55.
+  // 0.01 + 0.25 * 0.02 = 0.015; 50 + 0.25 * 20 = 55; time lag below.
   t = replaced(t, "mass: 20000.0", "mass: 22250.0");
   t = replaced(t, "liquid_height: 2.0", "liquid_height: 2.5");
   t = replaced(t, "gain: 0.5", "gain: 0.525");
   t = replaced(t, "modal: 0.02", "modal: 0.015");
+  t = replaced(t, "time_lag: 0.002", "time_lag: 0.003");  // 0.002 + 0.25 x 0.004
   return t + "pogo: {fmax_hz: 55.0}\n";
 }
 
@@ -63,6 +65,18 @@ void expectSameVehicle(const Vehicle& a, const Vehicle& b) {
   }
   EXPECT_DOUBLE_EQ(a.pogo.options.band.fmax_hz, b.pogo.options.band.fmax_hz);
   EXPECT_DOUBLE_EQ(a.propulsion->tank().liquid_height, b.propulsion->tank().liquid_height);
+  EXPECT_NEAR(a.propulsion->chamber().time_lag, b.propulsion->chamber().time_lag,
+              kReadTolerance * b.propulsion->chamber().time_lag);
+}
+
+TEST(ScheduledVehicle, EachEntryOfAPerModeDampingListMayBeATable) {
+  const std::string text =
+      replaced(kTwoNodeVehicle, "modal: 0.02", "modal: [{time: [0, 10], value: [0.01, 0.05]}]");
+  const ScheduledVehicle sv = ScheduledVehicle::loadText(text, "v.yaml");
+  const std::string frozen = replaced(kTwoNodeVehicle, "modal: 0.02", "modal: [0.02]");
+  // 0.01 + 0.25 x 0.04 = 0.02 at 2.5 s.
+  expectSameVehicle(sv.at(2.5), loadVehicleText(frozen, "frozen.yaml"));
+  EXPECT_EQ(sv.scheduledFields(), std::vector<std::string>{"structure.damping.modal[0]"});
 }
 
 TEST(ScheduledVehicle, PlainFileIsTheVehicleAtEveryTime) {
@@ -78,7 +92,7 @@ TEST(ScheduledVehicle, PlainFileIsTheVehicleAtEveryTime) {
 TEST(ScheduledVehicle, AtTimeIsTheFileWithTheInterpolatedNumbers) {
   const ScheduledVehicle sv = ScheduledVehicle::loadText(scheduledText(), "v.yaml");
   ASSERT_TRUE(sv.isScheduled());
-  EXPECT_EQ(sv.scheduledFields().size(), 5U);
+  EXPECT_EQ(sv.scheduledFields().size(), 6U);
   EXPECT_THAT(sv.scheduledFields().front(), "structure.nodes[0].mass");
   expectSameVehicle(sv.at(25.0), loadVehicleText(frozenAt25s(), "frozen.yaml"));
 }
