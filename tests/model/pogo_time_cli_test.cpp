@@ -63,6 +63,14 @@ TEST(PogoTimeCli, ScheduledModelWithoutATimeAsksForOne) {
   EXPECT_THAT(run.err, HasSubstr("--time T"));
 }
 
+TEST(PogoTimeCli, CheckValidatesAScheduledModelAtEveryKnot) {
+  const auto run = runLvstab({"check", sourcePath(kExample).string()});
+  ASSERT_EQ(run.exit_code, 0) << run.err;
+  // Tables: two node masses, a_x, h_T, p_u; knots 0, 50, 100, 150 s (those of a_x).
+  EXPECT_THAT(run.out, HasSubstr("schedule: 5 table(s) over time in structure/propulsion/pogo, "
+                                 "0-150 s, checked at each of the 4 knot times"));
+}
+
 TEST(PogoTimeCli, PlainModelAtAnyTimeIsThePlainAnalysis) {
   const auto timed =
       runLvstab({"pogo", sourcePath("examples/stage1_60s.yaml").string(), "--time", "60"});
