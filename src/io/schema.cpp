@@ -88,7 +88,10 @@ Json scheduleSchema(NumberDefs& numbers, const std::string& pattern) {
   Json table;
   table["type"] = "object";
   table["description"] = "a table over flight time, interpolated linearly";
-  table["properties"]["time"] = arrayOf(numbers.ref(kTimeRow), 1, 0);
+  // The section's own time row (structure.time[], propulsion.time[], pogo.time[], flight.time[]).
+  const std::string time_row = pattern.substr(0, pattern.find('.')) + ".time[]";
+  table["properties"]["time"] =
+      arrayOf(numbers.ref(findRange(time_row) != nullptr ? time_row : kTimeRow), 1, 0);
   table["properties"]["time"]["description"] = "flight times, s, strictly increasing";
   table["properties"]["value"] = arrayOf(numbers.ref(pattern), 1, 0);
   table["properties"]["value"]["description"] = "one value per time";
@@ -161,6 +164,15 @@ Json keySchema(NumberDefs& numbers, const ObjectSpec& object, const KeySpec& key
     case KeyKind::kFile:
       return described(stringSchema(true),
                        fmt::format("{} (a path relative to the model file)", key.description));
+    case KeyKind::kFileOrList: {
+      Json s = described(Json::object(), fmt::format("{} (a path relative to the model file, or "
+                                                     "a list of them, one per time)",
+                                                     key.description));
+      s["if"] = Json{{"type", "array"}};
+      s["then"] = arrayOf(stringSchema(true), 1, 0);
+      s["else"] = stringSchema(true);
+      return s;
+    }
     case KeyKind::kBool:
       return described(Json{{"type", "boolean"}}, key.description);
     case KeyKind::kChoice:

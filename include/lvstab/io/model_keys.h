@@ -30,6 +30,7 @@ enum class KeyKind {
   kId,             ///< a non-empty string (an id, a name that others refer to)
   kText,           ///< any string
   kFile,           ///< a path to a file, relative to the model file
+  kFileOrList,     ///< a file, or a list of files (one per time of structure.matrices.time)
   kBool,           ///< true or false
   kChoice,         ///< one of `ref`'s choices, separated by '|'
   kObject,         ///< a map of the object `ref`
