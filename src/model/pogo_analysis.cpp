@@ -1,6 +1,9 @@
 #include "lvstab/model/pogo_analysis.h"
 
 #include <algorithm>
+#include <cmath>
+#include <limits>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -56,25 +59,149 @@ PogoOptions resolveOptions(const model::Vehicle& vehicle, const Overrides& overr
   return options;
 }
 
+namespace {
+
+/// The dense coupled solvers' largest structure (pogo::coupledProblem's default).
+constexpr Eigen::Index kDenseCoupledDofs = 3000;
+/// Dense n x n matrices the coupled problem holds (M, C, K and their scaled copies).
+constexpr double kDenseCoupledMatrices = 6.0;
+constexpr double kBytesPerNumber = 8.0;
+
+/// The reduction the vehicle asks for: none, or the options (cut-off, minimum modes).
+struct ReductionPlan {
+  bool reduce = false;
+  bool automatic = false;
+  structure::ReductionOptions options;
+};
+
+ReductionPlan planReduction(const model::Vehicle& vehicle, double fmax_hz) {
+  const PogoSettings& pogo = vehicle.pogo;
+  ReductionPlan plan;
+  const Eigen::Index n = vehicle.structure->size();
+  const bool automatic = pogo.reduction == ReductionChoice::kAuto ||
+                         (pogo.reduction == ReductionChoice::kDefault && n > kAutoReductionDofs);
+  if (automatic) {
+    plan.reduce = true;
+    plan.automatic = true;
+    plan.options.cutoff_frequency_hz = kAutoCutoffOverFmax * fmax_hz;
+    plan.options.min_interior_modes = kAutoMinInteriorModes;
+  } else if (pogo.reduction == ReductionChoice::kFixed && pogo.reduction_cutoff_hz > 0.0) {
+    plan.reduce = true;
+    plan.options.cutoff_frequency_hz = pogo.reduction_cutoff_hz;
+  }
+  return plan;
+}
+
+std::string cutoffDescription(const ReductionPlan& plan) {
+  return plan.automatic ? fmt::format("the automatic cut-off {:g} Hz ({:g} x fmax)",
+                                      plan.options.cutoff_frequency_hz, kAutoCutoffOverFmax)
+                        : fmt::format("the cut-off {:g} Hz", plan.options.cutoff_frequency_hz);
+}
+
+/// Refuses, before anything dense is allocated, a structure too large for what was asked.
+void checkMemory(const model::Vehicle& vehicle, const ReductionPlan& plan,
+                 const std::vector<std::string>& kept) {
+  const Eigen::Index n = vehicle.structure->size();
+  if (!plan.reduce) {
+    if (n <= kDenseCoupledDofs) return;
+    const double bytes =
+        kDenseCoupledMatrices * kBytesPerNumber * static_cast<double>(n) * static_cast<double>(n);
+    throw InputError(fmt::format(
+        "{}: pogo.reduction_cutoff_hz: expected auto or a cut-off in Hz for this structure, "
+        "found {}: the structure has {} DOFs; its dense coupled matrices would need {:.2f} GB "
+        "and the dense solvers take at most {} DOFs; use `reduction_cutoff_hz: auto` (the "
+        "default above {} DOFs)",
+        sourceName(vehicle), vehicle.pogo.reduction_cutoff_hz, n, bytes / 1e9, kDenseCoupledDofs,
+        kAutoReductionDofs));
+  }
+  const structure::ReductionEstimate e =
+      structure::estimateCraigBampton(*vehicle.structure, kept, plan.options);
+  if (!(e.bytes > plan.options.max_memory_bytes)) return;
+  throw InputError(fmt::format(
+      "{}: pogo.reduction_cutoff_hz: the structure has {} DOFs and {} fixed-interface modes "
+      "at or below {}; the Craig–Bampton reduction's dense arrays would need {:.2f} GB, above "
+      "the limit of {:.2f} GB; expected a lower cut-off{}",
+      sourceName(vehicle), n, e.interior_modes, cutoffDescription(plan), e.bytes / 1e9,
+      plan.options.max_memory_bytes / 1e9,
+      plan.automatic ? " (set reduction_cutoff_hz, or lower pogo.fmax_hz)" : ""));
+}
+
+/// The reduced structure (nullopt: none) and what the report says of it so far.
+struct ChosenStructure {
+  std::optional<structure::ReducedStructure> reduced;
+  ReductionReport report;
+};
+
+ChosenStructure chooseStructure(const model::Vehicle& vehicle, double fmax_hz) {
+  const ReductionPlan plan = planReduction(vehicle, fmax_hz);
+  const std::vector<std::string> kept = couplingNodes(*vehicle.propulsion);
+  checkMemory(vehicle, plan, kept);
+  ChosenStructure out;
+  out.report.full_dofs = vehicle.structure->size();
+  if (!plan.reduce) return out;
+  out.reduced = structure::reduceCraigBampton(*vehicle.structure, kept, plan.options);
+  out.report.reduced = true;
+  out.report.automatic = plan.automatic;
+  out.report.cutoff_hz = plan.options.cutoff_frequency_hz;
+  out.report.interior_modes = out.reduced->interior_modes.size();
+  return out;
+}
+
+/// The check reduction's mode count: the modes at or below half the cut-off, at most half
+/// of the modes (so that it always drops some).
+Eigen::Index checkModeCount(const structure::ReducedStructure& reduced, double cutoff_hz) {
+  const VectorXd& f = reduced.interior_modes.frequency_hz;
+  const Eigen::Index below = (f.array() <= 0.5 * cutoff_hz).count();
+  return std::min<Eigen::Index>(below, f.size() / 2);
+}
+
+/// max over the band roots of `result` of the relative distance to the nearest root of `check`.
+double largestRootChange(const PogoResult& result, const PogoResult& check) {
+  double change = 0.0;
+  for (const Root& r : result.roots) {
+    if (r.kind != RootKind::kBand) continue;
+    double nearest = std::numeric_limits<double>::infinity();
+    for (const Root& q : check.roots) nearest = std::min(nearest, std::abs(q.s - r.s));
+    change = std::max(change, nearest / std::abs(r.s));
+  }
+  return change;
+}
+
+/// The effect of the reduction: the analysis again without the upper modes.
+void estimateEffect(const model::Vehicle& vehicle, const structure::ReducedStructure& reduced,
+                    const PogoOptions& options, const PogoResult& result, ReductionReport& report) {
+  const Eigen::Index m = checkModeCount(reduced, report.cutoff_hz);
+  if (m >= reduced.interior_modes.size() || result.status == PogoStatus::kFailed) return;
+  const structure::ReducedStructure coarse = structure::keepInteriorModes(reduced, m);
+  const PogoResult check = analyze(coupledProblem(coarse.model, *vehicle.propulsion), options);
+  report.check_interior_modes = m;
+  report.check_cutoff_hz = m > 0 ? reduced.interior_modes.frequency_hz(m - 1) : 0.0;
+  if (check.status == PogoStatus::kFailed) return;
+  report.effect = largestRootChange(result, check);
+}
+
+}  // namespace
+
 CoupledProblem coupledProblem(const model::Vehicle& vehicle) {
   requireCoupledSections(vehicle);
-  const propulsion::FeedSystem& feed = *vehicle.propulsion;
-  if (!(vehicle.pogo.reduction_cutoff_hz > 0.0)) return coupledProblem(*vehicle.structure, feed);
-  structure::ReductionOptions reduction;
-  reduction.cutoff_frequency_hz = vehicle.pogo.reduction_cutoff_hz;
-  const structure::ReducedStructure reduced =
-      structure::reduceCraigBampton(*vehicle.structure, couplingNodes(feed), reduction);
-  return coupledProblem(reduced.model, feed);
+  const ChosenStructure chosen = chooseStructure(vehicle, vehicle.pogo.options.band.fmax_hz);
+  if (!chosen.reduced) return coupledProblem(*vehicle.structure, *vehicle.propulsion);
+  return coupledProblem(chosen.reduced->model, *vehicle.propulsion);
 }
 
 VehicleAnalysis analyze(const model::Vehicle& vehicle, const Overrides& overrides) {
   requireCoupledSections(vehicle);
   const PogoOptions options = resolveOptions(vehicle, overrides);
-  const CoupledProblem problem = coupledProblem(vehicle);
+  const ChosenStructure chosen = chooseStructure(vehicle, options.band.fmax_hz);
+  const structure::StructuralModel& used =
+      chosen.reduced ? chosen.reduced->model : *vehicle.structure;
+  const CoupledProblem problem = coupledProblem(used, *vehicle.propulsion);
   VehicleAnalysis out;
   out.coupled_dofs = problem.size();
-  out.reduced = vehicle.pogo.reduction_cutoff_hz > 0.0;
+  out.reduced = chosen.report.reduced;
+  out.reduction = chosen.report;
   out.result = analyze(problem, options);
+  if (chosen.reduced) estimateEffect(vehicle, *chosen.reduced, options, out.result, out.reduction);
   out.lumping = propulsion::checkLumping(*vehicle.propulsion, options.band.fmax_hz);
   return out;
 }

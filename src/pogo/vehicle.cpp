@@ -41,7 +41,13 @@ std::optional<PogoSettings> readPogoSettings(const io::NodeView& section) {
       static_cast<int>(section.integerOr("refine_max_iterations", 40, 1, 1000));
   o.direct.grid_spacing_hz =
       section.numberOr("direct_grid_hz", o.direct.grid_spacing_hz, io::Check::kPositive);
-  out.reduction_cutoff_hz = section.numberOr("reduction_cutoff_hz", 0.0, io::Check::kNonNegative);
+  const std::optional<io::NodeView> cutoff = section.optionalChild("reduction_cutoff_hz");
+  if (cutoff && cutoff->isScalar() && cutoff->asString() == "auto") {
+    out.reduction = ReductionChoice::kAuto;
+  } else if (cutoff) {
+    out.reduction = ReductionChoice::kFixed;
+    out.reduction_cutoff_hz = section.numberOr("reduction_cutoff_hz", 0.0, io::Check::kNonNegative);
+  }
   if (section.document().diagnostics().count() != before) return std::nullopt;
   try {
     o.validate();
@@ -58,7 +64,9 @@ CoupledProblem coupledProblem(const structure::StructuralModel& structure,
   if (n > max_dofs) {
     throw InputError(fmt::format(
         "pogo: the structure has {} DOFs, above the {} the dense coupled solvers accept; set "
-        "pogo.reduction_cutoff_hz to reduce it (Craig–Bampton keeping the coupling DOFs)",
+        "pogo.reduction_cutoff_hz (auto, or a cut-off in Hz) to reduce it (Craig–Bampton keeping "
+        "the "
+        "coupling DOFs)",
         n, max_dofs));
   }
   const Eigen::Index tank = structure.dofIndex(feed.tankNode());

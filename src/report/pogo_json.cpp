@@ -97,6 +97,16 @@ nlohmann::json lumpingJson(const std::vector<propulsion::LumpingCheck>& checks) 
 nlohmann::json vehicleAnalysisJson(const pogo::VehicleAnalysis& analysis) {
   nlohmann::json j = pogoResultJson(analysis.result);
   j["lumping"] = lumpingJson(analysis.lumping);
+  const pogo::ReductionReport& red = analysis.reduction;
+  nlohmann::json reduction = {{"reduced", red.reduced}, {"structure_dofs", red.full_dofs}};
+  if (red.reduced) {
+    reduction["automatic"] = red.automatic;
+    reduction["cutoff_hz"] = red.cutoff_hz;
+    reduction["interior_modes"] = red.interior_modes;
+    reduction["check_interior_modes"] = red.check_interior_modes;
+    reduction["effect"] = red.estimated() ? nlohmann::json(red.effect) : nlohmann::json();
+  }
+  j["reduction"] = reduction;
   return j;
 }
 

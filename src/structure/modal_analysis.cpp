@@ -26,6 +26,19 @@ struct ScaledPencil {
   double scale = 1;  // s (rad^2/s^2)
 };
 
+/// factor * D A D, entry by entry: O(nnz) (Eigen's diagonal x sparse x diagonal product
+/// re-inserts every entry, quadratic in n for a 580,000-DOF chain).
+SparseMatrixd scaledSymmetric(const SparseMatrixd& A, const VectorXd& d, double factor) {
+  SparseMatrixd out = A;
+  out.makeCompressed();
+  for (Eigen::Index c = 0; c < out.outerSize(); ++c) {
+    for (SparseMatrixd::InnerIterator it(out, c); it; ++it) {
+      it.valueRef() *= factor * d(it.row()) * d(it.col());
+    }
+  }
+  return out;
+}
+
 ScaledPencil scalePencil(const SparseMatrixd& M, const SparseMatrixd& K) {
   const Eigen::Index n = M.rows();
   if (M.cols() != n || K.rows() != n || K.cols() != n) {
@@ -50,10 +63,8 @@ ScaledPencil scalePencil(const SparseMatrixd& M, const SparseMatrixd& K) {
     scale = std::max(scale, k_diag(i) * p.d(i) * p.d(i));
   }
   p.scale = scale > 0.0 ? scale : 1.0;
-  p.Ms = p.d.asDiagonal() * M * p.d.asDiagonal();
-  p.Ks = (p.d / std::sqrt(p.scale)).asDiagonal() * K * (p.d / std::sqrt(p.scale)).asDiagonal();
-  p.Ms.makeCompressed();
-  p.Ks.makeCompressed();
+  p.Ms = scaledSymmetric(M, p.d, 1.0);
+  p.Ks = scaledSymmetric(K, p.d, 1.0 / p.scale);
   return p;
 }
 

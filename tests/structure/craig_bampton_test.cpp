@@ -3,8 +3,11 @@
 
 #include <cmath>
 #include <numbers>
+#include <string>
+#include <vector>
 
 #include <gtest/gtest.h>
+#include <Eigen/Eigenvalues>
 
 #include "lvstab/core/error.h"
 #include "structure_test_util.h"
@@ -134,6 +137,119 @@ TEST(CraigBamptonTest, BadArguments) {
   options.cutoff_frequency_hz = 100.0;
   EXPECT_THROW((void)reduceCraigBampton(model, {"pmup"}, options), InputError);
   EXPECT_THROW((void)reduceCraigBampton(model, {"aft", "aft"}, options), InputError);
+}
+
+}  // namespace
+}  // namespace lvstab::structure
+
+namespace lvstab::structure {
+namespace {
+
+// keepInteriorModes is the reduction at a lower cut-off: the same M_r and K_r as a second
+// reduction whose cut-off lies between the kept modes and the dropped ones.
+TEST(CraigBamptonTest, KeepingFewerModesEqualsALowerCutoff) {
+  const Bar bar;
+  const StructuralModel model =
+      barModel(bar, "  damping: {rayleigh: {alpha: 0.1, beta: 1.0e-5}}\n");
+  const std::vector<std::string> kept = {"aft", "aft+120", "nose"};
+  ReductionOptions fine;
+  fine.cutoff_frequency_hz = 20.0 * bar.f1();
+  const ReducedStructure r = reduceCraigBampton(model, kept, fine);
+  ASSERT_TRUE(r.ok());
+  constexpr Eigen::Index kKept = 3;
+  ASSERT_GT(r.interior_modes.size(), kKept + 1);
+  ReductionOptions coarse;
+  coarse.cutoff_frequency_hz =
+      0.5 * (r.interior_modes.frequency_hz(kKept - 1) + r.interior_modes.frequency_hz(kKept));
+  const ReducedStructure direct = reduceCraigBampton(model, kept, coarse);
+  const ReducedStructure subset = keepInteriorModes(r, kKept);
+  ASSERT_EQ(direct.model.size(), 3 + kKept);
+  ASSERT_EQ(subset.model.size(), direct.model.size());
+  EXPECT_EQ(subset.model.dofLabels(), direct.model.dofLabels());
+  EXPECT_EQ(subset.interior_modes.size(), kKept);
+  EXPECT_EQ(subset.transformation.cols(), 3 + kKept);
+  // Mode shapes are defined up to sign: compare the sign-independent parts, the boundary
+  // blocks and the diagonals (unit masses, omega^2 stiffnesses).
+  constexpr double kRounding = 1e-9;
+  const MatrixXd Ms = MatrixXd(subset.model.M());
+  const MatrixXd Md = MatrixXd(direct.model.M());
+  const MatrixXd Ks = MatrixXd(subset.model.K());
+  const MatrixXd Kd = MatrixXd(direct.model.K());
+  EXPECT_TRUE(testing::matricesNear(MatrixXd(Ms.topLeftCorner(3, 3)),
+                                    MatrixXd(Md.topLeftCorner(3, 3)), kRounding,
+                                    testing::Tolerance::kRelative));
+  EXPECT_TRUE(testing::matricesNear(MatrixXd(Ks.topLeftCorner(3, 3)),
+                                    MatrixXd(Kd.topLeftCorner(3, 3)), kRounding,
+                                    testing::Tolerance::kRelative));
+  EXPECT_TRUE(testing::matricesNear(MatrixXd(Ks.diagonal()), MatrixXd(Kd.diagonal()), kRounding,
+                                    testing::Tolerance::kRelative));
+  const ModalResult a = computeModes(subset.model);
+  const ModalResult b = computeModes(direct.model);
+  for (Eigen::Index k = 1; k < a.size(); ++k) {
+    EXPECT_TRUE(testing::relativelyNear(a.frequency_hz(k), b.frequency_hz(k), kRounding)) << k;
+  }
+}
+
+// The estimate counts the modes the reduction keeps, before it allocates anything dense, and
+// the reduction refuses above its memory limit with that estimate in the message.
+TEST(CraigBamptonTest, MemoryIsEstimatedBeforeTheReductionAndALimitRefuses) {
+  Bar bar;
+  bar.elements = 2000;
+  const StructuralModel model = barModel(bar);
+  const std::vector<std::string> kept = {"aft", "aft+1000", "nose"};
+  ReductionOptions options;
+  options.cutoff_frequency_hz = 12.0 * bar.f1();
+  const ReductionEstimate e = estimateCraigBampton(model, kept, options);
+  const ReducedStructure r = reduceCraigBampton(model, kept, options);
+  EXPECT_EQ(e.interior_modes, r.interior_modes.size());
+  EXPECT_EQ(e.dofs, model.size());
+  // At least T itself: n x (b + m) numbers of 8 bytes.
+  EXPECT_GE(e.bytes, 8.0 * static_cast<double>(r.transformation.size()));
+  options.min_interior_modes = 30;
+  EXPECT_EQ(estimateCraigBampton(model, kept, options).interior_modes, 30);
+  EXPECT_EQ(reduceCraigBampton(model, kept, options).interior_modes.size(), 30);
+  options.min_interior_modes = 0;
+  options.max_memory_bytes = 0.5 * e.bytes;
+  try {
+    (void)reduceCraigBampton(model, kept, options);
+    FAIL() << "expected InputError";
+  } catch (const InputError& error) {
+    const std::string what = error.what();
+    EXPECT_NE(what.find(fmt::format("{} DOFs and {} fixed-interface modes", model.size(),
+                                    e.interior_modes)),
+              std::string::npos)
+        << what;
+    EXPECT_NE(what.find("GB"), std::string::npos) << what;
+  }
+}
+
+// A long free–free chain keeps its rigid mode exactly: the constraint modes reproduce a
+// uniform translation (Psi 1 = 1), whatever the condition number of K_ii.
+TEST(CraigBamptonTest, ALongChainKeepsItsRigidModeExactly) {
+  Bar bar;
+  bar.elements = 100000;
+  const StructuralModel model = barModel(bar);
+  ReductionOptions options;
+  options.cutoff_frequency_hz = 3.0 * bar.f1();
+  const ReducedStructure r = reduceCraigBampton(model, {"aft", "aft+25000", "nose"}, options);
+  ASSERT_TRUE(r.ok()) << r.briefReport();
+  VectorXd q = VectorXd::Zero(r.model.size());
+  q.head(3).setOnes();
+  const VectorXd x = r.transformation * q;
+  constexpr double kRounding = 1e-12;
+  EXPECT_LT((x - VectorXd::Ones(model.size())).cwiseAbs().maxCoeff(), kRounding);
+  // The reduced pencil's lowest eigenvalue is the rigid mode's 0: its omega is far below
+  // the first elastic one's (the rounding of the solve, amplified by cond(K_ii) ~ 1e10, gave
+  // 7e-4 rad/s, a growing root, on a 580,000-DOF bar before the correction).
+  const Eigen::GeneralizedSelfAdjointEigenSolver<MatrixXd> pencil(MatrixXd(r.model.K()),
+                                                                  MatrixXd(r.model.M()));
+  const VectorXd eigenvalues = pencil.eigenvalues();
+  const std::vector<double> lambda(eigenvalues.begin(), eigenvalues.end());
+  ASSERT_GE(lambda.size(), 2u);
+  constexpr double kRigidOverElastic = 1e-7;
+  const double omega0 = std::sqrt(std::abs(lambda.front()));
+  const double omega1 = std::sqrt(lambda.at(1));
+  EXPECT_LT(omega0, kRigidOverElastic * omega1) << omega0 << " vs " << omega1;
 }
 
 }  // namespace

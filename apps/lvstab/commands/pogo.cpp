@@ -211,8 +211,16 @@ int runPogo(const PogoArgs& args) {
                            num(options.band.fmax_hz, 2), analysis.coupled_dofs,
                            vehicle.propulsion->isTranscendental() ? ", transcendental R(s)" : "");
   if (analysis.reduced) {
-    std::cout << fmt::format("(Craig-Bampton reduction to {} DOFs, cut-off {} Hz)\n",
-                             analysis.coupled_dofs, num(vehicle.pogo.reduction_cutoff_hz, 1));
+    const pogo::ReductionReport& red = analysis.reduction;
+    std::cout << fmt::format(
+        "(Craig-Bampton reduction of {} to {} DOFs, cut-off {} Hz{}; {})\n", red.full_dofs,
+        analysis.coupled_dofs, num(red.cutoff_hz, 1),
+        red.automatic ? fmt::format(", automatic: {:g} x fmax", pogo::kAutoCutoffOverFmax) : "",
+        red.estimated()
+            ? fmt::format("reduction effect on the band roots {:.1e} (relative; against {} of "
+                          "its {} modes)",
+                          red.effect, red.check_interior_modes, red.interior_modes)
+            : std::string("reduction effect not estimated"));
   }
   if (r.status == pogo::PogoStatus::kFailed) {
     std::cout << "analysis failed: " << r.message << "\n";

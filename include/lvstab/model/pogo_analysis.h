@@ -1,8 +1,20 @@
 // lvstab — POGO analysis of a whole vehicle: what `lvstab pogo` does, as one library call.
 //
-// The vehicle's structure (Craig–Bampton reduced keeping the tank, pump and chamber nodes when
-// pogo.reduction_cutoff_hz > 0) and feed system make the coupled problem of seed eq. 11; the
-// `pogo:` settings, with the overrides applied, choose the method and the band.
+// The vehicle's structure (Craig–Bampton reduced keeping the tank, pump and chamber nodes, see
+// "Reduction" below) and feed system make the coupled problem of seed eq. 11; the `pogo:`
+// settings, with the overrides applied, choose the method and the band.
+//
+// Reduction (pogo.reduction_cutoff_hz; docs/structure.md, "Automatic reduction"):
+//  * `auto`, and the default for a structure of more than kAutoReductionDofs DOFs: the cut-off
+//    is kAutoCutoffOverFmax x fmax, with at least kAutoMinInteriorModes fixed-interface modes;
+//  * a number > 0: that cut-off; 0: no reduction (above the dense solvers' 3000 DOFs an input
+//    error with the memory the dense matrices would need).
+// Every reduction's effect on the band roots is estimated: the analysis is repeated on the
+// same reduction without its upper modes (those above half the cut-off, at least half of
+// them), and the largest relative change of a band root is reported
+// (ReductionReport::effect). When the roots converge at least linearly in the modes kept
+// (the error of the coarser at least twice that of the finer), that change bounds the
+// reported roots' own error from the reduction.
 //
 //   const model::Vehicle v = model::loadVehicle("examples/stage1_60s.yaml");
 //   pogo::Overrides o;
@@ -11,6 +23,7 @@
 //   if (!a.result.stable) ...
 #pragma once
 
+#include <limits>
 #include <optional>
 #include <vector>
 
@@ -35,16 +48,41 @@ struct Overrides {
 /// element (R(s) known only on the imaginary axis) with any method but fast.
 PogoOptions resolveOptions(const model::Vehicle& vehicle, const Overrides& overrides = {});
 
-/// The coupled problem of the vehicle (reduced when pogo.reduction_cutoff_hz > 0). Throws
+/// The coupled problem of the vehicle (reduced as analyze(vehicle) reduces it, the automatic
+/// cut-off from the vehicle's own pogo.fmax_hz). Throws
 /// InputError when the vehicle has no structure or no propulsion, and as
 /// coupledProblem(structure, feed) does.
 CoupledProblem coupledProblem(const model::Vehicle& vehicle);
+
+/// A structure with more DOFs than this and no `reduction_cutoff_hz` is reduced automatically.
+inline constexpr Eigen::Index kAutoReductionDofs = 100;
+/// The automatic cut-off, as a multiple of the band's fmax.
+inline constexpr double kAutoCutoffOverFmax = 6.0;
+/// The automatic reduction keeps at least this many fixed-interface modes.
+inline constexpr Eigen::Index kAutoMinInteriorModes = 4;
+
+/// The reduction used and its estimated effect on the band roots.
+struct ReductionReport {
+  bool reduced = false;
+  bool automatic = false;           ///< cut-off chosen from the band (`auto` or the default)
+  double cutoff_hz = 0.0;           ///< the cut-off of the reduction used
+  Eigen::Index interior_modes = 0;  ///< its fixed-interface modes
+  Eigen::Index full_dofs = 0;       ///< DOFs of the structure before the reduction
+  /// The check: the same reduction with only the lowest check_interior_modes modes.
+  Eigen::Index check_interior_modes = 0;
+  double check_cutoff_hz = 0.0;  ///< frequency of the highest mode the check keeps (0: none)
+  /// max over the band roots s of min |s_check - s| / |s|; NaN when not estimated (no mode
+  /// to drop, or the check analysis failed).
+  double effect = std::numeric_limits<double>::quiet_NaN();
+  [[nodiscard]] bool estimated() const { return effect == effect; }
+};
 
 /// What the analysis of a vehicle gives.
 struct VehicleAnalysis {
   PogoResult result;              ///< result.options: the options used
   Eigen::Index coupled_dofs = 0;  ///< structural DOFs of the coupled problem
   bool reduced = false;           ///< the structure was Craig–Bampton reduced
+  ReductionReport reduction;      ///< which reduction, and its estimated effect
   /// Each lumped line's own modes against the distributed line's, up to the band's fmax.
   std::vector<propulsion::LumpingCheck> lumping;
 };

@@ -15,7 +15,8 @@
 //     refine_tolerance: 1.0e-12
 //     refine_max_iterations: 40
 //     direct_grid_hz: 0.5       # spacing of the direct method's starting points
-//     reduction_cutoff_hz: 0    # > 0: Craig–Bampton reduction keeping the coupling DOFs
+//     reduction_cutoff_hz: auto # auto | 0 (none) | > 0 (Hz): Craig–Bampton keeping the
+//                               # coupling DOFs; absent: auto above 100 DOFs, else none
 #pragma once
 
 #include <optional>
@@ -28,9 +29,17 @@
 
 namespace lvstab::pogo {
 
+/// How `pogo.reduction_cutoff_hz` chooses the structure's reduction (docs/structure.md).
+enum class ReductionChoice {
+  kDefault,  ///< key absent: automatic above kAutoReductionDofs structural DOFs, else none
+  kAuto,     ///< `auto`: cut-off from the band (pogo::analyze(vehicle))
+  kFixed,    ///< a number: that cut-off (Hz); 0: no reduction
+};
+
 struct PogoSettings {
   PogoOptions options;
-  double reduction_cutoff_hz = 0.0;  ///< 0: no reduction
+  ReductionChoice reduction = ReductionChoice::kDefault;
+  double reduction_cutoff_hz = 0.0;  ///< kFixed: the cut-off (Hz); 0: no reduction
 };
 
 /// Reads the `pogo` section (records problems with field paths; nullopt if any).

@@ -38,14 +38,33 @@
 
 namespace lvstab::structure {
 
+/// Memory the reduction may use for its dense arrays before it refuses (bytes): 2 GiB.
+inline constexpr double kDefaultReductionMemoryLimitBytes = 2.0 * 1024.0 * 1024.0 * 1024.0;
+
 struct ReductionOptions {
   /// Keep the fixed-interface modes at or below this frequency (Hz); finite, > 0. A common
   /// choice is 1.5 to 2 times the highest frequency of interest.
   double cutoff_frequency_hz = std::numeric_limits<double>::quiet_NaN();
+  /// Keep at least this many fixed-interface modes (the lowest), even above the cut-off.
+  Eigen::Index min_interior_modes = 0;
+  /// Refuse (InputError with the estimate) when the dense arrays of the reduction (see
+  /// estimateCraigBampton) would need more than this. > 0.
+  double max_memory_bytes = kDefaultReductionMemoryLimitBytes;
   /// How the fixed-interface modes are computed (its cut-off is overwritten by the one above).
   ModalOptions modal;
   /// Throws InputError naming the option, expected and found.
   void validate() const;
+};
+
+/// What a reduction will need, known before anything dense is allocated.
+struct ReductionEstimate {
+  Eigen::Index dofs = 0;            ///< DOFs of the full model
+  Eigen::Index boundary_dofs = 0;   ///< kept DOFs
+  Eigen::Index interior_modes = 0;  ///< fixed-interface modes the reduction will keep
+  /// Bytes of the dense arrays: the transformation T and A T (n x (b + m) each), the
+  /// constraint modes (n_i x b, twice), the mode shapes (n_i x m) and the Lanczos basis
+  /// (n_i x max(2m + 1, m + 20)), 8 bytes a number.
+  double bytes = 0.0;
 };
 
 struct ReducedStructure {
@@ -63,9 +82,27 @@ struct ReducedStructure {
   [[nodiscard]] std::string briefReport() const;
 };
 
+/// The size of the reduction of `model` keeping `kept_dofs` with `options` (the number of
+/// fixed-interface modes below the cut-off from the Sturm count of K_ii - omega_c^2 M_ii,
+/// one sparse LDL^T; -1 modes and 0 bytes when that factorisation fails). Throws as
+/// reduceCraigBampton for bad options and labels.
+ReductionEstimate estimateCraigBampton(const StructuralModel& model,
+                                       const std::vector<std::string>& kept_dofs,
+                                       const ReductionOptions& options);
+
+/// The reduction keeping only the lowest `interior_modes` fixed-interface modes of `reduced`
+/// (at most those it has): the principal sub-matrices of its M, K (and C), the first columns
+/// of its transformation. Equal to reducing with a cut-off between mode m and m + 1.
+ReducedStructure keepInteriorModes(const ReducedStructure& reduced, Eigen::Index interior_modes);
+
 /// Craig–Bampton reduction (see the file comment). Throws InputError for invalid options or an
-/// unknown or repeated DOF label, ModelInconsistencyError when K_ii is singular (a part of the
+/// unknown or repeated DOF label, or when estimateCraigBampton exceeds max_memory_bytes (the
+/// message gives the estimate), ModelInconsistencyError when K_ii is singular (a part of the
 /// structure not connected to the boundary). The status of the eigen solve is in interior_modes.
+/// When K 1 = 0 (a free–free chain: uniform translation is a rigid mode) the constraint modes
+/// are corrected so that T reproduces it exactly (Psi 1 = 1; the solve's rounding, amplified by
+/// the condition number of K_ii, would otherwise give the reduced K a small nonzero eigenvalue
+/// in place of the rigid mode: 7e-4 rad/s, "unstable", on a 580,000-DOF bar).
 ReducedStructure reduceCraigBampton(const StructuralModel& model,
                                     const std::vector<std::string>& kept_dofs,
                                     const ReductionOptions& options);
