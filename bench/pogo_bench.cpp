@@ -3,6 +3,8 @@
 // two after Craig–Bampton reduction keeping the coupling DOFs).
 #include <algorithm>
 #include <chrono>
+#include <cstdlib>
+#include <filesystem>
 #include <fstream>
 #include <limits>
 #include <memory>
@@ -210,5 +212,44 @@ void BM_PogoReductionChange(benchmark::State& state) {
   state.counters["max_relative_change"] = change;
 }
 BENCHMARK(BM_PogoReductionChange)->Unit(benchmark::kMillisecond)->Iterations(1);
+
+// Issue 17: `lvstab pogo` on a 10,000-DOF bar with the default feed line and no reduction key
+// (automatic Craig–Bampton reduction, its effect estimated), whole process, against the same
+// command on the shipped 10-DOF example in the same run. Counters: seconds of each (median of
+// 5) and their ratio.
+double wholeProcessSeconds(const std::string& model_path) {
+  const std::string command =
+      std::string(LVSTAB_BINARY_DIR) + "/lvstab pogo '" + model_path + "' > /dev/null 2>&1";
+  std::vector<double> seconds;
+  for (int i = 0; i < 5; ++i) {
+    const auto t0 = std::chrono::steady_clock::now();
+    const int status = std::system(command.c_str());  // NOLINT(cert-env33-c): the benchmark
+    seconds.push_back(std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
+    if (status != 0) return std::numeric_limits<double>::quiet_NaN();
+  }
+  std::nth_element(seconds.begin(), seconds.begin() + 2, seconds.end());
+  return seconds[2];
+}
+
+void BM_PogoAutoReductionWholeProcess(benchmark::State& state) {
+  const std::filesystem::path dir = std::filesystem::temp_directory_path() / "lvstab_bench_bar";
+  std::filesystem::create_directories(dir);
+  const std::filesystem::path bar = dir / "bar10000.yaml";
+  {
+    std::ofstream out(bar);
+    out << barVehicle(10000);
+  }
+  const std::string example = std::string(LVSTAB_SOURCE_DIR) + "/examples/stage1_60s.yaml";
+  double bar_s = 0.0;
+  double example_s = 0.0;
+  for (auto _ : state) {
+    example_s = wholeProcessSeconds(example);
+    bar_s = wholeProcessSeconds(bar.string());
+  }
+  state.counters["bar10000_s"] = bar_s;
+  state.counters["example10_s"] = example_s;
+  state.counters["bar_over_example"] = bar_s / example_s;
+}
+BENCHMARK(BM_PogoAutoReductionWholeProcess)->Unit(benchmark::kMillisecond)->Iterations(1);
 
 }  // namespace

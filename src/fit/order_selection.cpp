@@ -260,7 +260,6 @@ OrderSelectionResult selectOrder(const FrequencyResponse& data,
   };
   VectorFitResult best = current;
   std::optional<VectorFitResult> failed_below;  // the largest order known to miss the target
-  bool floor_suspected = false;
   bool at_floor = false;
   while (!meets(current) && order + 2 <= max_order) {
     const Misfit m = misfit(current);
@@ -308,11 +307,27 @@ OrderSelectionResult selectOrder(const FrequencyResponse& data,
     if (measured(current) < measured(best)) best = current;
     if (meets(current)) break;
     // Noise floor: a white misfit that one more pair does not lower.
-    if (floor_suspected && !improved) {
+    if (white && !improved) {
       at_floor = true;
       break;
     }
-    floor_suspected = white;
+    // A white misfit after growing: when the order two below does as well (its residues
+    // alone), the error had already stopped improving there; no need to grow past it.
+    const VectorXcd start_below = prunedTo(current.model, order - 2);
+    const int below = static_cast<int>(start_below.size());
+    const int known_to_miss = static_cast<int>(failed_below->model.order());
+    if (below > known_to_miss && misfit(current).correlation < kWhiteMisfitCorrelation) {
+      const VectorFitResult down =
+          run(below, start_below,
+              fmt::format("noise check: order {} without the least significant poles "
+                          "(residues only)",
+                          below),
+              0, true);
+      if (measured(down) <= kFloorMargin * measured(current)) {
+        at_floor = true;
+        break;
+      }
+    }
   }
 
   // Bisection between the largest order known to miss the target and the smallest known to

@@ -118,4 +118,25 @@ inline MatrixXcd complexNoise(Eigen::Index rows, Eigen::Index cols, double sigma
   return n;
 }
 
+/// Six poles (T1-like, 1 x 1) plus complex noise of 1e-3 of the RMS response, fixed seed.
+inline FrequencyResponse noisySixPoles() {
+  KnownResponse r;
+  r.rows = 1;
+  r.cols = 1;
+  r.add(kTwoPi * Complex(-15.0, 0.0), {kTwoPi * Complex(3.0, 0.0)});
+  r.add(kTwoPi * Complex(-120.0, 0.0), {kTwoPi * Complex(10.0, 0.0)});
+  r.add(kTwoPi * Complex(-4.0, 60.0), {kTwoPi * Complex(1.0, 2.0)});
+  r.add(kTwoPi * Complex(-12.0, 250.0), {kTwoPi * Complex(2.0, -3.0)});
+  r.d = {1.0};
+  r.e = {0.0};
+  FrequencyResponse data = r.sample(linearHz(1.0, 500.0, 400));
+  constexpr double kNoise = 1e-3;
+  const double rms = data.samples.norm() / std::sqrt(static_cast<double>(data.sampleCount()));
+  std::mt19937 rng(17);
+  std::normal_distribution<double> g(0.0, kNoise * rms / std::sqrt(2.0));
+  for (Eigen::Index i = 0; i < data.sampleCount(); ++i)
+    data.samples(i, 0) += Complex(g(rng), g(rng));
+  return data;
+}
+
 }  // namespace lvstab::fit::testcases

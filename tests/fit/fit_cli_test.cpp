@@ -195,30 +195,9 @@ TEST(FitCli, RocketFitsAtOrders20And24AreUsableAndExitZero) {
   }
 }
 
-/// Six poles (T1-like, 1 x 1) plus complex noise of 1e-3 of the RMS response, fixed seed.
-FrequencyResponse noisySixPoles() {
-  testcases::KnownResponse r;
-  r.rows = 1;
-  r.cols = 1;
-  r.add(kTwoPi * Complex(-15.0, 0.0), {kTwoPi * Complex(3.0, 0.0)});
-  r.add(kTwoPi * Complex(-120.0, 0.0), {kTwoPi * Complex(10.0, 0.0)});
-  r.add(kTwoPi * Complex(-4.0, 60.0), {kTwoPi * Complex(1.0, 2.0)});
-  r.add(kTwoPi * Complex(-12.0, 250.0), {kTwoPi * Complex(2.0, -3.0)});
-  r.d = {1.0};
-  r.e = {0.0};
-  FrequencyResponse data = r.sample(testcases::linearHz(1.0, 500.0, 400));
-  constexpr double kNoise = 1e-3;
-  const double rms = data.samples.norm() / std::sqrt(static_cast<double>(data.sampleCount()));
-  std::mt19937 rng(17);
-  std::normal_distribution<double> g(0.0, kNoise * rms / std::sqrt(2.0));
-  for (Eigen::Index i = 0; i < data.sampleCount(); ++i)
-    data.samples(i, 0) += Complex(g(rng), g(rng));
-  return data;
-}
-
 TEST(FitCli, NoisyDataStopAtTheNoiseFloor) {
   const std::filesystem::path dir = testing::makeTempDir("fit_cli_noise");
-  const std::filesystem::path csv = writeCsv(dir / "noisy.csv", noisySixPoles());
+  const std::filesystem::path csv = writeCsv(dir / "noisy.csv", testcases::noisySixPoles());
   const std::filesystem::path json_path = dir / "out.json";
   const testing::ProgramRun run =
       runLvstab({"fit", csv.string(), "--tolerance", "1e-6", "--json", json_path.string()});

@@ -1,5 +1,6 @@
 #include "lvstab/fit/order_selection.h"
 
+#include <algorithm>
 #include <cmath>
 
 #include <gtest/gtest.h>
@@ -239,6 +240,32 @@ TEST(OrderSelection, ManyPolesAreFoundInAFewStepsAtTheTrueOrder) {
   constexpr std::size_t kMaxSteps = 8;
   EXPECT_LE(result.steps.size(), kMaxSteps) << result.fullReport();
   EXPECT_FALSE(result.noise_floor);
+}
+
+}  // namespace
+}  // namespace lvstab::fit
+
+namespace lvstab::fit {
+namespace {
+
+// Issue 17: six true poles plus 1e-3 noise. The error stops improving at the true order, 6;
+// asked for 1e-6 the search must stop within 2 orders of where it stopped improving (no fit
+// above order 8) and say "noise floor".
+TEST(OrderSelection, NoisyDataStopWithinTwoOrdersOfTheNoiseFloor) {
+  OrderSelectionOptions options;
+  options.target_relative_rms_error = 1e-6;
+  options.fit.asymptote = Asymptote::kD;
+  const OrderSelectionResult result = selectOrder(testcases::noisySixPoles(), options);
+  constexpr int kTrueOrder = 6;
+  constexpr int kOrdersPastTheFloor = 2;
+  EXPECT_TRUE(result.noise_floor) << result.fullReport();
+  EXPECT_FALSE(result.target_reached);
+  EXPECT_LE(std::abs(result.noise_floor_order - kTrueOrder), kOrdersPastTheFloor)
+      << result.fullReport();
+  int highest = 0;
+  for (const OrderSelectionStep& s : result.steps) highest = std::max(highest, s.order);
+  EXPECT_LE(highest, result.noise_floor_order + kOrdersPastTheFloor) << result.fullReport();
+  EXPECT_NE(result.reason.find("noise floor"), std::string::npos) << result.reason;
 }
 
 }  // namespace
