@@ -98,61 +98,80 @@ std::string cutoffDescription(const ReductionPlan& plan) {
                         : fmt::format("the cut-off {:g} Hz", plan.options.cutoff_frequency_hz);
 }
 
-/// Refuses, before anything dense is allocated, a structure too large for what was asked.
-void checkMemory(const model::Vehicle& vehicle, const ReductionPlan& plan,
-                 const std::vector<std::string>& kept) {
+/// The check reduction: this multiple of the cut-off, and at least this many more modes than
+/// the reduction used (or as many again, when more).
+constexpr double kCheckCutoffFactor = 2.0;
+constexpr Eigen::Index kMinExtraCheckModes = 4;
+/// The reported effect is this multiple of the change from the reduction used to the check:
+/// a bound on the reduction's own error when the check's error is at most half of it.
+constexpr double kEffectSafetyFactor = 2.0;
+
+/// Refuses, before anything dense is allocated, a structure too large to leave unreduced.
+void checkUnreduced(const model::Vehicle& vehicle) {
   const Eigen::Index n = vehicle.structure->size();
-  if (!plan.reduce) {
-    if (n <= kDenseCoupledDofs) return;
-    const double bytes =
-        kDenseCoupledMatrices * kBytesPerNumber * static_cast<double>(n) * static_cast<double>(n);
-    throw InputError(fmt::format(
-        "{}: pogo.reduction_cutoff_hz: expected auto or a cut-off in Hz for this structure, "
-        "found {}: the structure has {} DOFs; its dense coupled matrices would need {:.2f} GB "
-        "and the dense solvers take at most {} DOFs; use `reduction_cutoff_hz: auto` (the "
-        "default above {} DOFs)",
-        sourceName(vehicle), vehicle.pogo.reduction_cutoff_hz, n, bytes / 1e9, kDenseCoupledDofs,
-        kAutoReductionDofs));
-  }
+  if (n <= kDenseCoupledDofs) return;
+  const double bytes =
+      kDenseCoupledMatrices * kBytesPerNumber * static_cast<double>(n) * static_cast<double>(n);
+  throw InputError(fmt::format(
+      "{}: pogo.reduction_cutoff_hz: expected auto or a cut-off in Hz for this structure, "
+      "found {}: the structure has {} DOFs; its dense coupled matrices would need {:.2f} GB "
+      "and the dense solvers take at most {} DOFs; use `reduction_cutoff_hz: auto` (the "
+      "default above {} DOFs)",
+      sourceName(vehicle), vehicle.pogo.reduction_cutoff_hz, n, bytes / 1e9, kDenseCoupledDofs,
+      kAutoReductionDofs));
+}
+
+/// The estimate of the reduction asked for; refuses it above the memory limit.
+structure::ReductionEstimate checkMemory(const model::Vehicle& vehicle, const ReductionPlan& plan,
+                                         const std::vector<std::string>& kept) {
   const structure::ReductionEstimate e =
       structure::estimateCraigBampton(*vehicle.structure, kept, plan.options);
-  if (!(e.bytes > plan.options.max_memory_bytes)) return;
+  if (!(e.bytes > plan.options.max_memory_bytes)) return e;
   throw InputError(fmt::format(
       "{}: pogo.reduction_cutoff_hz: the structure has {} DOFs and {} fixed-interface modes "
       "at or below {}; the Craig–Bampton reduction's dense arrays would need {:.2f} GB, above "
       "the limit of {:.2f} GB; expected a lower cut-off{}",
-      sourceName(vehicle), n, e.interior_modes, cutoffDescription(plan), e.bytes / 1e9,
-      plan.options.max_memory_bytes / 1e9,
+      sourceName(vehicle), vehicle.structure->size(), e.interior_modes, cutoffDescription(plan),
+      e.bytes / 1e9, plan.options.max_memory_bytes / 1e9,
       plan.automatic ? " (set reduction_cutoff_hz, or lower pogo.fmax_hz)" : ""));
 }
 
-/// The reduced structure (nullopt: none) and what the report says of it so far.
+/// The reduction used (nullopt: none), the finer check reduction when asked and affordable,
+/// and what the report says of them so far.
 struct ChosenStructure {
   std::optional<structure::ReducedStructure> reduced;
+  std::optional<structure::ReducedStructure> check;
   ReductionReport report;
 };
 
-ChosenStructure chooseStructure(const model::Vehicle& vehicle, double fmax_hz) {
+ChosenStructure chooseStructure(const model::Vehicle& vehicle, double fmax_hz, bool with_check) {
   const ReductionPlan plan = planReduction(vehicle, fmax_hz);
-  const std::vector<std::string> kept = couplingNodes(*vehicle.propulsion);
-  checkMemory(vehicle, plan, kept);
   ChosenStructure out;
   out.report.full_dofs = vehicle.structure->size();
-  if (!plan.reduce) return out;
-  out.reduced = structure::reduceCraigBampton(*vehicle.structure, kept, plan.options);
+  if (!plan.reduce) {
+    checkUnreduced(vehicle);
+    return out;
+  }
+  const std::vector<std::string> kept = couplingNodes(*vehicle.propulsion);
+  const structure::ReductionEstimate e = checkMemory(vehicle, plan, kept);
+  structure::ReductionOptions finer = plan.options;
+  finer.cutoff_frequency_hz *= kCheckCutoffFactor;
+  finer.min_interior_modes = e.interior_modes + std::max(e.interior_modes, kMinExtraCheckModes);
+  const bool check = with_check && e.interior_modes >= 0 &&
+                     structure::estimateCraigBampton(*vehicle.structure, kept, finer).bytes <=
+                         finer.max_memory_bytes;
+  if (check) {
+    // One reduction: the one used is the check's lowest modes (keepInteriorModes).
+    out.check = structure::reduceCraigBampton(*vehicle.structure, kept, finer);
+    out.reduced = structure::keepInteriorModes(*out.check, e.interior_modes);
+  } else {
+    out.reduced = structure::reduceCraigBampton(*vehicle.structure, kept, plan.options);
+  }
   out.report.reduced = true;
   out.report.automatic = plan.automatic;
   out.report.cutoff_hz = plan.options.cutoff_frequency_hz;
   out.report.interior_modes = out.reduced->interior_modes.size();
   return out;
-}
-
-/// The check reduction's mode count: the modes at or below half the cut-off, at most half
-/// of the modes (so that it always drops some).
-Eigen::Index checkModeCount(const structure::ReducedStructure& reduced, double cutoff_hz) {
-  const VectorXd& f = reduced.interior_modes.frequency_hz;
-  const Eigen::Index below = (f.array() <= 0.5 * cutoff_hz).count();
-  return std::min<Eigen::Index>(below, f.size() / 2);
 }
 
 /// max over the band roots of `result` of the relative distance to the nearest root of `check`.
@@ -167,24 +186,24 @@ double largestRootChange(const PogoResult& result, const PogoResult& check) {
   return change;
 }
 
-/// The effect of the reduction: the analysis again without the upper modes.
-void estimateEffect(const model::Vehicle& vehicle, const structure::ReducedStructure& reduced,
+/// The effect of the reduction: the analysis again on the finer check reduction.
+void estimateEffect(const model::Vehicle& vehicle, const ChosenStructure& chosen,
                     const PogoOptions& options, const PogoResult& result, ReductionReport& report) {
-  const Eigen::Index m = checkModeCount(reduced, report.cutoff_hz);
-  if (m >= reduced.interior_modes.size() || result.status == PogoStatus::kFailed) return;
-  const structure::ReducedStructure coarse = structure::keepInteriorModes(reduced, m);
-  const PogoResult check = analyze(coupledProblem(coarse.model, *vehicle.propulsion), options);
-  report.check_interior_modes = m;
-  report.check_cutoff_hz = m > 0 ? reduced.interior_modes.frequency_hz(m - 1) : 0.0;
+  if (!chosen.check || result.status == PogoStatus::kFailed) return;
+  const structure::ReducedStructure& finer = *chosen.check;
+  if (finer.interior_modes.size() <= report.interior_modes) return;
+  const PogoResult check = analyze(coupledProblem(finer.model, *vehicle.propulsion), options);
+  report.check_interior_modes = finer.interior_modes.size();
+  report.check_cutoff_hz = kCheckCutoffFactor * report.cutoff_hz;
   if (check.status == PogoStatus::kFailed) return;
-  report.effect = largestRootChange(result, check);
+  report.effect = kEffectSafetyFactor * largestRootChange(result, check);
 }
 
 }  // namespace
 
 CoupledProblem coupledProblem(const model::Vehicle& vehicle) {
   requireCoupledSections(vehicle);
-  const ChosenStructure chosen = chooseStructure(vehicle, vehicle.pogo.options.band.fmax_hz);
+  const ChosenStructure chosen = chooseStructure(vehicle, vehicle.pogo.options.band.fmax_hz, false);
   if (!chosen.reduced) return coupledProblem(*vehicle.structure, *vehicle.propulsion);
   return coupledProblem(chosen.reduced->model, *vehicle.propulsion);
 }
@@ -192,7 +211,7 @@ CoupledProblem coupledProblem(const model::Vehicle& vehicle) {
 VehicleAnalysis analyze(const model::Vehicle& vehicle, const Overrides& overrides) {
   requireCoupledSections(vehicle);
   const PogoOptions options = resolveOptions(vehicle, overrides);
-  const ChosenStructure chosen = chooseStructure(vehicle, options.band.fmax_hz);
+  const ChosenStructure chosen = chooseStructure(vehicle, options.band.fmax_hz, true);
   const structure::StructuralModel& used =
       chosen.reduced ? chosen.reduced->model : *vehicle.structure;
   const CoupledProblem problem = coupledProblem(used, *vehicle.propulsion);
@@ -201,7 +220,7 @@ VehicleAnalysis analyze(const model::Vehicle& vehicle, const Overrides& override
   out.reduced = chosen.report.reduced;
   out.reduction = chosen.report;
   out.result = analyze(problem, options);
-  if (chosen.reduced) estimateEffect(vehicle, *chosen.reduced, options, out.result, out.reduction);
+  estimateEffect(vehicle, chosen, options, out.result, out.reduction);
   out.lumping = propulsion::checkLumping(*vehicle.propulsion, options.band.fmax_hz);
   return out;
 }

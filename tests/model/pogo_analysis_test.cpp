@@ -157,7 +157,7 @@ double nearestRelative(Complex s, const std::vector<Complex>& roots) {
 
 // Issue 17: a 10,000-DOF bar with the default feed line and no reduction key is reduced
 // automatically, says how much the reduction moved its band roots, and those roots agree with
-// a much finer reduction (30 x fmax instead of 6 x fmax) within that reported bound.
+// a much finer reduction (30 x fmax instead of 3 x fmax) within that reported bound.
 TEST(VehiclePogo, ATenThousandDofBarIsReducedAutomaticallyWithinItsReportedEffect) {
   const model::Vehicle bar =
       model::loadVehicleText(model::testing::barVehicleText(10000), "bar10000.yaml");
@@ -167,7 +167,7 @@ TEST(VehiclePogo, ATenThousandDofBarIsReducedAutomaticallyWithinItsReportedEffec
   EXPECT_EQ(a.reduction.full_dofs, 10000);
   EXPECT_DOUBLE_EQ(a.reduction.cutoff_hz, kAutoCutoffOverFmax * a.result.options.band.fmax_hz);
   EXPECT_GE(a.reduction.interior_modes, kAutoMinInteriorModes);
-  EXPECT_LT(a.reduction.check_interior_modes, a.reduction.interior_modes);
+  EXPECT_GE(a.reduction.check_interior_modes, 2 * a.reduction.interior_modes);
   ASSERT_TRUE(a.reduction.estimated());
   EXPECT_GT(a.reduction.effect, 0.0);
   ASSERT_EQ(a.result.status, PogoStatus::kOk) << a.result.fullReport();
@@ -207,6 +207,30 @@ TEST(VehiclePogo, AutoReductionOfASmallStructureStaysWithinItsReportedEffect) {
   constexpr double kRounding = 1e-10;
   for (const Complex& s : exact)
     EXPECT_LE(nearestRelative(s, found), std::max(b.reduction.effect, kRounding));
+}
+
+// A hand-chosen cut-off just below a fixed-interface mode that matters (150 Hz on the 200-DOF
+// bar; the tank-to-pump segment's first mode is near 157 Hz) moves the band roots by 0.56 %:
+// the estimate sees it, and bounds the error against the unreduced model, the exact reference.
+TEST(VehiclePogo, TheEstimateBoundsTheErrorOfAHandChosenCutoff) {
+  const model::Vehicle bar = model::loadVehicleText(
+      model::testing::barVehicleText(200, 6.0e10, "pogo: {reduction_cutoff_hz: 150}\n"),
+      "bar200.yaml");
+  model::Vehicle full = bar;
+  full.pogo.reduction_cutoff_hz = 0.0;
+  const VehicleAnalysis a = analyze(bar);
+  const VehicleAnalysis exact = analyze(full);
+  ASSERT_TRUE(a.reduced);
+  ASSERT_FALSE(exact.reduced);
+  ASSERT_TRUE(a.reduction.estimated());
+  const std::vector<Complex> reference = bandRoots(exact.result);
+  const std::vector<Complex> found = bandRoots(a.result);
+  ASSERT_EQ(found.size(), reference.size()) << a.result.fullReport();
+  double worst = 0.0;
+  for (const Complex& s : reference) worst = std::max(worst, nearestRelative(s, found));
+  constexpr double kKnownChange = 1e-3;  // the benchmark's 0.56 %, with margin
+  EXPECT_GT(worst, kKnownChange);
+  EXPECT_LE(worst, a.reduction.effect);
 }
 
 // Issue 18: memory is estimated before anything dense is allocated. No reduction of a

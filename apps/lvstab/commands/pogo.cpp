@@ -217,9 +217,9 @@ int runPogo(const PogoArgs& args) {
         analysis.coupled_dofs, num(red.cutoff_hz, 1),
         red.automatic ? fmt::format(", automatic: {:g} x fmax", pogo::kAutoCutoffOverFmax) : "",
         red.estimated()
-            ? fmt::format("reduction effect on the band roots {:.1e} (relative; against {} of "
-                          "its {} modes)",
-                          red.effect, red.check_interior_modes, red.interior_modes)
+            ? fmt::format("reduction effect on the band roots at most {:.1e} (relative; twice "
+                          "the change with {} modes, cut-off {} Hz)",
+                          red.effect, red.check_interior_modes, num(red.check_cutoff_hz, 1))
             : std::string("reduction effect not estimated"));
   }
   if (r.status == pogo::PogoStatus::kFailed) {

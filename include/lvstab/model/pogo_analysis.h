@@ -9,18 +9,10 @@
 //    is kAutoCutoffOverFmax x fmax, with at least kAutoMinInteriorModes fixed-interface modes;
 //  * a number > 0: that cut-off; 0: no reduction (above the dense solvers' 3000 DOFs an input
 //    error with the memory the dense matrices would need).
-// Every reduction's effect on the band roots is estimated: the analysis is repeated on the
-// same reduction without its upper modes (those above half the cut-off, at least half of
-// them), and the largest relative change of a band root is reported
-// (ReductionReport::effect). When the roots converge at least linearly in the modes kept
-// (the error of the coarser at least twice that of the finer), that change bounds the
-// reported roots' own error from the reduction.
-//
-//   const model::Vehicle v = model::loadVehicle("examples/stage1_60s.yaml");
-//   pogo::Overrides o;
-//   o.method = pogo::Method::kFast;
-//   const pogo::VehicleAnalysis a = pogo::analyze(v, o);
-//   if (!a.result.stable) ...
+// Every reduction's effect on the band roots is estimated: the analysis is repeated on a
+// finer reduction (twice the cut-off, and at least twice the modes plus 4), and the reported
+// effect (ReductionReport::effect) is twice the largest relative change of a band root. It
+// bounds the reduction's error when the finer reduction's error is at most half of it.
 #pragma once
 
 #include <limits>
@@ -57,7 +49,7 @@ CoupledProblem coupledProblem(const model::Vehicle& vehicle);
 /// A structure with more DOFs than this and no `reduction_cutoff_hz` is reduced automatically.
 inline constexpr Eigen::Index kAutoReductionDofs = 100;
 /// The automatic cut-off, as a multiple of the band's fmax.
-inline constexpr double kAutoCutoffOverFmax = 6.0;
+inline constexpr double kAutoCutoffOverFmax = 3.0;
 /// The automatic reduction keeps at least this many fixed-interface modes.
 inline constexpr Eigen::Index kAutoMinInteriorModes = 4;
 
@@ -68,11 +60,11 @@ struct ReductionReport {
   double cutoff_hz = 0.0;           ///< the cut-off of the reduction used
   Eigen::Index interior_modes = 0;  ///< its fixed-interface modes
   Eigen::Index full_dofs = 0;       ///< DOFs of the structure before the reduction
-  /// The check: the same reduction with only the lowest check_interior_modes modes.
+  /// The check: a finer reduction (twice the cut-off, at least 2 m + 4 modes).
   Eigen::Index check_interior_modes = 0;
-  double check_cutoff_hz = 0.0;  ///< frequency of the highest mode the check keeps (0: none)
-  /// max over the band roots s of min |s_check - s| / |s|; NaN when not estimated (no mode
-  /// to drop, or the check analysis failed).
+  double check_cutoff_hz = 0.0;
+  /// 2 x max over the band roots s of min |s_check - s| / |s|; NaN when not estimated (the
+  /// check would exceed the memory limit, or an analysis failed).
   double effect = std::numeric_limits<double>::quiet_NaN();
   [[nodiscard]] bool estimated() const { return effect == effect; }
 };
