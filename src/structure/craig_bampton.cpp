@@ -89,15 +89,39 @@ double estimateBytes(Eigen::Index n, Eigen::Index b, Eigen::Index ni, Eigen::Ind
                                 (2.0 * static_cast<double>(b) + static_cast<double>(m) + lanczos));
 }
 
-/// Number of fixed-interface modes the reduction keeps: those below the cut-off (Sturm count),
-/// at least min_interior_modes, at most n_i; -1 when the count fails.
-Eigen::Index keptModeCount(const SparseMatrixd& Mii, const SparseMatrixd& Kii,
-                           const ReductionOptions& options) {
-  const double omega = radPerSecondFromHz(options.cutoff_frequency_hz);
-  const long long below = countEigenvaluesBelow(Mii, Kii, omega * omega);
-  if (below < 0) return -1;
-  const Eigen::Index m = std::max(static_cast<Eigen::Index>(below), options.min_interior_modes);
-  return std::min(m, Mii.rows());
+/// At most this many doublings of the cut-off look for min_interior_modes modes.
+constexpr int kMaxCutoffDoublings = 40;
+
+/// The fixed-interface modes the reduction keeps: those below the cut-off (Sturm count), at
+/// least min_interior_modes (the cut-off doubled until it holds them, so that the sparse
+/// eigensolver keeps a shift and a count), at most n_i; modes -1 when the count fails.
+struct ModeCount {
+  Eigen::Index modes = -1;
+  double cutoff_hz = 0.0;       ///< the cut-off that holds them
+  long long below_cutoff = -1;  ///< Sturm count at that cut-off
+};
+
+ModeCount keptModeCount(const SparseMatrixd& Mii, const SparseMatrixd& Kii,
+                        const ReductionOptions& options) {
+  const auto count = [&](double cutoff_hz) {
+    const double omega = radPerSecondFromHz(cutoff_hz);
+    return countEigenvaluesBelow(Mii, Kii, omega * omega);
+  };
+  ModeCount c;
+  c.cutoff_hz = options.cutoff_frequency_hz;
+  c.below_cutoff = count(c.cutoff_hz);
+  const long long below_asked = c.below_cutoff;
+  const Eigen::Index wanted = std::min(options.min_interior_modes, Mii.rows());
+  for (int i = 0; i < kMaxCutoffDoublings && c.below_cutoff >= 0 &&
+                  static_cast<Eigen::Index>(c.below_cutoff) < wanted;
+       ++i) {
+    c.cutoff_hz *= 2.0;
+    c.below_cutoff = count(c.cutoff_hz);
+  }
+  if (c.below_cutoff < 0) return c;
+  const Eigen::Index below = static_cast<Eigen::Index>(below_asked);
+  c.modes = std::min(std::max(below, options.min_interior_modes), Mii.rows());
+  return c;
 }
 
 /// True when K 1 = 0 to rounding: uniform translation is a rigid mode.
@@ -170,7 +194,7 @@ ReductionEstimate estimateCraigBampton(const StructuralModel& model,
   ReductionEstimate e;
   e.dofs = model.size();
   e.boundary_dofs = p.b();
-  e.interior_modes = keptModeCount(Mii, Kii, options);
+  e.interior_modes = keptModeCount(Mii, Kii, options).modes;
   e.bytes = e.interior_modes < 0 ? 0.0 : estimateBytes(e.dofs, p.b(), p.ni(), e.interior_modes);
   return e;
 }
@@ -274,7 +298,8 @@ ReducedStructure reduceCraigBampton(const StructuralModel& model,
   ReductionEstimate estimate;
   estimate.dofs = n;
   estimate.boundary_dofs = b;
-  estimate.interior_modes = keptModeCount(Mii, Kii, options);
+  const ModeCount count = keptModeCount(Mii, Kii, options);
+  estimate.interior_modes = count.modes;
   if (estimate.interior_modes >= 0) {
     estimate.bytes = estimateBytes(n, b, ni, estimate.interior_modes);
     refuseAboveMemoryLimit(model, estimate, options);
@@ -283,10 +308,10 @@ ReducedStructure reduceCraigBampton(const StructuralModel& model,
   // Fixed-interface modes (free modes, including rigid ones, when nothing is kept).
   ModalOptions modal = options.modal;
   modal.cutoff_frequency_hz = options.cutoff_frequency_hz;
-  if (estimate.interior_modes > 0 && options.min_interior_modes >= estimate.interior_modes) {
-    // More modes than the cut-off holds: the lowest min_interior_modes, whatever their frequency.
-    modal.cutoff_frequency_hz = std::numeric_limits<double>::infinity();
-    modal.max_modes = static_cast<std::size_t>(estimate.interior_modes);
+  if (count.modes >= 0 && count.cutoff_hz > options.cutoff_frequency_hz) {
+    // More modes than the cut-off holds: the lowest min_interior_modes, below the raised one.
+    modal.cutoff_frequency_hz = count.cutoff_hz;
+    if (count.below_cutoff > count.modes) modal.max_modes = static_cast<std::size_t>(count.modes);
   }
   ModalResult interior_modes = computeModes(Mii, Kii, modal);
 
