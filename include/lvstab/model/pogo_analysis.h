@@ -10,7 +10,7 @@
 //  * a number > 0: that cut-off; 0: no reduction (above the dense solvers' 3000 DOFs an input
 //    error with the memory the dense matrices would need).
 // Every reduction's effect on the band roots is estimated: the analysis is repeated on a
-// finer reduction (twice the cut-off, and at least twice the modes plus 4), and the reported
+// finer reduction (twice the cut-off, and at least m + max(m, 4) modes), and the reported
 // effect (ReductionReport::effect) is twice the largest relative change of a band root. It
 // bounds the reduction's error when the finer reduction's error is at most half of it.
 #pragma once
@@ -60,7 +60,7 @@ struct ReductionReport {
   double cutoff_hz = 0.0;           ///< the cut-off of the reduction used
   Eigen::Index interior_modes = 0;  ///< its fixed-interface modes
   Eigen::Index full_dofs = 0;       ///< DOFs of the structure before the reduction
-  /// The check: a finer reduction (twice the cut-off, at least 2 m + 4 modes).
+  /// The check: a finer reduction (twice the cut-off, at least m + max(m, 4) modes).
   Eigen::Index check_interior_modes = 0;
   double check_cutoff_hz = 0.0;
   /// 2 x max over the band roots s of min |s_check - s| / |s|; NaN when not estimated (the
