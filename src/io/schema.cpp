@@ -147,7 +147,8 @@ Json keySchema(NumberDefs& numbers, const ObjectSpec& object, const KeySpec& key
       s["else"] = numbers.ref(path);
       return s;
     }
-    case KeyKind::kIntegerOrAuto: {
+    case KeyKind::kIntegerOrAuto:
+    case KeyKind::kNumberOrAuto: {
       Json s = described(Json::object(), key.description);
       s["if"] = Json{{"type", "string"}};
       s["then"] = Json{{"const", "auto"}};

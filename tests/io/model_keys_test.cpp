@@ -19,6 +19,7 @@ namespace {
 bool isNumeric(KeyKind kind) {
   return kind == KeyKind::kNumber || kind == KeyKind::kInteger || kind == KeyKind::kSchedule ||
          kind == KeyKind::kNumberOrList || kind == KeyKind::kIntegerOrAuto ||
+         kind == KeyKind::kNumberOrAuto ||
          kind == KeyKind::kNumberList;
 }
 

@@ -26,6 +26,7 @@ enum class KeyKind {
   kSchedule,       ///< a number or a flight table {time: [...], value: [...]}
   kNumberOrList,   ///< a number or a list of numbers (rows `<path>.<key>`, `<path>.<key>[]`)
   kIntegerOrAuto,  ///< an integer or the string `auto`
+  kNumberOrAuto,   ///< a number or the string `auto`
   kNumberList,     ///< a list of numbers (row `<path>.<key>[]`)
   kId,             ///< a non-empty string (an id, a name that others refer to)
   kText,           ///< any string
