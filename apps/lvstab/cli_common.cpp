@@ -98,7 +98,7 @@ void RunOutputs::stage(const std::string& path, std::string contents) {
 
 void RunOutputs::stageJson(const std::string& path, const nlohmann::json& value) {
   report::requireFiniteNumbers(value);
-  stage(path, value.dump(2) + "\n");
+  stage(path, report::jsonText(value) + "\n");
 }
 
 std::vector<std::string> RunOutputs::commit() {

@@ -24,4 +24,22 @@ std::vector<CommandSpec> registeredCommands() {
   return commands;
 }
 
+std::map<CLI::App*, CommandRunner> addRegisteredCommands(CLI::App& app) {
+  app.option_defaults()->always_capture_default();
+  std::map<CLI::App*, CommandRunner> runners;
+  for (const CommandSpec& spec : registeredCommands()) {
+    const std::size_t before = app.get_subcommands({}).size();
+    CommandRunner runner = spec.setup(app);
+    const std::vector<CLI::App*> subs = app.get_subcommands({});
+    if (subs.size() == before + 1) runners[subs.back()] = std::move(runner);
+  }
+  for (CLI::App* sub : app.get_subcommands({})) {
+    for (CLI::Option* option : sub->get_options()) {
+      // A required option's initial value is never used; an empty list is no default.
+      if (option->get_required() || option->get_default_str() == "[]") option->default_str("");
+    }
+  }
+  return runners;
+}
+
 }  // namespace lvstab::cli

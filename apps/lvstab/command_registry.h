@@ -13,6 +13,7 @@
 #pragma once
 
 #include <functional>
+#include <map>
 #include <string>
 #include <vector>
 
@@ -33,6 +34,12 @@ struct CommandSpec {
 bool registerCommand(CommandSpec spec);
 /// Every registered command, sorted by order then name.
 std::vector<CommandSpec> registeredCommands();
+
+/// Adds every registered command to `app` and returns the runner of each subcommand. Every
+/// option shows its default in --help (the value of its variable when the command line does
+/// not give it, CLI11 always_capture_default), except required options, whose variable's
+/// initial value is never used.
+std::map<CLI::App*, CommandRunner> addRegisteredCommands(CLI::App& app);
 
 /// Exit codes of the program.
 inline constexpr int kExitOk = 0;

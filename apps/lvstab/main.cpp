@@ -20,13 +20,7 @@ int main(int argc, char** argv) {
   app.require_subcommand(1);
   app.fallthrough(false);
 
-  std::map<CLI::App*, cli::CommandRunner> runners;
-  for (const cli::CommandSpec& spec : cli::registeredCommands()) {
-    const std::size_t before = app.get_subcommands({}).size();
-    cli::CommandRunner runner = spec.setup(app);
-    const std::vector<CLI::App*> subs = app.get_subcommands({});
-    if (subs.size() == before + 1) runners[subs.back()] = std::move(runner);
-  }
+  const std::map<CLI::App*, cli::CommandRunner> runners = cli::addRegisteredCommands(app);
 
   try {
     app.parse(argc, argv);

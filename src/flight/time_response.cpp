@@ -2,7 +2,6 @@
 
 #include <cmath>
 #include <numbers>
-#include <sstream>
 
 #include <fmt/format.h>
 #include <unsupported/Eigen/MatrixFunctions>
@@ -54,16 +53,12 @@ double TimeResponse::peak(const std::string& column) const {
 }
 
 std::string TimeResponse::csv() const {
-  std::ostringstream out;
-  for (std::size_t k = 0; k < columns.size(); ++k) out << (k ? "," : "") << columns[k];
-  out << "\n";
+  io::CsvWriter csv(csv_columns);
   for (Eigen::Index i = 0; i < samples.rows(); ++i) {
-    for (Eigen::Index k = 0; k < samples.cols(); ++k) {
-      out << (k ? "," : "") << fmt::format("{:.9g}", samples(i, k));
-    }
-    out << "\n";
+    for (Eigen::Index k = 0; k < samples.cols(); ++k) csv.number(samples(i, k));
+    csv.endRow();
   }
-  return out.str();
+  return csv.str();
 }
 
 double windSpeed(const FrozenPlane& plane, ResponseInput input, double t) {
@@ -111,12 +106,16 @@ TimeResponse simulate(const FrozenPlane& plane, ResponseInput input,
   r.columns = {"time_s",         "theta_rad", "theta_gyro_rad",
                "alpha_rad",      "delta_rad", "delta_c_rad",
                "q_alpha_pa_rad", "z_m",       "wind_m_s"};
+  r.csv_columns = {{"time", "s"},         {"theta", "rad"}, {"theta_gyro", "rad"},
+                   {"alpha", "rad"},      {"delta", "rad"}, {"delta_c", "rad"},
+                   {"q_alpha", "Pa rad"}, {"z", "m"},       {"wind", "m/s"}};
   const int nc = eq.size();
   for (int k = 2; k < nc; ++k) {
     const std::string& c = eq.coordinates[static_cast<std::size_t>(k)];
     const std::string kind = c.substr(0, c.find(':'));
-    r.columns.push_back((kind == "slosh" ? "xi_" : "q_") + c.substr(c.find(':') + 1) +
-                        (kind == "slosh" ? "_m" : ""));
+    const std::string name = (kind == "slosh" ? "xi_" : "q_") + c.substr(c.find(':') + 1);
+    r.columns.push_back(name + (kind == "slosh" ? "_m" : ""));
+    r.csv_columns.push_back({name, "m"});
   }
   const auto steps = static_cast<Eigen::Index>(std::llround(options.duration_s / options.step_s));
   r.samples = Eigen::MatrixXd::Zero(steps + 1, static_cast<Eigen::Index>(r.columns.size()));

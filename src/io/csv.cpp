@@ -1,5 +1,6 @@
 #include "lvstab/io/csv.h"
 
+#include <cctype>
 #include <charconv>
 #include <cmath>
 #include <fstream>
@@ -85,6 +86,84 @@ CsvTable readCsv(const std::filesystem::path& path) {
     }
   }
   return table;
+}
+
+std::string csvHeaderCell(const CsvColumn& column) {
+  if (column.unit.find_first_of("[],\"\r\n") != std::string::npos) {
+    throw InternalError(fmt::format("CSV column '{}': unit '{}' with a bracket, comma or quote",
+                                    column.name, column.unit));
+  }
+  std::string name = column.name.empty() ? std::string("_") : column.name;
+  for (char& c : name) {
+    if (std::isspace(static_cast<unsigned char>(c)) != 0 || c == ',' || c == '"') c = '_';
+  }
+  return column.unit.empty() ? name : fmt::format("{} [{}]", name, column.unit);
+}
+
+std::string csvNumber(double value) {
+  if (!std::isfinite(value)) return {};
+  return fmt::format("{}", value);
+}
+
+CsvWriter::CsvWriter(std::vector<CsvColumn> columns) : columns_(std::move(columns)) {
+  for (std::size_t c = 0; c < columns_.size(); ++c) {
+    out_ += (c > 0 ? "," : "") + csvHeaderCell(columns_[c]);
+  }
+  out_ += "\n";
+}
+
+void CsvWriter::cell(std::string_view text) {
+  if (cells_in_row_ == columns_.size()) {
+    throw InternalError(fmt::format("CsvWriter: more than {} cells in a row", columns_.size()));
+  }
+  if (cells_in_row_ > 0) out_ += ',';
+  out_ += text;
+  ++cells_in_row_;
+}
+
+CsvWriter& CsvWriter::number(double value) {
+  cell(csvNumber(value));
+  return *this;
+}
+
+CsvWriter& CsvWriter::number(const std::optional<double>& value) {
+  cell(value ? csvNumber(*value) : std::string());
+  return *this;
+}
+
+CsvWriter& CsvWriter::integer(long long value) {
+  cell(fmt::format("{}", value));
+  return *this;
+}
+
+CsvWriter& CsvWriter::text(std::string_view value) {
+  if (value.find_first_of(",\"\r\n") == std::string_view::npos) {
+    cell(value);
+    return *this;
+  }
+  std::string quoted = "\"";
+  for (char c : value) quoted += c == '"' ? std::string("\"\"") : std::string(1, c);
+  cell(quoted + "\"");
+  return *this;
+}
+
+CsvWriter& CsvWriter::empty() {
+  cell({});
+  return *this;
+}
+
+void CsvWriter::endRow() {
+  if (cells_in_row_ != columns_.size()) {
+    throw InternalError(fmt::format("CsvWriter: a row of {} cells, the header has {}",
+                                    cells_in_row_, columns_.size()));
+  }
+  out_ += '\n';
+  cells_in_row_ = 0;
+}
+
+std::string CsvWriter::str() const {
+  if (cells_in_row_ != 0) throw InternalError("CsvWriter: the last row was not ended");
+  return out_;
 }
 
 }  // namespace lvstab::io

@@ -49,8 +49,8 @@ TEST(Outputs, EveryFileOfASuccessfulRunIsWritten) {
   std::filesystem::remove_all(dir);
 }
 
-TEST(Outputs, SweepRejectsTheTimeResponseOutputs) {
-  for (const char* option : {"--csv", "--frequency-csv"}) {
+TEST(Outputs, SweepRejectsTheFrequencyResponseOutput) {
+  for (const char* option : {"--frequency-csv"}) {
     const testing::ProgramRun run = runLvstab(
         {"flight", testing::sourcePath(kFlightModel).string(), "--sweep", "0:1:2", option, "x"});
     EXPECT_EQ(run.exit_code, 2) << option << run.err;

@@ -51,9 +51,9 @@ TEST(FlightCli, FrozenTimeAnalysisWritesJson) {
   std::ifstream csv(dir / "resp_shear.csv");
   std::string header;
   std::getline(csv, header);
-  EXPECT_THAT(header, HasSubstr("time_s,theta_rad"));
-  EXPECT_THAT(header, HasSubstr("q_alpha_pa_rad"));
-  EXPECT_THAT(header, HasSubstr("q_first"));
+  EXPECT_THAT(header, HasSubstr("time [s],theta [rad]"));
+  EXPECT_THAT(header, HasSubstr("q_alpha [Pa rad]"));
+  EXPECT_THAT(header, HasSubstr("q_first [m]"));
 }
 
 TEST(FlightCli, SweepReportsStabilityAtEveryTime) {
@@ -148,7 +148,7 @@ TEST(FlightCli, FrequencyCsvAndDuration) {
   std::ifstream in(freq);
   std::string header;
   std::getline(in, header);
-  EXPECT_EQ(header, "omega_rad_s,re,im,gain_db,phase_deg");
+  EXPECT_EQ(header, "omega [rad/s],L_re [1],L_im [1],gain [dB],phase [deg]");
   int lines = 0;
   for (std::string line; std::getline(in, line);) ++lines;
   EXPECT_GE(lines, 400);

@@ -4,6 +4,7 @@
 
 #include <cmath>
 #include <fstream>
+#include <numbers>
 #include <sstream>
 
 #include <nlohmann/json.hpp>
@@ -75,15 +76,25 @@ TEST(ImpedanceCli, JsonLayoutAndValues) {
       }
     }
   }
-  // CSV: magnitude and phase per entry.
+  // CSV: magnitude and phase per entry, headers `name [unit]`, each number read back bit for
+  // bit as the library's |R| and arg R at the grid frequency 2 + 16 k Hz.
   const io::CsvTable table = io::readCsv(csv);
   ASSERT_EQ(table.values.rows(), 4);
   ASSERT_EQ(table.values.cols(), 17);
-  const Matrix42cd r = feed.velocityImpedance(Complex(0.0, radPerSecondFromHz(50.0)));
-  EXPECT_NEAR(table.values(3, table.columnIndex("abs_R42")), std::abs(r(3, 1)),
-              1e-12 * std::abs(r(3, 1)));
-  EXPECT_NEAR(table.values(3, table.columnIndex("phase_deg_R11")),
-              std::arg(r(0, 0)) * 180.0 / std::numbers::pi, 1e-9);
+  EXPECT_EQ(table.columns[0], "frequency [Hz]");
+  for (Eigen::Index k = 0; k < 4; ++k) {
+    const double f = 2.0 + (50.0 - 2.0) * (static_cast<double>(k) / 3.0);
+    EXPECT_EQ(table.values(k, 0), f);
+    const Matrix42cd r = feed.velocityImpedance(Complex(0.0, radPerSecondFromHz(f)));
+    for (int i = 0; i < 4; ++i) {
+      for (int j = 0; j < 2; ++j) {
+        const std::string entry = "R" + std::to_string(i + 1) + std::to_string(j + 1);
+        EXPECT_EQ(table.values(k, table.columnIndex(entry + "_abs [N s/m]")), std::abs(r(i, j)));
+        EXPECT_EQ(table.values(k, table.columnIndex(entry + "_phase [deg]")),
+                  std::arg(r(i, j)) * 180.0 / std::numbers::pi);
+      }
+    }
+  }
 }
 
 TEST(ImpedanceCli, BadArguments) {

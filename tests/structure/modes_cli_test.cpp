@@ -1,6 +1,8 @@
 // `lvstab modes`: table, JSON, errors (runs build/lvstab).
 #include <cmath>
+#include <cstdlib>
 #include <fstream>
+#include <sstream>
 
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
@@ -76,8 +78,19 @@ TEST(ModesCommand, ShapesAreMassOrthonormal) {
   std::ifstream csv_in(csv);
   std::string header;
   std::getline(csv_in, header);
-  EXPECT_THAT(header, HasSubstr("mode_1_"));
-  EXPECT_THAT(header, HasSubstr("kg^-0.5"));
+  EXPECT_THAT(header, ::testing::StartsWith("dof,mode_1 [kg^-1/2],mode_2 [kg^-1/2]"));
+  // Every shape entry reads back bit for bit as the JSON's (both shortest round-trip).
+  for (Eigen::Index i = 0; i < n; ++i) {
+    std::string line;
+    ASSERT_TRUE(std::getline(csv_in, line));
+    std::istringstream cells(line);
+    std::string cell;
+    std::getline(cells, cell, ',');  // DOF label
+    for (Eigen::Index j = 0; j < phi.cols(); ++j) {
+      ASSERT_TRUE(std::getline(cells, cell, ','));
+      EXPECT_EQ(std::strtod(cell.c_str(), nullptr), phi(i, j)) << cell;
+    }
+  }
 }
 
 TEST(ModesCommand, FmaxKeepsModesBelowCutoff) {

@@ -18,7 +18,10 @@
 #include "command_registry.h"
 #include "lvstab/core/error.h"
 #include "lvstab/io/atomic_file.h"
+#include "lvstab/io/csv.h"
+#include "lvstab/io/ranges.h"
 #include "lvstab/model/pogo_analysis.h"
+#include "lvstab/report/json.h"
 #include "lvstab/uncertainty/dispersion.h"
 
 namespace {
@@ -103,29 +106,38 @@ std::vector<u::SampleResult> runAll(const Args& a, const u::ModelDocument& doc,
 #endif
 }
 
+/// The unit of a dispersed field (its range-table row), "1" when the tables do not list it.
+std::string fieldUnit(const std::string& path) {
+  const lvstab::io::FieldRange* range = lvstab::io::findRange(path);
+  return range != nullptr && !range->unit.empty() ? std::string(range->unit) : std::string("1");
+}
+
 void writeCsv(const std::string& path, const u::DispersionSpec& spec,
               const std::vector<lvstab::pogo::Root>& nominal,
               const std::vector<u::SampleResult>& rs) {
-  std::ostringstream out;
-  out << "sample,status,growing,min_damping_ratio";
-  for (const u::DispersionEntry& e : spec.entries) out << ',' << e.path;
-  for (const lvstab::pogo::Root& r : nominal) {
-    out << fmt::format(",freq_hz@{0:.3f},damping@{0:.3f}", r.frequencyHz());
+  std::vector<lvstab::io::CsvColumn> columns = {
+      {"sample", ""}, {"status", ""}, {"growing", "1"}, {"min_damping_ratio", "1"}};
+  for (const u::DispersionEntry& e : spec.entries) columns.push_back({e.path, fieldUnit(e.path)});
+  for (std::size_t k = 0; k < nominal.size(); ++k) {
+    columns.push_back({fmt::format("root_{}_frequency", k + 1), "Hz"});
+    columns.push_back({fmt::format("root_{}_damping_ratio", k + 1), "1"});
   }
-  out << ",message\n";
+  columns.push_back({"message", ""});
+  lvstab::io::CsvWriter csv(std::move(columns));
   for (const u::SampleResult& r : rs) {
-    out << fmt::format("{},{},{},{}", r.index, r.status == u::SampleStatus::kOk ? "ok" : "failed",
-                       r.growing ? 1 : 0, r.min_damping_ratio);
-    for (double v : r.values) out << fmt::format(",{}", v);
+    csv.integer(r.index)
+        .text(r.status == u::SampleStatus::kOk ? "ok" : "failed")
+        .integer(r.growing ? 1 : 0)
+        .number(r.min_damping_ratio);
+    for (double v : r.values) csv.number(v);
     for (std::size_t k = 0; k < nominal.size(); ++k) {
-      out << fmt::format(",{},{}", r.frequency_hz[k], r.damping_ratio[k]);
+      csv.number(r.frequency_hz[k]).number(r.damping_ratio[k]);
     }
     std::string msg = r.message;
-    std::replace(msg.begin(), msg.end(), '"', '\'');
     std::replace(msg.begin(), msg.end(), '\n', ' ');
-    out << ",\"" << msg << "\"\n";
+    csv.text(msg).endRow();
   }
-  lvstab::io::writeFileAtomically(path, out.str());
+  lvstab::io::writeFileAtomically(path, csv.str());
 }
 
 int report(const Args& a, const u::ModelDocument& doc, const u::DispersionSpec& spec,
@@ -208,7 +220,7 @@ int report(const Args& a, const u::ModelDocument& doc, const u::DispersionSpec& 
     }
     j["worst"] = worst;
   }
-  if (!a.json.empty()) lvstab::io::writeFileAtomically(a.json, j.dump(2) + "\n");
+  if (!a.json.empty()) lvstab::io::writeFileAtomically(a.json, lvstab::report::jsonText(j) + "\n");
   return lvstab::cli::kExitOk;
 }
 

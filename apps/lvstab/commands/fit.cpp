@@ -151,10 +151,10 @@ void printPoles(const fit::RationalModel& model) {
     const Complex a = model.poles[n];
     const double magnitude = std::abs(a);
     const bool real = a.imag() == 0.0;
-    table.addRow({std::to_string(n + 1), cli::formatNumber(a.real(), 6),
-                  cli::formatNumber(a.imag(), 6),
-                  real ? "(real)" : cli::formatNumber(hzFromRadPerSecond(a.imag()), 6),
-                  real || !(magnitude > 0.0) ? "-" : cli::formatNumber(-a.real() / magnitude, 6)});
+    table.addRow({std::to_string(n + 1), report::Number{a.real(), 6}, report::Number{a.imag(), 6},
+                  real ? report::Cell("(real)") : report::Number{hzFromRadPerSecond(a.imag()), 6},
+                  real || !(magnitude > 0.0) ? report::Cell("-")
+                                             : report::Number{-a.real() / magnitude, 6}});
   }
   std::cout << table.render();
 }
@@ -243,6 +243,7 @@ const bool kRegistered = cli::registerCommand(
            ->required()
            ->check(CLI::ExistingFile);
        CLI::Option* order = cmd->add_option("--order", args->order, "fit exactly N common poles")
+                                ->default_str("")  // 0: not given, the order --tolerance picks
                                 ->check(CLI::Range(1, 1000));
        cmd->add_option("--tolerance", args->tolerance,
                        "smallest order with relative RMS error <= TOL (default 1e-3)")

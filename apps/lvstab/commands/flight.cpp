@@ -2,13 +2,13 @@
 //
 //   lvstab flight MODEL [--time T | --sweep T0:DT:T1] [--plane pitch|yaw] [--json FILE]
 //                       [--csv PREFIX] [--frequency-csv FILE] [--duration S]
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <iostream>
 #include <memory>
 #include <numbers>
 #include <optional>
-#include <sstream>
 #include <string>
 #include <vector>
 
@@ -20,6 +20,7 @@
 #include "lvstab/core/error.h"
 #include "lvstab/flight.h"
 #include "lvstab/io/atomic_file.h"
+#include "lvstab/io/csv.h"
 #include "lvstab/model/vehicle_file.h"
 #include "lvstab/report/json.h"
 #include "lvstab/report/table.h"
@@ -46,6 +47,9 @@ constexpr double kMaxFlightTimeS = 1e6;
 constexpr double kMaxDurationS = 1e5;
 
 std::string num(double v, int digits = 4) { return cli::formatNumber(v, digits); }
+
+/// A number in a terminal table (one notation per column, report::NumberFormat).
+report::Cell numCell(double v, int digits = 4) { return report::Number{v, digits}; }
 
 std::string optNum(const std::optional<double>& v, const char* unit, int digits = 2) {
   return v ? fmt::format("{} {}", num(*v, digits), unit) : "none";
@@ -148,8 +152,9 @@ void printPoles(const std::string& title, const std::vector<flight::Pole>& poles
                    report::Align::kRight, report::Align::kRight, report::Align::kLeft});
   for (const flight::Pole& p : poles) {
     if (p.s.imag() < 0.0) continue;  // conjugates
-    t.addRow({num(p.s.real()), num(p.s.imag()), num(p.omega_rad_s),
-              num(p.omega_rad_s / (2.0 * std::numbers::pi)), num(p.damping, 4), p.dominant});
+    t.addRow({numCell(p.s.real()), numCell(p.s.imag()), numCell(p.omega_rad_s),
+              numCell(p.omega_rad_s / (2.0 * std::numbers::pi)), numCell(p.damping, 4),
+              p.dominant});
   }
   std::cout << t.render() << "(conjugate poles omitted)\n\n";
 }
@@ -169,8 +174,8 @@ void printAnalysis(const flight::LoopAnalysis& r) {
        report::Align::kRight, report::Align::kRight});
   for (const flight::Crossing& c : r.crossings) {
     t.addRow({flight::marginKindName(c.kind), c.mode, c.gain_crossing ? "gain" : "phase",
-              num(c.omega_rad_s), c.gain_crossing ? "" : num(c.gain_db, 2),
-              c.gain_crossing ? num(c.phase_deg, 2) : ""});
+              numCell(c.omega_rad_s), c.gain_crossing ? "" : numCell(c.gain_db, 2),
+              c.gain_crossing ? numCell(c.phase_deg, 2) : ""});
   }
   std::cout << t.render();
   std::cout << fmt::format(
@@ -199,8 +204,9 @@ void printAnalysis(const flight::LoopAnalysis& r) {
     report::Table m({"mode", "kind", "omega (rad/s)", "peak gain (dB)", "at (rad/s)",
                      "phase distance (deg)", "stabilization"});
     for (const flight::FlexibleModeSummary& f : r.flexible_modes) {
-      m.addRow({f.name, f.slosh ? "slosh" : "bending", num(f.omega_rad_s), num(f.peak_gain_db, 2),
-                num(f.peak_omega_rad_s), num(f.min_phase_distance_deg, 1),
+      m.addRow({f.name, f.slosh ? "slosh" : "bending", numCell(f.omega_rad_s),
+                numCell(f.peak_gain_db, 2), numCell(f.peak_omega_rad_s),
+                numCell(f.min_phase_distance_deg, 1),
                 flight::modeStabilizationName(f.stabilization)});
     }
     std::cout << "\n" << m.render();
@@ -227,12 +233,16 @@ std::string responseCsvPath(const FlightArgs& args, flight::ResponseInput input)
   return fmt::format("{}_{}.csv", args.csv_prefix, flight::responseInputName(input));
 }
 
+std::string sweepCsvPath(const FlightArgs& args) { return args.csv_prefix + "_sweep.csv"; }
+
 /// Every output target, checked writable before the computation.
 cli::RunOutputs declareOutputs(const FlightArgs& args) {
   cli::RunOutputs outputs;
   outputs.declare("--json", args.json_path);
   outputs.declare("--frequency-csv", args.frequency_csv);
-  if (!args.csv_prefix.empty()) {
+  if (!args.csv_prefix.empty() && !args.sweep.empty()) {
+    outputs.declare("--csv", sweepCsvPath(args));
+  } else if (!args.csv_prefix.empty()) {
     for (flight::ResponseInput input : kResponseInputs) {
       outputs.declare("--csv", responseCsvPath(args, input));
     }
@@ -242,6 +252,136 @@ cli::RunOutputs declareOutputs(const FlightArgs& args) {
 
 void commitOutputs(cli::RunOutputs& outputs) {
   for (const std::string& path : outputs.commit()) std::cout << "wrote " << path << "\n";
+}
+
+/// The bending modes (not slosh) of one analysis, in model order.
+std::vector<const flight::FlexibleModeSummary*> bendingModes(const flight::LoopAnalysis& r) {
+  std::vector<const flight::FlexibleModeSummary*> bending;
+  for (const flight::FlexibleModeSummary& m : r.flexible_modes) {
+    if (!m.slosh) bending.push_back(&m);
+  }
+  return bending;
+}
+
+/// The most bending modes at any time of a sweep: the sweep table and CSV have that many
+/// peak columns, empty where a time has fewer.
+std::size_t maxBendingModes(const std::vector<flight::LoopAnalysis>& results) {
+  std::size_t most = 0;
+  for (const flight::LoopAnalysis& r : results) most = std::max(most, bendingModes(r).size());
+  return most;
+}
+
+std::string sweepTable(const std::vector<flight::LoopAnalysis>& results) {
+  const std::size_t bending = maxBendingModes(results);
+  std::vector<std::string> headers = {"t (s)",         "OL unstable",      "CL eig",
+                                      "Nyquist Z",     "stable",           "rigid GM (dB)",
+                                      "GM lower (dB)", "GM upper (dB)",    "rigid PM (deg)",
+                                      "aero GM (dB)",  "delay margin (s)", "min|1+L|",
+                                      "disk alpha"};
+  for (std::size_t k = 0; k < bending; ++k) {
+    headers.push_back(fmt::format("bending {} peak (dB)", k + 1));
+  }
+  report::Table t(headers);
+  for (const flight::LoopAnalysis& r : results) {
+    std::vector<report::Cell> row = {
+        numCell(r.time_s, 2),
+        std::to_string(r.open_loop_unstable),
+        std::to_string(r.closed_loop_unstable_eigen),
+        std::to_string(r.nyquist_unstable),
+        r.closed_loop_stable ? "yes" : (r.status == flight::AnalysisStatus::kOk ? "NO" : "?"),
+        report::numberOr(r.rigid_gain_margin_db, 2),
+        report::numberOr(r.rigid_lower_gain_margin_db, 2),
+        report::numberOr(r.rigid_upper_gain_margin_db, 2),
+        report::numberOr(r.rigid_phase_margin_deg, 2),
+        report::numberOr(r.aero_gain_margin_db, 2),
+        report::numberOr(r.delay_margin_s, 4),
+        numCell(r.nyquist_distance, 4),
+        numCell(r.disk_margin, 4)};
+    const std::vector<const flight::FlexibleModeSummary*> modes = bendingModes(r);
+    for (std::size_t k = 0; k < bending; ++k) {
+      row.push_back(k < modes.size() ? numCell(modes[k]->peak_gain_db, 2) : report::Cell("-"));
+    }
+    t.addRow(std::move(row));
+  }
+  return t.render();
+}
+
+/// The sweep as CSV: one row per flight time, one column per value (docs/flight.md).
+std::string sweepCsv(const std::vector<flight::LoopAnalysis>& results) {
+  const std::size_t bending = maxBendingModes(results);
+  std::vector<io::CsvColumn> columns = {{"time", "s"},
+                                        {"open_loop_unstable_poles", "1"},
+                                        {"closed_loop_unstable_eigenvalues", "1"},
+                                        {"nyquist_closed_loop_unstable", "1"},
+                                        {"closed_loop_stable", "1"},
+                                        {"status", ""},
+                                        {"rigid_gain_margin", "dB"},
+                                        {"rigid_lower_gain_margin", "dB"},
+                                        {"rigid_upper_gain_margin", "dB"},
+                                        {"rigid_phase_margin", "deg"},
+                                        {"aero_gain_margin", "dB"},
+                                        {"delay_margin", "s"},
+                                        {"nyquist_distance", "1"},
+                                        {"disk_margin_alpha", "1"}};
+  for (std::size_t k = 0; k < bending; ++k) {
+    columns.push_back({fmt::format("bending_{}_peak_gain", k + 1), "dB"});
+    columns.push_back({fmt::format("bending_{}_peak_frequency", k + 1), "rad/s"});
+  }
+  io::CsvWriter csv(std::move(columns));
+  for (const flight::LoopAnalysis& r : results) {
+    csv.number(r.time_s)
+        .integer(r.open_loop_unstable)
+        .integer(r.closed_loop_unstable_eigen)
+        .integer(r.nyquist_unstable)
+        .integer(r.closed_loop_stable ? 1 : 0)
+        .text(flight::analysisStatusName(r.status))
+        .number(r.rigid_gain_margin_db)
+        .number(r.rigid_lower_gain_margin_db)
+        .number(r.rigid_upper_gain_margin_db)
+        .number(r.rigid_phase_margin_deg)
+        .number(r.aero_gain_margin_db)
+        .number(r.delay_margin_s)
+        .number(r.nyquist_distance)
+        .number(r.disk_margin);
+    const std::vector<const flight::FlexibleModeSummary*> modes = bendingModes(r);
+    for (std::size_t k = 0; k < bending; ++k) {
+      if (k < modes.size()) {
+        csv.number(modes[k]->peak_gain_db).number(modes[k]->peak_omega_rad_s);
+      } else {
+        csv.empty().empty();
+      }
+    }
+    csv.endRow();
+  }
+  return csv.str();
+}
+
+int reportSweep(const FlightArgs& args, flight::Plane plane,
+                const std::vector<flight::LoopAnalysis>& results, cli::RunOutputs& outputs) {
+  bool all_stable = true;
+  bool all_agree = true;
+  json sweep = json::array();
+  for (const flight::LoopAnalysis& r : results) {
+    all_stable = all_stable && r.closed_loop_stable;
+    all_agree = all_agree && r.status == flight::AnalysisStatus::kOk;
+    sweep.push_back(analysisJson(r));
+  }
+  std::cout << fmt::format("flight-time sweep, {} plane\n", flight::planeName(plane));
+  std::cout << sweepTable(results);
+  std::cout << fmt::format(
+      "closed loop stable at every time: {}; eigenvalues and Nyquist "
+      "agree at every time: {}\n",
+      all_stable ? "yes" : "NO", all_agree ? "yes" : "NO");
+  if (!args.json_path.empty()) {
+    json j = {{"plane", flight::planeName(plane)},
+              {"all_closed_loop_stable", all_stable},
+              {"eigenvalues_and_nyquist_agree", all_agree},
+              {"sweep", sweep}};
+    outputs.stageJson(args.json_path, j);
+  }
+  if (!args.csv_prefix.empty()) outputs.stage(sweepCsvPath(args), sweepCsv(results));
+  commitOutputs(outputs);
+  return all_agree ? cli::kExitOk : cli::kExitNumericalFailure;
 }
 
 int runFlight(const FlightArgs& args) {
@@ -269,50 +409,12 @@ int runFlight(const FlightArgs& args) {
 
   if (!args.sweep.empty()) {
     const std::vector<double> times = cli::parseTimeSweep(args.sweep);
-    report::Table t({"t (s)", "OL unstable", "CL eig", "Nyquist Z", "stable", "rigid GM (dB)",
-                     "GM lower (dB)", "GM upper (dB)", "rigid PM (deg)", "aero GM (dB)",
-                     "delay margin (s)", "min|1+L|", "disk alpha", "bending peak (dB)"});
-    json sweep = json::array();
-    bool all_stable = true;
-    bool all_agree = true;
+    std::vector<flight::LoopAnalysis> results;
     flight::AnalysisWorkspace workspace;
     for (double time : times) {
-      const flight::FrozenPlane frozen = flight::evaluate(*plane, time);
-      const flight::LoopAnalysis r = flight::analyze(frozen, options, workspace);
-      all_stable = all_stable && r.closed_loop_stable;
-      all_agree = all_agree && r.status == flight::AnalysisStatus::kOk;
-      std::string peak;
-      for (const flight::FlexibleModeSummary& m : r.flexible_modes) {
-        if (!m.slosh) peak += (peak.empty() ? "" : " ") + num(m.peak_gain_db, 2);
-      }
-      t.addRow(
-          {num(time, 2), std::to_string(r.open_loop_unstable),
-           std::to_string(r.closed_loop_unstable_eigen), std::to_string(r.nyquist_unstable),
-           r.closed_loop_stable ? "yes" : (r.status == flight::AnalysisStatus::kOk ? "NO" : "?"),
-           r.rigid_gain_margin_db ? num(*r.rigid_gain_margin_db, 2) : "-",
-           r.rigid_lower_gain_margin_db ? num(*r.rigid_lower_gain_margin_db, 2) : "-",
-           r.rigid_upper_gain_margin_db ? num(*r.rigid_upper_gain_margin_db, 2) : "-",
-           r.rigid_phase_margin_deg ? num(*r.rigid_phase_margin_deg, 2) : "-",
-           r.aero_gain_margin_db ? num(*r.aero_gain_margin_db, 2) : "-",
-           r.delay_margin_s ? num(*r.delay_margin_s, 4) : "-", num(r.nyquist_distance, 4),
-           num(r.disk_margin, 4), peak.empty() ? "-" : peak});
-      sweep.push_back(analysisJson(r));
+      results.push_back(flight::analyze(flight::evaluate(*plane, time), options, workspace));
     }
-    std::cout << fmt::format("flight-time sweep, {} plane\n", flight::planeName(plane->plane));
-    std::cout << t.render();
-    std::cout << fmt::format(
-        "closed loop stable at every time: {}; eigenvalues and Nyquist "
-        "agree at every time: {}\n",
-        all_stable ? "yes" : "NO", all_agree ? "yes" : "NO");
-    if (!args.json_path.empty()) {
-      json j = {{"plane", flight::planeName(plane->plane)},
-                {"all_closed_loop_stable", all_stable},
-                {"eigenvalues_and_nyquist_agree", all_agree},
-                {"sweep", sweep}};
-      outputs.stageJson(args.json_path, j);
-    }
-    commitOutputs(outputs);
-    return all_agree ? cli::kExitOk : cli::kExitNumericalFailure;
+    return reportSweep(args, plane->plane, results, outputs);
   }
 
   double time = 0.0;
@@ -344,9 +446,9 @@ int runFlight(const FlightArgs& args) {
     }
     const flight::TimeResponse resp = flight::simulate(frozen, input, ropt);
     const Eigen::Index last = resp.samples.rows() - 1;
-    rt.addRow({flight::responseInputName(input), num(resp.peak("theta_rad")),
-               num(resp.peak("alpha_rad")), num(resp.peak("delta_rad")),
-               num(resp.peak("q_alpha_pa_rad")), num(resp.samples(last, 1))});
+    rt.addRow({flight::responseInputName(input), numCell(resp.peak("theta_rad")),
+               numCell(resp.peak("alpha_rad")), numCell(resp.peak("delta_rad")),
+               numCell(resp.peak("q_alpha_pa_rad")), numCell(resp.samples(last, 1))});
     responses[flight::responseInputName(input)] = {
         {"theta_peak_rad", resp.peak("theta_rad")},
         {"alpha_peak_rad", resp.peak("alpha_rad")},
@@ -357,14 +459,17 @@ int runFlight(const FlightArgs& args) {
   if (!r.closed_loop_stable) std::cout << "  (closed loop unstable: responses diverge)\n";
   std::cout << rt.render();
   if (!args.frequency_csv.empty()) {
-    std::ostringstream out;
-    out << "omega_rad_s,re,im,gain_db,phase_deg\n";
+    io::CsvWriter csv(
+        {{"omega", "rad/s"}, {"L_re", "1"}, {"L_im", "1"}, {"gain", "dB"}, {"phase", "deg"}});
     for (const flight::FrequencyPoint& p : r.frequency_response) {
-      out << fmt::format("{:.9g},{:.9g},{:.9g},{:.9g},{:.9g}\n", p.omega_rad_s, p.L.real(),
-                         p.L.imag(), 20.0 * std::log10(std::abs(p.L)),
-                         std::arg(p.L) * 180.0 / std::numbers::pi);
+      csv.number(p.omega_rad_s)
+          .number(p.L.real())
+          .number(p.L.imag())
+          .number(20.0 * std::log10(std::abs(p.L)))
+          .number(std::arg(p.L) * 180.0 / std::numbers::pi)
+          .endRow();
     }
-    outputs.stage(args.frequency_csv, out.str());
+    outputs.stage(args.frequency_csv, csv.str());
   }
   if (!args.json_path.empty()) {
     json j = analysisJson(r);
@@ -391,8 +496,9 @@ const bool kRegistered = cli::registerCommand(
        cmd->add_option("--plane", args->plane, "pitch or yaw (default: the first in the file)")
            ->check(CLI::IsMember({"pitch", "yaw"}));
        cmd->add_option("--json", args->json_path, "write the results as JSON");
-       cmd->add_option("--csv", args->csv_prefix, "write the time responses to PREFIX_<input>.csv")
-           ->excludes(sweep);
+       cmd->add_option("--csv", args->csv_prefix,
+                       "write the time responses to PREFIX_<input>.csv; with --sweep, the sweep "
+                       "table to PREFIX_sweep.csv");
        cmd->add_option("--frequency-csv", args->frequency_csv,
                        "write the open-loop frequency response L(j omega)")
            ->excludes(sweep);

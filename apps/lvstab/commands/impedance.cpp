@@ -6,12 +6,11 @@
 // JSON: {"frequency_hz": [f_0, ...], "R": [R_0, ...]} with R[k][i][j] = [re, im] of entry
 // (i, j) of R at frequency_hz[k] (i = force row F1..F4, j = velocity column xdot_T,
 // xdot_pump); plus "rows", "columns", "units" describing them.
-// CSV: frequency_hz, then for each entry R<i><j> (1-based) the columns
-// abs_R<i><j>, phase_deg_R<i><j>.
+// CSV: `frequency [Hz]`, then for each entry R<i><j> (1-based) the columns
+// `R<i><j>_abs [N s/m]`, `R<i><j>_phase [deg]`.
 #include <cmath>
 #include <iostream>
 #include <memory>
-#include <sstream>
 #include <string>
 #include <vector>
 
@@ -22,6 +21,7 @@
 #include "lvstab/core/error.h"
 #include "lvstab/core/numeric.h"
 #include "lvstab/io/atomic_file.h"
+#include "lvstab/io/csv.h"
 #include "lvstab/model/vehicle.h"
 #include "lvstab/propulsion/state_space.h"
 #include "lvstab/report/json.h"
@@ -80,22 +80,22 @@ std::vector<double> grid(const ImpedanceArgs& a) {
 double phaseDeg(Complex z) { return std::arg(z) * 180.0 / std::numbers::pi; }
 
 std::string csvText(const std::vector<double>& f, const std::vector<Matrix42cd>& r) {
-  std::ostringstream out;
-  out << "frequency_hz";
+  std::vector<lvstab::io::CsvColumn> columns = {{"frequency", "Hz"}};
   for (int i = 0; i < 4; ++i) {
-    for (int j = 0; j < 2; ++j) out << fmt::format(",abs_R{0}{1},phase_deg_R{0}{1}", i + 1, j + 1);
-  }
-  out << "\n";
-  for (std::size_t k = 0; k < f.size(); ++k) {
-    out << fmt::format("{:.17g}", f[k]);
-    for (int i = 0; i < 4; ++i) {
-      for (int j = 0; j < 2; ++j) {
-        out << fmt::format(",{:.17g},{:.17g}", std::abs(r[k](i, j)), phaseDeg(r[k](i, j)));
-      }
+    for (int j = 0; j < 2; ++j) {
+      columns.push_back({fmt::format("R{}{}_abs", i + 1, j + 1), "N s/m"});
+      columns.push_back({fmt::format("R{}{}_phase", i + 1, j + 1), "deg"});
     }
-    out << "\n";
   }
-  return out.str();
+  lvstab::io::CsvWriter csv(std::move(columns));
+  for (std::size_t k = 0; k < f.size(); ++k) {
+    csv.number(f[k]);
+    for (int i = 0; i < 4; ++i) {
+      for (int j = 0; j < 2; ++j) csv.number(std::abs(r[k](i, j))).number(phaseDeg(r[k](i, j)));
+    }
+    csv.endRow();
+  }
+  return csv.str();
 }
 
 nlohmann::json jsonDocument(const std::vector<double>& f, const std::vector<Matrix42cd>& r) {
@@ -151,26 +151,28 @@ int run(const ImpedanceArgs& args) {
     std::cout << fmt::format(
         "propulsion velocity impedance R(j omega), F = R [xdot_T; xdot_pump] (seed eq. 8)\n"
         "  tank node '{}', pump node '{}', chamber node '{}', {} engine(s)\n"
-        "  |R| in N s/m, phase in degrees\n\n",
+        "  |R| in N s/m, arg (phase) in degrees\n\n",
         feed->tankNode(), feed->pumpNode(), feed->chamberNode(), feed->engines());
     std::vector<std::string> headers = {"f (Hz)"};
     for (int i = 0; i < 4; ++i) {
-      for (int j = 0; j < 2; ++j) headers.push_back(fmt::format("R{}{}", i + 1, j + 1));
+      for (int j = 0; j < 2; ++j) {
+        headers.push_back(fmt::format("|R{}{}|", i + 1, j + 1));
+        headers.push_back(fmt::format("arg{}{}", i + 1, j + 1));
+      }
     }
     lvstab::report::Table table(
         headers, std::vector<lvstab::report::Align>(headers.size(), lvstab::report::Align::kRight));
     const std::size_t shown = std::min<std::size_t>(f.size(), 40);
     for (std::size_t n = 0; n < shown; ++n) {
       const std::size_t k = shown == f.size() ? n : n * (f.size() - 1) / (shown - 1);
-      std::vector<std::string> cells = {lvstab::cli::formatNumber(f[k], 3)};
+      std::vector<lvstab::report::Cell> cells = {lvstab::report::Number{f[k], 3}};
       for (int i = 0; i < 4; ++i) {
         for (int j = 0; j < 2; ++j) {
-          cells.push_back(fmt::format("{} /{:.1f}",
-                                      lvstab::cli::formatNumber(std::abs(r[k](i, j)), 3),
-                                      phaseDeg(r[k](i, j))));
+          cells.emplace_back(lvstab::report::Number{std::abs(r[k](i, j)), 3});
+          cells.emplace_back(lvstab::report::Number{phaseDeg(r[k](i, j)), 1});
         }
       }
-      table.addRow(cells);
+      table.addRow(std::move(cells));
     }
     std::cout << table.render();
     if (shown < f.size()) {

@@ -20,6 +20,7 @@
 #include "command_registry.h"
 #include "lvstab/core/error.h"
 #include "lvstab/io/atomic_file.h"
+#include "lvstab/io/csv.h"
 #include "lvstab/model/vehicle_file.h"
 #include "lvstab/report/json.h"
 #include "lvstab/report/table.h"
@@ -60,9 +61,9 @@ void printShapes(const structure::StructuralModel& model, const MatrixXd& shapes
   }
   report::Table table(header, align);
   for (Eigen::Index i = 0; i < shapes.rows(); ++i) {
-    std::vector<std::string> row = {model.dofLabels()[static_cast<std::size_t>(i)]};
-    for (Eigen::Index k = 0; k < shown; ++k) row.push_back(fmt::format("{:.6g}", shapes(i, k)));
-    table.addRow(row);
+    std::vector<report::Cell> row = {model.dofLabels()[static_cast<std::size_t>(i)]};
+    for (Eigen::Index k = 0; k < shown; ++k) row.emplace_back(report::Number{shapes(i, k), 4});
+    table.addRow(std::move(row));
   }
   std::cout << "\nMode shapes (mass-normalised: Phi^T M Phi = I, kg^-1/2; largest entry "
                "positive), first "
@@ -70,18 +71,18 @@ void printShapes(const structure::StructuralModel& model, const MatrixXd& shapes
             << table.render();
 }
 
-std::string shapesCsv(const structure::StructuralModel& model, const structure::ModalResult& modes,
-                      const MatrixXd& shapes) {
-  std::string out = "dof";
-  for (Eigen::Index k = 0; k < shapes.cols(); ++k)
-    out += fmt::format(",mode_{}_{}hz_kg^-0.5", k + 1, modes.frequency_hz(k));
-  out += "\n";
-  for (Eigen::Index i = 0; i < shapes.rows(); ++i) {
-    out += model.dofLabels()[static_cast<std::size_t>(i)];
-    for (Eigen::Index k = 0; k < shapes.cols(); ++k) out += fmt::format(",{}", shapes(i, k));
-    out += "\n";
+std::string shapesCsv(const structure::StructuralModel& model, const MatrixXd& shapes) {
+  std::vector<io::CsvColumn> columns = {{"dof", ""}};
+  for (Eigen::Index k = 0; k < shapes.cols(); ++k) {
+    columns.push_back({fmt::format("mode_{}", k + 1), "kg^-1/2"});
   }
-  return out;
+  io::CsvWriter csv(std::move(columns));
+  for (Eigen::Index i = 0; i < shapes.rows(); ++i) {
+    csv.text(model.dofLabels()[static_cast<std::size_t>(i)]);
+    for (Eigen::Index k = 0; k < shapes.cols(); ++k) csv.number(shapes(i, k));
+    csv.endRow();
+  }
+  return csv.str();
 }
 
 int runModes(const ModesArguments& args) {
@@ -115,8 +116,8 @@ int runModes(const ModesArguments& args) {
       {report::Align::kRight, report::Align::kRight, report::Align::kRight, report::Align::kLeft});
   for (Eigen::Index k = 0; k < modes.size(); ++k) {
     const bool rigid = modes.rigid[static_cast<std::size_t>(k)];
-    table.addRow({std::to_string(k + 1), formatNumber(modes.frequency_hz(k), 4),
-                  formatNumber(modes.generalized_mass_kg(k), 4), rigid ? "rigid" : "elastic"});
+    table.addRow({std::to_string(k + 1), report::Number{modes.frequency_hz(k), 4},
+                  report::Number{modes.generalized_mass_kg(k), 4}, rigid ? "rigid" : "elastic"});
   }
   std::cout << table.render();
   std::cout << "(generalized mass of each mode shape scaled to a unit maximum displacement)\n";
@@ -155,7 +156,7 @@ int runModes(const ModesArguments& args) {
     for (const std::string& path : outputs.commit()) std::cout << "wrote " << path << "\n";
   }
   if (!args.csv_path.empty()) {
-    io::writeFileAtomically(args.csv_path, shapesCsv(*model, modes, shapes));
+    io::writeFileAtomically(args.csv_path, shapesCsv(*model, shapes));
     std::cout << "wrote " << args.csv_path << "\n";
   }
   return kExitOk;
@@ -169,7 +170,10 @@ const bool kRegistered = registerCommand(
            "undamped normal modes of the free-free structure (frequency, generalized "
            "mass, rigid/elastic)");
        addModelArgument(*command, args->model_path);
-       command->add_option("--fmax", args->fmax_hz, "keep the modes up to this frequency (Hz)")
+       command
+           ->add_option("--fmax", args->fmax_hz,
+                        "keep the modes up to this frequency (Hz; default: every mode)")
+           ->default_str("")  // infinity: not a value the option accepts
            ->check(CLI::Validator(
                [](std::string& text) -> std::string {
                  double value = 0.0;

@@ -59,8 +59,9 @@ void printBandTable(const pogo::PogoResult& r) {
   int index = 0;
   for (const pogo::Root& root : r.roots) {
     if (root.kind != pogo::RootKind::kBand) continue;
-    t.addRow({std::to_string(++index), complexText(root.s), num(root.frequencyHz(), 3),
-              num(root.dampingRatio(), 4), root.stable() ? "yes" : "NO", sci(root.residual),
+    t.addRow({std::to_string(++index), report::ComplexNumber{root.s},
+              report::Number{root.frequencyHz(), 3}, report::Number{root.dampingRatio(), 4},
+              root.stable() ? "yes" : "NO", sci(root.residual),
               root.origin.empty() ? "-" : root.origin,
               fmt::format("{:.0f}% structure", 100.0 * root.structure_share)});
   }
@@ -173,8 +174,9 @@ void printComparison(const pogo::PogoResult& r) {
        report::Align::kRight, report::Align::kRight});
   int index = 0;
   for (const pogo::Comparison& c : r.comparison) {
-    t.addRow({std::to_string(++index), c.direct ? complexText(*c.direct) : "missed",
-              complexText(c.fast), complexText(c.exact),
+    t.addRow({std::to_string(++index),
+              c.direct ? report::Cell(report::ComplexNumber{*c.direct}) : report::Cell("missed"),
+              report::ComplexNumber{c.fast}, report::ComplexNumber{c.exact},
               c.direct ? sci(std::abs(c.fast - *c.direct) / std::abs(*c.direct)) : "-",
               sci(c.fast_vs_exact)});
   }

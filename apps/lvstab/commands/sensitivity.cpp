@@ -8,6 +8,7 @@
 #include "cli_common.h"
 #include "command_registry.h"
 #include "lvstab/io/atomic_file.h"
+#include "lvstab/report/json.h"
 #include "lvstab/uncertainty/sensitivity.h"
 
 namespace {
@@ -83,7 +84,8 @@ const bool kRegistered = lvstab::cli::registerCommand(
          const SensitivityResult result = lvstab::uncertainty::sensitivities(doc, *paths);
          printTable(result);
          if (!json_path->empty()) {
-           lvstab::io::writeFileAtomically(*json_path, toJson(result).dump(2) + "\n");
+           lvstab::io::writeFileAtomically(*json_path,
+                                           lvstab::report::jsonText(toJson(result)) + "\n");
          }
          return lvstab::cli::kExitOk;
        };

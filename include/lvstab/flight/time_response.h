@@ -11,6 +11,7 @@
 #include <Eigen/Core>
 
 #include "lvstab/flight/flight_model.h"
+#include "lvstab/io/csv.h"
 
 namespace lvstab::flight {
 
@@ -28,10 +29,13 @@ struct ResponseOptions {
 struct TimeResponse {
   ResponseInput input = ResponseInput::kAttitudeStep;
   std::vector<std::string> columns;  ///< "time_s", "theta_rad", "alpha_rad", "delta_rad", ...
-  Eigen::MatrixXd samples;           ///< one row per time
+  /// The CSV header of each column (name and SI unit): time [s], theta [rad], ...,
+  /// xi_<slosh> [m], q_<mode> [m] (bending coordinate of a dimensionless mode shape).
+  std::vector<io::CsvColumn> csv_columns;
+  Eigen::MatrixXd samples;  ///< one row per time
   /// Largest |value| of a column.
   [[nodiscard]] double peak(const std::string& column) const;
-  /// CSV text (header line, one row per sample).
+  /// CSV text (header line `name [unit]`, one row per sample, shortest round-trip numbers).
   [[nodiscard]] std::string csv() const;
 };
 
