@@ -11,11 +11,16 @@ namespace lvstab::report {
 
 NumberFormat NumberFormat::forColumn(std::span<const double> values) {
   NumberFormat f;
+  double smallest = kFixedMax;
   for (double v : values) {
     const double magnitude = std::abs(v);
-    if (std::isfinite(v) && magnitude != 0.0 && (magnitude < kFixedMin || magnitude >= kFixedMax)) {
-      f.scientific_ = true;
-    }
+    if (!std::isfinite(v) || magnitude == 0.0) continue;
+    if (magnitude < kFixedMin || magnitude >= kFixedMax) f.scientific_ = true;
+    smallest = std::min(smallest, magnitude);
+  }
+  if (!f.scientific_ && smallest < 1.0) {
+    const int extra = -static_cast<int>(std::floor(std::log10(smallest))) - 1;
+    f.extra_decimals_ = std::clamp(extra, 0, kMaxExtraDecimals);
   }
   return f;
 }
@@ -23,7 +28,7 @@ NumberFormat NumberFormat::forColumn(std::span<const double> values) {
 std::string NumberFormat::format(double value, int digits) const {
   if (!std::isfinite(value)) return "n/a";
   return scientific_ ? fmt::format("{:.{}e}", value, digits)
-                     : fmt::format("{:.{}f}", value, digits);
+                     : fmt::format("{:.{}f}", value, digits + extra_decimals_);
 }
 
 std::vector<double> Cell::values() const {

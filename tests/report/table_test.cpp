@@ -62,7 +62,7 @@ TEST(Table, OneNotationPerColumn) {
   for (const std::string& cell : columnCells(out, 0)) {
     EXPECT_TRUE(std::regex_match(cell, kFixed)) << cell << "\n" << out;
   }
-  // One value outside [1e-2, 1e7) makes the whole column scientific.
+  // One value outside [1e-4, 1e7) makes the whole column scientific.
   const std::vector<std::string> mixed = columnCells(out, 1);
   ASSERT_EQ(mixed.size(), 3U);
   for (const std::string& cell : mixed) {
@@ -70,10 +70,16 @@ TEST(Table, OneNotationPerColumn) {
   }
   EXPECT_EQ(mixed[0], "5.000e-01");
   EXPECT_EQ(columnCells(out, 0)[0], "12.50");
+  // Fixed columns keep `digits` significant digits in their smallest value: 0.0050 would
+  // keep 2, so the whole column gets 2 more decimals.
   Table small({"x"});
   small.addRow({Number{0.5, 4}});
-  small.addRow({Number{0.005, 4}});  // "0.0050" would keep 2 significant digits
-  EXPECT_EQ(columnCells(small.render(), 0), (std::vector<std::string>{"5.0000e-01", "5.0000e-03"}));
+  small.addRow({Number{0.005, 4}});
+  EXPECT_EQ(columnCells(small.render(), 0), (std::vector<std::string>{"0.500000", "0.005000"}));
+  Table tiny({"x"});
+  tiny.addRow({Number{1.0, 2}});
+  tiny.addRow({Number{1.5e-4, 2}});  // at most 3 more decimals
+  EXPECT_EQ(columnCells(tiny.render(), 0), (std::vector<std::string>{"1.00000", "0.00015"}));
 }
 
 TEST(Table, ComplexCellsShareTheColumnNotation) {

@@ -28,12 +28,15 @@ struct ComplexNumber {
 
 /// The one rule for numbers in terminal tables: a column is printed in fixed notation when
 /// every finite nonzero magnitude in it lies in [kFixedMin, kFixedMax), otherwise the whole
-/// column is scientific; fixed and scientific are never mixed in a column. NaN and infinity
-/// print as "n/a".
+/// column is scientific; fixed and scientific are never mixed in a column. In fixed notation
+/// the whole column gets the extra decimals (at most kMaxExtraDecimals) that keep `digits`
+/// significant digits in its smallest magnitude: damping ratios 0.31 and 0.0097 at 4 digits
+/// print 0.310100 and 0.009746. NaN and infinity print as "n/a".
 class NumberFormat {
  public:
-  static constexpr double kFixedMin = 1e-2;  ///< fixed keeps digits - 1 significant digits
+  static constexpr double kFixedMin = 1e-4;
   static constexpr double kFixedMax = 1e7;
+  static constexpr int kMaxExtraDecimals = 3;
   /// The notation that fits every value of a column.
   static NumberFormat forColumn(std::span<const double> values);
   [[nodiscard]] bool scientific() const { return scientific_; }
@@ -41,6 +44,7 @@ class NumberFormat {
 
  private:
   bool scientific_ = false;
+  int extra_decimals_ = 0;
 };
 
 /// A table cell: text as given, or a number formatted with its column's notation.
