@@ -4,8 +4,12 @@
 #include <algorithm>
 #include <filesystem>
 #include <fstream>
-#include <nlohmann/json.hpp>
+#include <regex>
 #include <sstream>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
 
 #include "test_support.h"
 
@@ -71,7 +75,25 @@ TEST(DispersionCommand, WorstSamplesAreModelsThatReproduceThem) {
   std::ifstream csv(dir / "d.csv");
   std::string line;
   long rows = 0;
-  while (std::getline(csv, line)) ++rows;
+  while (std::getline(csv, line)) {
+    if (rows++ > 0) continue;
+    // Header cells `name [unit]` (text columns bare): sample, status, growing [1],
+    // min_damping_ratio [1], each parameter by field path with its unit, root_k_* per root.
+    const std::regex cell(R"(^(\S+)( \[([^\[\],"]+)\])?$)");
+    std::istringstream cells(line);
+    std::vector<std::string> header;
+    for (std::string c; std::getline(cells, c, ',');) {
+      EXPECT_TRUE(std::regex_match(c, cell)) << "'" << c << "'";
+      header.push_back(c);
+    }
+    ASSERT_GE(header.size(), 6U);
+    EXPECT_EQ(header[0], "sample");
+    EXPECT_EQ(header[2], "growing [1]");
+    EXPECT_EQ(header[3], "min_damping_ratio [1]");
+    EXPECT_EQ(header.back(), "message");
+    EXPECT_NE(line.find("root_1_frequency [Hz],root_1_damping_ratio [1]"), std::string::npos)
+        << line;
+  }
   EXPECT_EQ(rows, 17);  // header + every sample
   // Without a dispersions section: an input error saying so.
   const testing::ProgramRun none = runLvstab({"dispersion", model, "--samples", "4"});
