@@ -95,6 +95,7 @@ const std::map<std::string, std::set<std::string>> kNoDefault = {
     {"dispersion", {"--dispersions", "--csv", "--json", "--worst", "--worst-dir"}},
     {"sensitivity", {"--parameter", "--json"}},
     {"report", {"--time", "--sweep", "--plane", "--fmin", "--fmax", "--output", "--json"}},
+    {"schema", {"--output"}},  // `lvstab schema` (branch schema): standard output unless given
 };
 
 /// A sampled frequency response H(s) = 1/(s + 2) + 3/(s^2 + s + 400) for `lvstab fit`.
