@@ -1,3 +1,4 @@
+# yaml-language-server: $schema=../schema/lvstab-model.schema.json
 # The four-engine first stage of stage1_60s.yaml along its burn, 0-150 s: a scheduled model.
 # Propellant drains (the LOX and fuel columns lumped on the tank bottoms fall), so the first
 # longitudinal mode rises; the LOX pump inlet pressure p_in = p_u + rho a_x (h_T + dz) - dp_loss

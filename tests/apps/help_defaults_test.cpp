@@ -84,15 +84,17 @@ std::vector<std::string> registeredCommands() {
 /// model's `pogo:` settings. --time/--sweep: one of them or the model's frozen time.
 /// --plane: the model's first plane. modes --fmax: every mode. fit --order/--tolerance: the
 /// order chosen by the tolerance of FitOptions. dispersion --dispersions: the model's section;
-/// --worst: none. sensitivity --parameter: every numeric parameter.
+/// --worst: none; --max-probability: no sample may grow. sensitivity --parameter: every
+/// numeric parameter. pogo --time: the model is not scheduled.
 const std::map<std::string, std::set<std::string>> kNoDefault = {
     {"check", {}},
     {"modes", {"--json", "--csv", "--fmax"}},
     {"impedance", {"--csv", "--json"}},
-    {"pogo", {"--json", "--method", "--fmin", "--fmax", "--fit-order", "--fit-tolerance"}},
+    {"pogo", {"--json", "--method", "--fmin", "--fmax", "--fit-order", "--fit-tolerance", "--time"}},
     {"flight", {"--time", "--sweep", "--plane", "--json", "--csv", "--frequency-csv"}},
     {"fit", {"--order", "--tolerance", "--json"}},
-    {"dispersion", {"--dispersions", "--csv", "--json", "--worst", "--worst-dir"}},
+    {"dispersion",
+     {"--dispersions", "--csv", "--json", "--worst", "--worst-dir", "--max-probability"}},
     {"sensitivity", {"--parameter", "--json"}},
     {"report", {"--time", "--sweep", "--plane", "--fmin", "--fmax", "--output", "--json"}},
     {"schema", {"--output"}},  // `lvstab schema` (branch schema): standard output unless given

@@ -19,8 +19,7 @@ namespace {
 bool isNumeric(KeyKind kind) {
   return kind == KeyKind::kNumber || kind == KeyKind::kInteger || kind == KeyKind::kSchedule ||
          kind == KeyKind::kNumberOrList || kind == KeyKind::kIntegerOrAuto ||
-         kind == KeyKind::kNumberOrAuto ||
-         kind == KeyKind::kNumberList;
+         kind == KeyKind::kNumberOrAuto || kind == KeyKind::kNumberList;
 }
 
 std::string keyPath(const ObjectSpec& o, const KeySpec& k) {
@@ -29,7 +28,9 @@ std::string keyPath(const ObjectSpec& o, const KeySpec& k) {
 
 /// Range rows named by numeric keys: `<path>.<key>`, and `<path>.<key>[]` for lists.
 std::set<std::string> rowsUsedByKeys() {
-  std::set<std::string> used{"flight.time[]"};  // the times of every flight table
+  // The times of every table {time, value} of a section.
+  std::set<std::string> used{"flight.time[]", "structure.time[]", "propulsion.time[]",
+                             "pogo.time[]"};
   for (const ObjectSpec& o : modelObjects()) {
     for (const KeySpec& k : o.keys) {
       if (!isNumeric(k.kind)) continue;
@@ -159,7 +160,7 @@ TEST(ModelKeys, ReaderListsTheTablesKeys) {
     message = e.what();
   }
   EXPECT_NE(message.find("unknown key 'colour' (allowed here: node, liquid_height, area, "
-                         "outlet_area)"),
+                         "outlet_area, ullage_pressure)"),
             std::string::npos)
       << message;
 }

@@ -114,7 +114,9 @@ TEST(ModesCommand, BadModelExitsOneAndWritesNothing) {
 
 TEST(ModesCommand, ModelWithoutStructure) {
   const std::filesystem::path dir = testing::makeTempDir("modes-cli-nostruct");
-  const std::filesystem::path model = testing::writeTextFile(dir / "v.yaml", "flight: {}\n");
+  // A valid flight-only vehicle (modes reads the whole vehicle, like every command).
+  const std::filesystem::path model =
+      testing::sourcePath("examples/flight_slosh_engine_frozen.yaml");
   const testing::ProgramRun run = testing::runLvstab({"modes", model.string()});
   EXPECT_EQ(run.exit_code, 1);
   EXPECT_THAT(run.err, HasSubstr("no 'structure' section"));

@@ -58,7 +58,6 @@ std::string optNum(const std::optional<double>& v, const char* unit, int digits 
   return v ? fmt::format("{} {}", num(*v, digits), unit) : "none";
 }
 
-
 void printPoles(const std::string& title, const std::vector<flight::Pole>& poles) {
   std::cout << title << "\n";
   report::Table t({"re (1/s)", "im (rad/s)", "omega (rad/s)", "f (Hz)", "damping", "dominant"},
@@ -302,7 +301,8 @@ class FlightVerdict {
 };
 
 cli::CommandResult reportSweep(const FlightArgs& args, flight::Plane plane,
-                const std::vector<flight::LoopAnalysis>& results, cli::RunOutputs& outputs) {
+                               const std::vector<flight::LoopAnalysis>& results,
+                               cli::RunOutputs& outputs) {
   bool all_stable = true;
   bool all_agree = true;
   json sweep = json::array();

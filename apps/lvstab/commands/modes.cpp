@@ -141,7 +141,7 @@ CommandResult runModes(const ModesArguments& args) {
     for (const std::string& path : outputs.commit()) std::cout << "wrote " << path << "\n";
   }
   if (!args.csv_path.empty()) {
-    io::writeFileAtomically(args.csv_path, shapesCsv(structure_model, modes, shapes));
+    io::writeFileAtomically(args.csv_path, shapesCsv(structure_model, shapes));
     std::cout << "wrote " << args.csv_path << "\n";
   }
   return done();
