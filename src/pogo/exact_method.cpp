@@ -2,9 +2,12 @@
 #include "lvstab/pogo/exact_method.h"
 
 #include <algorithm>
+#include <array>
 #include <chrono>
 #include <cmath>
 #include <numbers>
+#include <optional>
+#include <string>
 
 #include <fmt/format.h>
 #include <Eigen/Dense>
@@ -61,11 +64,57 @@ bool inside(Complex s, double re0, double re1, double im0, double im1) {
   return s.real() > re0 && s.real() < re1 && s.imag() > im0 && s.imag() < im1;
 }
 
-// A converged Newton iterate is accepted as a root only below this backward error.
-constexpr double kAcceptResidual = 1e-8;
+/// The thresholds of the exact method in one place (relative to the scale named).
+struct Tolerances {
+  // Refinement and roots.
+  double accept_residual = 1e-8;  ///< a converged iterate is a root only below this backward error
+  double same_root = 1e-7;        ///< |a - b| <= this max(|a|, 1e-3 omega_ref): one root
+  double same_root_floor = 1e-3;  ///< ... the floor of that scale, share of omega_ref
+  double real_axis = 1e-11;       ///< |Im s| <= this |s|: listed as real
+  double lower_half_plane = 1e-12;  ///< a candidate with Im s < -this |s| is a conjugate: skipped
+  double reach = 2.0;               ///< candidates with |s| > reach omega_ref are not refined
+  double max_step = 0.2;            ///< Newton steps capped at this omega_ref
+  // Contour (phase tracking of det T).
+  double max_phase_step = std::numbers::pi / 4.0;  ///< per accepted segment, rad
+  double max_log_abs_step = 1.0;                   ///< per accepted segment (e-folds of |det T|)
+  double min_segment = 1e-10;                      ///< share of an edge: below it, unresolved
+  double winding_slack = 0.05;                     ///< |turns - W| above this: not an integer
+  // Poles of R(s).
+  double pole_window_re = 1.2;       ///< fitted poles looked at: Re within 1.2 x the region's
+  double pole_window_im_low = 0.8;   ///< ... Im from 0.8 x its lower edge
+  double pole_window_im_high = 1.2;  ///< ... to 1.2 x its upper edge
+  int pole_iterations = 50;          ///< Newton on 1 / (u^H R v)
+  double pole_step = 1e-12;          ///< converged when |step| <= this |p|
+  double pole_difference = 1e-6;     ///< finite-difference step, share of |p|
+  double pole_restart = 1e-9;        ///< restart offset when the fitted pole is exactly on R's
+  double pole_landed = 1e-6;         ///< an overflow after a step below this |p|: on the pole
+  double pole_max_move = 0.05;       ///< refined pole farther than this |p0|: not confirmed
+  double residue_radius = 1e-4;      ///< circle for the residue, share of |p|
+  double residue_neighbour = 0.3;    ///< ... and at most this share of the distance to a root
+  int residue_points = 32;
+  double residue_rank = 1e-8;  ///< singular values above this share of the largest count
+  // Placement of the region.
+  double edge_clearance = 1e-3;  ///< share of each edge's own scale
+  double edge_move = 3.0;        ///< an edge too close to a root moves by this many clearances
+  int max_edge_passes = 50;
+  double lowest_edge = 0.5;  ///< the lower edge stays above this share of 2 pi fmin
+};
+constexpr Tolerances kTol{};
+
+/// Damping ratios of the rows of the search grid.
+constexpr std::array<double, 5> kSearchDamping = {0.005, 0.02, 0.05, 0.15, 0.4};
+/// Starting offsets next to a pole of R (share of |p|).
+constexpr std::array<Complex, 5> kPoleOffsets = {Complex(1e-3, 0.0), Complex(0.0, 1e-3),
+                                                 Complex(-1e-3, 0.0), Complex(0.0, -1e-3),
+                                                 Complex(1e-2, 1e-2)};
 
 bool sameRoot(Complex a, Complex b, double omega_ref) {
-  return std::abs(a - b) <= 1e-7 * std::max(std::abs(a), 1e-3 * omega_ref);
+  return std::abs(a - b) <=
+         kTol.same_root * std::max(std::abs(a), kTol.same_root_floor * omega_ref);
+}
+
+bool anySame(const std::vector<Complex>& set, Complex z, double omega_ref) {
+  return std::any_of(set.begin(), set.end(), [&](Complex d) { return sameRoot(d, z, omega_ref); });
 }
 
 }  // namespace
@@ -85,6 +134,16 @@ void RefineOptions::validate() const {
     throw InputError(
         fmt::format("pogo option contour_points: expected an integer in [8, 100000], found {}",
                     contour_points));
+  }
+  if (max_search_starts < 10 || max_search_starts > 10000000) {
+    throw InputError(fmt::format(
+        "pogo option max_search_starts: expected an integer in [10, 10000000], found {}",
+        max_search_starts));
+  }
+  if (max_contour_evaluations < 100 || max_contour_evaluations > 100000000) {
+    throw InputError(fmt::format(
+        "pogo option max_contour_evaluations: expected an integer in [100, 100000000], found {}",
+        max_contour_evaluations));
   }
   if (search_points_per_hz < 1 || search_points_per_hz > 100) {
     throw InputError(
@@ -112,7 +171,7 @@ const char* toString(CompletenessStatus status) {
 }
 
 Winding windingNumber(const CoupledProblem& problem, double re_min, double re_max, double im_min,
-                      double im_max, double omega_ref, int points_per_edge) {
+                      double im_max, double omega_ref, int points_per_edge, int max_evaluations) {
   Winding out;
   MatrixXcd t;
   const std::array<Complex, 5> corners = {Complex(re_min, im_min), Complex(re_max, im_min),
@@ -147,25 +206,27 @@ Winding windingNumber(const CoupledProblem& problem, double re_min, double re_ma
       }
       const double d_arg = wrap(right.v.arg - left.v.arg);
       const double d_abs = std::abs(right.v.log_abs - left.v.log_abs);
-      if ((std::abs(d_arg) < std::numbers::pi / 4.0 && d_abs < 1.0) || right.t - left.t < 1e-10) {
-        if (right.t - left.t < 1e-10) out.ok = false;
+      const bool unresolved = right.t - left.t < kTol.min_segment;
+      if ((std::abs(d_arg) < kTol.max_phase_step && d_abs < kTol.max_log_abs_step) || unresolved) {
+        if (unresolved) out.ok = false;
         total += d_arg;
         left = right;
         stack.pop_back();
         continue;
       }
+      if (out.evaluations >= max_evaluations) {
+        out.ok = false;
+        out.cap_hit = true;
+        return out;
+      }
       const double tm = 0.5 * (left.t + right.t);
       stack.push_back({tm, logDet(problem, z0 + tm * (z1 - z0), omega_ref, t)});
       ++out.evaluations;
-      if (out.evaluations > 200000) {
-        out.ok = false;
-        return out;
-      }
     }
   }
   const double turns = total / (2.0 * std::numbers::pi);
   out.winding = static_cast<int>(std::lround(turns));
-  if (std::abs(turns - out.winding) > 0.05) out.ok = false;
+  if (std::abs(turns - out.winding) > kTol.winding_slack) out.ok = false;
   return out;
 }
 
@@ -193,289 +254,373 @@ void confirmNearZeroRoots(const CoupledProblem& problem, const Band& band, doubl
   near_zero.assign(1, Complex(0.0, 0.0));
 }
 
-ExactResult refineAndCount(const CoupledProblem& problem, const std::vector<Complex>& candidates,
-                           const ImpedanceFit& fit, const Band& band,
-                           const RefineOptions& options) {
-  band.validate();
-  options.validate();
-  const double omega_ref = band.omegaMax();
-  const double max_step = 0.2 * omega_ref;
-  ExactResult out;
-  auto t0 = std::chrono::steady_clock::now();
+namespace {
 
-  // 1. Refinement of the fast eigenvalues (upper half-plane, within reach of the band).
-  struct Start {
-    Complex s0;
-    detail::NewtonResult r;
-  };
-  std::vector<Start> starts;
-  // Near-zero candidates (the free-free rigid-body motion, |s| < 2 pi rigid_body_hz) are
-  // not refined: T(0) = K is singular, so s = 0 is a multiple root there, on which Newton
-  // converges only linearly (it took 40 iterations per start, twice, and most of the
-  // refinement time); they do not decide POGO stability and are listed as the fast method
-  // gives them, with their residual on the exact T.
-  std::vector<Complex> near_zero;
-  const double rigid_radius = radPerSecondFromHz(band.rigid_body_hz);
-  for (const Complex& c : candidates) {
-    if (c.imag() < -1e-12 * std::abs(c)) continue;
-    if (std::abs(c) > 2.0 * omega_ref) continue;
-    const Complex c0(c.real(), std::max(c.imag(), 0.0));
-    if (std::abs(c0) < rigid_radius) {
-      near_zero.push_back(c0);
-      continue;
-    }
-    starts.push_back(
-        {c0, detail::newtonOnDeterminant(problem, c0, omega_ref, {}, options.max_iterations,
-                                         options.tolerance, max_step)});
-  }
-  // Duplicates: keep the start closest to the root, re-run the others with deflation.
-  std::vector<Complex> distinct;
-  std::vector<std::size_t> order(starts.size());
-  for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
-  std::sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) {
-    return std::abs(starts[a].r.s - starts[a].s0) < std::abs(starts[b].r.s - starts[b].s0);
-  });
-  std::vector<Root> roots;
-  auto addRoot = [&](const detail::NewtonResult& r) {
-    const detail::ResidualResult res = detail::residualAt(problem, r.s, omega_ref);
-    if (!(res.relative <= kAcceptResidual)) return false;  // a false convergence
+/// The roots found so far (distinct, Im s >= 0) and how they are added.
+class RootSet {
+ public:
+  RootSet(const CoupledProblem& problem, const Band& band)
+      : problem_(problem), band_(band), omega_ref_(band.omegaMax()) {}
+
+  /// Adds a Newton result as a root when its backward error is small and it is new; a root
+  /// in the lower half-plane is added as its conjugate (T(conj s) = conj T(s)).
+  bool add(const detail::NewtonResult& r) {
+    Complex s = r.s.imag() < 0.0 ? std::conj(r.s) : r.s;
+    if (std::abs(s.imag()) <= kTol.real_axis * std::abs(s)) s = Complex(s.real(), 0.0);
+    if (contains(s)) return false;
+    const detail::ResidualResult res = detail::residualAt(problem_, s, omega_ref_);
+    if (!(res.relative <= kTol.accept_residual)) return false;  // a false convergence
     Root root;
-    root.s = r.s;
-    if (std::abs(root.s.imag()) <= 1e-11 * std::abs(root.s)) root.s = Complex(root.s.real(), 0.0);
+    root.s = s;
     root.converged = r.converged;
     root.iterations = r.iterations;
     root.further_change = r.further_change;
     root.residual = res.relative;
     root.structure_share = res.structure_share;
-    root.kind = classify(root.s, band);
-    roots.push_back(root);
-    distinct.push_back(root.s);
+    root.kind = classify(root.s, band_);
+    push(root);
     return true;
-  };
-  std::vector<std::size_t> rerun;
-  for (std::size_t i : order) {
-    const detail::NewtonResult& r = starts[i].r;
-    if (!r.converged) {
-      rerun.push_back(i);
-      continue;
-    }
-    const bool dup = std::any_of(distinct.begin(), distinct.end(),
-                                 [&](Complex d) { return sameRoot(d, r.s, omega_ref); });
-    if (dup || !addRoot(r)) rerun.push_back(i);
   }
-  for (std::size_t i : rerun) {
-    const detail::NewtonResult r =
-        detail::newtonOnDeterminant(problem, starts[i].s0, omega_ref, distinct,
-                                    options.max_iterations, options.tolerance, max_step);
-    const bool dup = std::any_of(distinct.begin(), distinct.end(),
-                                 [&](Complex d) { return sameRoot(d, r.s, omega_ref); });
-    const bool added = r.converged && !dup && r.s.imag() >= -1e-9 * std::abs(r.s) && addRoot(r);
-    if (!added && !dup && classify(starts[i].s0, band) == RootKind::kBand) {
-      ++out.not_converged;
-    }
-  }
-  confirmNearZeroRoots(problem, band, omega_ref, near_zero);
-  for (const Complex& z : near_zero) {
-    if (std::any_of(distinct.begin(), distinct.end(),
-                    [&](Complex d) { return sameRoot(d, z, omega_ref); }))
-      continue;
-    const detail::ResidualResult res = detail::residualAt(problem, z, omega_ref);
+  /// A near-zero candidate, listed as it is (not refined).
+  void addUnrefined(Complex z) {
+    if (contains(z)) return;
+    const detail::ResidualResult res = detail::residualAt(problem_, z, omega_ref_);
     Root root;
-    root.s = std::abs(z.imag()) <= 1e-11 * std::abs(z) ? Complex(z.real(), 0.0) : z;
+    root.s = std::abs(z.imag()) <= kTol.real_axis * std::abs(z) ? Complex(z.real(), 0.0) : z;
     root.converged = false;  // not refined
     root.residual = res.relative;
     root.structure_share = res.structure_share;
-    root.kind = classify(root.s, band);  // rigid body only within the near-zero tolerance
-    roots.push_back(root);
-    distinct.push_back(root.s);
+    root.kind = classify(root.s, band_);  // rigid body only within the near-zero tolerance
+    push(root);
   }
-  out.refine_seconds = secondsSince(t0);
-  t0 = std::chrono::steady_clock::now();
+  [[nodiscard]] bool contains(Complex z) const { return anySame(distinct_, z, omega_ref_); }
+  [[nodiscard]] const std::vector<Complex>& values() const { return distinct_; }
+  [[nodiscard]] const std::vector<Root>& roots() const { return roots_; }
+  std::vector<Root> take() { return std::move(roots_); }
 
-  // 2. Completeness in the band region.
-  Completeness& c = out.completeness;
-  double re0 = -band.decayLimit();
-  double re1 = band.decayLimit();
-  double im0 = band.omegaMin();
-  double im1 = band.omegaMax();
-  // Poles of R inside (refined from the fitted poles).
-  int unconfirmed_inside = 0;
-  std::vector<Complex> poles;
-  std::vector<int> pole_order;
+ private:
+  void push(const Root& root) {
+    roots_.push_back(root);
+    distinct_.push_back(root.s);
+  }
+  const CoupledProblem& problem_;
+  const Band& band_;
+  double omega_ref_;
+  std::vector<Root> roots_;
+  std::vector<Complex> distinct_;
+};
+
+detail::NewtonResult newtonFrom(const CoupledProblem& problem, Complex s0, double omega_ref,
+                                const std::vector<Complex>& deflate, const RefineOptions& options) {
+  return detail::newtonOnDeterminant(problem, s0, omega_ref, deflate, options.max_iterations,
+                                     options.tolerance, kTol.max_step * omega_ref);
+}
+
+/// Stage 1: Newton from each fast eigenvalue in reach (upper half-plane); duplicates (two
+/// starts converging to one root) re-run with deflation of the roots found. Near-zero
+/// candidates (the free-free rigid-body motion, |s| < 2 pi rigid_body_hz) are not refined:
+/// T(0) = K is singular, so s = 0 is a multiple root on which Newton converges only
+/// linearly; they do not decide POGO stability and are listed as the fast method gives them
+/// (or as 0 when confirmed, confirmNearZeroRoots). Returns the band starts that converged to
+/// no new root.
+int refineCandidates(const CoupledProblem& problem, const std::vector<Complex>& candidates,
+                     const Band& band, const RefineOptions& options, RootSet& roots) {
+  const double omega_ref = band.omegaMax();
+  struct Start {
+    Complex s0;
+    detail::NewtonResult r;
+  };
+  std::vector<Start> starts;
+  std::vector<Complex> near_zero;
+  const double rigid_radius = radPerSecondFromHz(band.rigid_body_hz);
+  for (const Complex& c : candidates) {
+    if (c.imag() < -kTol.lower_half_plane * std::abs(c)) continue;
+    if (std::abs(c) > kTol.reach * omega_ref) continue;
+    const Complex c0(c.real(), std::max(c.imag(), 0.0));
+    if (std::abs(c0) < rigid_radius) {
+      near_zero.push_back(c0);
+      continue;
+    }
+    starts.push_back({c0, newtonFrom(problem, c0, omega_ref, {}, options)});
+  }
+  // Duplicates: keep the start closest to its root, re-run the others with deflation.
+  std::vector<std::size_t> order(starts.size());
+  for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
+  std::sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) {
+    return std::abs(starts[a].r.s - starts[a].s0) < std::abs(starts[b].r.s - starts[b].s0);
+  });
+  std::vector<std::size_t> rerun;
+  for (std::size_t i : order) {
+    const detail::NewtonResult& r = starts[i].r;
+    if (!r.converged || !roots.add(r)) rerun.push_back(i);
+  }
+  int not_converged = 0;
+  for (std::size_t i : rerun) {
+    const detail::NewtonResult r =
+        newtonFrom(problem, starts[i].s0, omega_ref, roots.values(), options);
+    const bool dup = roots.contains(r.s.imag() < 0.0 ? std::conj(r.s) : r.s);
+    const bool added = r.converged && !dup && roots.add(r);
+    if (!added && !dup && classify(starts[i].s0, band) == RootKind::kBand) ++not_converged;
+  }
+  confirmNearZeroRoots(problem, band, omega_ref, near_zero);
+  for (const Complex& z : near_zero) roots.addUnrefined(z);
+  return not_converged;
+}
+
+/// The region Omega of the count, [re0, re1] x [im0, im1].
+struct Region {
+  double re0 = 0, re1 = 0, im0 = 0, im1 = 0;
+  [[nodiscard]] bool contains(Complex s) const { return inside(s, re0, re1, im0, im1); }
+};
+
+/// A pole of R(s) refined on the exact R, with its order.
+struct RefinedPole {
+  Complex p;
+  int order = 0;
+};
+
+/// Newton on rho(s) = 1 / (u^H R(s) v), analytic with a simple zero at the pole; nullopt when
+/// it does not converge within kTol.pole_iterations.
+std::optional<Complex> refinePole(const CoupledProblem& problem, Complex p0, const VectorXcd& u,
+                                  const VectorXcd& v) {
+  const auto rho = [&](Complex z) { return 1.0 / u.dot(problem.impedance(z) * v); };
+  Complex p = p0;
+  double last_step = 0.0;
+  for (int it = 0; it < kTol.pole_iterations; ++it) {
+    const Complex f = rho(p);
+    if (!std::isfinite(std::abs(f))) {
+      // R overflows exactly on its pole (and inf * e^{-s tau} is NaN): an iterate after a
+      // small step has landed on the pole; a fitted pole exactly on it restarts next to it.
+      if (it > 0 && last_step <= kTol.pole_landed * std::abs(p)) return p;
+      if (it > 0) return std::nullopt;
+      p += Complex(kTol.pole_restart, kTol.pole_restart) * std::abs(p);
+      continue;
+    }
+    if (f == Complex(0.0)) return p;
+    const double h = kTol.pole_difference * std::abs(p);
+    const Complex ih(0.0, h);
+    const Complex df =
+        ((rho(p + h) - rho(p - h)) - Complex(0.0, 1.0) * (rho(p + ih) - rho(p - ih))) / (4.0 * h);
+    if (!std::isfinite(std::abs(df)) || df == Complex(0.0)) return std::nullopt;
+    const Complex step = f / df;
+    p -= step;
+    last_step = std::abs(step);
+    if (last_step <= kTol.pole_step * std::abs(p)) return p;
+  }
+  return std::nullopt;
+}
+
+/// Order of the pole p: the numerical rank of the residue of L_sp R L_qs there (a circle
+/// integral), the forces and velocities compressed to distinct DOFs.
+int poleOrder(const CoupledProblem& problem, Complex p, const std::vector<Complex>& roots) {
+  double radius = kTol.residue_radius * std::abs(p);
+  for (const Complex& q : roots)
+    if (std::abs(q - p) > 0.0) radius = std::min(radius, kTol.residue_neighbour * std::abs(q - p));
+  const int m = kTol.residue_points;
+  Matrix42cd res = Matrix42cd::Zero();
+  for (int j = 0; j < m; ++j) {
+    const Complex e = std::polar(radius, 2.0 * std::numbers::pi * j / m);
+    res += problem.impedance(p + e) * e / static_cast<double>(m);
+  }
+  std::vector<Eigen::Index> fd;
+  std::vector<Eigen::Index> vd;
+  for (Eigen::Index d : problem.dofs().forceDofs())
+    if (std::find(fd.begin(), fd.end(), d) == fd.end()) fd.push_back(d);
+  for (Eigen::Index d : problem.dofs().velocityDofs())
+    if (std::find(vd.begin(), vd.end(), d) == vd.end()) vd.push_back(d);
+  MatrixXcd b =
+      MatrixXcd::Zero(static_cast<Eigen::Index>(fd.size()), static_cast<Eigen::Index>(vd.size()));
+  for (std::size_t i = 0; i < 4; ++i) {
+    for (std::size_t j = 0; j < 2; ++j) {
+      const auto fi = std::find(fd.begin(), fd.end(), problem.dofs().forceDofs()[i]) - fd.begin();
+      const auto vj =
+          std::find(vd.begin(), vd.end(), problem.dofs().velocityDofs()[j]) - vd.begin();
+      b(fi, vj) += res(static_cast<Eigen::Index>(i), static_cast<Eigen::Index>(j));
+    }
+  }
+  const Eigen::JacobiSVD<MatrixXcd> bs(b);
+  int rank = 0;
+  for (Eigen::Index i = 0; i < bs.singularValues().size(); ++i)
+    if (bs.singularValues()(i) > kTol.residue_rank * bs.singularValues()(0)) ++rank;
+  return rank;
+}
+
+/// Stage 2: the poles of R near the band region, from the fitted poles (a surplus pole of the
+/// fit, truncated to rank 0, is no pole of R), refined on the exact R. Returns the confirmed
+/// poles; a fitted pole in the region that R does not confirm is counted in `unconfirmed`
+/// and named in `message`.
+std::vector<RefinedPole> poleOfR(const CoupledProblem& problem, const ImpedanceFit& fit,
+                                 const Region& region, const std::vector<Complex>& roots,
+                                 double omega_ref, int& unconfirmed, std::string& message) {
+  std::vector<RefinedPole> poles;
   for (Eigen::Index k = 0; k < fit.poles.size(); ++k) {
     const Complex p0 = fit.poles(k);
     if (p0.imag() <= 0.0) continue;
-    // A surplus pole of the fit (negligible residue, truncated to rank 0) is no pole of R.
     if (fit.ranks[static_cast<std::size_t>(k)] == 0) continue;
-    if (!inside(p0, 1.2 * re0, 1.2 * re1, 0.8 * im0, 1.2 * im1)) continue;
+    if (!inside(p0, kTol.pole_window_re * region.re0, kTol.pole_window_re * region.re1,
+                kTol.pole_window_im_low * region.im0, kTol.pole_window_im_high * region.im1))
+      continue;
     const Eigen::JacobiSVD<MatrixXcd> svd(fit.residues[static_cast<std::size_t>(k)],
                                           Eigen::ComputeThinU | Eigen::ComputeThinV);
-    const VectorXcd u = svd.matrixU().col(0);
-    const VectorXcd v = svd.matrixV().col(0);
-    Complex p = p0;
-    bool ok = false;
-    double last_step = 0.0;
-    // Newton on rho(s) = 1 / (u^H R(s) v), which is analytic with a simple zero at the pole.
-    const auto rho = [&](Complex z) { return 1.0 / u.dot(problem.impedance(z) * v); };
-    for (int it = 0; it < 50; ++it) {
-      const Complex f = rho(p);
-      if (!std::isfinite(std::abs(f))) {
-        // R overflows exactly on its pole (and inf * e^{-s tau} is NaN): an iterate after a
-        // small step has landed on the pole; a fitted pole exactly on it restarts next to it.
-        if (it > 0 && last_step <= 1e-6 * std::abs(p)) {
-          ok = true;
-          break;
-        }
-        if (it > 0) break;
-        p += Complex(1e-9, 1e-9) * std::abs(p);
-        continue;
-      }
-      if (f == Complex(0.0)) {
-        ok = true;
-        break;
-      }
-      const double h = 1e-6 * std::abs(p);
-      const Complex ih(0.0, h);
-      const Complex df =
-          ((rho(p + h) - rho(p - h)) - Complex(0.0, 1.0) * (rho(p + ih) - rho(p - ih))) / (4.0 * h);
-      if (!std::isfinite(std::abs(f)) || !std::isfinite(std::abs(df)) || df == Complex(0.0)) break;
-      const Complex step = f / df;
-      p -= step;
-      last_step = std::abs(step);
-      if (std::abs(step) <= 1e-12 * std::abs(p)) {
-        ok = true;
-        break;
-      }
-    }
-    if (!ok || std::abs(p - p0) > 0.05 * std::abs(p0)) {
-      c.message +=
+    const std::optional<Complex> p =
+        refinePole(problem, p0, svd.matrixU().col(0), svd.matrixV().col(0));
+    if (!p || std::abs(*p - p0) > kTol.pole_max_move * std::abs(p0)) {
+      message +=
           fmt::format("fitted pole {:.4g}{:+.4g}j not confirmed on R(s); ", p0.real(), p0.imag());
-      if (inside(p0, re0, re1, im0, im1)) ++unconfirmed_inside;
+      if (region.contains(p0)) ++unconfirmed;
       continue;
     }
-    // Order: rank of the residue of L_sp R L_qs (compressed to distinct DOFs).
-    double radius = 1e-4 * std::abs(p);
-    for (const Complex& q : distinct)
-      if (std::abs(q - p) > 0.0) radius = std::min(radius, 0.3 * std::abs(q - p));
-    const int m = 32;
-    Matrix42cd res = Matrix42cd::Zero();
-    for (int j = 0; j < m; ++j) {
-      const Complex e = std::polar(radius, 2.0 * std::numbers::pi * j / m);
-      res += problem.impedance(p + e) * e / static_cast<double>(m);
-    }
-    std::vector<Eigen::Index> fd;
-    std::vector<Eigen::Index> vd;
-    for (Eigen::Index d : problem.dofs().forceDofs())
-      if (std::find(fd.begin(), fd.end(), d) == fd.end()) fd.push_back(d);
-    for (Eigen::Index d : problem.dofs().velocityDofs())
-      if (std::find(vd.begin(), vd.end(), d) == vd.end()) vd.push_back(d);
-    MatrixXcd b =
-        MatrixXcd::Zero(static_cast<Eigen::Index>(fd.size()), static_cast<Eigen::Index>(vd.size()));
-    for (std::size_t i = 0; i < 4; ++i) {
-      for (std::size_t j = 0; j < 2; ++j) {
-        const auto fi = std::find(fd.begin(), fd.end(), problem.dofs().forceDofs()[i]) - fd.begin();
-        const auto vj =
-            std::find(vd.begin(), vd.end(), problem.dofs().velocityDofs()[j]) - vd.begin();
-        b(fi, vj) += res(static_cast<Eigen::Index>(i), static_cast<Eigen::Index>(j));
-      }
-    }
-    const Eigen::JacobiSVD<MatrixXcd> bs(b);
-    int rank = 0;
-    for (Eigen::Index i = 0; i < bs.singularValues().size(); ++i)
-      if (bs.singularValues()(i) > 1e-8 * bs.singularValues()(0)) ++rank;
-    if (rank == 0) continue;
+    const int order = poleOrder(problem, *p, roots);
+    if (order == 0) continue;
     if (std::any_of(poles.begin(), poles.end(),
-                    [&](Complex q) { return sameRoot(q, p, omega_ref); }))
+                    [&](const RefinedPole& q) { return sameRoot(q.p, *p, omega_ref); }))
       continue;
-    poles.push_back(p);
-    pole_order.push_back(rank);
+    poles.push_back({*p, order});
   }
-  // Move the edges away from known roots and poles.
-  const double delta = 1e-3 * omega_ref;
-  std::vector<Complex> known = distinct;
-  known.insert(known.end(), poles.begin(), poles.end());
-  for (int pass = 0; pass < 50; ++pass) {
+  return poles;
+}
+
+/// Stage 3: the region, its edges moved clear of the known roots and poles (see the header).
+/// Returns false when the placement did not settle within kTol.max_edge_passes.
+bool placeRegion(const Band& band, const std::vector<Complex>& known, Region& r) {
+  const double d_low = kTol.edge_clearance * band.omegaMin();
+  const double d_high = kTol.edge_clearance * band.omegaMax();
+  const double d_side = kTol.edge_clearance * band.decayLimit();
+  const double floor = kTol.lowest_edge * band.omegaMin();
+  for (int pass = 0; pass < kTol.max_edge_passes; ++pass) {
     bool moved = false;
     for (const Complex& z : known) {
-      const bool in_re = z.real() > re0 - delta && z.real() < re1 + delta;
-      const bool in_im = z.imag() > im0 - delta && z.imag() < im1 + delta;
-      if (in_re && std::abs(z.imag() - im0) < delta) {
-        im0 -= 3.0 * delta;
+      const bool in_re = z.real() > r.re0 - d_side && z.real() < r.re1 + d_side;
+      const bool in_im = z.imag() > r.im0 - d_low && z.imag() < r.im1 + d_high;
+      if (in_re && std::abs(z.imag() - r.im0) < d_low) {
+        const double down = r.im0 - kTol.edge_move * d_low;
+        r.im0 = down >= floor ? down : r.im0 + kTol.edge_move * d_low;
         moved = true;
       }
-      if (in_re && std::abs(z.imag() - im1) < delta) {
-        im1 += 3.0 * delta;
+      if (in_re && std::abs(z.imag() - r.im1) < d_high) {
+        r.im1 += kTol.edge_move * d_high;
         moved = true;
       }
-      if (in_im && std::abs(z.real() - re0) < delta) {
-        re0 -= 3.0 * delta;
+      if (in_im && std::abs(z.real() - r.re0) < d_side) {
+        r.re0 -= kTol.edge_move * d_side;
         moved = true;
       }
-      if (in_im && std::abs(z.real() - re1) < delta) {
-        re1 += 3.0 * delta;
+      if (in_im && std::abs(z.real() - r.re1) < d_side) {
+        r.re1 += kTol.edge_move * d_side;
         moved = true;
       }
     }
-    if (!moved) break;
+    if (!moved) return true;
   }
-  c.region_re_min = re0;
-  c.region_re_max = re1;
-  c.region_im_min = im0;
-  c.region_im_max = im1;
-  for (std::size_t i = 0; i < poles.size(); ++i) {
-    if (inside(poles[i], re0, re1, im0, im1)) {
-      c.poles_inside += pole_order[i];
-      c.poles.push_back(poles[i]);
+  return false;
+}
+
+/// Stage 4 (only when the count and the roots found differ): deflated Newton from a grid over
+/// the region (kSearchDamping rows, search_points_per_hz columns per Hz, at most
+/// max_search_starts starts: a coarser grid beyond) and next to each pole of R. Returns the
+/// roots added inside the region.
+int searchMissing(const CoupledProblem& problem, const Region& region,
+                  const std::vector<Complex>& poles, int missing, const RefineOptions& options,
+                  double omega_ref, RootSet& roots, Completeness& c) {
+  int added = 0;
+  const auto searchFrom = [&](Complex s0) {
+    const detail::NewtonResult r = newtonFrom(problem, s0, omega_ref, roots.values(), options);
+    if (!r.converged) return;
+    const Complex s = r.s.imag() < 0.0 ? std::conj(r.s) : r.s;
+    if (!region.contains(s)) return;
+    if (roots.add(r)) ++added;
+  };
+  const double f0 = hzFromRadPerSecond(region.im0);
+  const double f1 = hzFromRadPerSecond(region.im1);
+  const auto rows = static_cast<double>(kSearchDamping.size());
+  const double wanted = std::max(2.0, (f1 - f0) * options.search_points_per_hz);
+  const double allowed = std::max(2.0, std::floor(options.max_search_starts / rows) - 1.0);
+  const int nf = static_cast<int>(std::min(wanted, allowed));
+  if (wanted > allowed) {
+    c.cap_hit = true;
+    c.message += fmt::format(
+        "the search grid was capped at {} starting points (a column every {:.4g} Hz instead of "
+        "{:.4g} Hz); ",
+        options.max_search_starts, (f1 - f0) / nf, 1.0 / options.search_points_per_hz);
+  }
+  for (int i = 0; i <= nf && added < missing; ++i) {
+    const double wv = region.im0 + (region.im1 - region.im0) * i / nf;
+    for (double zeta : kSearchDamping) {
+      if (added >= missing) break;
+      searchFrom(Complex(std::max(region.re0, -zeta * wv), wv));
     }
   }
-  const Winding w = windingNumber(problem, re0, re1, im0, im1, omega_ref, options.contour_points);
+  // Roots close to a pole of R (a feed-line mode barely coupled): start next to each pole.
+  for (const Complex& p : poles) {
+    for (const Complex& offset : kPoleOffsets) {
+      if (added >= missing) break;
+      searchFrom(p + std::abs(p) * offset);
+    }
+  }
+  return added;
+}
+
+/// Stages 2-4: the argument-principle count in the band region and the search when it does
+/// not match the roots found.
+Completeness countInRegion(const CoupledProblem& problem, const ImpedanceFit& fit, const Band& band,
+                           const RefineOptions& options, RootSet& roots) {
+  const double omega_ref = band.omegaMax();
+  Completeness c;
+  Region region{-band.decayLimit(), band.decayLimit(), band.omegaMin(), band.omegaMax()};
+  int unconfirmed_inside = 0;
+  const std::vector<RefinedPole> poles =
+      poleOfR(problem, fit, region, roots.values(), omega_ref, unconfirmed_inside, c.message);
+  std::vector<Complex> known = roots.values();
+  for (const RefinedPole& p : poles) known.push_back(p.p);
+  if (!placeRegion(band, known, region)) {
+    c.cap_hit = true;
+    c.message += fmt::format(
+        "the edges of the region could not be placed clear of every known root within {} "
+        "passes; ",
+        kTol.max_edge_passes);
+  }
+  c.region_re_min = region.re0;
+  c.region_re_max = region.re1;
+  c.region_im_min = region.im0;
+  c.region_im_max = region.im1;
+  for (const RefinedPole& p : poles) {
+    if (!region.contains(p.p)) continue;
+    c.poles_inside += p.order;
+    c.poles.push_back(p.p);
+  }
+  const Winding w =
+      windingNumber(problem, region.re0, region.re1, region.im0, region.im1, omega_ref,
+                    options.contour_points, options.max_contour_evaluations);
   c.contour_evaluations = w.evaluations;
   c.winding = w.winding;
   c.count = w.winding + c.poles_inside;
-  auto countFound = [&]() {
-    return static_cast<int>(std::count_if(distinct.begin(), distinct.end(), [&](Complex z) {
-      return inside(z, re0, re1, im0, im1);
-    }));
+  const auto countFound = [&]() {
+    return static_cast<int>(std::count_if(roots.values().begin(), roots.values().end(),
+                                          [&](Complex z) { return region.contains(z); }));
   };
   c.found = countFound();
   if (!w.ok) {
     c.status = CompletenessStatus::kContourFailed;
-    c.message += "the phase of det T(s) could not be tracked along the contour";
+    c.cap_hit = c.cap_hit || w.cap_hit;
+    c.message += w.cap_hit ? fmt::format(
+                                 "the phase of det T(s) along the contour needed more "
+                                 "than {} evaluations (cap reached)",
+                                 options.max_contour_evaluations)
+                           : "the phase of det T(s) could not be tracked along the contour";
   } else if (c.count == c.found) {
     c.status = CompletenessStatus::kComplete;
+  } else if (c.found > c.count) {
+    // More verified roots than the count: P (from the fit's poles) is short, or the contour
+    // lost a turn; a search cannot fix that.
+    c.status = CompletenessStatus::kMismatch;
+    c.message += fmt::format(
+        "argument principle counts {} roots, {} found (more than counted: a pole of R in the "
+        "region may be missing from the fit); ",
+        c.count, c.found);
   } else {
-    // Deflated Newton from s0; a new root inside the region is added and counted.
-    const auto searchFrom = [&](Complex s0) {
-      const detail::NewtonResult r = detail::newtonOnDeterminant(
-          problem, s0, omega_ref, distinct, options.max_iterations, options.tolerance, max_step);
-      if (!r.converged || !inside(r.s, re0, re1, im0, im1)) return;
-      if (std::any_of(distinct.begin(), distinct.end(),
-                      [&](Complex d) { return sameRoot(d, r.s, omega_ref); }))
-        return;
-      if (!addRoot(r)) return;
-      ++c.recovered;
-      c.found = countFound();
-    };
-    // Search the region for the missing roots: deflated Newton from a grid.
-    const double f0 = hzFromRadPerSecond(im0);
-    const double f1 = hzFromRadPerSecond(im1);
-    const int nf = std::max(2, static_cast<int>((f1 - f0) * options.search_points_per_hz));
-    const std::array<double, 5> levels = {0.005, 0.02, 0.05, 0.15, 0.4};
-    for (int i = 0; i <= nf && c.found < c.count; ++i) {
-      const double wv = im0 + (im1 - im0) * i / nf;
-      for (double zeta : levels) {
-        if (c.found >= c.count) break;
-        searchFrom(Complex(std::max(re0, -zeta * wv), wv));
-      }
-    }
-    // Roots close to a pole of R (a feed-line mode barely coupled): start next to each pole.
-    for (const Complex& p : c.poles) {
-      for (const Complex& offset : {Complex(1e-3, 0.0), Complex(0.0, 1e-3), Complex(-1e-3, 0.0),
-                                    Complex(0.0, -1e-3), Complex(1e-2, 1e-2)}) {
-        if (c.found >= c.count) break;
-        searchFrom(p + std::abs(p) * offset);
-      }
-    }
+    c.recovered =
+        searchMissing(problem, region, c.poles, c.count - c.found, options, omega_ref, roots, c);
+    c.found = countFound();
     if (c.found == c.count) {
       c.status = CompletenessStatus::kRecovered;
       c.message += fmt::format("{} root(s) missing from the fast method were found by search; ",
@@ -485,8 +630,9 @@ ExactResult refineAndCount(const CoupledProblem& problem, const std::vector<Comp
       c.message += fmt::format("argument principle counts {} roots, {} found; ", c.count, c.found);
     }
   }
-  if (unconfirmed_inside > 0 &&
-      (c.status == CompletenessStatus::kComplete || c.status == CompletenessStatus::kRecovered)) {
+  const bool counted =
+      c.status == CompletenessStatus::kComplete || c.status == CompletenessStatus::kRecovered;
+  if (unconfirmed_inside > 0 && counted) {
     // P may be wrong (a pole of the fit that R does not have, or one of R placed too far
     // off): the count proves nothing.
     c.status = CompletenessStatus::kPoleUnconfirmed;
@@ -494,13 +640,35 @@ ExactResult refineAndCount(const CoupledProblem& problem, const std::vector<Comp
         "{} fitted pole(s) of R(s) in the region could not be confirmed on the exact R, so the "
         "pole count P is uncertain; ",
         unconfirmed_inside);
+  } else if (c.cap_hit && counted) {
+    // The edge placement stopped: the count holds for the region as placed, but a root may
+    // sit on an edge; not proven.
+    c.status = CompletenessStatus::kContourFailed;
   }
+  return c;
+}
+
+}  // namespace
+
+ExactResult refineAndCount(const CoupledProblem& problem, const std::vector<Complex>& candidates,
+                           const ImpedanceFit& fit, const Band& band,
+                           const RefineOptions& options) {
+  band.validate();
+  options.validate();
+  ExactResult out;
+  RootSet roots(problem, band);
+  auto t0 = std::chrono::steady_clock::now();
+  out.not_converged = refineCandidates(problem, candidates, band, options, roots);
+  out.refine_seconds = secondsSince(t0);
+  t0 = std::chrono::steady_clock::now();
+  out.completeness = countInRegion(problem, fit, band, options, roots);
   out.completeness_seconds = secondsSince(t0);
-  for (const Root& r : roots)
+  std::vector<Root> list = roots.take();
+  for (const Root& r : list)
     if (r.kind == RootKind::kBand)
       out.max_band_residual = std::max(out.max_band_residual, r.residual);
-  sortRoots(roots);
-  out.roots = std::move(roots);
+  sortRoots(list);
+  out.roots = std::move(list);
   return out;
 }
 

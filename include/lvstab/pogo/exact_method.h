@@ -14,6 +14,17 @@
 // L_sp R L_qs there (a small circle integral). Z = W + P is compared with the number of
 // distinct roots found in Omega; if they differ, Omega is searched with deflated Newton
 // from a grid and the count repeated.
+//
+// Placement of Omega: an edge closer to a known root or pole than a clearance (1e-3 of the
+// edge's own scale: 2 pi fmin for the lower edge, 2 pi fmax for the upper, the decay limit
+// for the sides) is moved by three clearances, outward; the lower edge never below half of
+// 2 pi fmin (there it moves inward), so Omega stays in the upper half-plane for any band.
+//
+// Caps (each reported in Completeness::message, and a cap hit makes the count unproven):
+// the contour's evaluations (max_contour_evaluations), the edge placement passes (50), the
+// search's starting points (max_search_starts: a coarser grid when the band needs more),
+// Newton's iterations (max_iterations; a band start that does not converge is counted in
+// ExactResult::not_converged) and the refinement of each pole of R (50 iterations).
 #pragma once
 
 #include <string>
@@ -30,6 +41,8 @@ struct RefineOptions {
   int max_iterations = 40;
   int contour_points = 16;       ///< initial samples per edge of the contour (adaptive after)
   int search_points_per_hz = 1;  ///< grid of the search for missing roots (per Hz and row)
+  int max_search_starts = 5000;  ///< cap on the search's starting points (a coarser grid beyond)
+  int max_contour_evaluations = 200000;  ///< cap on det T evaluations along the contour
   void validate() const;
 };
 
@@ -51,6 +64,7 @@ struct Completeness {
   int found = 0;         ///< distinct roots found inside
   int recovered = 0;     ///< roots added by the search
   int contour_evaluations = 0;
+  bool cap_hit = false;  ///< a cap (contour, edge placement, search grid) was reached
   double region_re_min = 0, region_re_max = 0, region_im_min = 0, region_im_max = 0;
   std::vector<Complex> poles;  ///< the refined poles of R(s) inside
   std::string message;
@@ -71,13 +85,15 @@ ExactResult refineAndCount(const CoupledProblem& problem, const std::vector<Comp
 
 /// Winding number of det T around the rectangle [re_min, re_max] x [im_min, im_max]
 /// (counter-clockwise), by adaptive phase tracking of det T^(s); `ok` false when a step
-/// could not be resolved.
+/// could not be resolved (`cap_hit`: after max_evaluations evaluations of det T).
 struct Winding {
   int winding = 0;
   int evaluations = 0;
   bool ok = true;
+  bool cap_hit = false;
 };
 Winding windingNumber(const CoupledProblem& problem, double re_min, double re_max, double im_min,
-                      double im_max, double omega_ref, int points_per_edge);
+                      double im_max, double omega_ref, int points_per_edge,
+                      int max_evaluations = 200000);
 
 }  // namespace lvstab::pogo
