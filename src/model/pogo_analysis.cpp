@@ -74,7 +74,7 @@ VehicleAnalysis analyze(const model::Vehicle& vehicle, const Overrides& override
   VehicleAnalysis out;
   out.coupled_dofs = problem.size();
   out.reduced = vehicle.pogo.reduction_cutoff_hz > 0.0;
-  out.result = analyze(problem, options);
+  out.result = analyze(problem, options, feedSystemMaxFrequencyHz(*vehicle.propulsion));
   out.lumping = propulsion::checkLumping(*vehicle.propulsion, options.band.fmax_hz);
   return out;
 }

@@ -6,9 +6,14 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <limits>
 #include <sstream>
+#include <string>
+#include <vector>
 
 #include <fmt/format.h>
+#include <Eigen/Cholesky>
+#include <Eigen/Eigenvalues>
 
 #include "lvstab/core/error.h"
 #include "lvstab/core/numeric.h"
@@ -93,12 +98,95 @@ namespace {
 double secondsSince(std::chrono::steady_clock::time_point t0) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 }
+
+/// Up to this many DOFs the structure's reach is a dense generalized eigensolve.
+constexpr Eigen::Index kDenseReachLimit = 600;
+/// Power iteration beyond it: at most this many steps, stopped at this relative change.
+constexpr int kPowerIterations = 300;
+constexpr double kPowerTolerance = 1e-4;
+
+/// lambda_max of L^-1 K L^-T (M = L L^T) by power iteration from a fixed start.
+double largestEigenvalueByPowerIteration(const MatrixXd& k, const MatrixXd& m) {
+  const Eigen::LLT<MatrixXd> llt(m);
+  if (llt.info() != Eigen::Success) return std::numeric_limits<double>::quiet_NaN();
+  VectorXd v(k.rows());
+  for (Eigen::Index i = 0; i < v.size(); ++i) v(i) = 1.0 + 0.5 * std::sin(static_cast<double>(i));
+  v.normalize();
+  double lambda = 0.0;
+  for (int it = 0; it < kPowerIterations; ++it) {
+    const VectorXd y = llt.matrixU().solve(v);
+    const VectorXd z = k * y;
+    const VectorXd w = llt.matrixL().solve(z);
+    const double next = v.dot(w);
+    const double norm = w.norm();
+    if (!(norm > 0.0) || !std::isfinite(norm)) return next;
+    v = w / norm;
+    const bool settled = std::abs(next - lambda) <= kPowerTolerance * std::abs(next);
+    lambda = next;
+    if (settled) break;
+  }
+  return lambda;
+}
+
+std::string hzText(double f) {
+  return std::isfinite(f) ? fmt::format("{:.4g} Hz", f) : std::string("unbounded");
+}
+
+/// The warning when the band is beyond the model (ModelReach).
+std::string reachWarning(const ModelReach& reach, const Band& band) {
+  return fmt::format(
+      "the band {:.4g}-{:.4g} Hz exceeds what the model resolves: its highest structural "
+      "frequency is {} and its highest feed-system frequency {}; roots above them are not "
+      "the vehicle's (lower fmax to at most {})",
+      band.fmin_hz, band.fmax_hz, hzText(reach.structure_max_hz), hzText(reach.feed_max_hz),
+      hzText(reach.resolvedHz()));
+}
+
+std::string joined(const std::vector<std::string>& parts) {
+  std::string out;
+  for (const std::string& p : parts) out += (out.empty() ? "" : "; ") + p;
+  return out;
+}
+
 }  // namespace
 
-PogoResult analyze(const CoupledProblem& problem, const PogoOptions& options) {
+double ModelReach::resolvedHz() const {
+  if (std::isnan(structure_max_hz)) return feed_max_hz;
+  return std::max(structure_max_hz, feed_max_hz);
+}
+
+bool ModelReach::resolves(const Band& band) const {
+  if (std::isnan(structure_max_hz)) return true;  // not known: not checked
+  return band.fmax_hz <= resolvedHz();
+}
+
+double highestStructuralFrequencyHz(const CoupledProblem& problem) {
+  const VectorXd& d = problem.dofScale();
+  const MatrixXd m = d.asDiagonal() * problem.mass() * d.asDiagonal();
+  const MatrixXd k = d.asDiagonal() * problem.stiffness() * d.asDiagonal();
+  if (!m.allFinite() || !k.allFinite()) return std::numeric_limits<double>::quiet_NaN();
+  double lambda = std::numeric_limits<double>::quiet_NaN();
+  if (problem.size() <= kDenseReachLimit) {
+    const Eigen::GeneralizedSelfAdjointEigenSolver<MatrixXd> es(k, m, Eigen::EigenvaluesOnly);
+    if (es.info() == Eigen::Success) lambda = es.eigenvalues().maxCoeff();
+  } else {
+    lambda = largestEigenvalueByPowerIteration(k, m);
+  }
+  if (!std::isfinite(lambda)) return std::numeric_limits<double>::quiet_NaN();
+  return hzFromRadPerSecond(std::sqrt(std::max(lambda, 0.0)));
+}
+
+PogoResult analyze(const CoupledProblem& problem, const PogoOptions& options, double feed_max_hz) {
   options.validate();
   PogoResult out;
   out.options = options;
+  out.reach.structure_max_hz = highestStructuralFrequencyHz(problem);
+  out.reach.feed_max_hz = feed_max_hz;
+  std::vector<std::string> incomplete;  // reasons for kIncomplete
+  if (!out.reach.resolves(options.band)) {
+    out.warnings.push_back(reachWarning(out.reach, options.band));
+    incomplete.push_back(out.warnings.back());
+  }
   out.method = options.method == Method::kAll ? Method::kExact : options.method;
   const bool need_fast = options.method != Method::kDirect;
   const bool need_exact = options.method == Method::kExact || options.method == Method::kAll;
@@ -112,6 +200,7 @@ PogoResult analyze(const CoupledProblem& problem, const PogoOptions& options) {
       out.status = PogoStatus::kFailed;
       out.message =
           fmt::format("fast method: {}: {}", toString(out.fast->status), out.fast->message);
+      if (!incomplete.empty()) out.message += "; " + joined(incomplete);
       return out;
     }
   }
@@ -148,21 +237,44 @@ PogoResult analyze(const CoupledProblem& problem, const PogoOptions& options) {
     if (r.kind == RootKind::kBand && !r.stable()) out.band_stable = false;
     if (r.growing()) out.stable = false;
   }
-  // Status.
+  // Status: kIncomplete for every reason found, else kNotConverged, else kOk.
+  std::string not_converged;
   if (out.method == Method::kExact) {
     const Completeness& c = out.exact->completeness;
     if (c.status == CompletenessStatus::kMismatch ||
         c.status == CompletenessStatus::kContourFailed ||
         c.status == CompletenessStatus::kPoleUnconfirmed) {
-      out.status = PogoStatus::kIncomplete;
-      out.message = fmt::format("completeness: {} ({})", toString(c.status), c.message);
-    } else if (out.exact->not_converged > 0) {
-      out.status = PogoStatus::kNotConverged;
-      out.message = fmt::format("{} band refinement(s) did not converge", out.exact->not_converged);
+      incomplete.push_back(fmt::format("completeness: {} ({})", toString(c.status), c.message));
+    } else if (c.cap_hit) {
+      out.warnings.push_back(fmt::format("completeness: {}", c.message));
+    }
+    if (out.exact->not_converged > 0) {
+      not_converged =
+          fmt::format("{} band refinement(s) did not converge", out.exact->not_converged);
     }
   } else if (out.method == Method::kFast && out.fast->status != FastStatus::kOk) {
+    not_converged = fmt::format("fast method: {}", out.fast->message);
+  }
+  if (out.direct && out.direct->capped) {
+    out.warnings.push_back(
+        fmt::format("the direct method's starts were capped at {} (the band needs {} at {:.4g} Hz "
+                    "spacing; a start every {:.4g} Hz was used)",
+                    options.direct.max_starts, out.direct->requested_starts,
+                    options.direct.grid_spacing_hz, out.direct->spacing_hz));
+    if (out.method == Method::kDirect) incomplete.push_back(out.warnings.back());
+  }
+  if (out.method == Method::kDirect) {
+    out.warnings.push_back(
+        "the direct method cannot prove completeness (it counts no roots and may miss some, "
+        "e.g. a lightly damped root between its starts); use --method exact or all for a proof");
+    incomplete.push_back(out.warnings.back());
+  }
+  if (!incomplete.empty()) {
+    out.status = PogoStatus::kIncomplete;
+    out.message = joined(incomplete);
+  } else if (!not_converged.empty()) {
     out.status = PogoStatus::kNotConverged;
-    out.message = fmt::format("fast method: {}", out.fast->message);
+    out.message = not_converged;
   }
   // Comparison (method all): each exact band root against the nearest fast and direct root.
   if (options.method == Method::kAll) {

@@ -33,6 +33,11 @@ void DirectOptions::validate() const {
         fmt::format("pogo option direct_max_iterations: expected an integer in [1, 1000], found {}",
                     max_iterations));
   }
+  if (max_starts < 1 || max_starts > 10000000) {
+    throw InputError(
+        fmt::format("pogo option direct_max_starts: expected an integer in [1, 10000000], found {}",
+                    max_starts));
+  }
   if (!(tolerance >= 1e-15 && tolerance <= 1e-3)) {
     throw InputError(fmt::format(
         "pogo option direct_tolerance: expected a relative step in [1e-15, 1e-3], found {}",
@@ -47,8 +52,15 @@ DirectResult solveDirect(const CoupledProblem& problem, const Band& band,
   const auto t0 = std::chrono::steady_clock::now();
   DirectResult out;
   const double omega_ref = band.omegaMax();
-  const int nf = std::max(
-      1, static_cast<int>(std::floor((band.fmax_hz - band.fmin_hz) / options.grid_spacing_hz)));
+  // Columns of the grid: every grid_spacing_hz, fewer when that needs more than max_starts.
+  const double rows = static_cast<double>(options.damping_ratios.size());
+  const double wanted =
+      std::max(1.0, std::floor((band.fmax_hz - band.fmin_hz) / options.grid_spacing_hz));
+  const double allowed = std::max(1.0, std::floor(options.max_starts / rows) - 1.0);
+  const int nf = static_cast<int>(std::min(wanted, allowed));
+  out.requested_starts = static_cast<int>(std::min((wanted + 1.0) * rows, 2e9));
+  out.capped = wanted > allowed;
+  out.spacing_hz = (band.fmax_hz - band.fmin_hz) / nf;
   std::vector<Complex> found;
   for (int i = 0; i <= nf; ++i) {
     const double w = band.omegaMin() + (band.omegaMax() - band.omegaMin()) * i / nf;

@@ -1,10 +1,15 @@
 // lvstab pogo — coupled problem from the vehicle model, `pogo:` section reader.
 #include "lvstab/pogo/vehicle.h"
 
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
 #include <fmt/format.h>
 
 #include "lvstab/core/error.h"
 #include "lvstab/propulsion/effective_mass.h"
+#include "lvstab/propulsion/state_space.h"
 
 namespace lvstab::pogo {
 
@@ -72,6 +77,19 @@ CoupledProblem coupledProblem(const structure::StructuralModel& structure,
   return CoupledProblem(
       m, c, k, dofs, [feed](Complex s) { return feed.velocityImpedance(s); },
       structure.dofLabels());
+}
+
+double feedSystemMaxFrequencyHz(const propulsion::FeedSystem& feed) {
+  constexpr double kUnbounded = std::numeric_limits<double>::infinity();
+  if (!feed.isLumped()) return kUnbounded;
+  const propulsion::ModesSummary modes = propulsion::propulsionModes(feed);
+  if (modes.status != propulsion::ModesStatus::kOk || modes.modes.empty()) return kUnbounded;
+  double highest = 0.0;
+  for (const propulsion::PropulsionMode& m : modes.modes) {
+    if (!std::isfinite(m.frequency_hz)) return kUnbounded;
+    highest = std::max(highest, m.frequency_hz);
+  }
+  return highest;
 }
 
 }  // namespace lvstab::pogo

@@ -4,6 +4,8 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <string>
+#include <vector>
 
 #include <fmt/format.h>
 #include <Eigen/LU>
@@ -39,6 +41,41 @@ void requirePositive(double value, const std::string& what) {
 void requireNonNegative(double value, const std::string& what) {
   if (!(value >= 0.0) || !std::isfinite(value)) {
     throw InputError(fmt::format("{}: expected a number >= 0, found {}", what, value));
+  }
+}
+
+/// Scales of the feed system (s) farther apart than this many decades: ill-conditioned (a
+/// physical feed system spans about 3; 1e-300 m/s wave speeds span 300).
+constexpr double kMaxTimeScaleDecades = 30.0;
+
+struct TimeScale {
+  double seconds;
+  std::string what;
+};
+
+/// Throws InputError "ill-conditioned: the model's scales span N decades" when the time
+/// scales of the elements, or a derived parameter, cannot be represented together.
+void checkScaleSpan(const std::vector<TimeScale>& scales) {
+  const TimeScale* lo = nullptr;
+  const TimeScale* hi = nullptr;
+  for (const TimeScale& t : scales) {
+    if (!(t.seconds > 0.0) || !std::isfinite(t.seconds)) {
+      throw InputError(
+          fmt::format("ill-conditioned: the time scale {} is {} s, which overflows or "
+                      "underflows; check these values",
+                      t.what, t.seconds));
+    }
+    if (!lo || t.seconds < lo->seconds) lo = &t;
+    if (!hi || t.seconds > hi->seconds) hi = &t;
+  }
+  if (!lo) return;
+  const double decades = std::log10(hi->seconds / lo->seconds);
+  if (decades > kMaxTimeScaleDecades) {
+    throw InputError(fmt::format(
+        "ill-conditioned: the model's scales span {:.0f} decades (time scales from "
+        "{:.3g} s, {}, to {:.3g} s, {}; at most {:.0f} decades can be resolved together); check "
+        "these values",
+        decades, lo->seconds, lo->what, hi->seconds, hi->what, kMaxTimeScaleDecades));
   }
 }
 
@@ -141,6 +178,11 @@ FeedSystem::FeedSystem(FeedSystemDescription description) : description_(std::mo
 
   int pumps = 0;
   long long branches_total = 1;
+  std::vector<TimeScale> scales;
+  std::string overflow;
+  if (d.chamber.time_lag > 0.0)
+    scales.push_back({d.chamber.time_lag, "propulsion.chamber.time_lag"});
+  if (d.chamber.delay > 0.0) scales.push_back({d.chamber.delay, "propulsion.chamber.delay"});
   prepared_.reserve(d.feedline.size());
   for (std::size_t i = 0; i < d.feedline.size(); ++i) {
     const Element& e = d.feedline[i];
@@ -168,6 +210,7 @@ FeedSystem::FeedSystem(FeedSystemDescription description) : description_(std::mo
       p.c[0] = line->resistance / n;                                          // R per segment
       p.c[1] = rho * l / line->area;                                          // L per segment
       p.c[2] = line->area * l / (rho * line->wave_speed * line->wave_speed);  // C per segment
+      scales.push_back({line->length / line->wave_speed, w + ".length / wave_speed"});
     } else if (const auto* dl = std::get_if<DistributedLineElement>(&e)) {
       requirePositive(dl->length, w + ".length");
       requirePositive(dl->area, w + ".area");
@@ -177,6 +220,7 @@ FeedSystem::FeedSystem(FeedSystemDescription description) : description_(std::mo
       p.c[1] = rho * dl->length / dl->area;
       p.c[2] = dl->area * dl->length / (rho * dl->wave_speed * dl->wave_speed);
       p.c[3] = dl->area;
+      scales.push_back({dl->length / dl->wave_speed, w + ".length / wave_speed"});
       transcendental_ = true;
     } else if (const auto* c = std::get_if<ComplianceElement>(&e)) {
       requirePositive(c->compliance, w + ".compliance");
@@ -188,6 +232,9 @@ FeedSystem::FeedSystem(FeedSystemDescription description) : description_(std::mo
       p.c[0] = a->compliance;
       p.c[1] = a->resistance * a->compliance;  // R_a C_a
       p.c[2] = a->inertance * a->compliance;   // L_a C_a
+      if (p.c[1] > 0.0) scales.push_back({p.c[1], w + ".resistance x " + w + ".compliance"});
+      if (p.c[2] > 0.0)
+        scales.push_back({std::sqrt(p.c[2]), "sqrt(" + w + ".inertance x " + w + ".compliance)"});
     } else if (const auto* j = std::get_if<JunctionElement>(&e)) {
       if (j->branches < 1) {
         throw InputError(
@@ -230,8 +277,18 @@ FeedSystem::FeedSystem(FeedSystemDescription description) : description_(std::mo
       }
       measured_ = true;
     }
+    for (double c : p.c) {
+      if (!std::isfinite(c) && overflow.empty()) {
+        overflow = fmt::format(
+            "{}: ill-conditioned: a derived parameter of the element overflows ({}); check its "
+            "values and propulsion.density",
+            w, c);
+      }
+    }
     prepared_.push_back(p);
   }
+  checkScaleSpan(scales);  // the span names the values; an overflow alone is reported after
+  if (!overflow.empty()) throw InputError(overflow);
   if (pumps != 1) {
     throw InputError(fmt::format(
         "propulsion.feedline: expected exactly one pump element (the pump velocity is the "

@@ -141,6 +141,12 @@ std::string verdictText(const pogo::PogoResult& r, propulsion::Kinematics kinema
                           num(least->frequencyHz(), 3), num(least->dampingRatio(), 4))
             : "no root in the band";
   const std::vector<pogo::Root> growing = r.growingRoots();
+  if (growing.empty() && r.status == pogo::PogoStatus::kIncomplete) {
+    return fmt::format(
+        "VERDICT: POGO NOT DECIDED in {}: the analysis is incomplete ({}); no root found grows, "
+        "but that proves nothing",
+        range, least_text);
+  }
   if (growing.empty()) {
     return fmt::format("VERDICT: POGO STABLE in {} ({}; no root found grows)", range, least_text);
   }
@@ -214,9 +220,14 @@ int runPogo(const PogoArgs& args) {
     std::cout << fmt::format("(Craig-Bampton reduction to {} DOFs, cut-off {} Hz)\n",
                              analysis.coupled_dofs, num(vehicle.pogo.reduction_cutoff_hz, 1));
   }
+  for (const std::string& w : r.warnings) std::cerr << "warning: pogo: " << w << "\n";
   if (r.status == pogo::PogoStatus::kFailed) {
     std::cout << "analysis failed: " << r.message << "\n";
+    std::cerr << "pogo: status failed: " << r.message << "\n";
     return cli::kExitNumericalFailure;
+  }
+  if (r.status != pogo::PogoStatus::kOk) {
+    std::cerr << fmt::format("pogo: status {}: {}\n", pogo::toString(r.status), r.message);
   }
   std::cout << "\nRoots of det T(s) in the band (s = sigma + j omega):\n";
   printBandTable(r);

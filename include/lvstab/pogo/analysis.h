@@ -2,6 +2,7 @@
 // on a coupled problem, classified roots and the verdict for the band.
 #pragma once
 
+#include <limits>
 #include <optional>
 #include <string>
 #include <vector>
@@ -29,8 +30,11 @@ struct PogoOptions {
 };
 
 enum class PogoStatus {
-  kOk,            ///< every band root converged; (exact) the count proves completeness
-  kIncomplete,    ///< (exact) the argument-principle count does not match
+  kOk,  ///< every band root converged; (exact) the count proves completeness
+  /// Not a proof (PogoResult::message says why): the exact count does not match or a cap
+  /// was hit; the band exceeds what the model resolves (ModelReach); the direct method
+  /// alone (it cannot prove completeness) or its starts were capped.
+  kIncomplete,
   kNotConverged,  ///< some band roots did not converge / fast fit below tolerance
   kFailed,        ///< the method could not run (see message)
 };
@@ -45,6 +49,26 @@ struct Comparison {
   double direct_vs_exact = 0.0;  ///< when found
 };
 
+/// What the model resolves: the highest frequencies of its structure and feed system. A band
+/// above both (fmax_hz > resolvedHz()) asks about dynamics the model does not have: the
+/// analysis warns, naming both, and its status is kIncomplete.
+struct ModelReach {
+  /// Highest natural frequency of the structure, sqrt(lambda_max(K, M)) / 2 pi; NaN when it
+  /// could not be computed (then the band is not checked).
+  double structure_max_hz = std::numeric_limits<double>::quiet_NaN();
+  /// Highest damped frequency of the propulsion-only modes (the poles of R) of a lumped feed
+  /// system; infinity when the feed system has no highest mode (a distributed line, a
+  /// chamber delay, a measured element) or it is not known.
+  double feed_max_hz = std::numeric_limits<double>::infinity();
+  [[nodiscard]] double resolvedHz() const;
+  /// False when the band's fmax is above resolvedHz().
+  [[nodiscard]] bool resolves(const Band& band) const;
+};
+
+/// The structure's part of the reach: the largest eigenvalue of the pencil (K, M) (dense
+/// for n <= 600, else a capped power iteration, a lower bound within about 1 %).
+double highestStructuralFrequencyHz(const CoupledProblem& problem);
+
 struct PogoResult {
   PogoOptions options;
   Method method = Method::kExact;  ///< the method whose roots are `roots`
@@ -55,6 +79,10 @@ struct PogoResult {
   bool band_stable = true;  ///< every band root has Re s <= 0 (the band alone)
   PogoStatus status = PogoStatus::kOk;
   std::string message;
+  /// Warnings for the user (also in `message` when they set the status): the band beyond the
+  /// model, the direct method's missing proof, caps hit.
+  std::vector<std::string> warnings;
+  ModelReach reach;
   std::optional<FastResult> fast;
   std::optional<ExactResult> exact;
   std::optional<DirectResult> direct;
@@ -71,8 +99,11 @@ struct PogoResult {
   [[nodiscard]] std::string fullReport() const;
 };
 
-/// Runs the analysis (options validated first: InputError naming the option).
-PogoResult analyze(const CoupledProblem& problem, const PogoOptions& options);
+/// Runs the analysis (options validated first: InputError naming the option). The reach of
+/// the model is the structure's (highestStructuralFrequencyHz) and `feed_max_hz` (see
+/// ModelReach; model::Vehicle callers pass pogo::feedSystemMaxFrequencyHz(feed)).
+PogoResult analyze(const CoupledProblem& problem, const PogoOptions& options,
+                   double feed_max_hz = std::numeric_limits<double>::infinity());
 
 /// Roots of the fast eigenvalues (Im >= 0), classified with residuals on the rational T.
 std::vector<Root> fastRoots(const CoupledProblem& problem, const FastResult& fast,

@@ -43,4 +43,10 @@ std::optional<PogoSettings> readPogoSettings(const io::NodeView& section);
 CoupledProblem coupledProblem(const structure::StructuralModel& structure,
                               const propulsion::FeedSystem& feed, Eigen::Index max_dofs = 3000);
 
+/// The feed system's part of ModelReach (analysis.h): the highest damped frequency of its
+/// propulsion-only modes (propulsion/state_space.h) when it is lumped; infinity when it has no
+/// highest mode (distributed line, chamber delay, measured element) or its state-space is
+/// not available (a topology the state-space does not represent, an eigen failure).
+double feedSystemMaxFrequencyHz(const propulsion::FeedSystem& feed);
+
 }  // namespace lvstab::pogo
