@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <string>
+#include <vector>
 
 #include <fmt/format.h>
 
@@ -161,6 +163,65 @@ double positiveAt(const Scheduled& s, double t, const char* what) {
   return v;
 }
 
+/// Rates of the frozen plane (1/s) farther apart than this many decades: ill-conditioned (a
+/// physical vehicle spans about 4; a 1e-300 m/s velocity spans 300).
+constexpr double kMaxRateDecades = 30.0;
+
+struct Rate {
+  double per_s;
+  std::string what;
+};
+
+/// The characteristic rates of the frozen plane: aerodynamic and thrust rates over velocity,
+/// the rigid-body, slosh, bending, actuator and delay frequencies, the autopilot's rates.
+std::vector<Rate> characteristicRates(const PlaneModel& m, const FrozenPlane& f) {
+  std::vector<Rate> rates;
+  const auto add = [&](double r, const std::string& what) {
+    if (r != 0.0) rates.push_back({std::abs(r), what});
+  };
+  const double mu_c = f.muC();
+  if (f.form == Form::kPhysical && f.velocity_m_s > 0.0) {
+    add(f.n_alpha_n_per_rad / (f.mass_kg * f.velocity_m_s),
+        "normal_force_slope / (mass x " + m.velocity_m_s.path() + ")");
+    add((f.gimballed_thrust_n + f.fixed_thrust_n) / (f.mass_kg * f.velocity_m_s),
+        "thrust / (mass x " + m.velocity_m_s.path() + ")");
+  }
+  add(std::sqrt(std::abs(f.muAlpha())), "sqrt(|mu_alpha|), the aerodynamic moment rate");
+  add(std::sqrt(std::abs(mu_c)), "sqrt(mu_c), the control moment rate");
+  for (const FrozenSlosh& sl : f.slosh) add(sl.omega_rad_s, "slosh " + sl.name + " frequency");
+  for (const FrozenMode& b : f.bending) add(b.omega_rad_s, "bending " + b.name + " frequency");
+  add(f.actuator_omega_rad_s, m.actuator_omega_rad_s.path());
+  if (f.actuator_delay_s > 0.0) add(1.0 / f.actuator_delay_s, "1 / " + m.actuator_delay_s.path());
+  add(f.k_theta_dot * mu_c, m.k_theta_dot.path() + " x mu_c");
+  add(std::sqrt(std::abs(f.k_theta * mu_c)), "sqrt(" + m.k_theta.path() + " x mu_c)");
+  return rates;
+}
+
+/// Throws InputError "ill-conditioned: the model's scales span N decades" (or a rate that
+/// overflows) naming the two extreme rates.
+void checkRateSpan(const PlaneModel& m, const FrozenPlane& f) {
+  const std::vector<Rate> rates = characteristicRates(m, f);
+  const Rate* lo = nullptr;
+  const Rate* hi = nullptr;
+  for (const Rate& r : rates) {
+    if (!std::isfinite(r.per_s)) {
+      fail(m.path, fmt::format("ill-conditioned at t = {} s: the rate {} overflows ({}); check "
+                               "these values",
+                               f.time_s, r.what, r.per_s));
+    }
+    if (!lo || r.per_s < lo->per_s) lo = &r;
+    if (!hi || r.per_s > hi->per_s) hi = &r;
+  }
+  if (!lo) return;
+  const double decades = std::log10(hi->per_s / lo->per_s);
+  if (decades > kMaxRateDecades) {
+    fail(m.path,
+         fmt::format("ill-conditioned at t = {} s: the model's scales span {:.0f} decades "
+                     "(rates from {:.3g} 1/s, {}, to {:.3g} 1/s, {}; at most {:.0f} "
+                     "decades can be resolved together); check these values",
+                     f.time_s, decades, lo->per_s, lo->what, hi->per_s, hi->what, kMaxRateDecades));
+  }
+}
 }  // namespace
 
 FrozenPlane evaluate(const PlaneModel& m, double t) {
@@ -305,6 +366,7 @@ FrozenPlane evaluate(const PlaneModel& m, double t) {
   f.gust_duration_s = m.gust_duration_s.at(t);
   f.shear_amplitude_m_s = m.shear_amplitude_m_s.at(t);
   f.shear_rise_time_s = m.shear_rise_time_s.at(t);
+  checkRateSpan(m, f);
   return f;
 }
 
