@@ -194,6 +194,11 @@ Winding windingNumber(const CoupledProblem& problem, double re_min, double re_ma
       return out;
     }
     for (int k = points_per_edge; k >= 1; --k) {
+      if (out.evaluations >= max_evaluations) {
+        out.ok = false;
+        out.cap_hit = true;
+        return out;
+      }
       const double tk = static_cast<double>(k) / points_per_edge;
       stack.push_back({tk, logDet(problem, z0 + tk * (z1 - z0), omega_ref, t)});
       ++out.evaluations;

@@ -44,6 +44,23 @@ void requireNonNegative(double value, const std::string& what) {
   }
 }
 
+/// segments: auto resolves every quarter-wave mode of the line below the lumping frequency;
+/// beyond this many modes the search (and the lumped model: about 26 segments per mode) would
+/// run away, so the reader refuses.
+constexpr int kMaxAutoLumpedModes = 100;
+
+void requireFewAutoModes(const LineElement& line, double fmax_hz, const std::string& where) {
+  const double quarter_hz = line.wave_speed / (4.0 * line.length);
+  const double modes = std::floor((fmax_hz / quarter_hz + 1.0) / 2.0);
+  if (modes > kMaxAutoLumpedModes) {
+    throw InputError(fmt::format(
+        "{}.segments: auto would resolve {:.3g} modes of the line below the lumping frequency "
+        "{:.4g} Hz (propulsion.lumping_fmax_hz, else pogo.fmax_hz); at most {} are lumped "
+        "automatically. Give a segment count, lower that frequency, or use a distributed_line",
+        where, modes, fmax_hz, kMaxAutoLumpedModes));
+  }
+}
+
 /// Scales of the feed system (s) farther apart than this many decades: ill-conditioned (a
 /// physical feed system spans about 3; 1e-300 m/s wave speeds span 300).
 constexpr double kMaxTimeScaleDecades = 30.0;
@@ -77,6 +94,35 @@ void checkScaleSpan(const std::vector<TimeScale>& scales) {
         "these values",
         decades, lo->seconds, lo->what, hi->seconds, hi->what, kMaxTimeScaleDecades));
   }
+}
+
+/// The time scales of the feed system's elements: each line's length / wave speed, the
+/// chamber lag and delay, an accumulator's R C and sqrt(L C). Elements with a non-positive
+/// length or wave speed are skipped (their own checks name them).
+std::vector<TimeScale> timeScales(const FeedSystemDescription& d) {
+  std::vector<TimeScale> scales;
+  if (d.chamber.time_lag > 0.0)
+    scales.push_back({d.chamber.time_lag, "propulsion.chamber.time_lag"});
+  if (d.chamber.delay > 0.0) scales.push_back({d.chamber.delay, "propulsion.chamber.delay"});
+  const auto travel = [&](double length, double wave_speed, const std::string& w) {
+    if (length > 0.0 && wave_speed > 0.0)
+      scales.push_back({length / wave_speed, w + ".length / wave_speed"});
+  };
+  for (std::size_t i = 0; i < d.feedline.size(); ++i) {
+    const Element& e = d.feedline[i];
+    const std::string w = "propulsion." + where(i, e);
+    if (const auto* line = std::get_if<LineElement>(&e)) {
+      travel(line->length, line->wave_speed, w);
+    } else if (const auto* dl = std::get_if<DistributedLineElement>(&e)) {
+      travel(dl->length, dl->wave_speed, w);
+    } else if (const auto* a = std::get_if<AccumulatorElement>(&e)) {
+      const double rc = a->resistance * a->compliance;
+      const double lc = a->inertance * a->compliance;
+      if (rc > 0.0) scales.push_back({rc, w + ".resistance x compliance"});
+      if (lc > 0.0) scales.push_back({std::sqrt(lc), "sqrt(" + w + ".inertance x compliance)"});
+    }
+  }
+  return scales;
 }
 
 // sinh(w)/w, accurate near w = 0.
@@ -178,11 +224,8 @@ FeedSystem::FeedSystem(FeedSystemDescription description) : description_(std::mo
 
   int pumps = 0;
   long long branches_total = 1;
-  std::vector<TimeScale> scales;
   std::string overflow;
-  if (d.chamber.time_lag > 0.0)
-    scales.push_back({d.chamber.time_lag, "propulsion.chamber.time_lag"});
-  if (d.chamber.delay > 0.0) scales.push_back({d.chamber.delay, "propulsion.chamber.delay"});
+  checkScaleSpan(timeScales(d));  // before anything is derived from the scales
   prepared_.reserve(d.feedline.size());
   for (std::size_t i = 0; i < d.feedline.size(); ++i) {
     const Element& e = d.feedline[i];
@@ -197,6 +240,7 @@ FeedSystem::FeedSystem(FeedSystemDescription description) : description_(std::mo
       requireNonNegative(line->resistance, w + ".resistance");
       if (line->segments == 0) {  // segments: auto
         requirePositive(d.auto_segments_fmax_hz, "propulsion.lumping_fmax_hz");
+        requireFewAutoModes(*line, d.auto_segments_fmax_hz, w);
         std::get<LineElement>(description_.feedline[i]).segments =
             requiredSegments(*line, rho, d.auto_segments_fmax_hz);
       }
@@ -210,7 +254,6 @@ FeedSystem::FeedSystem(FeedSystemDescription description) : description_(std::mo
       p.c[0] = line->resistance / n;                                          // R per segment
       p.c[1] = rho * l / line->area;                                          // L per segment
       p.c[2] = line->area * l / (rho * line->wave_speed * line->wave_speed);  // C per segment
-      scales.push_back({line->length / line->wave_speed, w + ".length / wave_speed"});
     } else if (const auto* dl = std::get_if<DistributedLineElement>(&e)) {
       requirePositive(dl->length, w + ".length");
       requirePositive(dl->area, w + ".area");
@@ -220,7 +263,6 @@ FeedSystem::FeedSystem(FeedSystemDescription description) : description_(std::mo
       p.c[1] = rho * dl->length / dl->area;
       p.c[2] = dl->area * dl->length / (rho * dl->wave_speed * dl->wave_speed);
       p.c[3] = dl->area;
-      scales.push_back({dl->length / dl->wave_speed, w + ".length / wave_speed"});
       transcendental_ = true;
     } else if (const auto* c = std::get_if<ComplianceElement>(&e)) {
       requirePositive(c->compliance, w + ".compliance");
@@ -232,9 +274,6 @@ FeedSystem::FeedSystem(FeedSystemDescription description) : description_(std::mo
       p.c[0] = a->compliance;
       p.c[1] = a->resistance * a->compliance;  // R_a C_a
       p.c[2] = a->inertance * a->compliance;   // L_a C_a
-      if (p.c[1] > 0.0) scales.push_back({p.c[1], w + ".resistance x " + w + ".compliance"});
-      if (p.c[2] > 0.0)
-        scales.push_back({std::sqrt(p.c[2]), "sqrt(" + w + ".inertance x " + w + ".compliance)"});
     } else if (const auto* j = std::get_if<JunctionElement>(&e)) {
       if (j->branches < 1) {
         throw InputError(
@@ -287,7 +326,6 @@ FeedSystem::FeedSystem(FeedSystemDescription description) : description_(std::mo
     }
     prepared_.push_back(p);
   }
-  checkScaleSpan(scales);  // the span names the values; an overflow alone is reported after
   if (!overflow.empty()) throw InputError(overflow);
   if (pumps != 1) {
     throw InputError(fmt::format(

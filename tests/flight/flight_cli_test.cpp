@@ -1,4 +1,6 @@
 #include <fstream>
+#include <sstream>
+#include <string>
 
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
@@ -202,6 +204,23 @@ TEST(FlightCli, SloshReducesTheRigidMarginsOfTheExample) {
   EXPECT_GE(slosh, 1);
   for (const auto& m : b["margins"]) EXPECT_NE(m["kind"], "slosh");
   EXPECT_EQ(a["open_loop_poles"].size(), 10u);  // 5 coordinates, 2 states each
+}
+
+TEST(FlightCli, TinyVelocityIsIllConditionedNotAHang) {
+  // aero.velocity 1e-300 (allowed as implausible): the rates over velocity reach 1e301 1/s.
+  std::ifstream in(sourcePath("examples/flight_slosh_engine.yaml"));
+  std::stringstream buffer;
+  buffer << in.rdbuf();
+  std::string text = buffer.str();
+  const std::string from = "velocity: 420.0";
+  text.replace(text.find(from), from.size(), "velocity: 1e-300");
+  const auto model = testing::writeTextFile(testing::makeTempDir("flight_tiny_velocity") / "v.yaml",
+                                            "allow_implausible: true\n" + text);
+  const auto run = runLvstab({"flight", model.string(), "--time", "0"});
+  EXPECT_EQ(run.exit_code, 1) << run.out << run.err;
+  EXPECT_THAT(run.err,
+              HasSubstr("ill-conditioned at t = 0 s: the model's scales span 301 decades"));
+  EXPECT_THAT(run.err, HasSubstr("flight.aero.velocity"));
 }
 
 }  // namespace

@@ -191,6 +191,8 @@ class Mutant:
     example: str
     description: str  # stable key: example, place and edit
     text: str  # the mutated file; bytes mutations hold one character per byte (latin-1)
+    must_fail: tuple[str, ...] = ()  # hand cases: commands that must not exit 0
+    not_stable: bool = False  # hand cases: `pogo` must not print "POGO STABLE"
 
     def data(self) -> bytes:
         if " bytes at " in self.description:
@@ -297,6 +299,49 @@ def mutate_text(rng: random.Random, index: int, examples: dict[str, str]) -> Mut
                               ord("\t"), ord("\n"), ord("'"), rng.randrange(256)])
     return Mutant(index, name, f"{name} bytes at {positions}",
                   data.decode("latin-1"))
+
+
+# ----------------------------------------------------------------------------- hand cases
+
+@dataclasses.dataclass
+class HandCase:
+    name: str
+    example: str
+    old: str  # replaced once by `new`; the file also gets `allow_implausible: true`
+    new: str
+    must_fail: tuple[str, ...] = ()
+    not_stable: bool = False
+
+
+# Run before the random mutants (indices -1, -2, ...) unless --only or --no-hand is given.
+HAND_CASES: list[HandCase] = [
+    # issue 18: a 1e-300 m/s velocity hung `flight --time 0`; now "ill-conditioned".
+    HandCase("aero.velocity 1e-300", "flight_slosh_engine.yaml", "velocity: 420.0",
+             "velocity: 1e-300", must_fail=("check", "flight")),
+    # issue 18: a 1e-300 m/s wave speed gave "POGO STABLE"; now "ill-conditioned".
+    HandCase("wave_speed 1e-300", "stage1_60s.yaml", "wave_speed: 900.0", "wave_speed: 1e-300",
+             must_fail=("check", "pogo"), not_stable=True),
+    # issue 18: the other flight hangs (argChange recursion).
+    HandCase("engine.inertia_about_gimbal 1e300", "flight_slosh_engine.yaml",
+             "inertia_about_gimbal: 2500.0", "inertia_about_gimbal: 1e300"),
+    HandCase("engine.cg_from_gimbal -1e300", "flight_slosh_engine.yaml", "cg_from_gimbal: 0.8",
+             "cg_from_gimbal: -1e300"),
+    # issue 18: a band far beyond the model must not be called stable.
+    HandCase("pogo.fmax_hz 1e5", "stage1_60s.yaml", "fmax_hz: 60.0", "fmax_hz: 1.0e5",
+             must_fail=(), not_stable=True),
+]
+
+
+def hand_mutants(examples: dict[str, str]) -> list[Mutant]:
+    out = []
+    for k, h in enumerate(HAND_CASES):
+        text = examples.get(h.example, "")
+        if h.old not in text:
+            continue  # the example changed: the case is reported missing by the self-check
+        out.append(Mutant(-1 - k, h.example, f"hand: {h.name}",
+                          "allow_implausible: true\n" + text.replace(h.old, h.new, 1),
+                          must_fail=h.must_fail, not_stable=h.not_stable))
+    return out
 
 
 # ----------------------------------------------------------------------------- known failures
@@ -414,6 +459,11 @@ def run_one(lvstab: str, mutant: Mutant, command: str, workdir: Path, args) -> R
             run.problems.append(f"exit {run.exit_code} but wrote {[p.name for p in written]}")
         if run.exit_code == 3 and written and command == "pogo" and len(written) < expected:
             run.problems.append(f"exit 3 with partial output {[p.name for p in written]}")
+        if run.exit_code == 0 and command in mutant.must_fail:
+            run.problems.append("hand case accepted (exit 0)")
+        if mutant.not_stable and command == "pogo" and "POGO STABLE" in stdout_path.read_text(
+                encoding="utf-8", errors="replace"):
+            run.problems.append("hand case said POGO STABLE")
         if run.exit_code == 1 and "error" not in stderr:
             run.problems.append("exit 1 without an error message")
         for p in written:
@@ -453,6 +503,7 @@ def main() -> int:
     parser.add_argument("--commands", default="check,pogo,flight")
     parser.add_argument("--keep", metavar="DIR", help="keep mutants and outputs in DIR")
     parser.add_argument("--list", action="store_true", help="print the mutations and stop")
+    parser.add_argument("--no-hand", action="store_true", help="skip the hand cases")
     args = parser.parse_args()
 
     examples = {p.name: p.read_text(encoding="utf-8")
@@ -461,7 +512,16 @@ def main() -> int:
         print(f"fuzz: no *.yaml in {args.examples}", file=sys.stderr)
         return 2
     indices = args.only or list(range(args.first, args.first + args.mutants))
-    mutants = [mutate(i, args.seed, examples) for i in indices]
+    hand = hand_mutants(examples)
+    if len(hand) != len(HAND_CASES) and Path(args.examples).name == "examples":
+        print(f"fuzz: {len(HAND_CASES) - len(hand)} hand case(s) no longer match the "
+              "examples; update HAND_CASES", file=sys.stderr)
+        return 2
+    mutants = [mutate(i, args.seed, examples) for i in indices if i >= 0]
+    if args.only:  # negative indices are hand cases
+        mutants = [h for h in hand if h.index in args.only] + mutants
+    elif not args.no_hand:
+        mutants = hand + mutants
     if args.list:
         for m in mutants:
             print(f"{m.index}: {m.description}")

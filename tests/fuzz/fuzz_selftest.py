@@ -25,6 +25,10 @@ FAKES = {
         'while [ $# -gt 0 ]; do if [ "$1" = --json ]; then echo "{}" > "$2"; fi; shift; done; '
         'echo "lvstab: error: bad" >&2; exit 1',
         "exit 1 but wrote"),
+    "accepts the hand cases": (
+        'while [ $# -gt 0 ]; do if [ "$1" = --json ]; then echo "{}" > "$2"; fi; shift; done; '
+        'echo "VERDICT: POGO STABLE"; exit 0',
+        "hand case"),
     "well-behaved": ('echo "lvstab: error: bad" >&2; exit 1', None),
 }
 

@@ -1,4 +1,5 @@
 // lvstab pogo — the command line: table, verdict, JSON, bad options.
+#include <chrono>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -243,6 +244,63 @@ TEST(PogoCli, BadPogoSectionNamesTheField) {
   EXPECT_NE(capped_run.err.find("max_fit_samples: expected an integer in [fit_samples = 64"),
             std::string::npos)
       << capped_run.err;
+}
+
+// `examples/NAME` with `from` replaced by `to` and `allow_implausible: true` on top.
+std::filesystem::path mutatedExample(const std::string& name, const std::string& from,
+                                     const std::string& to, const std::string& tag) {
+  std::ifstream in(sourcePath("examples/" + name));
+  std::stringstream text;
+  text << in.rdbuf();
+  std::string yaml = text.str();
+  const std::size_t at = yaml.find(from);
+  EXPECT_NE(at, std::string::npos) << from;
+  yaml.replace(at, from.size(), to);
+  return lvstab::testing::writeTextFile(lvstab::testing::makeTempDir(tag) / name,
+                                        "allow_implausible: true\n" + yaml);
+}
+
+TEST(PogoCli, BandBeyondTheModelIsNotStable) {
+  const auto run =
+      runLvstab({"pogo", sourcePath("examples/stage1_60s.yaml").string(), "--fmax", "1e5"});
+  EXPECT_EQ(run.out.find("POGO STABLE"), std::string::npos) << run.out;
+  EXPECT_NE(run.err.find("exceeds what the model resolves"), std::string::npos) << run.err;
+  EXPECT_NE(run.err.find("highest structural frequency is 258.2 Hz"), std::string::npos) << run.err;
+  EXPECT_NE(run.err.find("highest feed-system frequency"), std::string::npos) << run.err;
+}
+
+TEST(PogoCli, MethodAllOnABandBeyondTheModelEndsAndIsNotStable) {
+  const auto t0 = std::chrono::steady_clock::now();
+  const auto run = runLvstab({"pogo", sourcePath("examples/stage1_60s.yaml").string(), "--fmax",
+                              "1e5", "--method", "all"});
+  const double seconds =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  constexpr double kMinute = 60.0;  // the bound
+  EXPECT_LT(seconds, kMinute);
+  EXPECT_EQ(run.out.find("POGO STABLE"), std::string::npos) << run.out;
+}
+
+TEST(PogoCli, DirectMethodWarnsItCannotProveCompleteness) {
+  const auto run =
+      runLvstab({"pogo", sourcePath("examples/stage1_60s.yaml").string(), "--method", "direct"});
+  EXPECT_EQ(run.out.find("POGO STABLE"), std::string::npos) << run.out;
+  EXPECT_NE(run.out.find("POGO NOT DECIDED"), std::string::npos) << run.out;
+  EXPECT_NE(run.err.find("cannot prove completeness"), std::string::npos) << run.err;
+  EXPECT_NE(run.err.find("status incomplete"), std::string::npos) << run.err;
+}
+
+TEST(PogoCli, TinyWaveSpeedIsIllConditioned) {
+  const auto model = mutatedExample("stage1_60s.yaml", "wave_speed: 900.0", "wave_speed: 1e-300",
+                                    "pogo_wave_speed");
+  for (const char* command : {"pogo", "check"}) {
+    const auto run = runLvstab({command, model.string()});
+    EXPECT_EQ(run.exit_code, 1) << command << ": " << run.out << run.err;
+    EXPECT_NE(run.err.find("ill-conditioned: the model's scales span 304 decades"),
+              std::string::npos)
+        << run.err;
+    EXPECT_NE(run.err.find("feedline[0] (line).length / wave_speed"), std::string::npos) << run.err;
+    EXPECT_EQ(run.out.find("POGO STABLE"), std::string::npos) << run.out;
+  }
 }
 
 }  // namespace
