@@ -219,7 +219,7 @@ VehicleAnalysis analyze(const model::Vehicle& vehicle, const Overrides& override
   out.coupled_dofs = problem.size();
   out.reduced = chosen.report.reduced;
   out.reduction = chosen.report;
-  out.result = analyze(problem, options);
+  out.result = analyze(problem, options, feedSystemMaxFrequencyHz(*vehicle.propulsion));
   estimateEffect(vehicle, chosen, options, out.result, out.reduction);
   out.lumping = propulsion::checkLumping(*vehicle.propulsion, options.band.fmax_hz);
   return out;

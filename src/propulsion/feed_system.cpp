@@ -4,6 +4,8 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <string>
+#include <vector>
 
 #include <fmt/format.h>
 #include <Eigen/LU>
@@ -40,6 +42,87 @@ void requireNonNegative(double value, const std::string& what) {
   if (!(value >= 0.0) || !std::isfinite(value)) {
     throw InputError(fmt::format("{}: expected a number >= 0, found {}", what, value));
   }
+}
+
+/// segments: auto resolves every quarter-wave mode of the line below the lumping frequency;
+/// beyond this many modes the search (and the lumped model: about 26 segments per mode) would
+/// run away, so the reader refuses.
+constexpr int kMaxAutoLumpedModes = 100;
+
+void requireFewAutoModes(const LineElement& line, double fmax_hz, const std::string& where) {
+  const double quarter_hz = line.wave_speed / (4.0 * line.length);
+  const double modes = std::floor((fmax_hz / quarter_hz + 1.0) / 2.0);
+  if (modes > kMaxAutoLumpedModes) {
+    throw InputError(fmt::format(
+        "{}.segments: auto would resolve {:.3g} modes of the line below the lumping frequency "
+        "{:.4g} Hz (propulsion.lumping_fmax_hz, else pogo.fmax_hz); at most {} are lumped "
+        "automatically. Give a segment count, lower that frequency, or use a distributed_line",
+        where, modes, fmax_hz, kMaxAutoLumpedModes));
+  }
+}
+
+/// Scales of the feed system (s) farther apart than this many decades: ill-conditioned (a
+/// physical feed system spans about 3; 1e-300 m/s wave speeds span 300).
+constexpr double kMaxTimeScaleDecades = 30.0;
+
+struct TimeScale {
+  double seconds;
+  std::string what;
+};
+
+/// Throws InputError "ill-conditioned: the model's scales span N decades" when the time
+/// scales of the elements, or a derived parameter, cannot be represented together.
+void checkScaleSpan(const std::vector<TimeScale>& scales) {
+  const TimeScale* lo = nullptr;
+  const TimeScale* hi = nullptr;
+  for (const TimeScale& t : scales) {
+    if (!(t.seconds > 0.0) || !std::isfinite(t.seconds)) {
+      throw InputError(
+          fmt::format("ill-conditioned: the time scale {} is {} s, which overflows or "
+                      "underflows; check these values",
+                      t.what, t.seconds));
+    }
+    if (!lo || t.seconds < lo->seconds) lo = &t;
+    if (!hi || t.seconds > hi->seconds) hi = &t;
+  }
+  if (!lo) return;
+  const double decades = std::log10(hi->seconds / lo->seconds);
+  if (decades > kMaxTimeScaleDecades) {
+    throw InputError(fmt::format(
+        "ill-conditioned: the model's scales span {:.0f} decades (time scales from "
+        "{:.3g} s, {}, to {:.3g} s, {}; at most {:.0f} decades can be resolved together); check "
+        "these values",
+        decades, lo->seconds, lo->what, hi->seconds, hi->what, kMaxTimeScaleDecades));
+  }
+}
+
+/// The time scales of the feed system's elements: each line's length / wave speed, the
+/// chamber lag and delay, an accumulator's R C and sqrt(L C). Elements with a non-positive
+/// length or wave speed are skipped (their own checks name them).
+std::vector<TimeScale> timeScales(const FeedSystemDescription& d) {
+  std::vector<TimeScale> scales;
+  if (d.chamber.time_lag > 0.0)
+    scales.push_back({d.chamber.time_lag, "propulsion.chamber.time_lag"});
+  if (d.chamber.delay > 0.0) scales.push_back({d.chamber.delay, "propulsion.chamber.delay"});
+  const auto travel = [&](double length, double wave_speed, const std::string& w) {
+    if (length > 0.0 && wave_speed > 0.0)
+      scales.push_back({length / wave_speed, w + ".length / wave_speed"});
+  };
+  for (std::size_t i = 0; i < d.feedline.size(); ++i) {
+    const Element& e = d.feedline[i];
+    const std::string w = "propulsion." + where(i, e);
+    if (const auto* line = std::get_if<LineElement>(&e)) {
+      travel(line->length, line->wave_speed, w);
+    } else if (const auto* dl = std::get_if<DistributedLineElement>(&e)) {
+      travel(dl->length, dl->wave_speed, w);
+    } else if (const auto* a = std::get_if<AccumulatorElement>(&e)) {
+      const double rc = a->resistance * a->compliance;
+      const double lc = a->inertance * a->compliance;
+      if (rc > 0.0) scales.push_back({rc, w + ".resistance x compliance"});
+      if (lc > 0.0) scales.push_back({std::sqrt(lc), "sqrt(" + w + ".inertance x compliance)"});
+    }
+  }
+  return scales;
 }
 
 // sinh(w)/w, accurate near w = 0.
@@ -141,6 +224,8 @@ FeedSystem::FeedSystem(FeedSystemDescription description) : description_(std::mo
 
   int pumps = 0;
   long long branches_total = 1;
+  std::string overflow;
+  checkScaleSpan(timeScales(d));  // before anything is derived from the scales
   prepared_.reserve(d.feedline.size());
   for (std::size_t i = 0; i < d.feedline.size(); ++i) {
     const Element& e = d.feedline[i];
@@ -155,6 +240,7 @@ FeedSystem::FeedSystem(FeedSystemDescription description) : description_(std::mo
       requireNonNegative(line->resistance, w + ".resistance");
       if (line->segments == 0) {  // segments: auto
         requirePositive(d.auto_segments_fmax_hz, "propulsion.lumping_fmax_hz");
+        requireFewAutoModes(*line, d.auto_segments_fmax_hz, w);
         std::get<LineElement>(description_.feedline[i]).segments =
             requiredSegments(*line, rho, d.auto_segments_fmax_hz);
       }
@@ -230,8 +316,17 @@ FeedSystem::FeedSystem(FeedSystemDescription description) : description_(std::mo
       }
       measured_ = true;
     }
+    for (double c : p.c) {
+      if (!std::isfinite(c) && overflow.empty()) {
+        overflow = fmt::format(
+            "{}: ill-conditioned: a derived parameter of the element overflows ({}); check its "
+            "values and propulsion.density",
+            w, c);
+      }
+    }
     prepared_.push_back(p);
   }
+  if (!overflow.empty()) throw InputError(overflow);
   if (pumps != 1) {
     throw InputError(fmt::format(
         "propulsion.feedline: expected exactly one pump element (the pump velocity is the "

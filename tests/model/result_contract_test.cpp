@@ -101,8 +101,8 @@ TEST(ResultContract, ModalStatuses) {
   EXPECT_FALSE(r.outcome().isUsable());
 }
 
-// The default example, every method: the analyses end ok (exact, fast, all) or with the
-// direct method's warning, and every part's report is non-empty.
+// The default example, exact and direct: the exact analysis ends ok; the direct one is
+// incomplete (no count); every part's report is non-empty.
 TEST(ResultContract, DefaultExampleEveryMethod) {
   const model::Vehicle v = model::loadVehicle(testing::sourcePath("examples/stage1_60s.yaml"));
   for (const pogo::Method m : {pogo::Method::kExact, pogo::Method::kDirect}) {
@@ -111,7 +111,10 @@ TEST(ResultContract, DefaultExampleEveryMethod) {
     const pogo::PogoResult r = pogo::analyze(v, o).result;
     if (m == pogo::Method::kDirect) {
       ASSERT_TRUE(r.direct);
-      EXPECT_EQ(r.outcome().code(), StatusCode::kWarning) << r.outcome().briefReport();
+      // The direct result itself is usable with a warning; the analysis built on it alone
+      // cannot prove completeness, so the POGO verdict is incomplete (exit 3).
+      EXPECT_EQ(r.direct->outcome().code(), StatusCode::kWarning);
+      EXPECT_EQ(r.outcome().code(), StatusCode::kIncomplete) << r.outcome().briefReport();
       EXPECT_FALSE(r.direct->fullReport().empty());
     } else {
       ASSERT_TRUE(r.exact && r.fast);

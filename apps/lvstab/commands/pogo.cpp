@@ -145,6 +145,12 @@ std::string verdictText(const pogo::PogoResult& r, propulsion::Kinematics kinema
                           num(least->frequencyHz(), 3), num(least->dampingRatio(), 4))
             : "no root in the band";
   const std::vector<pogo::Root> growing = r.growingRoots();
+  if (growing.empty() && r.status == pogo::PogoStatus::kIncomplete) {
+    return fmt::format(
+        "VERDICT: POGO NOT DECIDED in {}: the analysis is incomplete ({}); no root found grows, "
+        "but that proves nothing",
+        range, least_text);
+  }
   if (growing.empty()) {
     return fmt::format("VERDICT: POGO STABLE in {} ({}; no root found grows)", range, least_text);
   }
@@ -245,6 +251,7 @@ cli::CommandResult runPogo(const PogoArgs& args) {
                           red.effect, red.check_interior_modes, num(red.check_cutoff_hz, 1))
             : std::string("reduction effect not estimated"));
   }
+  for (const std::string& w : r.warnings) std::cerr << "warning: pogo: " << w << "\n";
   if (r.status == pogo::PogoStatus::kFailed) {
     std::cout << "analysis failed: " << r.message << "\n";
     return pogoOutcome(r, args.fail_on_unstable);
