@@ -93,6 +93,44 @@ namespace {
 double secondsSince(std::chrono::steady_clock::time_point t0) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 }
+
+/// An extra start's root this close (relative) to a fast eigenvalue is that root: dropped.
+constexpr double kSameRootShare = 1e-6;
+
+/// The fast eigenvalues and the roots Newton on the exact det T finds from the extra starts
+/// that no fast eigenvalue is close to (a root the fast method missed). A start that does not
+/// converge adds nothing (and is not counted as a failed refinement).
+std::vector<Complex> withExtraStarts(const CoupledProblem& problem, std::vector<Complex> candidates,
+                                     const std::vector<Complex>& extra, const Band& band,
+                                     const RefineOptions& refine) {
+  const double omega_ref = band.omegaMax();
+  const auto known = [&](Complex z) {
+    return std::any_of(candidates.begin(), candidates.end(),
+                       [&](Complex c) { return std::abs(c - z) <= kSameRootShare * std::abs(z); });
+  };
+  for (const Complex& z0 : extra) {
+    const detail::NewtonResult r = detail::newtonOnDeterminant(
+        problem, z0, omega_ref, {}, refine.max_iterations, refine.tolerance, 0.2 * omega_ref);
+    if (r.converged && r.s.imag() >= 0.0 && !known(r.s)) candidates.push_back(r.s);
+  }
+  return candidates;
+}
+
+/// Margins of the band roots and the growing complex roots (R(s) known only on the
+/// imaginary axis: none).
+void addMargins(const CoupledProblem& problem, double omega_ref, PogoResult& out) {
+  for (std::size_t i = 0; i < out.roots.size(); ++i) {
+    const Root& r = out.roots[i];
+    const bool wanted =
+        r.kind == RootKind::kBand || (r.growing() && r.kind == RootKind::kOutsideBand);
+    if (!wanted || !r.converged) continue;
+    try {
+      out.margins[i] = rootMargins(problem, r.s, omega_ref);
+    } catch (const InputError&) {
+      return;
+    }
+  }
+}
 }  // namespace
 
 PogoResult analyze(const CoupledProblem& problem, const PogoOptions& options) {
@@ -117,8 +155,9 @@ PogoResult analyze(const CoupledProblem& problem, const PogoOptions& options) {
   }
   if (need_exact) {
     t0 = std::chrono::steady_clock::now();
-    out.exact =
-        refineAndCount(problem, out.fast->eigenvalues, out.fast->fit, options.band, options.refine);
+    const std::vector<Complex> starts = withExtraStarts(
+        problem, out.fast->eigenvalues, options.extra_starts, options.band, options.refine);
+    out.exact = refineAndCount(problem, starts, out.fast->fit, options.band, options.refine);
     out.exact_seconds = secondsSince(t0) + out.fast_seconds;
   }
   if (need_direct) {
@@ -137,13 +176,15 @@ PogoResult analyze(const CoupledProblem& problem, const PogoOptions& options) {
       out.roots = out.exact->roots;
       break;
   }
-  if (out.fast) {
+  if (out.fast && options.name_roots) {
     std::vector<Complex> feed_poles;
     const ImpedanceFit& fit = out.fast->fit;
     for (Eigen::Index k = 0; k < fit.poles.size(); ++k)
       if (fit.ranks[static_cast<std::size_t>(k)] > 0) feed_poles.push_back(fit.poles(k));
     nameByContinuation(problem, feed_poles, options.band.omegaMax(), out.roots);
   }
+  out.margins.assign(out.roots.size(), std::nullopt);
+  if (options.margins) addMargins(problem, options.band.omegaMax(), out);
   for (const Root& r : out.roots) {
     if (r.kind == RootKind::kBand && !r.stable()) out.band_stable = false;
     if (r.growing()) out.stable = false;

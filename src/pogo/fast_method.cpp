@@ -342,19 +342,28 @@ FastResult solveFast(const CoupledProblem& problem, const Band& band, const Fast
       if (level(k) > level(k - 1) && level(k) >= level(k + 1)) ++peaks;
     selection.initial_order = std::clamp(2 * peaks + 8, 2, selection.max_order);
   }
+  const auto given_order = static_cast<int>(options.initial_poles.size());
+  if (given_order >= 1 && given_order <= selection.max_order) {
+    selection.fit.initial_poles = options.initial_poles;
+    selection.initial_order = given_order;
+  }
   fit::VectorFitResult fitted;
   std::string order_reason;
   double worst_entry_error = 0.0;
   int refits = 0;
+  int total_iterations = 0;
   for (;;) {
     if (options.fit_order > 0) {
       fit::VectorFitOptions vf = selection.fit;
       vf.order = options.fit_order;
       fitted = fit::vectorFit(data, vf);
+      total_iterations += fitted.summary.iterations;
     } else {
       const fit::OrderSelectionResult chosen = fit::selectOrder(data, selection);
       fitted = chosen.fit;
       order_reason = chosen.reason;
+      for (const fit::OrderSelectionStep& trial : chosen.steps)
+        total_iterations += trial.iterations;
     }
     const double step = (f_hi - f_lo) / (samples - 1);
     fit::FrequencyResponse check =
@@ -406,6 +415,7 @@ FastResult solveFast(const CoupledProblem& problem, const Band& band, const Fast
   out.fit_order = static_cast<int>(fitted.model.order());
   out.fit_error = worst_entry_error;
   out.fit_iterations = fitted.summary.iterations;
+  out.fit_total_iterations = total_iterations;
   out.fit_samples = samples;
   out.fit_refits = refits;
   out.fit_seconds = fit_seconds;

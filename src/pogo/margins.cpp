@@ -1,5 +1,6 @@
 #include "lvstab/pogo/margins.h"
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 
@@ -128,6 +129,28 @@ double limitStep(MarginParameter parameter, double p, double step) {
   return step;
 }
 
+/// The last two parameter values with Re s of opposite signs (regula falsi bracket).
+struct Bracket {
+  double p_neg = 0.0, f_neg = 0.0, p_pos = 0.0, f_pos = 0.0;
+  bool has_neg = false, has_pos = false;
+  void update(double p, double f) {
+    if (f < 0.0) {
+      p_neg = p;
+      f_neg = f;
+      has_neg = true;
+    } else if (f > 0.0) {
+      p_pos = p;
+      f_pos = f;
+      has_pos = true;
+    }
+  }
+  [[nodiscard]] bool valid() const { return has_neg && has_pos; }
+  [[nodiscard]] bool contains(double p) const {
+    return p > std::min(p_neg, p_pos) && p < std::max(p_neg, p_pos);
+  }
+  [[nodiscard]] double secant() const { return p_neg - f_neg * (p_pos - p_neg) / (f_pos - f_neg); }
+};
+
 }  // namespace
 
 const char* toString(MarginParameter parameter) {
@@ -158,6 +181,7 @@ Margin rootMargin(const CoupledProblem& problem, Complex s, double omega_ref,
   double p = nominalValue(parameter);
   const double limit =
       parameter == MarginParameter::kGain ? options.max_gain : options.max_damping_factor;
+  Bracket bracket;
   for (m.steps = 0; m.steps < options.max_steps; ++m.steps) {
     const std::optional<Complex> root = refineRoot(pencil, s, p, options);
     if (!root) {
@@ -178,7 +202,11 @@ Margin rootMargin(const CoupledProblem& problem, Complex s, double omega_ref,
                       dsdp.real(), dsdp.imag(), s.real(), s.imag());
       return m;
     }
-    const double step = limitStep(parameter, p, -s.real() / dsdp.real());
+    double step = limitStep(parameter, p, -s.real() / dsdp.real());
+    // Safeguard: once Re s changed sign between two parameter values, the neutral point lies
+    // between them; a Newton step leaving that bracket is replaced by the secant step.
+    bracket.update(p, s.real());
+    if (bracket.valid() && !bracket.contains(p + step)) step = bracket.secant() - p;
     s += dsdp * step;  // predictor for the next refinement
     p += step;
     if (parameter == MarginParameter::kPhase && std::abs(p) > std::numbers::pi) {
@@ -186,6 +214,7 @@ Margin rootMargin(const CoupledProblem& problem, Complex s, double omega_ref,
       return m;
     }
     if (parameter != MarginParameter::kPhase && (p > limit || p < 1.0 / limit)) {
+      m.beyond_limit = true;
       m.message = fmt::format("the root does not reach the axis for {} in [{}, {}]",
                               toString(parameter), 1.0 / limit, limit);
       return m;

@@ -2,6 +2,12 @@
 
 #include "lvstab/report/json.h"
 
+#include <cmath>
+#include <numbers>
+#include <sstream>
+
+#include <fmt/format.h>
+
 namespace lvstab::report {
 
 namespace {
@@ -26,7 +32,25 @@ nlohmann::json rootJson(const pogo::Root& root) {
           {"converged", root.converged}};
 }
 
+nlohmann::json marginJson(const pogo::Margin& m, const char* value_name) {
+  json j = {{"found", m.found}, {"steps", m.steps}};
+  j[value_name] = m.found ? json(m.value) : json(nullptr);
+  j["neutral_frequency_hz"] = m.found ? json(m.neutral_frequency_hz) : json(nullptr);
+  if (!m.found) {
+    j["beyond_limit"] = m.beyond_limit;
+    j["message"] = m.message;
+  }
+  return j;
+}
+
 }  // namespace
+
+nlohmann::json marginsJson(const std::optional<pogo::RootMargins>& margins) {
+  if (!margins) return nullptr;
+  return {{"gain", marginJson(margins->gain, "gain")},
+          {"phase", marginJson(margins->phase, "phase_rad")},
+          {"damping", marginJson(margins->damping, "damping_factor")}};
+}
 
 nlohmann::json pogoResultJson(const pogo::PogoResult& r) {
   json j;
@@ -38,7 +62,11 @@ nlohmann::json pogoResultJson(const pogo::PogoResult& r) {
   j["status"] = pogo::toString(r.status);
   j["message"] = r.message;
   json ev = json::array();
-  for (const pogo::Root& root : r.roots) ev.push_back(rootJson(root));
+  for (std::size_t i = 0; i < r.roots.size(); ++i) {
+    json e = rootJson(r.roots[i]);
+    e["margins"] = marginsJson(i < r.margins.size() ? r.margins[i] : std::nullopt);
+    ev.push_back(e);
+  }
   j["eigenvalues"] = ev;
   json timing = json::object();
   if (r.fast) timing["fast"] = r.fast_seconds;
@@ -98,6 +126,133 @@ nlohmann::json vehicleAnalysisJson(const pogo::VehicleAnalysis& analysis) {
   nlohmann::json j = pogoResultJson(analysis.result);
   j["lumping"] = lumpingJson(analysis.lumping);
   return j;
+}
+
+namespace {
+
+nlohmann::json optionalTime(const std::optional<double>& t) { return t ? json(*t) : json(nullptr); }
+
+nlohmann::json sweepStepJson(const pogo::SweepStep& step) {
+  const pogo::PogoResult& r = step.result;
+  json roots = json::array();
+  for (std::size_t i = 0; i < r.roots.size(); ++i) {
+    json e = rootJson(r.roots[i]);
+    e["mode"] = i < step.mode_of_root.size() && step.mode_of_root[i] > 0
+                    ? json(step.mode_of_root[i])
+                    : json(nullptr);
+    e["margins"] = marginsJson(i < r.margins.size() ? r.margins[i] : std::nullopt);
+    roots.push_back(e);
+  }
+  json j = {{"time_s", step.time_s},        {"status", pogo::toString(r.status)},
+            {"message", r.message},         {"stable", r.stable},
+            {"band_stable", r.band_stable}, {"fit_iterations", step.fit_iterations},
+            {"seconds", step.seconds},      {"roots", roots}};
+  if (r.exact) {
+    const pogo::Completeness& c = r.exact->completeness;
+    j["completeness"] = {{"status", pogo::toString(c.status)},
+                         {"count", c.count},
+                         {"found", c.found},
+                         {"winding", c.winding},
+                         {"poles_inside", c.poles_inside}};
+  }
+  return j;
+}
+
+nlohmann::json modeJson(const pogo::TrackedMode& m) {
+  json time = json::array(), freq = json::array(), damping = json::array(), gain = json::array();
+  for (const pogo::TrackPoint& p : m.points) {
+    time.push_back(p.time_s);
+    freq.push_back(p.root.frequencyHz());
+    damping.push_back(p.root.dampingRatio());
+    gain.push_back(p.margins && p.margins->gain.found ? json(p.margins->gain.value)
+                                                      : json(nullptr));
+  }
+  return {{"id", m.id},
+          {"name", m.name},
+          {"origin_kind", m.named() ? (m.feed_origin ? "feed" : "structure") : ""},
+          {"time_s", time},
+          {"frequency_hz", freq},
+          {"damping_ratio", damping},
+          {"gain_margin", gain},
+          {"min_damping_ratio", m.min_damping_ratio},
+          {"min_damping_time_s", m.min_damping_time_s},
+          {"first_growth_time_s", optionalTime(m.first_growth_time_s)},
+          {"min_mac", m.min_mac}};
+}
+
+std::string csvNumber(double v) { return fmt::format("{:.10g}", v); }
+
+std::string csvMargin(const std::optional<pogo::RootMargins>& m, pogo::MarginParameter which,
+                      bool frequency) {
+  if (!m) return "";
+  const pogo::Margin& x = which == pogo::MarginParameter::kGain    ? m->gain
+                          : which == pogo::MarginParameter::kPhase ? m->phase
+                                                                   : m->damping;
+  if (!x.found) return "";
+  if (frequency) return csvNumber(x.neutral_frequency_hz);
+  return csvNumber(which == pogo::MarginParameter::kPhase ? x.value * 180.0 / std::numbers::pi
+                                                          : x.value);
+}
+
+/// A CSV field: quoted (with doubled quotes) when it holds a comma or a quote.
+std::string csvText(const std::string& text) {
+  if (text.find_first_of(",\"") == std::string::npos) return text;
+  std::string out = "\"";
+  for (const char c : text) out += c == '"' ? std::string("\"\"") : std::string(1, c);
+  return out + "\"";
+}
+
+}  // namespace
+
+nlohmann::json sweepJson(const pogo::SweepResult& sweep) {
+  json times = json::array(), steps = json::array(), modes = json::array(), events = json::array();
+  for (const pogo::SweepStep& step : sweep.steps) {
+    times.push_back(step.time_s);
+    steps.push_back(sweepStepJson(step));
+  }
+  for (const pogo::TrackedMode& m : sweep.modes) modes.push_back(modeJson(m));
+  for (const pogo::Coalescence& c : sweep.coalescences) {
+    events.push_back({{"feed_mode", c.feed_mode},
+                      {"structure_mode", c.structure_mode},
+                      {"start_time_s", c.start_time_s},
+                      {"end_time_s", c.end_time_s},
+                      {"closest_time_s", c.closest_time_s},
+                      {"closest_share", c.closest_share},
+                      {"frequency_hz", c.frequency_hz}});
+  }
+  return {{"times_s", times},
+          {"status", pogo::toString(sweep.status)},
+          {"status_time_s", optionalTime(sweep.status_time_s)},
+          {"first_growth_time_s", optionalTime(sweep.first_growth_time_s)},
+          {"mean_fit_iterations", sweep.meanFitIterations()},
+          {"seconds", sweep.seconds},
+          {"steps", steps},
+          {"modes", modes},
+          {"coalescences", events}};
+}
+
+std::string sweepCsv(const pogo::SweepResult& sweep) {
+  std::ostringstream os;
+  os << "time_s,mode,name,kind,frequency_hz,damping_ratio,real_rad_s,imag_rad_s,growing,"
+        "gain_margin,gain_margin_frequency_hz,phase_margin_deg,damping_margin,"
+        "mac_with_previous\n";
+  for (const pogo::SweepStep& step : sweep.steps) {
+    for (const pogo::TrackedMode& m : sweep.modes) {
+      for (const pogo::TrackPoint& p : m.points) {
+        if (p.time_s != step.time_s) continue;
+        os << csvNumber(p.time_s) << ',' << m.id << ',' << csvText(m.name) << ','
+           << pogo::toString(p.root.kind) << ',' << csvNumber(p.root.frequencyHz()) << ','
+           << csvNumber(p.root.dampingRatio()) << ',' << csvNumber(p.root.s.real()) << ','
+           << csvNumber(p.root.s.imag()) << ',' << (p.root.growing() ? 1 : 0) << ','
+           << csvMargin(p.margins, pogo::MarginParameter::kGain, false) << ','
+           << csvMargin(p.margins, pogo::MarginParameter::kGain, true) << ','
+           << csvMargin(p.margins, pogo::MarginParameter::kPhase, false) << ','
+           << csvMargin(p.margins, pogo::MarginParameter::kDamping, false) << ','
+           << csvNumber(p.mac_with_previous) << '\n';
+      }
+    }
+  }
+  return os.str();
 }
 
 }  // namespace lvstab::report

@@ -247,3 +247,59 @@ TEST(PogoCli, BadPogoSectionNamesTheField) {
 
 }  // namespace
 }  // namespace lvstab
+
+namespace {
+
+using lvstab::testing::runLvstab;
+using lvstab::testing::sourcePath;
+
+// `lvstab pogo --sweep` (until scheduled models are read: the file's vehicle at every time):
+// the JSON has one step per time and the tracked modes, the CSV one row per time and mode,
+// the margins column of the band table is printed, and a bad sweep is an input error.
+TEST(PogoCli, SweepWritesJsonAndCsvAndTheUnstableMarginsAreBelowOne) {
+  const auto dir = lvstab::testing::makeTempDir("pogo_cli_sweep");
+  const auto json_path = dir / "sweep.json";
+  const auto csv_path = dir / "sweep.csv";
+  const std::string model = sourcePath("examples/stage1_60s_unstable.yaml").string();
+  const auto run = runLvstab({"pogo", model, "--sweep", "0:30:60", "--json", json_path.string(),
+                              "--csv", csv_path.string()});
+  ASSERT_EQ(run.exit_code, 0) << run.err;
+  EXPECT_NE(run.out.find("Tracked modes"), std::string::npos);
+  EXPECT_NE(run.out.find("a root first grows at 0.00 s"), std::string::npos) << run.out;
+  std::ifstream in(json_path);
+  const nlohmann::json j = nlohmann::json::parse(in);
+  ASSERT_EQ(j["steps"].size(), 3u);
+  EXPECT_EQ(j["first_growth_time_s"], 0.0);
+  ASSERT_FALSE(j["modes"].empty());
+  int growing = 0;
+  for (const auto& root : j["steps"][0]["roots"]) {
+    // The others: a gain margin found is above 1 (or none within [1e-4, 1e4]).
+    if (!root["growing"].get<bool>()) {
+      if (root["margins"].is_object() && root["margins"]["gain"]["found"].get<bool>()) {
+        EXPECT_GT(root["margins"]["gain"]["gain"].get<double>(), 1.0) << root["frequency_hz"];
+      }
+      continue;
+    }
+    ++growing;
+    EXPECT_TRUE(root["mode"].is_number());
+    ASSERT_TRUE(root["margins"]["gain"]["found"].get<bool>());
+    EXPECT_LT(root["margins"]["gain"]["gain"].get<double>(), 1.0);
+  }
+  EXPECT_EQ(growing, 2);
+  std::ifstream csv(csv_path);
+  std::string header;
+  std::getline(csv, header);
+  EXPECT_EQ(header.rfind("time_s,mode,name,kind,frequency_hz,damping_ratio", 0), 0u) << header;
+  int rows = 0;
+  for (std::string line; std::getline(csv, line);) ++rows;
+  EXPECT_GE(rows, 3 * 5);  // three times, at least the five band roots each
+  const auto one = runLvstab({"pogo", model});
+  EXPECT_NE(one.out.find("g* (at Hz)"), std::string::npos);
+  const auto bad = runLvstab({"pogo", model, "--sweep", "0:0:10"});
+  EXPECT_EQ(bad.exit_code, 1) << bad.err;
+  EXPECT_NE(bad.err.find("--sweep"), std::string::npos) << bad.err;
+  const auto csv_alone = runLvstab({"pogo", model, "--csv", csv_path.string()});
+  EXPECT_EQ(csv_alone.exit_code, 1);
+}
+
+}  // namespace

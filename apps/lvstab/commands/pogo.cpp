@@ -2,14 +2,22 @@
 //
 //   lvstab pogo MODEL [--method direct|fast|exact|all] [--fmin HZ] [--fmax HZ] [--json FILE]
 //                     [--fit-order N] [--fit-tolerance TOL]
+//   lvstab pogo MODEL --sweep T0:DT:T1 [--json FILE] [--csv FILE]   (pogo/sweep.h)
 //
 // Settings may also come from the model's `pogo:` section (lvstab/pogo/vehicle.h); the
 // command line wins.
 #include <algorithm>
+#include <array>
 #include <chrono>
+#include <functional>
 #include <iostream>
+#include <limits>
+#include <memory>
+#include <numbers>
 #include <optional>
 #include <string>
+
+#include <unistd.h>
 
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
@@ -21,6 +29,7 @@
 #include "lvstab/model/pogo_analysis.h"
 #include "lvstab/model/vehicle.h"
 #include "lvstab/pogo/analysis.h"
+#include "lvstab/pogo/sweep.h"
 #include "lvstab/propulsion/lumping.h"
 #include "lvstab/report/json.h"
 #include "lvstab/report/pogo_json.h"
@@ -39,6 +48,8 @@ struct PogoArgs {
   std::optional<int> fit_order;
   std::optional<double> fit_tolerance;
   std::string json_path;
+  std::string sweep;     ///< --sweep T0:DT:T1
+  std::string csv_path;  ///< --csv (with --sweep)
 };
 
 std::string num(double v, int digits = 4) { return cli::formatNumber(v, digits); }
@@ -50,21 +61,43 @@ std::string complexText(Complex s) {
 
 std::string sci(double v) { return fmt::format("{:.1e}", v); }
 
+/// g* (the frequency where the root reaches the axis), phi* in degrees, c*; "-" when none.
+std::array<std::string, 3> marginTexts(const std::optional<pogo::RootMargins>& m) {
+  if (!m) return {"-", "-", "-"};
+  const auto text = [](const pogo::Margin& x, double scale, int digits) {
+    if (x.found) return num(scale * x.value, digits);
+    return std::string(x.beyond_limit ? "beyond" : "n/c");
+  };
+  std::string gain = text(m->gain, 1.0, 4);
+  if (m->gain.found) gain += fmt::format(" ({} Hz)", num(m->gain.neutral_frequency_hz, 3));
+  return {gain, text(m->phase, 180.0 / std::numbers::pi, 2), text(m->damping, 1.0, 4)};
+}
+
 void printBandTable(const pogo::PogoResult& r) {
   report::Table t(
       {"#", "s (rad/s)", "f (Hz)", "damping", "stable", "residual",
-       "continues from (coupling -> 0)", "apparent mass"},
+       "continues from (coupling -> 0)", "apparent mass", "g* (at Hz)", "phi* (deg)", "c*"},
       {report::Align::kRight, report::Align::kRight, report::Align::kRight, report::Align::kRight,
-       report::Align::kLeft, report::Align::kRight, report::Align::kLeft, report::Align::kLeft});
+       report::Align::kLeft, report::Align::kRight, report::Align::kLeft, report::Align::kLeft,
+       report::Align::kRight, report::Align::kRight, report::Align::kRight});
   int index = 0;
-  for (const pogo::Root& root : r.roots) {
+  for (std::size_t i = 0; i < r.roots.size(); ++i) {
+    const pogo::Root& root = r.roots[i];
     if (root.kind != pogo::RootKind::kBand) continue;
+    const std::array<std::string, 3> margins =
+        marginTexts(i < r.margins.size() ? r.margins[i] : std::nullopt);
     t.addRow({std::to_string(++index), complexText(root.s), num(root.frequencyHz(), 3),
               num(root.dampingRatio(), 4), root.stable() ? "yes" : "NO", sci(root.residual),
               root.origin.empty() ? "-" : root.origin,
-              fmt::format("{:.0f}% structure", 100.0 * root.structure_share)});
+              fmt::format("{:.0f}% structure", 100.0 * root.structure_share), margins[0],
+              margins[1], margins[2]});
   }
   std::cout << t.render();
+  std::cout
+      << "g*: factor on the propulsion coupling s L_sp R L_qs at which the root is "
+         "neutral (< 1: growing); phi*: rotation of the coupling; c*: factor on the "
+         "structural damping (pogo/margins.h); beyond: no crossing for g, c in [1e-4, 1e4]; n/c: "
+         "the search did not converge\n";
 }
 
 void printOtherRoots(const pogo::PogoResult& r) {
@@ -189,7 +222,102 @@ void printComparison(const pogo::PogoResult& r) {
 /// Highest band edge accepted on the command line (Hz), as in the `pogo:` section's table.
 constexpr double kMaxBandHz = 1e6;
 
+/// The vehicle along the flight: the file's vehicle at every time (a model with tables over
+/// time gives its interpolated vehicle once scheduled models are read).
+std::function<model::Vehicle(double)> vehicleAtTime(const std::string& path) {
+  auto vehicle = std::make_shared<const model::Vehicle>(model::loadVehicle(path));
+  return [vehicle](double) { return *vehicle; };
+}
+
+void printSweep(const pogo::SweepResult& r) {
+  std::cout << "\nTracked modes (by continuation in time, null vectors of T checked):\n";
+  report::Table t({"mode", "continues from (coupling -> 0)", "times", "f (Hz) first-last",
+                   "min damping", "at (s)", "first growth (s)", "least g*", "min MAC"},
+                  {report::Align::kRight, report::Align::kLeft, report::Align::kRight,
+                   report::Align::kRight, report::Align::kRight, report::Align::kRight,
+                   report::Align::kRight, report::Align::kRight, report::Align::kRight});
+  for (const pogo::TrackedMode& m : r.modes) {
+    double least_gain = std::numeric_limits<double>::infinity();
+    bool in_band = false;
+    for (const pogo::TrackPoint& p : m.points) {
+      in_band = in_band || p.root.kind == pogo::RootKind::kBand;
+      if (p.margins && p.margins->gain.found)
+        least_gain = std::min(least_gain, p.margins->gain.value);
+    }
+    if (!in_band) continue;
+    t.addRow({std::to_string(m.id), m.named() ? m.name : "-", std::to_string(m.points.size()),
+              fmt::format("{}-{}", num(m.points.front().root.frequencyHz(), 3),
+                          num(m.points.back().root.frequencyHz(), 3)),
+              num(m.min_damping_ratio, 4), num(m.min_damping_time_s, 2),
+              m.first_growth_time_s ? num(*m.first_growth_time_s, 2) : "-",
+              std::isfinite(least_gain) ? num(least_gain, 4) : "-", num(m.min_mac, 3)});
+  }
+  std::cout << t.render();
+  for (const pogo::Coalescence& c : r.coalescences) {
+    std::cout << fmt::format(
+        "coalescence: mode {} (feed) within {}% of mode {} (structure) from {} s to {} s, "
+        "closest at {} s ({}%, {} Hz)\n",
+        c.feed_mode, num(100.0 * pogo::SweepOptions{}.coalescence_share, 1), c.structure_mode,
+        num(c.start_time_s, 2), num(c.end_time_s, 2), num(c.closest_time_s, 2),
+        num(100.0 * c.closest_share, 2), num(c.frequency_hz, 3));
+  }
+  if (r.coalescences.empty())
+    std::cout << "no coalescence (no feed mode within 5% of a structure mode)\n";
+  std::cout << fmt::format("fit: {} pole relocations per time on average (warm-started)\n",
+                           num(r.meanFitIterations(), 2));
+  if (r.status != pogo::PogoStatus::kOk) {
+    std::cout << fmt::format("note: status {} first at {} s\n", pogo::toString(r.status),
+                             num(*r.status_time_s, 2));
+  }
+  std::cout << (r.first_growth_time_s
+                    ? fmt::format("VERDICT: POGO UNSTABLE: a root first grows at {} s\n",
+                                  num(*r.first_growth_time_s, 2))
+                    : std::string("VERDICT: POGO STABLE at every time (no root found grows)\n"));
+}
+
+int runSweep(const PogoArgs& args) {
+  cli::RunOutputs outputs;
+  outputs.declare("--json", args.json_path);
+  outputs.declare("--csv", args.csv_path);
+  const std::vector<double> times = cli::parseTimeSweep(args.sweep);
+  const std::function<model::Vehicle(double)> vehicle_at = vehicleAtTime(args.model);
+  const model::Vehicle first = vehicle_at(times.front());
+  pogo::Overrides overrides;
+  if (!args.method.empty()) overrides.method = pogo::methodFromString(args.method);
+  if (overrides.method && *overrides.method != pogo::Method::kExact)
+    throw InputError("--sweep: the sweep runs the exact method; --method must be exact");
+  overrides.fmin_hz = args.fmin_hz;
+  overrides.fmax_hz = args.fmax_hz;
+  overrides.fit_order = args.fit_order;
+  overrides.fit_tolerance = args.fit_tolerance;
+  pogo::PogoOptions options = pogo::resolveOptions(first, overrides);
+  options.method = pogo::Method::kExact;
+  pogo::SweepOptions so;
+  so.times_s = times;
+  if (isatty(STDERR_FILENO) != 0) {
+    so.progress = [](int done, int total, double t) {
+      std::cerr << fmt::format("\rpogo sweep: {}/{} times (t = {} s)", done, total, t)
+                << (done == total ? "\n" : "") << std::flush;
+    };
+  }
+  const pogo::SweepResult r =
+      pogo::sweep([&](double t) { return pogo::coupledProblem(vehicle_at(t)); }, options, so);
+  const std::string name = first.name.empty() ? args.model : first.name;
+  std::cout << fmt::format(
+      "POGO sweep of {}: exact method, band {}-{} Hz, {} times from {} to {} s\n", name,
+      num(options.band.fmin_hz, 2), num(options.band.fmax_hz, 2), times.size(),
+      num(times.front(), 2), num(times.back(), 2));
+  printSweep(r);
+  std::cout << fmt::format("time: {:.1f} ms\n", 1e3 * r.seconds);
+  if (!args.json_path.empty()) outputs.stageJson(args.json_path, report::sweepJson(r));
+  if (!args.csv_path.empty()) outputs.stage(args.csv_path, report::sweepCsv(r));
+  outputs.commit();
+  return r.status == pogo::PogoStatus::kFailed ? cli::kExitNumericalFailure : cli::kExitOk;
+}
+
 int runPogo(const PogoArgs& args) {
+  if (!args.sweep.empty()) return runSweep(args);
+  if (!args.csv_path.empty()) throw InputError("--csv: only with --sweep");
   const auto t0 = std::chrono::steady_clock::now();
   cli::RunOutputs outputs;
   outputs.declare("--json", args.json_path);
@@ -280,6 +408,9 @@ const bool kRegistered = cli::registerCommand(
                        "target relative RMS error of the fit (default 1e-8)")
            ->check(cli::finiteRange(0.0, 1.0, true));
        cmd->add_option("--json", args->json_path, "write the result as JSON");
+       cmd->add_option("--sweep", args->sweep,
+                       "T0:DT:T1 (s): the exact method at every time, modes tracked");
+       cmd->add_option("--csv", args->csv_path, "with --sweep: one row per time and tracked mode");
        return [args]() { return runPogo(*args); };
      }});
 

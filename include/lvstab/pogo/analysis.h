@@ -10,6 +10,7 @@
 #include "lvstab/pogo/direct_method.h"
 #include "lvstab/pogo/exact_method.h"
 #include "lvstab/pogo/fast_method.h"
+#include "lvstab/pogo/margins.h"
 #include "lvstab/pogo/root.h"
 
 namespace lvstab::pogo {
@@ -25,6 +26,13 @@ struct PogoOptions {
   FastOptions fast;
   RefineOptions refine;
   DirectOptions direct;
+  /// Exact method: more Newton starts besides the fast eigenvalues (e.g. the roots of the
+  /// previous time of a sweep). Newton on the exact det T runs from each; a root it reaches
+  /// that no fast eigenvalue is within 1e-6 of (relative) is refined and counted with them.
+  std::vector<Complex> extra_starts;
+  bool name_roots = true;  ///< name the band roots by continuation to zero coupling
+  /// Gain, phase and damping margins (margins.h) of every band root and every growing root.
+  bool margins = true;
   void validate() const;
 };
 
@@ -49,6 +57,9 @@ struct PogoResult {
   PogoOptions options;
   Method method = Method::kExact;  ///< the method whose roots are `roots`
   std::vector<Root> roots;         ///< Im s >= 0, band roots first
+  /// One per root of `roots`: the margins of the band roots and of the growing complex
+  /// roots (nullopt for the others, or when PogoOptions::margins is false).
+  std::vector<std::optional<RootMargins>> margins;
   /// No root found grows: every root with Re s > 0 (in the band, outside it, real, or
   /// near zero beyond Band::nearZeroRadius()) makes this false.
   bool stable = true;

@@ -36,6 +36,10 @@ struct FastOptions {
   int fit_samples = 64;          ///< first grid of R(j omega)/(j omega), linear in frequency
   int max_fit_samples = 1024;    ///< the grid doubles up to this while the midpoint check fails
   double rank_tolerance = 1e-9;  ///< singular values below this x sigma_1 are dropped
+  /// Poles (rad/s) that start the automatic order search (e.g. the fitted poles of the
+  /// previous time of a sweep, pogo/sweep.h), in the fit::RationalModel layout; empty: the
+  /// search starts from its own poles. Ignored with fit_order > 0 or above max_fit_order.
+  VectorXcd initial_poles;
 
   void validate() const;
 };
@@ -73,8 +77,9 @@ struct FastResult {
   double fit_error =
       0.0;  ///< worst entry relative RMS error of the fit of R/s (samples + midpoints)
   int fit_iterations = 0;
-  int fit_samples = 0;  ///< samples of the final fit (its midpoints checked too)
-  int fit_refits = 0;   ///< grid doublings after a failed midpoint check
+  int fit_total_iterations = 0;  ///< pole relocations of every fit tried (order search, refits)
+  int fit_samples = 0;           ///< samples of the final fit (its midpoints checked too)
+  int fit_refits = 0;            ///< grid doublings after a failed midpoint check
   Eigen::Index augmented_dofs = 0;
   std::vector<Complex> eigenvalues;  ///< every eigenvalue of eq. 28, spurious zeros removed
   double fit_seconds = 0.0;

@@ -22,7 +22,7 @@ enum class MarginParameter { kGain, kPhase, kDamping };
 const char* toString(MarginParameter parameter);
 
 struct MarginOptions {
-  int max_steps = 60;               ///< Newton steps on Re s(p) = 0
+  int max_steps = 30;               ///< Newton steps on Re s(p) = 0
   int max_root_iterations = 40;     ///< Newton iterations on det T at each step
   double tolerance = 1e-12;         ///< |Re s| <= tolerance |s| at the neutral point
   double max_gain = 1e4;            ///< beyond: no gain margin (the root does not cross)
@@ -36,6 +36,9 @@ struct Margin {
   double value = 0.0;                 ///< g, phi (rad, in (-pi, pi]) or c at the neutral point
   double neutral_frequency_hz = 0.0;  ///< Im s / 2 pi there
   int steps = 0;
+  /// Not found because the Newton iteration drove the parameter past its limit (g or c beyond
+  /// [1 / max, max]): for a stable root, no crossing within the limit (margin > max).
+  bool beyond_limit = false;
   std::string message;  ///< why none was found
 };
 

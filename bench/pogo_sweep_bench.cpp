@@ -1,0 +1,87 @@
+// lvstab pogo — the sweep along the flight against separate analyses, in the same run:
+// the default vehicle (examples/stage1_60s.yaml) over 0-150 s every second (151 times), its
+// structural stiffness rising by 40 % over the burn (the structural frequencies sweep through
+// the feed modes). The 151 coupled problems are built before the clock starts, so both sides
+// time the analysis alone. Counters: sweep_ms, separate_ms, sweep_over_separate (target
+// < 0.2), fit iterations per time (warm-started sweep, and cold).
+#include <chrono>
+#include <cmath>
+#include <string>
+#include <vector>
+
+#include <benchmark/benchmark.h>
+
+#include "lvstab/model/vehicle.h"
+#include "lvstab/pogo/sweep.h"
+#include "lvstab/pogo/vehicle.h"
+
+namespace {
+
+using namespace lvstab;
+
+constexpr double kStiffeningShare = 0.4;  ///< K(t) = (1 + 0.4 t / 150 s) K
+constexpr double kBurnS = 150.0;
+
+struct Schedule {
+  pogo::PogoOptions options;
+  std::vector<double> times_s;
+  std::vector<pogo::CoupledProblem> problems;
+};
+
+Schedule defaultSchedule() {
+  const model::Vehicle v =
+      model::loadVehicle(std::string(LVSTAB_SOURCE_DIR) + "/examples/stage1_60s.yaml");
+  const pogo::CoupledProblem base = pogo::coupledProblem(*v.structure, *v.propulsion);
+  Schedule s;
+  s.options = v.pogo.options;
+  s.times_s = pogo::sweepTimes(0.0, 1.0, kBurnS);
+  for (const double t : s.times_s) {
+    const double factor = 1.0 + kStiffeningShare * t / kBurnS;
+    s.problems.emplace_back(base.mass(), base.damping(), factor * base.stiffness(), base.dofs(),
+                            [base](Complex z) { return base.impedance(z); });
+  }
+  return s;
+}
+
+double secondsSince(std::chrono::steady_clock::time_point t0) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+}
+
+/// range(0): 1 with margins at every time (both sides), 0 without.
+void BM_PogoSweep151(benchmark::State& state) {
+  const Schedule s = defaultSchedule();
+  const bool margins = state.range(0) != 0;
+  pogo::PogoOptions options = s.options;
+  options.margins = margins;
+  // The baseline: 151 separate one-time analyses (as `lvstab pogo` at each time).
+  const auto t_separate = std::chrono::steady_clock::now();
+  int cold_iterations = 0;
+  for (const pogo::CoupledProblem& p : s.problems) {
+    const pogo::PogoResult r = pogo::analyze(p, options);
+    cold_iterations += r.fast->fit_total_iterations;
+  }
+  const double separate_s = secondsSince(t_separate);
+  pogo::SweepOptions so;
+  so.times_s = s.times_s;
+  so.margins = margins;
+  double sweep_s = 0.0;
+  double warm_iterations = 0.0;
+  for (auto _ : state) {
+    const auto t0 = std::chrono::steady_clock::now();
+    const pogo::SweepResult r =
+        pogo::sweep([&s](double t) { return s.problems[static_cast<std::size_t>(std::lround(t))]; },
+                    options, so);
+    sweep_s = secondsSince(t0);
+    warm_iterations = r.meanFitIterations();
+    benchmark::DoNotOptimize(r.modes.size());
+  }
+  state.counters["sweep_ms"] = 1e3 * sweep_s;
+  state.counters["separate_ms"] = 1e3 * separate_s;
+  state.counters["sweep_over_separate"] = sweep_s / separate_s;
+  state.counters["fit_iterations_per_time"] = warm_iterations;
+  state.counters["cold_fit_iterations_per_time"] =
+      static_cast<double>(cold_iterations) / static_cast<double>(s.problems.size());
+}
+BENCHMARK(BM_PogoSweep151)->Arg(1)->Arg(0)->Unit(benchmark::kMillisecond)->Iterations(1);
+
+}  // namespace
