@@ -253,7 +253,7 @@ namespace {
 using lvstab::testing::runLvstab;
 using lvstab::testing::sourcePath;
 
-// `lvstab pogo --sweep` (until scheduled models are read: the file's vehicle at every time):
+// `lvstab pogo --sweep` (a file without tables over time: the same vehicle at every time):
 // the JSON has one step per time and the tracked modes, the CSV one row per time and mode,
 // the margins column of the band table is printed, and a bad sweep is an input error.
 TEST(PogoCli, SweepWritesJsonAndCsvAndTheUnstableMarginsAreBelowOne) {

@@ -27,6 +27,7 @@
 #include "lvstab/core/error.h"
 #include "lvstab/core/numeric.h"
 #include "lvstab/model/pogo_analysis.h"
+#include "lvstab/model/scheduled_vehicle.h"
 #include "lvstab/model/vehicle.h"
 #include "lvstab/pogo/analysis.h"
 #include "lvstab/pogo/sweep.h"
@@ -48,8 +49,9 @@ struct PogoArgs {
   std::optional<int> fit_order;
   std::optional<double> fit_tolerance;
   std::string json_path;
-  std::string sweep;     ///< --sweep T0:DT:T1
-  std::string csv_path;  ///< --csv (with --sweep)
+  std::string sweep;             ///< --sweep T0:DT:T1
+  std::string csv_path;          ///< --csv (with --sweep)
+  std::optional<double> time_s;  ///< --time: the scheduled model at this flight time
 };
 
 std::string num(double v, int digits = 4) { return cli::formatNumber(v, digits); }
@@ -221,12 +223,15 @@ void printComparison(const pogo::PogoResult& r) {
 
 /// Highest band edge accepted on the command line (Hz), as in the `pogo:` section's table.
 constexpr double kMaxBandHz = 1e6;
+/// Largest |--time| accepted (s), as the tables' `time[]` ranges.
+constexpr double kMaxFlightTimeS = 1e6;
 
-/// The vehicle along the flight: the file's vehicle at every time (a model with tables over
-/// time gives its interpolated vehicle once scheduled models are read).
+/// The vehicle along the flight: the scheduled model at each time (the plain vehicle when
+/// the file has no tables over time).
 std::function<model::Vehicle(double)> vehicleAtTime(const std::string& path) {
-  auto vehicle = std::make_shared<const model::Vehicle>(model::loadVehicle(path));
-  return [vehicle](double) { return *vehicle; };
+  auto vehicle =
+      std::make_shared<const model::ScheduledVehicle>(model::ScheduledVehicle::load(path));
+  return [vehicle](double t) { return vehicle->at(t); };
 }
 
 void printSweep(const pogo::SweepResult& r) {
@@ -321,7 +326,9 @@ int runPogo(const PogoArgs& args) {
   const auto t0 = std::chrono::steady_clock::now();
   cli::RunOutputs outputs;
   outputs.declare("--json", args.json_path);
-  const model::Vehicle vehicle = model::loadVehicle(args.model);
+  const model::Vehicle vehicle = args.time_s
+                                     ? model::ScheduledVehicle::load(args.model).at(*args.time_s)
+                                     : model::loadVehicle(args.model);
   pogo::Overrides overrides;
   if (!args.method.empty()) overrides.method = pogo::methodFromString(args.method);
   overrides.fmin_hz = args.fmin_hz;
@@ -411,6 +418,9 @@ const bool kRegistered = cli::registerCommand(
        cmd->add_option("--sweep", args->sweep,
                        "T0:DT:T1 (s): the exact method at every time, modes tracked");
        cmd->add_option("--csv", args->csv_path, "with --sweep: one row per time and tracked mode");
+       cmd->add_option("--time", args->time_s,
+                       "flight time, s: the model's tables over time evaluated there")
+           ->check(cli::finiteRange(-kMaxFlightTimeS, kMaxFlightTimeS));
        return [args]() { return runPogo(*args); };
      }});
 
