@@ -308,7 +308,10 @@ double NodeView::asScheduledNumber(Check check) const {
 double NodeView::asNumber(Check check) const {
   const double nan = std::numeric_limits<double>::quiet_NaN();
   if (absent_) return nan;  // absence was reported by child()
-  if (node_->node.IsMap()) return asScheduledNumber(check);
+  // Tables over time in the structure, propulsion and pogo sections; the flight section reads
+  // its tables itself where it allows them (flight::readScheduled), so a map is no number there.
+  const bool flight_section = path_.rfind("flight", 0) == 0;
+  if (node_->node.IsMap() && !flight_section) return asScheduledNumber(check);
   if (!node_->node.IsScalar()) {
     problem(std::string("expected ") + checkText(check) + ", found " + describeNode(node_->node));
     return nan;

@@ -45,6 +45,12 @@ CONDITIONALLY_REQUIRED = {
     # phi and/or sigma, as the station is used (gimbal: both, attitude and rate: sigma, ...)
     "flight.bending[].at.*.phi",
     "flight.bending[].at.*.sigma",
+    # on the pump unless its inlet_pressure gives the table (never both)
+    "propulsion.feedline[].cavitation_compliance",
+    "propulsion.feedline[].gain",
+    # inlet_pressure: exactly one of pressure and npsh (the schema's rule, not "required")
+    "propulsion.feedline[].inlet_pressure.pressure",
+    "propulsion.feedline[].inlet_pressure.npsh",
 }
 
 

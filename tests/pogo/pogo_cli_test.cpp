@@ -286,7 +286,7 @@ TEST(PogoCli, DirectMethodWarnsItCannotProveCompleteness) {
   EXPECT_EQ(run.out.find("POGO STABLE"), std::string::npos) << run.out;
   EXPECT_NE(run.out.find("POGO NOT DECIDED"), std::string::npos) << run.out;
   EXPECT_NE(run.err.find("cannot prove completeness"), std::string::npos) << run.err;
-  EXPECT_NE(run.err.find("status incomplete"), std::string::npos) << run.err;
+  EXPECT_NE(run.err.find("lvstab pogo: incomplete"), std::string::npos) << run.err;
 }
 
 TEST(PogoCli, TinyWaveSpeedIsIllConditioned) {
