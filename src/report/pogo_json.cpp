@@ -1,9 +1,11 @@
 #include "lvstab/report/pogo_json.h"
 
+#include "lvstab/io/csv.h"
 #include "lvstab/report/json.h"
 
 #include <cmath>
 #include <numbers>
+#include <optional>
 #include <sstream>
 
 #include <fmt/format.h>
@@ -191,26 +193,17 @@ nlohmann::json modeJson(const pogo::TrackedMode& m) {
           {"min_mac", m.min_mac}};
 }
 
-std::string csvNumber(double v) { return fmt::format("{:.10g}", v); }
-
-std::string csvMargin(const std::optional<pogo::RootMargins>& m, pogo::MarginParameter which,
-                      bool frequency) {
-  if (!m) return "";
+/// The margin `which` of a root (phase in degrees), or its neutral frequency; nullopt when
+/// there is none.
+std::optional<double> marginValue(const std::optional<pogo::RootMargins>& m,
+                                  pogo::MarginParameter which, bool frequency) {
+  if (!m) return std::nullopt;
   const pogo::Margin& x = which == pogo::MarginParameter::kGain    ? m->gain
                           : which == pogo::MarginParameter::kPhase ? m->phase
                                                                    : m->damping;
-  if (!x.found) return "";
-  if (frequency) return csvNumber(x.neutral_frequency_hz);
-  return csvNumber(which == pogo::MarginParameter::kPhase ? x.value * 180.0 / std::numbers::pi
-                                                          : x.value);
-}
-
-/// A CSV field: quoted (with doubled quotes) when it holds a comma or a quote.
-std::string csvText(const std::string& text) {
-  if (text.find_first_of(",\"") == std::string::npos) return text;
-  std::string out = "\"";
-  for (const char c : text) out += c == '"' ? std::string("\"\"") : std::string(1, c);
-  return out + "\"";
+  if (!x.found) return std::nullopt;
+  if (frequency) return x.neutral_frequency_hz;
+  return which == pogo::MarginParameter::kPhase ? x.value * 180.0 / std::numbers::pi : x.value;
 }
 
 }  // namespace
@@ -243,27 +236,43 @@ nlohmann::json sweepJson(const pogo::SweepResult& sweep) {
 }
 
 std::string sweepCsv(const pogo::SweepResult& sweep) {
-  std::ostringstream os;
-  os << "time_s,mode,name,kind,frequency_hz,damping_ratio,real_rad_s,imag_rad_s,growing,"
-        "gain_margin,gain_margin_frequency_hz,phase_margin_deg,damping_margin,"
-        "mac_with_previous\n";
+  io::CsvWriter csv({{"time", "s"},
+                     {"mode", "1"},
+                     {"name", ""},
+                     {"kind", ""},
+                     {"frequency", "Hz"},
+                     {"damping_ratio", "1"},
+                     {"real", "rad/s"},
+                     {"imag", "rad/s"},
+                     {"growing", "1"},
+                     {"gain_margin", "1"},
+                     {"gain_margin_frequency", "Hz"},
+                     {"phase_margin", "deg"},
+                     {"damping_margin", "1"},
+                     {"mac_with_previous", "1"}});
   for (const pogo::SweepStep& step : sweep.steps) {
     for (const pogo::TrackedMode& m : sweep.modes) {
       for (const pogo::TrackPoint& p : m.points) {
         if (p.time_s != step.time_s) continue;
-        os << csvNumber(p.time_s) << ',' << m.id << ',' << csvText(m.name) << ','
-           << pogo::toString(p.root.kind) << ',' << csvNumber(p.root.frequencyHz()) << ','
-           << csvNumber(p.root.dampingRatio()) << ',' << csvNumber(p.root.s.real()) << ','
-           << csvNumber(p.root.s.imag()) << ',' << (p.root.growing() ? 1 : 0) << ','
-           << csvMargin(p.margins, pogo::MarginParameter::kGain, false) << ','
-           << csvMargin(p.margins, pogo::MarginParameter::kGain, true) << ','
-           << csvMargin(p.margins, pogo::MarginParameter::kPhase, false) << ','
-           << csvMargin(p.margins, pogo::MarginParameter::kDamping, false) << ','
-           << csvNumber(p.mac_with_previous) << '\n';
+        csv.number(p.time_s)
+            .integer(m.id)
+            .text(m.name)
+            .text(pogo::toString(p.root.kind))
+            .number(p.root.frequencyHz())
+            .number(p.root.dampingRatio())
+            .number(p.root.s.real())
+            .number(p.root.s.imag())
+            .integer(p.root.growing() ? 1 : 0)
+            .number(marginValue(p.margins, pogo::MarginParameter::kGain, false))
+            .number(marginValue(p.margins, pogo::MarginParameter::kGain, true))
+            .number(marginValue(p.margins, pogo::MarginParameter::kPhase, false))
+            .number(marginValue(p.margins, pogo::MarginParameter::kDamping, false))
+            .number(p.mac_with_previous)
+            .endRow();
       }
     }
   }
-  return os.str();
+  return csv.str();
 }
 
 }  // namespace lvstab::report

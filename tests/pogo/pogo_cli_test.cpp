@@ -347,7 +347,8 @@ TEST(PogoCli, SweepWritesJsonAndCsvAndTheUnstableMarginsAreBelowOne) {
   std::ifstream csv(csv_path);
   std::string header;
   std::getline(csv, header);
-  EXPECT_EQ(header.rfind("time_s,mode,name,kind,frequency_hz,damping_ratio", 0), 0u) << header;
+  EXPECT_EQ(header.rfind("time [s],mode [1],name,kind,frequency [Hz],damping_ratio [1]", 0), 0u)
+      << header;
   int rows = 0;
   for (std::string line; std::getline(csv, line);) ++rows;
   EXPECT_GE(rows, 3 * 5);  // three times, at least the five band roots each
