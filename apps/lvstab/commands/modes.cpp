@@ -24,6 +24,7 @@
 #include "lvstab/model/analyses.h"
 #include "lvstab/model/vehicle.h"
 #include "lvstab/report/json.h"
+#include "lvstab/report/modes_json.h"
 #include "lvstab/report/table.h"
 #include "lvstab/structure/modal_analysis.h"
 
@@ -114,29 +115,9 @@ CommandResult runModes(const ModesArguments& args) {
     return finished(modes.outcome());
   }
   if (!args.json_path.empty()) {
-    nlohmann::json out;
+    nlohmann::json out = report::modesJson(structure_model, modes, args.shapes ? &shapes : nullptr);
     out["model"] = args.model_path;
-    out["dofs"] = structure_model.size();
     if (std::isfinite(args.fmax_hz)) out["cutoff_frequency_hz"] = args.fmax_hz;
-    out["method"] = structure::toString(modes.method_used);
-    out["modes"] = nlohmann::json::array();
-    if (args.shapes) {
-      out["dof_labels"] = structure_model.dofLabels();
-      out["shape_normalization"] = "mass: Phi^T M Phi = I (kg^-1/2); largest entry positive";
-    }
-    for (Eigen::Index k = 0; k < modes.size(); ++k) {
-      nlohmann::json mode = {
-          {"index", k + 1},
-          {"frequency_hz", modes.frequency_hz(k)},
-          {"omega_rad_s", modes.omega_rad_s(k)},
-          {"generalized_mass", modes.generalized_mass_kg(k)},
-          {"rigid", static_cast<bool>(modes.rigid[static_cast<std::size_t>(k)])}};
-      if (args.shapes) {
-        const VectorXd column = shapes.col(k);
-        mode["shape"] = std::vector<double>(column.data(), column.data() + column.size());
-      }
-      out["modes"].push_back(mode);
-    }
     outputs.stageJson(args.json_path, out);
     for (const std::string& path : outputs.commit()) std::cout << "wrote " << path << "\n";
   }
