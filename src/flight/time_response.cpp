@@ -79,6 +79,10 @@ double windSpeed(const FrozenPlane& plane, ResponseInput input, double t) {
   return 0.0;
 }
 
+/// An attitude or angle of attack beyond this (rad) is a diverged response: the linear
+/// small-angle model means nothing there, and the simulation stops.
+constexpr double kDivergedAngleRad = 10.0;
+
 TimeResponse simulate(const FrozenPlane& plane, ResponseInput input,
                       const ResponseOptions& options) {
   options.validate();
@@ -145,14 +149,21 @@ TimeResponse simulate(const FrozenPlane& plane, ResponseInput input,
     row(8) = windSpeed(plane, input, t);
     for (int k = 2; k < nc; ++k) row(7 + k) = x(k);
     r.samples.row(i) = row;
+    if (!row.allFinite() || std::abs(row(1)) > kDivergedAngleRad ||
+        std::abs(row(3)) > kDivergedAngleRad) {
+      // Keep the last finite sample (the first one is always finite: x = 0).
+      const Eigen::Index kept = row.allFinite() || i == 0 ? i + 1 : i;
+      r.diverged = true;
+      r.stop_time_s = r.samples(kept - 1, 0);
+      r.samples.conservativeResize(kept, Eigen::NoChange);
+      break;
+    }
     if (i < steps) {
       const Eigen::Vector2d um = inputAt(t + 0.5 * options.step_s);
       x = Phi * x + Gamma * um;
     }
   }
-  if (!r.samples.allFinite()) {
-    throw InternalError("time response produced non-finite values");
-  }
+  if (!r.diverged) r.stop_time_s = static_cast<double>(steps) * options.step_s;
   return r;
 }
 

@@ -371,6 +371,7 @@ cli::CommandResult runFlight(const FlightArgs& args) {
   std::cout << fmt::format("\nclosed-loop time responses ({} s):\n", num(ropt.duration_s, 2));
   report::Table rt({"input", "theta peak (rad)", "alpha peak (rad)", "delta peak (rad)",
                     "q*alpha peak (Pa rad)", "final theta (rad)"});
+  std::string diverged;
   for (flight::ResponseInput input : kResponseInputs) {
     if (input != flight::ResponseInput::kAttitudeStep && !(frozen.velocity_m_s > 0.0)) {
       std::cout << fmt::format("  {}: skipped (velocity 0: no wind angle of attack)\n",
@@ -386,11 +387,19 @@ cli::CommandResult runFlight(const FlightArgs& args) {
         {"theta_peak_rad", resp.peak("theta_rad")},
         {"alpha_peak_rad", resp.peak("alpha_rad")},
         {"delta_peak_rad", resp.peak("delta_rad")},
-        {"q_alpha_peak_pa_rad", resp.peak("q_alpha_pa_rad")}};
+        {"q_alpha_peak_pa_rad", resp.peak("q_alpha_pa_rad")},
+        {"diverged", resp.diverged},
+        {"stop_time_s", resp.stop_time_s}};
+    if (resp.diverged) {
+      diverged += fmt::format(
+          "  {}: the response DIVERGES: |theta| or |alpha| above 10 rad (or overflow) at t = {} "
+          "s; stopped there (peaks and CSV up to that time)\n",
+          flight::responseInputName(input), resp.stop_time_s);
+    }
     if (!args.csv_prefix.empty()) outputs.stage(responseCsvPath(args, input), resp.csv());
   }
   if (!r.closed_loop_stable) std::cout << "  (closed loop unstable: responses diverge)\n";
-  std::cout << rt.render();
+  std::cout << rt.render() << diverged;
   if (!args.frequency_csv.empty()) {
     io::CsvWriter csv(
         {{"omega", "rad/s"}, {"L_re", "1"}, {"L_im", "1"}, {"gain", "dB"}, {"phase", "deg"}});

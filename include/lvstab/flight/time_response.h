@@ -32,7 +32,11 @@ struct TimeResponse {
   /// The CSV header of each column (name and SI unit): time [s], theta [rad], ...,
   /// xi_<slosh> [m], q_<mode> [m] (bending coordinate of a dimensionless mode shape).
   std::vector<io::CsvColumn> csv_columns;
-  Eigen::MatrixXd samples;  ///< one row per time
+  Eigen::MatrixXd samples;  ///< one row per time (up to stop_time_s)
+  /// The response diverged: |theta| or |alpha| passed 10 rad (or a value overflowed) at
+  /// stop_time_s, where the simulation stopped; the samples end there.
+  bool diverged = false;
+  double stop_time_s = 0.0;  ///< the last sample's time
   /// Largest |value| of a column.
   [[nodiscard]] double peak(const std::string& column) const;
   /// CSV text (header line `name [unit]`, one row per sample, shortest round-trip numbers).
