@@ -66,18 +66,61 @@ bool parseReal(const std::string& token, double& value) {
   throw InputError(fmt::format("{}:{}: {}", name, line, message));
 }
 
-}  // namespace
+/// Limits of what the reader accepts.
+constexpr long long kMaxDimension = 100000000;        ///< rows or columns
+constexpr long long kMaxReservedTriplets = 10000000;  ///< reserved up front, not a limit
 
-SparseMatrixd readMatrixMarket(const std::filesystem::path& path) {
-  const std::string name = path.string();
-  std::ifstream in(path);
-  if (!in || std::filesystem::is_directory(path)) {
-    throw InputError(name + ": cannot open the Matrix Market file for reading");
-  }
-  std::string line;
+/// The open file and the number of the line last read (for the messages).
+struct MarketReader {
+  std::string name;
+  std::ifstream in;
   int line_number = 0;
-  if (!std::getline(in, line)) failAt(name, 1, "empty file; expected a '%%MatrixMarket' header");
-  line_number = 1;
+
+  /// The next line that is not blank or a comment (trimmed); false at the end of the file.
+  bool nextDataLine(std::string& text) {
+    std::string line;
+    while (std::getline(in, line)) {
+      ++line_number;
+      text = trimmed(line);
+      if (text.empty() || text[0] == '%') continue;
+      return true;
+    }
+    return false;
+  }
+
+  [[noreturn]] void fail(const std::string& message) const { failAt(name, line_number, message); }
+};
+
+struct MarketHeader {
+  bool coordinate = true;  ///< else 'array'
+  bool symmetric = false;
+};
+
+struct MarketSize {
+  long long rows = 0;
+  long long cols = 0;
+  long long entries = 0;
+};
+
+/// Where the next value of an 'array' file goes (column-major).
+struct ArrayCursor {
+  long long row = 0;
+  long long col = 0;
+};
+
+struct MarketEntry {
+  long long i = 0;  ///< 0-based
+  long long j = 0;
+  double value = 0.0;
+};
+
+MarketHeader readHeader(MarketReader& reader) {
+  const std::string& name = reader.name;
+  std::string line;
+  if (!std::getline(reader.in, line)) {
+    failAt(name, 1, "empty file; expected a '%%MatrixMarket' header");
+  }
+  reader.line_number = 1;
   std::vector<std::string> header;
   splitTokens(lower(trimmed(line)), 0, header);
   if (header.size() != 5 || header[0] != "%%matrixmarket" || header[1] != "matrix") {
@@ -101,104 +144,131 @@ SparseMatrixd readMatrixMarket(const std::filesystem::path& path) {
   if (symmetry != "general" && symmetry != "symmetric") {
     failAt(name, 1, "expected symmetry 'general' or 'symmetric', found '" + symmetry + "'");
   }
-  const bool symmetric = symmetry == "symmetric";
+  return MarketHeader{format == "coordinate", symmetry == "symmetric"};
+}
 
-  // Size line (after comments).
+/// The size line (after comments); an 'array' file's entry count follows from it.
+MarketSize readSize(MarketReader& reader, const MarketHeader& header) {
+  std::string t;
+  if (!reader.nextDataLine(t)) reader.fail("missing the size line");
+  const std::size_t size_tokens = header.coordinate ? 3 : 2;
+  MarketSize size;
+  const std::string expected_size = header.coordinate ? "'rows columns entries'" : "'rows columns'";
   std::vector<std::string> tokens;
-  bool have_size = false;
-  while (std::getline(in, line)) {
-    ++line_number;
-    const std::string t = trimmed(line);
-    if (t.empty() || t[0] == '%') continue;
-    have_size = true;
-    break;
+  if (!splitTokens(t, size_tokens, tokens) || !parseIndex(tokens[0], size.rows) ||
+      !parseIndex(tokens[1], size.cols) ||
+      (header.coordinate && !parseIndex(tokens[2], size.entries)) || size.rows < 1 ||
+      size.cols < 1 || size.entries < 0) {
+    reader.fail("expected the size line " + expected_size + " of positive integers, found " +
+                shown(t));
   }
-  if (!have_size) failAt(name, line_number, "missing the size line");
-  const std::size_t size_tokens = format == "coordinate" ? 3 : 2;
-  long long rows = 0;
-  long long cols = 0;
-  long long entries = 0;
-  const std::string expected_size =
-      format == "coordinate" ? "'rows columns entries'" : "'rows columns'";
-  if (!splitTokens(trimmed(line), size_tokens, tokens) || !parseIndex(tokens[0], rows) ||
-      !parseIndex(tokens[1], cols) || (format == "coordinate" && !parseIndex(tokens[2], entries)) ||
-      rows < 1 || cols < 1 || entries < 0) {
-    failAt(name, line_number,
-           "expected the size line " + expected_size + " of positive integers, found " +
-               shown(trimmed(line)));
+  if (header.symmetric && size.rows != size.cols) {
+    reader.fail(
+        fmt::format("a symmetric matrix must be square, found {} x {}", size.rows, size.cols));
   }
-  if (symmetric && rows != cols) {
-    failAt(name, line_number,
-           fmt::format("a symmetric matrix must be square, found {} x {}", rows, cols));
+  if (size.rows > kMaxDimension || size.cols > kMaxDimension) reader.fail("matrix too large");
+  if (!header.coordinate) {
+    size.entries = header.symmetric ? size.rows * (size.rows + 1) / 2 : size.rows * size.cols;
   }
-  if (rows > 100000000 || cols > 100000000) failAt(name, line_number, "matrix too large");
-  if (format == "array") {
-    entries = symmetric ? rows * (rows + 1) / 2 : rows * cols;
-  }
+  return size;
+}
 
+/// 'row column value' of a coordinate file, checked against the size.
+MarketEntry coordinateEntry(const MarketReader& reader, const std::string& t,
+                            const MarketSize& size) {
+  std::vector<std::string> tokens;
+  MarketEntry e;
+  if (!splitTokens(t, 3, tokens) || !parseIndex(tokens[0], e.i) || !parseIndex(tokens[1], e.j) ||
+      !parseReal(tokens[2], e.value)) {
+    reader.fail(
+        "expected an entry 'row column value' (integers, a finite number), "
+        "found " +
+        shown(t));
+  }
+  if (e.i < 1 || e.i > size.rows || e.j < 1 || e.j > size.cols) {
+    reader.fail(fmt::format("entry ({}, {}) is outside the {} x {} matrix", e.i, e.j, size.rows,
+                            size.cols));
+  }
+  --e.i;
+  --e.j;
+  return e;
+}
+
+/// One value of an array file at the cursor, which then moves on. Column-major; a symmetric
+/// array file holds the lower triangle, column by column.
+MarketEntry arrayEntry(const MarketReader& reader, const std::string& t, const MarketSize& size,
+                       bool symmetric, ArrayCursor& cursor) {
+  std::vector<std::string> tokens;
+  MarketEntry e;
+  if (!splitTokens(t, 1, tokens) || !parseReal(tokens[0], e.value)) {
+    reader.fail("expected one finite number, found " + shown(t));
+  }
+  e.i = cursor.row;
+  e.j = cursor.col;
+  ++cursor.row;
+  if (cursor.row >= size.rows) {
+    ++cursor.col;
+    cursor.row = symmetric ? cursor.col : 0;
+  }
+  return e;
+}
+
+/// The entry (and its mirror in a symmetric file) as triplets.
+void addEntry(const MarketReader& reader, const MarketEntry& e, bool symmetric,
+              std::vector<Eigen::Triplet<double>>& triplets) {
+  if (symmetric && e.j > e.i) {
+    reader.fail(
+        fmt::format("entry ({}, {}) is above the diagonal; a symmetric file "
+                    "stores the lower triangle only",
+                    e.i + 1, e.j + 1));
+  }
+  triplets.emplace_back(static_cast<Eigen::Index>(e.i), static_cast<Eigen::Index>(e.j), e.value);
+  if (symmetric && e.i != e.j) {
+    triplets.emplace_back(static_cast<Eigen::Index>(e.j), static_cast<Eigen::Index>(e.i), e.value);
+  }
+}
+
+std::vector<Eigen::Triplet<double>> readEntries(MarketReader& reader, const MarketHeader& header,
+                                                const MarketSize& size) {
   std::vector<Eigen::Triplet<double>> triplets;
+  const long long expected_triplets = header.symmetric ? 2 * size.entries : size.entries;
   triplets.reserve(
-      static_cast<std::size_t>(std::min<long long>(symmetric ? 2 * entries : entries, 10000000)));
+      static_cast<std::size_t>(std::min<long long>(expected_triplets, kMaxReservedTriplets)));
   long long read = 0;
-  long long array_row = 0;
-  long long array_col = 0;
-  while (read < entries && std::getline(in, line)) {
-    ++line_number;
-    const std::string t = trimmed(line);
-    if (t.empty() || t[0] == '%') continue;
-    long long i = 0;
-    long long j = 0;
-    double value = 0.0;
-    if (format == "coordinate") {
-      if (!splitTokens(t, 3, tokens) || !parseIndex(tokens[0], i) || !parseIndex(tokens[1], j) ||
-          !parseReal(tokens[2], value)) {
-        failAt(name, line_number,
-               "expected an entry 'row column value' (integers, a finite number), "
-               "found " +
-                   shown(t));
-      }
-      if (i < 1 || i > rows || j < 1 || j > cols) {
-        failAt(name, line_number,
-               fmt::format("entry ({}, {}) is outside the {} x {} matrix", i, j, rows, cols));
-      }
-      --i;
-      --j;
-    } else {
-      if (!splitTokens(t, 1, tokens) || !parseReal(tokens[0], value)) {
-        failAt(name, line_number, "expected one finite number, found " + shown(t));
-      }
-      i = array_row;
-      j = array_col;
-      // Column-major; a symmetric array file holds the lower triangle, column by column.
-      ++array_row;
-      if (array_row >= rows) {
-        ++array_col;
-        array_row = symmetric ? array_col : 0;
-      }
-    }
-    if (symmetric && j > i) {
-      failAt(name, line_number,
-             fmt::format("entry ({}, {}) is above the diagonal; a symmetric file "
-                         "stores the lower triangle only",
-                         i + 1, j + 1));
-    }
-    triplets.emplace_back(static_cast<Eigen::Index>(i), static_cast<Eigen::Index>(j), value);
-    if (symmetric && i != j) {
-      triplets.emplace_back(static_cast<Eigen::Index>(j), static_cast<Eigen::Index>(i), value);
-    }
+  ArrayCursor cursor;
+  std::string t;
+  while (read < size.entries && reader.nextDataLine(t)) {
+    const MarketEntry e = header.coordinate ? coordinateEntry(reader, t, size)
+                                            : arrayEntry(reader, t, size, header.symmetric, cursor);
+    addEntry(reader, e, header.symmetric, triplets);
     ++read;
   }
-  if (read < entries) {
-    failAt(name, line_number, fmt::format("expected {} entries, found {}", entries, read));
+  if (read < size.entries) {
+    reader.fail(fmt::format("expected {} entries, found {}", size.entries, read));
   }
-  while (std::getline(in, line)) {
-    ++line_number;
-    const std::string t = trimmed(line);
-    if (t.empty() || t[0] == '%') continue;
-    failAt(name, line_number,
-           fmt::format("more entries than the {} announced, found {}", entries, shown(t)));
+  return triplets;
+}
+
+/// Nothing but blank lines and comments may follow the announced entries.
+void expectEnd(MarketReader& reader, long long entries) {
+  std::string t;
+  if (reader.nextDataLine(t)) {
+    reader.fail(fmt::format("more entries than the {} announced, found {}", entries, shown(t)));
   }
-  SparseMatrixd matrix(static_cast<Eigen::Index>(rows), static_cast<Eigen::Index>(cols));
+}
+
+}  // namespace
+
+SparseMatrixd readMatrixMarket(const std::filesystem::path& path) {
+  MarketReader reader{path.string(), std::ifstream(path), 0};
+  if (!reader.in || std::filesystem::is_directory(path)) {
+    throw InputError(reader.name + ": cannot open the Matrix Market file for reading");
+  }
+  const MarketHeader header = readHeader(reader);
+  const MarketSize size = readSize(reader, header);
+  const std::vector<Eigen::Triplet<double>> triplets = readEntries(reader, header, size);
+  expectEnd(reader, size.entries);
+  SparseMatrixd matrix(static_cast<Eigen::Index>(size.rows), static_cast<Eigen::Index>(size.cols));
   matrix.setFromTriplets(triplets.begin(), triplets.end());
   matrix.makeCompressed();
   return matrix;
