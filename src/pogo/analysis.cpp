@@ -213,148 +213,221 @@ double highestStructuralFrequencyHz(const CoupledProblem& problem) {
   return hzFromRadPerSecond(std::sqrt(std::max(lambda, 0.0)));
 }
 
-PogoResult analyze(const CoupledProblem& problem, const PogoOptions& options, double feed_max_hz) {
-  options.validate();
-  PogoResult out;
-  out.options = options;
+namespace {
+
+/// An exact band root and a direct root this close (relative) are the same root (method all).
+constexpr double kDirectMatchShare = 1e-6;
+
+/// The solvers a method runs.
+struct SolverSet {
+  bool fast = false;
+  bool exact = false;
+  bool direct = false;
+};
+
+SolverSet solversOf(Method method) {
+  return SolverSet{method != Method::kDirect, method == Method::kExact || method == Method::kAll,
+                   method == Method::kDirect || method == Method::kAll};
+}
+
+/// The reasons found for a status other than kOk (kIncomplete first, then kNotConverged).
+struct StatusReasons {
+  std::vector<std::string> incomplete;
+  std::string not_converged;
+};
+
+/// The model's reach against the band: a warning and a reason for kIncomplete when short.
+void checkReach(const CoupledProblem& problem, const PogoOptions& options, double feed_max_hz,
+                PogoResult& out, StatusReasons& reasons) {
   out.reach.structure_max_hz = highestStructuralFrequencyHz(problem);
   out.reach.feed_max_hz = feed_max_hz;
-  std::vector<std::string> incomplete;  // reasons for kIncomplete
   if (!out.reach.resolves(options.band)) {
     out.warnings.push_back(reachWarning(out.reach, options.band));
-    incomplete.push_back(out.warnings.back());
+    reasons.incomplete.push_back(out.warnings.back());
   }
-  out.method = options.method == Method::kAll ? Method::kExact : options.method;
-  const bool need_fast = options.method != Method::kDirect;
-  const bool need_exact = options.method == Method::kExact || options.method == Method::kAll;
-  const bool need_direct = options.method == Method::kDirect || options.method == Method::kAll;
-  auto t0 = std::chrono::steady_clock::now();
-  if (need_fast) {
-    out.fast = solveFast(problem, options.band, options.fast);
-    out.fast_seconds = secondsSince(t0);
-    if (out.fast->status == FastStatus::kIllConditioned ||
-        out.fast->status == FastStatus::kEigenFailed) {
-      out.status = PogoStatus::kFailed;
-      out.message =
-          fmt::format("fast method: {}: {}", toString(out.fast->status), out.fast->message);
-      if (!incomplete.empty()) out.message += "; " + joined(incomplete);
-      return out;
-    }
+}
+
+/// The fast method; false (status kFailed, with the reasons so far) when it cannot give roots.
+bool runFast(const CoupledProblem& problem, const PogoOptions& options,
+             const StatusReasons& reasons, PogoResult& out) {
+  const auto t0 = std::chrono::steady_clock::now();
+  out.fast = solveFast(problem, options.band, options.fast);
+  out.fast_seconds = secondsSince(t0);
+  if (out.fast->status != FastStatus::kIllConditioned &&
+      out.fast->status != FastStatus::kEigenFailed) {
+    return true;
   }
-  if (need_exact) {
-    t0 = std::chrono::steady_clock::now();
-    const std::vector<Complex> starts = withExtraStarts(
-        problem, out.fast->eigenvalues, options.extra_starts, options.band, options.refine);
-    out.exact = refineAndCount(problem, starts, out.fast->fit, options.band, options.refine);
-    out.exact_seconds = secondsSince(t0) + out.fast_seconds;
-  }
-  if (need_direct) {
-    t0 = std::chrono::steady_clock::now();
-    out.direct = solveDirect(problem, options.band, options.direct);
-    out.direct_seconds = secondsSince(t0);
-  }
+  out.status = PogoStatus::kFailed;
+  out.message = fmt::format("fast method: {}: {}", toString(out.fast->status), out.fast->message);
+  if (!reasons.incomplete.empty()) out.message += "; " + joined(reasons.incomplete);
+  return false;
+}
+
+/// The exact method from the fast eigenvalues and the extra starts (its time includes the
+/// fast method's).
+void runExact(const CoupledProblem& problem, const PogoOptions& options, PogoResult& out) {
+  const auto t0 = std::chrono::steady_clock::now();
+  const std::vector<Complex> starts = withExtraStarts(
+      problem, out.fast->eigenvalues, options.extra_starts, options.band, options.refine);
+  out.exact = refineAndCount(problem, starts, out.fast->fit, options.band, options.refine);
+  out.exact_seconds = secondsSince(t0) + out.fast_seconds;
+}
+
+void runDirect(const CoupledProblem& problem, const PogoOptions& options, PogoResult& out) {
+  const auto t0 = std::chrono::steady_clock::now();
+  out.direct = solveDirect(problem, options.band, options.direct);
+  out.direct_seconds = secondsSince(t0);
+}
+
+/// The roots of the reported method.
+std::vector<Root> reportedRoots(const CoupledProblem& problem, const PogoOptions& options,
+                                const PogoResult& out) {
   switch (out.method) {
     case Method::kDirect:
-      out.roots = out.direct->roots;
-      break;
+      return out.direct->roots;
     case Method::kFast:
-      out.roots = fastRoots(problem, *out.fast, options.band);
-      break;
+      return fastRoots(problem, *out.fast, options.band);
     default:
-      out.roots = out.exact->roots;
-      break;
+      return out.exact->roots;
   }
-  if (out.fast && options.name_roots) {
-    std::vector<Complex> feed_poles;
-    const ImpedanceFit& fit = out.fast->fit;
-    for (Eigen::Index k = 0; k < fit.poles.size(); ++k)
-      if (fit.ranks[static_cast<std::size_t>(k)] > 0) feed_poles.push_back(fit.poles(k));
-    nameByContinuation(problem, feed_poles, options.band.omegaMax(), out.roots);
-  }
-  out.margins.assign(out.roots.size(), std::nullopt);
-  if (options.margins) addMargins(problem, options.band.omegaMax(), out);
+}
+
+/// Names the roots by continuation from the feed poles the fit kept (rank > 0).
+void nameRoots(const CoupledProblem& problem, const PogoOptions& options, PogoResult& out) {
+  std::vector<Complex> feed_poles;
+  const ImpedanceFit& fit = out.fast->fit;
+  for (Eigen::Index k = 0; k < fit.poles.size(); ++k)
+    if (fit.ranks[static_cast<std::size_t>(k)] > 0) feed_poles.push_back(fit.poles(k));
+  nameByContinuation(problem, feed_poles, options.band.omegaMax(), out.roots);
+}
+
+void setStability(PogoResult& out) {
   for (const Root& r : out.roots) {
     if (r.kind == RootKind::kBand && !r.stable()) out.band_stable = false;
     if (r.growing()) out.stable = false;
   }
-  // Status: kIncomplete for every reason found, else kNotConverged, else kOk.
-  std::string not_converged;
+}
+
+/// The exact method's completeness and convergence, or the fast method's fit.
+void collectSolverReasons(PogoResult& out, StatusReasons& reasons) {
   if (out.method == Method::kExact) {
     const Completeness& c = out.exact->completeness;
     if (c.status == CompletenessStatus::kMismatch ||
         c.status == CompletenessStatus::kContourFailed ||
         c.status == CompletenessStatus::kPoleUnconfirmed) {
-      incomplete.push_back(fmt::format("completeness: {} ({})", toString(c.status), c.message));
+      reasons.incomplete.push_back(
+          fmt::format("completeness: {} ({})", toString(c.status), c.message));
     } else if (c.cap_hit) {
       out.warnings.push_back(fmt::format("completeness: {}", c.message));
     }
     if (out.exact->not_converged > 0) {
-      not_converged =
+      reasons.not_converged =
           fmt::format("{} band refinement(s) did not converge", out.exact->not_converged);
     }
   } else if (out.method == Method::kFast && out.fast->status != FastStatus::kOk) {
-    not_converged = fmt::format("fast method: {}", out.fast->message);
+    reasons.not_converged = fmt::format("fast method: {}", out.fast->message);
   }
+}
+
+/// The direct method's capped starts, and (when it is the reported method) that it proves
+/// no completeness.
+void collectDirectReasons(const PogoOptions& options, PogoResult& out, StatusReasons& reasons) {
   if (out.direct && out.direct->capped) {
     out.warnings.push_back(
         fmt::format("the direct method's starts were capped at {} (the band needs {} at {:.4g} Hz "
                     "spacing; a start every {:.4g} Hz was used)",
                     options.direct.max_starts, out.direct->requested_starts,
                     options.direct.grid_spacing_hz, out.direct->spacing_hz));
-    if (out.method == Method::kDirect) incomplete.push_back(out.warnings.back());
+    if (out.method == Method::kDirect) reasons.incomplete.push_back(out.warnings.back());
   }
   if (out.method == Method::kDirect) {
     out.warnings.push_back(
         "the direct method cannot prove completeness (it counts no roots and may miss some, "
         "e.g. a lightly damped root between its starts); use --method exact or all for a proof");
-    incomplete.push_back(out.warnings.back());
+    reasons.incomplete.push_back(out.warnings.back());
   }
-  if (!incomplete.empty()) {
+}
+
+/// Status: kIncomplete for every reason found, else kNotConverged, else kOk.
+void setStatus(const StatusReasons& reasons, PogoResult& out) {
+  if (!reasons.incomplete.empty()) {
     out.status = PogoStatus::kIncomplete;
-    out.message = joined(incomplete);
-  } else if (!not_converged.empty()) {
+    out.message = joined(reasons.incomplete);
+  } else if (!reasons.not_converged.empty()) {
     out.status = PogoStatus::kNotConverged;
-    out.message = not_converged;
+    out.message = reasons.not_converged;
   }
-  // Comparison (method all): each exact band root against the nearest fast and direct root.
+}
+
+/// Method all: each exact band root against the nearest fast eigenvalue and the first unused
+/// direct root within kDirectMatchShare.
+void compareMethods(PogoResult& out) {
+  std::vector<Complex> direct_roots;
+  for (const Root& r : out.direct->roots) direct_roots.push_back(r.s);
+  std::vector<bool> direct_used(direct_roots.size(), false);
+  for (const Root& r : out.exact->roots) {
+    if (r.kind != RootKind::kBand) continue;
+    Comparison c;
+    c.exact = r.s;
+    double best = std::numeric_limits<double>::infinity();
+    for (const Complex& z : out.fast->eigenvalues) {
+      if (std::abs(z - r.s) < best) {
+        best = std::abs(z - r.s);
+        c.fast = z;
+      }
+    }
+    c.fast_vs_exact = best / std::abs(r.s);
+    out.max_fast_vs_exact = std::max(out.max_fast_vs_exact, c.fast_vs_exact);
+    for (std::size_t i = 0; i < direct_roots.size(); ++i) {
+      const double d = std::abs(direct_roots[i] - r.s) / std::abs(r.s);
+      if (d <= kDirectMatchShare && !direct_used[i]) {
+        c.direct = direct_roots[i];
+        c.direct_vs_exact = d;
+        direct_used[i] = true;
+        break;
+      }
+    }
+    if (!c.direct) ++out.direct_missed;
+    out.comparison.push_back(c);
+  }
+  out.direct_spurious = static_cast<int>(std::count(direct_used.begin(), direct_used.end(), false));
+}
+
+/// Fast and exact without direct: the largest distance of a band root to the fast eigenvalues.
+void compareFastWithExact(PogoResult& out) {
+  for (const Root& r : out.exact->roots) {
+    if (r.kind != RootKind::kBand) continue;
+    double best = std::numeric_limits<double>::infinity();
+    for (const Complex& z : out.fast->eigenvalues) best = std::min(best, std::abs(z - r.s));
+    out.max_fast_vs_exact = std::max(out.max_fast_vs_exact, best / std::abs(r.s));
+  }
+}
+
+}  // namespace
+
+PogoResult analyze(const CoupledProblem& problem, const PogoOptions& options, double feed_max_hz) {
+  options.validate();
+  PogoResult out;
+  out.options = options;
+  StatusReasons reasons;
+  checkReach(problem, options, feed_max_hz, out, reasons);
+  out.method = options.method == Method::kAll ? Method::kExact : options.method;
+  const SolverSet solvers = solversOf(options.method);
+  if (solvers.fast && !runFast(problem, options, reasons, out)) return out;
+  if (solvers.exact) runExact(problem, options, out);
+  if (solvers.direct) runDirect(problem, options, out);
+  out.roots = reportedRoots(problem, options, out);
+  if (out.fast && options.name_roots) nameRoots(problem, options, out);
+  out.margins.assign(out.roots.size(), std::nullopt);
+  if (options.margins) addMargins(problem, options.band.omegaMax(), out);
+  setStability(out);
+  collectSolverReasons(out, reasons);
+  collectDirectReasons(options, out, reasons);
+  setStatus(reasons, out);
   if (options.method == Method::kAll) {
-    std::vector<Complex> direct_roots;
-    for (const Root& r : out.direct->roots) direct_roots.push_back(r.s);
-    std::vector<bool> direct_used(direct_roots.size(), false);
-    for (const Root& r : out.exact->roots) {
-      if (r.kind != RootKind::kBand) continue;
-      Comparison c;
-      c.exact = r.s;
-      double best = std::numeric_limits<double>::infinity();
-      for (const Complex& z : out.fast->eigenvalues) {
-        if (std::abs(z - r.s) < best) {
-          best = std::abs(z - r.s);
-          c.fast = z;
-        }
-      }
-      c.fast_vs_exact = best / std::abs(r.s);
-      out.max_fast_vs_exact = std::max(out.max_fast_vs_exact, c.fast_vs_exact);
-      for (std::size_t i = 0; i < direct_roots.size(); ++i) {
-        const double d = std::abs(direct_roots[i] - r.s) / std::abs(r.s);
-        if (d <= 1e-6 && !direct_used[i]) {
-          c.direct = direct_roots[i];
-          c.direct_vs_exact = d;
-          direct_used[i] = true;
-          break;
-        }
-      }
-      if (!c.direct) ++out.direct_missed;
-      out.comparison.push_back(c);
-    }
-    out.direct_spurious =
-        static_cast<int>(std::count(direct_used.begin(), direct_used.end(), false));
+    compareMethods(out);
   } else if (out.fast && out.exact) {
-    for (const Root& r : out.exact->roots) {
-      if (r.kind != RootKind::kBand) continue;
-      double best = std::numeric_limits<double>::infinity();
-      for (const Complex& z : out.fast->eigenvalues) best = std::min(best, std::abs(z - r.s));
-      out.max_fast_vs_exact = std::max(out.max_fast_vs_exact, best / std::abs(r.s));
-    }
+    compareFastWithExact(out);
   }
   return out;
 }
