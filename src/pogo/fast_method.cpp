@@ -279,154 +279,230 @@ double worstEntryError(const fit::RationalModel& model, const fit::FrequencyResp
   return worst;
 }
 
-}  // namespace
+/// The fit of solveFast (seed 000, step 1): its settings and thresholds.
+/// The fitted band when fit_fmin/fit_fmax are 0 (automatic): these fractions of the band's ends.
+constexpr double kAutoFitFminShare = 0.5;
+constexpr double kAutoFitFmaxShare = 1.5;
+/// An entry whose RMS is below this share of the overall RMS is scaled by the overall RMS.
+constexpr double kNegligibleEntryRmsShare = 1e-300;
+/// A fit of the search that stopped improving by 0.1 % per iteration is done: the search
+/// then adds a pair (the error is always measured on the final model, so a loose stop
+/// costs at most a larger order, never a wrong error).
+constexpr double kFitErrorChangeTolerance = 1e-3;
+/// One relocation per order on the way up (the poles only start the next order); the fit
+/// that meets the target is then continued to convergence. On the distributed example this
+/// takes the search from 35 to 7 iterations (14 -> 22 poles) at the same final error.
+constexpr int kGrowthIterations = 1;
+/// The starting order: one pair per resonance peak plus what the peaks do not show: two real
+/// poles (H = R/s has one at s = 0 when R(0) != 0) and three pairs (heavily damped propulsion
+/// modes, poles beyond each end of the fitted band); at least this minimum.
+constexpr int kPolesBesidesPeaks = 8;
+constexpr int kMinInitialOrder = 2;
 
-FastResult solveFast(const CoupledProblem& problem, const Band& band, const FastOptions& options) {
-  band.validate();
-  options.validate();
-  const auto t0 = std::chrono::steady_clock::now();
-  const double f_lo = options.fit_fmin_hz > 0.0 ? options.fit_fmin_hz : 0.5 * band.fmin_hz;
-  const double f_hi = options.fit_fmax_hz > 0.0 ? options.fit_fmax_hz : 1.5 * band.fmax_hz;
-  // Step 1 (eqs 13-14): sample H(s) = R(s)/s on the imaginary axis and fit it with the fit
-  // module (relaxed vector fitting, order chosen for the worst entry's relative RMS error).
-  // The fit starts from fit_samples samples, linear in frequency, and is checked at the
-  // midpoints between them, which it has not seen. When the check misses the tolerance
-  // (a response the grid under-resolves), the grid is doubled (the samples plus the
-  // midpoints) and the search restarts from the poles found, up to max_fit_samples.
-  int samples = options.fit_samples;
-  fit::FrequencyResponse data = sampleOverS(problem, f_lo, f_hi, samples);
-  // Each entry scaled to unit RMS: the unweighted least squares then weighs every entry by
-  // 1/||h_e|| (entries of R differ by orders of magnitude), and keeps the fit's fast path
-  // (one factorization of the basis per iteration for all entries). The scale is fixed
-  // from the first grid.
+struct FitBand {
+  double lo_hz = 0.0;
+  double hi_hz = 0.0;
+};
+
+FitBand fitBand(const Band& band, const FastOptions& options) {
+  return FitBand{
+      options.fit_fmin_hz > 0.0 ? options.fit_fmin_hz : kAutoFitFminShare * band.fmin_hz,
+      options.fit_fmax_hz > 0.0 ? options.fit_fmax_hz : kAutoFitFmaxShare * band.fmax_hz};
+}
+
+/// Each entry's RMS over the samples. Scaled to unit RMS, the unweighted least squares weighs
+/// every entry by 1/||h_e|| (entries of R differ by orders of magnitude), and keeps the fit's
+/// fast path (one factorization of the basis per iteration for all entries). The scale is
+/// fixed from the first grid.
+VectorXd entryScale(const fit::FrequencyResponse& data) {
   const Eigen::Index entries = data.samples.cols();
   VectorXd entry_scale = VectorXd::Ones(entries);
-  {
-    const double sample_count = static_cast<double>(data.samples.rows());
-    const double overall_rms = data.samples.norm() / std::sqrt(sample_count * entries);
-    for (Eigen::Index e = 0; e < entries; ++e) {
-      const double rms = data.samples.col(e).norm() / std::sqrt(sample_count);
-      entry_scale(e) = rms > 1e-300 * overall_rms ? rms : overall_rms;
-    }
-  }
-  const auto scaleEntries = [&](fit::FrequencyResponse& d) {
-    for (Eigen::Index e = 0; e < entries; ++e) d.samples.col(e) /= entry_scale(e);
-  };
-  scaleEntries(data);
-  fit::OrderSelectionOptions selection;
-  selection.target_relative_rms_error = options.fit_tolerance;
-  selection.measure = fit::ErrorMeasure::kWorstEntryRelativeRms;
-  selection.max_order = options.max_fit_order;
-  selection.fit.asymptote = fit::Asymptote::kD;
-  // A fit of the search that stopped improving by 0.1 % per iteration is done: the search
-  // then adds a pair (the error is always measured on the final model, so a loose stop
-  // costs at most a larger order, never a wrong error).
-  selection.fit.error_change_tolerance = 1e-3;
-  // No pruning: a pole the fit does not need has a negligible residue, which
-  // impedanceFitFromModel truncates to rank 0 (no auxiliary variable, no root), so the
-  // pruning fits (one removal that succeeds on a negligible pole, one that fails) would
-  // cost 15-20 % of the fit iterations and change no root.
-  selection.prune = false;
-  // One relocation per order on the way up (the poles only start the next order); the fit
-  // that meets the target is then continued to convergence. On the distributed example this
-  // takes the search from 35 to 7 iterations (14 -> 22 poles) at the same final error.
-  selection.growth_iterations = 1;
-  {
-    // Starting order from the response: one pair per resonance peak of the (entry-scaled)
-    // ||H(j omega)||, plus what the peaks do not show: two real poles (H = R/s has one at
-    // s = 0 when R(0) != 0) and three pairs (heavily damped propulsion modes, poles beyond
-    // each end of the fitted band). The search adds pairs from there.
-    const VectorXd level = data.samples.rowwise().norm();
-    int peaks = 0;
-    for (Eigen::Index k = 1; k + 1 < level.size(); ++k)
-      if (level(k) > level(k - 1) && level(k) >= level(k + 1)) ++peaks;
-    selection.initial_order = std::clamp(2 * peaks + 8, 2, selection.max_order);
-  }
-  const auto given_order = static_cast<int>(options.initial_poles.size());
-  if (given_order >= 1 && given_order <= selection.max_order) {
-    selection.fit.initial_poles = options.initial_poles;
-    selection.initial_order = given_order;
-  }
-  fit::VectorFitResult fitted;
-  std::string order_reason;
-  double worst_entry_error = 0.0;
-  int refits = 0;
-  int total_iterations = 0;
-  for (;;) {
-    if (options.fit_order > 0) {
-      fit::VectorFitOptions vf = selection.fit;
-      vf.order = options.fit_order;
-      fitted = fit::vectorFit(data, vf);
-      total_iterations += fitted.summary.iterations;
-    } else {
-      const fit::OrderSelectionResult chosen = fit::selectOrder(data, selection);
-      fitted = chosen.fit;
-      order_reason = chosen.reason;
-      for (const fit::OrderSelectionStep& trial : chosen.steps)
-        total_iterations += trial.iterations;
-    }
-    const double step = (f_hi - f_lo) / (samples - 1);
-    fit::FrequencyResponse check =
-        sampleOverS(problem, f_lo + 0.5 * step, f_hi - 0.5 * step, samples - 1);
-    scaleEntries(check);
-    // On the fitted samples the fit's summary has the per-entry errors already (none when
-    // the fitted model is not finite).
-    const VectorXd& fitted_errors = fitted.summary.entry_relative_rms_error;
-    worst_entry_error = fitted_errors.size() > 0 ? std::max(fitted_errors.maxCoeff(),
-                                                            worstEntryError(fitted.model, check))
-                                                 : std::numeric_limits<double>::infinity();
-    const int doubled = 2 * samples - 1;
-    if (options.fit_order > 0 || worst_entry_error <= options.fit_tolerance ||
-        doubled > options.max_fit_samples)
-      break;
-    // The doubled grid is the samples and the midpoints, both already evaluated (and
-    // scaled): interleave them.
-    fit::FrequencyResponse merged;
-    merged.rows = data.rows;
-    merged.cols = data.cols;
-    merged.s.resize(doubled);
-    merged.samples.resize(doubled, entries);
-    for (Eigen::Index k = 0; k < doubled; ++k) {
-      const fit::FrequencyResponse& from = k % 2 == 0 ? data : check;
-      merged.s(k) = from.s(k / 2);
-      merged.samples.row(k) = from.samples.row(k / 2);
-    }
-    data = std::move(merged);
-    samples = doubled;
-    selection.fit.initial_poles = fitted.model.poles;
-    selection.initial_order =
-        std::min(static_cast<int>(fitted.model.poles.size()), selection.max_order);
-    if (selection.fit.initial_poles.size() != selection.initial_order)
-      selection.fit.initial_poles.resize(0);
-    ++refits;
-  }
-  // Undo the entry scaling (entry e is (e / cols, e % cols), see frequency_response.h).
-  fit::RationalModel& model = fitted.model;
+  const double sample_count = static_cast<double>(data.samples.rows());
+  const double overall_rms = data.samples.norm() / std::sqrt(sample_count * entries);
   for (Eigen::Index e = 0; e < entries; ++e) {
+    const double rms = data.samples.col(e).norm() / std::sqrt(sample_count);
+    entry_scale(e) = rms > kNegligibleEntryRmsShare * overall_rms ? rms : overall_rms;
+  }
+  return entry_scale;
+}
+
+void scaleEntries(const VectorXd& entry_scale, fit::FrequencyResponse& d) {
+  for (Eigen::Index e = 0; e < entry_scale.size(); ++e) d.samples.col(e) /= entry_scale(e);
+}
+
+/// Undoes the entry scaling (entry e is (e / cols, e % cols), see frequency_response.h).
+void unscaleEntries(const VectorXd& entry_scale, fit::RationalModel& model) {
+  for (Eigen::Index e = 0; e < entry_scale.size(); ++e) {
     const Eigen::Index i = e / model.cols;
     const Eigen::Index j = e % model.cols;
     for (MatrixXcd& c : model.residues) c(i, j) *= entry_scale(e);
     if (model.D.size() > 0) model.D(i, j) *= entry_scale(e);
     if (model.E.size() > 0) model.E(i, j) *= entry_scale(e);
   }
-  const ImpedanceFit fit = impedanceFitFromModel(fitted.model, options.rank_tolerance);
-  const double fit_seconds = secondsSince(t0);
-  FastResult out = solveWithFit(problem, fit, band.omegaMax());
-  out.fit_order = static_cast<int>(fitted.model.order());
-  out.fit_error = worst_entry_error;
-  out.fit_iterations = fitted.summary.iterations;
-  out.fit_total_iterations = total_iterations;
-  out.fit_samples = samples;
-  out.fit_refits = refits;
+}
+
+/// Starting order from the response: one pair per resonance peak of the (entry-scaled)
+/// ||H(j omega)|| and kPolesBesidesPeaks; the search adds pairs from there.
+int initialOrderFromPeaks(const fit::FrequencyResponse& data, int max_order) {
+  const VectorXd level = data.samples.rowwise().norm();
+  int peaks = 0;
+  for (Eigen::Index k = 1; k + 1 < level.size(); ++k)
+    if (level(k) > level(k - 1) && level(k) >= level(k + 1)) ++peaks;
+  return std::clamp(2 * peaks + kPolesBesidesPeaks, kMinInitialOrder, max_order);
+}
+
+/// The order search for the worst entry's relative RMS error. No pruning: a pole the fit does
+/// not need has a negligible residue, which impedanceFitFromModel truncates to rank 0 (no
+/// auxiliary variable, no root), so the pruning fits (one removal that succeeds on a
+/// negligible pole, one that fails) would cost 15-20 % of the fit iterations and change no
+/// root. Given initial poles replace the order from the peaks.
+fit::OrderSelectionOptions selectionOptions(const FastOptions& options,
+                                            const fit::FrequencyResponse& data) {
+  fit::OrderSelectionOptions selection;
+  selection.target_relative_rms_error = options.fit_tolerance;
+  selection.measure = fit::ErrorMeasure::kWorstEntryRelativeRms;
+  selection.max_order = options.max_fit_order;
+  selection.fit.asymptote = fit::Asymptote::kD;
+  selection.fit.error_change_tolerance = kFitErrorChangeTolerance;
+  selection.prune = false;
+  selection.growth_iterations = kGrowthIterations;
+  selection.initial_order = initialOrderFromPeaks(data, selection.max_order);
+  const auto given_order = static_cast<int>(options.initial_poles.size());
+  if (given_order >= 1 && given_order <= selection.max_order) {
+    selection.fit.initial_poles = options.initial_poles;
+    selection.initial_order = given_order;
+  }
+  return selection;
+}
+
+/// What the fit loop found.
+struct FitOutcome {
+  fit::VectorFitResult fitted;
+  std::string order_reason;
+  double worst_entry_error = 0.0;
+  int samples = 0;
+  int refits = 0;
+  int total_iterations = 0;
+};
+
+/// One fit of `data`: at the given order, or with the order search.
+void fitSamples(const fit::FrequencyResponse& data, const fit::OrderSelectionOptions& selection,
+                const FastOptions& options, FitOutcome& outcome) {
+  if (options.fit_order > 0) {
+    fit::VectorFitOptions vf = selection.fit;
+    vf.order = options.fit_order;
+    outcome.fitted = fit::vectorFit(data, vf);
+    outcome.total_iterations += outcome.fitted.summary.iterations;
+  } else {
+    const fit::OrderSelectionResult chosen = fit::selectOrder(data, selection);
+    outcome.fitted = chosen.fit;
+    outcome.order_reason = chosen.reason;
+    for (const fit::OrderSelectionStep& trial : chosen.steps)
+      outcome.total_iterations += trial.iterations;
+  }
+}
+
+/// The worst entry error on the fitted samples (the fit's summary has them already; none when
+/// the fitted model is not finite) and on the midpoints `check`.
+double checkedError(const fit::VectorFitResult& fitted, const fit::FrequencyResponse& check) {
+  const VectorXd& fitted_errors = fitted.summary.entry_relative_rms_error;
+  return fitted_errors.size() > 0
+             ? std::max(fitted_errors.maxCoeff(), worstEntryError(fitted.model, check))
+             : std::numeric_limits<double>::infinity();
+}
+
+/// The doubled grid: the samples and the midpoints, both already evaluated (and scaled),
+/// interleaved.
+fit::FrequencyResponse interleaved(const fit::FrequencyResponse& data,
+                                   const fit::FrequencyResponse& check, int doubled) {
+  fit::FrequencyResponse merged;
+  merged.rows = data.rows;
+  merged.cols = data.cols;
+  merged.s.resize(doubled);
+  merged.samples.resize(doubled, data.samples.cols());
+  for (Eigen::Index k = 0; k < doubled; ++k) {
+    const fit::FrequencyResponse& from = k % 2 == 0 ? data : check;
+    merged.s(k) = from.s(k / 2);
+    merged.samples.row(k) = from.samples.row(k / 2);
+  }
+  return merged;
+}
+
+/// The search restarts from the poles found (when they fit under the maximum order).
+void restartFrom(const fit::RationalModel& model, fit::OrderSelectionOptions& selection) {
+  selection.fit.initial_poles = model.poles;
+  selection.initial_order = std::min(static_cast<int>(model.poles.size()), selection.max_order);
+  if (selection.fit.initial_poles.size() != selection.initial_order)
+    selection.fit.initial_poles.resize(0);
+}
+
+/// Step 1 (eqs 13-14): sample H(s) = R(s)/s on the imaginary axis and fit it with the fit
+/// module (relaxed vector fitting, order chosen for the worst entry's relative RMS error).
+/// The fit starts from fit_samples samples, linear in frequency, and is checked at the
+/// midpoints between them, which it has not seen. When the check misses the tolerance
+/// (a response the grid under-resolves), the grid is doubled (the samples plus the
+/// midpoints) and the search restarts from the poles found, up to max_fit_samples.
+FitOutcome fitImpedanceOverS(const CoupledProblem& problem, const FitBand& band,
+                             const FastOptions& options) {
+  FitOutcome outcome;
+  outcome.samples = options.fit_samples;
+  fit::FrequencyResponse data = sampleOverS(problem, band.lo_hz, band.hi_hz, outcome.samples);
+  const VectorXd entry_scale = entryScale(data);
+  scaleEntries(entry_scale, data);
+  fit::OrderSelectionOptions selection = selectionOptions(options, data);
+  for (;;) {
+    fitSamples(data, selection, options, outcome);
+    const double step = (band.hi_hz - band.lo_hz) / (outcome.samples - 1);
+    fit::FrequencyResponse check =
+        sampleOverS(problem, band.lo_hz + 0.5 * step, band.hi_hz - 0.5 * step, outcome.samples - 1);
+    scaleEntries(entry_scale, check);
+    outcome.worst_entry_error = checkedError(outcome.fitted, check);
+    const int doubled = 2 * outcome.samples - 1;
+    if (options.fit_order > 0 || outcome.worst_entry_error <= options.fit_tolerance ||
+        doubled > options.max_fit_samples)
+      break;
+    data = interleaved(data, check, doubled);
+    outcome.samples = doubled;
+    restartFrom(outcome.fitted.model, selection);
+    ++outcome.refits;
+  }
+  unscaleEntries(entry_scale, outcome.fitted.model);
+  return outcome;
+}
+
+/// The fit's numbers in the result, and kFitNotConverged when a searched fit missed the
+/// tolerance.
+void recordFit(const FitOutcome& fitted, const FastOptions& options, double fit_seconds,
+               FastResult& out) {
+  out.fit_order = static_cast<int>(fitted.fitted.model.order());
+  out.fit_error = fitted.worst_entry_error;
+  out.fit_iterations = fitted.fitted.summary.iterations;
+  out.fit_total_iterations = fitted.total_iterations;
+  out.fit_samples = fitted.samples;
+  out.fit_refits = fitted.refits;
   out.fit_seconds = fit_seconds;
   if (out.status == FastStatus::kOk && options.fit_order == 0 &&
-      !(worst_entry_error <= options.fit_tolerance)) {
+      !(fitted.worst_entry_error <= options.fit_tolerance)) {
     out.status = FastStatus::kFitNotConverged;
     out.message = fmt::format(
         "fit error {:.2e} (fitted samples and their midpoints) above tolerance {:.2e} with up "
         "to {} samples and order {} ({})",
-        worst_entry_error, options.fit_tolerance, samples, options.max_fit_order, order_reason);
+        fitted.worst_entry_error, options.fit_tolerance, fitted.samples, options.max_fit_order,
+        fitted.order_reason);
   }
+}
+
+}  // namespace
+
+FastResult solveFast(const CoupledProblem& problem, const Band& band, const FastOptions& options) {
+  band.validate();
+  options.validate();
+  const auto t0 = std::chrono::steady_clock::now();
+  const FitOutcome fitted = fitImpedanceOverS(problem, fitBand(band, options), options);
+  const ImpedanceFit fit = impedanceFitFromModel(fitted.fitted.model, options.rank_tolerance);
+  const double fit_seconds = secondsSince(t0);
+  FastResult out = solveWithFit(problem, fit, band.omegaMax());
+  recordFit(fitted, options, fit_seconds, out);
   return out;
 }
 
