@@ -279,7 +279,8 @@ double worstEntryError(const fit::RationalModel& model, const fit::FrequencyResp
   return worst;
 }
 
-/// The fit of solveFast (seed 000, step 1): its settings and thresholds.
+// The fit of solveFast (seed 000, step 1): its settings and thresholds.
+
 /// The fitted band when fit_fmin/fit_fmax are 0 (automatic): these fractions of the band's ends.
 constexpr double kAutoFitFminShare = 0.5;
 constexpr double kAutoFitFmaxShare = 1.5;
