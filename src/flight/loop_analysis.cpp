@@ -486,60 +486,92 @@ LoopAnalysis analyze(const FrozenPlane& plane, const AnalysisOptions& options) {
   return analyze(plane, options, workspace);
 }
 
-LoopAnalysis analyze(const FrozenPlane& plane, const AnalysisOptions& options,
-                     AnalysisWorkspace& workspace) {
-  options.validate();
-  LoopAnalysis r;
-  r.time_s = plane.time_s;
-  r.plane = plane.plane;
-  const SecondOrderEquations eq = buildEquations(plane);
-  const StateSpace air = airframeStateSpace(eq);
-  const StateSpace loop0 = loopStateSpace(plane, eq, 0);
-  const StateSpace loopP = loopStateSpace(plane, eq, plane.pade_order);
-  const StateSpace closed = closeLoop(loopP);
-  r.state_names = closed.states;
+namespace {
 
-  auto groupsOf = [&](const std::vector<std::string>& states) {
-    std::vector<std::string> g;
-    for (const std::string& s : states) {
-      std::string base = s;
-      if (base.size() > 4 && base.compare(base.size() - 4, 4, "_dot") == 0) {
-        base = base.substr(0, base.size() - 4);
-      }
-      if (base.rfind("delay", 0) == 0) base = "delay";
-      if (base.rfind("filter", 0) == 0) base = "filter";
-      if (base == "delta") base = "actuator";
-      g.push_back(base);
+/// Thresholds of the frozen-time analysis (`analyze` and its stages).
+struct Tolerances {
+  /// Stability threshold: Re s > eps = this x the spectral scale counts as unstable (the
+  /// Nyquist contour runs at the same Re s = eps, so the two decisions are comparable).
+  static constexpr double kStabilityEpsRelative = 1e-9;
+  /// Default top frequency: max(floor, factor x the highest model frequency).
+  static constexpr double kOmegaMaxFloorRadS = 200.0;
+  static constexpr double kOmegaMaxModelFactor = 20.0;
+  /// Grid refinement around a lightly damped pole: half-width max(factor |Re p|,
+  /// relative x |Im p|), `kPoleRefinePointsPerSide` points on each side.
+  static constexpr double kPoleRefineDampingFactor = 10.0;
+  static constexpr double kPoleRefineMinRelative = 1e-4;
+  static constexpr int kPoleRefinePointsPerSide = 40;
+  /// Band of a flexible mode: omega / ratio .. omega x ratio (split at geometric means).
+  static constexpr double kSloshBandRatio = 1.25;
+  static constexpr double kBendingBandRatio = 1.3;
+  /// Bisection of a crossing in log omega.
+  static constexpr int kCrossingBisections = 60;
+  static constexpr double kCrossingRelativeWidth = 1e-12;
+  /// Peak gain reported for a band with no grid point.
+  static constexpr double kNoPeakGainDb = -400.0;
+};
+
+/// State names grouped for the pole table: `x_dot` with `x`, delay*/filter* together,
+/// `delta` as the actuator.
+std::vector<std::string> stateGroups(const std::vector<std::string>& states) {
+  std::vector<std::string> g;
+  for (const std::string& s : states) {
+    std::string base = s;
+    if (base.size() > 4 && base.compare(base.size() - 4, 4, "_dot") == 0) {
+      base = base.substr(0, base.size() - 4);
     }
-    return g;
-  };
-  r.airframe_poles = computePoles(air.A, groupsOf(air.states));
-  r.loop_poles = computePoles(loopP.A, groupsOf(loopP.states));
-  r.closed_loop_poles = computePoles(closed.A, groupsOf(closed.states));
-
-  // Stability threshold: the Nyquist contour runs at Re s = eps; the eigenvalue count uses
-  // the same eps, so the two decisions are comparable.
-  const double scale = spectralScale(loop0.A);
-  const double eps = 1e-9 * scale;
-  LoopEvaluator ev(loop0, plane.actuator_delay_s, options.modal_evaluation);
-  std::vector<std::complex<double>> loop0_poles;
-  if (ev.modal()) {
-    loop0_poles.assign(ev.eigenvalues().begin(), ev.eigenvalues().end());
-  } else {
-    for (const Pole& p : computePoles(loop0.A, groupsOf(loop0.states))) loop0_poles.push_back(p.s);
+    if (base.rfind("delay", 0) == 0) base = "delay";
+    if (base.rfind("filter", 0) == 0) base = "filter";
+    if (base == "delta") base = "actuator";
+    g.push_back(base);
   }
+  return g;
+}
+
+/// The state spaces of one frozen time.
+struct PlaneSystems {
+  StateSpace air, loop0, loopP, closed;
+};
+
+PlaneSystems buildSystems(const FrozenPlane& plane) {
+  const SecondOrderEquations eq = buildEquations(plane);
+  StateSpace loopP = loopStateSpace(plane, eq, plane.pade_order);
+  StateSpace closed = closeLoop(loopP);
+  return {airframeStateSpace(eq), loopStateSpace(plane, eq, 0), std::move(loopP),
+          std::move(closed)};
+}
+
+/// Poles of the delay-free loop: the evaluator's eigenvalues in modal form, else computed.
+std::vector<std::complex<double>> delayFreeLoopPoles(const LoopEvaluator& ev,
+                                                     const StateSpace& loop0) {
+  std::vector<std::complex<double>> poles;
+  if (ev.modal()) {
+    poles.assign(ev.eigenvalues().begin(), ev.eigenvalues().end());
+  } else {
+    for (const Pole& p : computePoles(loop0.A, stateGroups(loop0.states))) poles.push_back(p.s);
+  }
+  return poles;
+}
+
+void countUnstablePoles(LoopAnalysis& r, const std::vector<std::complex<double>>& loop0_poles,
+                        double eps) {
   for (const std::complex<double>& p : loop0_poles) r.open_loop_unstable += p.real() > eps ? 1 : 0;
   for (const Pole& p : r.closed_loop_poles) {
     r.closed_loop_unstable_eigen += p.s.real() > eps ? 1 : 0;
   }
+}
 
+double analysisOmegaMax(const FrozenPlane& plane, const AnalysisOptions& options) {
   double top_model = plane.actuator_omega_rad_s;
   for (const FrozenMode& m : plane.bending) top_model = std::max(top_model, m.omega_rad_s);
   for (const FrozenSlosh& s : plane.slosh) top_model = std::max(top_model, s.omega_rad_s);
-  const double omega_max =
-      options.omega_max_rad_s > 0.0 ? options.omega_max_rad_s : std::max(200.0, 20.0 * top_model);
+  return options.omega_max_rad_s > 0.0 ? options.omega_max_rad_s
+                                       : std::max(Tolerances::kOmegaMaxFloorRadS,
+                                                  Tolerances::kOmegaMaxModelFactor * top_model);
+}
 
-  const NyquistCount count = nyquistImpl(ev, scale, omega_max);
+/// The eigenvalue and Nyquist decisions and the status they give.
+void decideStability(LoopAnalysis& r, const NyquistCount& count) {
   r.nyquist_encirclements = count.clockwise;
   r.nyquist_unstable = r.nyquist_encirclements + r.open_loop_unstable;
   r.stable_eigen = r.closed_loop_unstable_eigen == 0;
@@ -552,41 +584,50 @@ LoopAnalysis analyze(const FrozenPlane& plane, const AnalysisOptions& options,
   } else if (r.stable_eigen != r.stable_nyquist) {
     r.status = AnalysisStatus::kStabilityDisagreement;
   }
+}
 
-  // --- frequency response on a log grid refined near lightly damped poles ----------------
-  // The log-spaced base grid is reused between frozen times (same range and count); the
-  // points around the poles are sorted on their own and merged into it.
-  const std::vector<double>& base =
-      workspace.baseGrid(options.omega_min_rad_s, omega_max, options.points);
+/// The log-spaced base grid merged with points around the lightly damped loop poles.
+std::vector<double> refinedGrid(const std::vector<double>& base,
+                                const std::vector<std::complex<double>>& loop0_poles,
+                                double omega_min, double omega_max) {
   std::vector<double> extra;
   for (const std::complex<double>& p : loop0_poles) {
     const double wi = std::abs(p.imag());
-    if (wi <= options.omega_min_rad_s || wi >= omega_max) continue;
-    const double half = std::max(10.0 * std::abs(p.real()), 1e-4 * wi);
-    for (int k = -40; k <= 40; ++k) {
-      const double w = wi + half * k / 40.0;
-      if (w > options.omega_min_rad_s && w < omega_max) extra.push_back(w);
+    if (wi <= omega_min || wi >= omega_max) continue;
+    const double half = std::max(Tolerances::kPoleRefineDampingFactor * std::abs(p.real()),
+                                 Tolerances::kPoleRefineMinRelative * wi);
+    constexpr int n = Tolerances::kPoleRefinePointsPerSide;
+    for (int k = -n; k <= n; ++k) {
+      const double w = wi + half * k / static_cast<double>(n);
+      if (w > omega_min && w < omega_max) extra.push_back(w);
     }
   }
   std::sort(extra.begin(), extra.end());
   std::vector<double> grid(base.size() + extra.size());
   std::merge(base.begin(), base.end(), extra.begin(), extra.end(), grid.begin());
   grid.erase(std::unique(grid.begin(), grid.end()), grid.end());
+  return grid;
+}
+
+void sampleFrequencyResponse(LoopAnalysis& r, LoopEvaluator& ev, const std::vector<double>& grid) {
   r.frequency_response.reserve(grid.size());
   for (double w : grid) {
     // A grid point exactly on an undamped pole gives a singular solve: skip it.
     const std::complex<double> L = ev.at({0.0, w});
     if (std::isfinite(L.real()) && std::isfinite(L.imag())) r.frequency_response.push_back({w, L});
   }
+}
 
-  // --- bands of the flexible modes -----------------------------------------------------------
+/// The bands of the flexible modes, sorted by frequency, neighbours split at the geometric mean.
+std::vector<BandInfo> flexibleBands(const FrozenPlane& plane) {
   std::vector<BandInfo> bands;
   for (const FrozenSlosh& s : plane.slosh) bands.push_back({s.name, true, s.omega_rad_s, 0, 0});
   for (const FrozenMode& m : plane.bending) bands.push_back({m.name, false, m.omega_rad_s, 0, 0});
   std::sort(bands.begin(), bands.end(),
             [](const BandInfo& a, const BandInfo& b) { return a.omega < b.omega; });
   for (std::size_t k = 0; k < bands.size(); ++k) {
-    const double ratio = bands[k].slosh ? 1.25 : 1.3;
+    const double ratio =
+        bands[k].slosh ? Tolerances::kSloshBandRatio : Tolerances::kBendingBandRatio;
     bands[k].lo = bands[k].omega / ratio;
     bands[k].hi = bands[k].omega * ratio;
     if (k > 0) bands[k].lo = std::max(bands[k].lo, std::sqrt(bands[k - 1].omega * bands[k].omega));
@@ -594,38 +635,45 @@ LoopAnalysis analyze(const FrozenPlane& plane, const AnalysisOptions& options,
       bands[k].hi = std::min(bands[k].hi, std::sqrt(bands[k].omega * bands[k + 1].omega));
     }
   }
-  auto bandOf = [&](double w) -> const BandInfo* {
-    for (const BandInfo& b : bands) {
-      if (w >= b.lo && w <= b.hi) return &b;
-    }
-    return nullptr;
-  };
+  return bands;
+}
 
-  // --- crossings --------------------------------------------------------------------------------
-  auto refine = [&](double a, double b, auto g) {
-    double ga = g(ev.at({0.0, a}));
-    for (int it = 0; it < 60; ++it) {
-      const double m = std::sqrt(a * b);
-      const double gm = g(ev.at({0.0, m}));
-      if ((gm > 0) == (ga > 0)) {
-        a = m;
-        ga = gm;
-      } else {
-        b = m;
-      }
-      if (b / a - 1.0 < 1e-12) break;
+const BandInfo* bandOf(const std::vector<BandInfo>& bands, double w) {
+  for (const BandInfo& b : bands) {
+    if (w >= b.lo && w <= b.hi) return &b;
+  }
+  return nullptr;
+}
+
+/// The sign change of g(L(j omega)) in [a, b], bisected in log omega.
+template <class G>
+double bisectCrossing(LoopEvaluator& ev, double a, double b, G g) {
+  double ga = g(ev.at({0.0, a}));
+  for (int it = 0; it < Tolerances::kCrossingBisections; ++it) {
+    const double m = std::sqrt(a * b);
+    const double gm = g(ev.at({0.0, m}));
+    if ((gm > 0) == (ga > 0)) {
+      a = m;
+      ga = gm;
+    } else {
+      b = m;
     }
-    return std::sqrt(a * b);
-  };
+    if (b / a - 1.0 < Tolerances::kCrossingRelativeWidth) break;
+  }
+  return std::sqrt(a * b);
+}
+
+/// Gain crossings (|L| = 1) and phase crossings (L on the negative real axis), unclassified,
+/// sorted by frequency.
+std::vector<Crossing> rawCrossings(const std::vector<FrequencyPoint>& fr, LoopEvaluator& ev) {
   auto logGain = [](std::complex<double> L) { return std::log(std::abs(L)); };
   auto imagPart = [](std::complex<double> L) { return L.imag(); };
   std::vector<Crossing> raw;
-  const std::vector<FrequencyPoint>& fr = r.frequency_response;
   for (std::size_t i = 1; i < fr.size(); ++i) {
     const std::complex<double> L0 = fr[i - 1].L;
     const std::complex<double> L1 = fr[i].L;
     if ((std::norm(L0) - 1.0) * (std::norm(L1) - 1.0) < 0.0) {
-      const double w = refine(fr[i - 1].omega_rad_s, fr[i].omega_rad_s, logGain);
+      const double w = bisectCrossing(ev, fr[i - 1].omega_rad_s, fr[i].omega_rad_s, logGain);
       const std::complex<double> L = ev.at({0.0, w});
       Crossing c;
       c.gain_crossing = true;
@@ -634,7 +682,7 @@ LoopAnalysis analyze(const FrozenPlane& plane, const AnalysisOptions& options,
       raw.push_back(c);
     }
     if (L0.imag() * L1.imag() < 0.0 && (L0.real() < 0.0 || L1.real() < 0.0)) {
-      const double w = refine(fr[i - 1].omega_rad_s, fr[i].omega_rad_s, imagPart);
+      const double w = bisectCrossing(ev, fr[i - 1].omega_rad_s, fr[i].omega_rad_s, imagPart);
       const std::complex<double> L = ev.at({0.0, w});
       if (L.real() < 0.0) {
         Crossing c;
@@ -647,73 +695,79 @@ LoopAnalysis analyze(const FrozenPlane& plane, const AnalysisOptions& options,
   }
   std::sort(raw.begin(), raw.end(),
             [](const Crossing& a, const Crossing& b) { return a.omega_rad_s < b.omega_rad_s; });
-  // The rigid-body crossover: the lowest gain crossing outside every flexible band.
-  std::optional<double> rigid_crossover;
+  return raw;
+}
+
+/// The rigid-body crossover: the lowest gain crossing outside every flexible band.
+std::optional<double> rigidCrossover(const std::vector<Crossing>& raw,
+                                     const std::vector<BandInfo>& bands) {
   for (const Crossing& c : raw) {
-    if (c.gain_crossing && bandOf(c.omega_rad_s) == nullptr) {
-      rigid_crossover = c.omega_rad_s;
-      break;
-    }
+    if (c.gain_crossing && bandOf(bands, c.omega_rad_s) == nullptr) return c.omega_rad_s;
   }
+  return std::nullopt;
+}
+
+/// Classifies each crossing (band, rigid phase, aero gain, delay, rigid gain) into r.crossings.
+void classifyCrossings(LoopAnalysis& r, const std::vector<Crossing>& raw,
+                       const std::vector<BandInfo>& bands, double delay_s) {
+  const std::optional<double> crossover = rigidCrossover(raw, bands);
   for (Crossing c : raw) {
-    if (const BandInfo* b = bandOf(c.omega_rad_s)) {
+    if (const BandInfo* b = bandOf(bands, c.omega_rad_s)) {
       c.kind = b->slosh ? MarginKind::kSlosh : MarginKind::kBending;
       c.mode = b->name;
     } else if (c.gain_crossing) {
       c.kind = MarginKind::kRigidPhase;
-    } else if (!aboveCrossover(c.omega_rad_s, c.gain_db < 0.0, rigid_crossover)) {
+    } else if (!aboveCrossover(c.omega_rad_s, c.gain_db < 0.0, crossover)) {
       c.kind = MarginKind::kAeroGain;
-    } else if (c.omega_rad_s * plane.actuator_delay_s > kDelayLagThresholdRad) {
+    } else if (c.omega_rad_s * delay_s > kDelayLagThresholdRad) {
       c.kind = MarginKind::kDelay;
     } else {
       c.kind = MarginKind::kRigidGain;
     }
     r.crossings.push_back(c);
   }
-  aggregateMargins(r);
-  nyquistDistanceAndDiskMargin(r, ev);
+}
 
-  // --- flexible modes: peak gain and phase distance in each band ------------------------------
+/// Peak gain and phase distance to -180 deg in one band, and how the mode is stabilized.
+FlexibleModeSummary flexibleModeSummary(const BandInfo& b, const std::vector<FrequencyPoint>& fr,
+                                        const AnalysisOptions& options, bool closed_loop_stable) {
   const double threshold = std::pow(10.0, -options.bending_attenuation_required_db / 20.0);
-  for (const BandInfo& b : bands) {
-    FlexibleModeSummary m;
-    m.name = b.name;
-    m.slosh = b.slosh;
-    m.omega_rad_s = b.omega;
-    double peak = 0.0;
-    for (const FrequencyPoint& p : fr) {
-      if (p.omega_rad_s < b.lo || p.omega_rad_s > b.hi) continue;
-      const double g = std::sqrt(std::norm(p.L));  // |L| without hypot's scaling
-      if (g > peak) {
-        peak = g;
-        m.peak_omega_rad_s = p.omega_rad_s;
-      }
-      if (g >= threshold) {
-        const double distance = std::abs(wrap(std::arg(p.L) + kPi)) * kDeg;
-        m.min_phase_distance_deg = std::min(m.min_phase_distance_deg, distance);
-      }
+  FlexibleModeSummary m;
+  m.name = b.name;
+  m.slosh = b.slosh;
+  m.omega_rad_s = b.omega;
+  double peak = 0.0;
+  for (const FrequencyPoint& p : fr) {
+    if (p.omega_rad_s < b.lo || p.omega_rad_s > b.hi) continue;
+    const double g = std::sqrt(std::norm(p.L));  // |L| without hypot's scaling
+    if (g > peak) {
+      peak = g;
+      m.peak_omega_rad_s = p.omega_rad_s;
     }
-    m.peak_gain_db = peak > 0.0 ? 20.0 * std::log10(peak) : -400.0;
-    if (m.peak_gain_db <= -options.bending_attenuation_required_db) {
-      m.stabilization = ModeStabilization::kGainStabilized;
-    } else if (m.min_phase_distance_deg >= options.bending_phase_required_deg &&
-               r.closed_loop_stable) {
-      m.stabilization = ModeStabilization::kPhaseStabilized;
-    } else {
-      m.stabilization = ModeStabilization::kNotStabilized;
+    if (g >= threshold) {
+      const double distance = std::abs(wrap(std::arg(p.L) + kPi)) * kDeg;
+      m.min_phase_distance_deg = std::min(m.min_phase_distance_deg, distance);
     }
-    r.flexible_modes.push_back(m);
   }
+  m.peak_gain_db = peak > 0.0 ? 20.0 * std::log10(peak) : Tolerances::kNoPeakGainDb;
+  if (m.peak_gain_db <= -options.bending_attenuation_required_db) {
+    m.stabilization = ModeStabilization::kGainStabilized;
+  } else if (m.min_phase_distance_deg >= options.bending_phase_required_deg && closed_loop_stable) {
+    m.stabilization = ModeStabilization::kPhaseStabilized;
+  } else {
+    m.stabilization = ModeStabilization::kNotStabilized;
+  }
+  return m;
+}
 
-  r.tail_wags_dog_omega_rad_s = plane.tailWagsDogOmega();
-  r.tail_wags_dog_exact_omega_rad_s = plane.tailWagsDogOmegaExact();
-  r.trim_gimbal_angle_rad = plane.trimGimbalAngle();
-
-  // --- requirements ---------------------------------------------------------------------------
+void addStabilityRequirement(LoopAnalysis& r) {
   r.requirements.push_back({"closed loop stable", r.closed_loop_stable,
                             fmt::format("eigenvalues: {} unstable; Nyquist: N = {}, P = {}, Z = {}",
                                         r.closed_loop_unstable_eigen, r.nyquist_encirclements,
                                         r.open_loop_unstable, r.nyquist_unstable)});
+}
+
+void addRigidMarginRequirements(LoopAnalysis& r, const AnalysisOptions& options) {
   if (r.rigid_gain_margin_db) {
     r.requirements.push_back(
         {fmt::format("rigid-body gain margin >= {} dB", options.gain_margin_required_db),
@@ -734,6 +788,9 @@ LoopAnalysis analyze(const FrozenPlane& plane, const AnalysisOptions& options,
         {fmt::format("rigid-body phase margin >= {} deg", options.phase_margin_required_deg), false,
          "no rigid-body gain crossover"});
   }
+}
+
+void addBendingRequirements(LoopAnalysis& r) {
   for (const FlexibleModeSummary& m : r.flexible_modes) {
     if (m.slosh) continue;
     r.requirements.push_back(
@@ -743,6 +800,51 @@ LoopAnalysis analyze(const FrozenPlane& plane, const AnalysisOptions& options,
                      modeStabilizationName(m.stabilization), m.peak_gain_db, m.peak_omega_rad_s,
                      m.min_phase_distance_deg)});
   }
+}
+
+}  // namespace
+
+LoopAnalysis analyze(const FrozenPlane& plane, const AnalysisOptions& options,
+                     AnalysisWorkspace& workspace) {
+  options.validate();
+  LoopAnalysis r;
+  r.time_s = plane.time_s;
+  r.plane = plane.plane;
+  const PlaneSystems sys = buildSystems(plane);
+  r.state_names = sys.closed.states;
+  r.airframe_poles = computePoles(sys.air.A, stateGroups(sys.air.states));
+  r.loop_poles = computePoles(sys.loopP.A, stateGroups(sys.loopP.states));
+  r.closed_loop_poles = computePoles(sys.closed.A, stateGroups(sys.closed.states));
+
+  const double scale = spectralScale(sys.loop0.A);
+  const double eps = Tolerances::kStabilityEpsRelative * scale;
+  LoopEvaluator ev(sys.loop0, plane.actuator_delay_s, options.modal_evaluation);
+  const std::vector<std::complex<double>> loop0_poles = delayFreeLoopPoles(ev, sys.loop0);
+  countUnstablePoles(r, loop0_poles, eps);
+  const double omega_max = analysisOmegaMax(plane, options);
+  decideStability(r, nyquistImpl(ev, scale, omega_max));
+
+  // The log-spaced base grid is reused between frozen times (same range and count).
+  const std::vector<double>& base =
+      workspace.baseGrid(options.omega_min_rad_s, omega_max, options.points);
+  sampleFrequencyResponse(r, ev,
+                          refinedGrid(base, loop0_poles, options.omega_min_rad_s, omega_max));
+
+  const std::vector<BandInfo> bands = flexibleBands(plane);
+  classifyCrossings(r, rawCrossings(r.frequency_response, ev), bands, plane.actuator_delay_s);
+  aggregateMargins(r);
+  nyquistDistanceAndDiskMargin(r, ev);
+  for (const BandInfo& b : bands) {
+    r.flexible_modes.push_back(
+        flexibleModeSummary(b, r.frequency_response, options, r.closed_loop_stable));
+  }
+
+  r.tail_wags_dog_omega_rad_s = plane.tailWagsDogOmega();
+  r.tail_wags_dog_exact_omega_rad_s = plane.tailWagsDogOmegaExact();
+  r.trim_gimbal_angle_rad = plane.trimGimbalAngle();
+  addStabilityRequirement(r);
+  addRigidMarginRequirements(r, options);
+  addBendingRequirements(r);
   return r;
 }
 
