@@ -222,114 +222,126 @@ void checkRateSpan(const PlaneModel& m, const FrozenPlane& f) {
                      f.time_s, decades, lo->per_s, lo->what, hi->per_s, hi->what, kMaxRateDecades));
   }
 }
-}  // namespace
-
-FrozenPlane evaluate(const PlaneModel& m, double t) {
-  FrozenPlane f;
-  f.plane = m.plane;
-  f.form = m.form;
-  f.time_s = t;
+/// Flight condition: velocity, dynamic pressure, gimballed thrust.
+void evaluateFlightCondition(const PlaneModel& m, double t, FrozenPlane& f) {
   f.velocity_m_s = m.velocity_m_s.at(t);
   if (f.velocity_m_s < 0.0) {
     fail(m.velocity_m_s.path(), fmt::format("must be >= 0, found {}", f.velocity_m_s));
   }
   f.dynamic_pressure_pa = m.dynamic_pressure_pa.at(t);
   f.gimballed_thrust_n = positiveAt(m.gimballed_thrust_n, t, "gimballed thrust");
-  double cg_station = 0.0;
-  if (m.form == Form::kPhysical) {
-    f.mass_kg = positiveAt(m.mass_kg, t, "mass");
-    f.inertia_kg_m2 = positiveAt(m.inertia_kg_m2, t, "inertia");
-    cg_station = m.cg_station_m.at(t);
-    f.cg_offset_m = m.cg_offset_m.at(t);
-    f.n_alpha_n_per_rad = m.normal_force_slope_n_per_rad.at(t);
-    f.drag_n = m.drag_n.at(t);
-    f.fixed_thrust_n = m.fixed_thrust_n.at(t);
-    f.l_c_m = cg_station - m.gimbal_station_m.at(t);
-    if (!(f.l_c_m > 0.0)) {
-      fail(m.gimbal_station_m.path(),
-           fmt::format("the gimbal must be aft of the CG at t = {} s: gimbal station {} m, CG "
-                       "station {} m",
-                       t, m.gimbal_station_m.at(t), cg_station));
+}
+
+/// The centre of pressure from the CG: from its station, or from mu_alpha (physical form).
+void evaluateCenterOfPressure(const PlaneModel& m, double t, double cg_station, FrozenPlane& f) {
+  if (m.center_of_pressure_station_m) {
+    f.x_cp_m = m.center_of_pressure_station_m->at(t) - cg_station;
+  } else if (m.mu_alpha_per_s2) {
+    const double mu = m.mu_alpha_per_s2->at(t);
+    if (mu != 0.0 && f.n_alpha_n_per_rad == 0.0) {
+      fail(m.mu_alpha_per_s2->path(),
+           fmt::format("mu_alpha = {} needs a non-zero normal_force_slope at t = {} s", mu, t));
     }
-    if (m.center_of_pressure_station_m) {
-      f.x_cp_m = m.center_of_pressure_station_m->at(t) - cg_station;
-    } else if (m.mu_alpha_per_s2) {
-      const double mu = m.mu_alpha_per_s2->at(t);
-      if (mu != 0.0 && f.n_alpha_n_per_rad == 0.0) {
-        fail(m.mu_alpha_per_s2->path(),
-             fmt::format("mu_alpha = {} needs a non-zero normal_force_slope at t = {} s", mu, t));
-      }
-      f.x_cp_m = f.n_alpha_n_per_rad != 0.0 ? mu * f.inertia_kg_m2 / f.n_alpha_n_per_rad : 0.0;
-    }
-    if (m.has_engine) {
-      f.engine_mass_kg = m.engine_mass_kg.at(t);
-      f.engine_l_e_m = m.engine_cg_from_gimbal_m.at(t);
-      f.engine_inertia_kg_m2 = m.engine_inertia_about_gimbal_kg_m2.at(t);
-      if (f.engine_mass_kg < 0.0 || f.engine_inertia_kg_m2 < 0.0) {
-        fail(m.engine_inertia_about_gimbal_kg_m2.path(),
-             fmt::format("engine mass and inertia must be >= 0 at t = {} s", t));
-      }
-    }
-    if (f.axialAcceleration() <= 0.0 && !m.slosh.empty()) {
-      fail(m.path + ".slosh", fmt::format("slosh needs a positive axial acceleration (F - D)/m, "
-                                          "found {} m/s^2 at t = {} s",
-                                          f.axialAcceleration(), t));
-    }
-  } else {
-    f.mu_alpha = m.mu_alpha_per_s2->at(t);
-    f.mu_c = m.coef_mu_c.at(t);
-    f.a1 = m.coef_a1.at(t);
-    f.a3 = m.coef_a3.at(t);
-    f.a4 = m.coef_a4.at(t);
+    f.x_cp_m = f.n_alpha_n_per_rad != 0.0 ? mu * f.inertia_kg_m2 / f.n_alpha_n_per_rad : 0.0;
   }
-  const double ax = f.axialAcceleration();
-  for (const SloshSpec& s : m.slosh) {
-    FrozenSlosh fs;
-    fs.name = s.name;
-    fs.mass_kg = positiveAt(s.mass_kg, t, "slosh mass");
-    fs.x_m = s.station_m.at(t) - cg_station;
-    fs.damping = s.damping.at(t);
-    switch (s.source) {
-      case SloshFrequencySource::kFrequency:
-        fs.omega_rad_s = positiveAt(s.omega_rad_s, t, "slosh frequency");
-        break;
-      case SloshFrequencySource::kPendulumLength:
-        fs.omega_rad_s = pendulumSloshOmega(ax, positiveAt(s.pendulum_length_m, t, "length"));
-        break;
-      case SloshFrequencySource::kTank:
-        fs.omega_rad_s = cylindricalTankSloshOmega(ax, positiveAt(s.tank_radius_m, t, "radius"),
-                                                   positiveAt(s.fill_depth_m, t, "fill depth"));
-        break;
-    }
-    f.slosh.push_back(fs);
+}
+
+void evaluateEngine(const PlaneModel& m, double t, FrozenPlane& f) {
+  f.engine_mass_kg = m.engine_mass_kg.at(t);
+  f.engine_l_e_m = m.engine_cg_from_gimbal_m.at(t);
+  f.engine_inertia_kg_m2 = m.engine_inertia_about_gimbal_kg_m2.at(t);
+  if (f.engine_mass_kg < 0.0 || f.engine_inertia_kg_m2 < 0.0) {
+    fail(m.engine_inertia_about_gimbal_kg_m2.path(),
+         fmt::format("engine mass and inertia must be >= 0 at t = {} s", t));
   }
-  for (const BendingModeSpec& b : m.bending) {
-    FrozenMode fm;
-    fm.name = b.name;
-    fm.omega_rad_s = positiveAt(b.omega_rad_s, t, "bending frequency");
-    fm.damping = b.damping.at(t);
-    fm.generalized_mass_kg = positiveAt(b.generalized_mass_kg, t, "generalized mass");
-    auto phi = [&](const std::string& station) {
-      const ModeStation* st = b.find(station);
-      return st ? st->phi.at(t) : 0.0;
-    };
-    auto sigma = [&](const std::string& station) {
-      const ModeStation* st = b.find(station);
-      return st ? st->sigma.at(t) : 0.0;
-    };
-    fm.phi_gimbal = phi("gimbal");
-    fm.sigma_gimbal = sigma("gimbal");
-    fm.phi_cp = phi("center_of_pressure");
-    fm.sigma_cp = sigma("center_of_pressure");
-    fm.sigma_attitude = sigma("attitude");
-    fm.sigma_rate = sigma("rate");
-    fm.phi_drift = phi("drift");
-    for (const SloshSpec& s : m.slosh) {
-      fm.phi_slosh.push_back(phi(s.name));
-      fm.sigma_slosh.push_back(sigma(s.name));
-    }
-    f.bending.push_back(fm);
+}
+
+/// The physical form's mass properties, forces and geometry; returns the CG station (m).
+double evaluatePhysicalAirframe(const PlaneModel& m, double t, FrozenPlane& f) {
+  f.mass_kg = positiveAt(m.mass_kg, t, "mass");
+  f.inertia_kg_m2 = positiveAt(m.inertia_kg_m2, t, "inertia");
+  const double cg_station = m.cg_station_m.at(t);
+  f.cg_offset_m = m.cg_offset_m.at(t);
+  f.n_alpha_n_per_rad = m.normal_force_slope_n_per_rad.at(t);
+  f.drag_n = m.drag_n.at(t);
+  f.fixed_thrust_n = m.fixed_thrust_n.at(t);
+  f.l_c_m = cg_station - m.gimbal_station_m.at(t);
+  if (!(f.l_c_m > 0.0)) {
+    fail(m.gimbal_station_m.path(),
+         fmt::format("the gimbal must be aft of the CG at t = {} s: gimbal station {} m, CG "
+                     "station {} m",
+                     t, m.gimbal_station_m.at(t), cg_station));
   }
+  evaluateCenterOfPressure(m, t, cg_station, f);
+  if (m.has_engine) evaluateEngine(m, t, f);
+  if (f.axialAcceleration() <= 0.0 && !m.slosh.empty()) {
+    fail(m.path + ".slosh", fmt::format("slosh needs a positive axial acceleration (F - D)/m, "
+                                        "found {} m/s^2 at t = {} s",
+                                        f.axialAcceleration(), t));
+  }
+  return cg_station;
+}
+
+void evaluateCoefficients(const PlaneModel& m, double t, FrozenPlane& f) {
+  f.mu_alpha = m.mu_alpha_per_s2->at(t);
+  f.mu_c = m.coef_mu_c.at(t);
+  f.a1 = m.coef_a1.at(t);
+  f.a3 = m.coef_a3.at(t);
+  f.a4 = m.coef_a4.at(t);
+}
+
+/// One slosh mass at time t; `ax` the axial acceleration (m/s^2).
+FrozenSlosh frozenSlosh(const SloshSpec& s, double t, double ax, double cg_station) {
+  FrozenSlosh fs;
+  fs.name = s.name;
+  fs.mass_kg = positiveAt(s.mass_kg, t, "slosh mass");
+  fs.x_m = s.station_m.at(t) - cg_station;
+  fs.damping = s.damping.at(t);
+  switch (s.source) {
+    case SloshFrequencySource::kFrequency:
+      fs.omega_rad_s = positiveAt(s.omega_rad_s, t, "slosh frequency");
+      break;
+    case SloshFrequencySource::kPendulumLength:
+      fs.omega_rad_s = pendulumSloshOmega(ax, positiveAt(s.pendulum_length_m, t, "length"));
+      break;
+    case SloshFrequencySource::kTank:
+      fs.omega_rad_s = cylindricalTankSloshOmega(ax, positiveAt(s.tank_radius_m, t, "radius"),
+                                                 positiveAt(s.fill_depth_m, t, "fill depth"));
+      break;
+  }
+  return fs;
+}
+
+/// One bending mode at time t: frequency, damping, mass and the mode shape at the stations.
+FrozenMode frozenMode(const BendingModeSpec& b, const std::vector<SloshSpec>& slosh, double t) {
+  FrozenMode fm;
+  fm.name = b.name;
+  fm.omega_rad_s = positiveAt(b.omega_rad_s, t, "bending frequency");
+  fm.damping = b.damping.at(t);
+  fm.generalized_mass_kg = positiveAt(b.generalized_mass_kg, t, "generalized mass");
+  auto phi = [&](const std::string& station) {
+    const ModeStation* st = b.find(station);
+    return st ? st->phi.at(t) : 0.0;
+  };
+  auto sigma = [&](const std::string& station) {
+    const ModeStation* st = b.find(station);
+    return st ? st->sigma.at(t) : 0.0;
+  };
+  fm.phi_gimbal = phi("gimbal");
+  fm.sigma_gimbal = sigma("gimbal");
+  fm.phi_cp = phi("center_of_pressure");
+  fm.sigma_cp = sigma("center_of_pressure");
+  fm.sigma_attitude = sigma("attitude");
+  fm.sigma_rate = sigma("rate");
+  fm.phi_drift = phi("drift");
+  for (const SloshSpec& s : slosh) {
+    fm.phi_slosh.push_back(phi(s.name));
+    fm.sigma_slosh.push_back(sigma(s.name));
+  }
+  return fm;
+}
+
+void evaluateActuator(const PlaneModel& m, double t, FrozenPlane& f) {
   f.actuator_omega_rad_s = positiveAt(m.actuator_omega_rad_s, t, "actuator frequency");
   f.actuator_damping = positiveAt(m.actuator_damping, t, "actuator damping");
   f.actuator_delay_s = m.actuator_delay_s.at(t);
@@ -337,6 +349,10 @@ FrozenPlane evaluate(const PlaneModel& m, double t) {
     fail(m.actuator_delay_s.path(), fmt::format("must be >= 0, found {}", f.actuator_delay_s));
   }
   f.pade_order = m.pade_order;
+}
+
+/// Sensor stations from the CG and the autopilot gains.
+void evaluateSensorsAndGains(const PlaneModel& m, double t, double cg_station, FrozenPlane& f) {
   f.x_attitude_m = m.attitude_station_m.at(t) - cg_station;
   f.x_rate_m = m.rate_station_m.at(t) - cg_station;
   f.x_drift_m = m.drift_station_m.at(t) - cg_station;
@@ -344,28 +360,55 @@ FrozenPlane evaluate(const PlaneModel& m, double t) {
   f.k_theta_dot = m.k_theta_dot.at(t);
   f.k_z = m.k_z.at(t);
   f.k_z_dot = m.k_z_dot.at(t);
-  for (const FilterSection& s : m.filter) {
-    FrozenPlane::Section fs{s.b2.at(t), s.b1.at(t), s.b0.at(t), s.a2.at(t), s.a1.at(t), s.a0.at(t)};
-    // Hurwitz test of a2 s^2 + a1 s + a0 (or a1 s + a0): every coefficient of one sign.
-    const bool second = fs.a2 != 0.0;
-    const double sign = second ? (fs.a2 > 0 ? 1.0 : -1.0) : (fs.a1 > 0 ? 1.0 : -1.0);
-    // (sign a2 > 0 by the choice of sign; for first order sign a1 > 0 likewise, unless a1 = 0.)
-    const bool stable = sign * fs.a1 > 0 && sign * fs.a0 > 0;
-    if (!stable) {
-      fail(s.path, fmt::format("the section's denominator {} s^2 + {} s + {} has a pole in the "
-                               "closed right half-plane or on the imaginary axis at t = {} s "
-                               "(expected all coefficients of one sign)",
-                               fs.a2, fs.a1, fs.a0, t));
-    }
-    if (!second && fs.b2 != 0.0) {
-      fail(s.path, "a first-order section (a2 = 0) must have b2 = 0 (improper otherwise)");
-    }
-    f.filter.push_back(fs);
+}
+
+/// One filter section at time t; its denominator must be Hurwitz and the section proper.
+FrozenPlane::Section frozenSection(const FilterSection& s, double t) {
+  FrozenPlane::Section fs{s.b2.at(t), s.b1.at(t), s.b0.at(t), s.a2.at(t), s.a1.at(t), s.a0.at(t)};
+  // Hurwitz test of a2 s^2 + a1 s + a0 (or a1 s + a0): every coefficient of one sign.
+  const bool second = fs.a2 != 0.0;
+  const double sign = second ? (fs.a2 > 0 ? 1.0 : -1.0) : (fs.a1 > 0 ? 1.0 : -1.0);
+  // (sign a2 > 0 by the choice of sign; for first order sign a1 > 0 likewise, unless a1 = 0.)
+  const bool stable = sign * fs.a1 > 0 && sign * fs.a0 > 0;
+  if (!stable) {
+    fail(s.path, fmt::format("the section's denominator {} s^2 + {} s + {} has a pole in the "
+                             "closed right half-plane or on the imaginary axis at t = {} s "
+                             "(expected all coefficients of one sign)",
+                             fs.a2, fs.a1, fs.a0, t));
   }
+  if (!second && fs.b2 != 0.0) {
+    fail(s.path, "a first-order section (a2 = 0) must have b2 = 0 (improper otherwise)");
+  }
+  return fs;
+}
+
+void evaluateWind(const PlaneModel& m, double t, FrozenPlane& f) {
   f.gust_amplitude_m_s = m.gust_amplitude_m_s.at(t);
   f.gust_duration_s = m.gust_duration_s.at(t);
   f.shear_amplitude_m_s = m.shear_amplitude_m_s.at(t);
   f.shear_rise_time_s = m.shear_rise_time_s.at(t);
+}
+}  // namespace
+
+FrozenPlane evaluate(const PlaneModel& m, double t) {
+  FrozenPlane f;
+  f.plane = m.plane;
+  f.form = m.form;
+  f.time_s = t;
+  evaluateFlightCondition(m, t, f);
+  double cg_station = 0.0;
+  if (m.form == Form::kPhysical) {
+    cg_station = evaluatePhysicalAirframe(m, t, f);
+  } else {
+    evaluateCoefficients(m, t, f);
+  }
+  const double ax = f.axialAcceleration();
+  for (const SloshSpec& s : m.slosh) f.slosh.push_back(frozenSlosh(s, t, ax, cg_station));
+  for (const BendingModeSpec& b : m.bending) f.bending.push_back(frozenMode(b, m.slosh, t));
+  evaluateActuator(m, t, f);
+  evaluateSensorsAndGains(m, t, cg_station, f);
+  for (const FilterSection& s : m.filter) f.filter.push_back(frozenSection(s, t));
+  evaluateWind(m, t, f);
   checkRateSpan(m, f);
   return f;
 }
