@@ -181,8 +181,8 @@ ModeStation readStation(const io::NodeView& at, const StationNeed& need) {
   return st;
 }
 
-void readPlane(const io::NodeView& n, PlaneModel& m) {
-  m.path = n.path();
+/// `form` and the keys the plane's form allows.
+void readForm(const io::NodeView& n, PlaneModel& m) {
   const std::string form = n.choiceOr("form", "physical", io::modelChoices("flight.plane", "form"));
   m.form = form == "coefficients" ? Form::kCoefficients : Form::kPhysical;
   if (m.form == Form::kPhysical) {
@@ -190,156 +190,183 @@ void readPlane(const io::NodeView& n, PlaneModel& m) {
   } else {
     n.allowOnlyKeys(io::modelKeys("flight.plane_coefficients"));
   }
-  bool aero_present = false;
-  if (m.form == Form::kPhysical) {
-    const io::NodeView v = n.child("vehicle");
-    v.allowOnlyKeys(io::modelKeys("flight.vehicle"));
-    m.mass_kg = required(v, "mass", io::Check::kPositive);
-    m.inertia_kg_m2 = required(v, "inertia", io::Check::kPositive);
-    m.cg_station_m = required(v, "cg_station", io::Check::kAny);
-    m.cg_offset_m = optional(v, "cg_offset", 0.0, io::Check::kAny);
-    const std::optional<io::NodeView> a = n.optionalChild("aero");
-    if (a) {
-      a->allowOnlyKeys(io::modelKeys("flight.aero"));
-      m.velocity_m_s = required(*a, "velocity", io::Check::kNonNegative);
-      m.dynamic_pressure_pa = optional(*a, "dynamic_pressure", 0.0, io::Check::kNonNegative);
-      m.normal_force_slope_n_per_rad = required(*a, "normal_force_slope", io::Check::kNonNegative);
-      m.drag_n = optional(*a, "drag", 0.0, io::Check::kNonNegative);
-      const bool has_cp = a->has("center_of_pressure");
-      const bool has_mu = a->has("mu_alpha");
-      if (has_cp == has_mu) {
-        a->problem(
-            "expected exactly one of `center_of_pressure` (station, m) or `mu_alpha` "
-            "(1/s^2)");
-      } else if (has_cp) {
-        m.center_of_pressure_station_m = required(*a, "center_of_pressure", io::Check::kAny);
-      } else {
-        m.mu_alpha_per_s2 = required(*a, "mu_alpha", io::Check::kAny);
-      }
-      aero_present = anyNonZero(m.normal_force_slope_n_per_rad);
-    } else {
-      m.velocity_m_s = Scheduled::constant(0.0, n.path() + ".aero.velocity");
-      m.dynamic_pressure_pa = Scheduled::constant(0.0, n.path() + ".aero.dynamic_pressure");
-      m.normal_force_slope_n_per_rad = Scheduled::constant(0.0, n.path() + ".aero");
-      m.drag_n = Scheduled::constant(0.0, n.path() + ".aero.drag");
-    }
-    const io::NodeView p = n.child("propulsion");
-    p.allowOnlyKeys(io::modelKeys("flight.propulsion"));
-    m.gimballed_thrust_n = required(p, "gimballed_thrust", io::Check::kPositive);
-    m.fixed_thrust_n = optional(p, "fixed_thrust", 0.0, io::Check::kNonNegative);
-    m.gimbal_station_m = required(p, "gimbal_station", io::Check::kAny);
-    const std::optional<io::NodeView> e = p.optionalChild("engine");
-    m.engine_mass_kg = Scheduled::constant(0.0, p.path() + ".engine.mass");
-    m.engine_cg_from_gimbal_m = Scheduled::constant(0.0, p.path() + ".engine.cg_from_gimbal");
-    m.engine_inertia_about_gimbal_kg_m2 =
-        Scheduled::constant(0.0, p.path() + ".engine.inertia_about_gimbal");
-    if (e) {
-      e->allowOnlyKeys(io::modelKeys("flight.engine"));
-      m.has_engine = true;
-      m.engine_mass_kg = required(*e, "mass", io::Check::kNonNegative);
-      m.engine_cg_from_gimbal_m = required(*e, "cg_from_gimbal", io::Check::kAny);
-      m.engine_inertia_about_gimbal_kg_m2 =
-          required(*e, "inertia_about_gimbal", io::Check::kNonNegative);
-    }
-  } else {
-    const io::NodeView c = n.child("coefficients");
-    c.allowOnlyKeys(io::modelKeys("flight.coefficients"));
-    m.velocity_m_s = required(c, "velocity", io::Check::kNonNegative);
-    m.dynamic_pressure_pa = optional(c, "dynamic_pressure", 0.0, io::Check::kNonNegative);
-    m.mu_alpha_per_s2 = required(c, "mu_alpha", io::Check::kAny);
-    m.coef_mu_c = required(c, "mu_c", io::Check::kPositive);
-    m.coef_a1 = required(c, "a1", io::Check::kAny);
-    m.coef_a3 = required(c, "a3", io::Check::kAny);
-    m.coef_a4 = required(c, "a4", io::Check::kAny);
-    m.gimballed_thrust_n = required(c, "gimballed_thrust", io::Check::kPositive);
-    // Unused in this form; constants keep evaluate() uniform.
-    for (Scheduled* s : {&m.mass_kg, &m.inertia_kg_m2}) *s = Scheduled::constant(1.0, c.path());
-    for (Scheduled* s : {&m.cg_station_m, &m.cg_offset_m, &m.normal_force_slope_n_per_rad,
-                         &m.drag_n, &m.fixed_thrust_n, &m.gimbal_station_m, &m.engine_mass_kg,
-                         &m.engine_cg_from_gimbal_m, &m.engine_inertia_about_gimbal_kg_m2}) {
-      *s = Scheduled::constant(0.0, c.path());
-    }
-  }
+}
 
-  // --- slosh (physical form only) ---------------------------------------------------------
+void readVehicle(const io::NodeView& n, PlaneModel& m) {
+  const io::NodeView v = n.child("vehicle");
+  v.allowOnlyKeys(io::modelKeys("flight.vehicle"));
+  m.mass_kg = required(v, "mass", io::Check::kPositive);
+  m.inertia_kg_m2 = required(v, "inertia", io::Check::kPositive);
+  m.cg_station_m = required(v, "cg_station", io::Check::kAny);
+  m.cg_offset_m = optional(v, "cg_offset", 0.0, io::Check::kAny);
+}
+
+/// `aero` (physical form); returns whether the normal-force slope is anywhere non-zero.
+bool readAero(const io::NodeView& n, PlaneModel& m) {
+  const std::optional<io::NodeView> a = n.optionalChild("aero");
+  if (!a) {
+    m.velocity_m_s = Scheduled::constant(0.0, n.path() + ".aero.velocity");
+    m.dynamic_pressure_pa = Scheduled::constant(0.0, n.path() + ".aero.dynamic_pressure");
+    m.normal_force_slope_n_per_rad = Scheduled::constant(0.0, n.path() + ".aero");
+    m.drag_n = Scheduled::constant(0.0, n.path() + ".aero.drag");
+    return false;
+  }
+  a->allowOnlyKeys(io::modelKeys("flight.aero"));
+  m.velocity_m_s = required(*a, "velocity", io::Check::kNonNegative);
+  m.dynamic_pressure_pa = optional(*a, "dynamic_pressure", 0.0, io::Check::kNonNegative);
+  m.normal_force_slope_n_per_rad = required(*a, "normal_force_slope", io::Check::kNonNegative);
+  m.drag_n = optional(*a, "drag", 0.0, io::Check::kNonNegative);
+  const bool has_cp = a->has("center_of_pressure");
+  const bool has_mu = a->has("mu_alpha");
+  if (has_cp == has_mu) {
+    a->problem(
+        "expected exactly one of `center_of_pressure` (station, m) or `mu_alpha` "
+        "(1/s^2)");
+  } else if (has_cp) {
+    m.center_of_pressure_station_m = required(*a, "center_of_pressure", io::Check::kAny);
+  } else {
+    m.mu_alpha_per_s2 = required(*a, "mu_alpha", io::Check::kAny);
+  }
+  return anyNonZero(m.normal_force_slope_n_per_rad);
+}
+
+void readPropulsion(const io::NodeView& n, PlaneModel& m) {
+  const io::NodeView p = n.child("propulsion");
+  p.allowOnlyKeys(io::modelKeys("flight.propulsion"));
+  m.gimballed_thrust_n = required(p, "gimballed_thrust", io::Check::kPositive);
+  m.fixed_thrust_n = optional(p, "fixed_thrust", 0.0, io::Check::kNonNegative);
+  m.gimbal_station_m = required(p, "gimbal_station", io::Check::kAny);
+  const std::optional<io::NodeView> e = p.optionalChild("engine");
+  m.engine_mass_kg = Scheduled::constant(0.0, p.path() + ".engine.mass");
+  m.engine_cg_from_gimbal_m = Scheduled::constant(0.0, p.path() + ".engine.cg_from_gimbal");
+  m.engine_inertia_about_gimbal_kg_m2 =
+      Scheduled::constant(0.0, p.path() + ".engine.inertia_about_gimbal");
+  if (e) {
+    e->allowOnlyKeys(io::modelKeys("flight.engine"));
+    m.has_engine = true;
+    m.engine_mass_kg = required(*e, "mass", io::Check::kNonNegative);
+    m.engine_cg_from_gimbal_m = required(*e, "cg_from_gimbal", io::Check::kAny);
+    m.engine_inertia_about_gimbal_kg_m2 =
+        required(*e, "inertia_about_gimbal", io::Check::kNonNegative);
+  }
+}
+
+void readCoefficients(const io::NodeView& n, PlaneModel& m) {
+  const io::NodeView c = n.child("coefficients");
+  c.allowOnlyKeys(io::modelKeys("flight.coefficients"));
+  m.velocity_m_s = required(c, "velocity", io::Check::kNonNegative);
+  m.dynamic_pressure_pa = optional(c, "dynamic_pressure", 0.0, io::Check::kNonNegative);
+  m.mu_alpha_per_s2 = required(c, "mu_alpha", io::Check::kAny);
+  m.coef_mu_c = required(c, "mu_c", io::Check::kPositive);
+  m.coef_a1 = required(c, "a1", io::Check::kAny);
+  m.coef_a3 = required(c, "a3", io::Check::kAny);
+  m.coef_a4 = required(c, "a4", io::Check::kAny);
+  m.gimballed_thrust_n = required(c, "gimballed_thrust", io::Check::kPositive);
+  // Unused in this form; constants keep evaluate() uniform.
+  for (Scheduled* s : {&m.mass_kg, &m.inertia_kg_m2}) *s = Scheduled::constant(1.0, c.path());
+  for (Scheduled* s : {&m.cg_station_m, &m.cg_offset_m, &m.normal_force_slope_n_per_rad, &m.drag_n,
+                       &m.fixed_thrust_n, &m.gimbal_station_m, &m.engine_mass_kg,
+                       &m.engine_cg_from_gimbal_m, &m.engine_inertia_about_gimbal_kg_m2}) {
+    *s = Scheduled::constant(0.0, c.path());
+  }
+}
+
+/// The slosh frequency: exactly one of omega/frequency_hz, pendulum_length or tank.
+void readSloshSource(const io::NodeView& s, SloshSpec& spec) {
+  const int sources = (s.has("omega") || s.has("frequency_hz") ? 1 : 0) +
+                      (s.has("pendulum_length") ? 1 : 0) + (s.has("tank") ? 1 : 0);
+  if (sources != 1) {
+    s.problem(
+        "expected exactly one of `omega`/`frequency_hz`, `pendulum_length` or `tank` "
+        "{radius, fill_depth}");
+  } else if (s.has("pendulum_length")) {
+    spec.source = SloshFrequencySource::kPendulumLength;
+    spec.pendulum_length_m = required(s, "pendulum_length", io::Check::kPositive);
+  } else if (s.has("tank")) {
+    spec.source = SloshFrequencySource::kTank;
+    const io::NodeView t = s.child("tank");
+    t.allowOnlyKeys(io::modelKeys("flight.slosh_tank"));
+    spec.tank_radius_m = required(t, "radius", io::Check::kPositive);
+    spec.fill_depth_m = required(t, "fill_depth", io::Check::kPositive);
+  } else {
+    spec.source = SloshFrequencySource::kFrequency;
+    spec.omega_rad_s = readOmega(s);
+  }
+}
+
+/// One slosh mass; its name must not repeat a station name in `reserved` (then added to it).
+SloshSpec readSloshSpec(const io::NodeView& s, std::set<std::string>& reserved) {
+  s.allowOnlyKeys(io::modelKeys("flight.slosh"));
+  SloshSpec spec;
+  spec.name = s.requiredString("name");
+  if (reserved.count(spec.name) != 0) {
+    s.problemAt("name", fmt::format("`{}` is already a station name (gimbal, "
+                                    "center_of_pressure, attitude, rate, drift, or another "
+                                    "slosh mass)",
+                                    spec.name));
+  }
+  reserved.insert(spec.name);
+  spec.mass_kg = required(s, "mass", io::Check::kPositive);
+  spec.station_m = required(s, "station", io::Check::kAny);
+  spec.damping = required(s, "damping", io::Check::kNonNegative);
+  readSloshSource(s, spec);
+  return spec;
+}
+
+/// `slosh` (physical form only).
+void readSlosh(const io::NodeView& n, PlaneModel& m) {
   std::set<std::string> reserved = {"gimbal", "center_of_pressure", "attitude", "rate", "drift"};
   if (const std::optional<io::NodeView> sl = n.optionalChild("slosh")) {
-    for (const io::NodeView& s : sl->elements()) {
-      s.allowOnlyKeys(io::modelKeys("flight.slosh"));
-      SloshSpec spec;
-      spec.name = s.requiredString("name");
-      if (reserved.count(spec.name) != 0) {
-        s.problemAt("name", fmt::format("`{}` is already a station name (gimbal, "
-                                        "center_of_pressure, attitude, rate, drift, or another "
-                                        "slosh mass)",
-                                        spec.name));
-      }
-      reserved.insert(spec.name);
-      spec.mass_kg = required(s, "mass", io::Check::kPositive);
-      spec.station_m = required(s, "station", io::Check::kAny);
-      spec.damping = required(s, "damping", io::Check::kNonNegative);
-      const int sources = (s.has("omega") || s.has("frequency_hz") ? 1 : 0) +
-                          (s.has("pendulum_length") ? 1 : 0) + (s.has("tank") ? 1 : 0);
-      if (sources != 1) {
-        s.problem(
-            "expected exactly one of `omega`/`frequency_hz`, `pendulum_length` or `tank` "
-            "{radius, fill_depth}");
-      } else if (s.has("pendulum_length")) {
-        spec.source = SloshFrequencySource::kPendulumLength;
-        spec.pendulum_length_m = required(s, "pendulum_length", io::Check::kPositive);
-      } else if (s.has("tank")) {
-        spec.source = SloshFrequencySource::kTank;
-        const io::NodeView t = s.child("tank");
-        t.allowOnlyKeys(io::modelKeys("flight.slosh_tank"));
-        spec.tank_radius_m = required(t, "radius", io::Check::kPositive);
-        spec.fill_depth_m = required(t, "fill_depth", io::Check::kPositive);
-      } else {
-        spec.source = SloshFrequencySource::kFrequency;
-        spec.omega_rad_s = readOmega(s);
-      }
-      m.slosh.push_back(spec);
-    }
+    for (const io::NodeView& s : sl->elements()) m.slosh.push_back(readSloshSpec(s, reserved));
   }
+}
 
-  // --- sensors and autopilot ---------------------------------------------------------------
-  bool drift_used = false;
-  if (m.form == Form::kPhysical) {
-    const io::NodeView s = n.child("sensors");
-    s.allowOnlyKeys(io::modelKeys("flight.sensors"));
-    auto station = [&](const char* key, bool req) {
-      const std::optional<io::NodeView> c = s.optionalChild(key);
-      if (!c) {
-        if (req) (void)s.child(key);  // records "missing"
-        return Scheduled::constant(0.0, s.path() + "." + key);
-      }
-      c->allowOnlyKeys(io::modelKeys("flight.sensor"));
-      return required(*c, "station", io::Check::kAny);
-    };
-    m.attitude_station_m = station("attitude", true);
-    m.rate_station_m = station("rate", true);
-    if (s.has("drift")) {
-      drift_used = true;
-      m.drift_station_m = station("drift", false);
-    } else {
-      m.drift_station_m = m.cg_station_m;  // navigation z, zdot of the CG
-    }
-  } else {
+/// `sensors` (physical form; zero stations otherwise); returns whether a drift sensor is given.
+bool readSensors(const io::NodeView& n, PlaneModel& m) {
+  if (m.form != Form::kPhysical) {
     for (Scheduled* x : {&m.attitude_station_m, &m.rate_station_m, &m.drift_station_m}) {
       *x = Scheduled::constant(0.0, n.path());
     }
+    return false;
   }
+  const io::NodeView s = n.child("sensors");
+  s.allowOnlyKeys(io::modelKeys("flight.sensors"));
+  auto station = [&](const char* key, bool req) {
+    const std::optional<io::NodeView> c = s.optionalChild(key);
+    if (!c) {
+      if (req) (void)s.child(key);  // records "missing"
+      return Scheduled::constant(0.0, s.path() + "." + key);
+    }
+    c->allowOnlyKeys(io::modelKeys("flight.sensor"));
+    return required(*c, "station", io::Check::kAny);
+  };
+  m.attitude_station_m = station("attitude", true);
+  m.rate_station_m = station("rate", true);
+  if (s.has("drift")) {
+    m.drift_station_m = station("drift", false);
+    return true;
+  }
+  m.drift_station_m = m.cg_station_m;  // navigation z, zdot of the CG
+  return false;
+}
+
+/// `autopilot`: gains and filter sections; returns whether the drift loop is used.
+bool readAutopilot(const io::NodeView& n, PlaneModel& m) {
   const io::NodeView ap = n.child("autopilot");
   ap.allowOnlyKeys(io::modelKeys("flight.autopilot"));
   m.k_theta = required(ap, "k_theta", io::Check::kAny);
   m.k_theta_dot = required(ap, "k_theta_dot", io::Check::kAny);
   m.k_z = optional(ap, "k_z", 0.0, io::Check::kAny);
   m.k_z_dot = optional(ap, "k_z_dot", 0.0, io::Check::kAny);
-  if (anyNonZero(m.k_z) || anyNonZero(m.k_z_dot)) drift_used = true;
+  const bool drift_loop = anyNonZero(m.k_z) || anyNonZero(m.k_z_dot);
   if (const std::optional<io::NodeView> f = ap.optionalChild("filter")) {
     for (const io::NodeView& sec : f->elements()) m.filter.push_back(readSection(sec));
   }
+  return drift_loop;
+}
 
-  // --- bending -----------------------------------------------------------------------------
+/// The stations every bending mode must give data at.
+std::vector<StationNeed> stationNeeds(const PlaneModel& m, bool aero_present, bool drift_used) {
   std::vector<StationNeed> needs;
   if (m.form == Form::kPhysical) needs.push_back({"gimbal", true, true});
   if (aero_present) needs.push_back({"center_of_pressure", true, false});
@@ -347,87 +374,127 @@ void readPlane(const io::NodeView& n, PlaneModel& m) {
   needs.push_back({"rate", false, true});
   if (drift_used) needs.push_back({"drift", true, false});
   for (const SloshSpec& s : m.slosh) needs.push_back({s.name, true, true});
+  return needs;
+}
+
+std::vector<std::string> allowedStations(Form form, const std::vector<StationNeed>& needs) {
+  std::vector<std::string> allowed;
+  allowed.reserve(needs.size() + 3);
+  for (const StationNeed& need : needs) allowed.push_back(need.name);
+  if (form == Form::kPhysical) {
+    for (const char* extra : {"gimbal", "center_of_pressure", "drift"}) {
+      allowed.emplace_back(extra);
+    }
+  } else {
+    allowed.emplace_back("drift");
+  }
+  return allowed;
+}
+
+/// A mode's `at` map: every needed station, then the optional gimbal/cp/drift ones.
+void readModeStations(const io::NodeView& at, Form form, const std::vector<StationNeed>& needs,
+                      BendingModeSpec& spec) {
+  at.allowOnlyKeys(allowedStations(form, needs));
+  for (const StationNeed& need : needs) {
+    if (!at.has(need.name)) {
+      at.problem(fmt::format("missing station data for mode `{}` at `{}` (expected {}{}{})",
+                             spec.name, need.name, need.phi ? "phi" : "",
+                             need.phi && need.sigma ? " and " : "", need.sigma ? "sigma" : ""));
+      continue;
+    }
+    spec.at.push_back(readStation(at, need));
+  }
+  for (const std::string& key : at.keys()) {
+    bool needed = false;
+    for (const StationNeed& need : needs) needed = needed || need.name == key;
+    if (!needed && (key == "gimbal" || key == "center_of_pressure" || key == "drift")) {
+      spec.at.push_back(readStation(at, {key, false, false}));
+    }
+  }
+}
+
+/// One bending mode (`index` from 1 names an unnamed mode).
+BendingModeSpec readBendingMode(const io::NodeView& b, Form form,
+                                const std::vector<StationNeed>& needs, int index) {
+  BendingModeSpec spec;
+  if (form == Form::kPhysical) {
+    b.allowOnlyKeys(io::modelKeys("flight.bending_physical"));
+    spec.generalized_mass_kg = required(b, "generalized_mass", io::Check::kPositive);
+  } else {
+    b.allowOnlyKeys(io::modelKeys("flight.bending_coefficients"));
+    spec.generalized_mass_kg = Scheduled::constant(1.0, b.path());
+    ModeStation g;
+    g.station = "gimbal";
+    g.phi = required(b, "phi_gimbal_per_mass", io::Check::kAny);
+    g.sigma = Scheduled::constant(0.0, b.path());
+    spec.at.push_back(g);
+  }
+  spec.name = b.stringOr("name", fmt::format("mode{}", index));
+  spec.omega_rad_s = readOmega(b);
+  spec.damping = required(b, "damping", io::Check::kNonNegative);
+  const io::NodeView at = b.child("at");
+  if (!at.isAbsent()) readModeStations(at, form, needs, spec);
+  return spec;
+}
+
+void readBending(const io::NodeView& n, PlaneModel& m, const std::vector<StationNeed>& needs) {
   if (const std::optional<io::NodeView> bl = n.optionalChild("bending")) {
     int index = 0;
     for (const io::NodeView& b : bl->elements()) {
       ++index;
-      BendingModeSpec spec;
-      if (m.form == Form::kPhysical) {
-        b.allowOnlyKeys(io::modelKeys("flight.bending_physical"));
-        spec.generalized_mass_kg = required(b, "generalized_mass", io::Check::kPositive);
-      } else {
-        b.allowOnlyKeys(io::modelKeys("flight.bending_coefficients"));
-        spec.generalized_mass_kg = Scheduled::constant(1.0, b.path());
-        ModeStation g;
-        g.station = "gimbal";
-        g.phi = required(b, "phi_gimbal_per_mass", io::Check::kAny);
-        g.sigma = Scheduled::constant(0.0, b.path());
-        spec.at.push_back(g);
-      }
-      spec.name = b.stringOr("name", fmt::format("mode{}", index));
-      spec.omega_rad_s = readOmega(b);
-      spec.damping = required(b, "damping", io::Check::kNonNegative);
-      const io::NodeView at = b.child("at");
-      if (!at.isAbsent()) {
-        std::vector<std::string> allowed;
-        allowed.reserve(needs.size() + 3);
-        for (const StationNeed& need : needs) allowed.push_back(need.name);
-        if (m.form == Form::kPhysical) {
-          for (const char* extra : {"gimbal", "center_of_pressure", "drift"}) {
-            allowed.emplace_back(extra);
-          }
-        } else {
-          allowed.emplace_back("drift");
-        }
-        at.allowOnlyKeys(allowed);
-        for (const StationNeed& need : needs) {
-          if (!at.has(need.name)) {
-            at.problem(fmt::format("missing station data for mode `{}` at `{}` (expected {}{}{})",
-                                   spec.name, need.name, need.phi ? "phi" : "",
-                                   need.phi && need.sigma ? " and " : "",
-                                   need.sigma ? "sigma" : ""));
-            continue;
-          }
-          spec.at.push_back(readStation(at, need));
-        }
-        for (const std::string& key : at.keys()) {
-          bool needed = false;
-          for (const StationNeed& need : needs) needed = needed || need.name == key;
-          if (!needed && (key == "gimbal" || key == "center_of_pressure" || key == "drift")) {
-            spec.at.push_back(readStation(at, {key, false, false}));
-          }
-        }
-      }
-      m.bending.push_back(spec);
+      m.bending.push_back(readBendingMode(b, m.form, needs, index));
     }
   }
+}
 
-  // --- actuator and wind ---------------------------------------------------------------------
+void readActuator(const io::NodeView& n, PlaneModel& m) {
   const io::NodeView act = n.child("actuator");
   act.allowOnlyKeys(io::modelKeys("flight.actuator"));
   m.actuator_omega_rad_s = readOmega(act);
   m.actuator_damping = required(act, "damping", io::Check::kPositive);
   m.actuator_delay_s = optional(act, "delay", 0.0, io::Check::kNonNegative);
   m.pade_order = static_cast<int>(act.integerOr("pade_order", 4, 0, 10));
+}
+
+/// `wind` (optional): gust and shear, zero amplitudes by default.
+void readWind(const io::NodeView& n, PlaneModel& m) {
   const std::optional<io::NodeView> w = n.optionalChild("wind");
   const std::string wp = n.path() + ".wind";
   m.gust_amplitude_m_s = Scheduled::constant(0.0, wp);
   m.gust_duration_s = Scheduled::constant(1.0, wp);
   m.shear_amplitude_m_s = Scheduled::constant(0.0, wp);
   m.shear_rise_time_s = Scheduled::constant(1.0, wp);
-  if (w) {
-    w->allowOnlyKeys(io::modelKeys("flight.wind"));
-    if (const std::optional<io::NodeView> g = w->optionalChild("gust")) {
-      g->allowOnlyKeys(io::modelKeys("flight.gust"));
-      m.gust_amplitude_m_s = required(*g, "amplitude", io::Check::kAny);
-      m.gust_duration_s = required(*g, "duration", io::Check::kPositive);
-    }
-    if (const std::optional<io::NodeView> s = w->optionalChild("shear")) {
-      s->allowOnlyKeys(io::modelKeys("flight.shear"));
-      m.shear_amplitude_m_s = required(*s, "amplitude", io::Check::kAny);
-      m.shear_rise_time_s = required(*s, "rise_time", io::Check::kPositive);
-    }
+  if (!w) return;
+  w->allowOnlyKeys(io::modelKeys("flight.wind"));
+  if (const std::optional<io::NodeView> g = w->optionalChild("gust")) {
+    g->allowOnlyKeys(io::modelKeys("flight.gust"));
+    m.gust_amplitude_m_s = required(*g, "amplitude", io::Check::kAny);
+    m.gust_duration_s = required(*g, "duration", io::Check::kPositive);
   }
+  if (const std::optional<io::NodeView> s = w->optionalChild("shear")) {
+    s->allowOnlyKeys(io::modelKeys("flight.shear"));
+    m.shear_amplitude_m_s = required(*s, "amplitude", io::Check::kAny);
+    m.shear_rise_time_s = required(*s, "rise_time", io::Check::kPositive);
+  }
+}
+
+void readPlane(const io::NodeView& n, PlaneModel& m) {
+  m.path = n.path();
+  readForm(n, m);
+  bool aero_present = false;
+  if (m.form == Form::kPhysical) {
+    readVehicle(n, m);
+    aero_present = readAero(n, m);
+    readPropulsion(n, m);
+  } else {
+    readCoefficients(n, m);
+  }
+  readSlosh(n, m);
+  const bool drift_sensor = readSensors(n, m);
+  const bool drift_loop = readAutopilot(n, m);
+  readBending(n, m, stationNeeds(m, aero_present, drift_sensor || drift_loop));
+  readActuator(n, m);
+  readWind(n, m);
 }
 
 }  // namespace
