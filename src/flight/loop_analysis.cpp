@@ -3,6 +3,7 @@
 #include "lvstab/core/balance.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <limits>
 #include <numbers>
@@ -92,6 +93,54 @@ namespace {
 constexpr double kPi = std::numbers::pi;
 constexpr double kDeg = 180.0 / kPi;
 
+/// Thresholds of the frozen-time analysis (`analyze` and its stages).
+struct Tolerances {
+  /// Stability threshold: Re s > eps = this x the spectral scale counts as unstable (the
+  /// Nyquist contour runs at the same Re s = eps, so the two decisions are comparable).
+  static constexpr double kStabilityEpsRelative = 1e-9;
+  /// Default top frequency: max(floor, factor x the highest model frequency).
+  static constexpr double kOmegaMaxFloorRadS = 200.0;
+  static constexpr double kOmegaMaxModelFactor = 20.0;
+  /// Grid refinement around a lightly damped pole: half-width max(factor |Re p|,
+  /// relative x |Im p|), `kPoleRefinePointsPerSide` points on each side.
+  static constexpr double kPoleRefineDampingFactor = 10.0;
+  static constexpr double kPoleRefineMinRelative = 1e-4;
+  static constexpr int kPoleRefinePointsPerSide = 40;
+  /// Band of a flexible mode: omega / ratio .. omega x ratio (split at geometric means).
+  static constexpr double kSloshBandRatio = 1.25;
+  static constexpr double kBendingBandRatio = 1.3;
+  /// Bisection of a crossing in log omega.
+  static constexpr int kCrossingBisections = 60;
+  static constexpr double kCrossingRelativeWidth = 1e-12;
+  /// Peak gain reported for a band with no grid point.
+  static constexpr double kNoPeakGainDb = -400.0;
+  /// Modal evaluation of L: eigenvector-matrix conditioning needed, agreement with the LU
+  /// solve (relative, plus an absolute floor) at the check frequencies.
+  static constexpr double kModalRcondMin = 1e-10;
+  static constexpr double kModalCheckRelative = 1e-9;
+  static constexpr double kModalCheckAbsolute = 1e-300;
+  static constexpr std::array<double, 4> kModalCheckOmegasRadS = {1e-2, 1.0, 10.0, 100.0};
+  /// Nyquist count: a step of arg(1 + L) refined until below this, at most this deep.
+  static constexpr double kMaxPhaseStepRad = 0.25;
+  static constexpr int kMaxSubdivisionDepth = 40;
+  /// Nyquist grid: up to max(omega_max, factor x scale), from eps x fraction, points/decade.
+  static constexpr double kNyquistTopScaleFactor = 1e3;
+  static constexpr double kNyquistLowEpsFraction = 1e-3;
+  static constexpr int kNyquistPointsPerDecade = 50;
+  /// Nyquist count unresolved: turns this far from an integer, or |1 + L| at the top this
+  /// far from 1.
+  static constexpr double kTurnsIntegerTolerance = 0.05;
+  static constexpr double kTopEndDistanceTolerance = 0.1;
+  /// A crossing above the crossover is delay-induced when omega tau exceeds this (90 deg):
+  /// the delay, not the rigid body, actuator or filter, brings the phase to -180 deg there.
+  static constexpr double kDelayLagThresholdRad = 0.5 * kPi;
+  /// Golden-section refinement of a grid minimum: iterations, relative width in log omega.
+  static constexpr int kGoldenIterations = 100;
+  static constexpr double kGoldenRelativeWidth = 1e-15;
+  /// A disk margin alpha at or above this has no finite gain margin.
+  static constexpr double kUnboundedDiskAlpha = 2.0;
+};
+
 double dampingOf(std::complex<double> s) {
   const double m = std::abs(s);
   return m == 0.0 ? 1.0 : -s.real() / m;
@@ -150,9 +199,6 @@ std::vector<Pole> computePoles(const Eigen::Ref<const Eigen::MatrixXd>& A_in,
 
 namespace {
 
-constexpr double kModalRcondMin = 1e-10;      ///< eigenvector matrix conditioning for modal form
-constexpr double kModalCheckRelative = 1e-9;  ///< modal vs LU at the check frequencies
-
 /// Evaluates L(s) = -(D + C_y (sI - A)^{-1} B_u) e^{-s tau}. Modal form (default): A balanced,
 /// diagonalized once, L(s) = -(D + sum_i r_i / (s - lambda_i)) e^{-s tau}, O(n) per point;
 /// used only when the eigenvector matrix is well conditioned and the modal sum agrees with
@@ -206,7 +252,7 @@ class LoopEvaluator {
     if (es.info() != Eigen::Success) return false;
     const Eigen::MatrixXcd V = es.eigenvectors();
     const Eigen::PartialPivLU<Eigen::MatrixXcd> lu(V);
-    if (!(lu.rcond() > kModalRcondMin)) return false;
+    if (!(lu.rcond() > Tolerances::kModalRcondMin)) return false;
     const Eigen::VectorXcd bb = loop.B.col(0).cwiseQuotient(d).cast<std::complex<double>>();
     const Eigen::RowVectorXcd cb =
         loop.C.row(0).cwiseProduct(d.transpose()).cast<std::complex<double>>();
@@ -214,11 +260,12 @@ class LoopEvaluator {
     const Eigen::RowVectorXcd cv = cb * V;
     residue_ = cv.transpose().cwiseProduct(w);
     lambda_ = es.eigenvalues();
-    for (double omega : {1e-2, 1.0, 10.0, 100.0}) {
+    for (double omega : Tolerances::kModalCheckOmegasRadS) {
       const std::complex<double> s(0.0, omega);
       const std::complex<double> exact = delayFree(s, false);
       const std::complex<double> fast = delayFree(s, true);
-      if (!(std::abs(fast - exact) <= kModalCheckRelative * std::abs(exact) + 1e-300)) {
+      if (!(std::abs(fast - exact) <=
+            Tolerances::kModalCheckRelative * std::abs(exact) + Tolerances::kModalCheckAbsolute)) {
         lambda_.resize(0);
         return false;
       }
@@ -258,12 +305,9 @@ struct NyquistCount {
   bool limit_hit = false;   ///< the evaluation budget was used up
 };
 
-constexpr double kMaxPhaseStepRad = 0.25;
-constexpr int kMaxSubdivisionDepth = 40;
-
 /// Accumulated argument change of 1 + L(eps + j w) from w0 to w1, subdividing (iteratively,
-/// with an explicit stack) until each step turns less than kMaxPhaseStepRad. `budget` counts
-/// the evaluations left; when it runs out the remaining intervals are summed unrefined and
+/// with an explicit stack) until each step turns less than Tolerances::kMaxPhaseStepRad. `budget`
+/// counts the evaluations left; when it runs out the remaining intervals are summed unrefined and
 /// `count.limit_hit` is set.
 double argChange(LoopEvaluator& ev, double eps, double w0, std::complex<double> f0, double w1,
                  std::complex<double> f1, int& budget, NyquistCount& count) {
@@ -278,11 +322,11 @@ double argChange(LoopEvaluator& ev, double eps, double w0, std::complex<double> 
     const Interval iv = stack.back();
     stack.pop_back();
     const double step = wrap(std::arg(iv.f1) - std::arg(iv.f0));
-    if (std::abs(step) < kMaxPhaseStepRad) {
+    if (std::abs(step) < Tolerances::kMaxPhaseStepRad) {
       total += step;
       continue;
     }
-    if (iv.depth >= kMaxSubdivisionDepth || budget <= 0) {
+    if (iv.depth >= Tolerances::kMaxSubdivisionDepth || budget <= 0) {
       if (budget <= 0) {
         count.limit_hit = true;
       } else {
@@ -304,12 +348,12 @@ double argChange(LoopEvaluator& ev, double eps, double w0, std::complex<double> 
 /// `scale`: the balanced spectral scale of the loop matrix (sets eps and the top frequency).
 NyquistCount nyquistImpl(LoopEvaluator& ev, double scale, double omega_max) {
   NyquistCount count;
-  const double eps = 1e-9 * scale;
-  const double w_top = std::max(omega_max, 1e3 * scale);
-  // Log grid from eps*1e-3 to w_top, 50 points per decade, starting at w = 0.
+  const double eps = Tolerances::kStabilityEpsRelative * scale;
+  const double w_top = std::max(omega_max, Tolerances::kNyquistTopScaleFactor * scale);
+  // Log grid from eps x the low fraction to w_top, starting at w = 0.
   std::vector<double> grid{0.0};
-  const double w_lo = eps * 1e-3;
-  const int per_decade = 50;
+  const double w_lo = eps * Tolerances::kNyquistLowEpsFraction;
+  const int per_decade = Tolerances::kNyquistPointsPerDecade;
   const int points = static_cast<int>(std::ceil(std::log10(w_top / w_lo) * per_decade));
   for (int i = 0; i <= points; ++i) {
     grid.push_back(w_lo * std::pow(10.0, static_cast<double>(i) / per_decade));
@@ -326,8 +370,8 @@ NyquistCount nyquistImpl(LoopEvaluator& ev, double scale, double omega_max) {
   // the large arc adds nothing (L strictly proper, |L| -> 0).
   const double turns = 2.0 * total / (2.0 * kPi);
   const double rounded = std::round(turns);
-  if (!std::isfinite(turns) || std::abs(turns - rounded) > 0.05 ||
-      !(std::abs(std::abs(f_prev) - 1.0) <= 0.1)) {
+  if (!std::isfinite(turns) || std::abs(turns - rounded) > Tolerances::kTurnsIntegerTolerance ||
+      !(std::abs(std::abs(f_prev) - 1.0) <= Tolerances::kTopEndDistanceTolerance)) {
     count.unresolved = true;
   }
   count.clockwise = std::isfinite(rounded) ? -static_cast<int>(rounded) : 0;
@@ -344,11 +388,6 @@ struct BandInfo {
 bool aboveCrossover(double omega, bool gain_above_one, const std::optional<double>& crossover) {
   return crossover ? omega > *crossover : !gain_above_one;
 }
-
-/// A phase crossing outside the bands and above the crossover is delay-induced when the
-/// delay's own phase lag omega tau there exceeds 90 deg: the delay, not the rigid body,
-/// actuator or filter, brings the phase to -180 deg (mod 360) there.
-constexpr double kDelayLagThresholdRad = 0.5 * kPi;
 
 /// Rigid GM/PM, aero GM, lower and upper rigid gain margins and the delay margin from the
 /// grouped crossings.
@@ -375,8 +414,6 @@ void aggregateMargins(LoopAnalysis& r) {
   }
 }
 
-constexpr int kGoldenIterations = 100;
-
 /// The minimum over omega of `f(L(j omega))`: the smallest grid value, every grid-local
 /// minimum refined by golden-section search in log omega between its neighbours.
 template <class F>
@@ -401,7 +438,9 @@ std::pair<double, double> minimizeOverFrequency(const std::vector<FrequencyPoint
     double b = std::log(fr[i + 1].omega_rad_s);
     double x1 = b - phi * (b - a), x2 = a + phi * (b - a);
     double f1 = at(x1), f2 = at(x2);
-    for (int it = 0; it < kGoldenIterations && b - a > 1e-15 * std::abs(b); ++it) {
+    for (int it = 0; it < Tolerances::kGoldenIterations &&
+                     b - a > Tolerances::kGoldenRelativeWidth * std::abs(b);
+         ++it) {
       if (f1 < f2) {
         b = x2;
         x2 = x1;
@@ -426,8 +465,6 @@ std::pair<double, double> minimizeOverFrequency(const std::vector<FrequencyPoint
   return {best, best_w};
 }
 
-constexpr double kUnboundedDiskAlpha = 2.0;
-
 void nyquistDistanceAndDiskMargin(LoopAnalysis& r, LoopEvaluator& ev) {
   const std::vector<FrequencyPoint>& fr = r.frequency_response;
   // Minimized as squares (monotone; std::norm avoids hypot), square roots taken at the end.
@@ -445,7 +482,7 @@ void nyquistDistanceAndDiskMargin(LoopAnalysis& r, LoopEvaluator& ev) {
   r.disk_margin = alpha;
   r.disk_margin_omega_rad_s = w_disk;
   r.disk_phase_margin_deg = 2.0 * std::atan(alpha / 2.0) * kDeg;
-  if (alpha < kUnboundedDiskAlpha) {
+  if (alpha < Tolerances::kUnboundedDiskAlpha) {
     r.disk_gain_margin_low_db = 20.0 * std::log10((2.0 - alpha) / (2.0 + alpha));
     r.disk_gain_margin_high_db = -*r.disk_gain_margin_low_db;
   }
@@ -487,29 +524,6 @@ LoopAnalysis analyze(const FrozenPlane& plane, const AnalysisOptions& options) {
 }
 
 namespace {
-
-/// Thresholds of the frozen-time analysis (`analyze` and its stages).
-struct Tolerances {
-  /// Stability threshold: Re s > eps = this x the spectral scale counts as unstable (the
-  /// Nyquist contour runs at the same Re s = eps, so the two decisions are comparable).
-  static constexpr double kStabilityEpsRelative = 1e-9;
-  /// Default top frequency: max(floor, factor x the highest model frequency).
-  static constexpr double kOmegaMaxFloorRadS = 200.0;
-  static constexpr double kOmegaMaxModelFactor = 20.0;
-  /// Grid refinement around a lightly damped pole: half-width max(factor |Re p|,
-  /// relative x |Im p|), `kPoleRefinePointsPerSide` points on each side.
-  static constexpr double kPoleRefineDampingFactor = 10.0;
-  static constexpr double kPoleRefineMinRelative = 1e-4;
-  static constexpr int kPoleRefinePointsPerSide = 40;
-  /// Band of a flexible mode: omega / ratio .. omega x ratio (split at geometric means).
-  static constexpr double kSloshBandRatio = 1.25;
-  static constexpr double kBendingBandRatio = 1.3;
-  /// Bisection of a crossing in log omega.
-  static constexpr int kCrossingBisections = 60;
-  static constexpr double kCrossingRelativeWidth = 1e-12;
-  /// Peak gain reported for a band with no grid point.
-  static constexpr double kNoPeakGainDb = -400.0;
-};
 
 /// State names grouped for the pole table: `x_dot` with `x`, delay*/filter* together,
 /// `delta` as the actuator.
@@ -719,7 +733,7 @@ void classifyCrossings(LoopAnalysis& r, const std::vector<Crossing>& raw,
       c.kind = MarginKind::kRigidPhase;
     } else if (!aboveCrossover(c.omega_rad_s, c.gain_db < 0.0, crossover)) {
       c.kind = MarginKind::kAeroGain;
-    } else if (c.omega_rad_s * delay_s > kDelayLagThresholdRad) {
+    } else if (c.omega_rad_s * delay_s > Tolerances::kDelayLagThresholdRad) {
       c.kind = MarginKind::kDelay;
     } else {
       c.kind = MarginKind::kRigidGain;
