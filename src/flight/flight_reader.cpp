@@ -12,6 +12,11 @@
 namespace lvstab::flight {
 namespace {
 
+/// Pade order of the actuator delay in the state space: default and allowed range.
+constexpr int kDefaultPadeOrder = 4;
+constexpr int kMinPadeOrder = 0;
+constexpr int kMaxPadeOrder = 10;
+
 /// A number or {time: [...], value: [...]} (the reading shared by every section).
 Scheduled readValue(const io::NodeView& node, io::Check check) {
   return io::readScheduled(node, check);
@@ -453,7 +458,8 @@ void readActuator(const io::NodeView& n, PlaneModel& m) {
   m.actuator_omega_rad_s = readOmega(act);
   m.actuator_damping = required(act, "damping", io::Check::kPositive);
   m.actuator_delay_s = optional(act, "delay", 0.0, io::Check::kNonNegative);
-  m.pade_order = static_cast<int>(act.integerOr("pade_order", 4, 0, 10));
+  m.pade_order = static_cast<int>(
+      act.integerOr("pade_order", kDefaultPadeOrder, kMinPadeOrder, kMaxPadeOrder));
 }
 
 /// `wind` (optional): gust and shear, zero amplitudes by default.
