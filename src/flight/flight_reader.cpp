@@ -1,6 +1,7 @@
 #include "lvstab/flight/flight_reader.h"
 
 #include <cmath>
+#include <initializer_list>
 #include <numbers>
 #include <set>
 
@@ -58,46 +59,101 @@ Scheduled readOmega(const io::NodeView& node) {
   return Scheduled::table(hz.times(), v, hz.path());
 }
 
-FilterSection readSection(const io::NodeView& node) {
-  FilterSection s;
-  s.path = node.path();
-  if (node.has("numerator") || node.has("denominator")) {
-    node.allowOnlyKeys(io::modelKeys("flight.filter_coefficients"));
-    const std::vector<double> b = node.requiredNumberList("numerator");
-    const std::vector<double> a = node.requiredNumberList("denominator");
-    auto coefficients = [&](const std::vector<double>& c, const char* key) {
-      std::vector<double> out(3, 0.0);
-      if (c.empty() || c.size() > 3) {
-        node.problemAt(key, fmt::format("expected 1 to 3 coefficients [c2, c1, c0] (highest "
-                                        "power first), found {}",
-                                        c.size()));
-        return out;
-      }
-      for (std::size_t i = 0; i < c.size(); ++i) out[3 - c.size() + i] = c[i];
-      return out;
-    };
-    const std::vector<double> bb = coefficients(b, "numerator");
-    const std::vector<double> aa = coefficients(a, "denominator");
-    const std::string p = node.path();
-    s.b2 = Scheduled::constant(bb[0], p);
-    s.b1 = Scheduled::constant(bb[1], p);
-    s.b0 = Scheduled::constant(bb[2], p);
-    s.a2 = Scheduled::constant(aa[0], p);
-    s.a1 = Scheduled::constant(aa[1], p);
-    s.a0 = Scheduled::constant(aa[2], p);
-    // Hurwitz check of the constant denominator here, so that the message has a line.
-    const double sign = aa[0] != 0.0 ? (aa[0] > 0 ? 1.0 : -1.0) : (aa[1] > 0 ? 1.0 : -1.0);
-    if (!(sign * aa[1] > 0 && sign * aa[2] > 0)) {
-      node.problemAt("denominator",
-                     fmt::format("the denominator {} s^2 + {} s + {} has a pole in the closed "
-                                 "right half-plane (expected all coefficients of one sign)",
-                                 aa[0], aa[1], aa[2]));
-    }
-    return s;
+/// 1 to 3 coefficients [c2, c1, c0] (highest power first), padded to three.
+std::vector<double> paddedCoefficients(const io::NodeView& node, const std::vector<double>& c,
+                                       const char* key) {
+  std::vector<double> out(3, 0.0);
+  if (c.empty() || c.size() > 3) {
+    node.problemAt(key, fmt::format("expected 1 to 3 coefficients [c2, c1, c0] (highest "
+                                    "power first), found {}",
+                                    c.size()));
+    return out;
   }
-  // (s^2 + 2 zeta_z omega_z s + omega_z^2) / (s^2 + 2 zeta_p omega_p s + omega_p^2) as written
-  // (DC gain omega_z^2/omega_p^2); zeta_z may be negative (right half-plane zeros, as in the
-  // Greensite filter), zeta_p must be > 0.
+  for (std::size_t i = 0; i < c.size(); ++i) out[3 - c.size() + i] = c[i];
+  return out;
+}
+
+/// A section given by `numerator` and `denominator` coefficients (constants).
+FilterSection readCoefficientSection(const io::NodeView& node, FilterSection s) {
+  node.allowOnlyKeys(io::modelKeys("flight.filter_coefficients"));
+  const std::vector<double> b = node.requiredNumberList("numerator");
+  const std::vector<double> a = node.requiredNumberList("denominator");
+  const std::vector<double> bb = paddedCoefficients(node, b, "numerator");
+  const std::vector<double> aa = paddedCoefficients(node, a, "denominator");
+  const std::string p = node.path();
+  s.b2 = Scheduled::constant(bb[0], p);
+  s.b1 = Scheduled::constant(bb[1], p);
+  s.b0 = Scheduled::constant(bb[2], p);
+  s.a2 = Scheduled::constant(aa[0], p);
+  s.a1 = Scheduled::constant(aa[1], p);
+  s.a0 = Scheduled::constant(aa[2], p);
+  // Hurwitz check of the constant denominator here, so that the message has a line.
+  const double sign = aa[0] != 0.0 ? (aa[0] > 0 ? 1.0 : -1.0) : (aa[1] > 0 ? 1.0 : -1.0);
+  if (!(sign * aa[1] > 0 && sign * aa[2] > 0)) {
+    node.problemAt("denominator",
+                   fmt::format("the denominator {} s^2 + {} s + {} has a pole in the closed "
+                               "right half-plane (expected all coefficients of one sign)",
+                               aa[0], aa[1], aa[2]));
+  }
+  return s;
+}
+
+/// The omega and zeta of a zero or pole factor (left at their defaults when absent).
+void readFilterFactor(const io::NodeView& factor, Scheduled& omega, Scheduled& zeta) {
+  if (factor.isAbsent()) return;
+  factor.allowOnlyKeys(io::modelKeys("flight.filter_factor"));
+  omega = readOmega(factor);
+  zeta = required(factor, "damping", io::Check::kAny);
+}
+
+void checkPoleDamping(const io::NodeView& pole, const Scheduled& zp) {
+  if (pole.isAbsent()) return;
+  for (double z : zp.values()) {
+    if (!(z > 0.0)) {
+      pole.problemAt("damping", fmt::format("the section would have a pole in the closed right "
+                                            "half-plane: pole damping must be > 0, found {}",
+                                            z));
+      break;
+    }
+  }
+}
+
+/// Every table must cover the common grid's range (a problem is recorded otherwise).
+bool tablesCoverGrid(const io::NodeView& node, const std::set<double>& grid,
+                     std::initializer_list<const Scheduled*> factors) {
+  const double t0 = *grid.begin();
+  const double t1 = *grid.rbegin();
+  for (const Scheduled* x : factors) {
+    if (x->isTable() && (x->timeRange().first > t0 || x->timeRange().second < t1)) {
+      node.problem("the zero and pole tables must cover the same flight times");
+      return false;
+    }
+  }
+  return true;
+}
+
+/// f(t) as a constant (empty grid) or a table on the grid; a failing f is a problem.
+template <class F>
+Scheduled scheduledOnGrid(const io::NodeView& node, const std::set<double>& grid, F f) {
+  if (grid.empty()) return Scheduled::constant(f(0.0), node.path());
+  std::vector<double> t(grid.begin(), grid.end());
+  std::vector<double> v;
+  for (double ti : t) {
+    try {
+      v.push_back(f(ti));
+    } catch (const InputError& e) {
+      node.problem(e.what());
+      return Scheduled::constant(f(0.0), node.path());
+    }
+  }
+  return Scheduled::table(t, v, node.path(), node.file());
+}
+
+/// (s^2 + 2 zeta_z omega_z s + omega_z^2) / (s^2 + 2 zeta_p omega_p s + omega_p^2) as written
+/// (DC gain omega_z^2/omega_p^2); zeta_z may be negative (right half-plane zeros, as in the
+/// Greensite filter), zeta_p must be > 0. Tables of the omega/zeta form are combined into
+/// coefficient tables on a common grid.
+FilterSection readZeroPoleSection(const io::NodeView& node, FilterSection s) {
   node.allowOnlyKeys(io::modelKeys("flight.filter_zero_pole"));
   const io::NodeView zero = node.child("zero");
   const io::NodeView pole = node.child("pole");
@@ -105,63 +161,29 @@ FilterSection readSection(const io::NodeView& node) {
   Scheduled zz = Scheduled::constant(0.0, zero.path());
   Scheduled wp = Scheduled::constant(1.0, pole.path());
   Scheduled zp = Scheduled::constant(1.0, pole.path());
-  if (!zero.isAbsent()) {
-    zero.allowOnlyKeys(io::modelKeys("flight.filter_factor"));
-    wz = readOmega(zero);
-    zz = required(zero, "damping", io::Check::kAny);
-  }
-  if (!pole.isAbsent()) {
-    pole.allowOnlyKeys(io::modelKeys("flight.filter_factor"));
-    wp = readOmega(pole);
-    zp = required(pole, "damping", io::Check::kAny);
-    for (double z : zp.values()) {
-      if (!(z > 0.0)) {
-        pole.problemAt("damping", fmt::format("the section would have a pole in the closed right "
-                                              "half-plane: pole damping must be > 0, found {}",
-                                              z));
-        break;
-      }
-    }
-  }
-  // Tables of the omega/zeta form are combined into coefficient tables on a common grid.
+  readFilterFactor(zero, wz, zz);
+  readFilterFactor(pole, wp, zp);
+  checkPoleDamping(pole, zp);
   std::set<double> grid;
   for (const Scheduled* x : {&wz, &zz, &wp, &zp}) {
     for (double t : x->times()) grid.insert(t);
   }
-  auto make = [&](auto f) {
-    if (grid.empty()) return Scheduled::constant(f(0.0), node.path());
-    std::vector<double> t(grid.begin(), grid.end());
-    std::vector<double> v;
-    for (double ti : t) {
-      try {
-        v.push_back(f(ti));
-      } catch (const InputError& e) {
-        node.problem(e.what());
-        return Scheduled::constant(f(0.0), node.path());
-      }
-    }
-    return Scheduled::table(t, v, node.path(), node.file());
-  };
-  if (grid.empty() || [&] {
-        // Every table must cover the grid's range.
-        const double t0 = *grid.begin();
-        const double t1 = *grid.rbegin();
-        for (const Scheduled* x : {&wz, &zz, &wp, &zp}) {
-          if (x->isTable() && (x->timeRange().first > t0 || x->timeRange().second < t1)) {
-            node.problem("the zero and pole tables must cover the same flight times");
-            return false;
-          }
-        }
-        return true;
-      }()) {
-    s.b2 = make([](double) { return 1.0; });
-    s.b1 = make([&](double t) { return 2.0 * zz.at(t) * wz.at(t); });
-    s.b0 = make([&](double t) { return wz.at(t) * wz.at(t); });
-    s.a2 = make([](double) { return 1.0; });
-    s.a1 = make([&](double t) { return 2.0 * zp.at(t) * wp.at(t); });
-    s.a0 = make([&](double t) { return wp.at(t) * wp.at(t); });
+  if (grid.empty() || tablesCoverGrid(node, grid, {&wz, &zz, &wp, &zp})) {
+    s.b2 = scheduledOnGrid(node, grid, [](double) { return 1.0; });
+    s.b1 = scheduledOnGrid(node, grid, [&](double t) { return 2.0 * zz.at(t) * wz.at(t); });
+    s.b0 = scheduledOnGrid(node, grid, [&](double t) { return wz.at(t) * wz.at(t); });
+    s.a2 = scheduledOnGrid(node, grid, [](double) { return 1.0; });
+    s.a1 = scheduledOnGrid(node, grid, [&](double t) { return 2.0 * zp.at(t) * wp.at(t); });
+    s.a0 = scheduledOnGrid(node, grid, [&](double t) { return wp.at(t) * wp.at(t); });
   }
   return s;
+}
+
+FilterSection readSection(const io::NodeView& node) {
+  FilterSection s;
+  s.path = node.path();
+  if (node.has("numerator") || node.has("denominator")) return readCoefficientSection(node, s);
+  return readZeroPoleSection(node, s);
 }
 
 struct StationNeed {
