@@ -29,6 +29,10 @@ constexpr int kMeasured = 6;
 // A measured element is usable only where |Re s| <= kAxisTolerance * |s|.
 constexpr double kAxisTolerance = 1e-9;
 
+// Below this |w| (w = sqrt((R + sL) sC) of a distributed line) tanh(w)/w and sech(w) are
+// evaluated by their Taylor series (velocityImpedance).
+constexpr double kLineSeriesBelowAbsW = 1e-4;
+
 std::string where(std::size_t index, const Element& e) {
   return fmt::format("feedline[{}] ({})", index, elementTypeName(e));
 }
@@ -516,7 +520,7 @@ struct LineFunctions {
 LineFunctions lineFunctions(Complex series, Complex shunt) {
   Complex w = std::sqrt(series * shunt);
   if (w.real() < 0.0) w = -w;
-  if (std::abs(w) < 1e-4) {
+  if (std::abs(w) < kLineSeriesBelowAbsW) {
     const Complex w2 = w * w;
     return {1.0 - w2 / 3.0 + 2.0 * w2 * w2 / 15.0, 1.0 - w2 / 2.0 + 5.0 * w2 * w2 / 24.0};
   }
@@ -534,6 +538,264 @@ Complex particularFlow(double rho_l, double area, Complex series, Complex s) {
   return s * rho_l / series;
 }
 
+// What a sweep step reads of one element: FeedSystem's prepared kind, count and
+// coefficients, the element's motion, and its transfer matrix when it is measured.
+struct SweepElement {
+  int kind;
+  int count;
+  const double* c;
+  const DuctMotion& motion;
+  const Matrix2cd& measured;  // used only when kind == kMeasured
+};
+
+// Shunt admittance of a compliance (s C) or of an accumulator (s C_a / (1 + s R_a C_a +
+// s^2 L_a C_a)).
+Complex shuntAdmittance(const SweepElement& e, Complex s) {
+  const Complex one(1.0, 0.0);
+  return e.kind == kCompliance ? s * e.c[0] : s * e.c[0] / (one + s * e.c[1] + s * s * e.c[2]);
+}
+
+// ---- backward sweep: the chain downstream of a station, p = z q + g_T xdot_T + g_p xdot_p.
+struct Downstream {
+  Complex z;
+  Complex g[2];
+};
+
+void backwardLine(Downstream& w, const SweepElement& e, Complex s) {
+  const Complex one(1.0, 0.0);
+  const Complex zs = e.c[0] + s * e.c[1];
+  const Complex y = s * e.c[2];
+  const Complex source = s * e.motion.inertial_mass;
+  for (int i = 0; i < e.count; ++i) {
+    const Complex d = one + y * w.z;  // shunt at the segment outlet, then the series Z
+    w.z = w.z / d + zs;
+    w.g[0] /= d;
+    w.g[1] /= d;
+    w.g[e.motion.column] -= source;
+  }
+}
+
+void backwardDistributed(Downstream& w, const SweepElement& e, Complex s) {
+  const Complex one(1.0, 0.0);
+  const Complex series = e.c[0] + s * e.c[1];
+  const Complex shunt = s * e.c[2];
+  const LineFunctions f = lineFunctions(series, shunt);
+  // Uniform inertial pressure: the particular solution q = k xdot, p = 0.
+  const Complex k_part = particularFlow(e.motion.inertial_mass, e.c[3], series, s);
+  w.g[e.motion.column] += w.z * k_part;
+  const Complex d = one + w.z * shunt * f.tanhc;
+  w.z = (w.z + series * f.tanhc) / d;
+  w.g[0] = w.g[0] * f.sech / d;
+  w.g[1] = w.g[1] * f.sech / d;
+  w.g[e.motion.column] -= w.z * k_part;
+}
+
+void backwardShunt(Downstream& w, const SweepElement& e, Complex s) {
+  const Complex one(1.0, 0.0);
+  const Complex y = shuntAdmittance(e, s);
+  const Complex d = one + y * w.z;
+  w.z = w.z / d;
+  w.g[0] /= d;
+  w.g[1] /= d;
+}
+
+// at_pin: the downstream equivalent at the pump inlet (pump side).
+void backwardPump(Downstream& w, Downstream& at_pin, const SweepElement& e, Complex s,
+                  double pump_injection) {
+  const Complex zz = w.z + e.c[0] + s * e.c[1];  // Z + Z_p
+  const Complex d = e.c[3] + s * e.c[2] * zz;    // (1 + m) + s C_b (Z + Z_p)
+  w.g[0] /= d;
+  w.g[1] = (zz * pump_injection + w.g[1]) / d;
+  w.z = zz / d;
+  at_pin = w;
+}
+
+void backwardMeasured(Downstream& w, const Matrix2cd& t) {
+  const Complex d = t(0, 0) - w.z * t(1, 0);
+  w.z = (w.z * t(1, 1) - t(0, 1)) / d;
+  w.g[0] /= d;
+  w.g[1] /= d;
+}
+
+// The joint at the element's inlet: q_before = q_after - A (xdot_new - xdot_old).
+void backwardJoint(Downstream& w, const DuctMotion& mo) {
+  if (mo.joint_area == 0.0) return;
+  w.g[mo.column] += w.z * mo.joint_area;
+  w.g[mo.joint_from] -= w.z * mo.joint_area;
+}
+
+// One element of the backward sweep, from its outlet to its inlet.
+void backwardStep(Downstream& w, Downstream& at_pin, const SweepElement& e, Complex s,
+                  double pump_injection) {
+  switch (e.kind) {
+    case kLine:
+      backwardLine(w, e, s);
+      break;
+    case kDistributed:
+      backwardDistributed(w, e, s);
+      break;
+    case kCompliance:
+    case kAccumulator:
+      backwardShunt(w, e, s);
+      break;
+    case kJunction:
+      w.z = w.z * e.c[0];
+      break;
+    case kPump:
+      backwardPump(w, at_pin, e, s, pump_injection);
+      break;
+    case kMeasured:
+      backwardMeasured(w, e.measured);
+      break;
+    default:
+      throw InternalError("velocityImpedance: unknown element kind");
+  }
+  backwardJoint(w, e.motion);
+}
+
+// ---- forward sweep: the chain upstream of a station, p = h_T xdot_T + h_p xdot_p - zu q.
+struct Upstream {
+  Complex zu;
+  Complex h[2];
+};
+
+void forwardLine(Upstream& w, const SweepElement& e, Complex s) {
+  const Complex one(1.0, 0.0);
+  const Complex zs = e.c[0] + s * e.c[1];
+  const Complex y = s * e.c[2];
+  const Complex source = s * e.motion.inertial_mass;
+  for (int i = 0; i < e.count; ++i) {
+    w.h[e.motion.column] += source;
+    w.zu += zs;
+    const Complex d = one + w.zu * y;
+    w.zu /= d;
+    w.h[0] /= d;
+    w.h[1] /= d;
+  }
+}
+
+void forwardDistributed(Upstream& w, const SweepElement& e, Complex s) {
+  const Complex one(1.0, 0.0);
+  const Complex series = e.c[0] + s * e.c[1];
+  const Complex shunt = s * e.c[2];
+  const LineFunctions f = lineFunctions(series, shunt);
+  const Complex k_part = particularFlow(e.motion.inertial_mass, e.c[3], series, s);
+  w.h[e.motion.column] -= w.zu * k_part;
+  const Complex d = one + w.zu * shunt * f.tanhc;
+  w.zu = (w.zu + series * f.tanhc) / d;
+  w.h[0] = w.h[0] * f.sech / d;
+  w.h[1] = w.h[1] * f.sech / d;
+  w.h[e.motion.column] += w.zu * k_part;
+}
+
+void forwardShunt(Upstream& w, const SweepElement& e, Complex s) {
+  const Complex one(1.0, 0.0);
+  const Complex y = shuntAdmittance(e, s);
+  const Complex d = one + w.zu * y;
+  w.zu /= d;
+  w.h[0] /= d;
+  w.h[1] /= d;
+}
+
+// at_pin: the upstream equivalent at the pump inlet (pump side).
+void forwardPump(Upstream& w, Upstream& at_pin, const SweepElement& e, Complex s,
+                 double pump_injection) {
+  const Complex one(1.0, 0.0);
+  at_pin = w;
+  const Complex d = one + s * e.c[2] * w.zu;  // 1 + s C_b Zu
+  w.h[0] = e.c[3] * w.h[0] / d;
+  w.h[1] = e.c[3] * (w.h[1] + w.zu * pump_injection) / d;
+  w.zu = e.c[3] * w.zu / d + e.c[0] + s * e.c[1];
+}
+
+void forwardMeasured(Upstream& w, const Matrix2cd& t) {
+  const Complex det = t(0, 0) * t(1, 1) - t(0, 1) * t(1, 0);
+  const Complex d = t(1, 1) - w.zu * t(1, 0);
+  w.zu = (w.zu * t(0, 0) - t(0, 1)) / d;
+  w.h[0] = det * w.h[0] / d;
+  w.h[1] = det * w.h[1] / d;
+}
+
+// The joint at the element's inlet: q_after = q_before + A (xdot_new - xdot_old).
+void forwardJoint(Upstream& w, const DuctMotion& mo) {
+  if (mo.joint_area == 0.0) return;
+  w.h[mo.column] += w.zu * mo.joint_area;
+  w.h[mo.joint_from] -= w.zu * mo.joint_area;
+}
+
+// One element of the forward sweep, from its inlet to its outlet.
+void forwardStep(Upstream& w, Upstream& at_pin, const SweepElement& e, Complex s,
+                 double pump_injection) {
+  forwardJoint(w, e.motion);
+  switch (e.kind) {
+    case kLine:
+      forwardLine(w, e, s);
+      break;
+    case kDistributed:
+      forwardDistributed(w, e, s);
+      break;
+    case kCompliance:
+    case kAccumulator:
+      forwardShunt(w, e, s);
+      break;
+    case kJunction:
+      w.zu = w.zu * static_cast<double>(e.count);
+      break;
+    case kPump:
+      forwardPump(w, at_pin, e, s, pump_injection);
+      break;
+    case kMeasured:
+      forwardMeasured(w, e.measured);
+      break;
+    default:
+      throw InternalError("velocityImpedance: unknown element kind");
+  }
+}
+
+// ---- the forces: the numbers of seed eqs 4-7 and the stations where the sweeps meet.
+struct ForceCoefficients {
+  double rho;
+  double rho_h;        // rho h_T
+  double outlet_area;  // A_1
+  double ap;           // A_p
+  double qs;           // Q_s
+  double np;           // parallel pumps
+  double thrust;       // engines A_t C_F
+  // Seed eq. 6 has rho Q_s (2 q_pin / A_p + xdot_pump); the consistent momentum flux is
+  // 2 rho Q_s q_rel / A_p with q_rel relative to the pump (the chain's q under kRelative).
+  double pump_velocity_term;
+  double tank_a;   // rho h_T (1 - A_1/A_T) (seed), rho h_T (relative)
+  double tank_b;   // rho h_T / A_T
+  double f1_area;  // A_1 in F1 (seed), 0 (relative)
+};
+
+// The chain's flows and pressures where the sweeps meet: the tank outlet (q_1), the pump
+// inlet and the chamber; F1..F4 from them per unit xdot_T and xdot_pump.
+Matrix42cd forcesFromSweeps(Complex s, Complex zc, const Downstream& down,
+                            const Downstream& down_pin, const Upstream& up, const Upstream& up_pin,
+                            const ForceCoefficients& k) {
+  // Tank outlet: p1 = s a xT - s b q1 (seed eq. 1) = Z1 q1 + g1 . x.
+  const Complex den1 = down.z + s * k.tank_b;
+  const Complex den_pin = up_pin.zu + down_pin.z;
+  const Complex den_c = up.zu + zc;
+  Matrix42cd r;
+  for (int col = 0; col < 2; ++col) {
+    const double xt = col == 0 ? 1.0 : 0.0;
+    const double xp = col == 1 ? 1.0 : 0.0;
+    const Complex q1 = (s * k.tank_a * xt - down.g[col]) / den1;
+    const Complex p1 = s * k.tank_a * xt - s * k.tank_b * q1;
+    const Complex q_pin = (up_pin.h[col] - down_pin.g[col]) / den_pin;
+    const Complex p_pin = down_pin.z * q_pin + down_pin.g[col];
+    const Complex p_c = zc * up.h[col] / den_c;
+    r(0, col) = k.rho_h * s * (q1 + k.f1_area * xt);  // F1, seed eq. 4
+    r(1, col) = k.outlet_area * p1;                   // F2, seed eq. 5
+    r(2, col) = k.np * (-k.ap * p_pin -
+                        k.rho * k.qs * (2.0 * q_pin / k.ap + k.pump_velocity_term * xp));  // F3
+    r(3, col) = k.thrust * p_c;  // F4, seed eq. 7
+  }
+  return r;
+}
+
 }  // namespace
 
 Matrix42cd FeedSystem::velocityImpedance(Complex s) const {
@@ -545,193 +807,37 @@ Matrix42cd FeedSystem::velocityImpedance(Complex s) const {
   // The two meet at the tank outlet (q_1), at the pump inlet and at the chamber. Under
   // kRelative q is the flow relative to the current duct; the lines' inertial pressures and
   // the joints where the node changes enter g and h (docs/propulsion.md, "Kinematics").
-  const Complex one(1.0, 0.0);
   const Complex zc = chamberImpedance(s);
-
-  // ---- backward sweep
-  Complex z = zc;
-  Complex g[2] = {Complex(0.0, 0.0), Complex(0.0, 0.0)};
-  Complex zd_pin, gd_pin[2];  // downstream equivalent at the pump inlet (pump side)
+  const auto measured = [&](const Prepared& e) {
+    return e.kind == kMeasured ? transfer(e, s) : Matrix2cd::Identity().eval();
+  };
+  Downstream down{zc, {Complex(0.0, 0.0), Complex(0.0, 0.0)}};
+  Downstream down_pin{};
   for (std::size_t k = prepared_.size(); k-- > 0;) {
     const Prepared& e = prepared_[k];
-    const DuctMotion& mo = motion_[k];
-    switch (e.kind) {
-      case kLine: {
-        const Complex zs = e.c[0] + s * e.c[1];
-        const Complex y = s * e.c[2];
-        const Complex source = s * mo.inertial_mass;
-        for (int i = 0; i < e.count; ++i) {
-          const Complex d = one + y * z;  // shunt at the segment outlet, then the series Z
-          z = z / d + zs;
-          g[0] /= d;
-          g[1] /= d;
-          g[mo.column] -= source;
-        }
-        break;
-      }
-      case kDistributed: {
-        const Complex series = e.c[0] + s * e.c[1];
-        const Complex shunt = s * e.c[2];
-        const LineFunctions f = lineFunctions(series, shunt);
-        // Uniform inertial pressure: the particular solution q = k xdot, p = 0.
-        const Complex k_part = particularFlow(mo.inertial_mass, e.c[3], series, s);
-        g[mo.column] += z * k_part;
-        const Complex d = one + z * shunt * f.tanhc;
-        z = (z + series * f.tanhc) / d;
-        g[0] = g[0] * f.sech / d;
-        g[1] = g[1] * f.sech / d;
-        g[mo.column] -= z * k_part;
-        break;
-      }
-      case kCompliance:
-      case kAccumulator: {
-        const Complex y =
-            e.kind == kCompliance ? s * e.c[0] : s * e.c[0] / (one + s * e.c[1] + s * s * e.c[2]);
-        const Complex d = one + y * z;
-        z = z / d;
-        g[0] /= d;
-        g[1] /= d;
-        break;
-      }
-      case kJunction:
-        z = z * e.c[0];
-        break;
-      case kPump: {
-        const Complex zz = z + e.c[0] + s * e.c[1];  // Z + Z_p
-        const Complex d = e.c[3] + s * e.c[2] * zz;  // (1 + m) + s C_b (Z + Z_p)
-        g[0] /= d;
-        g[1] = (zz * pump_injection_ + g[1]) / d;
-        z = zz / d;
-        zd_pin = z;
-        gd_pin[0] = g[0];
-        gd_pin[1] = g[1];
-        break;
-      }
-      case kMeasured: {
-        const Matrix2cd t = transfer(e, s);
-        const Complex d = t(0, 0) - z * t(1, 0);
-        z = (z * t(1, 1) - t(0, 1)) / d;
-        g[0] /= d;
-        g[1] /= d;
-        break;
-      }
-      default:
-        throw InternalError("velocityImpedance: unknown element kind");
-    }
-    // The joint at the element's inlet: q_before = q_after - A (xdot_new - xdot_old).
-    if (mo.joint_area != 0.0) {
-      g[mo.column] += z * mo.joint_area;
-      g[mo.joint_from] -= z * mo.joint_area;
-    }
+    const Matrix2cd t = measured(e);
+    backwardStep(down, down_pin, {e.kind, e.count, e.c, motion_[k], t}, s, pump_injection_);
   }
-
-  // ---- forward sweep
-  Complex zu = s * tank_b_;
-  Complex h[2] = {s * tank_a_, Complex(0.0, 0.0)};
-  Complex zu_pin, hu_pin[2];  // upstream equivalent at the pump inlet (pump side)
+  Upstream up{s * tank_b_, {s * tank_a_, Complex(0.0, 0.0)}};
+  Upstream up_pin{};
   for (std::size_t k = 0; k < prepared_.size(); ++k) {
     const Prepared& e = prepared_[k];
-    const DuctMotion& mo = motion_[k];
-    if (mo.joint_area != 0.0) {  // q_after = q_before + A (xdot_new - xdot_old)
-      h[mo.column] += zu * mo.joint_area;
-      h[mo.joint_from] -= zu * mo.joint_area;
-    }
-    switch (e.kind) {
-      case kLine: {
-        const Complex zs = e.c[0] + s * e.c[1];
-        const Complex y = s * e.c[2];
-        const Complex source = s * mo.inertial_mass;
-        for (int i = 0; i < e.count; ++i) {
-          h[mo.column] += source;
-          zu += zs;
-          const Complex d = one + zu * y;
-          zu /= d;
-          h[0] /= d;
-          h[1] /= d;
-        }
-        break;
-      }
-      case kDistributed: {
-        const Complex series = e.c[0] + s * e.c[1];
-        const Complex shunt = s * e.c[2];
-        const LineFunctions f = lineFunctions(series, shunt);
-        const Complex k_part = particularFlow(mo.inertial_mass, e.c[3], series, s);
-        h[mo.column] -= zu * k_part;
-        const Complex d = one + zu * shunt * f.tanhc;
-        zu = (zu + series * f.tanhc) / d;
-        h[0] = h[0] * f.sech / d;
-        h[1] = h[1] * f.sech / d;
-        h[mo.column] += zu * k_part;
-        break;
-      }
-      case kCompliance:
-      case kAccumulator: {
-        const Complex y =
-            e.kind == kCompliance ? s * e.c[0] : s * e.c[0] / (one + s * e.c[1] + s * s * e.c[2]);
-        const Complex d = one + zu * y;
-        zu /= d;
-        h[0] /= d;
-        h[1] /= d;
-        break;
-      }
-      case kJunction:
-        zu = zu * static_cast<double>(e.count);
-        break;
-      case kPump: {
-        zu_pin = zu;
-        hu_pin[0] = h[0];
-        hu_pin[1] = h[1];
-        const Complex d = one + s * e.c[2] * zu;  // 1 + s C_b Zu
-        h[0] = e.c[3] * h[0] / d;
-        h[1] = e.c[3] * (h[1] + zu * pump_injection_) / d;
-        zu = e.c[3] * zu / d + e.c[0] + s * e.c[1];
-        break;
-      }
-      case kMeasured: {
-        const Matrix2cd t = transfer(e, s);
-        const Complex det = t(0, 0) * t(1, 1) - t(0, 1) * t(1, 0);
-        const Complex d = t(1, 1) - zu * t(1, 0);
-        zu = (zu * t(0, 0) - t(0, 1)) / d;
-        h[0] = det * h[0] / d;
-        h[1] = det * h[1] / d;
-        break;
-      }
-      default:
-        throw InternalError("velocityImpedance: unknown element kind");
-    }
+    const Matrix2cd t = measured(e);
+    forwardStep(up, up_pin, {e.kind, e.count, e.c, motion_[k], t}, s, pump_injection_);
   }
-
   const FeedSystemDescription& d = description_;
-  const double rho = d.density;
-  const double rho_h = rho * d.tank.liquid_height;
-  const double ap = prepared_[pump_index_].c[4];
-  const double qs = std::get<PumpElement>(d.feedline[pump_index_]).steady_flow;
-  const double np = parallel_pumps_;
-  const double thrust = d.engines * d.chamber.throat_area * d.chamber.thrust_coefficient;
-  // Seed eq. 6 has rho Q_s (2 q_pin / A_p + xdot_pump); the consistent momentum flux is
-  // 2 rho Q_s q_rel / A_p with q_rel relative to the pump (the chain's q under kRelative).
-  const double pump_velocity_term = d.kinematics == Kinematics::kSeed ? 1.0 : 0.0;
-
-  // Tank outlet: p1 = s a xT - s b q1 (seed eq. 1) = Z1 q1 + g1 . x.
-  const Complex den1 = z + s * tank_b_;
-  const Complex den_pin = zu_pin + zd_pin;
-  const Complex den_c = zu + zc;
-  Matrix42cd r;
-  for (int col = 0; col < 2; ++col) {
-    const double xt = col == 0 ? 1.0 : 0.0;
-    const double xp = col == 1 ? 1.0 : 0.0;
-    const Complex q1 = (s * tank_a_ * xt - g[col]) / den1;
-    const Complex p1 = s * tank_a_ * xt - s * tank_b_ * q1;
-    const Complex q_pin = (hu_pin[col] - gd_pin[col]) / den_pin;
-    const Complex p_pin = zd_pin * q_pin + gd_pin[col];
-    const Complex p_c = zc * h[col] / den_c;
-    r(0, col) = rho_h * s * (q1 + f1_area_ * xt);  // F1, seed eq. 4
-    r(1, col) = d.tank.outlet_area * p1;           // F2, seed eq. 5
-    r(2, col) =
-        np * (-ap * p_pin - rho * qs * (2.0 * q_pin / ap + pump_velocity_term * xp));  // F3, eq. 6
-    r(3, col) = thrust * p_c;                                                          // F4, eq. 7
-  }
-  return r;
+  const ForceCoefficients k{d.density,
+                            d.density * d.tank.liquid_height,
+                            d.tank.outlet_area,
+                            prepared_[pump_index_].c[4],
+                            std::get<PumpElement>(d.feedline[pump_index_]).steady_flow,
+                            static_cast<double>(parallel_pumps_),
+                            d.engines * d.chamber.throat_area * d.chamber.thrust_coefficient,
+                            d.kinematics == Kinematics::kSeed ? 1.0 : 0.0,
+                            tank_a_,
+                            tank_b_,
+                            f1_area_};
+  return forcesFromSweeps(s, zc, down, down_pin, up, up_pin, k);
 }
 
 Matrix2cd elementTransferMatrix(const Element& element, double density, Complex s) {
