@@ -17,6 +17,23 @@ namespace lvstab::propulsion {
 
 namespace {
 
+using Indices = std::vector<Eigen::Index>;
+
+// Thresholds and sizes of the state-space route.
+struct Tolerances {
+  // FullPivLU threshold of the rank decision on the equilibrated algebraic block A_aa.
+  static constexpr double kAlgebraicLuThreshold = 1e-12;
+  // Singular values of the equilibrated rate block E_d at most this fraction of the largest
+  // count as zero (the rank of the differential rows).
+  static constexpr double kRateRankRelative = 1e-10;
+};
+// Upper bound of the network's variables (and rows): the tank, pump and chamber need at most
+// kFixedVariables, a lumped line kVariablesPerSegment per segment, any other element
+// kVariablesPerElement.
+constexpr Eigen::Index kFixedVariables = 8;
+constexpr Eigen::Index kVariablesPerSegment = 2;
+constexpr Eigen::Index kVariablesPerElement = 3;
+
 // A linear expression a.w + ad.w' + b.u + bd.u' in the network variables w and the inputs
 // u = [xdot_T; xdot_pump].
 struct Expr {
@@ -106,7 +123,7 @@ bool isNonsingular(const Eigen::MatrixXd& m) {
     s.col(j) /= c;
   }
   Eigen::FullPivLU<Eigen::MatrixXd> lu(s);
-  lu.setThreshold(1e-12);
+  lu.setThreshold(Tolerances::kAlgebraicLuThreshold);
   return lu.isInvertible();
 }
 
@@ -123,6 +140,353 @@ Eigen::MatrixXd solveScaled(const Eigen::MatrixXd& m, const Eigen::MatrixXd& r) 
   return Eigen::FullPivLU<Eigen::MatrixXd>(ms).solve(rs);
 }
 
+// The entries (rows[i], cols[j]) of m.
+Eigen::MatrixXd pick(const Eigen::MatrixXd& m, const Indices& rows, const Indices& cols) {
+  Eigen::MatrixXd out(static_cast<Eigen::Index>(rows.size()),
+                      static_cast<Eigen::Index>(cols.size()));
+  for (std::size_t i = 0; i < rows.size(); ++i) {
+    for (std::size_t j = 0; j < cols.size(); ++j) out(i, j) = m(rows[i], cols[j]);
+  }
+  return out;
+}
+
+// 0, 1, ..., n - 1.
+Indices allIndices(Eigen::Index n) {
+  Indices all(static_cast<std::size_t>(n));
+  for (Eigen::Index j = 0; j < n; ++j) all[static_cast<std::size_t>(j)] = j;
+  return all;
+}
+
+Eigen::Index variableBound(const FeedSystemDescription& d) {
+  Eigen::Index bound = kFixedVariables;
+  for (const Element& e : d.feedline) {
+    if (const auto* line = std::get_if<LineElement>(&e)) {
+      bound += kVariablesPerSegment * static_cast<Eigen::Index>(line->segments);
+    } else {
+      bound += kVariablesPerElement;
+    }
+  }
+  return bound;
+}
+
+// The chain written as the network, tank to chamber: the flow q and the pressure p at the
+// current station as expressions in the network variables, and the stations the outputs read.
+struct ChainNetwork {
+  explicit ChainNetwork(const FeedSystemDescription& description)
+      : d(description),
+        rho(description.density),
+        seed(description.kinematics == Kinematics::kSeed),
+        net(variableBound(description)),
+        q(net.zero()),
+        p(net.zero()),
+        p1(net.zero()),
+        p_pin(net.zero()),
+        q_pin(net.zero()),
+        pc(net.zero()) {}
+
+  void ensurePurePressure(const std::string& name) {
+    if (!p.pure()) p = net.materialize(p, "pressure " + name);
+  }
+  void series(double r, double l, const std::string& name) {
+    if (r == 0.0 && l == 0.0) return;
+    if (!q.pure()) q = net.materialize(q, "flow through " + name);
+    Expr drop = net.zero();
+    drop.subtract(-r, q);            // + r q
+    drop.subtractDerivative(-l, q);  // + l q'
+    p.subtract(1.0, drop);
+  }
+  void shuntC(double c, const std::string& name) {
+    ensurePurePressure(name);
+    q.subtractDerivative(c, p);
+  }
+
+  // Seed eq. 1 with the absolute outlet flow q_1; with the flow relative to the moving tank
+  // (q_rel = q_1 + A_1 xdot_T) it is p1 = rho h xddot_T - L_T q_rel'.
+  void tankOutlet() {
+    const double h = d.tank.liquid_height;
+    const double tank_a = rho * h * (seed ? 1.0 - d.tank.outlet_area / d.tank.area : 1.0);
+    const double tank_l = rho * h / d.tank.area;
+    // Tank outlet (seed eq. 1): p1 = a xddot_T - L_T q1', q1 the flow leaving the tank.
+    f0 = net.newVariable("flow out of the tank (q_1)");
+    q = net.variable(f0);
+    p = net.zero();
+    p.ud(0) = tank_a;
+    p.wd(f0) = -tank_l;
+    p1 = p;
+  }
+
+  void addLine(const LineElement& line, const DuctMotion& motion, const std::string& tag) {
+    const double n = line.segments;
+    const double l = rho * (line.length / n) / line.area;
+    const double c = line.area * (line.length / n) / (rho * line.wave_speed * line.wave_speed);
+    for (int k = 0; k < line.segments; ++k) {
+      const std::string seg = line.segments == 1 ? tag : fmt::format("{} segment {}", tag, k + 1);
+      series(line.resistance / n, l, seg);
+      // Inertial pressure of the accelerated duct: + rho (l/n) xddot_node.
+      p.ud(motion.column) += rho * line.length / n;
+      shuntC(c, "at the outlet of " + seg);
+    }
+  }
+
+  void addAccumulator(const AccumulatorElement& acc, const std::string& tag) {
+    if (acc.inertance == 0.0 && acc.resistance == 0.0) {
+      shuntC(acc.compliance, "at " + tag + " (accumulator)");
+      return;
+    }
+    ensurePurePressure("at " + tag + " (accumulator)");
+    const Eigen::Index qa = net.newVariable("flow into the accumulator " + tag);
+    const Eigen::Index pa = net.newVariable("gas pressure of the accumulator " + tag);
+    // L_a qa' = p - R_a qa - pa ;  C_a pa' = qa.
+    Expr kvl = p;
+    kvl.w(qa) -= acc.resistance;
+    kvl.wd(qa) -= acc.inertance;
+    kvl.w(pa) -= 1.0;
+    net.addRow(kvl);
+    Expr kcl = net.variable(qa);
+    kcl.wd(pa) -= acc.compliance;
+    net.addRow(kcl);
+    q.w(qa) -= 1.0;
+  }
+
+  void addPump(const PumpElement& pump, const std::string& tag) {
+    p_pin = p;
+    q_pin = q;
+    if (pump.cavitation_compliance > 0.0) {
+      shuntC(pump.cavitation_compliance, "at the pump inlet " + tag);
+      p_pin = p;  // the same pressure, now a state
+    }
+    p *= 1.0 + pump.gain;
+    if (seed) q.u(1) += pump.inlet_area;  // seed T^S (kRelative: the joint above)
+    series(pump.resistance, pump.inertance, "the pump " + tag);
+  }
+
+  void addElement(const Element& e, const DuctMotion& motion, const std::string& tag) {
+    if (motion.joint_area != 0.0) {  // the relative flow gains A (xdot_new - xdot_old)
+      q.u(motion.column) += motion.joint_area;
+      q.u(motion.joint_from) -= motion.joint_area;
+    }
+    if (const auto* l = std::get_if<LineElement>(&e)) {
+      addLine(*l, motion, tag);
+    } else if (const auto* c = std::get_if<ComplianceElement>(&e)) {
+      shuntC(c->compliance, "at " + tag + " (compliance)");
+    } else if (const auto* acc = std::get_if<AccumulatorElement>(&e)) {
+      addAccumulator(*acc, tag);
+    } else if (const auto* j = std::get_if<JunctionElement>(&e)) {
+      q *= 1.0 / j->branches;
+    } else if (const auto* pm = std::get_if<PumpElement>(&e)) {
+      addPump(*pm, tag);
+    }
+  }
+
+  // Chamber: q_c = (tau/K) p_c' + p_c / K, and nothing flows further.
+  void chamber() {
+    const double k_chamber = rho * d.chamber.cstar / d.chamber.throat_area;
+    ensurePurePressure("in the chamber");
+    pc = p;
+    Expr last = q;
+    last.subtractDerivative(d.chamber.time_lag / k_chamber, p);
+    last.subtract(1.0 / k_chamber, p);
+    net.addRow(last);
+  }
+
+  const FeedSystemDescription& d;
+  double rho;
+  bool seed;
+  Network net;
+  Eigen::Index f0 = 0;  // q_1, the flow out of the tank
+  Expr q, p;            // at the current station
+  Expr p1, p_pin, q_pin, pc;
+};
+
+// The whole chain as the network; throws InternalError if rows and variables disagree.
+void assembleChain(const FeedSystem& feed, ChainNetwork& chain) {
+  const FeedSystemDescription& d = feed.description();
+  chain.tankOutlet();
+  for (std::size_t i = 0; i < d.feedline.size(); ++i) {
+    chain.addElement(d.feedline[i], feed.elementMotion(i), fmt::format("feedline[{}]", i));
+  }
+  chain.chamber();
+  if (chain.net.rows_ != chain.net.vars_) {
+    throw InternalError(
+        fmt::format("state-space: {} rows for {} variables", chain.net.rows_, chain.net.vars_));
+  }
+}
+
+// Outputs F = Cw w + Cd w' + Du u + Dd u' (seed eqs 4-7).
+struct Outputs {
+  Eigen::MatrixXd cw, cd;
+  Eigen::Matrix<double, 4, 2> du = Eigen::Matrix<double, 4, 2>::Zero();
+  Eigen::Matrix<double, 4, 2> dd = Eigen::Matrix<double, 4, 2>::Zero();
+};
+
+Outputs chainOutputs(const FeedSystem& feed, const ChainNetwork& chain) {
+  const FeedSystemDescription& d = chain.d;
+  const double rho = chain.rho;
+  const double h = d.tank.liquid_height;
+  const Eigen::Index nv = chain.net.vars_;
+  const int np = feed.parallelPumps();
+  const PumpElement& pump = std::get<PumpElement>(d.feedline[feed.pumpIndex()]);
+  Outputs o;
+  o.cw = Eigen::MatrixXd::Zero(4, nv);
+  o.cd = Eigen::MatrixXd::Zero(4, nv);
+  auto addOutput = [&](int row, double k_w, const Expr& x) {
+    o.cw.row(row) += k_w * x.w.head(nv).transpose();
+    o.cd.row(row) += k_w * x.wd.head(nv).transpose();
+    o.du.row(row) += k_w * x.u.transpose();
+    o.dd.row(row) += k_w * x.ud.transpose();
+  };
+  // F1 = rho h (q1' + A_1 xdot_T'): q1 is the pure variable f0.
+  o.cd(0, chain.f0) += rho * h;
+  if (chain.seed) o.dd(0, 0) += rho * h * d.tank.outlet_area;
+  addOutput(1, d.tank.outlet_area, chain.p1);                                       // F2
+  addOutput(2, -np * pump.inlet_area, chain.p_pin);                                 // F3
+  addOutput(2, -np * rho * pump.steady_flow * 2.0 / pump.inlet_area, chain.q_pin);  //
+  if (chain.seed) o.du(2, 1) += -np * rho * pump.steady_flow;  // seed: rho Q_s xdot_pump
+  addOutput(3, d.engines * d.chamber.throat_area * d.chamber.thrust_coefficient, chain.pc);  // F4
+  return o;
+}
+
+// The descriptor system E w' = A w + B u + B1 u', and its variables split into differential
+// ones dv (their rate appears) and algebraic ones av.
+struct Descriptor {
+  Eigen::MatrixXd e, a, b, b1;
+  Indices dv, av;
+};
+
+Descriptor descriptorOf(const Network& net) {
+  const Eigen::Index nv = net.vars_;
+  Descriptor sys;
+  sys.e = net.e_.topLeftCorner(nv, nv);
+  sys.a = net.a_.topLeftCorner(nv, nv);
+  sys.b = net.b_.topRows(nv);
+  sys.b1 = net.b1_.topRows(nv);
+  for (Eigen::Index j = 0; j < nv; ++j) (sys.e.col(j).isZero(0.0) ? sys.av : sys.dv).push_back(j);
+  return sys;
+}
+
+// The rows with a rate, T applied to them, stacked over the rows without one.
+void transformRows(Eigen::MatrixXd& m, const Eigen::MatrixXd& t, const Indices& with_rate,
+                   const Indices& without_rate) {
+  const Eigen::Index m_rows = static_cast<Eigen::Index>(with_rate.size());
+  const Eigen::MatrixXd top = t * pick(m, with_rate, allIndices(m.cols()));
+  Eigen::MatrixXd out(m.rows(), m.cols());
+  out.topRows(m_rows) = top;
+  for (std::size_t k = 0; k < without_rate.size(); ++k) {
+    out.row(m_rows + static_cast<Eigen::Index>(k)) = m.row(without_rate[k]);
+  }
+  m = out;
+}
+
+// Row compression: inertances in series through a node without compliance put the same
+// rates in several rows (an inductor cut set). T = U^T S (S equilibrates the rows) turns
+// E_d into [Sigma V^T; 0]: the first r rows are differential, the others algebraic (the
+// node pressure is then the algebraic unknown of the cut set). Returns the rank r of the
+// rate block; sys is transformed only when r is the number of differential variables.
+Eigen::Index compressRows(Descriptor& sys) {
+  const Eigen::Index nv = sys.e.rows();
+  const Eigen::Index nd = static_cast<Eigen::Index>(sys.dv.size());
+  Indices with_rate, without_rate;
+  for (Eigen::Index i = 0; i < nv; ++i)
+    (sys.e.row(i).isZero(0.0) ? without_rate : with_rate).push_back(i);
+  const Eigen::Index m_rows = static_cast<Eigen::Index>(with_rate.size());
+  Eigen::MatrixXd es = pick(sys.e, with_rate, sys.dv);
+  Eigen::VectorXd row_scale(m_rows);
+  for (Eigen::Index i = 0; i < m_rows; ++i) row_scale(i) = 1.0 / es.row(i).cwiseAbs().maxCoeff();
+  es = row_scale.asDiagonal() * es;
+  Eigen::VectorXd col_scale = Eigen::VectorXd::Ones(nd);
+  for (Eigen::Index j = 0; j < nd; ++j) col_scale(j) = 1.0 / es.col(j).cwiseAbs().maxCoeff();
+  es = es * col_scale.asDiagonal();
+  const Eigen::JacobiSVD<Eigen::MatrixXd> svd(es, Eigen::ComputeFullU);
+  const Eigen::VectorXd& sv = svd.singularValues();
+  Eigen::Index rank = 0;
+  for (Eigen::Index i = 0; i < sv.size(); ++i) {
+    if (sv(i) > Tolerances::kRateRankRelative * sv(0)) ++rank;
+  }
+  if (rank != nd) return rank;
+  const Eigen::MatrixXd t = svd.matrixU().transpose() * row_scale.asDiagonal();
+  transformRows(sys.e, t, with_rate, without_rate);
+  transformRows(sys.a, t, with_rate, without_rate);
+  transformRows(sys.b, t, with_rate, without_rate);
+  transformRows(sys.b1, t, with_rate, without_rate);
+  sys.e.bottomRows(nv - rank).setZero();  // zero up to round-off by construction
+  return rank;
+}
+
+// x_d' = Ahat x_d + Bhat u + B1hat u' with x_a = X_ad x_d + X_au u + X_au' u'.
+struct Reduced {
+  Eigen::MatrixXd ahat, bhat, b1hat;
+  Eigen::MatrixXd xad, xau, xau1;
+};
+
+// Eliminates the algebraic variables from the compressed system (the first `rank` rows
+// differential); false when A_aa is singular.
+bool eliminateAlgebraic(const Descriptor& sys, Eigen::Index rank, Reduced& r) {
+  const Eigen::Index nv = sys.e.rows();
+  const Eigen::Index nd = static_cast<Eigen::Index>(sys.dv.size());
+  const Indices all_b = {0, 1};
+  Indices dr, ar;
+  for (Eigen::Index i = 0; i < nv; ++i) (i < rank ? dr : ar).push_back(i);
+  const Eigen::MatrixXd edd = pick(sys.e, dr, sys.dv);
+  const Eigen::MatrixXd aaa = pick(sys.a, ar, sys.av);
+  if (!isNonsingular(aaa)) return false;
+  const Eigen::MatrixXd add = pick(sys.a, dr, sys.dv), ada = pick(sys.a, dr, sys.av);
+  const Eigen::MatrixXd aad = pick(sys.a, ar, sys.dv);
+  const Eigen::MatrixXd bd = pick(sys.b, dr, all_b), ba = pick(sys.b, ar, all_b);
+  const Eigen::MatrixXd b1d = pick(sys.b1, dr, all_b), b1a = pick(sys.b1, ar, all_b);
+  // x_a = -A_aa^-1 (A_ad x_d + B_a u + B1_a u').
+  Eigen::MatrixXd rhs(static_cast<Eigen::Index>(ar.size()), aad.cols() + 4);
+  rhs << aad, ba, b1a;
+  const Eigen::MatrixXd xa = -solveScaled(aaa, rhs);  // [X_ad, X_au, X_au']
+  r.xad = xa.leftCols(nd);
+  r.xau = xa.middleCols(nd, 2);
+  r.xau1 = xa.rightCols(2);
+  // E_dd x_d' = (A_dd + A_da X_ad) x_d + (B_d + A_da X_au) u + (B1_d + A_da X_au') u'.
+  Eigen::MatrixXd rhs2(nd, nd + 4);
+  rhs2 << add + ada * r.xad, bd + ada * r.xau, b1d + ada * r.xau1;
+  const Eigen::MatrixXd sol = solveScaled(edd, rhs2);
+  r.ahat = sol.leftCols(nd);
+  r.bhat = sol.middleCols(nd, 2);
+  r.b1hat = sol.rightCols(2);
+  return true;
+}
+
+// Outputs in x_d: F = Chat x_d + Dhat u + D1hat u'; then the shift z = x_d - B1hat u:
+// z' = A z + (A B1hat + Bhat) u; F = C z + (Dhat + C B1hat) u + D1 u'.
+void stateSpaceModel(const Outputs& o, const Descriptor& sys, const Reduced& r,
+                     LumpedStateSpace& m) {
+  const Indices out_rows = {0, 1, 2, 3};
+  const Eigen::MatrixXd cwd = pick(o.cw, out_rows, sys.dv), cwa = pick(o.cw, out_rows, sys.av);
+  const Eigen::MatrixXd cdd = pick(o.cd, out_rows, sys.dv);
+  const Eigen::MatrixXd chat = cwd + cwa * r.xad + cdd * r.ahat;
+  const Eigen::MatrixXd dhat = o.du + cwa * r.xau + cdd * r.bhat;
+  const Eigen::MatrixXd d1hat = o.dd + cwa * r.xau1 + cdd * r.b1hat;
+  m.A = r.ahat;
+  m.B = r.ahat * r.b1hat + r.bhat;
+  m.C = chat;
+  m.D = dhat + chat * r.b1hat;
+  m.D1 = d1hat;
+}
+
+bool outputNeedsAlgebraicRate(const Outputs& o, const Descriptor& sys) {
+  for (Eigen::Index j : sys.av) {
+    if (!o.cd.col(j).isZero(0.0)) return true;
+  }
+  return false;
+}
+
+StateSpaceResult failed(StateSpaceStatus status, std::string message) {
+  StateSpaceResult result;
+  result.status = status;
+  result.message = std::move(message);
+  return result;
+}
+
+StateSpaceResult unsupported(const std::string& why) {
+  return failed(StateSpaceStatus::kUnsupportedTopology,
+                "the state-space route cannot represent this chain: " + why +
+                    " (R(s) from the chain is still valid)");
+}
+
 }  // namespace
 
 Matrix42cd LumpedStateSpace::evaluate(Complex s) const {
@@ -136,269 +500,34 @@ Matrix42cd LumpedStateSpace::evaluate(Complex s) const {
 }
 
 StateSpaceResult lumpedStateSpace(const FeedSystem& feed) {
-  StateSpaceResult result;
   if (!feed.isLumped()) {
-    result.status = StateSpaceStatus::kNotLumped;
-    result.message =
-        "the state-space route needs a lumped chain: the model has a distributed line, a "
-        "chamber delay or a measured element (R(s) from the chain is still available)";
-    return result;
+    return failed(StateSpaceStatus::kNotLumped,
+                  "the state-space route needs a lumped chain: the model has a distributed line, a "
+                  "chamber delay or a measured element (R(s) from the chain is still available)");
   }
-  const FeedSystemDescription& d = feed.description();
-  const double rho = d.density;
-  Eigen::Index bound = 8;
-  for (const Element& e : d.feedline) {
-    if (const auto* line = std::get_if<LineElement>(&e)) {
-      bound += 2 * static_cast<Eigen::Index>(line->segments);
-    } else {
-      bound += 3;
-    }
+  ChainNetwork chain(feed.description());
+  assembleChain(feed, chain);
+  const Outputs outputs = chainOutputs(feed, chain);
+  Descriptor sys = descriptorOf(chain.net);
+  if (outputNeedsAlgebraicRate(outputs, sys)) {
+    return unsupported("an output needs the rate of an algebraic variable");
   }
-  Network net(bound);
-  const double h = d.tank.liquid_height;
-  const bool seed = d.kinematics == Kinematics::kSeed;
-  // Seed eq. 1 with the absolute outlet flow q_1; with the flow relative to the moving tank
-  // (q_rel = q_1 + A_1 xdot_T) it is p1 = rho h xddot_T - L_T q_rel'.
-  const double tank_a = rho * h * (seed ? 1.0 - d.tank.outlet_area / d.tank.area : 1.0);
-  const double tank_l = rho * h / d.tank.area;
-
-  // Tank outlet (seed eq. 1): p1 = a xddot_T - L_T q1', q1 the flow leaving the tank.
-  const Eigen::Index f0 = net.newVariable("flow out of the tank (q_1)");
-  Expr q = net.variable(f0);
-  Expr p = net.zero();
-  p.ud(0) = tank_a;
-  p.wd(f0) = -tank_l;
-  const Expr q1 = q;
-  const Expr p1 = p;
-  Expr p_pin = net.zero();
-  Expr q_pin = net.zero();
-
-  auto ensurePurePressure = [&](const std::string& name) {
-    if (!p.pure()) p = net.materialize(p, "pressure " + name);
-  };
-  auto series = [&](double r, double l, const std::string& name) {
-    if (r == 0.0 && l == 0.0) return;
-    if (!q.pure()) q = net.materialize(q, "flow through " + name);
-    Expr drop = net.zero();
-    drop.subtract(-r, q);            // + r q
-    drop.subtractDerivative(-l, q);  // + l q'
-    p.subtract(1.0, drop);
-  };
-  auto shuntC = [&](double c, const std::string& name) {
-    ensurePurePressure(name);
-    q.subtractDerivative(c, p);
-  };
-
-  for (std::size_t i = 0; i < d.feedline.size(); ++i) {
-    const Element& e = d.feedline[i];
-    const std::string tag = fmt::format("feedline[{}]", i);
-    const DuctMotion& motion = feed.elementMotion(i);
-    if (motion.joint_area != 0.0) {  // the relative flow gains A (xdot_new - xdot_old)
-      q.u(motion.column) += motion.joint_area;
-      q.u(motion.joint_from) -= motion.joint_area;
-    }
-    if (const auto* line = std::get_if<LineElement>(&e)) {
-      const double n = line->segments;
-      const double l = rho * (line->length / n) / line->area;
-      const double c =
-          line->area * (line->length / n) / (rho * line->wave_speed * line->wave_speed);
-      for (int k = 0; k < line->segments; ++k) {
-        const std::string seg =
-            line->segments == 1 ? tag : fmt::format("{} segment {}", tag, k + 1);
-        series(line->resistance / n, l, seg);
-        // Inertial pressure of the accelerated duct: + rho (l/n) xddot_node.
-        p.ud(motion.column) += rho * line->length / n;
-        shuntC(c, "at the outlet of " + seg);
-      }
-    } else if (const auto* c = std::get_if<ComplianceElement>(&e)) {
-      shuntC(c->compliance, "at " + tag + " (compliance)");
-    } else if (const auto* acc = std::get_if<AccumulatorElement>(&e)) {
-      if (acc->inertance == 0.0 && acc->resistance == 0.0) {
-        shuntC(acc->compliance, "at " + tag + " (accumulator)");
-      } else {
-        ensurePurePressure("at " + tag + " (accumulator)");
-        const Eigen::Index qa = net.newVariable("flow into the accumulator " + tag);
-        const Eigen::Index pa = net.newVariable("gas pressure of the accumulator " + tag);
-        // L_a qa' = p - R_a qa - pa ;  C_a pa' = qa.
-        Expr kvl = p;
-        kvl.w(qa) -= acc->resistance;
-        kvl.wd(qa) -= acc->inertance;
-        kvl.w(pa) -= 1.0;
-        net.addRow(kvl);
-        Expr kcl = net.variable(qa);
-        kcl.wd(pa) -= acc->compliance;
-        net.addRow(kcl);
-        q.w(qa) -= 1.0;
-      }
-    } else if (const auto* j = std::get_if<JunctionElement>(&e)) {
-      q *= 1.0 / j->branches;
-    } else if (const auto* pump = std::get_if<PumpElement>(&e)) {
-      p_pin = p;
-      q_pin = q;
-      if (pump->cavitation_compliance > 0.0) {
-        shuntC(pump->cavitation_compliance, "at the pump inlet " + tag);
-        p_pin = p;  // the same pressure, now a state
-      }
-      p *= 1.0 + pump->gain;
-      if (seed) q.u(1) += pump->inlet_area;  // seed T^S (kRelative: the joint above)
-      series(pump->resistance, pump->inertance, "the pump " + tag);
-    }
-  }
-  // Chamber: q_c = (tau/K) p_c' + p_c / K, and nothing flows further.
-  const double k_chamber = rho * d.chamber.cstar / d.chamber.throat_area;
-  ensurePurePressure("in the chamber");
-  const Expr pc = p;
-  Expr last = q;
-  last.subtractDerivative(d.chamber.time_lag / k_chamber, p);
-  last.subtract(1.0 / k_chamber, p);
-  net.addRow(last);
-
-  const Eigen::Index nv = net.vars_;
-  if (net.rows_ != nv) {
-    throw InternalError(fmt::format("state-space: {} rows for {} variables", net.rows_, nv));
-  }
-
-  // Outputs F = Cw w + Cd w' + Du u + Dd u' (seed eqs 4-7).
-  const int np = feed.parallelPumps();
-  const PumpElement& pump = std::get<PumpElement>(d.feedline[feed.pumpIndex()]);
-  Eigen::MatrixXd cw = Eigen::MatrixXd::Zero(4, nv);
-  Eigen::MatrixXd cd = Eigen::MatrixXd::Zero(4, nv);
-  Eigen::Matrix<double, 4, 2> du = Eigen::Matrix<double, 4, 2>::Zero();
-  Eigen::Matrix<double, 4, 2> dd = Eigen::Matrix<double, 4, 2>::Zero();
-  auto addOutput = [&](int row, double k_w, const Expr& x) {
-    cw.row(row) += k_w * x.w.head(nv).transpose();
-    cd.row(row) += k_w * x.wd.head(nv).transpose();
-    du.row(row) += k_w * x.u.transpose();
-    dd.row(row) += k_w * x.ud.transpose();
-  };
-  // F1 = rho h (q1' + A_1 xdot_T'): q1 is the pure variable f0.
-  cd(0, f0) += rho * h;
-  if (seed) dd(0, 0) += rho * h * d.tank.outlet_area;
-  addOutput(1, d.tank.outlet_area, p1);                                       // F2
-  addOutput(2, -np * pump.inlet_area, p_pin);                                 // F3
-  addOutput(2, -np * rho * pump.steady_flow * 2.0 / pump.inlet_area, q_pin);  //
-  if (seed) du(2, 1) += -np * rho * pump.steady_flow;  // seed: rho Q_s xdot_pump
-  addOutput(3, d.engines * d.chamber.throat_area * d.chamber.thrust_coefficient, pc);  // F4
-  (void)q1;
-
-  // Split the variables into differential (their rate appears) and algebraic ones.
-  Eigen::MatrixXd e = net.e_.topLeftCorner(nv, nv);
-  Eigen::MatrixXd a = net.a_.topLeftCorner(nv, nv);
-  Eigen::MatrixXd b = net.b_.topRows(nv);
-  Eigen::MatrixXd b1 = net.b1_.topRows(nv);
-  std::vector<Eigen::Index> dv, av;
-  for (Eigen::Index j = 0; j < nv; ++j) (e.col(j).isZero(0.0) ? av : dv).push_back(j);
-  const auto pick = [](const Eigen::MatrixXd& m, const std::vector<Eigen::Index>& rows,
-                       const std::vector<Eigen::Index>& cols) {
-    Eigen::MatrixXd out(static_cast<Eigen::Index>(rows.size()),
-                        static_cast<Eigen::Index>(cols.size()));
-    for (std::size_t i = 0; i < rows.size(); ++i) {
-      for (std::size_t j = 0; j < cols.size(); ++j) out(i, j) = m(rows[i], cols[j]);
-    }
-    return out;
-  };
-  std::vector<Eigen::Index> all_rows(static_cast<std::size_t>(nv));
-  for (Eigen::Index i = 0; i < nv; ++i) all_rows[static_cast<std::size_t>(i)] = i;
-  const std::vector<Eigen::Index> all_b = {0, 1};
-  const auto unsupported = [&](const std::string& why) {
-    result.status = StateSpaceStatus::kUnsupportedTopology;
-    result.message = "the state-space route cannot represent this chain: " + why +
-                     " (R(s) from the chain is still valid)";
-    return result;
-  };
-  for (Eigen::Index j : av) {
-    if (!cd.col(j).isZero(0.0)) {
-      return unsupported("an output needs the rate of an algebraic variable");
-    }
-  }
-  // Row compression: inertances in series through a node without compliance put the same
-  // rates in several rows (an inductor cut set). T = U^T S (S equilibrates the rows) turns
-  // E_d into [Sigma V^T; 0]: the first r rows are differential, the others algebraic (the
-  // node pressure is then the algebraic unknown of the cut set).
-  const Eigen::Index nd = static_cast<Eigen::Index>(dv.size());
-  std::vector<Eigen::Index> with_rate, without_rate;
-  for (Eigen::Index i = 0; i < nv; ++i)
-    (e.row(i).isZero(0.0) ? without_rate : with_rate).push_back(i);
-  const Eigen::Index m_rows = static_cast<Eigen::Index>(with_rate.size());
-  Eigen::MatrixXd es = pick(e, with_rate, dv);
-  Eigen::VectorXd row_scale(m_rows);
-  for (Eigen::Index i = 0; i < m_rows; ++i) row_scale(i) = 1.0 / es.row(i).cwiseAbs().maxCoeff();
-  es = row_scale.asDiagonal() * es;
-  Eigen::VectorXd col_scale = Eigen::VectorXd::Ones(nd);
-  for (Eigen::Index j = 0; j < nd; ++j) col_scale(j) = 1.0 / es.col(j).cwiseAbs().maxCoeff();
-  es = es * col_scale.asDiagonal();
-  const Eigen::JacobiSVD<Eigen::MatrixXd> svd(es, Eigen::ComputeFullU);
-  const Eigen::VectorXd& sv = svd.singularValues();
-  Eigen::Index rank = 0;
-  for (Eigen::Index i = 0; i < sv.size(); ++i) {
-    if (sv(i) > 1e-10 * sv(0)) ++rank;
-  }
+  const Eigen::Index nd = static_cast<Eigen::Index>(sys.dv.size());
+  const Eigen::Index rank = compressRows(sys);
   if (rank != nd) {
     return unsupported(
         fmt::format("{} independent differential equations for {} states", rank, nd));
   }
-  const Eigen::MatrixXd t = svd.matrixU().transpose() * row_scale.asDiagonal();
-  const auto transformRows = [&](Eigen::MatrixXd& m) {
-    const Eigen::MatrixXd top =
-        t * pick(m, with_rate, [&] {
-          std::vector<Eigen::Index> cols(static_cast<std::size_t>(m.cols()));
-          for (Eigen::Index j = 0; j < m.cols(); ++j) cols[static_cast<std::size_t>(j)] = j;
-          return cols;
-        }());
-    Eigen::MatrixXd out(m.rows(), m.cols());
-    out.topRows(m_rows) = top;
-    for (std::size_t k = 0; k < without_rate.size(); ++k) {
-      out.row(m_rows + static_cast<Eigen::Index>(k)) = m.row(without_rate[k]);
-    }
-    m = out;
-  };
-  transformRows(e);
-  transformRows(a);
-  transformRows(b);
-  transformRows(b1);
-  e.bottomRows(nv - rank).setZero();  // zero up to round-off by construction
-  std::vector<Eigen::Index> dr, ar;
-  for (Eigen::Index i = 0; i < nv; ++i) (i < rank ? dr : ar).push_back(i);
-  const Eigen::MatrixXd edd = pick(e, dr, dv);
-  const Eigen::MatrixXd aaa = pick(a, ar, av);
-  if (!isNonsingular(aaa)) {
+  Reduced reduced;
+  if (!eliminateAlgebraic(sys, rank, reduced)) {
     return unsupported(
         "a node without compliance joins only inertive branches (inductor cut set) that the "
         "reduction could not resolve");
   }
-  const Eigen::MatrixXd add = pick(a, dr, dv), ada = pick(a, dr, av);
-  const Eigen::MatrixXd aad = pick(a, ar, dv);
-  const Eigen::MatrixXd bd = pick(b, dr, all_b), ba = pick(b, ar, all_b);
-  const Eigen::MatrixXd b1d = pick(b1, dr, all_b), b1a = pick(b1, ar, all_b);
-  // x_a = -A_aa^-1 (A_ad x_d + B_a u + B1_a u').
-  Eigen::MatrixXd rhs(static_cast<Eigen::Index>(ar.size()), aad.cols() + 4);
-  rhs << aad, ba, b1a;
-  const Eigen::MatrixXd xa = -solveScaled(aaa, rhs);  // [X_ad, X_au, X_au']
-  const Eigen::MatrixXd xad = xa.leftCols(nd);
-  const Eigen::MatrixXd xau = xa.middleCols(nd, 2);
-  const Eigen::MatrixXd xau1 = xa.rightCols(2);
-  // E_dd x_d' = (A_dd + A_da X_ad) x_d + (B_d + A_da X_au) u + (B1_d + A_da X_au') u'.
-  Eigen::MatrixXd rhs2(nd, nd + 4);
-  rhs2 << add + ada * xad, bd + ada * xau, b1d + ada * xau1;
-  const Eigen::MatrixXd sol = solveScaled(edd, rhs2);
-  const Eigen::MatrixXd ahat = sol.leftCols(nd);
-  const Eigen::MatrixXd bhat = sol.middleCols(nd, 2);
-  const Eigen::MatrixXd b1hat = sol.rightCols(2);
-  // Outputs in x_d: F = Chat x_d + Dhat u + D1hat u'.
-  const std::vector<Eigen::Index> out_rows = {0, 1, 2, 3};
-  const Eigen::MatrixXd cwd = pick(cw, out_rows, dv), cwa = pick(cw, out_rows, av);
-  const Eigen::MatrixXd cdd = pick(cd, out_rows, dv);
-  const Eigen::MatrixXd chat = cwd + cwa * xad + cdd * ahat;
-  const Eigen::MatrixXd dhat = du + cwa * xau + cdd * bhat;
-  const Eigen::MatrixXd d1hat = dd + cwa * xau1 + cdd * b1hat;
-  // Shift z = x_d - B1hat u: z' = A z + (A B1hat + Bhat) u; F = C z + (Dhat + C B1hat) u + D1 u'.
-  LumpedStateSpace& m = result.model;
-  m.A = ahat;
-  m.B = ahat * b1hat + bhat;
-  m.C = chat;
-  m.D = dhat + chat * b1hat;
-  m.D1 = d1hat;
-  for (Eigen::Index j : dv) m.states.push_back(net.names_[static_cast<std::size_t>(j)]);
+  StateSpaceResult result;
+  stateSpaceModel(outputs, sys, reduced, result.model);
+  for (Eigen::Index j : sys.dv)
+    result.model.states.push_back(chain.net.names_[static_cast<std::size_t>(j)]);
   return result;
 }
 
