@@ -526,8 +526,9 @@ StateSpaceResult lumpedStateSpace(const FeedSystem& feed) {
   }
   StateSpaceResult result;
   stateSpaceModel(outputs, sys, reduced, result.model);
-  for (Eigen::Index j : sys.dv)
+  for (Eigen::Index j : sys.dv) {
     result.model.states.push_back(chain.net.names_[static_cast<std::size_t>(j)]);
+  }
   return result;
 }
 
