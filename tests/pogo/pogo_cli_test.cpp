@@ -264,6 +264,7 @@ TEST(PogoCli, BandBeyondTheModelIsNotStable) {
   const auto run =
       runLvstab({"pogo", sourcePath("examples/stage1_60s.yaml").string(), "--fmax", "1e5"});
   EXPECT_EQ(run.out.find("POGO STABLE"), std::string::npos) << run.out;
+  EXPECT_EQ(run.exit_code, 3) << run.err;  // incomplete: not usable
   EXPECT_NE(run.err.find("exceeds what the model resolves"), std::string::npos) << run.err;
   EXPECT_NE(run.err.find("highest structural frequency is 258.2 Hz"), std::string::npos) << run.err;
   EXPECT_NE(run.err.find("highest feed-system frequency"), std::string::npos) << run.err;
@@ -287,6 +288,18 @@ TEST(PogoCli, DirectMethodWarnsItCannotProveCompleteness) {
   EXPECT_NE(run.out.find("POGO NOT DECIDED"), std::string::npos) << run.out;
   EXPECT_NE(run.err.find("cannot prove completeness"), std::string::npos) << run.err;
   EXPECT_NE(run.err.find("lvstab pogo: incomplete"), std::string::npos) << run.err;
+  EXPECT_EQ(run.exit_code, 3) << run.err;
+}
+
+// A count that does not match (at 1000 Hz the fit of R(s) misses a pole of R in the region):
+// exit 3, and stderr says why (issue 15).
+TEST(PogoCli, IncompleteCountExitsThreeAndSaysWhyOnStderr) {
+  const auto run =
+      runLvstab({"pogo", sourcePath("examples/stage1_60s.yaml").string(), "--fmax", "1000"});
+  EXPECT_EQ(run.exit_code, 3) << run.out << run.err;
+  EXPECT_NE(run.err.find("lvstab pogo: incomplete"), std::string::npos) << run.err;
+  EXPECT_NE(run.err.find("count mismatch"), std::string::npos) << run.err;
+  EXPECT_EQ(run.out.find("POGO STABLE"), std::string::npos) << run.out;
 }
 
 TEST(PogoCli, TinyWaveSpeedIsIllConditioned) {
