@@ -94,7 +94,7 @@ const std::map<std::string, std::set<std::string>> kNoDefault = {
      {"--json", "--method", "--fmin", "--fmax", "--fit-order", "--fit-tolerance", "--time",
       "--sweep", "--csv"}},
     {"flight", {"--time", "--sweep", "--plane", "--json", "--csv", "--frequency-csv"}},
-    {"fit", {"--order", "--tolerance", "--json"}},
+    {"fit", {"--order", "--tolerance", "--json", "--poles"}},
     {"dispersion",
      {"--dispersions", "--csv", "--json", "--worst", "--worst-dir", "--max-probability"}},
     {"sensitivity", {"--parameter", "--json"}},

@@ -3,9 +3,11 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <numbers>
 #include <random>
 #include <sstream>
 #include <utility>
+#include <vector>
 
 #include <fmt/format.h>
 #include <gtest/gtest.h>
@@ -209,6 +211,55 @@ TEST(FitCli, NoisyDataStopAtTheNoiseFloor) {
   constexpr int kTrueOrder = 6;
   EXPECT_LE(std::abs(j["noise_floor_order"].get<int>() - kTrueOrder), 2) << run.out;
   EXPECT_TRUE(j["usable"].get<bool>());
+}
+
+/// Writes poles as a --poles CSV (re, im in rad/s).
+std::filesystem::path writePoles(const std::filesystem::path& path,
+                                 const std::vector<Complex>& poles) {
+  std::string text = "re [rad/s],im [rad/s]\n";
+  for (const Complex& p : poles) text += fmt::format("{:.17g},{:.17g}\n", p.real(), p.imag());
+  return testing::writeTextFile(path, text);
+}
+
+// Given the true poles of T1, the residues reproduce the data to rounding: exit 0.
+TEST(FitCli, GivenTruePolesFitTheResiduesExactly) {
+  const auto dir = testing::makeTempDir("fit_cli_poles");
+  const std::filesystem::path csv = writeCsv(dir / "t1.csv", t1());
+  const std::filesystem::path poles = writePoles(dir / "poles.csv", testcases::caseT1().poles);
+  const std::filesystem::path json = dir / "fit.json";
+  const auto run = runLvstab({"fit", csv.string(), "--poles", poles.string(), "--asymptote", "DE",
+                              "--json", json.string()});
+  EXPECT_EQ(run.exit_code, 0) << run.out << run.err;
+  constexpr double kRounding = 1e-10;  // relative, 17-digit CSV data
+  EXPECT_LT(readJson(json)["relative_rms_error"].get<double>(), kRounding) << run.out;
+}
+
+// A fit whose accuracy is really lost: 24 pole pairs given in two clusters 1e-12 apart
+// (60 and 250 Hz). The least-squares solve claims a few per cent, the model evaluated with
+// the reported residues is off by many orders of magnitude: ill-conditioned, not usable, exit 3.
+TEST(FitCli, ClusteredGivenPolesLoseTheirAccuracyAndExitThree) {
+  const auto dir = testing::makeTempDir("fit_cli_clustered");
+  const std::filesystem::path csv = writeCsv(dir / "t1.csv", t1());
+  constexpr int kPairs = 24;
+  constexpr double kClusterSpacing = 1e-12;
+  std::vector<Complex> clustered;
+  for (int p = 0; p < kPairs; ++p) {
+    const double f_hz = (p < kPairs / 2 ? 60.0 : 250.0) * (1.0 + kClusterSpacing * (p % 6));
+    const Complex a = 2.0 * std::numbers::pi * f_hz * Complex(-0.05, 1.0);
+    clustered.push_back(a);
+    clustered.push_back(std::conj(a));
+  }
+  const std::filesystem::path poles = writePoles(dir / "clustered.csv", clustered);
+  const std::filesystem::path json = dir / "fit.json";
+  const auto run = runLvstab({"fit", csv.string(), "--poles", poles.string(), "--asymptote", "DE",
+                              "--json", json.string()});
+  EXPECT_EQ(run.exit_code, 3) << run.out << run.err;
+  EXPECT_NE(run.err.find("lvstab fit: failed (ill-conditioned)"), std::string::npos) << run.err;
+  const nlohmann::json j = readJson(json);
+  EXPECT_FALSE(j["usable"].get<bool>());
+  constexpr double kLost = 10.0;  // VectorFitOptions::max_accuracy_loss, the documented rule
+  EXPECT_GT(j["evaluated_relative_error"].get<double>(),
+            kLost * j["claimed_relative_error"].get<double>());
 }
 
 }  // namespace

@@ -45,7 +45,29 @@ struct FitArgs {
   int max_order = 60;
   std::string asymptote = "D";
   std::string json_path;
+  std::string poles_path;  ///< --poles: residues of these poles only, no relocation
 };
+
+/// The poles of a --poles CSV: two columns, the real and imaginary parts in rad/s (header
+/// `re [rad/s],im [rad/s]`, any names); complex poles with their conjugates.
+VectorXcd readPoles(const std::string& path) {
+  const io::CsvTable table = io::readCsv(path);
+  if (table.columns.size() != 2) {
+    throw InputError(fmt::format(
+        "{}: expected two columns (the real and imaginary parts of each pole, rad/s), found {}",
+        path, table.columns.size()));
+  }
+  if (table.values.rows() == 0) throw InputError(path + ": expected at least one pole, found none");
+  VectorXcd poles(table.values.rows());
+  for (Eigen::Index k = 0; k < poles.size(); ++k) {
+    poles[k] = Complex(table.values(k, 0), table.values(k, 1));
+    if (!(poles[k].real() < 0.0)) {
+      throw InputError(fmt::format("{}: row {}: expected a stable pole (real part < 0), found {}",
+                                   path, k + 2, table.values(k, 0)));
+    }
+  }
+  return poles;
+}
 
 /// Reads the CSV into a 1 x entries response; errors name the file and the column/row.
 fit::FrequencyResponse readResponse(const std::string& path) {
@@ -130,7 +152,12 @@ cli::CommandResult runFit(const FitArgs& args) {
   bool noise_floor = false;
   int noise_floor_order = 0;
   Status status;
-  if (args.order > 0) {
+  if (!args.poles_path.empty()) {
+    vf.initial_poles = readPoles(args.poles_path);
+    vf.order = static_cast<int>(vf.initial_poles.size());
+    result = fit::fitResidues(data, vf);
+    status = result.outcome();
+  } else if (args.order > 0) {
     vf.order = args.order;
     result = fit::vectorFit(data, vf);
     status = result.outcome();
@@ -215,6 +242,13 @@ const bool kRegistered = cli::registerCommand(
                        "largest order tried with --tolerance (default 60)")
            ->check(CLI::Range(1, 1000))
            ->excludes(order);
+       cmd->add_option("--poles", args->poles_path,
+                       "CSV of given poles (re, im in rad/s, conjugates included): only their "
+                       "residues are fitted, no relocation")
+           ->check(CLI::ExistingFile)
+           ->excludes(order)
+           ->excludes("--tolerance")
+           ->excludes("--max-order");
        cmd->add_option("--asymptote", args->asymptote, "none, D or DE (D + sE); default D")
            ->check(CLI::IsMember({"none", "D", "DE"}));
        cmd->add_option("--json", args->json_path, "write the model and errors as JSON");
