@@ -108,10 +108,11 @@ std::string FastResult::fullReport() const {
   return os.str();
 }
 
-Status PogoResult::outcome() const {
+Status PogoResult::outcome() const { return toStatus(status, message); }
+
+Status toStatus(PogoStatus status, const std::string& message) {
   switch (status) {
     case PogoStatus::kOk:
-      if (method == Method::kDirect && direct) return direct->outcome();
       return Status::success(toString(status));
     case PogoStatus::kIncomplete:
       return {StatusCode::kIncomplete, toString(status), message};

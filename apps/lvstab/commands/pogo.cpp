@@ -252,14 +252,8 @@ cli::CommandResult pogoOutcome(const pogo::PogoResult& r, bool gate) {
 /// The verdict of a sweep: the worst status over the times, unstable when a root grows at
 /// any time.
 cli::CommandResult sweepOutcome(const pogo::SweepResult& r, bool gate) {
-  Status status;
-  if (r.status != pogo::PogoStatus::kOk) {
-    status = {r.status == pogo::PogoStatus::kIncomplete     ? StatusCode::kIncomplete
-              : r.status == pogo::PogoStatus::kNotConverged ? StatusCode::kNotConverged
-                                                            : StatusCode::kFailed,
-              pogo::toString(r.status),
-              fmt::format("first at t = {} s", r.status_time_s ? *r.status_time_s : 0.0)};
-  }
+  const Status status = pogo::toStatus(
+      r.status, r.status_time_s ? fmt::format("first at t = {} s", *r.status_time_s) : "");
   cli::CommandResult result = cli::finished(
       status, r.first_growth_time_s ? cli::Verdict::kUnstable : cli::Verdict::kStable,
       r.first_growth_time_s

@@ -47,6 +47,8 @@ enum class PogoStatus {
   kFailed,        ///< the method could not run (see message)
 };
 const char* toString(PogoStatus status);
+/// The shared status (lvstab/core/status.h) of a POGO status and its message.
+Status toStatus(PogoStatus status, const std::string& message);
 
 /// One line of the paper's Table 1: a direct root and the nearest fast (and exact) root.
 struct Comparison {
@@ -106,8 +108,8 @@ struct PogoResult {
   [[nodiscard]] int bandRootCount() const;
   /// The growing roots (Root::growing()), in the order of `roots`.
   [[nodiscard]] std::vector<Root> growingRoots() const;
-  /// The shared status of the analysis (the method's own outcome folded in: the direct
-  /// method alone is a warning, it cannot prove completeness).
+  /// The shared status of the analysis (toStatus(status, message); the direct method alone
+  /// is incomplete: it cannot prove completeness).
   [[nodiscard]] Status outcome() const;
   [[nodiscard]] std::string briefReport() const;
   [[nodiscard]] std::string fullReport() const;
