@@ -44,14 +44,17 @@ fuzz: configure
 	  --seed $(FUZZ_SEED) --time-limit $(FUZZ_TIME_LIMIT) --jobs $(JOBS)
 
 # AddressSanitizer + UndefinedBehaviorSanitizer build in $(SANITIZE_DIR): the unit tests and
-# the short fuzz budget.
+# the short fuzz budget. consumer_package and python_tests are left out: an outside project
+# linking the instrumented static libraries without the sanitizer runtime, and a plain python3
+# loading an instrumented module, cannot run in this build (they are not sanitizer findings).
 sanitize: deps
 	cmake -S . -B $(SANITIZE_DIR) -G Ninja -DCMAKE_BUILD_TYPE=Sanitize \
 	  -DLVSTAB_BUILD_BENCH=OFF -DCMAKE_CXX_FLAGS="$(SANITIZE_FLAGS)" \
 	  -DCMAKE_EXE_LINKER_FLAGS="$(SANITIZE_FLAGS)"
 	cmake --build $(SANITIZE_DIR) -j $(JOBS)
 	ASAN_OPTIONS=detect_leaks=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
-	  ctest --test-dir $(SANITIZE_DIR) --output-on-failure -j $(JOBS) -E format_check
+	  ctest --test-dir $(SANITIZE_DIR) --output-on-failure -j $(JOBS) \
+	  -E "format_check|consumer_package|python_tests"
 
 lint: build
 	bash scripts/lint.sh $(BUILD_DIR)
