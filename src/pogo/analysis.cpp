@@ -136,10 +136,25 @@ std::string hzText(double f) {
 std::string reachWarning(const ModelReach& reach, const Band& band) {
   return fmt::format(
       "the band {:.4g}-{:.4g} Hz exceeds what the model resolves: its highest structural "
-      "frequency is {} and its highest feed-system frequency {}; roots above them are not "
-      "the vehicle's (lower fmax to at most {})",
-      band.fmin_hz, band.fmax_hz, hzText(reach.structure_max_hz), hzText(reach.feed_max_hz),
+      "frequency is {} and its highest feed-system frequency {}; roots above the lower of "
+      "them are not the vehicle's (lower fmax to at most {})",
+      band.fmin_hz, band.fmax_hz, hzText(reach.structure_max_hz),
+      std::isfinite(reach.feed_max_hz)
+          ? hzText(reach.feed_max_hz)
+          : std::string("none (a distributed line, delay or measured element has no highest "
+                        "mode)"),
       hzText(reach.resolvedHz()));
+}
+
+/// The warning when the band is above one part's highest mode but not above both.
+std::string partReachWarning(const ModelReach& reach, const Band& band) {
+  const bool structure_short = band.fmax_hz > reach.structure_max_hz;
+  return fmt::format(
+      "the band {:.4g}-{:.4g} Hz reaches above the {}'s highest mode ({}): the vehicle's {} "
+      "modes above it are not in the model, so roots there may be missing or misplaced",
+      band.fmin_hz, band.fmax_hz, structure_short ? "structure" : "feed system",
+      hzText(structure_short ? reach.structure_max_hz : reach.feed_max_hz),
+      structure_short ? "structural" : "feed-line");
 }
 
 std::string joined(const std::vector<std::string>& parts) {
@@ -197,6 +212,11 @@ bool ModelReach::resolves(const Band& band) const {
   return band.fmax_hz <= resolvedHz();
 }
 
+bool ModelReach::resolvesEveryPart(const Band& band) const {
+  const bool structure = std::isnan(structure_max_hz) || band.fmax_hz <= structure_max_hz;
+  return structure && band.fmax_hz <= feed_max_hz;
+}
+
 double highestStructuralFrequencyHz(const CoupledProblem& problem) {
   const VectorXd& d = problem.dofScale();
   const MatrixXd m = d.asDiagonal() * problem.mass() * d.asDiagonal();
@@ -244,6 +264,8 @@ void checkReach(const CoupledProblem& problem, const PogoOptions& options, doubl
   if (!out.reach.resolves(options.band)) {
     out.warnings.push_back(reachWarning(out.reach, options.band));
     reasons.incomplete.push_back(out.warnings.back());
+  } else if (!out.reach.resolvesEveryPart(options.band)) {
+    out.warnings.push_back(partReachWarning(out.reach, options.band));
   }
 }
 

@@ -132,6 +132,39 @@ TEST(BandGuards, BandBeyondTheModelIsIncompleteAndSaysSo) {
   EXPECT_NE(r.message.find("exceeds what the model resolves"), std::string::npos) << r.message;
 }
 
+TEST(BandGuards, BandAboveTheStructureWarnsEvenWithADistributedFeed) {
+  // A distributed line has no highest mode, so the model's reach is unbounded; the band is
+  // still above the structure's highest mode (258 Hz on the default vehicle's 10 DOFs) at
+  // 300 Hz and at 1e5 Hz: each run warns, naming it. At 1e5 Hz the run is not usable either
+  // (the fast method fails there) and its message names the reach.
+  const model::Vehicle v =
+      model::loadVehicle(lvstab::testing::sourcePath("examples/stage1_60s_distributed.yaml"));
+  Overrides o;
+  o.fmax_hz = 60.0;
+  const PogoResult inside = analyze(v, o).result;
+  EXPECT_EQ(inside.status, PogoStatus::kOk) << inside.fullReport();
+  EXPECT_TRUE(inside.warnings.empty()) << inside.fullReport();
+  EXPECT_FALSE(std::isfinite(inside.reach.feed_max_hz));
+  for (double fmax : {300.0, 1e5}) {
+    o.fmax_hz = fmax;
+    const PogoResult r = analyze(v, o).result;
+    EXPECT_TRUE(mentions(r.warnings, "reaches above the structure's highest mode (258.2 Hz)"))
+        << fmax << r.fullReport();
+  }
+  o.fmax_hz = 1e5;
+  const PogoResult far = analyze(v, o).result;
+  EXPECT_FALSE(far.outcome().isUsable()) << far.fullReport();
+}
+
+TEST(BandGuards, BandBetweenTheStructureAndTheFeedSystemWarns) {
+  // The default vehicle: structure up to 258.2 Hz, its lumped feed system up to 1241 Hz. A
+  // band to 300 Hz is inside the feed system's reach and above the structure's: a warning
+  // (the count itself is complete, BandGuards.WiderBandIsComplete...).
+  const PogoResult r = analyzeDefault(300.0);
+  EXPECT_TRUE(mentions(r.warnings, "reaches above the structure's highest mode")) << r.fullReport();
+  EXPECT_FALSE(mentions(r.warnings, "exceeds what the model resolves")) << r.fullReport();
+}
+
 TEST(BandGuards, DirectMethodAloneIsIncomplete) {
   const CoupledProblem problem = testing::threeMassProblem();
   PogoOptions options;

@@ -73,6 +73,10 @@ struct ModelReach {
   [[nodiscard]] double resolvedHz() const;
   /// False when the band's fmax is above resolvedHz().
   [[nodiscard]] bool resolves(const Band& band) const;
+  /// False when the band's fmax is above either part's highest frequency: the structure's
+  /// (whatever the feed system resolves — a distributed line resolves every frequency, the
+  /// structure does not) or a lumped feed system's. The analysis then warns (status unchanged).
+  [[nodiscard]] bool resolvesEveryPart(const Band& band) const;
 };
 
 /// The structure's part of the reach: the largest eigenvalue of the pencil (K, M) (dense
