@@ -345,11 +345,14 @@ FeedSystem::FeedSystem(FeedSystemDescription description) : description_(std::mo
   }
   if (d.chamber.delay > 0.0) transcendental_ = true;
 
-  const bool seed = d.kinematics == Kinematics::kSeed;
-  tank_a_ = rho * d.tank.liquid_height * (seed ? 1.0 - d.tank.outlet_area / d.tank.area : 1.0);
+  const KinematicsTerms terms = kinematicsTerms();
+  tank_a_ = rho * d.tank.liquid_height *
+            (terms.tank_outlet ? 1.0 : 1.0 - d.tank.outlet_area / d.tank.area);
   tank_b_ = rho * d.tank.liquid_height / d.tank.area;
-  f1_area_ = seed ? d.tank.outlet_area : 0.0;
-  pump_injection_ = seed ? std::get<PumpElement>(d.feedline[pump_index_]).inlet_area : 0.0;
+  f1_area_ = terms.tank_outlet ? 0.0 : d.tank.outlet_area;
+  pump_injection_ =
+      terms.node_joints ? 0.0 : std::get<PumpElement>(d.feedline[pump_index_]).inlet_area;
+  pump_velocity_term_ = terms.pump_momentum ? 0.0 : 1.0;
   chamber_k_ = rho * d.chamber.cstar / d.chamber.throat_area;
   prepareMotion();
 }
@@ -383,7 +386,8 @@ void FeedSystem::prepareMotion() {
           where(i, d.feedline[i]), tankNode(), pumpNode(), node));
     }
   }
-  if (d.kinematics == Kinematics::kSeed) return;
+  const KinematicsTerms terms = kinematicsTerms();
+  if (!terms.node_joints && !terms.inertial_pressure) return;
   const double rho = d.density;
   int current = 0;  // the tank outlet moves with the tank node
   double duct_area = d.tank.outlet_area;
@@ -392,12 +396,14 @@ void FeedSystem::prepareMotion() {
     DuctMotion& m = motion_[i];
     m.column = columnOf(i);
     const double inlet = inletArea(e) > 0.0 ? inletArea(e) : duct_area;
-    if (m.column != current) {
+    if (m.column != current && terms.node_joints) {
       m.joint_area = inlet;
       m.joint_from = current;
       current = m.column;
     }
-    if (const auto* line = std::get_if<LineElement>(&e)) {
+    if (!terms.inertial_pressure) {
+      // no inertial pressure (the seed's form)
+    } else if (const auto* line = std::get_if<LineElement>(&e)) {
       m.inertial_mass = rho * line->length / line->segments;
     } else if (const auto* dl = std::get_if<DistributedLineElement>(&e)) {
       m.inertial_mass = rho * dl->length;
@@ -422,6 +428,11 @@ const std::string& FeedSystem::elementNode(std::size_t index) const {
                                  description_.feedline.size()));
   }
   return columnOf(index) == 0 ? tankNode() : pumpNode();
+}
+
+KinematicsTerms FeedSystem::kinematicsTerms() const {
+  return description_.kinematics == Kinematics::kSeed ? KinematicsTerms::none()
+                                                      : description_.relative_terms;
 }
 
 std::string kinematicsName(Kinematics kinematics) {
@@ -833,7 +844,7 @@ Matrix42cd FeedSystem::velocityImpedance(Complex s) const {
                             std::get<PumpElement>(d.feedline[pump_index_]).steady_flow,
                             static_cast<double>(parallel_pumps_),
                             d.engines * d.chamber.throat_area * d.chamber.thrust_coefficient,
-                            d.kinematics == Kinematics::kSeed ? 1.0 : 0.0,
+                            pump_velocity_term_,
                             tank_a_,
                             tank_b_,
                             f1_area_};

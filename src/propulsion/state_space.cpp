@@ -172,10 +172,10 @@ Eigen::Index variableBound(const FeedSystemDescription& d) {
 // The chain written as the network, tank to chamber: the flow q and the pressure p at the
 // current station as expressions in the network variables, and the stations the outputs read.
 struct ChainNetwork {
-  explicit ChainNetwork(const FeedSystemDescription& description)
+  ChainNetwork(const FeedSystemDescription& description, const KinematicsTerms& feed_terms)
       : d(description),
         rho(description.density),
-        seed(description.kinematics == Kinematics::kSeed),
+        terms(feed_terms),
         net(variableBound(description)),
         q(net.zero()),
         p(net.zero()),
@@ -204,7 +204,8 @@ struct ChainNetwork {
   // (q_rel = q_1 + A_1 xdot_T) it is p1 = rho h xddot_T - L_T q_rel'.
   void tankOutlet() {
     const double h = d.tank.liquid_height;
-    const double tank_a = rho * h * (seed ? 1.0 - d.tank.outlet_area / d.tank.area : 1.0);
+    const double tank_a =
+        rho * h * (terms.tank_outlet ? 1.0 : 1.0 - d.tank.outlet_area / d.tank.area);
     const double tank_l = rho * h / d.tank.area;
     // Tank outlet (seed eq. 1): p1 = a xddot_T - L_T q1', q1 the flow leaving the tank.
     f0 = net.newVariable("flow out of the tank (q_1)");
@@ -223,7 +224,7 @@ struct ChainNetwork {
       const std::string seg = line.segments == 1 ? tag : fmt::format("{} segment {}", tag, k + 1);
       series(line.resistance / n, l, seg);
       // Inertial pressure of the accelerated duct: + rho (l/n) xddot_node.
-      p.ud(motion.column) += rho * line.length / n;
+      p.ud(motion.column) += motion.inertial_mass;
       shuntC(c, "at the outlet of " + seg);
     }
   }
@@ -256,7 +257,7 @@ struct ChainNetwork {
       p_pin = p;  // the same pressure, now a state
     }
     p *= 1.0 + pump.gain;
-    if (seed) q.u(1) += pump.inlet_area;  // seed T^S (kRelative: the joint above)
+    if (!terms.node_joints) q.u(1) += pump.inlet_area;  // seed T^S (relative: the joint)
     series(pump.resistance, pump.inertance, "the pump " + tag);
   }
 
@@ -291,7 +292,7 @@ struct ChainNetwork {
 
   const FeedSystemDescription& d;
   double rho;
-  bool seed;
+  KinematicsTerms terms;
   Network net;
   Eigen::Index f0 = 0;  // q_1, the flow out of the tank
   Expr q, p;            // at the current station
@@ -337,11 +338,11 @@ Outputs chainOutputs(const FeedSystem& feed, const ChainNetwork& chain) {
   };
   // F1 = rho h (q1' + A_1 xdot_T'): q1 is the pure variable f0.
   o.cd(0, chain.f0) += rho * h;
-  if (chain.seed) o.dd(0, 0) += rho * h * d.tank.outlet_area;
+  if (!chain.terms.tank_outlet) o.dd(0, 0) += rho * h * d.tank.outlet_area;
   addOutput(1, d.tank.outlet_area, chain.p1);                                       // F2
   addOutput(2, -np * pump.inlet_area, chain.p_pin);                                 // F3
   addOutput(2, -np * rho * pump.steady_flow * 2.0 / pump.inlet_area, chain.q_pin);  //
-  if (chain.seed) o.du(2, 1) += -np * rho * pump.steady_flow;  // seed: rho Q_s xdot_pump
+  if (!chain.terms.pump_momentum) o.du(2, 1) += -np * rho * pump.steady_flow;       // seed eq. 6
   addOutput(3, d.engines * d.chamber.throat_area * d.chamber.thrust_coefficient, chain.pc);  // F4
   return o;
 }
@@ -505,7 +506,7 @@ StateSpaceResult lumpedStateSpace(const FeedSystem& feed) {
                   "the state-space route needs a lumped chain: the model has a distributed line, a "
                   "chamber delay or a measured element (R(s) from the chain is still available)");
   }
-  ChainNetwork chain(feed.description());
+  ChainNetwork chain(feed.description(), feed.kinematicsTerms());
   assembleChain(feed, chain);
   const Outputs outputs = chainOutputs(feed, chain);
   Descriptor sys = descriptorOf(chain.net);

@@ -269,5 +269,62 @@ TEST(Kinematics, SeedOptionDiffersOnlyWhereThePhysicsSays) {
   EXPECT_FALSE(cnear(seed.velocityImpedance(s).col(0), relative.velocityImpedance(s).col(0), 1e-3));
 }
 
+// The relative kinematics' terms (KinematicsTerms), switched back to the seed's form one at a
+// time for the breakdown of docs/pogo.md: with none of them, kRelative is kSeed exactly, and
+// the time-domain route follows every subset (the seed's equations included).
+std::vector<KinematicsTerms> eachTermAlone() {
+  std::vector<KinematicsTerms> out(4, KinematicsTerms::none());
+  out[0].tank_outlet = true;
+  out[1].inertial_pressure = true;
+  out[2].node_joints = true;
+  out[3].pump_momentum = true;
+  return out;
+}
+
+TEST(Kinematics, NoRelativeTermIsTheSeed) {
+  std::mt19937 rng(2024);
+  std::vector<FeedSystemDescription> chains;
+  for (const char* name : {"examples/stage1_60s.yaml", "examples/stage1_60s_distributed.yaml"}) {
+    chains.push_back(fromFile(testing::sourcePath(name), std::nullopt).description());
+  }
+  for (int trial = 0; trial < 10; ++trial) chains.push_back(randomChain(rng, trial % 2 == 0));
+  for (FeedSystemDescription d : chains) {
+    d.kinematics = Kinematics::kSeed;
+    const FeedSystem seed(d);
+    d.kinematics = Kinematics::kRelative;
+    d.relative_terms = KinematicsTerms::none();
+    const FeedSystem none(d);
+    EXPECT_EQ(none.kinematicsTerms(), KinematicsTerms::none());
+    for (const Complex s : {Complex(0.0, 40.0), Complex(-3.0, 300.0)}) {
+      EXPECT_TRUE(cnear(none.velocityImpedance(s), seed.velocityImpedance(s), kRoundOff)) << s;
+    }
+    if (seed.isLumped()) {
+      EXPECT_TRUE(rnear(none.asymptoticAddedMass(), seed.asymptoticAddedMass(), kRoundOff));
+    }
+  }
+}
+
+TEST(Kinematics, StateSpaceFollowsEachTermAndTheSeed) {
+  std::mt19937 rng(4242);
+  std::vector<KinematicsTerms> subsets = eachTermAlone();
+  subsets.push_back(KinematicsTerms::none());
+  for (int trial = 0; trial < 10; ++trial) {
+    FeedSystemDescription d = randomChain(rng, true);
+    for (std::size_t k = 0; k <= subsets.size(); ++k) {
+      d.kinematics = k == subsets.size() ? Kinematics::kSeed : Kinematics::kRelative;
+      if (k < subsets.size()) d.relative_terms = subsets[k];
+      const FeedSystem feed(d);
+      const StateSpaceResult ss = lumpedStateSpace(feed);
+      ASSERT_EQ(ss.status, StateSpaceStatus::kOk) << ss.message;
+      for (const Complex s : {Complex(0.0, 30.0), Complex(-4.0, 410.0)}) {
+        EXPECT_TRUE(cnear(ss.model.evaluate(s), feed.velocityImpedance(s), kStateSpaceAgreement))
+            << "trial " << trial << " subset " << k << " s = " << s;
+      }
+      EXPECT_TRUE(rnear(ss.model.D1, feed.asymptoticAddedMass(), kStateSpaceAgreement))
+          << "trial " << trial << " subset " << k;
+    }
+  }
+}
+
 }  // namespace
 }  // namespace lvstab::propulsion

@@ -152,6 +152,26 @@ enum class Kinematics { kRelative, kSeed };
 /// "relative" / "seed".
 std::string kinematicsName(Kinematics kinematics);
 
+/// The terms by which kRelative differs from kSeed, each of which can be switched back to
+/// the seed's form alone. For analysis and tests (docs/pogo.md, "How the roots moved, seed ->
+/// relative"): no model-file key sets them, and every model gets all of them. All false under
+/// kRelative is kSeed exactly. Under kSeed they are ignored.
+struct KinematicsTerms {
+  /// Tank outlet (seed eq. 1) and F1 (seed eq. 4) on the flow relative to the tank:
+  /// rho h_T xdot_T instead of rho h_T (1 - A_1/A_T) xdot_T, F1 without A_1 xdot_T.
+  bool tank_outlet = true;
+  /// Each line's inertial pressure s rho l xdot_node (absent in the seed).
+  bool inertial_pressure = true;
+  /// The relative flow gains A (xdot_new - xdot_old) where the node changes (the joint at
+  /// the pump inlet by the default rule) instead of the seed's A_p xdot_pump (seed T^S).
+  bool node_joints = true;
+  /// F3's momentum flux 2 rho Q_s q_rel / A_p instead of rho Q_s (2 q / A_p + xdot_pump).
+  bool pump_momentum = true;
+
+  [[nodiscard]] static KinematicsTerms none() { return {false, false, false, false}; }
+  friend bool operator==(const KinematicsTerms&, const KinematicsTerms&) = default;
+};
+
 /// How one element of the chain moves (kRelative; under kSeed every field is zero).
 struct DuctMotion {
   int column = 0;  ///< velocity column of the element's node: 0 = tank node, 1 = pump node
@@ -172,6 +192,8 @@ struct FeedSystemDescription {
   std::vector<Element> feedline;  ///< in flow order from the tank outlet; exactly one pump
   Chamber chamber;
   Kinematics kinematics = Kinematics::kRelative;
+  /// Which of the relative kinematics' terms are on (kRelative only; all by default).
+  KinematicsTerms relative_terms;
   /// `node` of each feedline element (kRelative): "" = the default rule (the tank node
   /// upstream of the pump, the pump node from the pump on); otherwise the tank node or the
   /// pump node (the two velocity columns of R). Empty vector = all by the rule. The pump's
@@ -202,6 +224,9 @@ class FeedSystem {
   [[nodiscard]] const Chamber& chamber() const { return description_.chamber; }
   [[nodiscard]] const std::vector<Element>& feedline() const { return description_.feedline; }
   [[nodiscard]] Kinematics kinematics() const { return description_.kinematics; }
+  /// The terms of the relative kinematics in effect: description().relative_terms under
+  /// kRelative, KinematicsTerms::none() under kSeed.
+  [[nodiscard]] KinematicsTerms kinematicsTerms() const;
   /// The node feedline()[index] moves with: its `node`, or by the default rule the tank
   /// node upstream of the pump and the pump node from the pump on. Under kSeed only the
   /// pump moves (the result is still the node the rule names).
@@ -279,8 +304,9 @@ class FeedSystem {
   double tank_a_ = 0.0;          // rho h_T (1 - A_1/A_T) (seed), rho h_T (relative)
   double f1_area_ = 0.0;         // A_1 in F1 = rho h_T s (q_1 + A_1 xdot_T) (seed), 0 (relative)
   double pump_injection_ = 0.0;  // A_p xdot_pump added at the pump outlet (seed only)
-  double tank_b_ = 0.0;          // rho h_T / A_T
-  double chamber_k_ = 0.0;       // rho c* / A_t
+  double pump_velocity_term_ = 0.0;  // 1: seed eq. 6's rho Q_s xdot_pump in F3; 0 (relative)
+  double tank_b_ = 0.0;              // rho h_T / A_T
+  double chamber_k_ = 0.0;           // rho c* / A_t
 };
 
 /// Transfer matrix of one element at s (density rho); the pump's motion term is not
