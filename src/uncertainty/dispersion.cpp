@@ -371,4 +371,49 @@ double percentile(std::vector<double> values, double q) {
   return values[lo] + (pos - static_cast<double>(lo)) * (values[hi] - values[lo]);
 }
 
+DispersionSummary summarize(const std::vector<SampleResult>& samples,
+                            const std::vector<pogo::Root>& nominal,
+                            const DispersionOptions& options) {
+  DispersionSummary out;
+  out.samples = static_cast<long>(samples.size());
+  out.seed = options.seed;
+  out.latin_hypercube = options.latin_hypercube;
+  for (const SampleResult& r : samples) {
+    if (r.status != SampleStatus::kOk) {
+      ++out.failed;
+    } else if (r.growing) {
+      ++out.growing;
+    }
+  }
+  if (out.analysed() > 0) {
+    out.probability_growing =
+        static_cast<double>(out.growing) / static_cast<double>(out.analysed());
+    out.clopper_pearson_95 = clopperPearson(out.growing, out.analysed());
+  }
+  for (std::size_t k = 0; k < nominal.size(); ++k) {
+    std::vector<double> z;
+    for (const SampleResult& r : samples) {
+      if (r.status == SampleStatus::kOk) z.push_back(r.damping_ratio[k]);
+    }
+    TrackedRootSummary root{nominal[k].frequencyHz(), nominal[k].dampingRatio(), {}};
+    for (std::size_t q = 0; q < kSummaryPercentiles.size(); ++q) {
+      root.damping_percentiles[q] = percentile(z, kSummaryPercentiles[q]);
+    }
+    out.roots.push_back(root);
+  }
+  return out;
+}
+
+std::vector<std::size_t> worstSamples(const std::vector<SampleResult>& samples, std::size_t k) {
+  std::vector<std::size_t> order;
+  for (std::size_t i = 0; i < samples.size(); ++i) {
+    if (samples[i].status == SampleStatus::kOk) order.push_back(i);
+  }
+  std::stable_sort(order.begin(), order.end(), [&](std::size_t x, std::size_t y) {
+    return samples[x].min_damping_ratio < samples[y].min_damping_ratio;
+  });
+  if (order.size() > k) order.resize(k);
+  return order;
+}
+
 }  // namespace lvstab::uncertainty

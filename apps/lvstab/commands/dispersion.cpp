@@ -10,7 +10,6 @@
 #include <sstream>
 
 #include <fmt/format.h>
-#include <nlohmann/json.hpp>
 #ifdef LVSTAB_HAVE_MPI
 #include <mpi.h>
 #endif
@@ -19,17 +18,14 @@
 #include "command_registry.h"
 #include "lvstab/core/error.h"
 #include "lvstab/io/atomic_file.h"
-#include "lvstab/io/csv.h"
-#include "lvstab/io/ranges.h"
 #include "lvstab/model/pogo_analysis.h"
+#include "lvstab/report/dispersion_json.h"
 #include "lvstab/report/json.h"
 #include "lvstab/uncertainty/dispersion.h"
 
 namespace {
 
 namespace u = lvstab::uncertainty;
-
-constexpr std::array<double, 5> kPercentiles = {0.0, 5.0, 50.0, 95.0, 100.0};
 
 struct Args {
   std::string model, dispersions, csv, json, worst_dir;
@@ -142,124 +138,60 @@ std::vector<u::SampleResult> runAll(const Args& a, const u::ModelDocument& doc,
 #endif
 }
 
-/// The unit of a dispersed field (its range-table row), "1" when the tables do not list it.
-std::string fieldUnit(const std::string& path) {
-  const lvstab::io::FieldRange* range = lvstab::io::findRange(path);
-  return range != nullptr && !range->unit.empty() ? std::string(range->unit) : std::string("1");
-}
-
-void writeCsv(const std::string& path, const u::DispersionSpec& spec,
-              const std::vector<lvstab::pogo::Root>& nominal,
-              const std::vector<u::SampleResult>& rs) {
-  std::vector<lvstab::io::CsvColumn> columns = {
-      {"sample", ""}, {"status", ""}, {"growing", "1"}, {"min_damping_ratio", "1"}};
-  for (const u::DispersionEntry& e : spec.entries) columns.push_back({e.path, fieldUnit(e.path)});
-  for (std::size_t k = 0; k < nominal.size(); ++k) {
-    columns.push_back({fmt::format("root_{}_frequency", k + 1), "Hz"});
-    columns.push_back({fmt::format("root_{}_damping_ratio", k + 1), "1"});
-  }
-  columns.push_back({"message", ""});
-  lvstab::io::CsvWriter csv(std::move(columns));
-  for (const u::SampleResult& r : rs) {
-    csv.integer(r.index)
-        .text(r.status == u::SampleStatus::kOk ? "ok" : "failed")
-        .integer(r.growing ? 1 : 0)
-        .number(r.min_damping_ratio);
-    for (double v : r.values) csv.number(v);
-    for (std::size_t k = 0; k < nominal.size(); ++k) {
-      csv.number(r.frequency_hz[k]).number(r.damping_ratio[k]);
-    }
-    std::string msg = r.message;
-    std::replace(msg.begin(), msg.end(), '\n', ' ');
-    csv.text(msg).endRow();
-  }
-  lvstab::io::writeFileAtomically(path, csv.str());
-}
-
 lvstab::cli::CommandResult report(const Args& a, const u::ModelDocument& doc,
                                   const u::DispersionSpec& spec,
                                   const std::vector<lvstab::pogo::Root>& nominal,
                                   const std::vector<u::SampleResult>& rs) {
-  long failed = 0, growing = 0;
-  for (const u::SampleResult& r : rs) {
-    if (r.status != u::SampleStatus::kOk) {
-      ++failed;
-    } else if (r.growing) {
-      ++growing;
-    }
-  }
-  const long ok = a.samples - failed;
-  nlohmann::json j = {{"samples", a.samples},
-                      {"failed", failed},
-                      {"growing", growing},
-                      {"seed", a.seed},
-                      {"lhs", a.lhs}};
+  u::DispersionOptions options;
+  options.seed = a.seed;
+  options.latin_hypercube = a.lhs;
+  const u::DispersionSummary summary = u::summarize(rs, nominal, options);
   fmt::print("{} samples ({}), seed {}: {} analysed, {} failed (counted, see the CSV)\n", a.samples,
-             a.lhs ? "Latin hypercube" : "Monte Carlo", a.seed, ok, failed);
-  if (ok > 0) {
-    const u::Interval ci = u::clopperPearson(growing, ok);
-    const double p = static_cast<double>(growing) / static_cast<double>(ok);
-    fmt::print("P(growing root) = {:.5f}  95% Clopper-Pearson [{:.5f}, {:.5f}]  ({} of {})\n", p,
-               ci.lower, ci.upper, growing, ok);
-    j["probability_growing"] = p;
-    j["clopper_pearson_95"] = {ci.lower, ci.upper};
+             a.lhs ? "Latin hypercube" : "Monte Carlo", a.seed, summary.analysed(), summary.failed);
+  if (summary.probability_growing) {
+    fmt::print("P(growing root) = {:.5f}  95% Clopper-Pearson [{:.5f}, {:.5f}]  ({} of {})\n",
+               *summary.probability_growing, summary.clopper_pearson_95.lower,
+               summary.clopper_pearson_95.upper, summary.growing, summary.analysed());
   }
   fmt::print("damping ratio of each nominal band root (matched by nearest frequency):\n");
   fmt::print("  {:>10} {:>10} {:>10} {:>10} {:>10} {:>10} {:>10}\n", "f0 [Hz]", "zeta0", "min",
              "p5", "p50", "p95", "max");
-  nlohmann::json roots = nlohmann::json::array();
-  for (std::size_t k = 0; k < nominal.size(); ++k) {
-    std::vector<double> z;
-    for (const u::SampleResult& r : rs) {
-      if (r.status == u::SampleStatus::kOk) z.push_back(r.damping_ratio[k]);
-    }
-    nlohmann::json pj = nlohmann::json::object();
+  for (const u::TrackedRootSummary& root : summary.roots) {
     std::string line =
-        fmt::format("  {:>10.3f} {:>10.5f}", nominal[k].frequencyHz(), nominal[k].dampingRatio());
-    for (double q : kPercentiles) {
-      const double v = u::percentile(z, q);
-      line += fmt::format(" {:>10.5f}", v);
-      pj[fmt::format("p{}", static_cast<int>(q))] = v;
-    }
+        fmt::format("  {:>10.3f} {:>10.5f}", root.nominal_frequency_hz, root.nominal_damping_ratio);
+    for (double v : root.damping_percentiles) line += fmt::format(" {:>10.5f}", v);
     fmt::print("{}\n", line);
-    roots.push_back({{"nominal_frequency_hz", nominal[k].frequencyHz()},
-                     {"nominal_damping_ratio", nominal[k].dampingRatio()},
-                     {"damping_percentiles", pj}});
   }
-  j["roots"] = roots;
-  if (!a.csv.empty()) writeCsv(a.csv, spec, nominal, rs);
+  if (!a.csv.empty()) {
+    lvstab::io::writeFileAtomically(a.csv, lvstab::report::dispersionCsv(spec, nominal, rs));
+  }
+  std::vector<lvstab::report::WorstSampleFile> worst;
   if (a.worst > 0) {
-    std::vector<const u::SampleResult*> order;
-    for (const u::SampleResult& r : rs) {
-      if (r.status == u::SampleStatus::kOk) order.push_back(&r);
-    }
-    std::stable_sort(order.begin(), order.end(), [](const auto* x, const auto* y) {
-      return x->min_damping_ratio < y->min_damping_ratio;
-    });
     std::filesystem::create_directories(a.worst_dir);
-    nlohmann::json worst = nlohmann::json::array();
-    for (std::size_t w = 0; w < order.size() && w < static_cast<std::size_t>(a.worst); ++w) {
+    for (std::size_t i : u::worstSamples(rs, static_cast<std::size_t>(a.worst))) {
+      const u::SampleResult& r = rs[i];
       std::vector<u::Assignment> as;
       for (std::size_t e = 0; e < spec.entries.size(); ++e) {
-        as.push_back({spec.entries[e].path, order[w]->values[e]});
+        as.push_back({spec.entries[e].path, r.values[e]});
       }
-      const std::string file = (std::filesystem::path(a.worst_dir) /
-                                fmt::format("worst_{}_sample_{}.yaml", w + 1, order[w]->index))
-                                   .string();
+      const std::size_t w = worst.size() + 1;
+      const std::string file =
+          (std::filesystem::path(a.worst_dir) / fmt::format("worst_{}_sample_{}.yaml", w, r.index))
+              .string();
       lvstab::io::writeFileAtomically(
-          file, fmt::format("# {} sample {} (seed {}): least damping ratio {}\n", a.model,
-                            order[w]->index, a.seed, order[w]->min_damping_ratio) +
+          file, fmt::format("# {} sample {} (seed {}): least damping ratio {}\n", a.model, r.index,
+                            a.seed, r.min_damping_ratio) +
                     doc.textWith(as));
-      worst.push_back({{"sample", order[w]->index},
-                       {"file", file},
-                       {"min_damping_ratio", order[w]->min_damping_ratio}});
-      fmt::print("worst {}: sample {} (least damping ratio {:.5f}) -> {}\n", w + 1, order[w]->index,
-                 order[w]->min_damping_ratio, file);
+      worst.push_back({r.index, file, r.min_damping_ratio});
+      fmt::print("worst {}: sample {} (least damping ratio {:.5f}) -> {}\n", w, r.index,
+                 r.min_damping_ratio, file);
     }
-    j["worst"] = worst;
   }
-  if (!a.json.empty()) lvstab::io::writeFileAtomically(a.json, lvstab::report::jsonText(j) + "\n");
-  return dispersionOutcome(a, growing, failed);
+  if (!a.json.empty()) {
+    lvstab::io::writeFileAtomically(
+        a.json, lvstab::report::jsonText(lvstab::report::dispersionJson(summary, worst)) + "\n");
+  }
+  return dispersionOutcome(a, summary.growing, summary.failed);
 }
 
 lvstab::cli::CommandResult run(const Args& a) {

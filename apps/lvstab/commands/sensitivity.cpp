@@ -3,12 +3,12 @@
 #include <memory>
 
 #include <fmt/format.h>
-#include <nlohmann/json.hpp>
 
 #include "cli_common.h"
 #include "command_registry.h"
 #include "lvstab/io/atomic_file.h"
 #include "lvstab/report/json.h"
+#include "lvstab/report/sensitivity_json.h"
 #include "lvstab/uncertainty/sensitivity.h"
 
 namespace {
@@ -41,30 +41,6 @@ void printTable(const SensitivityResult& result) {
   }
 }
 
-nlohmann::json toJson(const SensitivityResult& result) {
-  nlohmann::json roots = nlohmann::json::array();
-  for (const RootSensitivities& rs : result.roots) {
-    nlohmann::json params = nlohmann::json::array();
-    for (const ParameterSensitivity& p : rs.parameters) {
-      nlohmann::json j = {{"path", p.path}, {"value", p.value}, {"ok", p.ok}};
-      if (p.ok) {
-        j["ds_dp"] = {p.ds_dp.real(), p.ds_dp.imag()};
-        j["dzeta_dp"] = p.dzeta_dp;
-        j["dfreq_hz_dp"] = p.dfreq_dp;
-        j["normalized_zeta"] = p.normalized;
-      } else {
-        j["message"] = p.message;
-      }
-      params.push_back(j);
-    }
-    roots.push_back({{"s", {rs.root.s.real(), rs.root.s.imag()}},
-                     {"frequency_hz", rs.root.frequencyHz()},
-                     {"damping_ratio", rs.root.dampingRatio()},
-                     {"parameters", params}});
-  }
-  return {{"stable", result.nominal.stable}, {"roots", roots}};
-}
-
 const bool kRegistered = lvstab::cli::registerCommand(
     {"sensitivity", 45, [](CLI::App& app) -> lvstab::cli::CommandRunner {
        CLI::App* command = app.add_subcommand(
@@ -84,8 +60,9 @@ const bool kRegistered = lvstab::cli::registerCommand(
          const SensitivityResult result = lvstab::uncertainty::sensitivities(doc, *paths);
          printTable(result);
          if (!json_path->empty()) {
-           lvstab::io::writeFileAtomically(*json_path,
-                                           lvstab::report::jsonText(toJson(result)) + "\n");
+           lvstab::io::writeFileAtomically(
+               *json_path,
+               lvstab::report::jsonText(lvstab::report::sensitivityJson(result)) + "\n");
          }
          return lvstab::cli::done();
        };

@@ -14,6 +14,7 @@
 // hypercube: the stratum of sample i in dimension j is a permutation (from the seed) of 0..N-1.
 #pragma once
 
+#include <array>
 #include <cstdint>
 #include <optional>
 #include <string>
@@ -100,5 +101,35 @@ Interval clopperPearson(long k, long n, double confidence = 0.95);
 
 /// Linear-interpolation percentile (q in [0, 100]) of the finite values.
 double percentile(std::vector<double> values, double q);
+
+/// The percentiles every summary reports: min, 5, 50, 95, max.
+inline constexpr std::array<double, 5> kSummaryPercentiles = {0.0, 5.0, 50.0, 95.0, 100.0};
+
+/// The damping of one nominal band root over the analysed samples.
+struct TrackedRootSummary {
+  double nominal_frequency_hz = 0.0;
+  double nominal_damping_ratio = 0.0;
+  std::array<double, kSummaryPercentiles.size()> damping_percentiles{};  ///< NaN: no sample
+};
+
+/// What a dispersion run concludes (the CLI's text, JSON and the Python dict all come from it).
+struct DispersionSummary {
+  long samples = 0, failed = 0, growing = 0;
+  std::uint64_t seed = 1;
+  bool latin_hypercube = false;
+  long analysed() const { return samples - failed; }
+  /// growing / analysed and its 95 % Clopper-Pearson interval (absent when none was analysed).
+  std::optional<double> probability_growing;
+  Interval clopper_pearson_95;
+  std::vector<TrackedRootSummary> roots;  ///< one per nominal band root
+};
+
+DispersionSummary summarize(const std::vector<SampleResult>& samples,
+                            const std::vector<pogo::Root>& nominal_band_roots,
+                            const DispersionOptions& options);
+
+/// Positions in `samples` of the (up to) k analysed samples of least damping ratio, least first
+/// (ties in sample order).
+std::vector<std::size_t> worstSamples(const std::vector<SampleResult>& samples, std::size_t k);
 
 }  // namespace lvstab::uncertainty

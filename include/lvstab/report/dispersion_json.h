@@ -1,0 +1,37 @@
+// lvstab — the documents of a dispersion (summary JSON, CSV of every sample), shared by
+// `lvstab dispersion --json/--csv` and the Python bindings.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "lvstab/pogo/root.h"
+#include "lvstab/uncertainty/dispersion.h"
+
+namespace lvstab::report {
+
+/// A worst sample written as a model file (`lvstab dispersion --worst`).
+struct WorstSampleFile {
+  long sample = 0;
+  std::string file;
+  double min_damping_ratio = 0.0;
+};
+
+/// {"samples", "failed", "growing", "seed", "lhs", "probability_growing" and
+/// "clopper_pearson_95": [lower, upper] (when a sample was analysed), "roots":
+/// [{"nominal_frequency_hz", "nominal_damping_ratio", "damping_percentiles": {"p0", "p5",
+/// "p50", "p95", "p100"}}], "worst": [{"sample", "file", "min_damping_ratio"}] (when given)}.
+/// A percentile without any analysed sample is null.
+nlohmann::json dispersionJson(const uncertainty::DispersionSummary& summary,
+                              const std::vector<WorstSampleFile>& worst = {});
+
+/// Every sample, one row each: sample, status (ok | failed), growing [1], min_damping_ratio [1],
+/// each dispersed parameter by field path with the unit of its range-table row,
+/// root_k_frequency [Hz] and root_k_damping_ratio [1] per nominal band root, message.
+std::string dispersionCsv(const uncertainty::DispersionSpec& spec,
+                          const std::vector<pogo::Root>& nominal_band_roots,
+                          const std::vector<uncertainty::SampleResult>& samples);
+
+}  // namespace lvstab::report

@@ -1,0 +1,85 @@
+#include "lvstab/report/dispersion_json.h"
+
+#include <algorithm>
+
+#include <fmt/format.h>
+
+#include "lvstab/io/csv.h"
+#include "lvstab/io/ranges.h"
+
+namespace lvstab::report {
+
+namespace {
+
+namespace u = uncertainty;
+
+/// The unit of a dispersed field (its range-table row), "1" when the tables do not list it.
+std::string fieldUnit(const std::string& path) {
+  const io::FieldRange* range = io::findRange(path);
+  return range != nullptr && !range->unit.empty() ? std::string(range->unit) : std::string("1");
+}
+
+}  // namespace
+
+nlohmann::json dispersionJson(const u::DispersionSummary& summary,
+                              const std::vector<WorstSampleFile>& worst) {
+  nlohmann::json j = {{"samples", summary.samples},
+                      {"failed", summary.failed},
+                      {"growing", summary.growing},
+                      {"seed", summary.seed},
+                      {"lhs", summary.latin_hypercube}};
+  if (summary.probability_growing) {
+    j["probability_growing"] = *summary.probability_growing;
+    j["clopper_pearson_95"] = {summary.clopper_pearson_95.lower, summary.clopper_pearson_95.upper};
+  }
+  nlohmann::json roots = nlohmann::json::array();
+  for (const u::TrackedRootSummary& root : summary.roots) {
+    nlohmann::json pj = nlohmann::json::object();
+    for (std::size_t q = 0; q < u::kSummaryPercentiles.size(); ++q) {
+      pj[fmt::format("p{}", static_cast<int>(u::kSummaryPercentiles[q]))] =
+          root.damping_percentiles[q];
+    }
+    roots.push_back({{"nominal_frequency_hz", root.nominal_frequency_hz},
+                     {"nominal_damping_ratio", root.nominal_damping_ratio},
+                     {"damping_percentiles", pj}});
+  }
+  j["roots"] = roots;
+  if (!worst.empty()) {
+    nlohmann::json w = nlohmann::json::array();
+    for (const WorstSampleFile& f : worst) {
+      w.push_back(
+          {{"sample", f.sample}, {"file", f.file}, {"min_damping_ratio", f.min_damping_ratio}});
+    }
+    j["worst"] = w;
+  }
+  return j;
+}
+
+std::string dispersionCsv(const u::DispersionSpec& spec, const std::vector<pogo::Root>& nominal,
+                          const std::vector<u::SampleResult>& samples) {
+  std::vector<io::CsvColumn> columns = {
+      {"sample", ""}, {"status", ""}, {"growing", "1"}, {"min_damping_ratio", "1"}};
+  for (const u::DispersionEntry& e : spec.entries) columns.push_back({e.path, fieldUnit(e.path)});
+  for (std::size_t k = 0; k < nominal.size(); ++k) {
+    columns.push_back({fmt::format("root_{}_frequency", k + 1), "Hz"});
+    columns.push_back({fmt::format("root_{}_damping_ratio", k + 1), "1"});
+  }
+  columns.push_back({"message", ""});
+  io::CsvWriter csv(std::move(columns));
+  for (const u::SampleResult& r : samples) {
+    csv.integer(r.index)
+        .text(r.status == u::SampleStatus::kOk ? "ok" : "failed")
+        .integer(r.growing ? 1 : 0)
+        .number(r.min_damping_ratio);
+    for (double v : r.values) csv.number(v);
+    for (std::size_t k = 0; k < nominal.size(); ++k) {
+      csv.number(r.frequency_hz[k]).number(r.damping_ratio[k]);
+    }
+    std::string msg = r.message;
+    std::replace(msg.begin(), msg.end(), '\n', ' ');
+    csv.text(msg).endRow();
+  }
+  return csv.str();
+}
+
+}  // namespace lvstab::report
