@@ -9,6 +9,7 @@
 #include <Eigen/SVD>
 
 #include "lvstab/core/error.h"
+#include "lvstab/io/ranges.h"
 
 namespace lvstab::uncertainty {
 
@@ -18,7 +19,22 @@ namespace {
 constexpr std::array<double, 4> kStepMultiples = {-2.0, -1.0, 1.0, 2.0};
 constexpr std::array<double, 4> kDifferenceWeights = {1.0 / 12.0, -8.0 / 12.0, 8.0 / 12.0,
                                                       -1.0 / 12.0};
-constexpr double kMinAbsoluteStep = 1e-12;  ///< h floor for a parameter that is zero
+
+constexpr double kStepRefinement = 8.0;  ///< h / 8 per refinement (error of 4 points: h^4)
+constexpr int kMaxStepRefinements = 4;   ///< down to 1e-4 / 8^4 ~ 2.4e-8 relative
+constexpr double kStepAgreement = 1e-8;  ///< two successive differences agree to this
+constexpr double kNegligibleShareOfS = 1e-10;
+
+/// The step of the difference of T for p: relative_step |p|, at any magnitude (a floor in
+/// absolute units would be a large relative step for a small-valued field such as a
+/// cavitation compliance of 8e-11 m^3/Pa). A parameter that is zero is stepped by
+/// relative_step times the upper end of its plausible range (1 when no table lists it).
+double differenceStep(const std::string& path, double p0, double relative_step) {
+  if (p0 != 0.0) return relative_step * std::abs(p0);
+  const io::FieldRange* range = io::findRange(path);
+  const double scale = range != nullptr && range->plausible_max > 0.0 ? range->plausible_max : 1.0;
+  return relative_step * scale;
+}
 
 /// Left and right null vectors of the scaled T at a root.
 struct NullVectors {
@@ -54,6 +70,52 @@ void fillDerived(Complex s, ParameterSensitivity& out) {
   out.dzeta_dp = -(ds.real() * m - s.real() * dm) / (m * m);
   out.dfreq_dp = (s.imag() >= 0.0 ? ds.imag() : -ds.imag()) / (2.0 * std::numbers::pi);
   out.normalized = out.value * out.dzeta_dp;
+}
+
+/// u^H T_p v for every root by the 4-point central difference of T at step h.
+std::vector<Complex> differencedNumerators(const ModelDocument& document, const std::string& path,
+                                           double p0, double h,
+                                           const std::vector<RootState>& states, double omega_ref) {
+  std::vector<Complex> numerators(states.size(), Complex(0.0));
+  MatrixXcd t;
+  for (std::size_t k = 0; k < kStepMultiples.size(); ++k) {
+    const model::Vehicle perturbed = document.vehicleWith({{path, p0 + kStepMultiples[k] * h}});
+    const pogo::CoupledProblem pp = pogo::coupledProblem(perturbed);
+    for (std::size_t r = 0; r < states.size(); ++r) {
+      pp.assembleScaled(states[r].root.s, omega_ref, t);
+      numerators[r] += (kDifferenceWeights[k] / h) * states[r].null.u.dot(t * states[r].null.v);
+    }
+  }
+  return numerators;
+}
+
+/// u^H T_p v with the step refined (h / kStepRefinement each time) until two successive
+/// differences agree for every root: near a pole of R(s) that p moves (the pump's cavitation
+/// compliance moves the cavitation resonance next to the 14 Hz root of stage1_60s), T(s; p) at
+/// fixed s varies on the scale |s - pole| / |d pole / dp|, and 1e-4 |p| is not small there.
+/// A root agrees when the change is below kStepAgreement of its numerator, or negligible:
+/// below kNegligibleShareOfS |s| |u^H T' v| / |p| (a change of s below 1e-10 |s| per unit of
+/// relative change of p).
+std::vector<Complex> convergedNumerators(const ModelDocument& document, const std::string& path,
+                                         double p0, double h0, const std::vector<RootState>& states,
+                                         double omega_ref) {
+  const double p_scale = p0 != 0.0 ? std::abs(p0) : h0;
+  double h = h0;
+  std::vector<Complex> coarse = differencedNumerators(document, path, p0, h, states, omega_ref);
+  for (int level = 0; level < kMaxStepRefinements; ++level) {
+    h /= kStepRefinement;
+    std::vector<Complex> fine = differencedNumerators(document, path, p0, h, states, omega_ref);
+    bool agree = true;
+    for (std::size_t r = 0; r < states.size() && agree; ++r) {
+      const double negligible = kNegligibleShareOfS * std::abs(states[r].root.s) *
+                                std::abs(states[r].denominator) / p_scale;
+      agree =
+          std::abs(fine[r] - coarse[r]) <= std::max(kStepAgreement * std::abs(fine[r]), negligible);
+    }
+    coarse = std::move(fine);
+    if (agree) break;
+  }
+  return coarse;
 }
 
 }  // namespace
@@ -102,19 +164,11 @@ SensitivityResult sensitivities(const ModelDocument& document,
   }
   for (const std::string& path : paths) {
     const double p0 = document.value(path);
-    const double h = std::max(options.relative_step * std::abs(p0), kMinAbsoluteStep);
-    std::vector<Complex> numerators(states.size(), Complex(0.0));
+    const double h = differenceStep(path, p0, options.relative_step);
+    std::vector<Complex> numerators;
     std::string failure;
     try {
-      for (std::size_t k = 0; k < kStepMultiples.size(); ++k) {
-        const model::Vehicle perturbed = document.vehicleWith({{path, p0 + kStepMultiples[k] * h}});
-        const pogo::CoupledProblem pp = pogo::coupledProblem(perturbed);
-        MatrixXcd t;
-        for (std::size_t r = 0; r < states.size(); ++r) {
-          pp.assembleScaled(states[r].root.s, omega_ref, t);
-          numerators[r] += (kDifferenceWeights[k] / h) * states[r].null.u.dot(t * states[r].null.v);
-        }
-      }
+      numerators = convergedNumerators(document, path, p0, h, states, omega_ref);
     } catch (const InputError& e) {
       failure = e.what();
     }

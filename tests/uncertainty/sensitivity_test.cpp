@@ -20,10 +20,6 @@ constexpr double kRelativeTolerance = 1e-5;  ///< of |p ds/dp|, floored below
 /// Floor of the scale of p ds/dp: a root that hardly moves is compared with 1e-5 of this
 /// share of its own |s| (the difference of roots converged to ~1e-12 |s| cannot do better).
 constexpr double kScaleFloorShareOfS = 1e-3;
-/// OPEN: the pump cavitation compliance agrees only to ~1e-5 (stage1_60s) and ~6e-4
-/// (stage1_60s_unstable, the 49 Hz root) although the difference of T at fixed s is converged
-/// in h; not understood yet, so it is checked to this looser tolerance and reported.
-constexpr double kCavitationTolerance = 1e-3;
 
 std::vector<Complex> bandRoots(const model::Vehicle& v) {
   std::vector<Complex> out;
@@ -82,10 +78,7 @@ TEST_P(SensitivityOnExample, MatchesCentralDifferencesOfTheExactRoots) {
       const ParameterSensitivity& ps = rs.parameters[k];
       ASSERT_TRUE(ps.ok) << ps.message;
       const double scale = std::max(std::abs(p0 * reference), kScaleFloorShareOfS * std::abs(s));
-      const double tolerance = paths[k].find("cavitation") != std::string::npos
-                                   ? kCavitationTolerance
-                                   : kRelativeTolerance;
-      EXPECT_LE(std::abs(p0 * (ps.ds_dp - reference)), tolerance * scale)
+      EXPECT_LE(std::abs(p0 * (ps.ds_dp - reference)), kRelativeTolerance * scale)
           << GetParam() << " " << paths[k] << " root " << s << ": " << ps.ds_dp << " vs "
           << reference;
     }

@@ -4,7 +4,9 @@
 //   ds/dp = -(u^H T_p v) / (u^H T'(s) v),
 // u, v the left and right null vectors of the exact scaled T(s) (smallest singular vectors),
 // T' = dT/ds, and T_p = dT/dp at fixed s by a 4-point central difference of T assembled from
-// the model rebuilt with p (1 +- h), p (1 +- 2h) — never by differencing eigenvalues. The
+// the model rebuilt with p (1 +- h), p (1 +- 2h), h refined (/ 8, at most 4 times) until two
+// successive differences agree to 1e-8 for every root (near a pole of R(s) that p moves, T at
+// fixed s varies fast in p) — never by differencing eigenvalues. The
 // scaling D(p) of T^ = D T D drops out at a root (u^H D' T D v = u^H D T D' v = 0).
 // The damping ratio zeta = -Re s / |s| and the frequency f = |Im s| / 2 pi follow.
 #pragma once
@@ -19,7 +21,9 @@
 namespace lvstab::uncertainty {
 
 struct SensitivityOptions {
-  double relative_step = 1e-4;  ///< h of the difference of T, relative to |p|
+  /// First h of the difference of T, relative to |p| (a zero p: to the top of its plausible
+  /// range, 1 when no range table lists it); refined until converged.
+  double relative_step = 1e-4;
   void validate() const;
 };
 
