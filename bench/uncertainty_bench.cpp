@@ -1,8 +1,15 @@
 // lvstab dispersion throughput: N samples of the default example (stage1_60s with
-// examples/stage1_60s_dispersions.yaml) on 1 and 2 oneTBB threads; compare the two in one run:
+// examples/stage1_60s_dispersions.yaml), the same samples on 1 and on 2 oneTBB threads in one
+// iteration, so that the speed-up is a ratio measured in the same run (the machine is shared:
+// the load average at the start is reported too):
 //   build/lvstab_bench --benchmark_filter=Dispersion
+// Counters: seconds_1_thread, seconds_2_threads, speedup (= their ratio), ms_per_sample_1
+// (one thread), extrapolated_10000_s (10,000 samples on 2 threads at the measured rate),
+// load_average_1min.
 #include <benchmark/benchmark.h>
 
+#include <chrono>
+#include <cstdlib>
 #include <fstream>
 #include <sstream>
 
@@ -13,34 +20,58 @@ namespace {
 
 namespace u = lvstab::uncertainty;
 
-void BM_Dispersion(benchmark::State& state) {
-  const u::ModelDocument doc =
-      u::ModelDocument::load(LVSTAB_SOURCE_DIR "/examples/stage1_60s.yaml");
-  std::ifstream in(LVSTAB_SOURCE_DIR "/examples/stage1_60s_dispersions.yaml");
-  std::ostringstream text;
-  text << in.rdbuf();
-  const u::DispersionSpec spec = u::parseDispersions(text.str(), "dispersions", doc);
+constexpr double kReferenceSamples = 10000.0;  ///< the issue's figure: 10,000 in < 30 s
+
+double loadAverage() {
+  double load[1] = {0.0};
+  return getloadavg(load, 1) == 1 ? load[0] : -1.0;
+}
+
+struct Setup {
+  u::ModelDocument doc = u::ModelDocument::load(LVSTAB_SOURCE_DIR "/examples/stage1_60s.yaml");
+  u::DispersionSpec spec;
+  std::vector<lvstab::pogo::Root> nominal;
+  Setup() {
+    std::ifstream in(LVSTAB_SOURCE_DIR "/examples/stage1_60s_dispersions.yaml");
+    std::ostringstream text;
+    text << in.rdbuf();
+    spec = u::parseDispersions(text.str(), "dispersions", doc);
+    for (const lvstab::pogo::Root& r : lvstab::pogo::analyze(doc.vehicleWith({})).result.roots) {
+      if (r.kind == lvstab::pogo::RootKind::kBand) nominal.push_back(r);
+    }
+  }
+};
+
+double secondsFor(const Setup& s, const u::Sampler& sampler, long n, int threads) {
+  const auto t0 = std::chrono::steady_clock::now();
+  benchmark::DoNotOptimize(u::runSamples(s.doc, sampler, s.nominal, 0, n, threads));
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+}
+
+void BM_DispersionOneVersusTwoThreads(benchmark::State& state) {
+  const Setup setup;
   u::DispersionOptions options;
   options.samples = state.range(0);
-  const u::Sampler sampler(spec, options);
-  std::vector<lvstab::pogo::Root> nominal;
-  for (const lvstab::pogo::Root& r : lvstab::pogo::analyze(doc.vehicleWith({})).result.roots) {
-    if (r.kind == lvstab::pogo::RootKind::kBand) nominal.push_back(r);
-  }
-  const auto threads = static_cast<int>(state.range(1));
+  const u::Sampler sampler(setup.spec, options);
+  const double load = loadAverage();
+  double t1 = 0.0, t2 = 0.0;
   for (auto _ : state) {
-    benchmark::DoNotOptimize(u::runSamples(doc, sampler, nominal, 0, options.samples, threads));
+    t1 = secondsFor(setup, sampler, options.samples, 1);
+    t2 = secondsFor(setup, sampler, options.samples, 2);
+    state.SetIterationTime(t1 + t2);
   }
-  state.counters["samples_per_s"] = benchmark::Counter(
-      static_cast<double>(options.samples), benchmark::Counter::kIsIterationInvariantRate);
+  const auto n = static_cast<double>(options.samples);
+  state.counters["seconds_1_thread"] = t1;
+  state.counters["seconds_2_threads"] = t2;
+  state.counters["speedup"] = t1 / t2;
+  state.counters["ms_per_sample_1"] = 1e3 * t1 / n;
+  state.counters["extrapolated_10000_s"] = t2 / n * kReferenceSamples;
+  state.counters["load_average_1min"] = load;
 }
-BENCHMARK(BM_Dispersion)
-    ->Args({1000, 1})
-    ->Args({1000, 2})
-    ->Args({10000, 1})
-    ->Args({10000, 2})
+BENCHMARK(BM_DispersionOneVersusTwoThreads)
+    ->Arg(200)
     ->Unit(benchmark::kSecond)
     ->Iterations(1)
-    ->UseRealTime();
+    ->UseManualTime();
 
 }  // namespace

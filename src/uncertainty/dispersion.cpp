@@ -17,6 +17,7 @@
 
 #include "lvstab/core/error.h"
 #include "lvstab/model/pogo_analysis.h"
+#include "lvstab/pogo/vehicle.h"
 
 namespace lvstab::uncertainty {
 
@@ -281,6 +282,14 @@ std::vector<double> Sampler::values(long index) const {
   return out;
 }
 
+pogo::PogoResult samplePogo(const model::Vehicle& vehicle) {
+  pogo::PogoOptions options = pogo::resolveOptions(vehicle);
+  options.margins = false;     // per-root margins: not reported per sample
+  options.name_roots = false;  // roots are matched to the nominal ones by frequency
+  return pogo::analyze(pogo::coupledProblem(vehicle), options,
+                       pogo::feedSystemMaxFrequencyHz(*vehicle.propulsion));
+}
+
 SampleResult runSample(const ModelDocument& document, const Sampler& sampler, long index,
                        const std::vector<pogo::Root>& nominal) {
   SampleResult r;
@@ -295,16 +304,16 @@ SampleResult runSample(const ModelDocument& document, const Sampler& sampler, lo
     assignments.push_back({sampler.spec().entries[j].path, r.values[j]});
   }
   try {
-    const pogo::VehicleAnalysis a = pogo::analyze(document.vehicleWith(assignments));
-    if (a.result.status != pogo::PogoStatus::kOk) {
+    const pogo::PogoResult result = samplePogo(document.vehicleWith(assignments));
+    if (result.status != pogo::PogoStatus::kOk) {
       r.status = SampleStatus::kFailed;
-      r.message = fmt::format("{}: {}", pogo::toString(a.result.status), a.result.message);
+      r.message = fmt::format("{}: {}", pogo::toString(result.status), result.message);
     }
     std::vector<pogo::Root> band;
-    for (const pogo::Root& root : a.result.roots) {
+    for (const pogo::Root& root : result.roots) {
       if (root.kind == pogo::RootKind::kBand) band.push_back(root);
     }
-    r.growing = !a.result.stable;
+    r.growing = !result.stable;
     r.min_damping_ratio = std::numeric_limits<double>::infinity();
     for (const pogo::Root& root : band)
       r.min_damping_ratio = std::min(r.min_damping_ratio, root.dampingRatio());

@@ -21,6 +21,7 @@
 #include <vector>
 
 #include "lvstab/core/eigen_types.h"
+#include "lvstab/pogo/analysis.h"
 #include "lvstab/pogo/root.h"
 #include "lvstab/uncertainty/parameters.h"
 
@@ -84,7 +85,13 @@ struct SampleResult {
   std::vector<double> frequency_hz, damping_ratio;
 };
 
-/// One sample: the model with the values, the exact POGO analysis.
+/// The POGO analysis of one sample: the vehicle's `pogo:` options without what a sample does
+/// not report (the per-root margins, the naming of the roots by continuation), on
+/// pogo::coupledProblem(vehicle) (a reduced structure: without the finer check reduction of
+/// pogo::analyze(vehicle)); the completeness count runs as always.
+pogo::PogoResult samplePogo(const model::Vehicle& vehicle);
+
+/// One sample: the model with the values, the exact POGO analysis (samplePogo).
 SampleResult runSample(const ModelDocument& document, const Sampler& sampler, long index,
                        const std::vector<pogo::Root>& nominal_band_roots);
 
