@@ -1,6 +1,7 @@
 #include "lvstab/report/dispersion_json.h"
 
 #include <algorithm>
+#include <limits>
 
 #include <fmt/format.h>
 
@@ -44,6 +45,18 @@ nlohmann::json dispersionJson(const u::DispersionSummary& summary,
                      {"damping_percentiles", pj}});
   }
   j["roots"] = roots;
+  if (!summary.flight_margins.empty()) {
+    j["flight_unstable"] = summary.flight_unstable;
+    nlohmann::json fm = nlohmann::json::array();
+    for (const u::MarginSummary& m : summary.flight_margins) {
+      nlohmann::json pj = nlohmann::json::object();
+      for (std::size_t q = 0; q < u::kSummaryPercentiles.size(); ++q) {
+        pj[fmt::format("p{}", static_cast<int>(u::kSummaryPercentiles[q]))] = m.percentiles[q];
+      }
+      fm.push_back({{"name", m.name}, {"nominal", m.nominal}, {"percentiles", pj}});
+    }
+    j["flight_margins"] = fm;
+  }
   if (!worst.empty()) {
     nlohmann::json w = nlohmann::json::array();
     for (const WorstSampleFile& f : worst) {
@@ -56,13 +69,19 @@ nlohmann::json dispersionJson(const u::DispersionSummary& summary,
 }
 
 std::string dispersionCsv(const u::DispersionSpec& spec, const std::vector<pogo::Root>& nominal,
-                          const std::vector<u::SampleResult>& samples) {
+                          const std::vector<u::SampleResult>& samples,
+                          const std::vector<std::string>& flight_margin_names) {
   std::vector<io::CsvColumn> columns = {
       {"sample", ""}, {"status", ""}, {"growing", "1"}, {"min_damping_ratio", "1"}};
   for (const u::DispersionEntry& e : spec.entries) columns.push_back({e.path, fieldUnit(e.path)});
   for (std::size_t k = 0; k < nominal.size(); ++k) {
     columns.push_back({fmt::format("root_{}_frequency", k + 1), "Hz"});
     columns.push_back({fmt::format("root_{}_damping_ratio", k + 1), "1"});
+  }
+  if (!flight_margin_names.empty()) columns.push_back({"flight_unstable", "1"});
+  for (const std::string& name : flight_margin_names) {
+    const bool deg = name.size() >= 4 && name.compare(name.size() - 4, 4, "_deg") == 0;
+    columns.push_back({name, deg ? "deg" : "dB"});
   }
   columns.push_back({"message", ""});
   io::CsvWriter csv(std::move(columns));
@@ -74,6 +93,11 @@ std::string dispersionCsv(const u::DispersionSpec& spec, const std::vector<pogo:
     for (double v : r.values) csv.number(v);
     for (std::size_t k = 0; k < nominal.size(); ++k) {
       csv.number(r.frequency_hz[k]).number(r.damping_ratio[k]);
+    }
+    if (!flight_margin_names.empty()) csv.integer(r.flight_unstable ? 1 : 0);
+    for (std::size_t m = 0; m < flight_margin_names.size(); ++m) {
+      csv.number(m < r.flight_margins.size() ? r.flight_margins[m]
+                                             : std::numeric_limits<double>::quiet_NaN());
     }
     std::string msg = r.message;
     std::replace(msg.begin(), msg.end(), '\n', ' ');

@@ -18,6 +18,7 @@
 #include "lvstab/core/error.h"
 #include "lvstab/model/pogo_analysis.h"
 #include "lvstab/pogo/vehicle.h"
+#include "lvstab/uncertainty/flight_sensitivity.h"
 
 namespace lvstab::uncertainty {
 
@@ -290,6 +291,75 @@ pogo::PogoResult samplePogo(const model::Vehicle& vehicle) {
                        pogo::feedSystemMaxFrequencyHz(*vehicle.propulsion));
 }
 
+namespace {
+
+/// The flight loop of a sample: unstable flag and margins in `names` order.
+void sampleFlight(const model::Vehicle& vehicle, const DispersionOptions& options,
+                  SampleResult& r) {
+  const flight::FrozenPlane plane =
+      frozenPlane(vehicle, options.flight_plane, options.flight_time_s);
+  const flight::LoopAnalysis analysis = flight::analyze(plane);
+  const FlightMargins m = flightMargins(plane, analysis);
+  r.flight_unstable = !m.closed_loop_stable;
+  r.flight_margins.clear();
+  for (const NamedMargin& x : m.margins) r.flight_margins.push_back(x.value);
+  if (analysis.status != flight::AnalysisStatus::kOk) {
+    r.status = SampleStatus::kFailed;
+    r.message = fmt::format("flight: {}", flight::toString(analysis.status));
+  }
+}
+
+/// Band roots of the sample matched to the nominal ones by nearest frequency.
+void samplePogoRoots(const model::Vehicle& vehicle, const std::vector<pogo::Root>& nominal,
+                     SampleResult& r) {
+  const pogo::PogoResult result = samplePogo(vehicle);
+  if (result.status != pogo::PogoStatus::kOk) {
+    r.status = SampleStatus::kFailed;
+    r.message = fmt::format("{}: {}", pogo::toString(result.status), result.message);
+  }
+  std::vector<pogo::Root> band;
+  for (const pogo::Root& root : result.roots) {
+    if (root.kind == pogo::RootKind::kBand) band.push_back(root);
+  }
+  r.growing = !result.stable;
+  r.min_damping_ratio = std::numeric_limits<double>::infinity();
+  for (const pogo::Root& root : band)
+    r.min_damping_ratio = std::min(r.min_damping_ratio, root.dampingRatio());
+  for (std::size_t k = 0; k < nominal.size() && !band.empty(); ++k) {
+    const pogo::Root* best = &band.front();
+    for (const pogo::Root& root : band) {
+      if (std::abs(root.frequencyHz() - nominal[k].frequencyHz()) <
+          std::abs(best->frequencyHz() - nominal[k].frequencyHz())) {
+        best = &root;
+      }
+    }
+    r.frequency_hz[k] = best->frequencyHz();
+    r.damping_ratio[k] = best->dampingRatio();
+  }
+}
+
+}  // namespace
+
+std::vector<NamedMarginValue> nominalFlightMargins(const ModelDocument& document,
+                                                   const DispersionOptions& options) {
+  const model::Vehicle vehicle = document.vehicleWith({});
+  if (!vehicle.flight) return {};
+  const flight::FrozenPlane plane =
+      frozenPlane(vehicle, options.flight_plane, options.flight_time_s);
+  std::vector<NamedMarginValue> out;
+  for (const NamedMargin& m : flightMargins(plane, flight::analyze(plane)).margins) {
+    out.push_back({m.name, m.value});
+  }
+  return out;
+}
+
+std::vector<std::string> flightMarginNames(const ModelDocument& document,
+                                           const DispersionOptions& options) {
+  std::vector<std::string> names;
+  for (const NamedMarginValue& m : nominalFlightMargins(document, options)) names.push_back(m.name);
+  return names;
+}
+
 SampleResult runSample(const ModelDocument& document, const Sampler& sampler, long index,
                        const std::vector<pogo::Root>& nominal) {
   SampleResult r;
@@ -304,29 +374,11 @@ SampleResult runSample(const ModelDocument& document, const Sampler& sampler, lo
     assignments.push_back({sampler.spec().entries[j].path, r.values[j]});
   }
   try {
-    const pogo::PogoResult result = samplePogo(document.vehicleWith(assignments));
-    if (result.status != pogo::PogoStatus::kOk) {
-      r.status = SampleStatus::kFailed;
-      r.message = fmt::format("{}: {}", pogo::toString(result.status), result.message);
-    }
-    std::vector<pogo::Root> band;
-    for (const pogo::Root& root : result.roots) {
-      if (root.kind == pogo::RootKind::kBand) band.push_back(root);
-    }
-    r.growing = !result.stable;
-    r.min_damping_ratio = std::numeric_limits<double>::infinity();
-    for (const pogo::Root& root : band)
-      r.min_damping_ratio = std::min(r.min_damping_ratio, root.dampingRatio());
-    for (std::size_t k = 0; k < nominal.size() && !band.empty(); ++k) {
-      const pogo::Root* best = &band.front();
-      for (const pogo::Root& root : band) {
-        if (std::abs(root.frequencyHz() - nominal[k].frequencyHz()) <
-            std::abs(best->frequencyHz() - nominal[k].frequencyHz())) {
-          best = &root;
-        }
-      }
-      r.frequency_hz[k] = best->frequencyHz();
-      r.damping_ratio[k] = best->dampingRatio();
+    const model::Vehicle vehicle = document.vehicleWith(assignments);
+    if (vehicle.structure && vehicle.propulsion) samplePogoRoots(vehicle, nominal, r);
+    if (vehicle.flight) {
+      sampleFlight(vehicle, sampler.options(), r);
+      r.growing = r.growing || r.flight_unstable;
     }
   } catch (const InputError& e) {
     r.status = SampleStatus::kFailed;
@@ -382,7 +434,8 @@ double percentile(std::vector<double> values, double q) {
 
 DispersionSummary summarize(const std::vector<SampleResult>& samples,
                             const std::vector<pogo::Root>& nominal,
-                            const DispersionOptions& options) {
+                            const DispersionOptions& options,
+                            const std::vector<NamedMarginValue>& nominal_flight_margins) {
   DispersionSummary out;
   out.samples = static_cast<long>(samples.size());
   out.seed = options.seed;
@@ -390,9 +443,23 @@ DispersionSummary summarize(const std::vector<SampleResult>& samples,
   for (const SampleResult& r : samples) {
     if (r.status != SampleStatus::kOk) {
       ++out.failed;
-    } else if (r.growing) {
-      ++out.growing;
+    } else {
+      if (r.growing) ++out.growing;
+      if (r.flight_unstable) ++out.flight_unstable;
     }
+  }
+  for (std::size_t m = 0; m < nominal_flight_margins.size(); ++m) {
+    std::vector<double> v;
+    for (const SampleResult& r : samples) {
+      if (r.status == SampleStatus::kOk && m < r.flight_margins.size()) {
+        v.push_back(r.flight_margins[m]);
+      }
+    }
+    MarginSummary ms{nominal_flight_margins[m].name, nominal_flight_margins[m].value, {}};
+    for (std::size_t q = 0; q < kSummaryPercentiles.size(); ++q) {
+      ms.percentiles[q] = percentile(v, kSummaryPercentiles[q]);
+    }
+    out.flight_margins.push_back(ms);
   }
   if (out.analysed() > 0) {
     out.probability_growing =
@@ -418,9 +485,12 @@ std::vector<std::size_t> worstSamples(const std::vector<SampleResult>& samples, 
   for (std::size_t i = 0; i < samples.size(); ++i) {
     if (samples[i].status == SampleStatus::kOk) order.push_back(i);
   }
-  std::stable_sort(order.begin(), order.end(), [&](std::size_t x, std::size_t y) {
-    return samples[x].min_damping_ratio < samples[y].min_damping_ratio;
-  });
+  const auto key = [&](std::size_t i) {  // NaN (no band root, e.g. flight only): last
+    const double z = samples[i].min_damping_ratio;
+    return std::isnan(z) ? std::numeric_limits<double>::infinity() : z;
+  };
+  std::stable_sort(order.begin(), order.end(),
+                   [&](std::size_t x, std::size_t y) { return key(x) < key(y); });
   if (order.size() > k) order.resize(k);
   return order;
 }

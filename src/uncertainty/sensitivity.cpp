@@ -50,7 +50,8 @@ NullVectors nullVectors(const MatrixXcd& t) {
 std::vector<std::string> allPaths(const ModelDocument& document) {
   std::vector<std::string> paths;
   for (const Parameter& p : document.parameters()) {
-    if (p.path.rfind("pogo.", 0) == 0) continue;  // analysis settings, not physics
+    if (p.path.rfind("pogo.", 0) == 0) continue;    // analysis settings, not physics
+    if (p.path.rfind("flight.", 0) == 0) continue;  // the flight loop (flight_sensitivity.h)
     paths.push_back(p.path);
   }
   return paths;

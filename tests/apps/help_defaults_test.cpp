@@ -96,8 +96,9 @@ const std::map<std::string, std::set<std::string>> kNoDefault = {
     {"flight", {"--time", "--sweep", "--plane", "--json", "--csv", "--frequency-csv"}},
     {"fit", {"--order", "--tolerance", "--json", "--poles"}},
     {"dispersion",
-     {"--dispersions", "--csv", "--json", "--worst", "--worst-dir", "--max-probability"}},
-    {"sensitivity", {"--parameter", "--json"}},
+     {"--dispersions", "--csv", "--json", "--worst", "--worst-dir", "--max-probability", "--time",
+      "--plane"}},
+    {"sensitivity", {"--parameter", "--json", "--time", "--plane"}},
     {"report", {"--time", "--sweep", "--plane", "--fmin", "--fmax", "--output", "--json"}},
     {"schema", {"--output"}},  // `lvstab schema` (branch schema): standard output unless given
 };

@@ -19,6 +19,7 @@
 #include "lvstab/core/error.h"
 #include "lvstab/io/atomic_file.h"
 #include "lvstab/model/pogo_analysis.h"
+#include "lvstab/model/vehicle.h"
 #include "lvstab/report/dispersion_json.h"
 #include "lvstab/report/json.h"
 #include "lvstab/uncertainty/dispersion.h"
@@ -38,6 +39,8 @@ struct Args {
   /// Requirement on P(growing): the 95 % Clopper-Pearson upper bound must not exceed it
   /// (nullopt: no sample may grow).
   std::optional<double> max_probability;
+  std::optional<double> time_s;  ///< flight time of the flight loop
+  std::string plane;
 };
 
 /// The verdict of a dispersion: unstable when a sample grows (or, with --max-probability P,
@@ -91,6 +94,8 @@ struct Ranks {
     out.insert(out.end(), r.values.begin(), r.values.end());
     out.insert(out.end(), r.frequency_hz.begin(), r.frequency_hz.end());
     out.insert(out.end(), r.damping_ratio.begin(), r.damping_ratio.end());
+    out.push_back(r.flight_unstable ? 1.0 : 0.0);
+    out.insert(out.end(), r.flight_margins.begin(), r.flight_margins.end());
   }
   return out;
 }
@@ -98,13 +103,13 @@ struct Ranks {
 std::vector<u::SampleResult> runAll(const Args& a, const u::ModelDocument& doc,
                                     const u::Sampler& sampler,
                                     const std::vector<lvstab::pogo::Root>& nominal,
-                                    const Ranks& ranks) {
+                                    std::size_t flight_margins, const Ranks& ranks) {
   const long begin = a.samples * ranks.rank / ranks.size;
   const long end = a.samples * (ranks.rank + 1) / ranks.size;
   std::vector<u::SampleResult> mine = u::runSamples(doc, sampler, nominal, begin, end, a.threads);
   if (ranks.size == 1) return mine;
 #ifdef LVSTAB_HAVE_MPI
-  const std::size_t width = 3 + sampler.spec().entries.size() + 2 * nominal.size();
+  const std::size_t width = 4 + sampler.spec().entries.size() + 2 * nominal.size() + flight_margins;
   const std::vector<double> local = pack(mine);
   std::vector<int> counts(static_cast<std::size_t>(ranks.size)), offsets(counts.size());
   for (int r = 0; r < ranks.size; ++r) {
@@ -128,6 +133,8 @@ std::vector<u::SampleResult> runAll(const Args& a, const u::ModelDocument& doc,
     r.values.assign(p + 3, p + 3 + nv);
     r.frequency_hz.assign(p + 3 + nv, p + 3 + nv + nr);
     r.damping_ratio.assign(p + 3 + nv + nr, p + 3 + nv + 2 * nr);
+    r.flight_unstable = p[3 + nv + 2 * nr] != 0.0;
+    r.flight_margins.assign(p + 4 + nv + 2 * nr, p + 4 + nv + 2 * nr + flight_margins);
     // The message of a failed sample: the sample is deterministic, re-run it here.
     if (r.status == u::SampleStatus::kFailed)
       r.message = u::runSample(doc, sampler, i, nominal).message;
@@ -138,14 +145,26 @@ std::vector<u::SampleResult> runAll(const Args& a, const u::ModelDocument& doc,
 #endif
 }
 
+void printFlightMargins(const u::DispersionSummary& summary) {
+  if (summary.flight_margins.empty()) return;
+  fmt::print("flight loop: {} of {} analysed samples unstable; margins:\n", summary.flight_unstable,
+             summary.analysed());
+  fmt::print("  {:<36} {:>10} {:>10} {:>10} {:>10} {:>10} {:>10}\n", "margin", "nominal", "min",
+             "p5", "p50", "p95", "max");
+  for (const u::MarginSummary& m : summary.flight_margins) {
+    std::string line = fmt::format("  {:<36} {:>10.4f}", m.name, m.nominal);
+    for (double v : m.percentiles) line += fmt::format(" {:>10.4f}", v);
+    fmt::print("{}\n", line);
+  }
+}
+
 lvstab::cli::CommandResult report(const Args& a, const u::ModelDocument& doc,
                                   const u::DispersionSpec& spec,
                                   const std::vector<lvstab::pogo::Root>& nominal,
+                                  const std::vector<u::NamedMarginValue>& nominal_flight,
+                                  const u::DispersionOptions& options,
                                   const std::vector<u::SampleResult>& rs) {
-  u::DispersionOptions options;
-  options.seed = a.seed;
-  options.latin_hypercube = a.lhs;
-  const u::DispersionSummary summary = u::summarize(rs, nominal, options);
+  const u::DispersionSummary summary = u::summarize(rs, nominal, options, nominal_flight);
   fmt::print("{} samples ({}), seed {}: {} analysed, {} failed (counted, see the CSV)\n", a.samples,
              a.lhs ? "Latin hypercube" : "Monte Carlo", a.seed, summary.analysed(), summary.failed);
   if (summary.probability_growing) {
@@ -162,8 +181,11 @@ lvstab::cli::CommandResult report(const Args& a, const u::ModelDocument& doc,
     for (double v : root.damping_percentiles) line += fmt::format(" {:>10.5f}", v);
     fmt::print("{}\n", line);
   }
+  printFlightMargins(summary);
   if (!a.csv.empty()) {
-    lvstab::io::writeFileAtomically(a.csv, lvstab::report::dispersionCsv(spec, nominal, rs));
+    std::vector<std::string> names;
+    for (const u::NamedMarginValue& m : nominal_flight) names.push_back(m.name);
+    lvstab::io::writeFileAtomically(a.csv, lvstab::report::dispersionCsv(spec, nominal, rs, names));
   }
   std::vector<lvstab::report::WorstSampleFile> worst;
   if (a.worst > 0) {
@@ -236,14 +258,27 @@ lvstab::cli::CommandResult run(const Args& a) {
   options.seed = a.seed;
   options.latin_hypercube = a.lhs;
   options.threads = a.threads;
+  options.flight_time_s = a.time_s;
+  options.flight_plane = a.plane;
   const u::Sampler sampler(spec, options);
-  std::vector<lvstab::pogo::Root> nominal;
-  for (const lvstab::pogo::Root& r : lvstab::pogo::analyze(doc.vehicleWith({})).result.roots) {
-    if (r.kind == lvstab::pogo::RootKind::kBand) nominal.push_back(r);
+  const lvstab::model::Vehicle vehicle = doc.vehicleWith({});
+  if (!(vehicle.structure && vehicle.propulsion) && !vehicle.flight) {
+    throw lvstab::InputError(fmt::format(
+        "{}: expected structure and propulsion sections (POGO) or a flight section, found "
+        "neither",
+        a.model));
   }
-  const std::vector<u::SampleResult> rs = runAll(a, doc, sampler, nominal, ranks);
+  std::vector<lvstab::pogo::Root> nominal;
+  if (vehicle.structure && vehicle.propulsion) {
+    for (const lvstab::pogo::Root& r : lvstab::pogo::analyze(vehicle).result.roots) {
+      if (r.kind == lvstab::pogo::RootKind::kBand) nominal.push_back(r);
+    }
+  }
+  const std::vector<u::NamedMarginValue> nominal_flight = u::nominalFlightMargins(doc, options);
+  const std::vector<u::SampleResult> rs =
+      runAll(a, doc, sampler, nominal, nominal_flight.size(), ranks);
   if (ranks.rank != 0) return lvstab::cli::done();
-  return report(a, doc, spec, nominal, rs);
+  return report(a, doc, spec, nominal, nominal_flight, options, rs);
 }
 
 const bool kRegistered = lvstab::cli::registerCommand(
@@ -272,6 +307,9 @@ const bool kRegistered = lvstab::cli::registerCommand(
                         "requirement: the 95% upper bound of P(growing) must not exceed this "
                         "(default: no sample may grow); judged with --fail-on-unstable")
            ->check(CLI::Range(0.0, 1.0));
+       command->add_option("--time", a->time_s,
+                           "flight time (s) of the flight loop (models with a flight section)");
+       command->add_option("--plane", a->plane, "flight plane: pitch or yaw (default: the first)");
        lvstab::cli::addFailOnUnstable(*command, a->fail_on_unstable);
        return [a]() { return run(*a); };
      }});

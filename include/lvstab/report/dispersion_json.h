@@ -22,16 +22,20 @@ struct WorstSampleFile {
 /// {"samples", "failed", "growing", "seed", "lhs", "probability_growing" and
 /// "clopper_pearson_95": [lower, upper] (when a sample was analysed), "roots":
 /// [{"nominal_frequency_hz", "nominal_damping_ratio", "damping_percentiles": {"p0", "p5",
-/// "p50", "p95", "p100"}}], "worst": [{"sample", "file", "min_damping_ratio"}] (when given)}.
+/// "p50", "p95", "p100"}}], "worst": [{"sample", "file", "min_damping_ratio"}] (when given),
+/// and with a flight section "flight_unstable" and "flight_margins": [{"name", "nominal",
+/// "percentiles": {"p0", ...}}]}.
 /// A percentile without any analysed sample is null.
 nlohmann::json dispersionJson(const uncertainty::DispersionSummary& summary,
                               const std::vector<WorstSampleFile>& worst = {});
 
 /// Every sample, one row each: sample, status (ok | failed), growing [1], min_damping_ratio [1],
 /// each dispersed parameter by field path with the unit of its range-table row,
-/// root_k_frequency [Hz] and root_k_damping_ratio [1] per nominal band root, message.
+/// root_k_frequency [Hz] and root_k_damping_ratio [1] per nominal band root, then with flight
+/// margins flight_unstable [1] and each margin by name (unit dB or deg), message.
 std::string dispersionCsv(const uncertainty::DispersionSpec& spec,
                           const std::vector<pogo::Root>& nominal_band_roots,
-                          const std::vector<uncertainty::SampleResult>& samples);
+                          const std::vector<uncertainty::SampleResult>& samples,
+                          const std::vector<std::string>& flight_margin_names = {});
 
 }  // namespace lvstab::report

@@ -55,6 +55,10 @@ struct DispersionOptions {
   std::uint64_t seed = 1;
   bool latin_hypercube = false;
   int threads = 0;  ///< 0: all cores
+  /// The flight loop (models with a `flight` section): its frozen time (required when the
+  /// flight model has tables over time) and plane ("": the first).
+  std::optional<double> flight_time_s;
+  std::string flight_plane;
   void validate() const;
 };
 
@@ -64,6 +68,7 @@ class Sampler {
   Sampler(DispersionSpec spec, const DispersionOptions& options);
   [[nodiscard]] std::vector<double> values(long index) const;
   [[nodiscard]] const DispersionSpec& spec() const { return spec_; }
+  [[nodiscard]] const DispersionOptions& options() const { return options_; }
 
  private:
   DispersionSpec spec_;
@@ -83,7 +88,26 @@ struct SampleResult {
   double min_damping_ratio = 0.0;  ///< over the band roots
   /// Per nominal band root: the nearest-frequency band root of the sample (NaN: none).
   std::vector<double> frequency_hz, damping_ratio;
+  /// Models with a `flight` section: the closed loop is unstable (counted as growing too), and
+  /// the margins of flightMarginNames() (NaN: absent).
+  bool flight_unstable = false;
+  std::vector<double> flight_margins;
 };
+
+/// The names of the flight margins a sample reports (flight_sensitivity.h): none without a
+/// flight section; else rigid_gain_margin_db, rigid_phase_margin_deg, one bending peak each.
+std::vector<std::string> flightMarginNames(const ModelDocument& document,
+                                           const DispersionOptions& options);
+
+/// A flight margin of the nominal model.
+struct NamedMarginValue {
+  std::string name;
+  double value = 0.0;
+};
+
+/// The nominal model's flight margins (empty without a flight section).
+std::vector<NamedMarginValue> nominalFlightMargins(const ModelDocument& document,
+                                                   const DispersionOptions& options);
 
 /// The POGO analysis of one sample: the vehicle's `pogo:` options without what a sample does
 /// not report (the per-root margins, the naming of the roots by continuation), on
@@ -119,6 +143,13 @@ struct TrackedRootSummary {
   std::array<double, kSummaryPercentiles.size()> damping_percentiles{};  ///< NaN: no sample
 };
 
+/// The percentiles (kSummaryPercentiles) of one flight margin over the analysed samples.
+struct MarginSummary {
+  std::string name;
+  double nominal = 0.0;
+  std::array<double, kSummaryPercentiles.size()> percentiles{};
+};
+
 /// What a dispersion run concludes (the CLI's text, JSON and the Python dict all come from it).
 struct DispersionSummary {
   long samples = 0, failed = 0, growing = 0;
@@ -129,11 +160,15 @@ struct DispersionSummary {
   std::optional<double> probability_growing;
   Interval clopper_pearson_95;
   std::vector<TrackedRootSummary> roots;  ///< one per nominal band root
+  long flight_unstable = 0;               ///< analysed samples whose flight loop is unstable
+  std::vector<MarginSummary> flight_margins;
 };
 
+/// `nominal_flight_margins`: the nominal model's flight margins (in flightMarginNames order).
 DispersionSummary summarize(const std::vector<SampleResult>& samples,
                             const std::vector<pogo::Root>& nominal_band_roots,
-                            const DispersionOptions& options);
+                            const DispersionOptions& options,
+                            const std::vector<NamedMarginValue>& nominal_flight_margins = {});
 
 /// Positions in `samples` of the (up to) k analysed samples of least damping ratio, least first
 /// (ties in sample order).
