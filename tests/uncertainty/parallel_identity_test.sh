@@ -19,4 +19,17 @@ if [ -n "$mpirun" ]; then
   cmp "$work/t1.csv" "$work/m2.csv"
   cmp "$work/t1.json" "$work/m2.json"
 fi
-echo "identical: 1 thread, 2 threads${mpirun:+, mpirun -n 2}"
+# The flight loop's margins per sample (a model with a flight section only).
+fargs=(dispersion "$src/examples/greensite_lv.yaml" --dispersions
+       "$src/tests/uncertainty/greensite_dispersions.yaml" --time 60 --samples 12 --seed 7)
+"$lvstab" "${fargs[@]}" --threads 1 --csv "$work/f1.csv" --json "$work/f1.json" >/dev/null
+"$lvstab" "${fargs[@]}" --threads 2 --csv "$work/f2.csv" --json "$work/f2.json" >/dev/null
+cmp "$work/f1.csv" "$work/f2.csv"
+cmp "$work/f1.json" "$work/f2.json"
+if [ -n "$mpirun" ]; then
+  "$mpirun" --allow-run-as-root --oversubscribe -n 2 "$lvstab" "${fargs[@]}" --threads 1 \
+    --csv "$work/fm2.csv" --json "$work/fm2.json" >/dev/null
+  cmp "$work/f1.csv" "$work/fm2.csv"
+  cmp "$work/f1.json" "$work/fm2.json"
+fi
+echo "identical: 1 thread, 2 threads${mpirun:+, mpirun -n 2} (POGO and flight)"
