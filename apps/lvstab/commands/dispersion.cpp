@@ -10,7 +10,6 @@
 #include <sstream>
 
 #include <fmt/format.h>
-#include <nlohmann/json.hpp>
 #ifdef LVSTAB_HAVE_MPI
 #include <mpi.h>
 #endif
@@ -19,17 +18,15 @@
 #include "command_registry.h"
 #include "lvstab/core/error.h"
 #include "lvstab/io/atomic_file.h"
-#include "lvstab/io/csv.h"
-#include "lvstab/io/ranges.h"
 #include "lvstab/model/pogo_analysis.h"
+#include "lvstab/model/vehicle.h"
+#include "lvstab/report/dispersion_json.h"
 #include "lvstab/report/json.h"
 #include "lvstab/uncertainty/dispersion.h"
 
 namespace {
 
 namespace u = lvstab::uncertainty;
-
-constexpr std::array<double, 5> kPercentiles = {0.0, 5.0, 50.0, 95.0, 100.0};
 
 struct Args {
   std::string model, dispersions, csv, json, worst_dir;
@@ -42,6 +39,8 @@ struct Args {
   /// Requirement on P(growing): the 95 % Clopper-Pearson upper bound must not exceed it
   /// (nullopt: no sample may grow).
   std::optional<double> max_probability;
+  std::optional<double> time_s;  ///< flight time of the flight loop
+  std::string plane;
 };
 
 /// The verdict of a dispersion: unstable when a sample grows (or, with --max-probability P,
@@ -95,6 +94,8 @@ struct Ranks {
     out.insert(out.end(), r.values.begin(), r.values.end());
     out.insert(out.end(), r.frequency_hz.begin(), r.frequency_hz.end());
     out.insert(out.end(), r.damping_ratio.begin(), r.damping_ratio.end());
+    out.push_back(r.flight_unstable ? 1.0 : 0.0);
+    out.insert(out.end(), r.flight_margins.begin(), r.flight_margins.end());
   }
   return out;
 }
@@ -102,13 +103,13 @@ struct Ranks {
 std::vector<u::SampleResult> runAll(const Args& a, const u::ModelDocument& doc,
                                     const u::Sampler& sampler,
                                     const std::vector<lvstab::pogo::Root>& nominal,
-                                    const Ranks& ranks) {
+                                    std::size_t flight_margins, const Ranks& ranks) {
   const long begin = a.samples * ranks.rank / ranks.size;
   const long end = a.samples * (ranks.rank + 1) / ranks.size;
   std::vector<u::SampleResult> mine = u::runSamples(doc, sampler, nominal, begin, end, a.threads);
   if (ranks.size == 1) return mine;
 #ifdef LVSTAB_HAVE_MPI
-  const std::size_t width = 3 + sampler.spec().entries.size() + 2 * nominal.size();
+  const std::size_t width = 4 + sampler.spec().entries.size() + 2 * nominal.size() + flight_margins;
   const std::vector<double> local = pack(mine);
   std::vector<int> counts(static_cast<std::size_t>(ranks.size)), offsets(counts.size());
   for (int r = 0; r < ranks.size; ++r) {
@@ -132,6 +133,8 @@ std::vector<u::SampleResult> runAll(const Args& a, const u::ModelDocument& doc,
     r.values.assign(p + 3, p + 3 + nv);
     r.frequency_hz.assign(p + 3 + nv, p + 3 + nv + nr);
     r.damping_ratio.assign(p + 3 + nv + nr, p + 3 + nv + 2 * nr);
+    r.flight_unstable = p[3 + nv + 2 * nr] != 0.0;
+    r.flight_margins.assign(p + 4 + nv + 2 * nr, p + 4 + nv + 2 * nr + flight_margins);
     // The message of a failed sample: the sample is deterministic, re-run it here.
     if (r.status == u::SampleStatus::kFailed)
       r.message = u::runSample(doc, sampler, i, nominal).message;
@@ -142,124 +145,75 @@ std::vector<u::SampleResult> runAll(const Args& a, const u::ModelDocument& doc,
 #endif
 }
 
-/// The unit of a dispersed field (its range-table row), "1" when the tables do not list it.
-std::string fieldUnit(const std::string& path) {
-  const lvstab::io::FieldRange* range = lvstab::io::findRange(path);
-  return range != nullptr && !range->unit.empty() ? std::string(range->unit) : std::string("1");
-}
-
-void writeCsv(const std::string& path, const u::DispersionSpec& spec,
-              const std::vector<lvstab::pogo::Root>& nominal,
-              const std::vector<u::SampleResult>& rs) {
-  std::vector<lvstab::io::CsvColumn> columns = {
-      {"sample", ""}, {"status", ""}, {"growing", "1"}, {"min_damping_ratio", "1"}};
-  for (const u::DispersionEntry& e : spec.entries) columns.push_back({e.path, fieldUnit(e.path)});
-  for (std::size_t k = 0; k < nominal.size(); ++k) {
-    columns.push_back({fmt::format("root_{}_frequency", k + 1), "Hz"});
-    columns.push_back({fmt::format("root_{}_damping_ratio", k + 1), "1"});
+void printFlightMargins(const u::DispersionSummary& summary) {
+  if (summary.flight_margins.empty()) return;
+  fmt::print("flight loop: {} of {} analysed samples unstable; margins:\n", summary.flight_unstable,
+             summary.analysed());
+  fmt::print("  {:<36} {:>10} {:>10} {:>10} {:>10} {:>10} {:>10}\n", "margin", "nominal", "min",
+             "p5", "p50", "p95", "max");
+  for (const u::MarginSummary& m : summary.flight_margins) {
+    std::string line = fmt::format("  {:<36} {:>10.4f}", m.name, m.nominal);
+    for (double v : m.percentiles) line += fmt::format(" {:>10.4f}", v);
+    fmt::print("{}\n", line);
   }
-  columns.push_back({"message", ""});
-  lvstab::io::CsvWriter csv(std::move(columns));
-  for (const u::SampleResult& r : rs) {
-    csv.integer(r.index)
-        .text(r.status == u::SampleStatus::kOk ? "ok" : "failed")
-        .integer(r.growing ? 1 : 0)
-        .number(r.min_damping_ratio);
-    for (double v : r.values) csv.number(v);
-    for (std::size_t k = 0; k < nominal.size(); ++k) {
-      csv.number(r.frequency_hz[k]).number(r.damping_ratio[k]);
-    }
-    std::string msg = r.message;
-    std::replace(msg.begin(), msg.end(), '\n', ' ');
-    csv.text(msg).endRow();
-  }
-  lvstab::io::writeFileAtomically(path, csv.str());
 }
 
 lvstab::cli::CommandResult report(const Args& a, const u::ModelDocument& doc,
                                   const u::DispersionSpec& spec,
                                   const std::vector<lvstab::pogo::Root>& nominal,
+                                  const std::vector<u::NamedMarginValue>& nominal_flight,
+                                  const u::DispersionOptions& options,
                                   const std::vector<u::SampleResult>& rs) {
-  long failed = 0, growing = 0;
-  for (const u::SampleResult& r : rs) {
-    if (r.status != u::SampleStatus::kOk) {
-      ++failed;
-    } else if (r.growing) {
-      ++growing;
-    }
-  }
-  const long ok = a.samples - failed;
-  nlohmann::json j = {{"samples", a.samples},
-                      {"failed", failed},
-                      {"growing", growing},
-                      {"seed", a.seed},
-                      {"lhs", a.lhs}};
+  const u::DispersionSummary summary = u::summarize(rs, nominal, options, nominal_flight);
   fmt::print("{} samples ({}), seed {}: {} analysed, {} failed (counted, see the CSV)\n", a.samples,
-             a.lhs ? "Latin hypercube" : "Monte Carlo", a.seed, ok, failed);
-  if (ok > 0) {
-    const u::Interval ci = u::clopperPearson(growing, ok);
-    const double p = static_cast<double>(growing) / static_cast<double>(ok);
-    fmt::print("P(growing root) = {:.5f}  95% Clopper-Pearson [{:.5f}, {:.5f}]  ({} of {})\n", p,
-               ci.lower, ci.upper, growing, ok);
-    j["probability_growing"] = p;
-    j["clopper_pearson_95"] = {ci.lower, ci.upper};
+             a.lhs ? "Latin hypercube" : "Monte Carlo", a.seed, summary.analysed(), summary.failed);
+  if (summary.probability_growing) {
+    fmt::print("P(growing root) = {:.5f}  95% Clopper-Pearson [{:.5f}, {:.5f}]  ({} of {})\n",
+               *summary.probability_growing, summary.clopper_pearson_95.lower,
+               summary.clopper_pearson_95.upper, summary.growing, summary.analysed());
   }
   fmt::print("damping ratio of each nominal band root (matched by nearest frequency):\n");
   fmt::print("  {:>10} {:>10} {:>10} {:>10} {:>10} {:>10} {:>10}\n", "f0 [Hz]", "zeta0", "min",
              "p5", "p50", "p95", "max");
-  nlohmann::json roots = nlohmann::json::array();
-  for (std::size_t k = 0; k < nominal.size(); ++k) {
-    std::vector<double> z;
-    for (const u::SampleResult& r : rs) {
-      if (r.status == u::SampleStatus::kOk) z.push_back(r.damping_ratio[k]);
-    }
-    nlohmann::json pj = nlohmann::json::object();
+  for (const u::TrackedRootSummary& root : summary.roots) {
     std::string line =
-        fmt::format("  {:>10.3f} {:>10.5f}", nominal[k].frequencyHz(), nominal[k].dampingRatio());
-    for (double q : kPercentiles) {
-      const double v = u::percentile(z, q);
-      line += fmt::format(" {:>10.5f}", v);
-      pj[fmt::format("p{}", static_cast<int>(q))] = v;
-    }
+        fmt::format("  {:>10.3f} {:>10.5f}", root.nominal_frequency_hz, root.nominal_damping_ratio);
+    for (double v : root.damping_percentiles) line += fmt::format(" {:>10.5f}", v);
     fmt::print("{}\n", line);
-    roots.push_back({{"nominal_frequency_hz", nominal[k].frequencyHz()},
-                     {"nominal_damping_ratio", nominal[k].dampingRatio()},
-                     {"damping_percentiles", pj}});
   }
-  j["roots"] = roots;
-  if (!a.csv.empty()) writeCsv(a.csv, spec, nominal, rs);
+  printFlightMargins(summary);
+  if (!a.csv.empty()) {
+    std::vector<std::string> names;
+    for (const u::NamedMarginValue& m : nominal_flight) names.push_back(m.name);
+    lvstab::io::writeFileAtomically(a.csv, lvstab::report::dispersionCsv(spec, nominal, rs, names));
+  }
+  std::vector<lvstab::report::WorstSampleFile> worst;
   if (a.worst > 0) {
-    std::vector<const u::SampleResult*> order;
-    for (const u::SampleResult& r : rs) {
-      if (r.status == u::SampleStatus::kOk) order.push_back(&r);
-    }
-    std::stable_sort(order.begin(), order.end(), [](const auto* x, const auto* y) {
-      return x->min_damping_ratio < y->min_damping_ratio;
-    });
     std::filesystem::create_directories(a.worst_dir);
-    nlohmann::json worst = nlohmann::json::array();
-    for (std::size_t w = 0; w < order.size() && w < static_cast<std::size_t>(a.worst); ++w) {
+    for (std::size_t i : u::worstSamples(rs, static_cast<std::size_t>(a.worst))) {
+      const u::SampleResult& r = rs[i];
       std::vector<u::Assignment> as;
       for (std::size_t e = 0; e < spec.entries.size(); ++e) {
-        as.push_back({spec.entries[e].path, order[w]->values[e]});
+        as.push_back({spec.entries[e].path, r.values[e]});
       }
-      const std::string file = (std::filesystem::path(a.worst_dir) /
-                                fmt::format("worst_{}_sample_{}.yaml", w + 1, order[w]->index))
-                                   .string();
+      const std::size_t w = worst.size() + 1;
+      const std::string file =
+          (std::filesystem::path(a.worst_dir) / fmt::format("worst_{}_sample_{}.yaml", w, r.index))
+              .string();
       lvstab::io::writeFileAtomically(
-          file, fmt::format("# {} sample {} (seed {}): least damping ratio {}\n", a.model,
-                            order[w]->index, a.seed, order[w]->min_damping_ratio) +
+          file, fmt::format("# {} sample {} (seed {}): least damping ratio {}\n", a.model, r.index,
+                            a.seed, r.min_damping_ratio) +
                     doc.textWith(as));
-      worst.push_back({{"sample", order[w]->index},
-                       {"file", file},
-                       {"min_damping_ratio", order[w]->min_damping_ratio}});
-      fmt::print("worst {}: sample {} (least damping ratio {:.5f}) -> {}\n", w + 1, order[w]->index,
-                 order[w]->min_damping_ratio, file);
+      worst.push_back({r.index, file, r.min_damping_ratio});
+      fmt::print("worst {}: sample {} (least damping ratio {:.5f}) -> {}\n", w, r.index,
+                 r.min_damping_ratio, file);
     }
-    j["worst"] = worst;
   }
-  if (!a.json.empty()) lvstab::io::writeFileAtomically(a.json, lvstab::report::jsonText(j) + "\n");
-  return dispersionOutcome(a, growing, failed);
+  if (!a.json.empty()) {
+    lvstab::io::writeFileAtomically(
+        a.json, lvstab::report::jsonText(lvstab::report::dispersionJson(summary, worst)) + "\n");
+  }
+  return dispersionOutcome(a, summary.growing, summary.failed);
 }
 
 lvstab::cli::CommandResult run(const Args& a) {
@@ -304,14 +258,27 @@ lvstab::cli::CommandResult run(const Args& a) {
   options.seed = a.seed;
   options.latin_hypercube = a.lhs;
   options.threads = a.threads;
+  options.flight_time_s = a.time_s;
+  options.flight_plane = a.plane;
   const u::Sampler sampler(spec, options);
-  std::vector<lvstab::pogo::Root> nominal;
-  for (const lvstab::pogo::Root& r : lvstab::pogo::analyze(doc.vehicleWith({})).result.roots) {
-    if (r.kind == lvstab::pogo::RootKind::kBand) nominal.push_back(r);
+  const lvstab::model::Vehicle vehicle = doc.vehicleWith({});
+  if (!(vehicle.structure && vehicle.propulsion) && !vehicle.flight) {
+    throw lvstab::InputError(fmt::format(
+        "{}: expected structure and propulsion sections (POGO) or a flight section, found "
+        "neither",
+        a.model));
   }
-  const std::vector<u::SampleResult> rs = runAll(a, doc, sampler, nominal, ranks);
+  std::vector<lvstab::pogo::Root> nominal;
+  if (vehicle.structure && vehicle.propulsion) {
+    for (const lvstab::pogo::Root& r : lvstab::pogo::analyze(vehicle).result.roots) {
+      if (r.kind == lvstab::pogo::RootKind::kBand) nominal.push_back(r);
+    }
+  }
+  const std::vector<u::NamedMarginValue> nominal_flight = u::nominalFlightMargins(doc, options);
+  const std::vector<u::SampleResult> rs =
+      runAll(a, doc, sampler, nominal, nominal_flight.size(), ranks);
   if (ranks.rank != 0) return lvstab::cli::done();
-  return report(a, doc, spec, nominal, rs);
+  return report(a, doc, spec, nominal, nominal_flight, options, rs);
 }
 
 const bool kRegistered = lvstab::cli::registerCommand(
@@ -340,6 +307,9 @@ const bool kRegistered = lvstab::cli::registerCommand(
                         "requirement: the 95% upper bound of P(growing) must not exceed this "
                         "(default: no sample may grow); judged with --fail-on-unstable")
            ->check(CLI::Range(0.0, 1.0));
+       command->add_option("--time", a->time_s,
+                           "flight time (s) of the flight loop (models with a flight section)");
+       command->add_option("--plane", a->plane, "flight plane: pitch or yaw (default: the first)");
        lvstab::cli::addFailOnUnstable(*command, a->fail_on_unstable);
        return [a]() { return run(*a); };
      }});

@@ -14,12 +14,14 @@
 // hypercube: the stratum of sample i in dimension j is a permutation (from the seed) of 0..N-1.
 #pragma once
 
+#include <array>
 #include <cstdint>
 #include <optional>
 #include <string>
 #include <vector>
 
 #include "lvstab/core/eigen_types.h"
+#include "lvstab/pogo/analysis.h"
 #include "lvstab/pogo/root.h"
 #include "lvstab/uncertainty/parameters.h"
 
@@ -53,6 +55,10 @@ struct DispersionOptions {
   std::uint64_t seed = 1;
   bool latin_hypercube = false;
   int threads = 0;  ///< 0: all cores
+  /// The flight loop (models with a `flight` section): its frozen time (required when the
+  /// flight model has tables over time) and plane ("": the first).
+  std::optional<double> flight_time_s;
+  std::string flight_plane;
   void validate() const;
 };
 
@@ -62,6 +68,7 @@ class Sampler {
   Sampler(DispersionSpec spec, const DispersionOptions& options);
   [[nodiscard]] std::vector<double> values(long index) const;
   [[nodiscard]] const DispersionSpec& spec() const { return spec_; }
+  [[nodiscard]] const DispersionOptions& options() const { return options_; }
 
  private:
   DispersionSpec spec_;
@@ -81,9 +88,34 @@ struct SampleResult {
   double min_damping_ratio = 0.0;  ///< over the band roots
   /// Per nominal band root: the nearest-frequency band root of the sample (NaN: none).
   std::vector<double> frequency_hz, damping_ratio;
+  /// Models with a `flight` section: the closed loop is unstable (counted as growing too), and
+  /// the margins of flightMarginNames() (NaN: absent).
+  bool flight_unstable = false;
+  std::vector<double> flight_margins;
 };
 
-/// One sample: the model with the values, the exact POGO analysis.
+/// The names of the flight margins a sample reports (flight_sensitivity.h): none without a
+/// flight section; else rigid_gain_margin_db, rigid_phase_margin_deg, one bending peak each.
+std::vector<std::string> flightMarginNames(const ModelDocument& document,
+                                           const DispersionOptions& options);
+
+/// A flight margin of the nominal model.
+struct NamedMarginValue {
+  std::string name;
+  double value = 0.0;
+};
+
+/// The nominal model's flight margins (empty without a flight section).
+std::vector<NamedMarginValue> nominalFlightMargins(const ModelDocument& document,
+                                                   const DispersionOptions& options);
+
+/// The POGO analysis of one sample: the vehicle's `pogo:` options without what a sample does
+/// not report (the per-root margins, the naming of the roots by continuation), on
+/// pogo::coupledProblem(vehicle) (a reduced structure: without the finer check reduction of
+/// pogo::analyze(vehicle)); the completeness count runs as always.
+pogo::PogoResult samplePogo(const model::Vehicle& vehicle);
+
+/// One sample: the model with the values, the exact POGO analysis (samplePogo).
 SampleResult runSample(const ModelDocument& document, const Sampler& sampler, long index,
                        const std::vector<pogo::Root>& nominal_band_roots);
 
@@ -100,5 +132,46 @@ Interval clopperPearson(long k, long n, double confidence = 0.95);
 
 /// Linear-interpolation percentile (q in [0, 100]) of the finite values.
 double percentile(std::vector<double> values, double q);
+
+/// The percentiles every summary reports: min, 5, 50, 95, max.
+inline constexpr std::array<double, 5> kSummaryPercentiles = {0.0, 5.0, 50.0, 95.0, 100.0};
+
+/// The damping of one nominal band root over the analysed samples.
+struct TrackedRootSummary {
+  double nominal_frequency_hz = 0.0;
+  double nominal_damping_ratio = 0.0;
+  std::array<double, kSummaryPercentiles.size()> damping_percentiles{};  ///< NaN: no sample
+};
+
+/// The percentiles (kSummaryPercentiles) of one flight margin over the analysed samples.
+struct MarginSummary {
+  std::string name;
+  double nominal = 0.0;
+  std::array<double, kSummaryPercentiles.size()> percentiles{};
+};
+
+/// What a dispersion run concludes (the CLI's text, JSON and the Python dict all come from it).
+struct DispersionSummary {
+  long samples = 0, failed = 0, growing = 0;
+  std::uint64_t seed = 1;
+  bool latin_hypercube = false;
+  long analysed() const { return samples - failed; }
+  /// growing / analysed and its 95 % Clopper-Pearson interval (absent when none was analysed).
+  std::optional<double> probability_growing;
+  Interval clopper_pearson_95;
+  std::vector<TrackedRootSummary> roots;  ///< one per nominal band root
+  long flight_unstable = 0;               ///< analysed samples whose flight loop is unstable
+  std::vector<MarginSummary> flight_margins;
+};
+
+/// `nominal_flight_margins`: the nominal model's flight margins (in flightMarginNames order).
+DispersionSummary summarize(const std::vector<SampleResult>& samples,
+                            const std::vector<pogo::Root>& nominal_band_roots,
+                            const DispersionOptions& options,
+                            const std::vector<NamedMarginValue>& nominal_flight_margins = {});
+
+/// Positions in `samples` of the (up to) k analysed samples of least damping ratio, least first
+/// (ties in sample order).
+std::vector<std::size_t> worstSamples(const std::vector<SampleResult>& samples, std::size_t k);
 
 }  // namespace lvstab::uncertainty
