@@ -15,6 +15,7 @@ configure_file(assets.S.in ${CMAKE_CURRENT_BINARY_DIR}/assets.S @ONLY)
 set_property(SOURCE ${CMAKE_CURRENT_BINARY_DIR}/assets.S APPEND PROPERTY OBJECT_DEPENDS
              ${LVSTAB_PLOTLY_JS} ${LVSTAB_PLOTLY_LICENSE})
 lvstab_add_module(NAME view DEPS lvstab::core lvstab::report lvstab::pogo lvstab::flight
+                  lvstab::uncertainty
                   nlohmann_json::nlohmann_json fmt::fmt)
 target_sources(lvstab_view PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/assets.S)
 target_compile_definitions(lvstab_view PRIVATE

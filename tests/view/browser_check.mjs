@@ -1,7 +1,8 @@
 // Opens lvstab reports in headless Chromium (Debian `chromium`, driven by the pinned
 // playwright-core of third_party/npm) and checks each one against the report's JSON:
 // no console error, no page error, no network request, every figure present with the
-// expected number of traces and, in each trace, the same number of points as the JSON.
+// expected number of traces and, in each trace, the same number of points as the JSON and
+// the same x, y (and z) values.
 // Takes a screenshot of the page's top (SHOT_PREFIX.png) and of every figure
 // (SHOT_PREFIX-<figure id>.png), and measures the time from navigation to the last plot.
 //
@@ -46,12 +47,16 @@ async function checkReport(browser, htmlPath, jsonPath, shotPath) {
   await page.waitForFunction(() => window.lvstabRendered === true, null, { timeout: 30000 });
   const renderMs = Date.now() - t0;
   const figures = expected.sections.flatMap((s) => s.figures);
+  // What plotly holds for each trace: its number of points and its x, y, z arrays.
   const drawn = await page.evaluate((ids) => ids.map((id) => {
     const gd = document.getElementById(id);
     if (!gd || !gd.data) return null;
-    return gd.data.map((t) => (t.z !== undefined
-      ? t.z.length * (t.z[0] ? t.z[0].length : 0) : (t.x ? t.x.length : 0)));
+    return gd.data.map((t) => ({
+      points: t.z !== undefined ? t.z.length * (t.z[0] ? t.z[0].length : 0) : (t.x ? t.x.length : 0),
+      values: JSON.stringify([t.x ?? null, t.y ?? null, t.z ?? null]),
+    }));
   }), figures.map((f) => f.id));
+  let valuesChecked = 0;
   figures.forEach((f, k) => {
     const got = drawn[k];
     if (got === null) { problems.push(`figure ${f.id} missing`); return; }
@@ -60,9 +65,14 @@ async function checkReport(browser, htmlPath, jsonPath, shotPath) {
       return;
     }
     f.traces.forEach((t, i) => {
-      if (got[i] !== pointCount(t)) {
-        problems.push(`figure ${f.id} trace ${i} (${t.name}): ${got[i]} points drawn, ${pointCount(t)} in the JSON`);
+      if (got[i].points !== pointCount(t)) {
+        problems.push(`figure ${f.id} trace ${i} (${t.name}): ${got[i].points} points drawn, ${pointCount(t)} in the JSON`);
       }
+      // The drawn points are the JSON's: the same x, y (and z) values, in the same order.
+      if (got[i].values !== JSON.stringify([t.x ?? null, t.y ?? null, t.z ?? null])) {
+        problems.push(`figure ${f.id} trace ${i} (${t.name}): the drawn values differ from the JSON's`);
+      }
+      valuesChecked += 1;
     });
   });
   await page.screenshot({ path: `${shotPath}.png`, fullPage: false });
@@ -72,7 +82,8 @@ async function checkReport(browser, htmlPath, jsonPath, shotPath) {
   }
   await context.close();
   const bytes = fs.statSync(htmlPath).size;
-  return { report: htmlPath, figures: figures.length, bytes, render_ms: renderMs, problems };
+  return { report: htmlPath, figures: figures.length, traces_checked: valuesChecked, bytes,
+           render_ms: renderMs, problems };
 }
 
 const browser = await chromium.launch({

@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # CTest `report_browser`: the reports of the default POGO example, of the Greensite vehicle
-# at 70 s and of a Greensite sweep, opened in headless Chromium and checked against their
+# at 70 s, of a Greensite sweep, of the scheduled POGO example's sweep and of the default
+# example's dispersion, opened in headless Chromium and checked against their
 # JSON (tests/view/browser_check.mjs). Skipped (exit 77) only when the browser or Node.js
 # cannot be found; scripts/install-report-deps.sh installs both.
 #   browser_test.sh LVSTAB_BINARY SOURCE_DIR OUTPUT_DIR
@@ -20,10 +21,35 @@ mkdir -p "$out"
   --json "$out/greensite_70s.json"
 "$lvstab" report "$src/examples/greensite_lv.yaml" --sweep 0:5:150 \
   --output "$out/greensite_sweep.html" --json "$out/greensite_sweep.json"
+"$lvstab" report "$src/examples/stage1_pogo_sweep.yaml" --sweep 0:10:150 \
+  --output "$out/pogo_sweep.html" --json "$out/pogo_sweep.json"
+"$lvstab" report "$src/examples/stage1_60s.yaml" --samples 24 --seed 1 \
+  --dispersions "$src/examples/stage1_60s_dispersions.yaml" \
+  --output "$out/dispersion.html" --json "$out/dispersion.json"
+# Each report has the figures it is there for (the check below draws every figure of the JSON).
+node -e '
+const fs = require("fs");
+const need = {
+  stage1_60s: ["pogo-det-map", "pogo-root-map", "pogo-impedance-41", "pogo-margins"],
+  greensite_70s: ["flight-bode", "flight-nichols"],
+  greensite_sweep: ["flight-sweep-margins", "flight-sweep-poles"],
+  pogo_sweep: ["pogo-sweep-frequency", "pogo-sweep-damping", "pogo-sweep-margins"],
+  dispersion: ["dispersion-damping-1", "dispersion-min-damping", "pogo-margins"],
+};
+const problems = [];
+for (const [name, ids] of Object.entries(need)) {
+  const r = JSON.parse(fs.readFileSync(`${process.argv[1]}/${name}.json`, "utf8"));
+  const have = new Set(r.sections.flatMap((s) => s.figures.map((f) => f.id)));
+  for (const id of ids) if (!have.has(id)) problems.push(`${name}: no figure ${id}`);
+}
+if (problems.length) { console.error(problems.join("\n")); process.exit(1); }
+' "$out"
 node "$src/tests/view/browser_check.mjs" "$chromium" \
   "$out/stage1_60s.html" "$out/stage1_60s.json" "$out/stage1_60s" \
   "$out/greensite_70s.html" "$out/greensite_70s.json" "$out/greensite_70s" \
-  "$out/greensite_sweep.html" "$out/greensite_sweep.json" "$out/greensite_sweep" |
+  "$out/greensite_sweep.html" "$out/greensite_sweep.json" "$out/greensite_sweep" \
+  "$out/pogo_sweep.html" "$out/pogo_sweep.json" "$out/pogo_sweep" \
+  "$out/dispersion.html" "$out/dispersion.json" "$out/dispersion" |
   tee "$out/browser_check.jsonl"
 # The default example's report is under 5 MB. (Its drawing time is printed above as render_ms;
 # speed is measured, not asserted, in a test: see docs/report.md.)

@@ -2,12 +2,19 @@
 // POGO and flight analyses of a vehicle (plotly.js inlined; works offline).
 //
 //   lvstab report MODEL [--time T | --sweep T0:DT:T1] [--plane pitch|yaw] [--fmin HZ]
-//                       [--fmax HZ] [--output FILE.html] [--json FILE]
+//                       [--fmax HZ] [--samples N [--seed S] [--lhs] [--dispersions FILE]
+//                       [--threads K]] [--output FILE.html] [--json FILE]
 //
+// POGO part: --time T analyses the (scheduled) model at T, --sweep runs the POGO sweep over
+// the times (pogo/sweep.h); the flight part is the flight analysis at T or the flight sweep.
+// --samples N adds the dispersion of the model's `dispersions:` (or --dispersions FILE).
 // The page is a view of the report's data: --json writes exactly what the page plots.
+#include <cstdint>
 #include <filesystem>
+#include <fstream>
 #include <iostream>
 #include <optional>
+#include <sstream>
 #include <string>
 #include <vector>
 
@@ -18,12 +25,18 @@
 #include "lvstab/core/error.h"
 #include "lvstab/io/atomic_file.h"
 #include "lvstab/model/pogo_analysis.h"
+#include "lvstab/model/scheduled_vehicle.h"
 #include "lvstab/model/vehicle.h"
 #include "lvstab/pogo/analysis.h"
+#include "lvstab/pogo/sweep.h"
 #include "lvstab/report/json.h"
+#include "lvstab/uncertainty/dispersion.h"
+#include "lvstab/uncertainty/parameters.h"
+#include "lvstab/view/dispersion_figures.h"
 #include "lvstab/view/flight_figures.h"
 #include "lvstab/view/html.h"
 #include "lvstab/view/pogo_figures.h"
+#include "lvstab/view/pogo_sweep_figures.h"
 
 namespace {
 
@@ -37,6 +50,11 @@ struct ReportArgs {
   std::optional<double> fmin_hz, fmax_hz;
   std::string output;
   std::string json_path;
+  std::optional<long> samples;  ///< --samples: the dispersion
+  std::uint64_t seed = 1;
+  bool lhs = false;
+  std::string dispersions;
+  int threads = 0;
 };
 
 std::string num(double v, int digits = 4) { return cli::formatNumber(v, digits); }
@@ -84,8 +102,76 @@ view::Section pogoSection(const PogoRun& run) {
                         num(r.options.band.fmax_hz, 2));
   s.text = r.fullReport();
   s.tables.push_back(rootTable(r));
+  const view::Table margins = view::pogoMarginTable(r);
+  if (!margins.rows.empty()) s.tables.push_back(margins);
   if (r.status != pogo::PogoStatus::kFailed) s.figures = view::pogoFigures(run.problem, r);
+  if (std::optional<view::Figure> f = view::pogoMarginFigure(r)) s.figures.push_back(std::move(*f));
   return s;
+}
+
+/// The POGO sweep: the (scheduled) vehicle at each time, the exact method.
+view::Section pogoSweepSection(const model::ScheduledVehicle& scheduled,
+                               const std::vector<double>& times, const ReportArgs& args,
+                               Status& status) {
+  pogo::Overrides overrides;
+  overrides.method = pogo::Method::kExact;
+  overrides.fmin_hz = args.fmin_hz;
+  overrides.fmax_hz = args.fmax_hz;
+  const pogo::PogoOptions options = pogo::resolveOptions(scheduled.at(times.front()), overrides);
+  pogo::SweepOptions so;
+  so.times_s = times;
+  const pogo::SweepResult r =
+      pogo::sweep([&](double t) { return pogo::coupledProblem(scheduled.at(t)); }, options, so);
+  status = status.worse(pogo::toStatus(
+      r.status, r.status_time_s ? fmt::format("first at t = {} s", *r.status_time_s) : ""));
+  view::Section s;
+  s.title = fmt::format("POGO sweep: {} - {} Hz, {} times from {} to {} s",
+                        num(options.band.fmin_hz, 2), num(options.band.fmax_hz, 2), times.size(),
+                        num(times.front(), 2), num(times.back(), 2));
+  s.text = view::pogoSweepText(r);
+  s.tables = view::pogoSweepTables(r);
+  s.figures = view::pogoSweepFigures(r);
+  return s;
+}
+
+/// The dispersion of the model file's POGO analysis (as `lvstab dispersion` runs it).
+view::Section dispersionSection(const ReportArgs& args, Status& status) {
+  namespace u = uncertainty;
+  const u::ModelDocument doc = u::ModelDocument::load(args.model);
+  std::string text = doc.dispersionsText();
+  std::string where = args.model;
+  if (!args.dispersions.empty()) {
+    std::ifstream in(args.dispersions);
+    if (!in) throw InputError(fmt::format("{}: cannot read the file", args.dispersions));
+    std::ostringstream b;
+    b << in.rdbuf();
+    text = b.str();
+    where = args.dispersions;
+  }
+  if (text.empty()) {
+    throw InputError(fmt::format(
+        "{}: dispersions: expected a section (or --dispersions FILE) for --samples, found none",
+        args.model));
+  }
+  const u::DispersionSpec spec = u::parseDispersions(text, where, doc);
+  u::DispersionOptions options;
+  options.samples = *args.samples;
+  options.seed = args.seed;
+  options.latin_hypercube = args.lhs;
+  options.threads = args.threads;
+  const u::Sampler sampler(spec, options);
+  std::vector<pogo::Root> nominal;
+  for (const pogo::Root& r : pogo::analyze(doc.vehicleWith({})).result.roots)
+    if (r.kind == pogo::RootKind::kBand) nominal.push_back(r);
+  const std::vector<u::SampleResult> samples =
+      u::runSamples(doc, sampler, nominal, 0, options.samples, options.threads);
+  const view::DispersionCounts counts = view::countSamples(samples);
+  if (counts.failed > 0) {
+    status = status.worse({StatusCode::kWarning, "failed samples",
+                           fmt::format("{} of {} dispersion samples could not be analysed",
+                                       counts.failed, counts.samples)});
+  }
+  return view::dispersionSection(nominal, samples, options);
 }
 
 const flight::PlaneModel& choosePlane(const flight::FlightModel& model, const std::string& name) {
@@ -154,9 +240,29 @@ std::string defaultOutput(const std::string& model) {
   return std::filesystem::path(model).stem().string() + "-report.html";
 }
 
+/// The vehicle at the report's time: the file as it is, or the scheduled model at --time T
+/// (or the sweep's first time).
+model::Vehicle vehicleAt(const model::ScheduledVehicle& scheduled, const ReportArgs& args,
+                         const std::vector<double>& times) {
+  if (!scheduled.isScheduled()) return model::loadVehicle(args.model);
+  if (args.time_s) return scheduled.at(*args.time_s);
+  if (!times.empty()) return scheduled.at(times.front());
+  const std::pair<double, double> range = scheduled.timeRange();
+  throw InputError(
+      fmt::format("{}: the model is scheduled over [{}, {}] s: give --time T or --sweep T0:DT:T1",
+                  args.model, range.first, range.second));
+}
+
 cli::CommandResult runReport(const ReportArgs& args) {
-  const model::Vehicle vehicle = model::loadVehicle(args.model);
+  const model::ScheduledVehicle scheduled = model::ScheduledVehicle::load(args.model);
+  const std::vector<double> times =
+      args.sweep.empty() ? std::vector<double>{} : cli::parseTimeSweep(args.sweep);
+  const model::Vehicle vehicle = vehicleAt(scheduled, args, times);
   const bool has_pogo = vehicle.structure && vehicle.propulsion;
+  if (args.samples && !has_pogo) {
+    throw InputError(fmt::format(
+        "{}: --samples: the dispersion needs a POGO model (structure and propulsion)", args.model));
+  }
   if (!has_pogo && !vehicle.flight) {
     throw InputError(fmt::format(
         "{}: a report needs a POGO model (structure and propulsion) or a flight section",
@@ -166,15 +272,18 @@ cli::CommandResult runReport(const ReportArgs& args) {
   report.model_path = args.model;
   report.title = fmt::format("lvstab report: {}", vehicle.name.empty() ? args.model : vehicle.name);
   Status status;
-  if (has_pogo) {
+  if (has_pogo && times.empty()) {
     const PogoRun run = runPogo(vehicle, args);
     status = status.worse(run.result.outcome());
     report.sections.push_back(pogoSection(run));
+  } else if (has_pogo) {
+    report.sections.push_back(pogoSweepSection(scheduled, times, args, status));
   }
+  if (args.samples) report.sections.push_back(dispersionSection(args, status));
   if (vehicle.flight) {
     const flight::PlaneModel& plane = choosePlane(*vehicle.flight, args.plane);
-    if (!args.sweep.empty()) {
-      report.sections.push_back(flightSweepSection(plane, cli::parseTimeSweep(args.sweep)));
+    if (!times.empty()) {
+      report.sections.push_back(flightSweepSection(plane, times));
     } else {
       const std::optional<std::pair<double, double>> range = plane.timeRange();
       if (!args.time_s && range) {
@@ -202,7 +311,9 @@ const bool kRegistered = cli::registerCommand(
        cli::addModelArgument(*cmd, args->model);
        CLI::Option* time =
            cmd->add_option("--time", args->time_s, "flight time of the flight analysis, s");
-       cmd->add_option("--sweep", args->sweep, "flight sweep T0:DT:T1, s")->excludes(time);
+       cmd->add_option("--sweep", args->sweep,
+                       "sweep T0:DT:T1, s: the POGO sweep and the flight sweep")
+           ->excludes(time);
        cmd->add_option("--plane", args->plane, "pitch (default: the first plane) | yaw")
            ->check(CLI::IsMember({"pitch", "yaw"}));
        cmd->add_option("--fmin", args->fmin_hz, "lower end of the POGO band, Hz (default 1)");
@@ -210,6 +321,20 @@ const bool kRegistered = cli::registerCommand(
        cmd->add_option("--output", args->output,
                        "HTML file to write (default: MODEL's stem + -report.html, here)");
        cmd->add_option("--json", args->json_path, "also write the report's data (what it plots)");
+       CLI::Option* samples =
+           cmd->add_option("--samples", args->samples,
+                           "add the dispersion of the model's dispersions: with N samples")
+               ->check(CLI::PositiveNumber);
+       cmd->add_option("--seed", args->seed, "seed of the dispersion's random streams")
+           ->needs(samples);
+       cmd->add_flag("--lhs", args->lhs, "dispersion: Latin hypercube instead of Monte Carlo")
+           ->needs(samples);
+       cmd->add_option("--dispersions", args->dispersions,
+                       "file with the dispersions: section (default: the model's)")
+           ->check(CLI::ExistingFile)
+           ->needs(samples);
+       cmd->add_option("--threads", args->threads, "dispersion threads (0: all cores)")
+           ->needs(samples);
        return [args]() { return runReport(*args); };
      }});
 
