@@ -175,7 +175,9 @@ Section dispersionSection(const std::vector<pogo::Root>& nominal,
   s.figures.push_back(histogramFigure(
       "dispersion-min-damping", "Least damping ratio of each sample",
       "The least damping ratio over the band roots of each analysed sample; left of the red "
-      "stability boundary (zeta = 0) a root grows. " +
+      "stability boundary (zeta = 0) a band root grows. A sample counts as growing when any "
+      "root grows, in the band or out of it, so P(growing) can exceed the share left of "
+      "zeta = 0. " +
           probabilityText(c),
       leastDamping(samples), {0.0}, {"stability boundary (zeta = 0)"}));
   s.figures.back().traces[1]["line"]["color"] = "red";

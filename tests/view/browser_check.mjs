@@ -3,8 +3,8 @@
 // no console error, no page error, no network request, every figure present with the
 // expected number of traces and, in each trace, the same number of points as the JSON and
 // the same x, y (and z) values.
-// Takes a screenshot of the page's top (SHOT_PREFIX.png) and of every figure
-// (SHOT_PREFIX-<figure id>.png), and measures the time from navigation to the last plot.
+// Takes a screenshot of the page's top (SHOT_PREFIX.png), of the start of each section
+// (SHOT_PREFIX-section-K.png) and of every figure (SHOT_PREFIX-<figure id>.png), and measures the time from navigation to the last plot.
 //
 //   node browser_check.mjs CHROMIUM REPORT.html REPORT.json SHOT_PREFIX [...]
 // (triples after the browser path). Prints one JSON line per report; exit 1 on a failure.
@@ -76,6 +76,13 @@ async function checkReport(browser, htmlPath, jsonPath, shotPath) {
     });
   });
   await page.screenshot({ path: `${shotPath}.png`, fullPage: false });
+  // The start of each section (its title, text and first tables): SHOT_PREFIX-section-K.png.
+  const heads = await page.$$('h2');
+  for (let k = 0; k < heads.length; k += 1) {
+    const y = await heads[k].evaluate((e) => e.getBoundingClientRect().top + window.scrollY);
+    await page.screenshot({ path: `${shotPath}-section-${k + 1}.png`, fullPage: true,
+                            clip: { x: 0, y: Math.max(0, y - 10), width: 1280, height: 600 } });
+  }
   for (const f of figures) {
     const box = await page.$(`#${f.id}`);
     if (box) await box.screenshot({ path: `${shotPath}-${f.id}.png` });
