@@ -85,7 +85,8 @@ std::vector<std::string> registeredCommands() {
 /// --plane: the model's first plane. modes --fmax: every mode. fit --order/--tolerance: the
 /// order chosen by the tolerance of FitOptions. dispersion --dispersions: the model's section;
 /// --worst: none; --max-probability: no sample may grow. sensitivity --parameter: every
-/// numeric parameter. pogo --time: the model is not scheduled.
+/// numeric parameter. pogo --time: the model is not scheduled. report --samples: no
+/// dispersion; --dispersions: the model's section.
 const std::map<std::string, std::set<std::string>> kNoDefault = {
     {"check", {}},
     {"modes", {"--json", "--csv", "--fmax"}},
@@ -98,7 +99,9 @@ const std::map<std::string, std::set<std::string>> kNoDefault = {
     {"dispersion",
      {"--dispersions", "--csv", "--json", "--worst", "--worst-dir", "--max-probability"}},
     {"sensitivity", {"--parameter", "--json"}},
-    {"report", {"--time", "--sweep", "--plane", "--fmin", "--fmax", "--output", "--json"}},
+    {"report",
+     {"--time", "--sweep", "--plane", "--fmin", "--fmax", "--output", "--json", "--samples",
+      "--dispersions"}},
     {"schema", {"--output"}},  // `lvstab schema` (branch schema): standard output unless given
 };
 
@@ -129,7 +132,10 @@ std::map<std::string, std::vector<std::string>> referenceRuns(const std::filesys
        {"dispersion", pogo, "--dispersions",
         sourcePath("examples/stage1_60s_dispersions.yaml").string(), "--samples", "4"}},
       {"sensitivity", {"sensitivity", pogo, "--parameter", "structure.nodes[1].mass"}},
-      {"report", {"report", pogo, "--output", (dir / "r.html").string()}},
+      {"report",
+       {"report", pogo, "--samples", "2", "--dispersions",
+        sourcePath("examples/stage1_60s_dispersions.yaml").string(), "--output",
+        (dir / "r.html").string()}},
   };
 }
 
