@@ -417,6 +417,30 @@ TEST(DispersionFigures, HistogramBinsCoverTheValuesAndCountEachOnce) {
   EXPECT_TRUE(histogram({NAN}).counts.empty());
 }
 
+// A model with a POGO part and a flight section gets both analyses: at one time, and with
+// --sweep the POGO sweep and the flight sweep over the same times.
+TEST(ReportCommand, AModelWithBothPartsGetsBothAnalyses) {
+  const std::filesystem::path dir = lvstab::testing::makeTempDir("report_both");
+  const std::string flight = readText(example("flight_slosh_engine_frozen.yaml"));
+  const std::filesystem::path model = lvstab::testing::writeTextFile(
+      dir / "both.yaml",
+      readText(example("stage1_60s.yaml")) + flight.substr(flight.find("\nflight:") + 1));
+  runIn(dir, {"report", model.string(), "--output", "{}r.html", "--json", "{}r.json"});
+  runIn(dir, {"report", model.string(), "--sweep", "0:10:20", "--output", "{}s.html", "--json",
+              "{}s.json"});
+  const auto titles = [](const json& r) {
+    std::vector<std::string> t;
+    for (const json& s : r["sections"]) t.push_back(s["title"].get<std::string>().substr(0, 12));
+    return t;
+  };
+  EXPECT_EQ(titles(readJson(dir / "r.json")),
+            (std::vector<std::string>{"POGO: 1.00 -", "Flight: pitc"}));
+  const json sweep = readJson(dir / "s.json");
+  EXPECT_EQ(titles(sweep), (std::vector<std::string>{"POGO sweep: ", "Flight: pitc"}));
+  EXPECT_NE(findFigure(sweep, "pogo-sweep-damping"), nullptr);
+  EXPECT_NE(findFigure(sweep, "flight-sweep-margins"), nullptr);
+}
+
 TEST(ReportCommand, SamplesNeedADispersionsSection) {
   const lvstab::testing::ProgramRun run = lvstab::testing::runLvstab(
       {"report", example("stage1_60s.yaml"), "--samples", "4", "--output",
