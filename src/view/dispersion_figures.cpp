@@ -43,11 +43,17 @@ std::vector<double> leastDamping(const std::vector<uncertainty::SampleResult>& s
   return z;
 }
 
+/// A vertical dashed line on a histogram.
+struct Mark {
+  double value = 0.0;
+  std::string name;
+  std::string colour;
+};
+
 /// The histogram as a bar trace (x: bin centres, y: counts, width: the bin width) and a
-/// vertical line at `mark` (the nominal value), when given.
+/// vertical line at the mark (the nominal value, or zeta = 0).
 Figure histogramFigure(const std::string& id, const std::string& title, const std::string& caption,
-                       const std::vector<double>& values, const std::vector<double>& marks,
-                       const std::vector<std::string>& mark_names) {
+                       const std::vector<double>& values, const Mark& mark) {
   const Histogram h = histogram(values);
   std::vector<double> centres;
   std::vector<std::string> text;
@@ -73,11 +79,9 @@ Figure histogramFigure(const std::string& id, const std::string& title, const st
   fig.title = title;
   fig.caption = caption;
   fig.traces = json::array({bars});
-  for (std::size_t k = 0; k < marks.size(); ++k) {
-    json line = lineTrace(mark_names[k], {marks[k], marks[k]}, {0.0, static_cast<double>(top)});
-    line["line"] = {{"color", k == 0 ? "black" : "red"}, {"dash", "dash"}};
-    fig.traces.push_back(line);
-  }
+  json line = lineTrace(mark.name, {mark.value, mark.value}, {0.0, static_cast<double>(top)});
+  line["line"] = {{"color", mark.colour}, {"dash", "dash"}};
+  fig.traces.push_back(line);
   fig.layout = {{"xaxis", {{"title", {{"text", "damping ratio"}}}}},
                 {"yaxis", {{"title", {{"text", "samples"}}}}},
                 {"bargap", 0.0},
@@ -170,7 +174,7 @@ Section dispersionSection(const std::vector<pogo::Root>& nominal,
         fmt::format("Damping ratio of band root {}: {}", k + 1, name),
         "Damping ratio of the band root of each analysed sample nearest in frequency to the "
         "nominal root (samples with no band root left out). Dashed: the nominal value.",
-        rootDamping(samples, k), {r.dampingRatio()}, {"nominal"}));
+        rootDamping(samples, k), {r.dampingRatio(), "nominal", "black"}));
   }
   s.figures.push_back(histogramFigure(
       "dispersion-min-damping", "Least damping ratio of each sample",
@@ -179,8 +183,7 @@ Section dispersionSection(const std::vector<pogo::Root>& nominal,
       "root grows, in the band or out of it, so P(growing) can exceed the share left of "
       "zeta = 0. " +
           probabilityText(c),
-      leastDamping(samples), {0.0}, {"stability boundary (zeta = 0)"}));
-  s.figures.back().traces[1]["line"]["color"] = "red";
+      leastDamping(samples), {0.0, "stability boundary (zeta = 0)", "red"}));
   return s;
 }
 
