@@ -248,12 +248,10 @@ StateSpace coupledLoopStateSpace(const FrozenPlane& pitch, const FrozenPlane& ya
   const int n = eq.size();
   const int b = static_cast<int>(broken);
   // The broken channel's delay is applied outside at pade_order 0; the closed channels
-  // always carry their delay as states (order 4 when pade_order is 0).
-  constexpr int kClosedChannelPadeOrder = 4;
-  const int closed_order = pade_order > 0 ? pade_order : kClosedChannelPadeOrder;
+  // carry their delay as states of their plane's Pade order (as the plane's closed loop).
   std::vector<ChannelBlocks> ch;
-  ch.push_back(planeChannel(pitch, eq.pitch_offset, n, b == 0 ? pade_order : closed_order));
-  ch.push_back(planeChannel(yaw, eq.yaw_offset, n, b == 1 ? pade_order : closed_order));
+  ch.push_back(planeChannel(pitch, eq.pitch_offset, n, b == 0 ? pade_order : pitch.pade_order));
+  ch.push_back(planeChannel(yaw, eq.yaw_offset, n, b == 1 ? pade_order : yaw.pade_order));
   ch.push_back(rollChannel(roll, eq.roll_index, n));
   Eigen::Index N = air.A.rows();
   for (ChannelBlocks& c : ch) {

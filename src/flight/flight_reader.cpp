@@ -525,6 +525,77 @@ void readPlane(const io::NodeView& n, PlaneModel& m) {
   readWind(n, m);
 }
 
+/// `flight.roll` (coupled form): inertia, aerodynamic damping, control moment, autopilot,
+/// actuator.
+RollModel readRoll(const io::NodeView& r) {
+  r.allowOnlyKeys(io::modelKeys("flight.roll"));
+  RollModel roll;
+  roll.path = r.path();
+  roll.inertia_kg_m2 = required(r, "inertia", io::Check::kPositive);
+  roll.aero_damping_n_m_s_per_rad = optional(r, "damping", 0.0, io::Check::kNonNegative);
+  roll.control_moment_n_m_per_rad = required(r, "control_moment", io::Check::kAny);
+  const io::NodeView ap = r.child("autopilot");
+  ap.allowOnlyKeys(io::modelKeys("flight.roll_autopilot"));
+  roll.k_phi = required(ap, "k_phi", io::Check::kAny);
+  roll.k_phi_dot = required(ap, "k_phi_dot", io::Check::kAny);
+  const io::NodeView act = r.child("actuator");
+  act.allowOnlyKeys(io::modelKeys("flight.roll_actuator"));
+  roll.actuator_omega_rad_s = readOmega(act);
+  roll.actuator_damping = required(act, "damping", io::Check::kPositive);
+  return roll;
+}
+
+/// `flight.couplings` (coupled form; every coupling 0 by default).
+CouplingModel readCouplings(const std::optional<io::NodeView>& c, const std::string& path) {
+  CouplingModel k;
+  const std::string p = path + ".couplings";
+  for (Scheduled* x :
+       {&k.i_xy_kg_m2, &k.i_xz_kg_m2, &k.i_yz_kg_m2, &k.cg_offset_y_m, &k.cg_offset_z_m}) {
+    *x = Scheduled::constant(0.0, p);
+  }
+  if (!c) return k;
+  c->allowOnlyKeys(io::modelKeys("flight.couplings"));
+  k.i_xy_kg_m2 = optional(*c, "i_xy", 0.0, io::Check::kAny);
+  k.i_xz_kg_m2 = optional(*c, "i_xz", 0.0, io::Check::kAny);
+  k.i_yz_kg_m2 = optional(*c, "i_yz", 0.0, io::Check::kAny);
+  k.cg_offset_y_m = optional(*c, "cg_offset_y", 0.0, io::Check::kAny);
+  k.cg_offset_z_m = optional(*c, "cg_offset_z", 0.0, io::Check::kAny);
+  k.bending_local_alpha = c->boolOr("bending_local_alpha", false);
+  return k;
+}
+
+/// `coupled: true` with `roll` and `couplings`: both planes, in the physical form. `roll` and
+/// `couplings` without it are problems (they would be ignored).
+void readCoupled(const io::NodeView& section, FlightModel& model) {
+  const bool coupled = section.boolOr("coupled", false);
+  if (!coupled) {
+    for (const char* key : {"roll", "couplings"}) {
+      if (section.has(key)) {
+        section.problemAt(key, fmt::format("`{}` is used only with `coupled: true`", key));
+      }
+    }
+    return;
+  }
+  for (const char* key : {"pitch", "yaw"}) {
+    if (!section.has(key)) {
+      section.problem(fmt::format("`coupled: true` needs both planes: `{}` is missing", key));
+    }
+  }
+  for (const PlaneModel& p : model.planes) {
+    if (p.form != Form::kPhysical) {
+      section.problemAt(p.plane == Plane::kPitch ? "pitch" : "yaw",
+                        "`coupled: true` needs the physical form (a coefficient-form plane has no "
+                        "CG-referenced forces to couple)");
+    }
+  }
+  const io::NodeView roll = section.child("roll");  // records "missing" when absent
+  if (roll.isAbsent()) return;
+  CoupledModel c;
+  c.roll = readRoll(roll);
+  c.couplings = readCouplings(section.optionalChild("couplings"), section.path());
+  model.coupled = std::move(c);
+}
+
 }  // namespace
 
 std::optional<FlightModel> readFlight(const io::NodeView& section) {
@@ -544,6 +615,7 @@ std::optional<FlightModel> readFlight(const io::NodeView& section) {
         model.planes.push_back(std::move(plane));
       }
     }
+    readCoupled(section, model);
   } else {
     PlaneModel plane;
     readPlane(section, plane);

@@ -13,6 +13,7 @@
 #include <Eigen/Eigenvalues>
 #include <Eigen/LU>
 
+#include "loop_core.h"
 #include "lvstab/core/error.h"
 
 // GCC -Wnull-dereference false positive on element writes to fresh Eigen dynamic objects.
@@ -633,10 +634,7 @@ void sampleFrequencyResponse(LoopAnalysis& r, LoopEvaluator& ev, const std::vect
 }
 
 /// The bands of the flexible modes, sorted by frequency, neighbours split at the geometric mean.
-std::vector<BandInfo> flexibleBands(const FrozenPlane& plane) {
-  std::vector<BandInfo> bands;
-  for (const FrozenSlosh& s : plane.slosh) bands.push_back({s.name, true, s.omega_rad_s, 0, 0});
-  for (const FrozenMode& m : plane.bending) bands.push_back({m.name, false, m.omega_rad_s, 0, 0});
+std::vector<BandInfo> splitBands(std::vector<BandInfo> bands) {
   std::sort(bands.begin(), bands.end(),
             [](const BandInfo& a, const BandInfo& b) { return a.omega < b.omega; });
   for (std::size_t k = 0; k < bands.size(); ++k) {
@@ -650,6 +648,13 @@ std::vector<BandInfo> flexibleBands(const FrozenPlane& plane) {
     }
   }
   return bands;
+}
+
+std::vector<BandInfo> flexibleBands(const FrozenPlane& plane) {
+  std::vector<BandInfo> bands;
+  for (const FrozenSlosh& s : plane.slosh) bands.push_back({s.name, true, s.omega_rad_s, 0, 0});
+  for (const FrozenMode& m : plane.bending) bands.push_back({m.name, false, m.omega_rad_s, 0, 0});
+  return splitBands(std::move(bands));
 }
 
 const BandInfo* bandOf(const std::vector<BandInfo>& bands, double w) {
@@ -861,6 +866,56 @@ LoopAnalysis analyze(const FrozenPlane& plane, const AnalysisOptions& options,
   addBendingRequirements(r);
   return r;
 }
+
+namespace detail {
+
+double defaultOmegaMax(double top_model_omega_rad_s, const AnalysisOptions& options) {
+  return options.omega_max_rad_s > 0.0
+             ? options.omega_max_rad_s
+             : std::max(Tolerances::kOmegaMaxFloorRadS,
+                        Tolerances::kOmegaMaxModelFactor * top_model_omega_rad_s);
+}
+
+LoopAnalysis analyzeLoopSystems(const LoopSystems& sys, const AnalysisOptions& options,
+                                AnalysisWorkspace& workspace) {
+  options.validate();
+  LoopAnalysis r;
+  r.time_s = sys.time_s;
+  r.plane = sys.plane;
+  r.state_names = sys.closed_states;
+  r.airframe_poles = computePoles(sys.air.A, stateGroups(sys.air.states));
+  r.loop_poles = computePoles(sys.loopP.A, stateGroups(sys.loopP.states));
+  r.closed_loop_poles = computePoles(sys.closed_a, stateGroups(sys.closed_states));
+
+  const double scale = spectralScale(sys.loop0.A);
+  const double eps = Tolerances::kStabilityEpsRelative * scale;
+  LoopEvaluator ev(sys.loop0, sys.delay_s, options.modal_evaluation);
+  const std::vector<std::complex<double>> loop0_poles = delayFreeLoopPoles(ev, sys.loop0);
+  countUnstablePoles(r, loop0_poles, eps);
+  const double omega_max = defaultOmegaMax(sys.top_model_omega_rad_s, options);
+  decideStability(r, nyquistImpl(ev, scale, omega_max));
+  const std::vector<double>& base =
+      workspace.baseGrid(options.omega_min_rad_s, omega_max, options.points);
+  sampleFrequencyResponse(r, ev,
+                          refinedGrid(base, loop0_poles, options.omega_min_rad_s, omega_max));
+
+  std::vector<BandInfo> seeds;
+  for (const ModeBand& b : sys.bands) seeds.push_back({b.name, b.slosh, b.omega_rad_s, 0, 0});
+  const std::vector<BandInfo> bands = splitBands(std::move(seeds));
+  classifyCrossings(r, rawCrossings(r.frequency_response, ev), bands, sys.delay_s);
+  aggregateMargins(r);
+  nyquistDistanceAndDiskMargin(r, ev);
+  for (const BandInfo& b : bands) {
+    r.flexible_modes.push_back(
+        flexibleModeSummary(b, r.frequency_response, options, r.closed_loop_stable));
+  }
+  addStabilityRequirement(r);
+  addRigidMarginRequirements(r, options);
+  addBendingRequirements(r);
+  return r;
+}
+
+}  // namespace detail
 
 std::string LoopAnalysis::briefReport() const {
   auto db = [](const std::optional<double>& v) {

@@ -145,6 +145,19 @@ constexpr std::array kFlight{
     FieldRange{"flight.wind.gust.duration", kNum, "s", 0, 1e5, kOpen, 1e-2, 100, "gust duration"},
     FieldRange{"flight.wind.shear.amplitude", kNum, "m/s", -1e4, 1e4, kClosed, -200, 200, "wind-shear speed"},
     FieldRange{"flight.wind.shear.rise_time", kNum, "s", 0, 1e5, kOpen, 1e-2, 100, "wind-shear rise time"},
+    FieldRange{"flight.roll.inertia", kNum, "kg m^2", 0, 1e18, kOpen, 1e-3, 1e11, "roll inertia I_xx about the CG"},
+    FieldRange{"flight.roll.damping", kNum, "N m s/rad", 0, 1e15, kClosed, 0, 1e10, "aerodynamic roll damping"},
+    FieldRange{"flight.roll.control_moment", kNum, "N m/rad", -1e15, 1e15, kClosed, -1e10, 1e10, "roll moment per rad of roll command"},
+    FieldRange{"flight.roll.autopilot.k_phi", kNum, "1", -1e6, 1e6, kClosed, -100, 100, "roll attitude gain (rad/rad)"},
+    FieldRange{"flight.roll.autopilot.k_phi_dot", kNum, "s", -1e6, 1e6, kClosed, -100, 100, "roll rate gain"},
+    FieldRange{"flight.roll.actuator.omega", kNum, "rad/s", 0, 1e8, kOpen, 1, 1e6, "roll actuator bandwidth"},
+    FieldRange{"flight.roll.actuator.frequency_hz", kNum, "Hz", 0, 1e7, kOpen, 0.1, 2e5, "roll actuator bandwidth"},
+    FieldRange{"flight.roll.actuator.damping", kNum, "1", 0, 100, kOpen, 0.05, 5, "roll actuator damping ratio"},
+    FieldRange{"flight.couplings.i_xy", kNum, "kg m^2", -1e18, 1e18, kClosed, -1e11, 1e11, "product of inertia I_xy about the CG"},
+    FieldRange{"flight.couplings.i_xz", kNum, "kg m^2", -1e18, 1e18, kClosed, -1e11, 1e11, "product of inertia I_xz about the CG"},
+    FieldRange{"flight.couplings.i_yz", kNum, "kg m^2", -1e18, 1e18, kClosed, -1e11, 1e11, "product of inertia I_yz about the CG"},
+    FieldRange{"flight.couplings.cg_offset_y", kNum, "m", -1e6, 1e6, kClosed, -10, 10, "CG offset from the vehicle axis along body y"},
+    FieldRange{"flight.couplings.cg_offset_z", kNum, "m", -1e6, 1e6, kClosed, -10, 10, "CG offset from the vehicle axis along body z"},
 };
 // clang-format on
 

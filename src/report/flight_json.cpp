@@ -106,4 +106,39 @@ json loopAnalysisJson(const flight::LoopAnalysis& r) {
   return j;
 }
 
+json coupledAnalysisJson(const flight::CoupledAnalysis& r, const flight::FrozenCoupled& f) {
+  json j;
+  j["time_s"] = r.time_s;
+  j["coupled"] = true;
+  j["couplings"] = {{"i_xy_kg_m2", f.couplings.i_xy_kg_m2},
+                    {"i_xz_kg_m2", f.couplings.i_xz_kg_m2},
+                    {"i_yz_kg_m2", f.couplings.i_yz_kg_m2},
+                    {"cg_offset_y_m", f.couplings.cg_offset_y_m},
+                    {"cg_offset_z_m", f.couplings.cg_offset_z_m},
+                    {"bending_local_alpha", f.couplings.bending_local_alpha}};
+  j["roll"] = {{"inertia_kg_m2", f.roll.inertia_kg_m2},
+               {"damping_n_m_s_per_rad", f.roll.aero_damping_n_m_s_per_rad},
+               {"control_moment_n_m_per_rad", f.roll.control_moment_n_m_per_rad},
+               {"k_phi", f.roll.k_phi},
+               {"k_phi_dot", f.roll.k_phi_dot},
+               {"actuator_omega_rad_s", f.roll.actuator_omega_rad_s},
+               {"actuator_damping", f.roll.actuator_damping}};
+  j["open_loop_poles"] = poleList(r.airframe_poles);
+  j["open_loop_pole_details"] = poleDetails(r.airframe_poles);
+  j["closed_loop_poles"] = poleList(r.closed_loop_poles);
+  j["closed_loop_pole_details"] = poleDetails(r.closed_loop_poles);
+  j["closed_loop_states"] = r.closed_loop_states;
+  j["closed_loop_stable"] = r.closedLoopStable();
+  json loops = json::object();
+  for (const flight::CoupledLoop& l : r.loops) {
+    json one = loopAnalysisJson(l.analysis);
+    one.erase("plane");
+    one["loop"] = flight::channelName(l.channel);
+    loops[flight::channelName(l.channel)] = std::move(one);
+  }
+  j["loops"] = std::move(loops);
+  j["outcome"] = statusJson(r.outcome());
+  return j;
+}
+
 }  // namespace lvstab::report

@@ -45,6 +45,12 @@ CONDITIONALLY_REQUIRED = {
     # phi and/or sigma, as the station is used (gimbal: both, attitude and rate: sigma, ...)
     "flight.bending[].at.*.phi",
     "flight.bending[].at.*.sigma",
+    "flight.pitch.bending[].at.*.phi",
+    "flight.pitch.bending[].at.*.sigma",
+    "flight.yaw.bending[].at.*.phi",
+    "flight.yaw.bending[].at.*.sigma",
+    # the roll channel: required with `coupled: true` only
+    "flight.roll",
     # on the pump unless its inlet_pressure gives the table (never both)
     "propulsion.feedline[].cavitation_compliance",
     "propulsion.feedline[].gain",

@@ -27,8 +27,28 @@ void checkFlightAt(const flight::PlaneModel& plane, double time_s) {
   (void)flight::airframeStateSpace(flight::buildEquations(frozen));
 }
 
+/// The coupled form (flight.coupled: true) at one time: evaluateCoupled and its equations.
+void checkCoupledAt(const flight::FlightModel& model, double time_s) {
+  const flight::FrozenCoupled f = flight::evaluateCoupled(model, time_s);
+  (void)flight::coupledAirframeStateSpace(
+      flight::buildCoupledEquations(f.pitch, f.yaw, f.roll, f.couplings));
+}
+
+void checkCoupled(const flight::FlightModel& model) {
+  const std::optional<std::pair<double, double>> range = flight::coupledTimeRange(model);
+  if (!range) {
+    checkCoupledAt(model, 0.0);
+    return;
+  }
+  for (int i = 0; i < kFlightCheckTimes; ++i) {
+    const double fraction = static_cast<double>(i) / (kFlightCheckTimes - 1);
+    checkCoupledAt(model, range->first + fraction * (range->second - range->first));
+  }
+}
+
 void checkFlight(const model::Vehicle& vehicle) {
   if (!vehicle.flight) return;
+  if (vehicle.flight->coupled) checkCoupled(*vehicle.flight);
   for (const flight::PlaneModel& plane : vehicle.flight->planes) {
     const std::optional<std::pair<double, double>> range = plane.timeRange();
     if (!range) {
@@ -57,6 +77,9 @@ const bool kRegistered = cli::registerCommand(
          const model::Vehicle vehicle = scheduled.at(scheduled.timeRange().first);
          checkFlight(vehicle);
          std::cout << *model_path << ": valid\n" << model::summarize(vehicle);
+         if (vehicle.flight && vehicle.flight->coupled) {
+           std::cout << "flight: coupled three-axis form (pitch, yaw, roll; couplings)\n";
+         }
          if (scheduled.isScheduled()) {
            std::cout << fmt::format(
                "schedule: {} table(s) over time in structure/propulsion/pogo, {}-{} s, checked "

@@ -72,6 +72,8 @@ void printPoles(const std::string& title, const std::vector<flight::Pole>& poles
   std::cout << t.render() << "(conjugate poles omitted)\n\n";
 }
 
+void printLoopMargins(const flight::LoopAnalysis& r, const std::string& heading);
+
 void printAnalysis(const flight::LoopAnalysis& r) {
   std::cout << fmt::format("flight time {} s, {} plane\n", num(r.time_s, 2),
                            flight::planeName(r.plane));
@@ -80,7 +82,13 @@ void printAnalysis(const flight::LoopAnalysis& r) {
   std::cout << "\n\n";
   printPoles("open-loop (airframe) poles", r.airframe_poles);
   printPoles("closed-loop poles (actuator, Pade delay, filter)", r.closed_loop_poles);
-  std::cout << "loop broken at the actuator input, exact delay:\n";
+  printLoopMargins(r, "loop broken at the actuator input, exact delay:");
+}
+
+/// The margins table, the margin summaries, the flexible modes, the stability decision and
+/// the requirements of one loop.
+void printLoopMargins(const flight::LoopAnalysis& r, const std::string& heading) {
+  std::cout << heading << "\n";
   report::Table t(
       {"kind", "mode", "crossing", "omega (rad/s)", "gain margin (dB)", "phase margin (deg)"},
       {report::Align::kLeft, report::Align::kLeft, report::Align::kLeft, report::Align::kRight,
@@ -220,7 +228,9 @@ std::string sweepTable(const std::vector<flight::LoopAnalysis>& results) {
 }
 
 /// The sweep as CSV: one row per flight time, one column per value (docs/flight.md).
-std::string sweepCsv(const std::vector<flight::LoopAnalysis>& results) {
+/// With `loops` (the coupled form), a `loop` column names each row's loop.
+std::string sweepCsv(const std::vector<flight::LoopAnalysis>& results,
+                     const std::vector<std::string>& loops = {}) {
   const std::size_t bending = maxBendingModes(results);
   std::vector<io::CsvColumn> columns = {{"time", "s"},
                                         {"open_loop_unstable_poles", "1"},
@@ -240,10 +250,13 @@ std::string sweepCsv(const std::vector<flight::LoopAnalysis>& results) {
     columns.push_back({fmt::format("bending_{}_peak_gain", k + 1), "dB"});
     columns.push_back({fmt::format("bending_{}_peak_frequency", k + 1), "rad/s"});
   }
+  if (!loops.empty()) columns.insert(columns.begin() + 1, {"loop", ""});
   io::CsvWriter csv(std::move(columns));
-  for (const flight::LoopAnalysis& r : results) {
-    csv.number(r.time_s)
-        .integer(r.open_loop_unstable)
+  for (std::size_t i = 0; i < results.size(); ++i) {
+    const flight::LoopAnalysis& r = results[i];
+    csv.number(r.time_s);
+    if (!loops.empty()) csv.text(loops[i]);
+    csv.integer(r.open_loop_unstable)
         .integer(r.closed_loop_unstable_eigen)
         .integer(r.nyquist_unstable)
         .integer(r.closed_loop_stable ? 1 : 0)
@@ -274,11 +287,14 @@ std::string sweepCsv(const std::vector<flight::LoopAnalysis>& results) {
 class FlightVerdict {
  public:
   void add(const flight::LoopAnalysis& r) {
+    add(r, fmt::format("{} plane", flight::planeName(r.plane)));
+  }
+  /// `what`: the plane or the coupled form's loop, for the reason.
+  void add(const flight::LoopAnalysis& r, const std::string& what) {
     status_ = status_.worse(r.outcome());
     if (!reason_.empty()) return;
     if (!r.closed_loop_stable) {
-      reason_ = fmt::format("closed loop UNSTABLE at t = {} s ({} plane)", r.time_s,
-                            flight::planeName(r.plane));
+      reason_ = fmt::format("closed loop UNSTABLE at t = {} s ({})", r.time_s, what);
       return;
     }
     for (const flight::Requirement& q : r.requirements) {
@@ -331,6 +347,161 @@ cli::CommandResult reportSweep(const FlightArgs& args, flight::Plane plane,
   return verdict.result(args.fail_on_unstable);
 }
 
+// ------------------------------------------------------------------------- coupled form
+
+std::string coupledLoopName(flight::Channel channel) {
+  return fmt::format("coupled form, {} loop", flight::channelName(channel));
+}
+
+/// The options the coupled form does not take (time responses are the plane form's).
+void checkCoupledArgs(const FlightArgs& args) {
+  if (!args.plane.empty()) {
+    throw InputError(fmt::format(
+        "{}: --plane {}: the model has `flight.coupled: true`, whose analysis covers the "
+        "pitch, yaw and roll loops together (--plane applies to the decoupled planes)",
+        args.model, args.plane));
+  }
+  if (!args.csv_prefix.empty() && args.sweep.empty()) {
+    throw InputError(fmt::format(
+        "{}: --csv: the time responses are computed for a decoupled plane; the model has "
+        "`flight.coupled: true` (use --sweep with --csv for the coupled margins table)",
+        args.model));
+  }
+}
+
+void printCoupled(const flight::CoupledAnalysis& r, const flight::FrozenCoupled& f) {
+  std::cout << fmt::format(
+      "flight time {} s, coupled three-axis form (pitch, yaw, roll; docs/flight.md "
+      "\"Coupled equations\")\n",
+      num(r.time_s, 2));
+  std::cout << fmt::format(
+      "couplings: I_xy {} kg m^2, I_xz {} kg m^2, I_yz {} kg m^2, CG offset y {} m, z {} m, "
+      "bending local alpha {}\n",
+      num(f.couplings.i_xy_kg_m2), num(f.couplings.i_xz_kg_m2), num(f.couplings.i_yz_kg_m2),
+      num(f.couplings.cg_offset_y_m), num(f.couplings.cg_offset_z_m),
+      f.couplings.bending_local_alpha ? "on" : "off");
+  std::cout << fmt::format(
+      "roll: I_xx {} kg m^2, damping {} N m s/rad, control moment {} N m/rad, k_phi {}, "
+      "k_phi_dot {} s, actuator {} rad/s (damping {})\n\n",
+      num(f.roll.inertia_kg_m2), num(f.roll.aero_damping_n_m_s_per_rad),
+      num(f.roll.control_moment_n_m_per_rad), num(f.roll.k_phi), num(f.roll.k_phi_dot),
+      num(f.roll.actuator_omega_rad_s), num(f.roll.actuator_damping));
+  printPoles("open-loop (coupled airframe) poles", r.airframe_poles);
+  printPoles("closed-loop poles of the coupled system (actuators, Pade delays, filters)",
+             r.closed_loop_poles);
+  for (const flight::CoupledLoop& l : r.loops) {
+    const std::string name = flight::channelName(l.channel);
+    std::cout << "\n";
+    printLoopMargins(l.analysis,
+                     fmt::format("{} loop broken at its actuator input, the other loops closed, "
+                                 "exact delay:",
+                                 name));
+  }
+}
+
+std::string coupledFrequencyCsv(const flight::CoupledAnalysis& r) {
+  io::CsvWriter csv({{"loop", ""},
+                     {"omega", "rad/s"},
+                     {"L_re", "1"},
+                     {"L_im", "1"},
+                     {"gain", "dB"},
+                     {"phase", "deg"}});
+  for (const flight::CoupledLoop& l : r.loops) {
+    for (const flight::FrequencyPoint& p : l.analysis.frequency_response) {
+      csv.text(flight::channelName(l.channel))
+          .number(p.omega_rad_s)
+          .number(p.L.real())
+          .number(p.L.imag())
+          .number(20.0 * std::log10(std::abs(p.L)))
+          .number(std::arg(p.L) * 180.0 / std::numbers::pi)
+          .endRow();
+    }
+  }
+  return csv.str();
+}
+
+void addCoupled(FlightVerdict& verdict, const flight::CoupledAnalysis& r) {
+  for (const flight::CoupledLoop& l : r.loops) verdict.add(l.analysis, coupledLoopName(l.channel));
+}
+
+cli::CommandResult reportCoupledSweep(const FlightArgs& args,
+                                      const std::vector<flight::FrozenCoupled>& frozen,
+                                      const std::vector<flight::CoupledAnalysis>& results,
+                                      cli::RunOutputs& outputs) {
+  FlightVerdict verdict;
+  bool all_stable = true;
+  bool all_agree = true;
+  json sweep = json::array();
+  std::vector<flight::LoopAnalysis> rows;
+  std::vector<std::string> loops;
+  for (std::size_t i = 0; i < results.size(); ++i) {
+    addCoupled(verdict, results[i]);
+    all_stable = all_stable && results[i].closedLoopStable();
+    for (const flight::CoupledLoop& l : results[i].loops) {
+      all_agree = all_agree && l.analysis.status == flight::AnalysisStatus::kOk;
+      rows.push_back(l.analysis);
+      loops.emplace_back(flight::channelName(l.channel));
+    }
+    sweep.push_back(report::coupledAnalysisJson(results[i], frozen[i]));
+  }
+  for (flight::Channel channel :
+       {flight::Channel::kPitch, flight::Channel::kYaw, flight::Channel::kRoll}) {
+    std::vector<flight::LoopAnalysis> one;
+    for (const flight::CoupledAnalysis& r : results) {
+      one.push_back(r.loops[static_cast<std::size_t>(channel)].analysis);
+    }
+    std::cout << fmt::format("flight-time sweep, {} (the other loops closed)\n",
+                             coupledLoopName(channel));
+    std::cout << sweepTable(one) << "\n";
+  }
+  std::cout << fmt::format(
+      "closed loop stable at every time: {}; eigenvalues and Nyquist agree at every time and "
+      "in every loop: {}\n",
+      all_stable ? "yes" : "NO", all_agree ? "yes" : "NO");
+  if (!args.json_path.empty()) {
+    json j = {{"coupled", true},
+              {"all_closed_loop_stable", all_stable},
+              {"eigenvalues_and_nyquist_agree", all_agree},
+              {"sweep", sweep}};
+    outputs.stageJson(args.json_path, j);
+  }
+  if (!args.csv_prefix.empty()) outputs.stage(sweepCsvPath(args), sweepCsv(rows, loops));
+  commitOutputs(outputs);
+  return verdict.result(args.fail_on_unstable);
+}
+
+cli::CommandResult runCoupled(const FlightArgs& args, const flight::FlightModel& model,
+                              const flight::AnalysisOptions& options, cli::RunOutputs& outputs) {
+  checkCoupledArgs(args);
+  const std::optional<std::pair<double, double>> range = flight::coupledTimeRange(model);
+  if (!args.sweep.empty()) {
+    std::vector<flight::FrozenCoupled> frozen;
+    std::vector<flight::CoupledAnalysis> results;
+    flight::AnalysisWorkspace workspace;
+    for (double time : cli::parseTimeSweep(args.sweep)) {
+      frozen.push_back(flight::evaluateCoupled(model, time));
+      results.push_back(flight::analyzeCoupled(frozen.back(), options, workspace));
+    }
+    return reportCoupledSweep(args, frozen, results, outputs);
+  }
+  if (!args.time_s && range) {
+    throw InputError(
+        fmt::format("{}: the model has tables over flight time [{}, {}] s: give "
+                    "--time T or --sweep T0:DT:T1",
+                    args.model, range->first, range->second));
+  }
+  const flight::FrozenCoupled frozen = flight::evaluateCoupled(model, args.time_s.value_or(0.0));
+  const flight::CoupledAnalysis r = flight::analyzeCoupled(frozen, options);
+  printCoupled(r, frozen);
+  if (!args.frequency_csv.empty()) outputs.stage(args.frequency_csv, coupledFrequencyCsv(r));
+  if (!args.json_path.empty())
+    outputs.stageJson(args.json_path, report::coupledAnalysisJson(r, frozen));
+  commitOutputs(outputs);
+  FlightVerdict verdict;
+  addCoupled(verdict, r);
+  return verdict.result(args.fail_on_unstable);
+}
+
 cli::CommandResult runFlight(const FlightArgs& args) {
   cli::RunOutputs outputs = declareOutputs(args);
   const model::Vehicle vehicle = model::loadVehicle(args.model);
@@ -338,6 +509,9 @@ cli::CommandResult runFlight(const FlightArgs& args) {
   flight::AnalysisOptions options;
   options.points = args.points;
   options.validate();
+  if (vehicle.flight && vehicle.flight->coupled) {
+    return runCoupled(args, *vehicle.flight, options, outputs);
+  }
   const std::optional<std::pair<double, double>> range = plane->timeRange();
 
   if (!args.sweep.empty()) {

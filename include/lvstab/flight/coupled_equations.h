@@ -70,12 +70,12 @@ StateSpace coupledAirframeStateSpace(const CoupledEquations& eq);
 
 /// The multi-loop system broken at one channel's actuator input, the other two loops
 /// closed (u = delta_c on them). States: coupled airframe, then per channel (pitch, yaw,
-/// roll) actuator (delta, deltadot), delay (the plane's, Pade order `pade_order`; roll
-/// none), filter (the plane's; roll none). One input u (the broken channel's actuator
-/// command), one output delta_c (its autopilot output); L(s) = -delta_c/u, with the broken
-/// channel's e^{-s tau} applied outside when pade_order = 0 (as loopStateSpace). The
-/// autopilots are the planes' (theta_g, thetadot_r, z_d, zdot_d of each plane's block) and
-/// the roll channel's.
+/// roll) actuator (delta, deltadot), delay (Pade order `pade_order` for the broken channel,
+/// the plane's `pade_order` for a closed one; roll none), filter (the plane's; roll none). One
+/// input u (the broken channel's actuator command), one output delta_c (its autopilot output); L(s)
+/// = -delta_c/u, with the broken channel's e^{-s tau} applied outside when pade_order = 0 (as
+/// loopStateSpace). The autopilots are the planes' (theta_g, thetadot_r, z_d, zdot_d of each
+/// plane's block) and the roll channel's.
 StateSpace coupledLoopStateSpace(const FrozenPlane& pitch, const FrozenPlane& yaw,
                                  const RollChannel& roll, const CoupledEquations& eq,
                                  int pade_order, Channel broken);

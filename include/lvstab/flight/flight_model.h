@@ -16,6 +16,7 @@
 #include <string>
 #include <vector>
 
+#include "lvstab/flight/coupled_model.h"
 #include "lvstab/flight/schedule.h"
 
 namespace lvstab::flight {
@@ -101,6 +102,8 @@ struct PlaneModel {
 /// The `flight` section: one or two planes.
 struct FlightModel {
   std::vector<PlaneModel> planes;
+  /// `coupled: true`: the three-axis form (both planes, the roll channel, the couplings).
+  std::optional<CoupledModel> coupled;
   [[nodiscard]] const PlaneModel* find(Plane plane) const;
 };
 

@@ -4,6 +4,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "lvstab/flight/coupled_analysis.h"
 #include "lvstab/flight/loop_analysis.h"
 
 namespace lvstab::report {
@@ -16,5 +17,12 @@ namespace lvstab::report {
 /// "tail_wags_dog_omega_rad_s", "trim_gimbal_angle_rad", "flexible_modes", "requirements",
 /// "state_names"}. SI units (rad/s, s, dB, deg); absent margins are null.
 nlohmann::json loopAnalysisJson(const flight::LoopAnalysis& result);
+
+/// The coupled form at one time: {"time_s", "coupled": true, "couplings": {...}, "roll":
+/// {...}, "open_loop_poles", "closed_loop_poles", "closed_loop_pole_details",
+/// "closed_loop_stable", "loops": {"pitch"|"yaw"|"roll": loopAnalysisJson of the loop broken
+/// there with the others closed, "plane" replaced by "loop"}, "outcome"}.
+nlohmann::json coupledAnalysisJson(const flight::CoupledAnalysis& result,
+                                   const flight::FrozenCoupled& frozen);
 
 }  // namespace lvstab::report
