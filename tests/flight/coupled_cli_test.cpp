@@ -137,6 +137,28 @@ TEST(FlightCoupledCli, CheckCoversTheCoupledKeys) {
   EXPECT_THAT(run.err, HasSubstr("flight.couplings.cg_offset_y"));
 }
 
+TEST(FlightCoupledCli, ReportHasASectionPerLoop) {
+  const auto dir = testing::makeTempDir("flight_coupled_report");
+  const auto html = dir / "r.html";
+  const auto data = dir / "r.json";
+  const testing::ProgramRun run =
+      runLvstab({"report", sourcePath("examples/flight_coupled.yaml").string(), "--output",
+                 html.string(), "--json", data.string()});
+  ASSERT_EQ(run.exit_code, 0) << run.err;
+  EXPECT_THAT(run.out, HasSubstr("3 section(s)"));
+  std::ifstream in(html);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  for (const char* loop : {"pitch", "yaw", "roll"}) {
+    EXPECT_THAT(ss.str(), HasSubstr(std::string("Flight (coupled form): ") + loop + " loop"));
+  }
+  const testing::ProgramRun sweep =
+      runLvstab({"report", sourcePath("examples/flight_coupled.yaml").string(), "--sweep", "0:1:1",
+                 "--output", (dir / "s.html").string()});
+  ASSERT_EQ(sweep.exit_code, 0) << sweep.err;
+  EXPECT_THAT(sweep.out, HasSubstr("3 section(s)"));
+}
+
 void expectSameNumber(const json& a, const json& e, const std::string& what) {
   ASSERT_EQ(a.is_null(), e.is_null()) << what;
   if (e.is_null()) return;

@@ -16,6 +16,7 @@
 #include "cli_common.h"
 #include "command_registry.h"
 #include "lvstab/core/error.h"
+#include "lvstab/flight/coupled_analysis.h"
 #include "lvstab/io/atomic_file.h"
 #include "lvstab/model/pogo_analysis.h"
 #include "lvstab/model/vehicle.h"
@@ -150,6 +151,44 @@ view::Section flightSweepSection(const flight::PlaneModel& plane,
   return s;
 }
 
+/// The coupled form (flight.coupled: true) at one time: one section per loop (pitch, yaw,
+/// roll) broken with the others closed; no time responses (the plane form's).
+std::vector<view::Section> coupledSections(const flight::FlightModel& model, double time_s) {
+  const flight::CoupledAnalysis c = flight::analyzeCoupled(flight::evaluateCoupled(model, time_s));
+  std::vector<view::Section> out;
+  for (const flight::CoupledLoop& l : c.loops) {
+    view::Section s;
+    s.title = fmt::format("Flight (coupled form): {} loop, the others closed, at t = {} s",
+                          flight::channelName(l.channel), num(time_s, 2));
+    s.text = out.empty() ? c.fullReport() : "";
+    s.tables.push_back(crossingTable(l.analysis));
+    s.figures = view::flightFigures(l.analysis, {});
+    out.push_back(std::move(s));
+  }
+  return out;
+}
+
+/// The coupled form over flight time: one sweep section per loop.
+std::vector<view::Section> coupledSweepSections(const flight::FlightModel& model,
+                                                const std::vector<double>& times) {
+  std::vector<std::vector<flight::LoopAnalysis>> loops(3);
+  for (const double time : times) {
+    const flight::CoupledAnalysis c = flight::analyzeCoupled(flight::evaluateCoupled(model, time));
+    for (std::size_t k = 0; k < c.loops.size(); ++k) loops[k].push_back(c.loops[k].analysis);
+  }
+  std::vector<view::Section> out;
+  for (flight::Channel ch :
+       {flight::Channel::kPitch, flight::Channel::kYaw, flight::Channel::kRoll}) {
+    view::Section s;
+    s.title = fmt::format("Flight (coupled form): {} loop, sweep {} - {} s ({} times)",
+                          flight::channelName(ch), num(times.front(), 2), num(times.back(), 2),
+                          times.size());
+    s.figures = view::flightSweepFigures(loops[static_cast<std::size_t>(ch)]);
+    out.push_back(std::move(s));
+  }
+  return out;
+}
+
 std::string defaultOutput(const std::string& model) {
   return std::filesystem::path(model).stem().string() + "-report.html";
 }
@@ -171,7 +210,25 @@ cli::CommandResult runReport(const ReportArgs& args) {
     status = status.worse(run.result.outcome());
     report.sections.push_back(pogoSection(run));
   }
-  if (vehicle.flight) {
+  if (vehicle.flight && vehicle.flight->coupled) {
+    if (!args.plane.empty()) {
+      throw InputError(
+          fmt::format("{}: --plane {}: the model has `flight.coupled: true` (the "
+                      "report covers the pitch, yaw and roll loops together)",
+                      args.model, args.plane));
+    }
+    const std::optional<std::pair<double, double>> range =
+        flight::coupledTimeRange(*vehicle.flight);
+    if (args.sweep.empty() && !args.time_s && range) {
+      throw InputError(fmt::format(
+          "{}: the flight section has tables over [{}, {}] s: give --time T or --sweep T0:DT:T1",
+          args.model, range->first, range->second));
+    }
+    const std::vector<view::Section> sections =
+        args.sweep.empty() ? coupledSections(*vehicle.flight, args.time_s.value_or(0.0))
+                           : coupledSweepSections(*vehicle.flight, cli::parseTimeSweep(args.sweep));
+    for (const view::Section& sec : sections) report.sections.push_back(sec);
+  } else if (vehicle.flight) {
     const flight::PlaneModel& plane = choosePlane(*vehicle.flight, args.plane);
     if (!args.sweep.empty()) {
       report.sections.push_back(flightSweepSection(plane, cli::parseTimeSweep(args.sweep)));
