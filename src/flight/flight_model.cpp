@@ -408,6 +408,9 @@ FrozenPlane evaluate(const PlaneModel& m, double t) {
   evaluateActuator(m, t, f);
   evaluateSensorsAndGains(m, t, cg_station, f);
   for (const FilterSection& s : m.filter) f.filter.push_back(frozenSection(s, t));
+  f.sample_time_s = m.sample_time_s;
+  f.computation_delay_samples = m.computation_delay_samples;
+  f.digital_filter = m.digital_filter;
   evaluateWind(m, t, f);
   checkRateSpan(m, f);
   return f;

@@ -1,5 +1,6 @@
 #include "lvstab/flight/flight_reader.h"
 
+#include <algorithm>
 #include <cmath>
 #include <initializer_list>
 #include <numbers>
@@ -177,6 +178,64 @@ FilterSection readZeroPoleSection(const io::NodeView& node, FilterSection s) {
     s.a0 = scheduledOnGrid(node, grid, [&](double t) { return wp.at(t) * wp.at(t); });
   }
   return s;
+}
+
+/// Computation delay of the flight computer: the largest number of whole samples accepted.
+constexpr long long kMaxComputationDelaySamples = 1000;
+
+/// A z-domain section {numerator: [b0, b1, b2], denominator: [a0, a1, a2]} in powers of z^-1
+/// (1 to 3 items, padded with zeros); the poles must be strictly inside the unit circle (Jury).
+DigitalSection readDigitalSection(const io::NodeView& node) {
+  node.allowOnlyKeys(io::modelKeys("flight.digital_section"));
+  auto coefficients = [&](const char* key) {
+    const std::vector<double> c = node.requiredNumberList(key);
+    std::vector<double> out(3, 0.0);
+    if (c.empty() || c.size() > 3) {
+      node.problemAt(key, fmt::format("expected 1 to 3 coefficients [c0, c1, c2] of 1, z^-1, "
+                                      "z^-2, found {}",
+                                      c.size()));
+      return out;
+    }
+    std::copy(c.begin(), c.end(), out.begin());
+    return out;
+  };
+  const std::vector<double> b = coefficients("numerator");
+  const std::vector<double> a = coefficients("denominator");
+  const DigitalSection d{b[0], b[1], b[2], a[0], a[1], a[2]};
+  if (a[0] == 0.0) {
+    node.problemAt("denominator", "expected a0 (the z^0 coefficient) non-zero, found 0");
+    return d;
+  }
+  const double p1 = a[1] / a[0];
+  const double p2 = a[2] / a[0];
+  if (!(std::abs(p2) < 1.0 && std::abs(p1) < 1.0 + p2)) {
+    node.problemAt("denominator",
+                   fmt::format("the section {} + {} z^-1 + {} z^-2 has a pole on or outside the "
+                               "unit circle (expected |a2/a0| < 1 and |a1/a0| < 1 + a2/a0)",
+                               a[0], a[1], a[2]));
+  }
+  return d;
+}
+
+/// `sample_time`, `computation_delay_samples`, `digital_filter` of the autopilot.
+void readSampledData(const io::NodeView& ap, PlaneModel& m) {
+  m.sample_time_s = ap.numberOr("sample_time", 0.0, io::Check::kNonNegative);
+  m.computation_delay_samples = static_cast<int>(
+      ap.integerOr("computation_delay_samples", 0, 0, kMaxComputationDelaySamples));
+  const std::optional<io::NodeView> f = ap.optionalChild("digital_filter");
+  if (!(m.sample_time_s > 0.0)) {
+    if (f) ap.problemAt("digital_filter", "z-domain sections need autopilot.sample_time > 0");
+    if (m.computation_delay_samples > 0) {
+      ap.problemAt("computation_delay_samples",
+                   "a computation delay in samples needs autopilot.sample_time > 0");
+    }
+    return;
+  }
+  if (f) {
+    for (const io::NodeView& sec : f->elements()) {
+      m.digital_filter.push_back(readDigitalSection(sec));
+    }
+  }
 }
 
 FilterSection readSection(const io::NodeView& node) {
@@ -389,6 +448,7 @@ bool readAutopilot(const io::NodeView& n, PlaneModel& m) {
   if (const std::optional<io::NodeView> f = ap.optionalChild("filter")) {
     for (const io::NodeView& sec : f->elements()) m.filter.push_back(readSection(sec));
   }
+  readSampledData(ap, m);
   return drift_loop;
 }
 

@@ -14,6 +14,7 @@
 #include <Eigen/LU>
 
 #include "lvstab/core/error.h"
+#include "lvstab/flight/sampled_data.h"
 
 // GCC -Wnull-dereference false positive on element writes to fresh Eigen dynamic objects.
 #pragma GCC diagnostic ignored "-Wnull-dereference"
@@ -139,6 +140,9 @@ struct Tolerances {
   static constexpr double kGoldenRelativeWidth = 1e-15;
   /// A disk margin alpha at or above this has no finite gain margin.
   static constexpr double kUnboundedDiskAlpha = 2.0;
+  /// Sampled loop: log of the radius of the Nyquist circle |z| = e^{eps T} (outside the
+  /// poles on the unit circle); the eigenvalue threshold is the same, eps = this / T.
+  static constexpr double kSampledContourRadiusLog = 1e-9;
 };
 
 double dampingOf(std::complex<double> s) {
@@ -206,8 +210,12 @@ namespace {
 /// and with `modal = false`: one LU of (sI - A) per point, workspaces preallocated.
 class LoopEvaluator {
  public:
-  LoopEvaluator(const StateSpace& loop, double delay_s, bool modal = true)
-      : A_(loop.A.cast<std::complex<double>>()),
+  /// `sample_time_s` > 0: `loop` is a discrete loop, evaluated at z = e^{s T}; the delay is
+  /// then that of the whole-sample registers, z^-q = e^{-s q T}.
+  LoopEvaluator(const StateSpace& loop, double delay_s, bool modal = true,
+                double sample_time_s = 0.0)
+      : sample_time_(sample_time_s),
+        A_(loop.A.cast<std::complex<double>>()),
         b_(loop.B.col(0).cast<std::complex<double>>()),
         c_(loop.C.row(0).cast<std::complex<double>>()),
         d_(loop.D(0, 0)),
@@ -218,8 +226,10 @@ class LoopEvaluator {
   }
 
   std::complex<double> at(std::complex<double> s) {
-    return -delayFree(s, modal_) * std::exp(-s * tau_);
+    const std::complex<double> x = sample_time_ > 0.0 ? std::exp(s * sample_time_) : s;
+    return -delayFree(x, modal_) * std::exp(-s * tau_);
   }
+  [[nodiscard]] double sampleTime() const { return sample_time_; }
   /// Eigenvalues of A when the modal form is in use (empty otherwise).
   [[nodiscard]] const Eigen::VectorXcd& eigenvalues() const { return lambda_; }
   [[nodiscard]] bool modal() const { return modal_; }
@@ -261,7 +271,9 @@ class LoopEvaluator {
     residue_ = cv.transpose().cwiseProduct(w);
     lambda_ = es.eigenvalues();
     for (double omega : Tolerances::kModalCheckOmegasRadS) {
-      const std::complex<double> s(0.0, omega);
+      const std::complex<double> s = sample_time_ > 0.0
+                                         ? std::exp(std::complex<double>(0.0, omega * sample_time_))
+                                         : std::complex<double>(0.0, omega);
       const std::complex<double> exact = delayFree(s, false);
       const std::complex<double> fast = delayFree(s, true);
       if (!(std::abs(fast - exact) <=
@@ -273,6 +285,7 @@ class LoopEvaluator {
     return true;
   }
 
+  double sample_time_;
   Eigen::MatrixXcd A_;
   Eigen::VectorXcd b_;
   Eigen::RowVectorXcd c_;
@@ -346,10 +359,17 @@ double argChange(LoopEvaluator& ev, double eps, double w0, std::complex<double> 
 }
 
 /// `scale`: the balanced spectral scale of the loop matrix (sets eps and the top frequency).
+/// Sampled loop (ev.sampleTime() = T > 0): the contour is the circle |z| = e^{eps T}, omega
+/// from 0 to pi/T (the same grid size at every T: 50 points a decade from eps 1e-3); no
+/// large arc, the half circle closes at z = -e^{eps T} by conjugate symmetry.
 NyquistCount nyquistImpl(LoopEvaluator& ev, double scale, double omega_max) {
   NyquistCount count;
-  const double eps = Tolerances::kStabilityEpsRelative * scale;
-  const double w_top = std::max(omega_max, Tolerances::kNyquistTopScaleFactor * scale);
+  const double T = ev.sampleTime();
+  const bool sampled = T > 0.0;
+  const double eps = sampled ? Tolerances::kSampledContourRadiusLog / T
+                             : Tolerances::kStabilityEpsRelative * scale;
+  const double w_top =
+      sampled ? kPi / T : std::max(omega_max, Tolerances::kNyquistTopScaleFactor * scale);
   // Log grid from eps x the low fraction to w_top, starting at w = 0.
   std::vector<double> grid{0.0};
   const double w_lo = eps * Tolerances::kNyquistLowEpsFraction;
@@ -358,6 +378,7 @@ NyquistCount nyquistImpl(LoopEvaluator& ev, double scale, double omega_max) {
   for (int i = 0; i <= points; ++i) {
     grid.push_back(w_lo * std::pow(10.0, static_cast<double>(i) / per_decade));
   }
+  if (sampled) grid.back() = w_top;
   int budget = kNyquistEvaluationLimit;
   double total = 0.0;
   std::complex<double> f_prev = 1.0 + ev.at({eps, 0.0});
@@ -370,8 +391,10 @@ NyquistCount nyquistImpl(LoopEvaluator& ev, double scale, double omega_max) {
   // the large arc adds nothing (L strictly proper, |L| -> 0).
   const double turns = 2.0 * total / (2.0 * kPi);
   const double rounded = std::round(turns);
+  const bool top_end_off =
+      !sampled && !(std::abs(std::abs(f_prev) - 1.0) <= Tolerances::kTopEndDistanceTolerance);
   if (!std::isfinite(turns) || std::abs(turns - rounded) > Tolerances::kTurnsIntegerTolerance ||
-      !(std::abs(std::abs(f_prev) - 1.0) <= Tolerances::kTopEndDistanceTolerance)) {
+      top_end_off) {
     count.unresolved = true;
   }
   count.clockwise = std::isfinite(rounded) ? -static_cast<int>(rounded) : 0;
@@ -544,15 +567,69 @@ std::vector<std::string> stateGroups(const std::vector<std::string>& states) {
 
 /// The state spaces of one frozen time.
 struct PlaneSystems {
+  SecondOrderEquations eq;
   StateSpace air, loop0, loopP, closed;
 };
 
 PlaneSystems buildSystems(const FrozenPlane& plane) {
-  const SecondOrderEquations eq = buildEquations(plane);
+  SecondOrderEquations eq = buildEquations(plane);
   StateSpace loopP = loopStateSpace(plane, eq, plane.pade_order);
   StateSpace closed = closeLoop(loopP);
-  return {airframeStateSpace(eq), loopStateSpace(plane, eq, 0), std::move(loopP),
-          std::move(closed)};
+  StateSpace air = airframeStateSpace(eq);
+  StateSpace loop0 = loopStateSpace(plane, eq, 0);
+  return {std::move(eq), std::move(air), std::move(loop0), std::move(loopP), std::move(closed)};
+}
+
+/// Discrete poles z as their equivalents s = ln(z) / T (principal branch), sorted by |s|;
+/// those at z = 0 (pure-delay registers) left out.
+std::vector<Pole> equivalentPoles(const std::vector<Pole>& z_poles, double sample_time_s) {
+  std::vector<Pole> out;
+  for (const Pole& pz : z_poles) {
+    if (std::abs(pz.s) == 0.0) continue;
+    Pole p = pz;
+    p.s = std::log(pz.s) / sample_time_s;
+    p.omega_rad_s = std::abs(p.s);
+    p.damping = dampingOf(p.s);
+    out.push_back(p);
+  }
+  std::sort(out.begin(), out.end(),
+            [](const Pole& a, const Pole& b) { return a.omega_rad_s < b.omega_rad_s; });
+  return out;
+}
+
+/// The sampled loop's poles: open loop and hybrid closed loop as ln(z)/T, the discrete
+/// closed-loop eigenvalues z and their spectral radius.
+void sampledPoles(LoopAnalysis& r, const FrozenPlane& plane, const PlaneSystems& sys,
+                  const DiscreteLoop& d) {
+  const double T = d.sample_time_s;
+  r.sample_time_s = T;
+  r.delay_samples = d.delay_samples;
+  const DiscreteClosedLoop closed = discreteClosedLoop(plane, sys.eq, d);
+  r.closed_loop_delay_as_pade = closed.delay_as_pade;
+  r.state_names = closed.states;
+  r.loop_poles = equivalentPoles(computePoles(d.loop.A, stateGroups(d.loop.states)), T);
+  const std::vector<Pole> z_closed = computePoles(closed.A, stateGroups(closed.states));
+  for (const Pole& p : z_closed) {
+    r.closed_loop_poles_z.push_back(p.s);
+    r.closed_loop_spectral_radius = std::max(r.closed_loop_spectral_radius, std::abs(p.s));
+  }
+  r.closed_loop_poles = equivalentPoles(z_closed, T);
+}
+
+/// ln(z) / T of the discrete poles z != 0.
+std::vector<std::complex<double>> equivalentS(const std::vector<std::complex<double>>& z,
+                                              double sample_time_s) {
+  std::vector<std::complex<double>> out;
+  for (const std::complex<double>& p : z) {
+    if (std::abs(p) > 0.0) out.push_back(std::log(p) / sample_time_s);
+  }
+  return out;
+}
+
+/// The alias of omega in [0, pi/T].
+double aliasFrequency(double omega_rad_s, double sample_time_s) {
+  const double ws = 2.0 * kPi / sample_time_s;
+  return std::abs(omega_rad_s - ws * std::round(omega_rad_s / ws));
 }
 
 /// Poles of the delay-free loop: the evaluator's eigenvalues in modal form, else computed.
@@ -575,13 +652,26 @@ void countUnstablePoles(LoopAnalysis& r, const std::vector<std::complex<double>>
   }
 }
 
+/// The top of the margin grid: the given one, else set by the model's highest frequency;
+/// sampled, at most the Nyquist frequency pi/T (the grid does not grow as T -> 0).
 double analysisOmegaMax(const FrozenPlane& plane, const AnalysisOptions& options) {
   double top_model = plane.actuator_omega_rad_s;
   for (const FrozenMode& m : plane.bending) top_model = std::max(top_model, m.omega_rad_s);
   for (const FrozenSlosh& s : plane.slosh) top_model = std::max(top_model, s.omega_rad_s);
-  return options.omega_max_rad_s > 0.0 ? options.omega_max_rad_s
-                                       : std::max(Tolerances::kOmegaMaxFloorRadS,
-                                                  Tolerances::kOmegaMaxModelFactor * top_model);
+  const double top =
+      options.omega_max_rad_s > 0.0
+          ? options.omega_max_rad_s
+          : std::max(Tolerances::kOmegaMaxFloorRadS, Tolerances::kOmegaMaxModelFactor * top_model);
+  const double T = plane.sample_time_s;
+  if (!(T > 0.0)) return top;
+  const double nyquist = kPi / T;
+  if (!(nyquist > options.omega_min_rad_s)) {
+    throw InputError(fmt::format(
+        "autopilot.sample_time: the Nyquist frequency pi/T = {} rad/s of T = {} s is not above "
+        "omega_min = {} rad/s (expected a shorter sample time or a lower omega_min)",
+        nyquist, T, options.omega_min_rad_s));
+  }
+  return std::min(top, nyquist);
 }
 
 /// The eigenvalue and Nyquist decisions and the status they give.
@@ -632,11 +722,18 @@ void sampleFrequencyResponse(LoopAnalysis& r, LoopEvaluator& ev, const std::vect
   }
 }
 
-/// The bands of the flexible modes, sorted by frequency, neighbours split at the geometric mean.
+/// The bands of the flexible modes, sorted by frequency, neighbours split at the geometric mean;
+/// sampled, a mode above pi/T is seen at its alias.
 std::vector<BandInfo> flexibleBands(const FrozenPlane& plane) {
+  const double T = plane.sample_time_s;
+  auto seen = [T](double w) { return T > 0.0 ? aliasFrequency(w, T) : w; };
   std::vector<BandInfo> bands;
-  for (const FrozenSlosh& s : plane.slosh) bands.push_back({s.name, true, s.omega_rad_s, 0, 0});
-  for (const FrozenMode& m : plane.bending) bands.push_back({m.name, false, m.omega_rad_s, 0, 0});
+  for (const FrozenSlosh& s : plane.slosh) {
+    bands.push_back({s.name, true, seen(s.omega_rad_s), 0, 0});
+  }
+  for (const FrozenMode& m : plane.bending) {
+    bands.push_back({m.name, false, seen(m.omega_rad_s), 0, 0});
+  }
   std::sort(bands.begin(), bands.end(),
             [](const BandInfo& a, const BandInfo& b) { return a.omega < b.omega; });
   for (std::size_t k = 0; k < bands.size(); ++k) {
@@ -825,15 +922,27 @@ LoopAnalysis analyze(const FrozenPlane& plane, const AnalysisOptions& options,
   r.time_s = plane.time_s;
   r.plane = plane.plane;
   const PlaneSystems sys = buildSystems(plane);
-  r.state_names = sys.closed.states;
   r.airframe_poles = computePoles(sys.air.A, stateGroups(sys.air.states));
-  r.loop_poles = computePoles(sys.loopP.A, stateGroups(sys.loopP.states));
-  r.closed_loop_poles = computePoles(sys.closed.A, stateGroups(sys.closed.states));
+  const double T = plane.sample_time_s;
+  const bool sampled = T > 0.0;
+  std::optional<DiscreteLoop> discrete;
+  if (sampled) {
+    discrete = discretizeLoop(plane, sys.eq);
+    sampledPoles(r, plane, sys, *discrete);
+  } else {
+    r.state_names = sys.closed.states;
+    r.loop_poles = computePoles(sys.loopP.A, stateGroups(sys.loopP.states));
+    r.closed_loop_poles = computePoles(sys.closed.A, stateGroups(sys.closed.states));
+  }
+  const StateSpace& loop_e = sampled ? discrete->loop : sys.loop0;
 
   const double scale = spectralScale(sys.loop0.A);
-  const double eps = Tolerances::kStabilityEpsRelative * scale;
-  LoopEvaluator ev(sys.loop0, plane.actuator_delay_s, options.modal_evaluation);
-  const std::vector<std::complex<double>> loop0_poles = delayFreeLoopPoles(ev, sys.loop0);
+  const double eps = sampled ? Tolerances::kSampledContourRadiusLog / T
+                             : Tolerances::kStabilityEpsRelative * scale;
+  LoopEvaluator ev(loop_e, sampled ? discrete->delay_samples * T : plane.actuator_delay_s,
+                   options.modal_evaluation, T);
+  std::vector<std::complex<double>> loop0_poles = delayFreeLoopPoles(ev, loop_e);
+  if (sampled) loop0_poles = equivalentS(loop0_poles, T);
   countUnstablePoles(r, loop0_poles, eps);
   const double omega_max = analysisOmegaMax(plane, options);
   decideStability(r, nyquistImpl(ev, scale, omega_max));
@@ -845,7 +954,12 @@ LoopAnalysis analyze(const FrozenPlane& plane, const AnalysisOptions& options,
                           refinedGrid(base, loop0_poles, options.omega_min_rad_s, omega_max));
 
   const std::vector<BandInfo> bands = flexibleBands(plane);
-  classifyCrossings(r, rawCrossings(r.frequency_response, ev), bands, plane.actuator_delay_s);
+  // The delay seen by the delay-crossing rule: sampled, the hold's T/2 and the computation
+  // delay come on top of the actuator's.
+  const double loop_delay_s =
+      sampled ? plane.actuator_delay_s + (plane.computation_delay_samples + 0.5) * T
+              : plane.actuator_delay_s;
+  classifyCrossings(r, rawCrossings(r.frequency_response, ev), bands, loop_delay_s);
   aggregateMargins(r);
   nyquistDistanceAndDiskMargin(r, ev);
   for (const BandInfo& b : bands) {

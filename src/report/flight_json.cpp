@@ -1,6 +1,7 @@
 // lvstab — the JSON document of a flight loop analysis (lvstab/report/flight_json.h).
 #include "lvstab/report/flight_json.h"
 
+#include <complex>
 #include <numbers>
 #include <optional>
 #include <vector>
@@ -34,6 +35,22 @@ json poleDetails(const std::vector<flight::Pole>& poles) {
 
 json optionalJson(const std::optional<double>& v) { return v ? json(*v) : json(nullptr); }
 
+/// The sampled-data autopilot: the discrete closed-loop eigenvalues z and their magnitudes.
+json sampledDataJson(const flight::LoopAnalysis& r) {
+  json z = json::array();
+  for (const std::complex<double>& p : r.closed_loop_poles_z) {
+    z.push_back({{"re", p.real()}, {"im", p.imag()}, {"magnitude", std::abs(p)}});
+  }
+  return {{"sample_time_s", r.sample_time_s},
+          {"nyquist_frequency_rad_s", std::numbers::pi / r.sample_time_s},
+          {"hold", "zero-order"},
+          {"delay_samples", r.delay_samples},
+          {"closed_loop_eigenvalues_delay_as_pade", r.closed_loop_delay_as_pade},
+          {"closed_loop_spectral_radius", r.closed_loop_spectral_radius},
+          {"closed_loop_stable_inside_unit_circle", r.closed_loop_spectral_radius < 1.0},
+          {"closed_loop_poles_z", z}};
+}
+
 }  // namespace
 
 json loopAnalysisJson(const flight::LoopAnalysis& r) {
@@ -46,6 +63,9 @@ json loopAnalysisJson(const flight::LoopAnalysis& r) {
   j["closed_loop_poles"] = poleList(r.closed_loop_poles);
   j["closed_loop_pole_details"] = poleDetails(r.closed_loop_poles);
   j["closed_loop_stable"] = r.closed_loop_stable;
+  // 0: continuous autopilot; > 0: the poles above are ln(z)/T of the sampled loop.
+  j["sample_time_s"] = r.sample_time_s;
+  if (r.sample_time_s > 0.0) j["sampled_data"] = sampledDataJson(r);
   j["stability"] = {{"eigenvalues_stable", r.stable_eigen},
                     {"eigenvalues_unstable_count", r.closed_loop_unstable_eigen},
                     {"nyquist_stable", r.stable_nyquist},

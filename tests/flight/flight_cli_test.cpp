@@ -1,6 +1,9 @@
+#include <algorithm>
+#include <cmath>
 #include <fstream>
 #include <sstream>
 #include <string>
+#include <vector>
 
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
@@ -221,6 +224,144 @@ TEST(FlightCli, TinyVelocityIsIllConditionedNotAHang) {
   EXPECT_THAT(run.err,
               HasSubstr("ill-conditioned at t = 0 s: the model's scales span 301 decades"));
   EXPECT_THAT(run.err, HasSubstr("flight.aero.velocity"));
+}
+
+}  // namespace
+}  // namespace lvstab
+
+namespace lvstab {
+namespace {
+
+std::string readText(const std::filesystem::path& p) {
+  std::ifstream in(p);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+TEST(FlightCliSampledData, DigitalGreensiteShowsTheSampledLoopInTextAndJson) {
+  const auto dir = testing::makeTempDir("flight_digital");
+  const auto json_path = dir / "out.json";
+  const testing::ProgramRun run =
+      runLvstab({"flight", sourcePath("examples/greensite_lv_digital.yaml").string(), "--time",
+                 "70", "--json", json_path.string()});
+  ASSERT_EQ(run.exit_code, 0) << run.err;
+  EXPECT_THAT(run.out, HasSubstr("sampled-data autopilot: T = 0.01 s"));
+  EXPECT_THAT(run.out, HasSubstr("discrete closed-loop eigenvalues z"));
+  EXPECT_THAT(run.out, HasSubstr("exact sampled-data response"));
+  EXPECT_THAT(run.out, HasSubstr("[PASS] closed loop stable"));
+  // Strict JSON: parses, no NaN (nlohmann writes null for it), the sampled block complete.
+  const std::string text = readText(json_path);
+  EXPECT_EQ(text.find("NaN"), std::string::npos);
+  const nlohmann::json j = nlohmann::json::parse(text);
+  EXPECT_DOUBLE_EQ(j["sample_time_s"].get<double>(), 0.01);
+  const nlohmann::json& sd = j["sampled_data"];
+  EXPECT_EQ(sd["delay_samples"].get<int>(), 3);  // 1 computation + 0.02 s / 0.01 s
+  EXPECT_FALSE(sd["closed_loop_eigenvalues_delay_as_pade"].get<bool>());
+  const double radius = sd["closed_loop_spectral_radius"].get<double>();
+  EXPECT_LT(radius, 1.0);
+  double largest = 0.0;
+  for (const auto& z : sd["closed_loop_poles_z"]) {
+    const double re = z["re"].get<double>();
+    const double im = z["im"].get<double>();
+    EXPECT_NEAR(z["magnitude"].get<double>(), std::hypot(re, im), 1e-15);
+    largest = std::max(largest, std::hypot(re, im));
+  }
+  EXPECT_DOUBLE_EQ(largest, radius);
+  for (const char* key :
+       {"rigid_gain_margin_db", "rigid_phase_margin_deg", "rigid_lower_gain_margin_db",
+        "rigid_upper_gain_margin_db", "delay_margin_s"}) {
+    EXPECT_TRUE(j[key].is_number()) << key;
+  }
+  EXPECT_GT(j["nyquist_distance"]["value"].get<double>(), 0.0);
+  EXPECT_GT(j["disk_margin"]["alpha"].get<double>(), 0.0);
+  // The hold and the computation delay cost phase: below the continuous autopilot's margin.
+  const auto cont_path = dir / "continuous.json";
+  ASSERT_EQ(runLvstab({"flight", sourcePath("examples/greensite_lv.yaml").string(), "--time", "70",
+                       "--json", cont_path.string()})
+                .exit_code,
+            0);
+  const nlohmann::json jc = readJson(cont_path);
+  EXPECT_EQ(jc["sample_time_s"].get<double>(), 0.0);
+  EXPECT_FALSE(jc.contains("sampled_data"));
+  EXPECT_LT(j["rigid_phase_margin_deg"].get<double>(), jc["rigid_phase_margin_deg"].get<double>());
+}
+
+TEST(FlightCliSampledData, SweepHasTheSampleTimeAndSpectralRadius) {
+  const auto dir = testing::makeTempDir("flight_digital_sweep");
+  const auto json_path = dir / "sweep.json";
+  const testing::ProgramRun run =
+      runLvstab({"flight", sourcePath("examples/greensite_lv_digital.yaml").string(), "--sweep",
+                 "0:50:150", "--json", json_path.string(), "--csv", (dir / "s").string()});
+  ASSERT_EQ(run.exit_code, 0) << run.err;
+  EXPECT_THAT(run.out, HasSubstr("max|z|"));
+  EXPECT_THAT(run.out, HasSubstr("closed loop stable at every time: yes"));
+  const nlohmann::json j = readJson(json_path);
+  ASSERT_EQ(j["sweep"].size(), 4u);
+  for (const auto& row : j["sweep"]) {
+    EXPECT_LT(row["sampled_data"]["closed_loop_spectral_radius"].get<double>(), 1.0);
+  }
+  std::ifstream csv(dir / "s_sweep.csv");
+  std::string header;
+  std::getline(csv, header);
+  EXPECT_THAT(header, HasSubstr("sample_time [s],closed_loop_spectral_radius [1]"));
+}
+
+/// The digital example with `from` replaced by `to` (the first occurrence).
+std::filesystem::path digitalVariant(const std::filesystem::path& dir, const std::string& from,
+                                     const std::string& to) {
+  std::string text = readText(sourcePath("examples/greensite_lv_digital.yaml"));
+  text.replace(text.find(from), from.size(), to);
+  return testing::writeTextFile(dir / "bad.yaml", text);
+}
+
+TEST(FlightCliSampledData, BadSampledDataKeysNameTheFieldAndExit1) {
+  const auto dir = testing::makeTempDir("flight_digital_bad");
+  struct Case {
+    std::string from, to, field, expected;
+  };
+  const std::vector<Case> cases = {
+      {"sample_time: 0.01", "sample_time: -0.01", "flight.autopilot.sample_time",
+       "expected a non-negative number"},
+      {"sample_time: 0.01", "sample_time: 20", "flight.autopilot.sample_time", "[0, 10]"},
+      {"computation_delay_samples: 1", "computation_delay_samples: 1.5",
+       "flight.autopilot.computation_delay_samples", "integer"},
+      {"sample_time: 0.01  # 100 Hz flight computer", "sample_time: 0",
+       "flight.autopilot.computation_delay_samples", "needs autopilot.sample_time > 0"},
+      {"computation_delay_samples: 1",
+       "computation_delay_samples: 1\n    digital_filter:\n"
+       "      - {numerator: [1, 0.5], denominator: [1, -1.9, 0.8]}",
+       "flight.autopilot.digital_filter[0].denominator", "unit circle"},
+      {"computation_delay_samples: 1",
+       "computation_delay_samples: 1\n    digital_filter:\n"
+       "      - {numerator: [1, 0.5, 0.1, 0.2], denominator: [1]}",
+       "flight.autopilot.digital_filter[0].numerator", "1 to 3"},
+      {"computation_delay_samples: 1", "computation_delay_samples: 1\n    sample_rate: 100",
+       "sample_rate", "sample_time"},
+  };
+  for (const Case& c : cases) {
+    const auto model = digitalVariant(dir, c.from, c.to);
+    const testing::ProgramRun run = runLvstab({"flight", model.string(), "--time", "70"});
+    EXPECT_EQ(run.exit_code, 1) << c.to;
+    EXPECT_THAT(run.err, HasSubstr("bad.yaml:")) << c.to;
+    EXPECT_THAT(run.err, HasSubstr(c.field)) << c.to << "\n" << run.err;
+    EXPECT_THAT(run.err, HasSubstr(c.expected)) << c.to << "\n" << run.err;
+    const testing::ProgramRun check = runLvstab({"check", model.string()});
+    EXPECT_EQ(check.exit_code, 1) << c.to << "\n" << check.out << check.err;
+  }
+}
+
+TEST(FlightCliSampledData, ADigitalSectionIsAcceptedAndCheckPasses) {
+  const auto dir = testing::makeTempDir("flight_digital_section");
+  // A unity-DC-gain first-order low pass at 100 Hz sampling: (0.2 + 0.2 z^-1)/(1 - 0.6 z^-1).
+  const auto model = digitalVariant(dir, "computation_delay_samples: 1",
+                                    "computation_delay_samples: 1\n    digital_filter:\n"
+                                    "      - {numerator: [0.2, 0.2], denominator: [1, -0.6]}");
+  const testing::ProgramRun run = runLvstab({"flight", model.string(), "--time", "70"});
+  EXPECT_EQ(run.exit_code, 0) << run.err;
+  EXPECT_THAT(run.out, HasSubstr("filter_2_1"));  // the Tustin bending filter, then this one
+  const testing::ProgramRun check = runLvstab({"check", model.string()});
+  EXPECT_EQ(check.exit_code, 0) << check.out << check.err;
 }
 
 }  // namespace

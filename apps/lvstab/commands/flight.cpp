@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <complex>
 #include <iostream>
 #include <memory>
 #include <numbers>
@@ -19,6 +20,7 @@
 #include "command_registry.h"
 #include "lvstab/core/error.h"
 #include "lvstab/flight.h"
+#include "lvstab/flight/sampled_data.h"
 #include "lvstab/io/atomic_file.h"
 #include "lvstab/io/csv.h"
 #include "lvstab/model/analyses.h"
@@ -72,6 +74,29 @@ void printPoles(const std::string& title, const std::vector<flight::Pole>& poles
   std::cout << t.render() << "(conjugate poles omitted)\n\n";
 }
 
+/// The sampled-data autopilot: T, the hold and delay, the discrete closed-loop eigenvalues z.
+void printSampledData(const flight::LoopAnalysis& r) {
+  std::cout << fmt::format(
+      "sampled-data autopilot: T = {} s (Nyquist frequency pi/T = {} rad/s), zero-order hold, "
+      "whole-sample delay z^-{}; discrete closed-loop spectral radius max|z| = {} ({})\n",
+      r.sample_time_s, num(std::numbers::pi / r.sample_time_s), r.delay_samples,
+      num(r.closed_loop_spectral_radius, 8),
+      r.closed_loop_spectral_radius < 1.0 ? "inside the unit circle" : "NOT inside");
+  if (r.closed_loop_delay_as_pade) {
+    std::cout << fmt::format(
+        "(the delay is more than {} samples: the closed-loop eigenvalues take it as a Pade "
+        "approximant, the margins and the Nyquist count exactly)\n",
+        flight::kMaxDelayRegisters);
+  }
+  report::Table t({"re z", "im z", "|z|"},
+                  {report::Align::kRight, report::Align::kRight, report::Align::kRight});
+  for (const std::complex<double>& z : r.closed_loop_poles_z) {
+    if (z.imag() < 0.0) continue;
+    t.addRow({numCell(z.real(), 8), numCell(z.imag(), 8), numCell(std::abs(z), 8)});
+  }
+  std::cout << "discrete closed-loop eigenvalues z\n" << t.render() << "(conjugates omitted)\n\n";
+}
+
 void printAnalysis(const flight::LoopAnalysis& r) {
   std::cout << fmt::format("flight time {} s, {} plane\n", num(r.time_s, 2),
                            flight::planeName(r.plane));
@@ -79,8 +104,15 @@ void printAnalysis(const flight::LoopAnalysis& r) {
   for (const std::string& s : r.state_names) std::cout << " " << s;
   std::cout << "\n\n";
   printPoles("open-loop (airframe) poles", r.airframe_poles);
-  printPoles("closed-loop poles (actuator, Pade delay, filter)", r.closed_loop_poles);
-  std::cout << "loop broken at the actuator input, exact delay:\n";
+  if (r.sample_time_s > 0.0) {
+    printPoles("closed-loop poles of the sampled-data loop (ln z / T)", r.closed_loop_poles);
+    printSampledData(r);
+    std::cout << "loop broken at the computer output, exact sampled-data response "
+                 "L(e^{j omega T}), 0 < omega <= pi/T:\n";
+  } else {
+    printPoles("closed-loop poles (actuator, Pade delay, filter)", r.closed_loop_poles);
+    std::cout << "loop broken at the actuator input, exact delay:\n";
+  }
   report::Table t(
       {"kind", "mode", "crossing", "omega (rad/s)", "gain margin (dB)", "phase margin (deg)"},
       {report::Align::kLeft, report::Align::kLeft, report::Align::kLeft, report::Align::kRight,
@@ -184,13 +216,24 @@ std::size_t maxBendingModes(const std::vector<flight::LoopAnalysis>& results) {
   return most;
 }
 
+/// Whether any time of a sweep has a sampled-data autopilot (then T and max|z| are columns).
+bool anySampled(const std::vector<flight::LoopAnalysis>& results) {
+  return std::any_of(results.begin(), results.end(),
+                     [](const flight::LoopAnalysis& r) { return r.sample_time_s > 0.0; });
+}
+
 std::string sweepTable(const std::vector<flight::LoopAnalysis>& results) {
   const std::size_t bending = maxBendingModes(results);
+  const bool sampled = anySampled(results);
   std::vector<std::string> headers = {"t (s)",         "OL unstable",      "CL eig",
                                       "Nyquist Z",     "stable",           "rigid GM (dB)",
                                       "GM lower (dB)", "GM upper (dB)",    "rigid PM (deg)",
                                       "aero GM (dB)",  "delay margin (s)", "min|1+L|",
                                       "disk alpha"};
+  if (sampled) {
+    headers.emplace_back("T (s)");
+    headers.emplace_back("max|z|");
+  }
   for (std::size_t k = 0; k < bending; ++k) {
     headers.push_back(fmt::format("bending {} peak (dB)", k + 1));
   }
@@ -210,6 +253,10 @@ std::string sweepTable(const std::vector<flight::LoopAnalysis>& results) {
         report::numberOr(r.delay_margin_s, 4),
         numCell(r.nyquist_distance, 4),
         numCell(r.disk_margin, 4)};
+    if (sampled) {
+      row.push_back(numCell(r.sample_time_s, 6));
+      row.push_back(numCell(r.closed_loop_spectral_radius, 6));
+    }
     const std::vector<const flight::FlexibleModeSummary*> modes = bendingModes(r);
     for (std::size_t k = 0; k < bending; ++k) {
       row.push_back(k < modes.size() ? numCell(modes[k]->peak_gain_db, 2) : report::Cell("-"));
@@ -236,6 +283,11 @@ std::string sweepCsv(const std::vector<flight::LoopAnalysis>& results) {
                                         {"delay_margin", "s"},
                                         {"nyquist_distance", "1"},
                                         {"disk_margin_alpha", "1"}};
+  const bool sampled = anySampled(results);
+  if (sampled) {
+    columns.push_back({"sample_time", "s"});
+    columns.push_back({"closed_loop_spectral_radius", "1"});
+  }
   for (std::size_t k = 0; k < bending; ++k) {
     columns.push_back({fmt::format("bending_{}_peak_gain", k + 1), "dB"});
     columns.push_back({fmt::format("bending_{}_peak_frequency", k + 1), "rad/s"});
@@ -256,6 +308,7 @@ std::string sweepCsv(const std::vector<flight::LoopAnalysis>& results) {
         .number(r.delay_margin_s)
         .number(r.nyquist_distance)
         .number(r.disk_margin);
+    if (sampled) csv.number(r.sample_time_s).number(r.closed_loop_spectral_radius);
     const std::vector<const flight::FlexibleModeSummary*> modes = bendingModes(r);
     for (std::size_t k = 0; k < bending; ++k) {
       if (k < modes.size()) {

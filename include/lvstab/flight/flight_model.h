@@ -65,6 +65,12 @@ struct FilterSection {
   std::string path;
 };
 
+/// One digital filter section in powers of z^-1:
+/// H(z) = (b0 + b1 z^-1 + b2 z^-2) / (a0 + a1 z^-1 + a2 z^-2).
+struct DigitalSection {
+  double b0 = 1, b1 = 0, b2 = 0, a0 = 1, a1 = 0, a2 = 0;
+};
+
 struct PlaneModel {
   Plane plane = Plane::kPitch;
   Form form = Form::kPhysical;
@@ -92,6 +98,11 @@ struct PlaneModel {
   Scheduled attitude_station_m, rate_station_m, drift_station_m;
   Scheduled k_theta, k_theta_dot, k_z, k_z_dot;
   std::vector<FilterSection> filter;
+  /// Sampled-data autopilot (sampled_data.h): sample time (0 = continuous), computation delay
+  /// in whole samples, z-domain sections (the s-domain `filter` is then Tustin-converted).
+  double sample_time_s = 0;
+  int computation_delay_samples = 0;
+  std::vector<DigitalSection> digital_filter;
   Scheduled gust_amplitude_m_s, gust_duration_s, shear_amplitude_m_s, shear_rise_time_s;
 
   /// Times covered by every table, or nullopt when the plane has no table.
@@ -144,6 +155,9 @@ struct FrozenPlane {
     double b2, b1, b0, a2, a1, a0;
   };
   std::vector<Section> filter;
+  double sample_time_s = 0;  ///< 0: continuous autopilot
+  int computation_delay_samples = 0;
+  std::vector<DigitalSection> digital_filter;
   double gust_amplitude_m_s = 0, gust_duration_s = 1, shear_amplitude_m_s = 0,
          shear_rise_time_s = 1;
 

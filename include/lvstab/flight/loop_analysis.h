@@ -103,6 +103,16 @@ struct LoopAnalysis {
   std::vector<Pole> airframe_poles;      ///< open-loop vehicle poles (rigid, slosh, bending)
   std::vector<Pole> loop_poles;          ///< open loop incl. actuator, delay, filter
   std::vector<Pole> closed_loop_poles;
+  /// Sampled-data autopilot (sample_time_s > 0): the loop is the discrete one of
+  /// sampled_data.h; loop_poles and closed_loop_poles are then the equivalents ln(z)/T of the
+  /// discrete eigenvalues (those at z = 0, the pure-delay registers, left out), and the
+  /// discrete closed-loop eigenvalues z themselves are here.
+  double sample_time_s = 0;
+  std::vector<std::complex<double>> closed_loop_poles_z;
+  double closed_loop_spectral_radius = 0;  ///< max |z|; stable when < 1
+  int delay_samples = 0;  ///< whole-sample delay q (computation + actuator), the z^-q factor
+  /// The closed-loop eigenvalues with the delay as a Pade approximant (q > kMaxDelayRegisters).
+  bool closed_loop_delay_as_pade = false;
   int open_loop_unstable = 0;  ///< P, poles with Re > 0 of the open loop
   int closed_loop_unstable_eigen = 0;
   int nyquist_encirclements = 0;  ///< clockwise encirclements of -1 (N); Z = N + P
