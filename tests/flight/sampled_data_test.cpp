@@ -177,6 +177,11 @@ TEST(SampledData, MarginsConvergeToTheContinuousOnesAsTheSampleTimeGoesToZero) {
     ASSERT_EQ(rs.status, AnalysisStatus::kOk) << T;
     EXPECT_TRUE(rs.closed_loop_stable) << T;
     EXPECT_LT(rs.closed_loop_spectral_radius, 1.0) << T;
+    // q = 0.02 s / T whole samples: registers in the state up to kMaxDelayRegisters, the
+    // Pade form beyond (T <= 1e-4 s here), the discrete Nyquist count agreeing either way.
+    EXPECT_EQ(rs.delay_samples, static_cast<int>(std::lround(continuous.actuator_delay_s / T)));
+    EXPECT_EQ(rs.closed_loop_delay_as_pade, rs.delay_samples > kMaxDelayRegisters) << T;
+    EXPECT_EQ(rs.stable_eigen, rs.stable_nyquist) << T;
     const MarginSet s = marginSet(rs);
     FrozenPlane half = continuous;
     half.actuator_delay_s += 0.5 * T;
