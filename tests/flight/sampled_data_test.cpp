@@ -220,5 +220,46 @@ TEST(SampledData, MarginsConvergeToTheContinuousOnesAsTheSampleTimeGoesToZero) {
   EXPECT_LT(previous, 1e-5);  // at T = 1e-6 s the raw difference is of the order of T
 }
 
+TEST(SampledData, AZDomainFilterEqualToTheTustinConversionGivesTheSameLoop) {
+  // The bending filter given as the z sections that Tustin with prewarping makes of it
+  // (digital_filter) instead of the s sections (filter): the same discrete loop.
+  const FlightModel m = loadExample("examples/greensite_lv_digital.yaml");
+  const FrozenPlane s_form = evaluate(m.planes[0], 70.0);
+  ASSERT_FALSE(s_form.filter.empty());
+  FrozenPlane z_form = s_form;
+  z_form.filter.clear();
+  for (const FrozenPlane::Section& sec : s_form.filter) {
+    const double T = s_form.sample_time_s;
+    z_form.digital_filter.push_back(tustinSection(sec, T, prewarpFrequency(sec, T)));
+  }
+  const LoopAnalysis a = analyze(s_form);
+  const LoopAnalysis b = analyze(z_form);
+  ASSERT_EQ(a.frequency_response.size(), b.frequency_response.size());
+  for (std::size_t i = 0; i < a.frequency_response.size(); ++i) {
+    const cd La = a.frequency_response[i].L;
+    EXPECT_LE(std::abs(La - b.frequency_response[i].L), 1e-12 * std::max(1.0, std::abs(La)));
+  }
+  ASSERT_TRUE(a.rigid_phase_margin_deg && b.rigid_phase_margin_deg);
+  EXPECT_NEAR(*a.rigid_phase_margin_deg, *b.rigid_phase_margin_deg, 1e-9);
+  EXPECT_NEAR(a.closed_loop_spectral_radius, b.closed_loop_spectral_radius, 1e-12);
+}
+
+TEST(SampledData, PrewarpingMapsTheSectionFrequencyExactly) {
+  // At the prewarp frequency w_p, H_d(e^{j w_p T}) = H(j w_p); plain Tustin (w_p T >= pi)
+  // maps s = j (2/T) tan(w T/2) instead.
+  const FrozenPlane::Section notch{1.0, -2.0 * 0.2 * 150.0, 150.0 * 150.0,
+                                   1.0, 2.0 * 0.5 * 150.0,  150.0 * 150.0};
+  const double T = 0.01;
+  const double wp = prewarpFrequency(notch, T);
+  EXPECT_DOUBLE_EQ(wp, 150.0);
+  const DigitalSection d = tustinSection(notch, T, wp);
+  const cd hs = (cd(0.0, wp) * cd(0.0, wp) + notch.b1 * cd(0.0, wp) + notch.b0) /
+                (cd(0.0, wp) * cd(0.0, wp) + notch.a1 * cd(0.0, wp) + notch.a0);
+  const cd hz = digitalSectionResponse(d, std::exp(cd(0.0, wp * T)));
+  EXPECT_LT(std::abs(hz - hs), 1e-12 * std::abs(hs));
+  const FrozenPlane::Section high{1.0, 0.0, 400.0 * 400.0, 1.0, 400.0, 400.0 * 400.0};
+  EXPECT_EQ(prewarpFrequency(high, T), 0.0);  // 400 rad/s > pi/T = 314 rad/s
+}
+
 }  // namespace
 }  // namespace lvstab::flight
