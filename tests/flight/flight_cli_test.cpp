@@ -250,6 +250,7 @@ TEST(FlightCliSampledData, DigitalGreensiteShowsTheSampledLoopInTextAndJson) {
   EXPECT_THAT(run.out, HasSubstr("discrete closed-loop eigenvalues z"));
   EXPECT_THAT(run.out, HasSubstr("exact sampled-data response"));
   EXPECT_THAT(run.out, HasSubstr("[PASS] closed loop stable"));
+  EXPECT_THAT(run.out, HasSubstr("continuous autopilot: the sampled-data loop is analysed"));
   // Strict JSON: parses, no NaN (nlohmann writes null for it), the sampled block complete.
   const std::string text = readText(json_path);
   EXPECT_EQ(text.find("NaN"), std::string::npos);
@@ -258,6 +259,7 @@ TEST(FlightCliSampledData, DigitalGreensiteShowsTheSampledLoopInTextAndJson) {
   const nlohmann::json& sd = j["sampled_data"];
   EXPECT_EQ(sd["delay_samples"].get<int>(), 3);  // 1 computation + 0.02 s / 0.01 s
   EXPECT_FALSE(sd["closed_loop_eigenvalues_delay_as_pade"].get<bool>());
+  EXPECT_EQ(j["time_responses_autopilot"], "continuous");
   const double radius = sd["closed_loop_spectral_radius"].get<double>();
   EXPECT_LT(radius, 1.0);
   double largest = 0.0;

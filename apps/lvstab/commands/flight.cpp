@@ -421,7 +421,12 @@ cli::CommandResult runFlight(const FlightArgs& args) {
   ropt.duration_s = args.duration_s;
   ropt.validate();
   json responses = json::object();
-  std::cout << fmt::format("\nclosed-loop time responses ({} s):\n", num(ropt.duration_s, 2));
+  // The simulation is of the continuous autopilot; a sampled one is analysed, not simulated.
+  const bool sampled = frozen.sample_time_s > 0.0;
+  std::cout << fmt::format("\nclosed-loop time responses ({} s{}):\n", num(ropt.duration_s, 2),
+                           sampled ? "; continuous autopilot: the sampled-data loop is "
+                                     "analysed in frequency above, not simulated"
+                                   : "");
   report::Table rt({"input", "theta peak (rad)", "alpha peak (rad)", "delta peak (rad)",
                     "q*alpha peak (Pa rad)", "final theta (rad)"});
   std::string diverged;
@@ -469,6 +474,7 @@ cli::CommandResult runFlight(const FlightArgs& args) {
   if (!args.json_path.empty()) {
     json j = report::loopAnalysisJson(r);
     j["time_responses"] = responses;
+    j["time_responses_autopilot"] = "continuous";  // also for a sampled-data autopilot
     outputs.stageJson(args.json_path, j);
   }
   commitOutputs(outputs);
