@@ -9,6 +9,7 @@
 
 #include "lvstab/core/error.h"
 #include "lvstab/io/atomic_file.h"
+#include "lvstab/pogo/sweep.h"
 #include "lvstab/report/json.h"
 
 namespace lvstab::cli {
@@ -72,11 +73,11 @@ std::vector<double> parseTimeSweep(const std::string& text) {
     throw InputError(
         fmt::format("--sweep: expected T0:DT:T1 with DT > 0 and T1 >= T0, found `{}`", text));
   }
-  std::vector<double> times;
-  const double n = std::floor((parts[2] - parts[0]) / parts[1] + 1e-9);
-  if (n > 100000) throw InputError("--sweep: more than 100000 flight times");
-  for (int i = 0; i <= static_cast<int>(n); ++i) times.push_back(parts[0] + i * parts[1]);
-  return times;
+  if (std::floor((parts[2] - parts[0]) / parts[1]) + 1.0 > pogo::kMaxSweepTimes) {
+    throw InputError(fmt::format("--sweep: more than {} flight times", pogo::kMaxSweepTimes));
+  }
+  // The library's grid: the Python module's sweeps (lvstab.pogo_sweep) give the same times.
+  return pogo::sweepTimes(parts[0], parts[1], parts[2]);
 }
 
 void RunOutputs::declare(std::string_view option, const std::string& path) {

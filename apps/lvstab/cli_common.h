@@ -30,8 +30,9 @@ CLI::Validator finiteRange(double min, double max, bool min_exclusive = false);
 /// magnitude is outside [1e-3, 1e7).
 std::string formatNumber(double value, int digits = 4);
 
-/// The flight times of `--sweep T0:DT:T1` (T0, T0 + DT, ... up to T1); InputError when the
-/// text is not three numbers with DT > 0 and T1 >= T0, or gives more than 100000 times.
+/// The flight times of `--sweep T0:DT:T1` (pogo::sweepTimes: T0, T0 + DT, ... up to T1);
+/// InputError when the text is not three numbers with DT > 0 and T1 >= T0, or gives more
+/// than 100000 times.
 std::vector<double> parseTimeSweep(const std::string& text);
 
 /// The files one run writes, all or none. A command declares every target before the
