@@ -13,64 +13,20 @@
 #include <pybind11/stl.h>
 #include <nlohmann/json.hpp>
 
+#include "binding_common.h"
 #include "lvstab/core/error.h"
 #include "lvstab/fit.h"
 #include "lvstab/flight.h"
 #include "lvstab/io/diagnostics.h"
 #include "lvstab/model/pogo_analysis.h"
+#include "lvstab/model/scheduled_vehicle.h"
 #include "lvstab/model/vehicle.h"
 #include "lvstab/report/pogo_json.h"
 #include "lvstab/version.h"
 
-namespace py = pybind11;
-
 namespace lvstab::python {
 
 namespace {
-
-using ComplexArray = py::array_t<Complex, py::array::c_style | py::array::forcecast>;
-using RealArray = py::array_t<double, py::array::c_style | py::array::forcecast>;
-
-// ------------------------------------------------------------------------ conversions
-
-py::object toPython(const nlohmann::json& j) {
-  switch (j.type()) {
-    case nlohmann::json::value_t::null:
-      return py::none();
-    case nlohmann::json::value_t::boolean:
-      return py::bool_(j.get<bool>());
-    case nlohmann::json::value_t::number_integer:
-      return py::int_(j.get<long long>());
-    case nlohmann::json::value_t::number_unsigned:
-      return py::int_(j.get<unsigned long long>());
-    case nlohmann::json::value_t::number_float:
-      return py::float_(j.get<double>());
-    case nlohmann::json::value_t::string:
-      return py::str(j.get<std::string>());
-    case nlohmann::json::value_t::array: {
-      py::list list;
-      for (const nlohmann::json& e : j) list.append(toPython(e));
-      return list;
-    }
-    case nlohmann::json::value_t::object: {
-      py::dict dict;
-      for (auto it = j.begin(); it != j.end(); ++it) dict[py::str(it.key())] = toPython(*it);
-      return dict;
-    }
-    default:
-      throw InternalError("toPython: a JSON value of unexpected type");
-  }
-}
-
-ComplexArray complexVector(const std::vector<Complex>& values) {
-  ComplexArray out(static_cast<py::ssize_t>(values.size()));
-  std::copy(values.begin(), values.end(), out.mutable_data());
-  return out;
-}
-
-py::object optionalFloat(const std::optional<double>& v) {
-  return v ? py::object(py::float_(*v)) : py::none();
-}
 
 // ------------------------------------------------------------------------ errors
 
@@ -329,9 +285,19 @@ N s/m. Raises InputError when the vehicle has no propulsion section.)doc")
         return fmt::format("<lvstab.Vehicle '{}' from {}>", v.name, v.source);
       });
   m.def(
-      "load", [](const std::string& path) { return model::loadVehicle(path); }, py::arg("path"),
+      "load",
+      [](const std::string& path) -> py::object {
+        model::ScheduledVehicle vehicle = model::ScheduledVehicle::load(path);
+        if (vehicle.isScheduled()) return py::cast(std::move(vehicle));
+        return py::cast(vehicle.at(0.0));
+      },
+      py::arg("path"),
       R"doc(
 Reads a vehicle model file (YAML or JSON) and cross-checks its sections.
+
+Returns a Vehicle, or a ScheduledVehicle when a scalar of the structure, propulsion or pogo
+section is a table over flight time (lvstab.pogo_sweep takes it; .at(t) gives the Vehicle
+at one time, every table read and checked at every knot time).
 
 Raises InputError (with file, line, column, field_path and the list of every problem) for a
 file that cannot be read, a bad field, or a physically inconsistent model.)doc");
@@ -527,4 +493,7 @@ PYBIND11_MODULE(_lvstab, m) {
   bindPogo(m);
   bindFit(m);
   bindFlight(m);
+  bindSweep(m);
+  bindImpedance(m);
+  bindDispersion(m);
 }

@@ -12,33 +12,55 @@ arrays in and out::
     print(r.stable, r.status, r.band_eigenvalues)
     d = r.to_dict()                                  # what `lvstab pogo --json` writes
 
+    sv = lvstab.load("examples/stage1_pogo_sweep.yaml")   # tables over time: ScheduledVehicle
+    s = lvstab.pogo_sweep(sv, 0.0, 10.0, 150.0)           # = lvstab pogo --sweep 0:10:150
+    print(s.mode_names, s.frequency_hz.shape, s.first_growth_time_s, s.coalescences)
+
 Units are SI (rad/s for s, Hz for frequencies). Invalid input raises lvstab.InputError (a
 ValueError) carrying file, line, column, field_path and the list of problems; a numerical
 outcome (no convergence, incomplete count) is the result's status, not an exception.
 """
 
 from ._lvstab import (  # noqa: F401  (re-exported)
+    Coalescence,
+    DispersionResult,
     FitResult,
     FlightResult,
+    ImpedanceTable,
     InputError,
     PogoResult,
+    PogoSweepResult,
+    ScheduledVehicle,
+    TrackedMode,
     Vehicle,
     __version__,
+    dispersion,
     fit,
     flight,
+    impedance,
     load,
     pogo,
+    pogo_sweep,
 )
 
 __all__ = [
+    "Coalescence",
+    "DispersionResult",
     "FitResult",
     "FlightResult",
+    "ImpedanceTable",
     "InputError",
     "PogoResult",
+    "PogoSweepResult",
+    "ScheduledVehicle",
+    "TrackedMode",
     "Vehicle",
     "__version__",
+    "dispersion",
     "fit",
     "flight",
+    "impedance",
     "load",
     "pogo",
+    "pogo_sweep",
 ]

@@ -19,7 +19,7 @@ def test_python_snippet_of_the_readme_runs():
     done = subprocess.run([sys.executable, "-c", snippet], cwd=SOURCE_DIR, capture_output=True,
                           text=True, env=dict(os.environ))
     assert done.returncode == 0, done.stderr
-    assert "STABLE" in done.stdout
+    assert "STABLE" in done.stdout and "STABLE at every time" in done.stdout
 
 
 def test_the_example_script_runs():
@@ -28,3 +28,11 @@ def test_the_example_script_runs():
     assert done.returncode == 0, done.stderr
     assert "stage1_60s: 10 structural DOFs" in done.stdout
     assert "POGO STABLE" in done.stdout and "POGO UNSTABLE" in done.stdout
+
+
+def test_the_sweep_example_script_runs():
+    done = subprocess.run([sys.executable, str(SOURCE_DIR / "examples" / "python_pogo_sweep.py")],
+                          capture_output=True, text=True, env=dict(os.environ))
+    assert done.returncode == 0, done.stderr
+    assert "16 times from 0.0 to 150.0 s, band 1.0-60.0 Hz, status ok" in done.stdout
+    assert "structure mode 1" in done.stdout and "VERDICT: POGO STABLE" in done.stdout

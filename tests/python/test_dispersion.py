@@ -1,0 +1,110 @@
+"""lvstab.dispersion: the samples bit-identical to `lvstab dispersion --csv` for a fixed seed,
+the summary equal to its --json, shapes, dtypes and errors."""
+
+import csv
+import io
+import json
+
+import numpy as np
+import pytest
+
+import lvstab
+from conftest import example, run_cli
+
+MODEL = "stage1_60s.yaml"
+DISPERSIONS = "stage1_60s_dispersions.yaml"
+SAMPLES = 8
+SEED = 3
+PERCENTILE_KEYS = ["p0", "p5", "p50", "p95", "p100"]
+
+
+def cli_run(tmp_path, *extra):
+    j, c = tmp_path / "d.json", tmp_path / "d.csv"
+    code, out, err = run_cli("dispersion", example(MODEL), "--dispersions", example(DISPERSIONS),
+                             "--samples", SAMPLES, "--seed", SEED, "--json", j, "--csv", c, *extra)
+    assert code == 0, err
+    rows = list(csv.reader(io.StringIO(c.read_text())))
+    return json.loads(j.read_text()), rows[0], rows[1:]
+
+
+@pytest.fixture(scope="module")
+def result():
+    return lvstab.dispersion(lvstab.load(example(MODEL)), samples=SAMPLES, seed=SEED,
+                             dispersions=example(DISPERSIONS))
+
+
+def column(header, rows, name):
+    k = next(i for i, h in enumerate(header) if h == name or h.startswith(name + " ["))
+    return [row[k] for row in rows]
+
+
+def test_samples_are_bit_identical_to_the_cli(tmp_path, result):
+    summary, header, rows = cli_run(tmp_path)
+    assert result.sample_index.tolist() == [int(x) for x in column(header, rows, "sample")]
+    # CSV numbers are written in their shortest round-trip form: float() gives the bits back.
+    for p, path in enumerate(result.parameters):
+        assert result.values[:, p].tolist() == [float(x) for x in column(header, rows, path)]
+    for k in range(result.nominal_frequency_hz.size):
+        assert result.frequency_hz[:, k].tolist() == [
+            float(x) for x in column(header, rows, f"root_{k + 1}_frequency")]
+        assert result.damping_ratio[:, k].tolist() == [
+            float(x) for x in column(header, rows, f"root_{k + 1}_damping_ratio")]
+    assert result.min_damping_ratio.tolist() == [
+        float(x) for x in column(header, rows, "min_damping_ratio")]
+    assert result.sample_growing.tolist() == [x == "1" for x in column(header, rows, "growing")]
+    assert result.ok.tolist() == [x == "ok" for x in column(header, rows, "status")]
+    # The summary: the same numbers as the --json.
+    assert (result.samples, result.failed, result.growing, result.seed, result.lhs) == (
+        summary["samples"], summary["failed"], summary["growing"], summary["seed"],
+        summary["lhs"])
+    assert result.probability_growing == summary["probability_growing"]
+    assert list(result.clopper_pearson_95) == summary["clopper_pearson_95"]
+    for k, root in enumerate(summary["roots"]):
+        assert result.nominal_frequency_hz[k] == root["nominal_frequency_hz"]
+        assert result.nominal_damping_ratio[k] == root["nominal_damping_ratio"]
+        assert result.damping_percentiles[k].tolist() == [
+            root["damping_percentiles"][key] for key in PERCENTILE_KEYS]
+
+
+def test_shapes_dtypes_and_status(result):
+    n, p, r = SAMPLES, len(result.parameters), result.nominal_frequency_hz.size
+    assert p == 4 and r >= 4
+    assert result.values.shape == (n, p) and result.values.dtype == np.float64
+    assert result.frequency_hz.shape == (n, r) and result.damping_ratio.shape == (n, r)
+    assert result.damping_percentiles.shape == (r, 5)
+    assert result.percentile_levels.tolist() == [0.0, 5.0, 50.0, 95.0, 100.0]
+    assert result.sample_index.dtype == np.int64 and result.ok.dtype == np.bool_
+    assert result.status == "ok" and result.failed == 0 and result.messages == [""] * n
+    # The interval brackets the estimate; with no growing sample it is [0, 1 - 0.025^(1/n)].
+    lo, hi = result.clopper_pearson_95
+    assert lo <= result.probability_growing <= hi
+    if result.growing == 0:
+        assert lo == 0.0 and hi == pytest.approx(1.0 - 0.025 ** (1.0 / n), rel=1e-12)
+    # Percentiles are ordered and bracketed by the samples.
+    assert np.all(np.diff(result.damping_percentiles, axis=1) >= 0.0)
+    assert np.array_equal(result.damping_percentiles[:, 0], result.damping_ratio.min(axis=0))
+
+
+def test_samples_do_not_depend_on_threads_or_the_vehicle_form(result):
+    other = lvstab.dispersion(example(MODEL), samples=SAMPLES, seed=SEED, threads=1,
+                              dispersions=example(DISPERSIONS))
+    assert np.array_equal(other.values, result.values)
+    assert np.array_equal(other.damping_ratio, result.damping_ratio, equal_nan=True)
+    another_seed = lvstab.dispersion(example(MODEL), samples=2, seed=SEED + 1,
+                                     dispersions=example(DISPERSIONS))
+    assert not np.array_equal(another_seed.values, result.values[:2])
+
+
+def test_errors_name_the_file_and_the_field(tmp_path):
+    with pytest.raises(lvstab.InputError, match="dispersions: expected a section"):
+        lvstab.dispersion(example(MODEL), samples=2)
+    bad = tmp_path / "bad_dispersions.yaml"
+    bad.write_text("dispersions:\n  parameters:\n    - path: structure.damping.modal\n"
+                   "      distribution: lognormal\n      parameters: {median: -0.02, log_std: 0.3}\n")
+    with pytest.raises(lvstab.InputError) as info:
+        lvstab.dispersion(example(MODEL), samples=2, dispersions=str(bad))
+    assert str(bad) in str(info.value) and "median" in str(info.value)
+    with pytest.raises(lvstab.InputError, match="samples"):
+        lvstab.dispersion(example(MODEL), samples=0, dispersions=example(DISPERSIONS))
+    with pytest.raises(lvstab.InputError, match="missing.yaml: cannot read the file"):
+        lvstab.dispersion(str(tmp_path / "missing.yaml"), samples=2)
