@@ -24,7 +24,7 @@ find_package(pybind11 2.6 CONFIG REQUIRED)
 set(LVSTAB_PYTHON_PACKAGE_DIR ${PROJECT_BINARY_DIR}/python/lvstab)
 # NO_EXTRAS: no link-time optimization (a long link for no measurable gain here).
 pybind11_add_module(lvstab_python MODULE NO_EXTRAS lvstab_module.cpp binding_common.cpp
-                    sweep_binding.cpp impedance_binding.cpp
+                    sweep_binding.cpp flight_sweep_binding.cpp impedance_binding.cpp
                     dispersion_binding.cpp)
 target_link_libraries(lvstab_python PRIVATE lvstab::lvstab lvstab_warnings)
 set_target_properties(lvstab_python PROPERTIES OUTPUT_NAME _lvstab

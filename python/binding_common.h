@@ -42,5 +42,6 @@ std::string sourceName(const std::string& source);
 void bindSweep(py::module_& m);
 void bindImpedance(py::module_& m);
 void bindDispersion(py::module_& m);
+void bindFlightSweep(py::module_& m);
 
 }  // namespace lvstab::python

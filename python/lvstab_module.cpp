@@ -496,4 +496,5 @@ PYBIND11_MODULE(_lvstab, m) {
   bindSweep(m);
   bindImpedance(m);
   bindDispersion(m);
+  bindFlightSweep(m);
 }

@@ -106,4 +106,19 @@ json loopAnalysisJson(const flight::LoopAnalysis& r) {
   return j;
 }
 
+json flightSweepJson(flight::Plane plane, const std::vector<flight::LoopAnalysis>& sweep) {
+  bool all_stable = true;
+  bool all_agree = true;
+  json results = json::array();
+  for (const flight::LoopAnalysis& r : sweep) {
+    all_stable = all_stable && r.closed_loop_stable;
+    all_agree = all_agree && r.status == flight::AnalysisStatus::kOk;
+    results.push_back(loopAnalysisJson(r));
+  }
+  return {{"plane", flight::planeName(plane)},
+          {"all_closed_loop_stable", all_stable},
+          {"eigenvalues_and_nyquist_agree", all_agree},
+          {"sweep", results}};
+}
+
 }  // namespace lvstab::report

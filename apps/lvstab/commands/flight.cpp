@@ -305,13 +305,11 @@ cli::CommandResult reportSweep(const FlightArgs& args, flight::Plane plane,
                                cli::RunOutputs& outputs) {
   bool all_stable = true;
   bool all_agree = true;
-  json sweep = json::array();
   FlightVerdict verdict;
   for (const flight::LoopAnalysis& r : results) {
     verdict.add(r);
     all_stable = all_stable && r.closed_loop_stable;
     all_agree = all_agree && r.status == flight::AnalysisStatus::kOk;
-    sweep.push_back(report::loopAnalysisJson(r));
   }
   std::cout << fmt::format("flight-time sweep, {} plane\n", flight::planeName(plane));
   std::cout << sweepTable(results);
@@ -320,11 +318,7 @@ cli::CommandResult reportSweep(const FlightArgs& args, flight::Plane plane,
       "agree at every time: {}\n",
       all_stable ? "yes" : "NO", all_agree ? "yes" : "NO");
   if (!args.json_path.empty()) {
-    json j = {{"plane", flight::planeName(plane)},
-              {"all_closed_loop_stable", all_stable},
-              {"eigenvalues_and_nyquist_agree", all_agree},
-              {"sweep", sweep}};
-    outputs.stageJson(args.json_path, j);
+    outputs.stageJson(args.json_path, report::flightSweepJson(plane, results));
   }
   if (!args.csv_prefix.empty()) outputs.stage(sweepCsvPath(args), sweepCsv(results));
   commitOutputs(outputs);

@@ -2,6 +2,8 @@
 // flight sweep and the report.
 #pragma once
 
+#include <vector>
+
 #include <nlohmann/json.hpp>
 
 #include "lvstab/flight/loop_analysis.h"
@@ -16,5 +18,10 @@ namespace lvstab::report {
 /// "tail_wags_dog_omega_rad_s", "trim_gimbal_angle_rad", "flexible_modes", "requirements",
 /// "state_names"}. SI units (rad/s, s, dB, deg); absent margins are null.
 nlohmann::json loopAnalysisJson(const flight::LoopAnalysis& result);
+
+/// What `lvstab flight --sweep --json` writes (and FlightSweepResult.to_dict() in Python):
+/// {"plane", "all_closed_loop_stable", "eigenvalues_and_nyquist_agree" (every status ok),
+/// "sweep": [loopAnalysisJson of each time]}.
+nlohmann::json flightSweepJson(flight::Plane plane, const std::vector<flight::LoopAnalysis>& sweep);
 
 }  // namespace lvstab::report
