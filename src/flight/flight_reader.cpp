@@ -647,6 +647,12 @@ void readCoupled(const io::NodeView& section, FlightModel& model) {
                         "`coupled: true` needs the physical form (a coefficient-form plane has no "
                         "CG-referenced forces to couple)");
     }
+    if (p.sample_time_s > 0.0) {
+      section.problemAt(p.plane == Plane::kPitch ? "pitch" : "yaw",
+                        "`coupled: true` has no sampled-data autopilot yet: remove "
+                        "autopilot.sample_time (and its digital sections) or analyse the planes "
+                        "decoupled");
+    }
   }
   const io::NodeView roll = section.child("roll");  // records "missing" when absent
   if (roll.isAbsent()) return;

@@ -240,6 +240,14 @@ TEST(FlightCoupledModel, ExampleCouplingsMoveThePitchLoopAndStayConsistent) {
   EXPECT_THAT(c.briefReport(), HasSubstr("roll loop"));
 }
 
+TEST(FlightCoupledModel, ASampledDataAutopilotIsRejectedNotIgnored) {
+  // The coupled loops are continuous: a sample time in a plane's autopilot must not be
+  // silently dropped.
+  const std::string text = replaced(exampleText(), "    autopilot:\n      k_theta: 1.2",
+                                    "    autopilot:\n      sample_time: 0.01\n      k_theta: 1.2");
+  EXPECT_THAT(testing::readError(text), ::testing::HasSubstr("no sampled-data autopilot yet"));
+}
+
 TEST(FlightCoupledModel, EvaluateCoupledRejectsADecoupledModel) {
   const FlightModel m = readText(testing::rigidVehicle(""));
   EXPECT_THROW((void)evaluateCoupled(m, 0.0), InputError);

@@ -2,6 +2,8 @@
 // flight sweep and the report.
 #pragma once
 
+#include <vector>
+
 #include <nlohmann/json.hpp>
 
 #include "lvstab/flight/coupled_analysis.h"
@@ -24,5 +26,10 @@ nlohmann::json loopAnalysisJson(const flight::LoopAnalysis& result);
 /// there with the others closed, "plane" replaced by "loop"}, "outcome"}.
 nlohmann::json coupledAnalysisJson(const flight::CoupledAnalysis& result,
                                    const flight::FrozenCoupled& frozen);
+
+/// What `lvstab flight --sweep --json` writes (and FlightSweepResult.to_dict() in Python):
+/// {"plane", "all_closed_loop_stable", "eigenvalues_and_nyquist_agree" (every status ok),
+/// "sweep": [loopAnalysisJson of each time]}.
+nlohmann::json flightSweepJson(flight::Plane plane, const std::vector<flight::LoopAnalysis>& sweep);
 
 }  // namespace lvstab::report
