@@ -19,6 +19,7 @@
 #include "lvstab/core/status.h"
 #include "lvstab/model/pogo_analysis.h"
 #include "lvstab/model/vehicle.h"
+#include "lvstab/report/dispersion_json.h"
 #include "lvstab/uncertainty/dispersion.h"
 #include "lvstab/uncertainty/parameters.h"
 
@@ -164,6 +165,13 @@ the probability of a growing root, the damping percentiles and every sample.)doc
       .def_property_readonly("samples", [](const Dispersion& d) { return d.options.samples; })
       .def_property_readonly("seed", [](const Dispersion& d) { return d.options.seed; })
       .def_property_readonly("lhs", [](const Dispersion& d) { return d.options.latin_hypercube; })
+      .def(
+          "to_dict",
+          [](const Dispersion& d) {
+            return toPython(
+                report::dispersionJson(u::summarize(d.samples, d.nominal, d.options)));
+          },
+          "The summary as `lvstab dispersion --json` writes it (the same writer), as a dict.")
       .def_readonly("failed", &Dispersion::failed, "Samples that could not be analysed.")
       .def_readonly("growing", &Dispersion::growing, "Analysed samples with a growing root.")
       .def_property_readonly("analysed", &Dispersion::analysed)

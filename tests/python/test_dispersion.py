@@ -66,6 +66,11 @@ def test_samples_are_bit_identical_to_the_cli(tmp_path, result):
             root["damping_percentiles"][key] for key in PERCENTILE_KEYS]
 
 
+def test_to_dict_equals_the_cli_json(tmp_path, result):
+    summary, _, _ = cli_run(tmp_path)
+    assert result.to_dict() == summary
+
+
 def test_shapes_dtypes_and_status(result):
     n, p, r = SAMPLES, len(result.parameters), result.nominal_frequency_hz.size
     assert p == 4 and r >= 4
