@@ -50,7 +50,8 @@ double secondsSince(std::chrono::steady_clock::time_point t0) {
 /// range(0): 1 with margins at every time (both sides), 0 without.
 void BM_PogoSweep151(benchmark::State& state) {
   const Schedule s = defaultSchedule();
-  const bool margins = state.range(0) != 0;
+  const pogo::MarginScope margins =
+      state.range(0) != 0 ? pogo::MarginScope::kBand : pogo::MarginScope::kNone;
   pogo::PogoOptions options = s.options;
   options.margins = margins;
   // The baseline: 151 separate one-time analyses (as `lvstab pogo` at each time).
@@ -83,5 +84,57 @@ void BM_PogoSweep151(benchmark::State& state) {
       static_cast<double>(cold_iterations) / static_cast<double>(s.problems.size());
 }
 BENCHMARK(BM_PogoSweep151)->Arg(1)->Arg(0)->Unit(benchmark::kMillisecond)->Iterations(1);
+
+}  // namespace
+
+namespace {
+
+/// The sweep without margins, its time split by stage (summed over the 151 times, ms) and the
+/// evaluations of R(s) per time.
+void BM_PogoSweep151Stages(benchmark::State& state) {
+  const Schedule s = defaultSchedule();
+  pogo::PogoOptions options = s.options;
+  options.margins = state.range(0) != 0 ? pogo::MarginScope::kBand : pogo::MarginScope::kNone;
+  pogo::SweepOptions so;
+  so.times_s = s.times_s;
+  so.margins = options.margins;
+  long evaluations = 0;
+  const auto counted = [&s, &evaluations](double t) {
+    const pogo::CoupledProblem& p = s.problems[static_cast<std::size_t>(std::lround(t))];
+    return p.withImpedance([&p, &evaluations](Complex z) {
+      ++evaluations;
+      return p.impedance(z);
+    });
+  };
+  pogo::SweepResult r;
+  for (auto _ : state) {
+    evaluations = 0;
+    r = pogo::sweep(counted, options, so);
+  }
+  double fit = 0.0, eigen = 0.0, refine = 0.0, count = 0.0, total = 0.0;
+  double contour = 0.0;
+  for (const pogo::SweepStep& step : r.steps) {
+    total += step.seconds;
+    if (step.result.fast) {
+      fit += step.result.fast->fit_seconds;
+      eigen += step.result.fast->eigen_seconds;
+    }
+    if (step.result.exact) {
+      refine += step.result.exact->refine_seconds;
+      count += step.result.exact->completeness_seconds;
+      contour += step.result.exact->completeness.contour_evaluations;
+    }
+  }
+  const double n = static_cast<double>(r.steps.size());
+  state.counters["fit_ms"] = 1e3 * fit;
+  state.counters["eigen_ms"] = 1e3 * eigen;
+  state.counters["refine_ms"] = 1e3 * refine;
+  state.counters["count_ms"] = 1e3 * count;
+  state.counters["rest_ms"] = 1e3 * (total - fit - eigen - refine - count);
+  state.counters["R_evals_per_time"] = static_cast<double>(evaluations) / n;
+  state.counters["contour_evals_per_time"] = contour / n;
+  state.counters["fit_iterations_per_time"] = r.meanFitIterations();
+}
+BENCHMARK(BM_PogoSweep151Stages)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond)->Iterations(1);
 
 }  // namespace

@@ -48,6 +48,7 @@ PogoOptions resolveOptions(const model::Vehicle& vehicle, const Overrides& overr
   if (overrides.fmax_hz) options.band.fmax_hz = *overrides.fmax_hz;
   if (overrides.fit_order) options.fast.fit_order = *overrides.fit_order;
   if (overrides.fit_tolerance) options.fast.fit_tolerance = *overrides.fit_tolerance;
+  if (overrides.margins) options.margins = *overrides.margins;
   options.validate();
   if (vehicle.propulsion && vehicle.propulsion->hasMeasuredElements() &&
       options.method != Method::kFast) {

@@ -44,6 +44,26 @@ Method methodFromString(const std::string& name) {
       "pogo option method: expected one of direct, fast, exact, all, found '{}'", name));
 }
 
+const char* toString(MarginScope scope) {
+  switch (scope) {
+    case MarginScope::kNone:
+      return "none";
+    case MarginScope::kBand:
+      return "band";
+    case MarginScope::kAll:
+      return "all";
+  }
+  return "?";
+}
+
+MarginScope marginScopeFromString(const std::string& name) {
+  if (name == "none") return MarginScope::kNone;
+  if (name == "band") return MarginScope::kBand;
+  if (name == "all") return MarginScope::kAll;
+  throw InputError(
+      fmt::format("pogo option margins: expected one of none, band, all, found '{}'", name));
+}
+
 const char* toString(PogoStatus status) {
   switch (status) {
     case PogoStatus::kOk:
@@ -148,35 +168,14 @@ std::string joined(const std::vector<std::string>& parts) {
   return out;
 }
 
-/// An extra start's root this close (relative) to a fast eigenvalue is that root: dropped.
-constexpr double kSameRootShare = 1e-6;
-
-/// The fast eigenvalues and the roots Newton on the exact det T finds from the extra starts
-/// that no fast eigenvalue is close to (a root the fast method missed). A start that does not
-/// converge adds nothing (and is not counted as a failed refinement).
-std::vector<Complex> withExtraStarts(const CoupledProblem& problem, std::vector<Complex> candidates,
-                                     const std::vector<Complex>& extra, const Band& band,
-                                     const RefineOptions& refine) {
-  const double omega_ref = band.omegaMax();
-  const auto known = [&](Complex z) {
-    return std::any_of(candidates.begin(), candidates.end(),
-                       [&](Complex c) { return std::abs(c - z) <= kSameRootShare * std::abs(z); });
-  };
-  for (const Complex& z0 : extra) {
-    const detail::NewtonResult r = detail::newtonOnDeterminant(
-        problem, z0, omega_ref, {}, refine.max_iterations, refine.tolerance, 0.2 * omega_ref);
-    if (r.converged && r.s.imag() >= 0.0 && !known(r.s)) candidates.push_back(r.s);
-  }
-  return candidates;
-}
-
-/// Margins of the band roots and the growing complex roots (R(s) known only on the
-/// imaginary axis: none).
-void addMargins(const CoupledProblem& problem, double omega_ref, PogoResult& out) {
+/// Margins of the roots the scope selects (R(s) known only on the imaginary axis: none).
+void addMargins(const CoupledProblem& problem, double omega_ref, MarginScope scope,
+                PogoResult& out) {
   for (std::size_t i = 0; i < out.roots.size(); ++i) {
     const Root& r = out.roots[i];
+    const bool outside = r.kind == RootKind::kOutsideBand;
     const bool wanted =
-        r.kind == RootKind::kBand || (r.growing() && r.kind == RootKind::kOutsideBand);
+        r.kind == RootKind::kBand || (outside && (r.growing() || scope == MarginScope::kAll));
     if (!wanted || !r.converged) continue;
     try {
       out.margins[i] = rootMargins(problem, r.s, omega_ref);
@@ -263,13 +262,12 @@ bool runFast(const CoupledProblem& problem, const PogoOptions& options,
   return false;
 }
 
-/// The exact method from the fast eigenvalues and the extra starts (its time includes the
-/// fast method's).
+/// The exact method from the fast eigenvalues, the extra starts kept for a count that finds
+/// roots missing (its time includes the fast method's).
 void runExact(const CoupledProblem& problem, const PogoOptions& options, PogoResult& out) {
   const auto t0 = std::chrono::steady_clock::now();
-  const std::vector<Complex> starts = withExtraStarts(
-      problem, out.fast->eigenvalues, options.extra_starts, options.band, options.refine);
-  out.exact = refineAndCount(problem, starts, out.fast->fit, options.band, options.refine);
+  out.exact = refineAndCount(problem, out.fast->eigenvalues, out.fast->fit, options.band,
+                             options.refine, options.extra_starts);
   out.exact_seconds = secondsSince(t0) + out.fast_seconds;
 }
 
@@ -419,7 +417,8 @@ PogoResult analyze(const CoupledProblem& problem, const PogoOptions& options, do
   out.roots = reportedRoots(problem, options, out);
   if (out.fast && options.name_roots) nameRoots(problem, options, out);
   out.margins.assign(out.roots.size(), std::nullopt);
-  if (options.margins) addMargins(problem, options.band.omegaMax(), out);
+  if (options.margins != MarginScope::kNone)
+    addMargins(problem, options.band.omegaMax(), options.margins, out);
   setStability(out);
   collectSolverReasons(out, reasons);
   collectDirectReasons(options, out, reasons);

@@ -107,11 +107,28 @@ void CoupledProblem::assembleScaled(Complex s, double omega_ref, MatrixXcd& t) c
   assembleScaled(s, omega_ref, impedance_(s), t);
 }
 
+Matrix42cd CoupledProblem::impedanceDerivativeCentral(Complex s, double omega_ref) const {
+  constexpr double kStepShare = 1e-8;
+  const double h = kStepShare * std::max(std::abs(s), 1e-2 * omega_ref);
+  return Matrix42cd((impedance_(s + h) - impedance_(s - h)) / (2.0 * h));
+}
+
 void CoupledProblem::assembleScaledWithDerivative(Complex s, double omega_ref, MatrixXcd& t,
                                                   MatrixXcd& dt) const {
-  const Matrix42cd r = impedance_(s);
+  assembleScaledWithDerivative(s, omega_ref, impedance_(s), impedanceDerivative(s, omega_ref), t,
+                               dt);
+}
+
+void CoupledProblem::assembleScaledForNewton(Complex s, double omega_ref, MatrixXcd& t,
+                                             MatrixXcd& dt) const {
+  assembleScaledWithDerivative(s, omega_ref, impedance_(s),
+                               impedanceDerivativeCentral(s, omega_ref), t, dt);
+}
+
+void CoupledProblem::assembleScaledWithDerivative(Complex s, double omega_ref, const Matrix42cd& r,
+                                                  const Matrix42cd& dr, MatrixXcd& t,
+                                                  MatrixXcd& dt) const {
   assembleScaled(s, omega_ref, r, t);
-  const Matrix42cd dr = impedanceDerivative(s, omega_ref);
   const double w2 = omega_ref * omega_ref;
   dt.resize(size(), size());
   dt = (2.0 * s / w2) * mass_s_.cast<Complex>() + (1.0 / w2) * damping_s_.cast<Complex>();

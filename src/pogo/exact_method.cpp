@@ -525,8 +525,8 @@ bool placeRegion(const Band& band, const std::vector<Complex>& known, Region& r)
 /// max_search_starts starts: a coarser grid beyond) and next to each pole of R. Returns the
 /// roots added inside the region.
 int searchMissing(const CoupledProblem& problem, const Region& region,
-                  const std::vector<Complex>& poles, int missing, const RefineOptions& options,
-                  double omega_ref, RootSet& roots, Completeness& c) {
+                  const std::vector<Complex>& poles, const std::vector<Complex>& first, int missing,
+                  const RefineOptions& options, double omega_ref, RootSet& roots, Completeness& c) {
   int added = 0;
   const auto searchFrom = [&](Complex s0) {
     const detail::NewtonResult r = newtonFrom(problem, s0, omega_ref, roots.values(), options);
@@ -535,6 +535,10 @@ int searchMissing(const CoupledProblem& problem, const Region& region,
     if (!region.contains(s)) return;
     if (roots.add(r)) ++added;
   };
+  for (const Complex& s0 : first) {
+    if (added >= missing) break;
+    searchFrom(s0);
+  }
   const double f0 = hzFromRadPerSecond(region.im0);
   const double f1 = hzFromRadPerSecond(region.im1);
   const auto rows = static_cast<double>(kSearchDamping.size());
@@ -568,7 +572,8 @@ int searchMissing(const CoupledProblem& problem, const Region& region,
 /// Stages 2-4: the argument-principle count in the band region and the search when it does
 /// not match the roots found.
 Completeness countInRegion(const CoupledProblem& problem, const ImpedanceFit& fit, const Band& band,
-                           const RefineOptions& options, RootSet& roots) {
+                           const RefineOptions& options, const std::vector<Complex>& search_first,
+                           RootSet& roots) {
   const double omega_ref = band.omegaMax();
   Completeness c;
   Region region{-band.decayLimit(), band.decayLimit(), band.omegaMin(), band.omegaMax()};
@@ -623,8 +628,8 @@ Completeness countInRegion(const CoupledProblem& problem, const ImpedanceFit& fi
         "region may be missing from the fit); ",
         c.count, c.found);
   } else {
-    c.recovered =
-        searchMissing(problem, region, c.poles, c.count - c.found, options, omega_ref, roots, c);
+    c.recovered = searchMissing(problem, region, c.poles, search_first, c.count - c.found, options,
+                                omega_ref, roots, c);
     c.found = countFound();
     if (c.found == c.count) {
       c.status = CompletenessStatus::kRecovered;
@@ -656,8 +661,8 @@ Completeness countInRegion(const CoupledProblem& problem, const ImpedanceFit& fi
 }  // namespace
 
 ExactResult refineAndCount(const CoupledProblem& problem, const std::vector<Complex>& candidates,
-                           const ImpedanceFit& fit, const Band& band,
-                           const RefineOptions& options) {
+                           const ImpedanceFit& fit, const Band& band, const RefineOptions& options,
+                           const std::vector<Complex>& search_first) {
   band.validate();
   options.validate();
   ExactResult out;
@@ -666,7 +671,7 @@ ExactResult refineAndCount(const CoupledProblem& problem, const std::vector<Comp
   out.not_converged = refineCandidates(problem, candidates, band, options, roots);
   out.refine_seconds = secondsSince(t0);
   t0 = std::chrono::steady_clock::now();
-  out.completeness = countInRegion(problem, fit, band, options, roots);
+  out.completeness = countInRegion(problem, fit, band, options, search_first, roots);
   out.completeness_seconds = secondsSince(t0);
   std::vector<Root> list = roots.take();
   for (const Root& r : list)

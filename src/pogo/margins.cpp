@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <numbers>
 
 #include <fmt/format.h>
@@ -9,23 +10,49 @@
 #include <Eigen/LU>
 
 #include "lvstab/core/error.h"
+#include "newton.h"
 
 namespace lvstab::pogo {
 
 namespace {
 
-constexpr double kMaxPhaseStepRad = 0.3;
-constexpr double kMaxRelativeParameterStep = 0.5;  ///< |dg| <= 0.5 g, |dc| <= 0.5 max(c, 1)
-constexpr double kRootTolerance = 1e-14;           ///< Newton on det T: |step| <= this |s|
-constexpr double kMaxRootStepShare = 0.05;         ///< |Newton step| <= this |s|
-constexpr double kInverseIterationShift = 1e-10;   ///< relative shift of s for the null vectors
+// Continuation in u (u = ln g or ln c; u = phi for the phase), then a safeguarded Newton
+// on Re s(u) = 0 inside the bracket where Re s changed sign.
+constexpr double kFirstStep = 0.25;               ///< first |du| (ln units or rad)
+constexpr double kMaxStepLog = 1.0;               ///< largest |du| for ln g, ln c
+constexpr double kMaxStepPhaseRad = 0.5;          ///< largest |du| for phi
+constexpr double kMinStep = 1e-6;                 ///< |du| below this: the root is lost
+constexpr double kStepGrowth = 2.0;               ///< after an easy corrector
+constexpr int kEasyCorrector = 3;                 ///< corrector iterations counted easy
+constexpr double kCorrectorShare = 0.5;           ///< |s - s_pred| <= this |s_pred - s_prev|
+constexpr double kContinuationTolerance = 1e-11;  ///< Newton on det T during the walk
+constexpr double kFinalTolerance = 1e-13;         ///< Newton on det T at the neutral point
+constexpr double kStagnationShare = 1e-10;        ///< a step no smaller than the last, below this
+                                                  ///< share of |s|: rounding, accepted
+constexpr double kMaxRootStepShare = 0.05;        ///< |Newton step| <= this |s|
+constexpr double kNullVectorShift = 1e-13;        ///< T + this ||T|| I for the null vectors
+constexpr double kBracketInterior = 0.02;         ///< Newton iterate this close to an end: bisect
+constexpr int kMaxFollowSteps = 200;
+constexpr double kRealAxisShare = 1e-2;  ///< lost with |Im s| below this |s|: turned real ///< cap
+                                         ///< on the walk to zero coupling
 
-/// The perturbed pencil at parameter value p: T^ (scaled as the problem's) and its
-/// derivatives in s and in p at s.
+/// The perturbed pencil T^(s; p) (scaled as the problem's), with dT^/ds and dT^/dp; R(s)
+/// and its derivative by one central difference (3 evaluations of R).
 struct Pencil {
   const CoupledProblem& problem;
   double omega_ref;
   MarginParameter parameter;
+  MatrixXcd damping_s;  ///< D C D of the problem (D its DOF scale)
+  /// R' by the converged 4-point stencil (CoupledProblem::impedanceDerivative) instead of one
+  /// central difference: for the walk to zero coupling, whose feed roots end on a pole of R
+  /// (closer than the central difference's step).
+  bool accurate_derivative = false;
+
+  Pencil(const CoupledProblem& p, double w, MarginParameter which, bool accurate = false)
+      : problem(p), omega_ref(w), parameter(which), accurate_derivative(accurate) {
+    const VectorXd& d = p.dofScale();
+    damping_s = (d.asDiagonal() * p.damping() * d.asDiagonal()).cast<Complex>();
+  }
 
   [[nodiscard]] Complex couplingFactor(double p) const {
     switch (parameter) {
@@ -38,38 +65,28 @@ struct Pencil {
     }
     return {1.0, 0.0};
   }
-  [[nodiscard]] double dampingFactor(double p) const {
-    return parameter == MarginParameter::kDamping ? p : 1.0;
-  }
-
-  MatrixXcd mass_s, damping_s;  ///< D M D and D C D of the problem (D its DOF scale)
-
-  Pencil(const CoupledProblem& p, double w, MarginParameter which)
-      : problem(p), omega_ref(w), parameter(which) {
-    const VectorXd& d = p.dofScale();
-    mass_s = (d.asDiagonal() * p.mass() * d.asDiagonal()).cast<Complex>();
-    damping_s = (d.asDiagonal() * p.damping() * d.asDiagonal()).cast<Complex>();
-  }
 
   /// T^(s; p), dT^/ds and dT^/dp.
   void assemble(Complex s, double p, MatrixXcd& t, MatrixXcd& ds, MatrixXcd& dp) const {
     const double w2 = omega_ref * omega_ref;
-    MatrixXcd t_full, ds_full, t_free;
-    problem.assembleScaledWithDerivative(s, omega_ref, t_full, ds_full);
-    problem.assembleScaled(s, omega_ref, Matrix42cd::Zero(), t_free);
-    const MatrixXcd ds_free = (2.0 * s / w2) * mass_s + (1.0 / w2) * damping_s;
-    const MatrixXcd coupling = t_full - t_free;       // -s L_sp R L_qs, scaled
-    const MatrixXcd coupling_ds = ds_full - ds_free;  // its derivative in s
+    const Matrix42cd r = problem.impedance(s);
+    const Matrix42cd dr = accurate_derivative ? problem.impedanceDerivative(s, omega_ref)
+                                              : problem.impedanceDerivativeCentral(s, omega_ref);
     const Complex k = couplingFactor(p);
-    const double c = dampingFactor(p);
-    t = t_free + ((c - 1.0) * s / w2) * damping_s + k * coupling;
-    ds = ds_free + ((c - 1.0) / w2) * damping_s + k * coupling_ds;
+    MatrixXcd t_free, ds_free;
+    problem.assembleScaledWithDerivative(s, omega_ref, Matrix42cd::Zero(), Matrix42cd::Zero(),
+                                         t_free, ds_free);
+    problem.assembleScaledWithDerivative(s, omega_ref, k * r, k * dr, t, ds);
+    if (parameter == MarginParameter::kDamping) {
+      t += ((p - 1.0) * s / w2) * damping_s;
+      ds += ((p - 1.0) / w2) * damping_s;
+    }
     switch (parameter) {
       case MarginParameter::kGain:
-        dp = coupling;
+        dp = (t - t_free) / k;  // the coupling term
         break;
       case MarginParameter::kPhase:
-        dp = Complex(0.0, 1.0) * k * coupling;
+        dp = Complex(0.0, 1.0) * (t - t_free);
         break;
       case MarginParameter::kDamping:
         dp = (s / w2) * damping_s;
@@ -78,78 +95,183 @@ struct Pencil {
   }
 };
 
-/// Newton on det T(s; p) from s; returns the refined root (or nullopt).
-std::optional<Complex> refineRoot(const Pencil& pencil, Complex s, double p,
-                                  const MarginOptions& options) {
-  MatrixXcd t, ds, dp;
-  for (int it = 0; it < options.max_root_iterations; ++it) {
-    pencil.assemble(s, p, t, ds, dp);
-    const Eigen::PartialPivLU<MatrixXcd> lu(t);
-    const Complex ratio = lu.solve(ds).trace();                              // f'/f = tr(T^-1 T')
-    if (!std::isfinite(std::abs(ratio)) || ratio == Complex(0.0)) return s;  // on the root
-    Complex step = -1.0 / ratio;
-    const double cap = kMaxRootStepShare * std::abs(s);
-    if (std::abs(step) > cap) step *= cap / std::abs(step);
-    s += step;
-    if (std::abs(step) <= kRootTolerance * std::abs(s)) return s;
-  }
-  return std::nullopt;
-}
+/// A root of T(s; p) and its sensitivity ds/dp there.
+struct PathPoint {
+  Complex s;
+  Complex dsdp;
+  int iterations = 0;
+};
 
-/// ds/dp = -(u^H T_p v) / (u^H T' v) at a root, u and v by inverse iteration on one LU.
-Complex rootSensitivity(const Pencil& pencil, Complex s, double p) {
-  MatrixXcd t, ds, dp;
-  pencil.assemble(s, p, t, ds, dp);
-  // Inverse iteration needs T(s) near-singular, not exactly: shift off an exact root.
-  MatrixXcd t_shifted, ds_unused, dp_unused;
-  pencil.assemble(s * (1.0 + kInverseIterationShift), p, t_shifted, ds_unused, dp_unused);
-  const Eigen::PartialPivLU<MatrixXcd> lu(t_shifted);
+/// ds/dp = -(u^H T_p v) / (u^H T' v), u and v by inverse iteration on one LU of T (shifted
+/// by a tiny multiple of the identity: T is singular to rounding at the root).
+Complex sensitivity(const MatrixXcd& t, const MatrixXcd& ds, const MatrixXcd& dp) {
+  const MatrixXcd shifted =
+      t + Complex(kNullVectorShift * t.norm(), 0.0) * MatrixXcd::Identity(t.rows(), t.cols());
+  const Eigen::PartialPivLU<MatrixXcd> lu(shifted);
   VectorXcd v = VectorXcd::Ones(t.rows());
   VectorXcd u = VectorXcd::Ones(t.rows());
-  const MatrixXcd th = t_shifted.adjoint();
-  const Eigen::PartialPivLU<MatrixXcd> lu_h(th);
-  for (int k = 0; k < 3; ++k) {
+  for (int k = 0; k < 2; ++k) {
     v = lu.solve(v).normalized();
-    u = lu_h.solve(u).normalized();
+    u = lu.adjoint().solve(u).normalized();
   }
   return -(u.dot(dp * v)) / (u.dot(ds * v));
+}
+
+/// Newton on det T(s; p) from s (steps capped), with ds/dp at the root from the matrices of
+/// the last iteration (no further evaluation of R); nullopt when it does not converge.
+std::optional<PathPoint> refineRoot(const Pencil& pencil, Complex s, double p, double tolerance,
+                                    const MarginOptions& options) {
+  MatrixXcd t, ds, dp;
+  double last = std::numeric_limits<double>::infinity();
+  for (int it = 1; it <= options.max_root_iterations; ++it) {
+    pencil.assemble(s, p, t, ds, dp);
+    if (!t.allFinite() || !ds.allFinite()) return std::nullopt;
+    const Eigen::PartialPivLU<MatrixXcd> lu(t);
+    const Complex ratio = lu.solve(ds).trace();  // f'/f = tr(T^-1 T')
+    const bool on_root = !std::isfinite(std::abs(ratio)) || ratio == Complex(0.0);
+    Complex step = on_root ? Complex(0.0) : -1.0 / ratio;
+    const double cap = kMaxRootStepShare * std::abs(s);
+    if (std::abs(step) > cap) step *= cap / std::abs(step);
+    const double size = std::abs(step);
+    const bool stalled = size >= last && last <= kStagnationShare * std::abs(s);
+    if (on_root || stalled || size <= tolerance * std::abs(s)) {
+      return PathPoint{s + step, sensitivity(t, ds, dp), it};
+    }
+    s += step;
+    last = size;
+  }
+  return std::nullopt;
 }
 
 double nominalValue(MarginParameter parameter) {
   return parameter == MarginParameter::kPhase ? 0.0 : 1.0;
 }
 
-/// Keeps p in its domain and the step within its cap.
-double limitStep(MarginParameter parameter, double p, double step) {
-  const double cap = parameter == MarginParameter::kPhase
-                         ? kMaxPhaseStepRad
-                         : kMaxRelativeParameterStep * std::max(std::abs(p), 1.0);
-  step = std::clamp(step, -cap, cap);
-  if (parameter != MarginParameter::kPhase && p + step <= 0.0) step = -0.5 * p;
-  return step;
+/// The continuation variable: u = ln p for the gain and the damping factor, u = phi.
+struct Variable {
+  MarginParameter parameter;
+  [[nodiscard]] bool logarithmic() const { return parameter != MarginParameter::kPhase; }
+  [[nodiscard]] double p(double u) const { return logarithmic() ? std::exp(u) : u; }
+  [[nodiscard]] double dpdu(double u) const { return logarithmic() ? std::exp(u) : 1.0; }
+  [[nodiscard]] double maxStep() const { return logarithmic() ? kMaxStepLog : kMaxStepPhaseRad; }
+};
+
+/// A point of the path: u, the root, ds/du.
+struct Sample {
+  double u = 0.0;
+  Complex s;
+  Complex dsdu;
+};
+
+/// The outcome of one walk in u.
+struct Walk {
+  bool crossed = false;
+  Sample a, b;  ///< the bracket (Re s changed sign from a to b) when crossed
+  bool lost = false;
+  double lost_at = 0.0;
+  Complex lost_s;  ///< the last root on the path
+};
+
+/// Walks from `start` in the direction of `limit` until Re s changes sign, the limit is
+/// reached, or the root is lost (the corrector fails down to kMinStep). Counts steps.
+Walk walkTo(const Pencil& pencil, const Variable& var, Sample start, double limit,
+            const MarginOptions& options, int& steps) {
+  Walk w;
+  const double direction = limit > start.u ? 1.0 : -1.0;
+  double du = kFirstStep;
+  Sample cur = start;
+  while (direction * (limit - cur.u) > 0.0) {
+    if (steps >= options.max_steps) {
+      w.lost = true;
+      w.lost_at = var.p(cur.u);
+      return w;
+    }
+    ++steps;
+    const double u_next =
+        direction > 0.0 ? std::min(cur.u + du, limit) : std::max(cur.u - du, limit);
+    const Complex predicted = cur.s + cur.dsdu * (u_next - cur.u);
+    const std::optional<PathPoint> next =
+        refineRoot(pencil, predicted, var.p(u_next), kContinuationTolerance, options);
+    const bool jumped =
+        next && std::abs(next->s - predicted) >
+                    kCorrectorShare * std::abs(predicted - cur.s) + 1e-9 * std::abs(cur.s);
+    if (!next || jumped) {
+      du *= 0.5;
+      if (du < kMinStep) {
+        w.lost = true;
+        w.lost_at = var.p(cur.u);
+        w.lost_s = cur.s;
+        return w;
+      }
+      continue;
+    }
+    const Sample s_next{u_next, next->s, next->dsdp * var.dpdu(u_next)};
+    if ((cur.s.real() < 0.0) != (s_next.s.real() < 0.0) || s_next.s.real() == 0.0) {
+      w.crossed = true;
+      w.a = cur;
+      w.b = s_next;
+      return w;
+    }
+    cur = s_next;
+    if (next->iterations <= kEasyCorrector) du = std::min(kStepGrowth * du, var.maxStep());
+  }
+  return w;
 }
 
-/// The last two parameter values with Re s of opposite signs (regula falsi bracket).
-struct Bracket {
-  double p_neg = 0.0, f_neg = 0.0, p_pos = 0.0, f_pos = 0.0;
-  bool has_neg = false, has_pos = false;
-  void update(double p, double f) {
-    if (f < 0.0) {
-      p_neg = p;
-      f_neg = f;
-      has_neg = true;
-    } else if (f > 0.0) {
-      p_pos = p;
-      f_pos = f;
-      has_pos = true;
+/// Newton on Re s(u) = 0 inside the bracket [a, b] (bisection when the Newton iterate leaves
+/// it or the refinement fails); the root at the neutral point refined to kFinalTolerance.
+bool solveBracket(const Pencil& pencil, const Variable& var, Sample a, Sample b,
+                  const MarginOptions& options, int& steps, Margin& m) {
+  while (steps < options.max_steps) {
+    ++steps;
+    const Sample& near = std::abs(a.s.real()) < std::abs(b.s.real()) ? a : b;
+    const double lo = std::min(a.u, b.u), hi = std::max(a.u, b.u);
+    const double slope = near.dsdu.real();
+    double u = slope != 0.0 ? near.u - near.s.real() / slope : 0.5 * (lo + hi);
+    const double interior = kBracketInterior * (hi - lo);
+    if (!(u > lo + interior && u < hi - interior)) u = 0.5 * (lo + hi);
+    const Complex predicted = near.s + near.dsdu * (u - near.u);
+    const std::optional<PathPoint> r =
+        refineRoot(pencil, predicted, var.p(u), kFinalTolerance, options);
+    if (!r) return false;
+    const Sample x{u, r->s, r->dsdp * var.dpdu(u)};
+    if (std::abs(x.s.real()) <= options.tolerance * std::abs(x.s)) {
+      m.found = true;
+      m.value = var.p(u);
+      m.neutral_frequency_hz = std::abs(x.s.imag()) / (2.0 * std::numbers::pi);
+      return true;
+    }
+    if ((x.s.real() < 0.0) == (a.s.real() < 0.0)) {
+      a = x;
+    } else {
+      b = x;
     }
   }
-  [[nodiscard]] bool valid() const { return has_neg && has_pos; }
-  [[nodiscard]] bool contains(double p) const {
-    return p > std::min(p_neg, p_pos) && p < std::max(p_neg, p_pos);
+  return false;
+}
+
+/// The walks of a parameter: the destabilizing direction for the gain (up for a stable root,
+/// down for a growing one) and the damping factor (down for a stable root, up for a growing
+/// one); both directions for the phase, the second only as far as the first crossing.
+std::vector<double> walkLimits(MarginParameter parameter, bool growing,
+                               const MarginOptions& options) {
+  switch (parameter) {
+    case MarginParameter::kGain:
+      return {growing ? -std::log(options.max_gain) : std::log(options.max_gain)};
+    case MarginParameter::kDamping:
+      return {growing ? std::log(options.max_damping_factor)
+                      : -std::log(options.max_damping_factor)};
+    case MarginParameter::kPhase:
+      return {std::numbers::pi, -std::numbers::pi};
   }
-  [[nodiscard]] double secant() const { return p_neg - f_neg * (p_pos - p_neg) / (f_pos - f_neg); }
-};
+  return {};
+}
+
+std::string rangeText(MarginParameter parameter, double limit) {
+  if (parameter == MarginParameter::kPhase) return "(-180, 180] deg";
+  return limit > 0.0 ? fmt::format("[1, {}]", std::exp(limit))
+                     : fmt::format("[{}, 1]", std::exp(limit));
+}
 
 }  // namespace
 
@@ -176,51 +298,70 @@ Margin rootMargin(const CoupledProblem& problem, Complex s, double omega_ref,
                   MarginParameter parameter, const MarginOptions& options) {
   options.validate();
   const Pencil pencil(problem, omega_ref, parameter);
+  const Variable var{parameter};
   Margin m;
   m.parameter = parameter;
-  double p = nominalValue(parameter);
-  const double limit =
-      parameter == MarginParameter::kGain ? options.max_gain : options.max_damping_factor;
-  Bracket bracket;
-  for (m.steps = 0; m.steps < options.max_steps; ++m.steps) {
-    const std::optional<Complex> root = refineRoot(pencil, s, p, options);
-    if (!root) {
-      m.message = fmt::format("the root was lost at {} = {}", toString(parameter), p);
-      return m;
+  const std::optional<PathPoint> root =
+      refineRoot(pencil, s, nominalValue(parameter), kFinalTolerance, options);
+  if (!root) {
+    m.message = "the root does not converge on the exact T(s)";
+    return m;
+  }
+  if (std::abs(root->s.real()) <= options.tolerance * std::abs(root->s)) {
+    m.found = true;
+    m.value = nominalValue(parameter);
+    m.neutral_frequency_hz = std::abs(root->s.imag()) / (2.0 * std::numbers::pi);
+    return m;
+  }
+  const Sample start{0.0, root->s, root->dsdp * var.dpdu(0.0)};
+  const std::vector<double> limits = walkLimits(parameter, root->s.real() > 0.0, options);
+  std::vector<std::string> reasons;
+  bool answered = true;  ///< every walk ended with an answer (no crossing), none lost
+  for (double limit : limits) {
+    if (m.found) limit = std::copysign(std::min(std::abs(limit), std::abs(m.value)), limit);
+    Walk w = walkTo(pencil, var, start, limit, options, m.steps);
+    if (w.lost && std::abs(w.lost_s.imag()) <= kRealAxisShare * std::abs(w.lost_s)) {
+      // A complex root meeting its conjugate on the real axis (a branch point of s(p)): it
+      // turns real, and no oscillatory neutral point lies further along this path.
+      reasons.push_back(fmt::format(
+          "Re s keeps its sign until the root meets its conjugate on the real axis at {} = "
+          "{:.6g} (s = {:.6g}{:+.3g}j): no oscillatory neutral point",
+          toString(parameter), w.lost_at, w.lost_s.real(), w.lost_s.imag()));
+      continue;
     }
-    s = *root;
-    if (std::abs(s.real()) <= options.tolerance * std::abs(s)) {
-      m.found = true;
-      m.value = p;
-      m.neutral_frequency_hz = std::abs(s.imag()) / (2.0 * std::numbers::pi);
-      return m;
+    if (w.lost) {
+      answered = false;
+      reasons.push_back(fmt::format("the root was lost at {} = {:.6g} (s = {:.6g}{:+.6g}j)",
+                                    toString(parameter), w.lost_at, w.lost_s.real(),
+                                    w.lost_s.imag()));
+      continue;
     }
-    const Complex dsdp = rootSensitivity(pencil, s, p);
-    if (!(std::abs(dsdp.real()) > 0.0) || !std::isfinite(dsdp.real())) {
-      m.message =
-          fmt::format("Re s does not change with the parameter (ds/dp = {} {}j at s = {} {}j)",
-                      dsdp.real(), dsdp.imag(), s.real(), s.imag());
-      return m;
+    if (!w.crossed) {
+      if (!m.found)
+        reasons.push_back(fmt::format("Re s keeps its sign for {} in {}", toString(parameter),
+                                      rangeText(parameter, limit)));
+      continue;
     }
-    double step = limitStep(parameter, p, -s.real() / dsdp.real());
-    // Safeguard: once Re s changed sign between two parameter values, the neutral point lies
-    // between them; a Newton step leaving that bracket is replaced by the secant step.
-    bracket.update(p, s.real());
-    if (bracket.valid() && !bracket.contains(p + step)) step = bracket.secant() - p;
-    s += dsdp * step;  // predictor for the next refinement
-    p += step;
-    if (parameter == MarginParameter::kPhase && std::abs(p) > std::numbers::pi) {
-      m.message = "no rotation in (-pi, pi] makes the root neutral";
-      return m;
-    }
-    if (parameter != MarginParameter::kPhase && (p > limit || p < 1.0 / limit)) {
-      m.beyond_limit = true;
-      m.message = fmt::format("the root does not reach the axis for {} in [{}, {}]",
-                              toString(parameter), 1.0 / limit, limit);
-      return m;
+    Margin trial = m;
+    trial.found = false;
+    if (solveBracket(pencil, var, w.a, w.b, options, m.steps, trial)) {
+      if (!m.found || std::abs(trial.value) < std::abs(m.value)) {
+        trial.steps = m.steps;
+        m = trial;
+      }
+    } else {
+      answered = false;
+      reasons.push_back(
+          fmt::format("Newton on Re s = 0 did not converge in {} steps", options.max_steps));
     }
   }
-  m.message = fmt::format("not converged in {} steps", options.max_steps);
+  if (m.found) {
+    m.message.clear();
+    return m;
+  }
+  // The whole range walked without a crossing is an answer; a lost root is not.
+  m.beyond_limit = answered;
+  for (const std::string& r : reasons) m.message += (m.message.empty() ? "" : "; ") + r;
   return m;
 }
 
@@ -233,26 +374,39 @@ RootMargins rootMargins(const CoupledProblem& problem, Complex s, double omega_r
 
 std::optional<Complex> followToUncoupled(const CoupledProblem& problem, Complex s, double omega_ref,
                                          double min_gain, const MarginOptions& options) {
-  constexpr double kGainStep = 0.7;  ///< g <- 0.7 g
-  const Pencil pencil(problem, omega_ref, MarginParameter::kGain);
-  double g = 1.0;
-  while (g > min_gain) {
-    const double next = std::max(min_gain, kGainStep * g);
-    const Complex dsdg = rootSensitivity(pencil, s, g);
-    const Complex predicted = std::isfinite(std::abs(dsdg)) ? s + dsdg * (next - g) : s;
-    const std::optional<Complex> root = refineRoot(pencil, predicted, next, options);
-    if (!root) return std::nullopt;
-    s = *root;
-    g = next;
+  const Pencil pencil(problem, omega_ref, MarginParameter::kGain, true);
+  const std::optional<PathPoint> start =
+      refineRoot(pencil, s, 1.0, kContinuationTolerance, options);
+  if (!start) return std::nullopt;
+  // The walk in u = ln g towards ln min_gain, adaptive steps with the null-vector predictor.
+  const Variable var{MarginParameter::kGain};
+  const double limit = std::log(min_gain);
+  Sample cur{0.0, start->s, start->dsdp};
+  double du = kFirstStep;
+  int steps = 0;
+  while (cur.u > limit) {
+    if (++steps > kMaxFollowSteps) return std::nullopt;
+    const double u_next = std::max(cur.u - du, limit);
+    const Complex predicted = cur.s + cur.dsdu * (u_next - cur.u);
+    const std::optional<PathPoint> next =
+        refineRoot(pencil, predicted, var.p(u_next), kContinuationTolerance, options);
+    const bool jumped =
+        next && std::abs(next->s - predicted) >
+                    kCorrectorShare * std::abs(predicted - cur.s) + 1e-9 * std::abs(cur.s);
+    if (!next || jumped) {
+      du *= 0.5;
+      if (du < kMinStep) return std::nullopt;
+      continue;
+    }
+    cur = Sample{u_next, next->s, next->dsdp * var.dpdu(u_next)};
+    if (next->iterations <= kEasyCorrector) du = std::min(kStepGrowth * du, var.maxStep());
   }
-  return s;
+  return cur.s;
 }
-
-namespace {
 
 /// Damped modes of the uncoupled structure (Im > 0, by frequency): eigenvalues of the
 /// companion form of s^2 M + s C + K, M factorized once.
-std::vector<Complex> structuralModes(const CoupledProblem& problem) {
+std::vector<Complex> detail::structuralModes(const CoupledProblem& problem) {
   const Eigen::Index n = problem.size();
   const Eigen::PartialPivLU<MatrixXd> m(problem.mass());
   MatrixXd a = MatrixXd::Zero(2 * n, 2 * n);
@@ -274,6 +428,8 @@ std::vector<Complex> structuralModes(const CoupledProblem& problem) {
   return modes;
 }
 
+namespace {
+
 std::string modeText(const char* what, std::size_t index, Complex z) {
   return fmt::format("{} mode {} ({:.3f} Hz, damping {:.4f})", what, index + 1,
                      z.imag() / (2.0 * std::numbers::pi), -z.real() / std::abs(z));
@@ -283,7 +439,7 @@ std::string modeText(const char* what, std::size_t index, Complex z) {
 
 void nameByContinuation(const CoupledProblem& problem, const std::vector<Complex>& feed_poles,
                         double omega_ref, std::vector<Root>& roots) {
-  const std::vector<Complex> structure = structuralModes(problem);
+  const std::vector<Complex> structure = detail::structuralModes(problem);
   std::vector<Complex> feed;
   for (const Complex& p : feed_poles)
     if (p.imag() > 0.0) feed.push_back(p);

@@ -12,11 +12,18 @@ namespace lvstab::pogo::detail {
 namespace {
 // Backward errors above this come from an SVD (s is not a root; see residualAt).
 constexpr double kSharpResidual = 1e-8;
+/// The check step after a central-difference convergence must be below this many times the
+/// tolerance (relative), or the iteration is redone with the converged stencil.
+constexpr double kCheckedStepShare = 1e3;
 }  // namespace
 
-NewtonResult newtonOnDeterminant(const CoupledProblem& problem, Complex s0, double omega_ref,
-                                 const std::vector<Complex>& deflate, int max_iterations,
-                                 double tolerance, double max_step) {
+namespace {
+
+/// The Newton iteration; R' by one central difference unless `accurate` (see
+/// newtonOnDeterminant).
+NewtonResult newtonIteration(const CoupledProblem& problem, Complex s0, double omega_ref,
+                             const std::vector<Complex>& deflate, int max_iterations,
+                             double tolerance, double max_step, bool accurate) {
   NewtonResult out;
   out.s = s0;
   MatrixXcd t;
@@ -24,7 +31,14 @@ NewtonResult newtonOnDeterminant(const CoupledProblem& problem, Complex s0, doub
   Eigen::PartialPivLU<MatrixXcd> lu;
   bool done = false;
   for (int it = 0; it < max_iterations + 1; ++it) {
-    problem.assembleScaledWithDerivative(out.s, omega_ref, t, dt);
+    // The extra step after convergence always with the converged stencil: it checks the
+    // root the central difference led to (a pole of R within the difference's step makes
+    // that derivative wrong).
+    if (accurate || done) {
+      problem.assembleScaledWithDerivative(out.s, omega_ref, t, dt);
+    } else {
+      problem.assembleScaledForNewton(out.s, omega_ref, t, dt);
+    }
     if (!t.allFinite() || !dt.allFinite()) return out;  // at a pole of R: not converged
     lu.compute(t);
     const MatrixXcd x = lu.solve(dt);
@@ -38,6 +52,9 @@ NewtonResult newtonOnDeterminant(const CoupledProblem& problem, Complex s0, doub
     Complex step = 1.0 / g;
     if (done) {  // the extra step after convergence
       out.further_change = std::abs(step) / std::max(std::abs(out.s), 1e-300);
+      if (!accurate && out.further_change > kCheckedStepShare * tolerance) {
+        out.converged = false;  // the central difference misled it
+      }
       return out;
     }
     if (std::abs(step) > max_step) step *= max_step / std::abs(step);
@@ -49,6 +66,18 @@ NewtonResult newtonOnDeterminant(const CoupledProblem& problem, Complex s0, doub
     }
   }
   return out;
+}
+
+}  // namespace
+
+NewtonResult newtonOnDeterminant(const CoupledProblem& problem, Complex s0, double omega_ref,
+                                 const std::vector<Complex>& deflate, int max_iterations,
+                                 double tolerance, double max_step) {
+  // The converged stencil throughout: with the central difference the refinement of a root
+  // within ~1e-6 |s| of a pole of R (tests/pogo/exact_method_test.cpp, the rigid-structure
+  // limit) converged to another root; newtonIteration(..., false) is kept for that study.
+  return newtonIteration(problem, s0, omega_ref, deflate, max_iterations, tolerance, max_step,
+                         true);
 }
 
 ResidualResult residualAt(const CoupledProblem& problem, Complex s, double omega_ref) {

@@ -18,7 +18,11 @@ struct NewtonResult {
 /// Newton on f(s) = det T(s): s <- s - 1 / (f'/f), f'/f = tr(T^-1 T') (Jacobi's formula),
 /// with deflation f'/f - sum_j 1/(s - r_j) of known roots r_j. Steps are capped at
 /// max_step. Converged when |step| <= tolerance |s|; then one more step is taken and its
-/// size reported (the eigenvalue change under further refinement).
+/// size reported (the eigenvalue change under further refinement). R' is one central
+/// difference (3 evaluations of R per iteration); the extra step uses the converged stencil
+/// (CoupledProblem::impedanceDerivative), and when it is not below 1e3 x tolerance (a pole
+/// of R within the difference's step), or the iteration failed, it is redone with that
+/// stencil throughout.
 NewtonResult newtonOnDeterminant(const CoupledProblem& problem, Complex s0, double omega_ref,
                                  const std::vector<Complex>& deflate, int max_iterations,
                                  double tolerance, double max_step);
@@ -31,5 +35,9 @@ struct ResidualResult {
 
 /// Relative residual and eigenvector at s (see root.h for the share).
 ResidualResult residualAt(const CoupledProblem& problem, Complex s, double omega_ref);
+
+/// Damped modes of the uncoupled structure s^2 M + s C + K (Im > 0, rigid modes excluded,
+/// by frequency).
+std::vector<Complex> structuralModes(const CoupledProblem& problem);
 
 }  // namespace lvstab::pogo::detail

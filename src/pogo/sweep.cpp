@@ -5,6 +5,7 @@
 #include <chrono>
 #include <cmath>
 #include <limits>
+#include <numbers>
 
 #include <fmt/format.h>
 
@@ -168,6 +169,7 @@ class Tracker {
       root.origin_s = mode.origin_s;
       refreshPoint(a.mode);
     }
+    followUncoupled(problem, step.result);
   }
 
  private:
@@ -211,6 +213,28 @@ class Tracker {
     nameByContinuation(problem, feedPoles(step.result), omega_ref, unnamed);
     for (std::size_t i = 0; i < unnamed.size(); ++i)
       if (!unnamed[i].origin.empty()) adopt(out_.modes[owner[i]], unnamed[i]);
+  }
+
+  /// Each named mode's uncoupled root at this time: the uncoupled mode of its kind nearest to
+  /// its previous uncoupled root (at its naming: its origin, an uncoupled mode of this time).
+  void followUncoupled(const CoupledProblem& problem, const PogoResult& result) {
+    const std::vector<Complex> structure = detail::structuralModes(problem);
+    std::vector<Complex> feed;
+    for (const Complex& p : feedPoles(result))
+      if (p.imag() > 0.0) feed.push_back(p);
+    for (const Active& a : active_) {
+      TrackedMode& mode = out_.modes[a.mode];
+      if (!mode.named()) continue;
+      const std::vector<Complex>& set = mode.feed_origin ? feed : structure;
+      if (set.empty()) continue;
+      const std::size_t n = mode.points.size();
+      const TrackPoint* prev = n > 1 ? &mode.points[n - 2] : nullptr;
+      const Complex from = prev && prev->uncoupled_s ? *prev->uncoupled_s : mode.origin_s;
+      const auto nearest = std::min_element(set.begin(), set.end(), [from](Complex x, Complex y) {
+        return std::abs(x - from) < std::abs(y - from);
+      });
+      mode.points.back().uncoupled_s = *nearest;
+    }
   }
 
   static void adopt(TrackedMode& mode, const Root& root) {
@@ -291,11 +315,26 @@ void summarizeMode(TrackedMode& mode) {
   }
 }
 
-/// Frequency of a mode at step k (nullopt when it has no point there).
-std::optional<double> frequencyAt(const TrackedMode& mode, int k) {
+/// The point of a mode at step k (nullptr when it has none there).
+const TrackPoint* pointAt(const TrackedMode& mode, int k) {
   for (const TrackPoint& p : mode.points)
-    if (p.step == k) return p.root.frequencyHz();
-  return std::nullopt;
+    if (p.step == k) return &p;
+  return nullptr;
+}
+
+/// The uncoupled frequency of a mode at step k (nullopt when it has none there).
+std::optional<double> uncoupledHzAt(const TrackedMode& mode, int k) {
+  const TrackPoint* p = pointAt(mode, k);
+  if (!p || !p->uncoupled_s) return std::nullopt;
+  return p->uncoupled_s->imag() / (2.0 * std::numbers::pi);
+}
+
+/// |f_feed - f_structure| / f_structure of the coupled roots at step k.
+double coupledShareAt(const TrackedMode& feed, const TrackedMode& st, int k) {
+  const TrackPoint* a = pointAt(feed, k);
+  const TrackPoint* b = pointAt(st, k);
+  if (!a || !b) return std::numeric_limits<double>::quiet_NaN();
+  return std::abs(a->root.frequencyHz() - b->root.frequencyHz()) / b->root.frequencyHz();
 }
 
 std::vector<Coalescence> findCoalescences(const SweepResult& r, double share) {
@@ -308,8 +347,8 @@ std::vector<Coalescence> findCoalescences(const SweepResult& r, double share) {
       for (int k = 0; k <= static_cast<int>(r.steps.size()); ++k) {
         std::optional<double> ff, fs;
         if (k < static_cast<int>(r.steps.size())) {
-          ff = frequencyAt(feed, k);
-          fs = frequencyAt(st, k);
+          ff = uncoupledHzAt(feed, k);
+          fs = uncoupledHzAt(st, k);
         }
         const bool close = ff && fs && std::abs(*ff - *fs) <= share * *fs;
         const double t = k < static_cast<int>(r.steps.size())
@@ -318,13 +357,14 @@ std::vector<Coalescence> findCoalescences(const SweepResult& r, double share) {
         if (close) {
           const double d = std::abs(*ff - *fs) / *fs;
           if (!open) {
-            open = Coalescence{feed.id, st.id, t, t, t, d, *fs};
+            open = Coalescence{feed.id, st.id, t, t, t, d, *fs, coupledShareAt(feed, st, k)};
           }
           open->end_time_s = t;
           if (d < open->closest_share) {
             open->closest_share = d;
             open->closest_time_s = t;
             open->frequency_hz = *fs;
+            open->coupled_share = coupledShareAt(feed, st, k);
           }
         } else if (open) {
           events.push_back(*open);

@@ -109,6 +109,19 @@ TEST(Margins, PhaseMarginOfOneDofMatchesTheClosedFormBoundary) {
   EXPECT_LT(closest, 1e-9);
 }
 
+// Too weak a coupling for any rotation to neutralize the structural root: a neutral root at
+// s = j w needs |(k - m w^2 + j c w) D(j w)| = r w^2, and the left side is at least
+// (c w)(2 zp wp w) for every w. With r = half of c 2 zp wp there is no phi: "none", an answer.
+TEST(Margins, NoRotationNeutralizesAWeaklyCoupledRootAndThatIsAnAnswer) {
+  OneDof d;
+  d.r = 0.5 * d.c * 2 * d.zp * d.wp;
+  const Margin m =
+      rootMargin(d.problem(), structuralRoot(d), 2 * kPi * 60.0, MarginParameter::kPhase);
+  EXPECT_FALSE(m.found) << m.value;
+  EXPECT_TRUE(m.beyond_limit) << m.message;
+  EXPECT_NE(m.message.find("keeps its sign"), std::string::npos) << m.message;
+}
+
 struct Example {
   model::Vehicle vehicle;
   CoupledProblem problem;
@@ -164,6 +177,24 @@ TEST(Margins, UnstableExampleGrowingRootsHaveGainBelowOneAndScalingMakesThemNeut
     }
   }
   EXPECT_EQ(growing, 2);
+}
+
+// Every band root of the one-time examples gets each margin or the answer that there is none
+// (the walk covered its whole range): never a root lost on the way.
+TEST(Margins, EveryBandRootOfTheExamplesGetsAMarginOrAStatedReason) {
+  for (const std::string name :
+       {"stage1_60s.yaml", "stage1_60s_distributed.yaml", "stage1_60s_unstable.yaml"}) {
+    const Example ex = loadExample(name);
+    const PogoResult r = analyze(ex.problem, PogoOptions{});
+    for (std::size_t i = 0; i < r.roots.size(); ++i) {
+      if (r.roots[i].kind != RootKind::kBand) continue;
+      ASSERT_TRUE(r.margins[i].has_value()) << name << " " << r.roots[i].s;
+      for (const Margin* m : {&r.margins[i]->gain, &r.margins[i]->phase, &r.margins[i]->damping}) {
+        EXPECT_TRUE(m->found || m->beyond_limit)
+            << name << " " << r.roots[i].s << " " << toString(m->parameter) << ": " << m->message;
+      }
+    }
+  }
 }
 
 }  // namespace

@@ -7,10 +7,14 @@
 #include <cmath>
 #include <numbers>
 
+#include <fmt/format.h>
 #include <gtest/gtest.h>
+#include <Eigen/Eigenvalues>
 #include <Eigen/SVD>
 
 #include "lvstab/core/error.h"
+#include "lvstab/model/pogo_analysis.h"
+#include "lvstab/model/scheduled_vehicle.h"
 #include "lvstab/model/vehicle.h"
 #include "lvstab/pogo/vehicle.h"
 #include "test_support.h"
@@ -183,7 +187,7 @@ TEST(Sweep, DefaultExampleEveryTimeEqualsAOneTimeAnalysisWithOneOrTwoFitIteratio
   const StiffeningExample ex{coupledProblem(*v.structure, *v.propulsion)};
   SweepOptions so;
   so.times_s = sweepTimes(0.0, 15.0, 150.0);
-  so.margins = false;
+  so.margins = MarginScope::kNone;
   const SweepResult r = sweep([&ex](double t) { return ex.at(t); }, v.pogo.options, so);
   EXPECT_EQ(r.status, PogoStatus::kOk) << r.briefReport();
   int cold_iterations = 0;
@@ -237,6 +241,103 @@ TEST(Sweep, MarginsAtEveryTimeAndTheFirstGrowingTime) {
   if (first) {
     EXPECT_EQ(*r.first_growth_time_s, *first);
   }
+}
+
+}  // namespace
+}  // namespace lvstab::pogo
+
+namespace lvstab::pogo {
+namespace {
+
+/// The uncoupled crossing of examples/stage1_pogo_sweep.yaml, from an independent computation
+/// (tests/model/pogo_sweep_example_test.cpp: the structure's (K, M) eigenvalues against the
+/// zeros of the feed system's characteristic function): structure mode 2 meets the feed
+/// line's ~30 Hz mode at t = 88.58 s, 30.05 Hz.
+constexpr double kExampleCrossingS = 88.58;
+constexpr double kExampleCrossingHz = 30.05;
+
+// The shipped scheduled example itself, swept through its crossing: the structure mode 2 and
+// the feed mode that cross keep their tracks and names at every time, the tracker's pairing is
+// the one the MAC of independent (SVD) null vectors gives, and the coalescence of their
+// uncoupled frequencies is reported around the crossing time.
+TEST(Sweep, ShippedExampleCrossingKeepsBothNamesAndReportsTheCoalescence) {
+  const model::ScheduledVehicle sv =
+      model::ScheduledVehicle::load(lvstab::testing::sourcePath("examples/stage1_pogo_sweep.yaml"));
+  const auto at = [&sv](double t) { return coupledProblem(sv.at(t)); };
+  SweepOptions so;
+  so.times_s = sweepTimes(84.0, 0.5, 93.0);
+  so.margins = MarginScope::kNone;
+  const SweepResult r = sweep(at, resolveOptions(sv.at(so.times_s.front())), so);
+  EXPECT_EQ(r.status, PogoStatus::kOk) << r.briefReport();
+  const std::size_t crossing_step =
+      static_cast<std::size_t>(std::lround((kExampleCrossingS - so.times_s.front()) / 0.5));
+  const TrackedMode* structure2 = nullptr;
+  const TrackedMode* feed = nullptr;
+  for (const TrackedMode& m : r.modes) {
+    if (!m.named() || m.points.size() != so.times_s.size()) continue;
+    const std::optional<Complex>& u = m.points[crossing_step].uncoupled_s;
+    ASSERT_TRUE(u.has_value()) << m.name;
+    const double hz = u->imag() / (2 * kPi);
+    if (std::abs(hz - kExampleCrossingHz) > 0.05 * kExampleCrossingHz) continue;
+    if (m.feed_origin) {
+      feed = &m;
+    } else if (m.name.find("structure mode 2") != std::string::npos) {
+      structure2 = &m;
+    }
+  }
+  ASSERT_NE(structure2, nullptr);
+  ASSERT_NE(feed, nullptr);
+  // The names stay with the tracks at every time.
+  for (const TrackedMode* m : {structure2, feed})
+    for (const TrackPoint& p : m->points)
+      EXPECT_EQ(r.steps[static_cast<std::size_t>(p.step)].result.roots[p.root_index].origin,
+                m->name)
+          << p.time_s;
+  // The uncoupled frequencies do cross (the structure's rises through the feed mode's).
+  const auto uncoupledHz = [](const TrackPoint& p) { return p.uncoupled_s->imag() / (2 * kPi); };
+  EXPECT_LT(uncoupledHz(structure2->points.front()), uncoupledHz(feed->points.front()));
+  EXPECT_GT(uncoupledHz(structure2->points.back()), uncoupledHz(feed->points.back()));
+  // The structure track's uncoupled frequency is the structure's own second elastic mode
+  // (undamped (K, M) eigenvalue; modal damping 0.02 lowers the damped one by 0.02 %).
+  {
+    constexpr double kDampedShare = 1e-3;
+    const TrackPoint& q = structure2->points[crossing_step];
+    const CoupledProblem p = at(q.time_s);
+    const Eigen::GeneralizedSelfAdjointEigenSolver<MatrixXd> es(p.stiffness(), p.mass());
+    const double f2 = std::sqrt(es.eigenvalues()(2)) / (2 * kPi);  // 0: rigid, 1: mode 1
+    EXPECT_NEAR(uncoupledHz(q), f2, kDampedShare * f2);
+  }
+  // Eigenvector continuity at the crossing (independent SVD null vectors): each track's root
+  // is more like its own previous root than like the other track's, and MAC >= 0.9 along it.
+  constexpr double kContinuousMac = 0.9;
+  for (std::size_t k = 1; k < so.times_s.size(); ++k) {
+    const double t = so.times_s[k];
+    if (std::abs(t - kExampleCrossingS) > 2.5) continue;
+    const CoupledProblem now = at(t);
+    const CoupledProblem before = at(so.times_s[k - 1]);
+    const VectorXcd s_before = nullVector(before, structure2->points[k - 1].root.s);
+    const VectorXcd f_before = nullVector(before, feed->points[k - 1].root.s);
+    const VectorXcd s_now = nullVector(now, structure2->points[k].root.s);
+    const VectorXcd f_now = nullVector(now, feed->points[k].root.s);
+    const double along_s = massMac(s_before, s_now, now.mass());
+    const double along_f = massMac(f_before, f_now, now.mass());
+    EXPECT_GE(along_s, kContinuousMac) << t;
+    EXPECT_GE(along_f, kContinuousMac) << t;
+    EXPECT_GT(along_s, massMac(s_before, f_now, now.mass())) << t;
+    EXPECT_GT(along_f, massMac(f_before, s_now, now.mass())) << t;
+  }
+  // The coalescence of the two, on the uncoupled frequencies, around the crossing.
+  const Coalescence* event = nullptr;
+  for (const Coalescence& e : r.coalescences)
+    if (e.feed_mode == feed->id && e.structure_mode == structure2->id) event = &e;
+  ASSERT_NE(event, nullptr) << r.briefReport();
+  EXPECT_LE(event->start_time_s, kExampleCrossingS);
+  EXPECT_GE(event->end_time_s, kExampleCrossingS);
+  EXPECT_NEAR(event->closest_time_s, kExampleCrossingS, 1.0);
+  EXPECT_LE(event->closest_share, 0.05);
+  EXPECT_NEAR(event->frequency_hz, kExampleCrossingHz, 0.01 * kExampleCrossingHz);
+  RecordProperty("coalescence_closest_time_s", fmt::format("{:.2f}", event->closest_time_s));
+  RecordProperty("coupled_share_there", fmt::format("{:.4f}", event->coupled_share));
 }
 
 }  // namespace

@@ -1,7 +1,7 @@
 // lvstab pogo — POGO (longitudinal structure–propulsion) stability of a vehicle model.
 //
 //   lvstab pogo MODEL [--method direct|fast|exact|all] [--fmin HZ] [--fmax HZ] [--json FILE]
-//                     [--fit-order N] [--fit-tolerance TOL]
+//                     [--fit-order N] [--fit-tolerance TOL] [--margins none|band|all]
 //   lvstab pogo MODEL --sweep T0:DT:T1 [--json FILE] [--csv FILE]   (pogo/sweep.h)
 //
 // Settings may also come from the model's `pogo:` section (lvstab/pogo/vehicle.h); the
@@ -53,6 +53,7 @@ struct PogoArgs {
   std::string sweep;             ///< --sweep T0:DT:T1
   std::string csv_path;          ///< --csv (with --sweep)
   std::optional<double> time_s;  ///< --time: the scheduled model at this flight time
+  std::string margins = "band";  ///< --margins none|band|all
 };
 
 std::string num(double v, int digits = 4) { return cli::formatNumber(v, digits); }
@@ -69,7 +70,8 @@ std::array<std::string, 3> marginTexts(const std::optional<pogo::RootMargins>& m
   if (!m) return {"-", "-", "-"};
   const auto text = [](const pogo::Margin& x, double scale, int digits) {
     if (x.found) return num(scale * x.value, digits);
-    return std::string(x.beyond_limit ? "beyond" : "n/c");
+    if (!x.beyond_limit) return std::string("n/c");
+    return std::string(x.parameter == pogo::MarginParameter::kPhase ? "none" : "beyond");
   };
   std::string gain = text(m->gain, 1.0, 4);
   if (m->gain.found) gain += fmt::format(" ({} Hz)", num(m->gain.neutral_frequency_hz, 3));
@@ -100,8 +102,9 @@ void printBandTable(const pogo::PogoResult& r) {
   std::cout
       << "g*: factor on the propulsion coupling s L_sp R L_qs at which the root is "
          "neutral (< 1: growing); phi*: rotation of the coupling; c*: factor on the "
-         "structural damping (pogo/margins.h); beyond: no crossing for g, c in [1e-4, 1e4]; n/c: "
-         "the search did not converge\n";
+         "structural damping (pogo/margins.h); beyond: no crossing for g up to 1e4 (down to 1e-4 "
+         "for a growing root), c down to 1e-4 (up to 1e4); none: no rotation in (-180, 180] deg "
+         "makes the root neutral; n/c: the root was lost on the way (JSON: the reason)\n";
 }
 
 void printOtherRoots(const pogo::PogoResult& r) {
@@ -297,14 +300,14 @@ void printSweep(const pogo::SweepResult& r) {
   std::cout << t.render();
   for (const pogo::Coalescence& c : r.coalescences) {
     std::cout << fmt::format(
-        "coalescence: mode {} (feed) within {}% of mode {} (structure) from {} s to {} s, "
-        "closest at {} s ({}%, {} Hz)\n",
+        "coalescence: mode {} (feed) within {}% of mode {} (structure), uncoupled frequencies, "
+        "from {} s to {} s, closest at {} s ({}%, {} Hz; the coupled roots {}% apart there)\n",
         c.feed_mode, num(100.0 * pogo::SweepOptions{}.coalescence_share, 1), c.structure_mode,
         num(c.start_time_s, 2), num(c.end_time_s, 2), num(c.closest_time_s, 2),
-        num(100.0 * c.closest_share, 2), num(c.frequency_hz, 3));
+        num(100.0 * c.closest_share, 2), num(c.frequency_hz, 3), num(100.0 * c.coupled_share, 2));
   }
   if (r.coalescences.empty())
-    std::cout << "no coalescence (no feed mode within 5% of a structure mode)\n";
+    std::cout << "no coalescence (no feed mode within 5% of a structure mode, uncoupled)\n";
   std::cout << fmt::format("fit: {} pole relocations per time on average (warm-started)\n",
                            num(r.meanFitIterations(), 2));
   if (r.status != pogo::PogoStatus::kOk) {
@@ -332,10 +335,12 @@ cli::CommandResult runSweep(const PogoArgs& args) {
   overrides.fmax_hz = args.fmax_hz;
   overrides.fit_order = args.fit_order;
   overrides.fit_tolerance = args.fit_tolerance;
+  overrides.margins = pogo::marginScopeFromString(args.margins);
   pogo::PogoOptions options = pogo::resolveOptions(first, overrides);
   options.method = pogo::Method::kExact;
   pogo::SweepOptions so;
   so.times_s = times;
+  so.margins = options.margins;
   if (isatty(STDERR_FILENO) != 0) {
     so.progress = [](int done, int total, double t) {
       std::cerr << fmt::format("\rpogo sweep: {}/{} times (t = {} s)", done, total, t)
@@ -372,6 +377,7 @@ cli::CommandResult runPogo(const PogoArgs& args) {
   overrides.fmax_hz = args.fmax_hz;
   overrides.fit_order = args.fit_order;
   overrides.fit_tolerance = args.fit_tolerance;
+  overrides.margins = pogo::marginScopeFromString(args.margins);
   const pogo::VehicleAnalysis analysis = pogo::analyze(vehicle, overrides);
   const pogo::PogoResult& r = analysis.result;
   const pogo::PogoOptions& options = r.options;
@@ -465,6 +471,10 @@ const bool kRegistered = cli::registerCommand(
        cmd->add_option("--sweep", args->sweep,
                        "T0:DT:T1 (s): the exact method at every time, modes tracked");
        cmd->add_option("--csv", args->csv_path, "with --sweep: one row per time and tracked mode");
+       cmd->add_option("--margins", args->margins,
+                       "roots that get gain, phase and damping margins: none, band (the band "
+                       "roots and every growing root) or all (every oscillatory root)")
+           ->check(CLI::IsMember({"none", "band", "all"}));
        cmd->add_option("--time", args->time_s,
                        "flight time, s: the model's tables over time evaluated there")
            ->check(cli::finiteRange(-kMaxFlightTimeS, kMaxFlightTimeS));

@@ -33,6 +33,7 @@ struct Overrides {
   std::optional<double> fmax_hz;
   std::optional<int> fit_order;
   std::optional<double> fit_tolerance;
+  std::optional<MarginScope> margins;  ///< the roots that get margins (--margins)
 };
 
 /// The options of the analysis: the vehicle's `pogo:` settings with the overrides applied,

@@ -21,19 +21,30 @@ const char* toString(Method method);
 /// "direct", "fast", "exact", "all"; throws InputError otherwise.
 Method methodFromString(const std::string& name);
 
+/// The roots that get gain, phase and damping margins (margins.h).
+enum class MarginScope {
+  kNone,  ///< none
+  kBand,  ///< the band roots and every growing oscillatory root (those that decide stability)
+  kAll,   ///< every converged oscillatory root found, in the band and outside it
+};
+const char* toString(MarginScope scope);
+/// "none", "band", "all"; throws InputError otherwise.
+MarginScope marginScopeFromString(const std::string& name);
+
 struct PogoOptions {
   Method method = Method::kExact;
   Band band;
   FastOptions fast;
   RefineOptions refine;
   DirectOptions direct;
-  /// Exact method: more Newton starts besides the fast eigenvalues (e.g. the roots of the
-  /// previous time of a sweep). Newton on the exact det T runs from each; a root it reaches
-  /// that no fast eigenvalue is within 1e-6 of (relative) is refined and counted with them.
+  /// Exact method: more Newton starts (e.g. the roots of the previous time of a sweep), tried
+  /// first when the argument-principle count finds band roots the fast eigenvalues missed
+  /// (before the search grid; refineAndCount's search_first). A count that matches needs
+  /// none of them: they cost nothing then.
   std::vector<Complex> extra_starts;
   bool name_roots = true;  ///< name the band roots by continuation to zero coupling
-  /// Gain, phase and damping margins (margins.h) of every band root and every growing root.
-  bool margins = true;
+  /// The roots whose gain, phase and damping margins (margins.h) are computed.
+  MarginScope margins = MarginScope::kBand;
   void validate() const;
 };
 
@@ -83,8 +94,8 @@ struct PogoResult {
   PogoOptions options;
   Method method = Method::kExact;  ///< the method whose roots are `roots`
   std::vector<Root> roots;         ///< Im s >= 0, band roots first
-  /// One per root of `roots`: the margins of the band roots and of the growing complex
-  /// roots (nullopt for the others, or when PogoOptions::margins is false).
+  /// One per root of `roots`: the margins of the roots PogoOptions::margins selects
+  /// (nullopt for the others).
   std::vector<std::optional<RootMargins>> margins;
   /// No root found grows: every root with Re s > 0 (in the band, outside it, real, or
   /// near zero beyond Band::nearZeroRadius()) makes this false.

@@ -55,12 +55,24 @@ class CoupledProblem {
   /// 1e-7 (truncation ~ (h/d)^4 for a pole of R at distance d; round-off ~ eps |R| / h).
   [[nodiscard]] Matrix42cd impedanceDerivative(Complex s, double omega_ref) const;
 
+  /// dR/ds by one central difference, [R(s+h) - R(s-h)] / (2h), h = 1e-8 max(|s|, omega_ref
+  /// / 100): two evaluations of R, relative error about (h/d)^2 for a pole of R at distance d
+  /// plus (error of R) / 1e-8 of round-off (about 1e-6 for R accurate to 1e-14) — the
+  /// derivative of a Newton iteration (whose root is fixed by T itself, not by T'), not a
+  /// value to report.
+  [[nodiscard]] Matrix42cd impedanceDerivativeCentral(Complex s, double omega_ref) const;
+
   /// Scaled T^(s) (see the header comment) into t (resized to n x n).
   void assembleScaled(Complex s, double omega_ref, MatrixXcd& t) const;
   /// Scaled T^(s) with an arbitrary impedance value r (= R(s)).
   void assembleScaled(Complex s, double omega_ref, const Matrix42cd& r, MatrixXcd& t) const;
   /// Scaled T^(s) and dT^/ds.
   void assembleScaledWithDerivative(Complex s, double omega_ref, MatrixXcd& t, MatrixXcd& dt) const;
+  /// Scaled T^(s) and dT^/ds with given values r = R(s) and dr = R'(s).
+  void assembleScaledWithDerivative(Complex s, double omega_ref, const Matrix42cd& r,
+                                    const Matrix42cd& dr, MatrixXcd& t, MatrixXcd& dt) const;
+  /// Scaled T^(s) and dT^/ds with R' by impedanceDerivativeCentral (3 evaluations of R).
+  void assembleScaledForNewton(Complex s, double omega_ref, MatrixXcd& t, MatrixXcd& dt) const;
 
   /// The same structure with another impedance (e.g. a rational fit of R).
   [[nodiscard]] CoupledProblem withImpedance(ImpedanceFunction impedance) const;

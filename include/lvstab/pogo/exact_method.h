@@ -84,9 +84,12 @@ struct ExactResult {
   [[nodiscard]] std::string fullReport() const;
 };
 
-/// Refines the candidates (Im >= 0 used) on the exact T, classifies, counts.
+/// Refines the candidates (Im >= 0 used) on the exact T, classifies, counts. When the count
+/// finds roots missing, the search tries `search_first` (e.g. a sweep's previous roots)
+/// before its grid.
 ExactResult refineAndCount(const CoupledProblem& problem, const std::vector<Complex>& candidates,
-                           const ImpedanceFit& fit, const Band& band, const RefineOptions& options);
+                           const ImpedanceFit& fit, const Band& band, const RefineOptions& options,
+                           const std::vector<Complex>& search_first = {});
 
 /// Winding number of det T around the rectangle [re_min, re_max] x [im_min, im_max]
 /// (counter-clockwise), by adaptive phase tracking of det T^(s); `ok` false when a step

@@ -5,7 +5,16 @@
 // critical damping factor the scale c of the structural damping (g = 1, phi = 0). g < 1 (or
 // c > 1) for a growing root. Each is found by Newton on Re s(p) = 0 from the root, with
 // ds/dp = -(u^H T_p v) / (u^H T'(s) v) from the left and right null vectors of the exact T,
-// and s(p) refined by Newton on det T at every step — no scanning.
+// and s(p) refined by Newton on det T at every step — no scanning. The walk: continuation in
+// u = ln g, u = ln c or u = phi from the nominal value (adaptive steps, the null-vector
+// predictor, a corrector that must stay near the prediction) until Re s changes sign, then
+// a Newton iteration on Re s(u) = 0 kept inside that bracket (bisection otherwise). The gain
+// is walked in its destabilizing direction (up for a stable root, down for a growing one),
+// the damping factor likewise (down / up), the phase both ways (the smaller |phi| wins). A
+// walk that covers the whole range ([1e-4, 1e4] or (-pi, pi]) without a sign change is an
+// answer (Margin::beyond_limit: no crossing), not a failure. R'(s) is one central
+// difference (pogo::CoupledProblem::impedanceDerivativeCentral): 3 evaluations of R per
+// Newton iteration, the sensitivity from the last iteration's matrices.
 #pragma once
 
 #include <optional>
@@ -22,8 +31,10 @@ enum class MarginParameter { kGain, kPhase, kDamping };
 const char* toString(MarginParameter parameter);
 
 struct MarginOptions {
-  int max_steps = 30;               ///< Newton steps on Re s(p) = 0
-  int max_root_iterations = 40;     ///< Newton iterations on det T at each step
+  /// Cap on the steps of one margin: continuation steps in the parameter and Newton /
+  /// bisection steps on Re s(p) = 0 together (each step: one refinement of the root).
+  int max_steps = 60;
+  int max_root_iterations = 15;     ///< Newton iterations on det T at each step
   double tolerance = 1e-12;         ///< |Re s| <= tolerance |s| at the neutral point
   double max_gain = 1e4;            ///< beyond: no gain margin (the root does not cross)
   double max_damping_factor = 1e4;  ///< beyond: no critical damping
@@ -36,8 +47,8 @@ struct Margin {
   double value = 0.0;                 ///< g, phi (rad, in (-pi, pi]) or c at the neutral point
   double neutral_frequency_hz = 0.0;  ///< Im s / 2 pi there
   int steps = 0;
-  /// Not found because the Newton iteration drove the parameter past its limit (g or c beyond
-  /// [1 / max, max]): for a stable root, no crossing within the limit (margin > max).
+  /// Not found because there is none: the walk covered the whole range (g or c to 1 / max or
+  /// max in its direction, phi over (-pi, pi]) and Re s kept its sign (message says so).
   bool beyond_limit = false;
   std::string message;  ///< why none was found
 };

@@ -5,8 +5,8 @@
 // R(s)/s, the fast eigenvalues, Newton on the exact det T, the argument-principle count in
 // the band region, the margins), but warm-started from t_{k-1}: the fit's order search starts
 // from the poles fitted at t_{k-1} (it then needs one or two relocations), and the roots of
-// t_{k-1} are extra Newton starts. The roots are therefore those of a one-time analysis of
-// the problem at t_k.
+// t_{k-1} are the first starts of the search when the count finds roots missing. The roots are
+// therefore those of a one-time analysis of the problem at t_k.
 //
 // Tracking. Every complex root (Im s > 0, not the rigid-body motion) of t_k is matched with a
 // tracked mode of t_{k-1} by continuation in time: the mode's root is predicted by linear
@@ -20,8 +20,9 @@
 //
 // Per mode: frequency and damping against time, the minimum damping and when, the first time
 // it grows. Coalescence: a feed mode (feed origin) within coalescence_share of the frequency
-// of a structure mode; an event is the run of consecutive times where it holds, reported with
-// the time of the closest approach.
+// of a structure mode, both uncoupled (each named mode's origin followed in time among the
+// uncoupled modes of its kind); an event is the run of consecutive times where it holds,
+// reported with the time of the closest approach and the coupled roots' separation there.
 //
 //   pogo::SweepOptions so;
 //   so.times_s = pogo::sweepTimes(0.0, 1.0, 150.0);
@@ -49,12 +50,12 @@ std::vector<double> sweepTimes(double t0_s, double dt_s, double t1_s);
 inline constexpr int kMaxSweepTimes = 100000;
 
 struct SweepOptions {
-  std::vector<double> times_s;      ///< strictly increasing, at least one
-  bool warm_start = true;           ///< reuse the previous fitted poles and roots
-  bool margins = true;              ///< margins of the band roots at every time
-  double min_mac = 0.5;             ///< tracking: least eigenvector correlation accepted
-  double max_relative_jump = 0.3;   ///< tracking: largest |s - s_pred| / |s_pred| accepted
-  double coalescence_share = 0.05;  ///< |f_feed - f_structure| <= this x f_structure
+  std::vector<double> times_s;               ///< strictly increasing, at least one
+  bool warm_start = true;                    ///< reuse the previous fitted poles and roots
+  MarginScope margins = MarginScope::kBand;  ///< margins at every time (PogoOptions::margins)
+  double min_mac = 0.5;                      ///< tracking: least eigenvector correlation accepted
+  double max_relative_jump = 0.3;            ///< tracking: largest |s - s_pred| / |s_pred| accepted
+  double coalescence_share = 0.05;           ///< |f_feed - f_structure| <= this x f_structure
   /// Called after each time: (times done, times in all, the time).
   std::function<void(int, int, double)> progress;
   /// Throws InputError naming the option.
@@ -70,6 +71,10 @@ struct TrackPoint {
   std::optional<RootMargins> margins;
   /// MAC of its null vector with the mode's previous point (1 at its first point).
   double mac_with_previous = 1.0;
+  /// The mode's uncoupled root at this time (g -> 0: a damped mode of the structure alone or
+  /// a pole of R), followed in time from the mode's origin by nearest neighbour among that
+  /// time's uncoupled modes of the same kind; nullopt before the mode is named.
+  std::optional<Complex> uncoupled_s;
 };
 
 struct TrackedMode {
@@ -85,12 +90,16 @@ struct TrackedMode {
   [[nodiscard]] bool named() const { return !name.empty(); }
 };
 
+/// A feed mode within coalescence_share of a structural mode, on their uncoupled frequencies
+/// (TrackPoint::uncoupled_s: the modes of the structure alone and of the feed system alone,
+/// as the issue words it); the coupled roots may stay farther apart (they veer).
 struct Coalescence {
   int feed_mode = 0, structure_mode = 0;  ///< TrackedMode ids
   double start_time_s = 0.0, end_time_s = 0.0;
-  double closest_time_s = 0.0;  ///< time of the smallest frequency separation
-  double closest_share = 0.0;   ///< |f_feed - f_structure| / f_structure there
-  double frequency_hz = 0.0;    ///< the structure mode's frequency there
+  double closest_time_s = 0.0;  ///< time of the smallest uncoupled frequency separation
+  double closest_share = 0.0;   ///< |f_feed - f_structure| / f_structure there (uncoupled)
+  double frequency_hz = 0.0;    ///< the structure mode's uncoupled frequency there
+  double coupled_share = 0.0;   ///< the coupled roots' separation at the closest time
 };
 
 struct SweepStep {
