@@ -202,6 +202,11 @@ class Tracker {
       if (mode.named()) continue;
       const Root& root = step.result.roots[mode.points.back().root_index];
       if (root.kind != RootKind::kBand) continue;
+      // One continuation per mode: a mode it could not name stays unnamed (retrying at every
+      // time cost a sweep more than all its analyses).
+      if (a.mode < naming_tried_.size() && naming_tried_[a.mode]) continue;
+      if (naming_tried_.size() <= a.mode) naming_tried_.resize(a.mode + 1, false);
+      naming_tried_[a.mode] = true;
       if (!root.origin.empty()) {
         adopt(mode, root);
         continue;
@@ -253,6 +258,7 @@ class Tracker {
   const SweepOptions& options_;
   SweepResult& out_;
   std::vector<Active> active_;
+  std::vector<bool> naming_tried_;  ///< per mode index: continuation to zero coupling tried
 };
 
 }  // namespace
