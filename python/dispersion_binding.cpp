@@ -168,8 +168,7 @@ the probability of a growing root, the damping percentiles and every sample.)doc
       .def(
           "to_dict",
           [](const Dispersion& d) {
-            return toPython(
-                report::dispersionJson(u::summarize(d.samples, d.nominal, d.options)));
+            return toPython(report::dispersionJson(u::summarize(d.samples, d.nominal, d.options)));
           },
           "The summary as `lvstab dispersion --json` writes it (the same writer), as a dict.")
       .def_readonly("failed", &Dispersion::failed, "Samples that could not be analysed.")

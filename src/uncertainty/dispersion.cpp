@@ -285,8 +285,8 @@ std::vector<double> Sampler::values(long index) const {
 
 pogo::PogoResult samplePogo(const model::Vehicle& vehicle) {
   pogo::PogoOptions options = pogo::resolveOptions(vehicle);
-  options.margins = false;     // per-root margins: not reported per sample
-  options.name_roots = false;  // roots are matched to the nominal ones by frequency
+  options.margins = pogo::MarginScope::kNone;  // per-root margins: not reported per sample
+  options.name_roots = false;                  // roots are matched to the nominal ones by frequency
   return pogo::analyze(pogo::coupledProblem(vehicle), options,
                        pogo::feedSystemMaxFrequencyHz(*vehicle.propulsion));
 }
