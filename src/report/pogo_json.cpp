@@ -63,6 +63,7 @@ nlohmann::json pogoResultJson(const pogo::PogoResult& r) {
   j["near_zero_radius_rad_s"] = r.options.band.nearZeroRadius();
   j["status"] = pogo::toString(r.status);
   j["message"] = r.message;
+  j["warnings"] = r.warnings;
   j["outcome"] = statusJson(r.outcome());
   json ev = json::array();
   for (std::size_t i = 0; i < r.roots.size(); ++i) {
@@ -156,10 +157,15 @@ nlohmann::json sweepStepJson(const pogo::SweepStep& step) {
     e["margins"] = marginsJson(i < r.margins.size() ? r.margins[i] : std::nullopt);
     roots.push_back(e);
   }
-  json j = {{"time_s", step.time_s},        {"status", pogo::toString(r.status)},
-            {"message", r.message},         {"stable", r.stable},
-            {"band_stable", r.band_stable}, {"fit_iterations", step.fit_iterations},
-            {"seconds", step.seconds},      {"roots", roots}};
+  json j = {{"time_s", step.time_s},
+            {"status", pogo::toString(r.status)},
+            {"message", r.message},
+            {"warnings", r.warnings},
+            {"stable", r.stable},
+            {"band_stable", r.band_stable},
+            {"fit_iterations", step.fit_iterations},
+            {"seconds", step.seconds},
+            {"roots", roots}};
   if (r.exact) {
     const pogo::Completeness& c = r.exact->completeness;
     j["completeness"] = {{"status", pogo::toString(c.status)},

@@ -85,13 +85,16 @@ json coalescenceTrace(const pogo::SweepResult& sweep) {
   std::vector<double> t, f;
   std::vector<std::string> text;
   for (const pogo::Coalescence& c : sweep.coalescences) {
+    // Drawn on the structure mode's (coupled) track at the closest time; the uncoupled
+    // frequencies that meet are in the hover text.
+    const pogo::TrackPoint* on_track = pointAt(sweep, c.structure_mode, c.closest_time_s);
     t.push_back(c.closest_time_s);
-    f.push_back(c.frequency_hz);
+    f.push_back(on_track != nullptr ? on_track->root.frequencyHz() : c.frequency_hz);
     text.push_back(fmt::format(
         "coalescence of mode {} (feed) and mode {} (structure): {} - {} s, closest at {} s "
-        "({:.2f}% apart, {:.4g} Hz)",
+        "(uncoupled {:.2f}% apart at {:.4g} Hz; coupled roots {:.2f}% apart)",
         c.feed_mode, c.structure_mode, c.start_time_s, c.end_time_s, c.closest_time_s,
-        100.0 * c.closest_share, c.frequency_hz));
+        100.0 * c.closest_share, c.frequency_hz, 100.0 * c.coupled_share));
   }
   json trace = markerTrace("coalescence (closest approach)", t, f, text);
   trace["marker"] = {{"symbol", "star"}, {"size", 14}, {"color", "black"}};

@@ -79,6 +79,68 @@ TEST(PogoCli, VerdictNamesGrowingRootsOutsideTheBand) {
   EXPECT_EQ(growing, 2);
 }
 
+// --margins selects the roots that get margins: none, the band roots and every growing root
+// (band, the default), every converged oscillatory root (all). The unstable example in
+// 20-59 Hz has growing roots outside the band and damped ones outside it too.
+TEST(PogoCli, MarginsOptionSelectsTheRoots) {
+  const std::filesystem::path model = sourcePath("examples/stage1_60s_unstable.yaml");
+  std::string out;
+  const auto count = [](const nlohmann::json& j, auto&& which) {
+    int n = 0;
+    for (const auto& e : j["eigenvalues"]) n += which(e) ? 1 : 0;
+    return n;
+  };
+  const auto has = [](const nlohmann::json& e) { return !e["margins"].is_null(); };
+  const auto outside = [](const nlohmann::json& e) {
+    return e["kind"] == "outside band" && e["converged"].get<bool>();
+  };
+  const std::vector<std::string> band = {"--fmin", "20", "--fmax", "59", "--margins"};
+  const auto with = [&](const std::string& scope) {
+    std::vector<std::string> extra = band;
+    extra.push_back(scope);
+    return runJson(model, extra, &out);
+  };
+  const nlohmann::json none = with("none");
+  EXPECT_EQ(count(none, has), 0);
+  const nlohmann::json banded = with("band");
+  for (const auto& e : banded["eigenvalues"]) {
+    const bool wanted = e["converged"].get<bool>() &&
+                        (e["in_band"].get<bool>() || (outside(e) && e["growing"].get<bool>()));
+    EXPECT_EQ(has(e), wanted) << e.dump();
+  }
+  const nlohmann::json all = with("all");
+  int outside_damped = 0;
+  for (const auto& e : all["eigenvalues"]) {
+    if (e["in_band"].get<bool>() || outside(e)) {
+      EXPECT_TRUE(has(e)) << e.dump();
+    }
+    outside_damped += outside(e) && !e["growing"].get<bool>() ? 1 : 0;
+  }
+  EXPECT_GT(outside_damped, 0);  // so that all and band differ on this case
+  EXPECT_EQ(count(all, has), count(banded, has) + outside_damped);
+  // The roots themselves do not depend on the scope.
+  ASSERT_EQ(none["eigenvalues"].size(), all["eigenvalues"].size());
+  for (std::size_t i = 0; i < none["eigenvalues"].size(); ++i) {
+    EXPECT_EQ(none["eigenvalues"][i]["real"], all["eigenvalues"][i]["real"]);
+    EXPECT_EQ(none["eigenvalues"][i]["imag"], all["eigenvalues"][i]["imag"]);
+  }
+}
+
+// The analysis' warnings are in the JSON as well as on stderr: a band above the structure's
+// highest mode (258 Hz) but inside the lumped feed system's (1241 Hz) is such a warning.
+TEST(PogoCli, JsonCarriesTheWarnings) {
+  std::string out;
+  const nlohmann::json plain = runJson(sourcePath("examples/stage1_60s.yaml"), {}, &out);
+  ASSERT_TRUE(plain["warnings"].is_array());
+  EXPECT_TRUE(plain["warnings"].empty());
+  const nlohmann::json wide =
+      runJson(sourcePath("examples/stage1_60s.yaml"), {"--fmax", "300"}, &out);
+  ASSERT_EQ(wide["warnings"].size(), 1U) << wide["warnings"].dump();
+  EXPECT_NE(wide["warnings"][0].get<std::string>().find(
+                "reaches above the structure's highest mode (258.2 Hz)"),
+            std::string::npos);
+}
+
 // Writes examples/NAME with `from` replaced by `to`.
 std::filesystem::path variant(const std::string& name, const std::string& from,
                               const std::string& to) {

@@ -78,7 +78,17 @@ def test_shapes_and_dtypes(sweep):
         assert a.dtype == np.float64 and a.shape == (n,)
     assert mode.in_band.dtype == np.bool_ and mode.steps.dtype == np.int64
     assert sweep.status == "ok" and sweep.first_growth_time_s is None and sweep.stable.all()
-    assert sweep.coalescences == [] and "10 tracked modes" in sweep.brief_report()
+    assert "10 tracked modes" in sweep.brief_report()
+    # The example's structure mode 2 crosses a feed mode at 88.58 s (uncoupled frequencies,
+    # docs/pogo.md): on this 10 s grid the event is reported around it, between two modes the
+    # sweep tracks.
+    assert len(sweep.coalescences) >= 1
+    for c in sweep.coalescences:
+        assert c.feed_mode in sweep.mode_ids.tolist()
+        assert c.structure_mode in sweep.mode_ids.tolist()
+        assert c.start_time_s <= c.closest_time_s <= c.end_time_s
+        assert 0.0 <= c.closest_share <= 0.05
+    assert any(abs(c.closest_time_s - 88.58) <= 10.0 for c in sweep.coalescences)
 
 
 def test_tracks_are_continuous(sweep):
