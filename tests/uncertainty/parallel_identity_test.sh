@@ -14,6 +14,14 @@ if [ -n "$mpirun" ]; then
   # One machine, possibly as root (CI): shared-memory transport only, oversubscription allowed.
   export OMPI_MCA_btl=self,vader OMPI_MCA_btl_vader_single_copy_mechanism=none
   export OMPI_MCA_rmaps_base_oversubscribe=1
+  # Under `make sanitize` (ASAN_OPTIONS set): keep Open MPI's components loaded and unwind
+  # malloc stacks exactly, so that LeakSanitizer sees that what Open MPI keeps past
+  # MPI_Finalize lies in its libraries (tests/sanitize/lsan.supp); without it the frames of
+  # unloaded components are unsymbolized and cannot be suppressed by library.
+  if [ -n "${ASAN_OPTIONS:-}" ]; then
+    export OMPI_MCA_mca_base_component_disable_dlclose=1
+    export ASAN_OPTIONS="$ASAN_OPTIONS:fast_unwind_on_malloc=0"
+  fi
   "$mpirun" --allow-run-as-root --oversubscribe -n 2 "$lvstab" "${args[@]}" --threads 1 \
     --csv "$work/m2.csv" --json "$work/m2.json" >/dev/null
   cmp "$work/t1.csv" "$work/m2.csv"
