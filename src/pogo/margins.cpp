@@ -172,6 +172,22 @@ struct Walk {
   Complex lost_s;  ///< the last root on the path
 };
 
+/// One predictor-corrector step from `cur` to u_next: the corrected point, or nullopt when
+/// the corrector fails or lands on another root (further from the prediction than
+/// kCorrectorShare of the step).
+std::optional<PathPoint> continuationStep(const Pencil& pencil, const Variable& var,
+                                          const Sample& cur, double u_next,
+                                          const MarginOptions& options) {
+  const Complex predicted = cur.s + cur.dsdu * (u_next - cur.u);
+  std::optional<PathPoint> next =
+      refineRoot(pencil, predicted, var.p(u_next), kContinuationTolerance, options);
+  const bool jumped =
+      next && std::abs(next->s - predicted) >
+                  kCorrectorShare * std::abs(predicted - cur.s) + 1e-9 * std::abs(cur.s);
+  if (jumped) return std::nullopt;
+  return next;
+}
+
 /// Walks from `start` in the direction of `limit` until Re s changes sign, the limit is
 /// reached, or the root is lost (the corrector fails down to kMinStep). Counts steps.
 Walk walkTo(const Pencil& pencil, const Variable& var, Sample start, double limit,
@@ -189,13 +205,8 @@ Walk walkTo(const Pencil& pencil, const Variable& var, Sample start, double limi
     ++steps;
     const double u_next =
         direction > 0.0 ? std::min(cur.u + du, limit) : std::max(cur.u - du, limit);
-    const Complex predicted = cur.s + cur.dsdu * (u_next - cur.u);
-    const std::optional<PathPoint> next =
-        refineRoot(pencil, predicted, var.p(u_next), kContinuationTolerance, options);
-    const bool jumped =
-        next && std::abs(next->s - predicted) >
-                    kCorrectorShare * std::abs(predicted - cur.s) + 1e-9 * std::abs(cur.s);
-    if (!next || jumped) {
+    const std::optional<PathPoint> next = continuationStep(pencil, var, cur, u_next, options);
+    if (!next) {
       du *= 0.5;
       if (du < kMinStep) {
         w.lost = true;
@@ -387,13 +398,8 @@ std::optional<Complex> followToUncoupled(const CoupledProblem& problem, Complex 
   while (cur.u > limit) {
     if (++steps > kMaxFollowSteps) return std::nullopt;
     const double u_next = std::max(cur.u - du, limit);
-    const Complex predicted = cur.s + cur.dsdu * (u_next - cur.u);
-    const std::optional<PathPoint> next =
-        refineRoot(pencil, predicted, var.p(u_next), kContinuationTolerance, options);
-    const bool jumped =
-        next && std::abs(next->s - predicted) >
-                    kCorrectorShare * std::abs(predicted - cur.s) + 1e-9 * std::abs(cur.s);
-    if (!next || jumped) {
+    const std::optional<PathPoint> next = continuationStep(pencil, var, cur, u_next, options);
+    if (!next) {
       du *= 0.5;
       if (du < kMinStep) return std::nullopt;
       continue;
