@@ -15,6 +15,7 @@
 
 #include "loop_core.h"
 #include "lvstab/core/error.h"
+#include "lvstab/core/golden_section.h"
 #include "lvstab/flight/sampled_data.h"
 
 // GCC -Wnull-dereference false positive on element writes to fresh Eigen dynamic objects.
@@ -454,33 +455,16 @@ std::pair<double, double> minimizeOverFrequency(const std::vector<FrequencyPoint
       best_w = fr[i].omega_rad_s;
     }
   }
-  const double phi = 0.5 * (std::sqrt(5.0) - 1.0);
   auto at = [&](double log_w) { return f(ev.at({0.0, std::exp(log_w)})); };
   for (std::size_t i = 1; i + 1 < fr.size(); ++i) {
     if (!(v[i] <= v[i - 1] && v[i] <= v[i + 1])) continue;
-    double a = std::log(fr[i - 1].omega_rad_s);
-    double b = std::log(fr[i + 1].omega_rad_s);
-    double x1 = b - phi * (b - a), x2 = a + phi * (b - a);
-    double f1 = at(x1), f2 = at(x2);
-    for (int it = 0; it < Tolerances::kGoldenIterations &&
-                     b - a > Tolerances::kGoldenRelativeWidth * std::abs(b);
-         ++it) {
-      if (f1 < f2) {
-        b = x2;
-        x2 = x1;
-        f2 = f1;
-        x1 = b - phi * (b - a);
-        f1 = at(x1);
-      } else {
-        a = x1;
-        x1 = x2;
-        f1 = f2;
-        x2 = a + phi * (b - a);
-        f2 = at(x2);
-      }
-    }
-    const double x = f1 < f2 ? x1 : x2;
-    const double fx = std::min(f1, f2);
+    const GoldenSectionResult m =
+        goldenSectionMinimum(at, std::log(fr[i - 1].omega_rad_s), std::log(fr[i + 1].omega_rad_s),
+                             Tolerances::kGoldenIterations, [](double a, double b) {
+                               return !(b - a > Tolerances::kGoldenRelativeWidth * std::abs(b));
+                             });
+    const double x = m.x;
+    const double fx = m.value;
     if (fx < best) {
       best = fx;
       best_w = std::exp(x);

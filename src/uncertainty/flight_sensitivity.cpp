@@ -1,4 +1,5 @@
 #include "lvstab/uncertainty/flight_sensitivity.h"
+#include "lvstab/core/golden_section.h"
 
 #include <algorithm>
 #include <array>
@@ -68,27 +69,11 @@ double secantRoot(F f, double omega0) {
 
 /// The maximum of |L(j omega)| (dB) near omega0 by golden section in log omega.
 double peakGainDb(const OpenLoop& loop, double omega0) {
-  const double g = (std::sqrt(5.0) - 1.0) / 2.0;
-  double a = std::log(omega0 * (1.0 - kPeakWindow)), b = std::log(omega0 * (1.0 + kPeakWindow));
-  const auto gain = [&](double x) { return std::abs(loop.at(std::exp(x))); };
-  double c = b - g * (b - a), d = a + g * (b - a);
-  double gc = gain(c), gd = gain(d);
-  for (int it = 0; it < kPeakIterations && b - a > kPeakLogWidth; ++it) {
-    if (gc > gd) {
-      b = d;
-      d = c;
-      gd = gc;
-      c = b - g * (b - a);
-      gc = gain(c);
-    } else {
-      a = c;
-      c = d;
-      gc = gd;
-      d = a + g * (b - a);
-      gd = gain(d);
-    }
-  }
-  return 20.0 * std::log10(std::max(gc, gd));
+  const auto minus_gain = [&](double x) { return -std::abs(loop.at(std::exp(x))); };
+  const GoldenSectionResult m = goldenSectionMinimum(
+      minus_gain, std::log(omega0 * (1.0 - kPeakWindow)), std::log(omega0 * (1.0 + kPeakWindow)),
+      kPeakIterations, [](double a, double b) { return !(b - a > kPeakLogWidth); });
+  return 20.0 * std::log10(-m.value);
 }
 
 /// The crossing of `kind` that gives `value` (nullptr when none).
