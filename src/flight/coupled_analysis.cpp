@@ -152,19 +152,26 @@ CoupledAnalysis analyzeCoupled(const FrozenCoupled& frozen, const AnalysisOption
   const StateSpace air = coupledAirframeStateSpace(eq);
   for (Channel channel : {Channel::kPitch, Channel::kYaw, Channel::kRoll}) {
     const FrozenPlane* plane = planeOf(frozen, channel);
-    detail::LoopSystems sys;
-    sys.time_s = frozen.time_s;
-    sys.plane = channel == Channel::kYaw ? Plane::kYaw : Plane::kPitch;
-    sys.air = air;
-    sys.delay_s = plane != nullptr ? plane->actuator_delay_s : 0.0;
+    const double delay_s = plane != nullptr ? plane->actuator_delay_s : 0.0;
     const int pade = plane != nullptr ? plane->pade_order : 0;
-    sys.loop0 = coupledLoopStateSpace(frozen.pitch, frozen.yaw, frozen.roll, eq, 0, channel);
-    sys.loopP = coupledLoopStateSpace(frozen.pitch, frozen.yaw, frozen.roll, eq, pade, channel);
-    sys.closed_a = sys.loopP.A + sys.loopP.B * sys.loopP.C;
-    sys.closed_states = sys.loopP.states;
-    sys.top_model_omega_rad_s = topModelOmega(frozen);
-    sys.bands = ownBands(frozen, channel);
-    CoupledLoop loop{channel, detail::analyzeLoopSystems(sys, options, workspace)};
+    const StateSpace loop0 =
+        coupledLoopStateSpace(frozen.pitch, frozen.yaw, frozen.roll, eq, 0, channel);
+    const StateSpace loopP =
+        coupledLoopStateSpace(frozen.pitch, frozen.yaw, frozen.roll, eq, pade, channel);
+    const Eigen::MatrixXd closed_a = loopP.A + loopP.B * loopP.C;
+    CoupledLoop loop{channel, {}};
+    LoopAnalysis& r = loop.analysis;
+    r.time_s = frozen.time_s;
+    r.plane = channel == Channel::kYaw ? Plane::kYaw : Plane::kPitch;
+    detail::continuousLoopPoles(r, air, loopP, closed_a, loopP.states);
+    detail::BrokenLoop broken;
+    broken.loop = &loop0;
+    broken.delay_s = delay_s;
+    broken.crossing_delay_s = delay_s;
+    broken.scale = detail::loopSpectralScale(loop0.A);
+    broken.top_model_omega_rad_s = topModelOmega(frozen);
+    broken.bands = ownBands(frozen, channel);
+    detail::analyzeBrokenLoop(r, broken, options, workspace);
     if (plane != nullptr) {
       loop.analysis.tail_wags_dog_omega_rad_s = plane->tailWagsDogOmega();
       loop.analysis.tail_wags_dog_exact_omega_rad_s = plane->tailWagsDogOmegaExact();

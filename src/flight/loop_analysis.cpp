@@ -300,7 +300,7 @@ class LoopEvaluator {
   Eigen::VectorXcd lambda_, residue_;
 };
 
-double spectralScale(const Eigen::MatrixXd& A) {
+double spectralScale(const Eigen::Ref<const Eigen::MatrixXd>& A) {
   if (A.rows() == 0) return 1.0;
   Eigen::MatrixXd B = A;
   balanceInPlace(B);
@@ -637,17 +637,20 @@ void countUnstablePoles(LoopAnalysis& r, const std::vector<std::complex<double>>
   }
 }
 
-/// The top of the margin grid: the given one, else set by the model's highest frequency;
-/// sampled, at most the Nyquist frequency pi/T (the grid does not grow as T -> 0).
-double analysisOmegaMax(const FrozenPlane& plane, const AnalysisOptions& options) {
+/// The highest frequency of a plane's model (actuator, bending, slosh).
+double planeTopOmega(const FrozenPlane& plane) {
   double top_model = plane.actuator_omega_rad_s;
   for (const FrozenMode& m : plane.bending) top_model = std::max(top_model, m.omega_rad_s);
   for (const FrozenSlosh& s : plane.slosh) top_model = std::max(top_model, s.omega_rad_s);
-  const double top =
-      options.omega_max_rad_s > 0.0
-          ? options.omega_max_rad_s
-          : std::max(Tolerances::kOmegaMaxFloorRadS, Tolerances::kOmegaMaxModelFactor * top_model);
-  const double T = plane.sample_time_s;
+  return top_model;
+}
+
+/// The top of the margin grid: the given one, else set by the model's highest frequency;
+/// sampled (T > 0), at most the Nyquist frequency pi/T (the grid does not grow as T -> 0).
+double analysisOmegaMax(double top_model_omega_rad_s, double sample_time_s,
+                        const AnalysisOptions& options) {
+  const double top = detail::defaultOmegaMax(top_model_omega_rad_s, options);
+  const double T = sample_time_s;
   if (!(T > 0.0)) return top;
   const double nyquist = kPi / T;
   if (!(nyquist > options.omega_min_rad_s)) {
@@ -724,16 +727,15 @@ std::vector<BandInfo> splitBands(std::vector<BandInfo> bands) {
   return bands;
 }
 
-/// The flexible modes' bands; sampled, a mode above pi/T is seen at its alias.
-std::vector<BandInfo> flexibleBands(const FrozenPlane& plane) {
-  const double T = plane.sample_time_s;
-  auto seen = [T](double w) { return T > 0.0 ? aliasFrequency(w, T) : w; };
+/// The bands of the given flexible modes; sampled (T > 0), a mode above pi/T is seen at its
+/// alias.
+std::vector<BandInfo> flexibleBands(const std::vector<detail::ModeBand>& modes,
+                                    double sample_time_s) {
+  const double T = sample_time_s;
   std::vector<BandInfo> bands;
-  for (const FrozenSlosh& s : plane.slosh) {
-    bands.push_back({s.name, true, seen(s.omega_rad_s), 0, 0});
-  }
-  for (const FrozenMode& m : plane.bending) {
-    bands.push_back({m.name, false, seen(m.omega_rad_s), 0, 0});
+  for (const detail::ModeBand& m : modes) {
+    bands.push_back(
+        {m.name, m.slosh, T > 0.0 ? aliasFrequency(m.omega_rad_s, T) : m.omega_rad_s, 0, 0});
   }
   return splitBands(std::move(bands));
 }
@@ -902,6 +904,50 @@ void addBendingRequirements(LoopAnalysis& r) {
   }
 }
 
+/// The stages of the analysis of one broken loop, after its poles: the open-loop unstable
+/// count, the Nyquist count against the eigenvalues, the frequency response, the crossings
+/// grouped by kind, the margins, the Nyquist distance and disk margin, the flexible bands and
+/// the requirements.
+void analyzeBrokenLoopStages(LoopAnalysis& r, const detail::BrokenLoop& loop,
+                             const AnalysisOptions& options, AnalysisWorkspace& workspace) {
+  const double T = loop.sample_time_s;
+  const bool sampled = T > 0.0;
+  const double eps = sampled ? Tolerances::kSampledContourRadiusLog / T
+                             : Tolerances::kStabilityEpsRelative * loop.scale;
+  LoopEvaluator ev(*loop.loop, loop.delay_s, options.modal_evaluation, T);
+  std::vector<std::complex<double>> loop0_poles = delayFreeLoopPoles(ev, *loop.loop);
+  if (sampled) loop0_poles = equivalentS(loop0_poles, T);
+  countUnstablePoles(r, loop0_poles, eps);
+  const double omega_max = analysisOmegaMax(loop.top_model_omega_rad_s, T, options);
+  decideStability(r, nyquistImpl(ev, loop.scale, omega_max));
+
+  // The log-spaced base grid is reused between frozen times (same range and count).
+  const std::vector<double>& base =
+      workspace.baseGrid(options.omega_min_rad_s, omega_max, options.points);
+  sampleFrequencyResponse(r, ev,
+                          refinedGrid(base, loop0_poles, options.omega_min_rad_s, omega_max));
+
+  const std::vector<BandInfo> bands = flexibleBands(loop.bands, T);
+  classifyCrossings(r, rawCrossings(r.frequency_response, ev), bands, loop.crossing_delay_s);
+  aggregateMargins(r);
+  nyquistDistanceAndDiskMargin(r, ev);
+  for (const BandInfo& b : bands) {
+    r.flexible_modes.push_back(
+        flexibleModeSummary(b, r.frequency_response, options, r.closed_loop_stable));
+  }
+  addStabilityRequirement(r);
+  addRigidMarginRequirements(r, options);
+  addBendingRequirements(r);
+}
+
+/// A plane's own flexible modes (slosh, then bending).
+std::vector<detail::ModeBand> planeModeBands(const FrozenPlane& plane) {
+  std::vector<detail::ModeBand> bands;
+  for (const FrozenSlosh& s : plane.slosh) bands.push_back({s.name, true, s.omega_rad_s});
+  for (const FrozenMode& m : plane.bending) bands.push_back({m.name, false, m.omega_rad_s});
+  return bands;
+}
+
 }  // namespace
 
 LoopAnalysis analyze(const FrozenPlane& plane, const AnalysisOptions& options,
@@ -911,57 +957,32 @@ LoopAnalysis analyze(const FrozenPlane& plane, const AnalysisOptions& options,
   r.time_s = plane.time_s;
   r.plane = plane.plane;
   const PlaneSystems sys = buildSystems(plane);
-  r.airframe_poles = computePoles(sys.air.A, stateGroups(sys.air.states));
   const double T = plane.sample_time_s;
-  const bool sampled = T > 0.0;
+  detail::BrokenLoop loop;
   std::optional<DiscreteLoop> discrete;
-  if (sampled) {
+  if (T > 0.0) {
+    r.airframe_poles = computePoles(sys.air.A, stateGroups(sys.air.states));
     discrete = discretizeLoop(plane, sys.eq);
     sampledPoles(r, plane, sys, *discrete);
+    loop.loop = &discrete->loop;
+    loop.delay_s = discrete->delay_samples * T;
+    // The delay seen by the delay-crossing rule: the hold's T/2 and the computation delay
+    // come on top of the actuator's.
+    loop.crossing_delay_s = plane.actuator_delay_s + (plane.computation_delay_samples + 0.5) * T;
   } else {
-    r.state_names = sys.closed.states;
-    r.loop_poles = computePoles(sys.loopP.A, stateGroups(sys.loopP.states));
-    r.closed_loop_poles = computePoles(sys.closed.A, stateGroups(sys.closed.states));
+    detail::continuousLoopPoles(r, sys.air, sys.loopP, sys.closed.A, sys.closed.states);
+    loop.loop = &sys.loop0;
+    loop.delay_s = plane.actuator_delay_s;
+    loop.crossing_delay_s = plane.actuator_delay_s;
   }
-  const StateSpace& loop_e = sampled ? discrete->loop : sys.loop0;
-
-  const double scale = spectralScale(sys.loop0.A);
-  const double eps = sampled ? Tolerances::kSampledContourRadiusLog / T
-                             : Tolerances::kStabilityEpsRelative * scale;
-  LoopEvaluator ev(loop_e, sampled ? discrete->delay_samples * T : plane.actuator_delay_s,
-                   options.modal_evaluation, T);
-  std::vector<std::complex<double>> loop0_poles = delayFreeLoopPoles(ev, loop_e);
-  if (sampled) loop0_poles = equivalentS(loop0_poles, T);
-  countUnstablePoles(r, loop0_poles, eps);
-  const double omega_max = analysisOmegaMax(plane, options);
-  decideStability(r, nyquistImpl(ev, scale, omega_max));
-
-  // The log-spaced base grid is reused between frozen times (same range and count).
-  const std::vector<double>& base =
-      workspace.baseGrid(options.omega_min_rad_s, omega_max, options.points);
-  sampleFrequencyResponse(r, ev,
-                          refinedGrid(base, loop0_poles, options.omega_min_rad_s, omega_max));
-
-  const std::vector<BandInfo> bands = flexibleBands(plane);
-  // The delay seen by the delay-crossing rule: sampled, the hold's T/2 and the computation
-  // delay come on top of the actuator's.
-  const double loop_delay_s =
-      sampled ? plane.actuator_delay_s + (plane.computation_delay_samples + 0.5) * T
-              : plane.actuator_delay_s;
-  classifyCrossings(r, rawCrossings(r.frequency_response, ev), bands, loop_delay_s);
-  aggregateMargins(r);
-  nyquistDistanceAndDiskMargin(r, ev);
-  for (const BandInfo& b : bands) {
-    r.flexible_modes.push_back(
-        flexibleModeSummary(b, r.frequency_response, options, r.closed_loop_stable));
-  }
-
+  loop.sample_time_s = T;
+  loop.scale = spectralScale(sys.loop0.A);
+  loop.top_model_omega_rad_s = planeTopOmega(plane);
+  loop.bands = planeModeBands(plane);
+  analyzeBrokenLoopStages(r, loop, options, workspace);
   r.tail_wags_dog_omega_rad_s = plane.tailWagsDogOmega();
   r.tail_wags_dog_exact_omega_rad_s = plane.tailWagsDogOmegaExact();
   r.trim_gimbal_angle_rad = plane.trimGimbalAngle();
-  addStabilityRequirement(r);
-  addRigidMarginRequirements(r, options);
-  addBendingRequirements(r);
   return r;
 }
 
@@ -974,43 +995,21 @@ double defaultOmegaMax(double top_model_omega_rad_s, const AnalysisOptions& opti
                         Tolerances::kOmegaMaxModelFactor * top_model_omega_rad_s);
 }
 
-LoopAnalysis analyzeLoopSystems(const LoopSystems& sys, const AnalysisOptions& options,
-                                AnalysisWorkspace& workspace) {
+double loopSpectralScale(const Eigen::Ref<const Eigen::MatrixXd>& A) { return spectralScale(A); }
+
+void continuousLoopPoles(LoopAnalysis& r, const StateSpace& air, const StateSpace& loopP,
+                         const Eigen::Ref<const Eigen::MatrixXd>& closed_a,
+                         const std::vector<std::string>& closed_states) {
+  r.airframe_poles = computePoles(air.A, stateGroups(air.states));
+  r.state_names = closed_states;
+  r.loop_poles = computePoles(loopP.A, stateGroups(loopP.states));
+  r.closed_loop_poles = computePoles(closed_a, stateGroups(closed_states));
+}
+
+void analyzeBrokenLoop(LoopAnalysis& r, const BrokenLoop& loop, const AnalysisOptions& options,
+                       AnalysisWorkspace& workspace) {
   options.validate();
-  LoopAnalysis r;
-  r.time_s = sys.time_s;
-  r.plane = sys.plane;
-  r.state_names = sys.closed_states;
-  r.airframe_poles = computePoles(sys.air.A, stateGroups(sys.air.states));
-  r.loop_poles = computePoles(sys.loopP.A, stateGroups(sys.loopP.states));
-  r.closed_loop_poles = computePoles(sys.closed_a, stateGroups(sys.closed_states));
-
-  const double scale = spectralScale(sys.loop0.A);
-  const double eps = Tolerances::kStabilityEpsRelative * scale;
-  LoopEvaluator ev(sys.loop0, sys.delay_s, options.modal_evaluation);
-  const std::vector<std::complex<double>> loop0_poles = delayFreeLoopPoles(ev, sys.loop0);
-  countUnstablePoles(r, loop0_poles, eps);
-  const double omega_max = defaultOmegaMax(sys.top_model_omega_rad_s, options);
-  decideStability(r, nyquistImpl(ev, scale, omega_max));
-  const std::vector<double>& base =
-      workspace.baseGrid(options.omega_min_rad_s, omega_max, options.points);
-  sampleFrequencyResponse(r, ev,
-                          refinedGrid(base, loop0_poles, options.omega_min_rad_s, omega_max));
-
-  std::vector<BandInfo> seeds;
-  for (const ModeBand& b : sys.bands) seeds.push_back({b.name, b.slosh, b.omega_rad_s, 0, 0});
-  const std::vector<BandInfo> bands = splitBands(std::move(seeds));
-  classifyCrossings(r, rawCrossings(r.frequency_response, ev), bands, sys.delay_s);
-  aggregateMargins(r);
-  nyquistDistanceAndDiskMargin(r, ev);
-  for (const BandInfo& b : bands) {
-    r.flexible_modes.push_back(
-        flexibleModeSummary(b, r.frequency_response, options, r.closed_loop_stable));
-  }
-  addStabilityRequirement(r);
-  addRigidMarginRequirements(r, options);
-  addBendingRequirements(r);
-  return r;
+  analyzeBrokenLoopStages(r, loop, options, workspace);
 }
 
 }  // namespace detail

@@ -1,7 +1,8 @@
-// lvstab flight (internal) — the frozen-time loop analysis of given state spaces, shared by
-// the coupled form (coupled_analysis.cpp): the same stages as analyze(FrozenPlane) (poles,
-// Nyquist count, frequency response, crossings grouped by kind, margins, flexible modes,
-// requirements) on a loop the caller assembled.
+// lvstab flight (internal) — the frozen-time analysis of one broken loop in named stages,
+// the one analysis that analyze(FrozenPlane) and each loop of the coupled form
+// (coupled_analysis.cpp) call: poles (continuous or sampled), then the Nyquist count against
+// the eigenvalues, the frequency response, crossings grouped by kind, margins, Nyquist
+// distance and disk margin, flexible bands and requirements, on a loop the caller assembled.
 #pragma once
 
 #include <optional>
@@ -20,22 +21,38 @@ struct ModeBand {
   double omega_rad_s = 0;
 };
 
-struct LoopSystems {
-  double time_s = 0;
-  Plane plane = Plane::kPitch;
-  StateSpace air;            ///< the open-loop vehicle (poles only)
-  StateSpace loop0;          ///< broken loop, delay applied outside (e^{-s delay_s})
-  StateSpace loopP;          ///< broken loop, delay as Pade states
-  Eigen::MatrixXd closed_a;  ///< the closed loop (Pade delay)
-  std::vector<std::string> closed_states;
+/// One broken loop as the analysis takes it. Continuous: `loop` is the loop without its
+/// delay, L(s) = -(D + C (sI - A)^{-1} B) e^{-s delay_s}. Sampled (sample_time_s = T > 0):
+/// `loop` is the discrete loop without its whole-sample registers, evaluated at z = e^{sT},
+/// and delay_s = q T (the z^-q factor).
+struct BrokenLoop {
+  const StateSpace* loop = nullptr;
   double delay_s = 0;
+  double sample_time_s = 0;
+  /// The balanced spectral scale of the continuous loop (eps and the top of the Nyquist grid).
+  double scale = 1;
   double top_model_omega_rad_s = 0;  ///< highest model frequency (default omega_max)
-  std::vector<ModeBand> bands;
+  /// The delay of the delay-crossing rule (sampled: with the hold's T/2 and the computation
+  /// delay).
+  double crossing_delay_s = 0;
+  std::vector<ModeBand> bands;  ///< the broken loop's own flexible modes (physical frequencies)
 };
 
-/// The analysis of the loop `sys` (tail-wags-dog and trim left unset).
-LoopAnalysis analyzeLoopSystems(const LoopSystems& sys, const AnalysisOptions& options,
-                                AnalysisWorkspace& workspace);
+/// Stage "poles" of a continuous loop: the airframe's, the open loop's (Pade delay) and the
+/// closed loop's, with the closed loop's state names.
+void continuousLoopPoles(LoopAnalysis& r, const StateSpace& air, const StateSpace& loopP,
+                         const Eigen::Ref<const Eigen::MatrixXd>& closed_a,
+                         const std::vector<std::string>& closed_states);
+
+/// The stages after the poles (r.closed_loop_poles set): the unstable counts, the Nyquist
+/// count against the eigenvalues, the frequency response, the crossings grouped by kind, the
+/// margins, the Nyquist distance and disk margin, the flexible bands and the requirements.
+/// The same stages analyze(FrozenPlane) runs (tail-wags-dog and trim left to the caller).
+void analyzeBrokenLoop(LoopAnalysis& r, const BrokenLoop& loop, const AnalysisOptions& options,
+                       AnalysisWorkspace& workspace);
+
+/// The balanced spectral scale max(1, ||balance(A)||_inf).
+double loopSpectralScale(const Eigen::Ref<const Eigen::MatrixXd>& A);
 
 /// The default top frequency of the analysis for a model whose highest frequency is given.
 double defaultOmegaMax(double top_model_omega_rad_s, const AnalysisOptions& options);
