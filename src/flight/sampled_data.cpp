@@ -157,9 +157,8 @@ int filterStates(const std::vector<DigitalSection>& sections) {
 /// The discrete loop of `plant` under the ZOH, the input delayed by `registers` whole
 /// samples (in the state: r_j = u[k-j]) and a fraction `fraction` of a sample (one more
 /// register f = v[k-1], v[k] = u[k - registers]), then the filter.
-StateSpace assembleLoop(const StateSpace& plant, double T, double fraction, int registers,
-                        const std::vector<DigitalSection>& sections) {
-  const ZohEquivalent zoh = zohEquivalent(plant.A, plant.B.col(0), T, fraction);
+StateSpace assembleLoop(const StateSpace& plant, const ZohEquivalent& zoh, double fraction,
+                        int registers, const std::vector<DigitalSection>& sections) {
   const Eigen::Index n = plant.A.rows();
   const Eigen::Index q = registers;
   const Eigen::Index nf = fraction > 0.0 ? 1 : 0;
@@ -218,12 +217,13 @@ DiscreteLoop discretizeLoop(const FrozenPlane& plane, const SecondOrderEquations
   d.fractional_delay_s = fraction;
   d.sections = allSections(plane);
   d.plant_states = static_cast<int>(d.plant.A.rows());
-  d.loop = assembleLoop(d.plant, T, fraction, 0, d.sections);
+  d.zoh = zohEquivalent(d.plant.A, d.plant.B.col(0), T, fraction);
+  d.loop = assembleLoop(d.plant, d.zoh, fraction, 0, d.sections);
   return d;
 }
 
 StateSpace loopWithDelayRegisters(const DiscreteLoop& d) {
-  return assembleLoop(d.plant, d.sample_time_s, d.fractional_delay_s, d.delay_samples, d.sections);
+  return assembleLoop(d.plant, d.zoh, d.fractional_delay_s, d.delay_samples, d.sections);
 }
 
 DiscreteClosedLoop discreteClosedLoop(const FrozenPlane& plane, const SecondOrderEquations& eq,
@@ -235,7 +235,8 @@ DiscreteClosedLoop discreteClosedLoop(const FrozenPlane& plane, const SecondOrde
   } else {
     const double T = d.sample_time_s;
     const double delay_s = plane.actuator_delay_s + plane.computation_delay_samples * T;
-    L = assembleLoop(sampledPlant(plane, eq, delay_s, plane.pade_order), T, 0.0, 0, d.sections);
+    const StateSpace plant = sampledPlant(plane, eq, delay_s, plane.pade_order);
+    L = assembleLoop(plant, zohEquivalent(plant.A, plant.B.col(0), T, 0.0), 0.0, 0, d.sections);
     out.delay_as_pade = true;
   }
   out.A = L.A;

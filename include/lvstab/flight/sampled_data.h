@@ -64,6 +64,9 @@ struct DiscreteLoop {
   double fractional_delay_s = 0;         ///< tau - floor(tau / T) T
   std::vector<DigitalSection> sections;  ///< the whole digital filter, in order
   int plant_states = 0;
+  /// The plant's ZOH equivalent with the fractional delay (computed once; the loop with its
+  /// delay registers reuses it).
+  ZohEquivalent zoh;
 };
 
 /// Builds the discrete loop of a frozen plane with sample_time_s > 0.
