@@ -10,6 +10,7 @@
 
 // GCC -Wnull-dereference false positive on element writes to fresh Eigen dynamic objects.
 #pragma GCC diagnostic ignored "-Wnull-dereference"
+#include "lvstab/flight/coupled_equations.h"
 #include "lvstab/flight/equations.h"
 
 namespace lvstab::flight {
@@ -160,6 +161,252 @@ TimeResponse simulate(const FrozenPlane& plane, ResponseInput input,
     }
     if (i < steps) {
       const Eigen::Vector2d um = inputAt(t + 0.5 * options.step_s);
+      x = Phi * x + Gamma * um;
+    }
+  }
+  if (!r.diverged) r.stop_time_s = static_cast<double>(steps) * options.step_s;
+  return r;
+}
+
+namespace {
+
+/// One plane's block of the coupled closed loop: its coordinates' offset, its sensor and
+/// angle-of-attack rows over the coupled [x; xdot], its actuator state, its delta_c row, and
+/// the copy of its filter that carries the attitude command (u_k = F(s) K_theta theta_c on top
+/// of the loop's own delta_c: the filter is linear, so this is the command entering the
+/// autopilot error).
+struct CoupledPlaneBlock {
+  const FrozenPlane* plane = nullptr;
+  SecondOrderEquations eq;
+  int offset = 0;
+  Eigen::RowVectorXd attitude, alpha;
+  Eigen::Index delta_state = 0;
+  Eigen::RowVectorXd delta_c;
+  StateSpace command_filter;
+  Eigen::Index filter_first = 0;  ///< first state of the command filter copy
+};
+
+/// A plane's row over its [x; xdot] embedded in the coupled [x; xdot].
+Eigen::RowVectorXd embedPlaneRow(const Eigen::RowVectorXd& row, int plane_size, int offset,
+                                 int coupled_size) {
+  Eigen::RowVectorXd out = Eigen::RowVectorXd::Zero(2 * static_cast<Eigen::Index>(coupled_size));
+  out.segment(offset, plane_size) = row.head(plane_size);
+  out.segment(coupled_size + offset, plane_size) = row.tail(plane_size);
+  return out;
+}
+
+Eigen::Index stateIndex(const StateSpace& s, const std::string& name) {
+  for (std::size_t i = 0; i < s.states.size(); ++i) {
+    if (s.states[i] == name) return static_cast<Eigen::Index>(i);
+  }
+  throw InternalError("simulateCoupled: no state " + name);
+}
+
+/// The coupled closed loop with inputs [theta_c, psi_c, phi_c, alpha_w, beta_w] and the rows
+/// the response columns are read from.
+struct CoupledClosedLoop {
+  Eigen::MatrixXd A, B;
+  std::array<CoupledPlaneBlock, 2> planes;
+  Eigen::Index phi = 0, phi_dot = 0, roll_delta = 0;
+  Eigen::RowVectorXd roll_delta_c;
+  double k_phi = 0;
+};
+
+CoupledClosedLoop coupledClosedLoop(const FrozenCoupled& f) {
+  const CoupledEquations eq = buildCoupledEquations(f.pitch, f.yaw, f.roll, f.couplings);
+  const int n = eq.size();
+  const StateSpace air = coupledAirframeStateSpace(eq);
+  std::array<StateSpace, 3> loops;
+  loops[0] = coupledLoopStateSpace(f.pitch, f.yaw, f.roll, eq, f.pitch.pade_order, Channel::kPitch);
+  loops[1] = coupledLoopStateSpace(f.pitch, f.yaw, f.roll, eq, f.yaw.pade_order, Channel::kYaw);
+  loops[2] = coupledLoopStateSpace(f.pitch, f.yaw, f.roll, eq, 0, Channel::kRoll);
+  CoupledClosedLoop c;
+  const Eigen::Index N = loops[0].A.rows();
+  const std::array<const FrozenPlane*, 2> planes{&f.pitch, &f.yaw};
+  const std::array<int, 2> offsets{eq.pitch_offset, eq.yaw_offset};
+  const std::array<const char*, 2> names{"pitch", "yaw"};
+  Eigen::Index total = N;
+  for (std::size_t k = 0; k < 2; ++k) {
+    CoupledPlaneBlock& b = c.planes[k];
+    b.plane = planes[k];
+    b.eq = buildEquations(*planes[k]);
+    b.offset = offsets[k];
+    b.attitude = embedPlaneRow(b.eq.attitude, b.eq.size(), b.offset, n);
+    b.alpha = embedPlaneRow(b.eq.alpha, b.eq.size(), b.offset, n);
+    b.delta_state = stateIndex(loops[k], std::string(names[k]) + ":controller0");
+    b.delta_c = loops[k].C.row(0);
+    b.command_filter = filterStateSpace(planes[k]->filter);
+    b.filter_first = total;
+    total += b.command_filter.A.rows();
+  }
+  c.A = Eigen::MatrixXd::Zero(total, total);
+  c.B = Eigen::MatrixXd::Zero(total, 5);
+  c.A.topLeftCorner(N, N) = loops[0].A + loops[0].B * loops[0].C;
+  for (std::size_t k = 0; k < 2; ++k) {
+    const CoupledPlaneBlock& b = c.planes[k];
+    const StateSpace& F = b.command_filter;
+    const Eigen::Index nf = F.A.rows();
+    const double gain = b.plane->k_theta;
+    const auto col = static_cast<Eigen::Index>(k);
+    if (nf > 0) {
+      c.A.block(b.filter_first, b.filter_first, nf, nf) = F.A;
+      c.A.block(0, b.filter_first, N, nf) = loops[k].B * F.C;
+      c.B.block(b.filter_first, col, nf, 1) = F.B * gain;
+    }
+    c.B.block(0, col, N, 1) = loops[k].B * (F.D(0, 0) * gain);
+  }
+  c.k_phi = f.roll.k_phi;
+  c.B.block(0, 2, N, 1) = loops[2].B * c.k_phi;
+  c.B.block(0, 3, air.A.rows(), 2) = air.B.middleCols(6, 2);
+  c.phi = eq.roll_index;
+  c.phi_dot = n + eq.roll_index;
+  c.roll_delta = stateIndex(loops[2], "roll:controller0");
+  c.roll_delta_c = loops[2].C.row(0);
+  return c;
+}
+
+/// The columns of the coupled response: time, each plane's (prefixed), roll's.
+void coupledColumns(TimeResponse& r, const CoupledClosedLoop& c) {
+  r.columns = {"time_s"};
+  r.csv_columns = {{"time", "s"}};
+  for (std::size_t k = 0; k < 2; ++k) {
+    const std::string p = k == 0 ? "pitch_" : "yaw_";
+    const std::array<std::pair<const char*, const char*>, 8> plane_cols{{{"theta", "rad"},
+                                                                         {"theta_gyro", "rad"},
+                                                                         {"alpha", "rad"},
+                                                                         {"delta", "rad"},
+                                                                         {"delta_c", "rad"},
+                                                                         {"q_alpha", "Pa rad"},
+                                                                         {"z", "m"},
+                                                                         {"wind", "m/s"}}};
+    const std::array<const char*, 8> suffix{"_rad", "_rad",    "_rad", "_rad",
+                                            "_rad", "_pa_rad", "_m",   "_m_s"};
+    for (std::size_t i = 0; i < plane_cols.size(); ++i) {
+      r.columns.push_back(p + plane_cols[i].first + suffix[i]);
+      r.csv_columns.push_back({p + plane_cols[i].first, plane_cols[i].second});
+    }
+    const SecondOrderEquations& e = c.planes[k].eq;
+    for (int j = 2; j < e.size(); ++j) {
+      const std::string& name = e.coordinates[static_cast<std::size_t>(j)];
+      const std::string kind = name.substr(0, name.find(':'));
+      const std::string col =
+          p + (kind == "slosh" ? "xi_" : "q_") + name.substr(name.find(':') + 1);
+      r.columns.push_back(col + (kind == "slosh" ? "_m" : ""));
+      r.csv_columns.push_back({col, "m"});
+    }
+  }
+  for (const char* name : {"roll_phi", "roll_phi_dot", "roll_delta", "roll_delta_c"}) {
+    r.columns.emplace_back(std::string(name) +
+                           (std::string(name) == "roll_phi_dot" ? "_rad_s" : "_rad"));
+    r.csv_columns.push_back({name, std::string(name) == "roll_phi_dot" ? "rad/s" : "rad"});
+  }
+}
+
+/// Inputs [theta_c, psi_c, phi_c, alpha_w, beta_w] at time t.
+Eigen::VectorXd coupledInput(const FrozenCoupled& f, ResponseInput input, double t,
+                             const ResponseOptions& options, const CommandedAxes& commanded) {
+  Eigen::VectorXd u = Eigen::VectorXd::Zero(5);
+  if (input == ResponseInput::kAttitudeStep) {
+    for (Eigen::Index k = 0; k < 3; ++k) {
+      u(k) = commanded[static_cast<std::size_t>(k)] ? options.attitude_step_rad : 0.0;
+    }
+    return u;
+  }
+  u(3) = windSpeed(f.pitch, input, t) / f.pitch.velocity_m_s;
+  u(4) = windSpeed(f.yaw, input, t) / f.yaw.velocity_m_s;
+  return u;
+}
+
+/// One sample row of the coupled response.
+Eigen::RowVectorXd coupledRow(const CoupledClosedLoop& c, ResponseInput input, double t,
+                              const Eigen::VectorXd& x, const Eigen::VectorXd& u,
+                              Eigen::Index columns) {
+  Eigen::RowVectorXd row(columns);
+  Eigen::Index j = 0;
+  row(j++) = t;
+  const Eigen::Index na = c.planes[0].attitude.size();
+  for (std::size_t k = 0; k < 2; ++k) {
+    const CoupledPlaneBlock& b = c.planes[k];
+    const StateSpace& F = b.command_filter;
+    const double command = u(static_cast<Eigen::Index>(k));
+    double delta_c =
+        (b.delta_c * x.head(b.delta_c.size()))(0) + F.D(0, 0) * b.plane->k_theta * command;
+    if (F.A.rows() > 0) delta_c += (F.C * x.segment(b.filter_first, F.A.rows()))(0);
+    const double alpha = (b.alpha * x.head(na))(0) +
+                         b.eq.alpha_wind_coefficient * u(3 + static_cast<Eigen::Index>(k));
+    row(j++) = x(b.offset + 1);
+    row(j++) = (b.attitude * x.head(na))(0);
+    row(j++) = alpha;
+    row(j++) = x(b.delta_state);
+    row(j++) = delta_c;
+    row(j++) = b.plane->dynamic_pressure_pa * alpha;
+    row(j++) = x(b.offset);
+    row(j++) = windSpeed(*b.plane, input, t);
+    for (int i = 2; i < b.eq.size(); ++i) row(j++) = x(b.offset + i);
+  }
+  row(j++) = x(c.phi);
+  row(j++) = x(c.phi_dot);
+  row(j++) = x(c.roll_delta);
+  row(j++) = (c.roll_delta_c * x.head(c.roll_delta_c.size()))(0) + c.k_phi * u(2);
+  return row;
+}
+
+bool coupledDiverged(const TimeResponse& r, const Eigen::RowVectorXd& row) {
+  if (!row.allFinite()) return true;
+  for (std::size_t k = 0; k < r.columns.size(); ++k) {
+    const std::string& name = r.columns[k];
+    const bool angle = name == "pitch_theta_rad" || name == "pitch_alpha_rad" ||
+                       name == "yaw_theta_rad" || name == "yaw_alpha_rad" || name == "roll_phi_rad";
+    if (angle && std::abs(row(static_cast<Eigen::Index>(k))) > kDivergedAngleRad) return true;
+  }
+  return false;
+}
+
+}  // namespace
+
+TimeResponse simulateCoupled(const FrozenCoupled& frozen, ResponseInput input,
+                             const ResponseOptions& options, const CommandedAxes& commanded) {
+  options.validate();
+  if (input != ResponseInput::kAttitudeStep &&
+      !(frozen.pitch.velocity_m_s > 0.0 && frozen.yaw.velocity_m_s > 0.0)) {
+    throw InputError(
+        fmt::format("{} response at t = {} s (coupled form): the wind angles w/V need a velocity "
+                    "> 0 in both planes, found {} and {} m/s",
+                    responseInputName(input), frozen.time_s, frozen.pitch.velocity_m_s,
+                    frozen.yaw.velocity_m_s));
+  }
+  const CoupledClosedLoop c = coupledClosedLoop(frozen);
+  const Eigen::Index n = c.A.rows();
+  const Eigen::Index m = c.B.cols();
+  Eigen::MatrixXd aug = Eigen::MatrixXd::Zero(n + m, n + m);
+  aug.topLeftCorner(n, n) = c.A * options.step_s;
+  aug.topRightCorner(n, m) = c.B * options.step_s;
+  const Eigen::MatrixXd E = aug.exp();
+  const Eigen::MatrixXd Phi = E.topLeftCorner(n, n);
+  const Eigen::MatrixXd Gamma = E.topRightCorner(n, m);
+
+  TimeResponse r;
+  r.input = input;
+  coupledColumns(r, c);
+  const auto steps = static_cast<Eigen::Index>(std::llround(options.duration_s / options.step_s));
+  const auto cols = static_cast<Eigen::Index>(r.columns.size());
+  r.samples = Eigen::MatrixXd::Zero(steps + 1, cols);
+  Eigen::VectorXd x = Eigen::VectorXd::Zero(n);
+  for (Eigen::Index i = 0; i <= steps; ++i) {
+    const double t = static_cast<double>(i) * options.step_s;
+    const Eigen::VectorXd u = coupledInput(frozen, input, t, options, commanded);
+    const Eigen::RowVectorXd row = coupledRow(c, input, t, x, u, cols);
+    r.samples.row(i) = row;
+    if (coupledDiverged(r, row)) {
+      const Eigen::Index kept = row.allFinite() || i == 0 ? i + 1 : i;
+      r.diverged = true;
+      r.stop_time_s = r.samples(kept - 1, 0);
+      r.samples.conservativeResize(kept, Eigen::NoChange);
+      break;
+    }
+    if (i < steps) {
+      const Eigen::VectorXd um =
+          coupledInput(frozen, input, t + 0.5 * options.step_s, options, commanded);
       x = Phi * x + Gamma * um;
     }
   }

@@ -116,11 +116,28 @@ TEST(FlightCoupledCli, OptionsOfTheDecoupledFormAreRejected) {
   const testing::ProgramRun plane = runLvstab({"flight", model, "--plane", "yaw"});
   EXPECT_EQ(plane.exit_code, 1);
   EXPECT_THAT(plane.err, HasSubstr("--plane yaw"));
-  const auto dir = testing::makeTempDir("flight_coupled_reject");
-  const testing::ProgramRun csv = runLvstab({"flight", model, "--csv", (dir / "r").string()});
-  EXPECT_EQ(csv.exit_code, 1);
-  EXPECT_THAT(csv.err, HasSubstr("--csv"));
-  EXPECT_FALSE(std::filesystem::exists(dir / "r_attitude_step.csv"));
+}
+
+TEST(FlightCoupledCli, CsvWritesTheCoupledTimeResponses) {
+  const std::string model = sourcePath("examples/flight_coupled.yaml").string();
+  const auto dir = testing::makeTempDir("flight_coupled_csv");
+  const testing::ProgramRun run = runLvstab(
+      {"flight", model, "--time", "60", "--duration", "2", "--csv", (dir / "r").string()});
+  ASSERT_EQ(run.exit_code, 0) << run.err;
+  EXPECT_THAT(run.out, HasSubstr("coupled closed-loop time responses"));
+  for (const char* input : {"attitude_step", "gust", "shear"}) {
+    std::ifstream csv(dir / (std::string("r_") + input + ".csv"));
+    ASSERT_TRUE(csv.good()) << input;
+    std::string header;
+    std::getline(csv, header);
+    EXPECT_THAT(header, HasSubstr("pitch_theta [rad]")) << input;
+    EXPECT_THAT(header, HasSubstr("yaw_delta_c [rad]")) << input;
+    EXPECT_THAT(header, HasSubstr("roll_phi [rad]")) << input;
+    int rows = 0;
+    std::string line;
+    while (std::getline(csv, line)) rows += line.empty() ? 0 : 1;
+    EXPECT_EQ(rows, 2001) << input;  // 2 s at the default 1 ms step, both ends
+  }
 }
 
 TEST(FlightCoupledCli, CheckCoversTheCoupledKeys) {

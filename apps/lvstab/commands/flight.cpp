@@ -401,7 +401,7 @@ std::string coupledLoopName(flight::Channel channel) {
   return fmt::format("coupled form, {} loop", flight::channelName(channel));
 }
 
-/// The options the coupled form does not take (time responses are the plane form's).
+/// The option the coupled form does not take (--plane).
 void checkCoupledArgs(const FlightArgs& args) {
   if (!args.plane.empty()) {
     throw InputError(fmt::format(
@@ -409,12 +409,35 @@ void checkCoupledArgs(const FlightArgs& args) {
         "pitch, yaw and roll loops together (--plane applies to the decoupled planes)",
         args.model, args.plane));
   }
-  if (!args.csv_prefix.empty() && args.sweep.empty()) {
-    throw InputError(fmt::format(
-        "{}: --csv: the time responses are computed for a decoupled plane; the model has "
-        "`flight.coupled: true` (use --sweep with --csv for the coupled margins table)",
-        args.model));
+}
+
+/// With --csv: the coupled closed loop's attitude-step (every axis commanded), gust and shear
+/// (both planes' at once) responses, a peak table and PREFIX_<input>.csv each.
+void coupledResponses(const FlightArgs& args, const flight::FrozenCoupled& frozen,
+                      cli::RunOutputs& outputs) {
+  flight::ResponseOptions ropt;
+  ropt.duration_s = args.duration_s;
+  ropt.validate();
+  std::cout << fmt::format(
+      "\ncoupled closed-loop time responses ({} s; attitude step on every axis, each plane's "
+      "gust and shear at once):\n",
+      num(ropt.duration_s, 2));
+  report::Table rt({"input", "pitch theta peak (rad)", "yaw theta peak (rad)",
+                    "roll phi peak (rad)", "diverged"});
+  for (flight::ResponseInput input : kResponseInputs) {
+    if (input != flight::ResponseInput::kAttitudeStep &&
+        !(frozen.pitch.velocity_m_s > 0.0 && frozen.yaw.velocity_m_s > 0.0)) {
+      std::cout << fmt::format("  {}: skipped (velocity 0: no wind angle of attack)\n",
+                               flight::responseInputName(input));
+      continue;
+    }
+    const flight::TimeResponse resp = flight::simulateCoupled(frozen, input, ropt);
+    rt.addRow({flight::responseInputName(input), numCell(resp.peak("pitch_theta_rad")),
+               numCell(resp.peak("yaw_theta_rad")), numCell(resp.peak("roll_phi_rad")),
+               resp.diverged ? fmt::format("yes, at {} s", resp.stop_time_s) : "no"});
+    outputs.stage(responseCsvPath(args, input), resp.csv());
   }
+  std::cout << rt.render();
 }
 
 void printCoupled(const flight::CoupledAnalysis& r, const flight::FrozenCoupled& f) {
@@ -541,6 +564,7 @@ cli::CommandResult runCoupled(const FlightArgs& args, const flight::FlightModel&
   const flight::FrozenCoupled frozen = flight::evaluateCoupled(model, args.time_s.value_or(0.0));
   const flight::CoupledAnalysis r = flight::analyzeCoupled(frozen, options);
   printCoupled(r, frozen);
+  if (!args.csv_prefix.empty()) coupledResponses(args, frozen, outputs);
   if (!args.frequency_csv.empty()) outputs.stage(args.frequency_csv, coupledFrequencyCsv(r));
   if (!args.json_path.empty())
     outputs.stageJson(args.json_path, report::coupledAnalysisJson(r, frozen));

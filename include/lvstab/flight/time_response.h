@@ -5,11 +5,13 @@
 // attitude-command step, a (1 - cos) gust and a wind-shear ramp (wind speed w, alpha_w = w/V).
 #pragma once
 
+#include <array>
 #include <string>
 #include <vector>
 
 #include <Eigen/Core>
 
+#include "lvstab/flight/coupled_analysis.h"
 #include "lvstab/flight/flight_model.h"
 #include "lvstab/io/csv.h"
 
@@ -48,5 +50,21 @@ double windSpeed(const FrozenPlane& plane, ResponseInput input, double t_s);
 
 TimeResponse simulate(const FrozenPlane& plane, ResponseInput input,
                       const ResponseOptions& options = {});
+
+/// The axes an attitude step commands in the coupled form (pitch, yaw, roll).
+using CommandedAxes = std::array<bool, 3>;
+
+/// The coupled three-axis closed loop (every loop closed, Pade delays, filters), integrated as
+/// simulate() integrates a plane's. Inputs: the attitude step of options.attitude_step_rad on
+/// each commanded axis (theta_c, psi_c in the planes' own angles, phi_c), or each plane's own
+/// gust / shear at once (alpha_w = w_pitch/V, beta_w = w_yaw/V). Columns: time, then per
+/// plane the columns of simulate() prefixed `pitch_` / `yaw_` (theta, theta_gyro, alpha, delta,
+/// delta_c, q_alpha, z, wind, slosh and bending coordinates; alpha is the plane's own row,
+/// without the coupled form's bending-local term), then `roll_phi`, `roll_phi_dot`,
+/// `roll_delta`, `roll_delta_c`. With zero couplings each plane's columns are simulate()'s of
+/// that plane. Diverged: |theta|, |alpha| of a plane or |phi| above 10 rad.
+TimeResponse simulateCoupled(const FrozenCoupled& frozen, ResponseInput input,
+                             const ResponseOptions& options = {},
+                             const CommandedAxes& commanded = {true, true, true});
 
 }  // namespace lvstab::flight
