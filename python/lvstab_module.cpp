@@ -21,6 +21,7 @@
 #include "lvstab/model/pogo_analysis.h"
 #include "lvstab/model/scheduled_vehicle.h"
 #include "lvstab/model/vehicle.h"
+#include "lvstab/report/flight_json.h"
 #include "lvstab/report/pogo_json.h"
 #include "lvstab/version.h"
 
@@ -215,10 +216,40 @@ ComplexArray evaluateFit(const fit::RationalModel& m, const ComplexArray& s) {
 
 // ------------------------------------------------------------------------ flight
 
-flight::LoopAnalysis runFlight(const model::Vehicle& vehicle, std::optional<double> time_s,
-                               const std::optional<std::string>& plane_name) {
+/// The coupled form's analysis at one time with what its JSON needs (the frozen values).
+struct CoupledFlightResult {
+  flight::FrozenCoupled frozen;
+  flight::CoupledAnalysis result;
+};
+
+/// `lvstab flight --time T` of a coupled model (`flight.coupled: true`).
+CoupledFlightResult runCoupledFlight(const model::Vehicle& vehicle, std::optional<double> time_s,
+                                     const std::optional<std::string>& plane_name) {
   const std::string source = vehicle.source.empty() ? "vehicle" : vehicle.source;
-  if (!vehicle.flight) throw InputError(source + ": the model has no `flight` section");
+  if (plane_name) {
+    throw InputError(fmt::format(
+        "plane: the model has `flight.coupled: true`, whose analysis covers the pitch, yaw and "
+        "roll loops together (expected no plane, found '{}')",
+        *plane_name));
+  }
+  const std::optional<std::pair<double, double>> range = flight::coupledTimeRange(*vehicle.flight);
+  if (!time_s && range) {
+    throw InputError(
+        fmt::format("{}: the model has tables over flight time [{}, {}] s: give time=T", source,
+                    range->first, range->second));
+  }
+  flight::AnalysisOptions options;
+  options.validate();
+  CoupledFlightResult out;
+  out.frozen = flight::evaluateCoupled(*vehicle.flight, time_s.value_or(0.0));
+  py::gil_scoped_release release;
+  out.result = flight::analyzeCoupled(out.frozen, options);
+  return out;
+}
+
+flight::LoopAnalysis runPlaneFlight(const model::Vehicle& vehicle, std::optional<double> time_s,
+                                    const std::optional<std::string>& plane_name) {
+  const std::string source = vehicle.source.empty() ? "vehicle" : vehicle.source;
   const flight::PlaneModel* plane = &vehicle.flight->planes.front();
   if (plane_name) {
     if (*plane_name != "pitch" && *plane_name != "yaw") {
@@ -241,6 +272,15 @@ flight::LoopAnalysis runFlight(const model::Vehicle& vehicle, std::optional<doub
   const flight::FrozenPlane frozen = flight::evaluate(*plane, time_s.value_or(0.0));
   py::gil_scoped_release release;
   return flight::analyze(frozen, options);
+}
+
+/// A FlightResult for a plane model, a CoupledFlightResult for a coupled one.
+py::object runFlight(const model::Vehicle& vehicle, std::optional<double> time_s,
+                     const std::optional<std::string>& plane_name) {
+  const std::string source = vehicle.source.empty() ? "vehicle" : vehicle.source;
+  if (!vehicle.flight) throw InputError(source + ": the model has no `flight` section");
+  if (vehicle.flight->coupled) return py::cast(runCoupledFlight(vehicle, time_s, plane_name));
+  return py::cast(runPlaneFlight(vehicle, time_s, plane_name));
 }
 
 std::vector<Complex> poleValues(const std::vector<flight::Pole>& poles) {
@@ -466,10 +506,48 @@ Short-period (attitude) stability of one plane frozen at one flight time.)doc")
           "(name, passed, detail) of each requirement checked.")
       .def("brief_report", &flight::LoopAnalysis::briefReport)
       .def("full_report", &flight::LoopAnalysis::fullReport);
+  py::class_<CoupledFlightResult>(m, "CoupledFlightResult", R"doc(
+The coupled three-axis form (`flight.coupled: true`) frozen at one flight time: each loop
+(pitch, yaw, roll) broken at its actuator input with the other two closed, a FlightResult
+each. .to_dict() equals `lvstab flight --time T --json`.)doc")
+      .def_property_readonly("time_s", [](const CoupledFlightResult& r) { return r.result.time_s; })
+      .def_property_readonly(
+          "closed_loop_stable",
+          [](const CoupledFlightResult& r) { return r.result.closedLoopStable(); },
+          "Every loop's eigenvalues and Nyquist count agree on a stable closed loop.")
+      .def_property_readonly(
+          "closed_loop_poles",
+          [](const CoupledFlightResult& r) {
+            return complexVector(poleValues(r.result.closed_loop_poles));
+          },
+          "complex128, rad/s: the coupled closed loop (Pade delays).")
+      .def_property_readonly(
+          "pitch", [](const CoupledFlightResult& r) { return r.result.loops[0].analysis; })
+      .def_property_readonly(
+          "yaw", [](const CoupledFlightResult& r) { return r.result.loops[1].analysis; })
+      .def_property_readonly(
+          "roll", [](const CoupledFlightResult& r) { return r.result.loops[2].analysis; })
+      .def_property_readonly(
+          "loops",
+          [](const CoupledFlightResult& r) {
+            py::dict out;
+            for (const flight::CoupledLoop& l : r.result.loops) {
+              out[flight::channelName(l.channel)] = l.analysis;
+            }
+            return out;
+          },
+          "{'pitch': FlightResult, 'yaw': ..., 'roll': ...}")
+      .def("to_dict",
+           [](const CoupledFlightResult& r) {
+             return toPython(report::coupledAnalysisJson(r.result, r.frozen));
+           })
+      .def("brief_report", [](const CoupledFlightResult& r) { return r.result.briefReport(); })
+      .def("full_report", [](const CoupledFlightResult& r) { return r.result.fullReport(); });
   m.def("flight", &runFlight, py::arg("vehicle"), py::arg("time") = py::none(),
         py::arg("plane") = py::none(), R"doc(
 Short-period stability of the vehicle's flight section frozen at `time` (s), as
 `lvstab flight --time T`. plane: 'pitch' or 'yaw' (default: the first in the file).
+A coupled model (`flight.coupled: true`) gives a CoupledFlightResult (no plane).
 Raises InputError without a flight section, or without time for a model with tables.)doc");
 }
 

@@ -44,3 +44,24 @@ def test_frozen_model_needs_no_time(tmp_path):
     cli = cli_json(tmp_path, "flight", frozen)
     r = lvstab.flight(lvstab.load(frozen))
     assert r.closed_loop_poles.tolist() == [complex(re, im) for re, im in cli["closed_loop_poles"]]
+
+
+COUPLED = example("flight_coupled.yaml")  # flight.coupled: true
+
+
+def test_coupled_model_gives_its_loops_and_the_command_lines_json(tmp_path):
+    cli = cli_json(tmp_path, "flight", COUPLED, "--time", "60")
+    r = lvstab.flight(lvstab.load(COUPLED), time=60.0)
+    assert isinstance(r, lvstab.CoupledFlightResult)
+    assert r.to_dict() == cli
+    assert r.time_s == 60.0
+    assert set(r.loops) == {"pitch", "yaw", "roll"}
+    for name in ("pitch", "yaw", "roll"):
+        loop = getattr(r, name)
+        assert isinstance(loop, lvstab.FlightResult)
+        assert loop.rigid_phase_margin_deg == r.loops[name].rigid_phase_margin_deg
+    assert r.closed_loop_stable == all(getattr(r, n).closed_loop_stable for n in r.loops)
+    # Every loop's closed loop is the coupled one.
+    assert r.pitch.closed_loop_poles.tolist() == r.closed_loop_poles.tolist()
+    with pytest.raises(lvstab.InputError, match="coupled"):
+        lvstab.flight(lvstab.load(COUPLED), time=60.0, plane="pitch")
