@@ -144,7 +144,10 @@ nlohmann::json vehicleAnalysisJson(const pogo::VehicleAnalysis& analysis) {
 
 namespace {
 
-nlohmann::json optionalTime(const std::optional<double>& t) { return t ? json(*t) : json(nullptr); }
+/// The value, or null.
+nlohmann::json optionalNumber(const std::optional<double>& v) {
+  return v ? json(*v) : json(nullptr);
+}
 
 nlohmann::json sweepStepJson(const pogo::SweepStep& step) {
   const pogo::PogoResult& r = step.result;
@@ -177,14 +180,28 @@ nlohmann::json sweepStepJson(const pogo::SweepStep& step) {
   return j;
 }
 
+/// The frequency (Hz) and damping ratio of a point's uncoupled root (TrackPoint::uncoupled_s),
+/// as Root::frequencyHz and Root::dampingRatio give them for a coupled root.
+std::optional<double> uncoupledHz(const pogo::TrackPoint& p) {
+  if (!p.uncoupled_s) return std::nullopt;
+  return std::abs(p.uncoupled_s->imag()) / (2.0 * std::numbers::pi);
+}
+std::optional<double> uncoupledDampingRatio(const pogo::TrackPoint& p) {
+  if (!p.uncoupled_s || !(std::abs(*p.uncoupled_s) > 0.0)) return std::nullopt;
+  return -p.uncoupled_s->real() / std::abs(*p.uncoupled_s);
+}
+
 nlohmann::json modeJson(const pogo::TrackedMode& m) {
   json time = json::array(), freq = json::array(), damping = json::array(), gain = json::array();
+  json uncoupled_freq = json::array(), uncoupled_damping = json::array();
   for (const pogo::TrackPoint& p : m.points) {
     time.push_back(p.time_s);
     freq.push_back(p.root.frequencyHz());
     damping.push_back(p.root.dampingRatio());
     gain.push_back(p.margins && p.margins->gain.found ? json(p.margins->gain.value)
                                                       : json(nullptr));
+    uncoupled_freq.push_back(optionalNumber(uncoupledHz(p)));
+    uncoupled_damping.push_back(optionalNumber(uncoupledDampingRatio(p)));
   }
   return {{"id", m.id},
           {"name", m.name},
@@ -192,10 +209,12 @@ nlohmann::json modeJson(const pogo::TrackedMode& m) {
           {"time_s", time},
           {"frequency_hz", freq},
           {"damping_ratio", damping},
+          {"uncoupled_frequency_hz", uncoupled_freq},
+          {"uncoupled_damping_ratio", uncoupled_damping},
           {"gain_margin", gain},
           {"min_damping_ratio", m.min_damping_ratio},
           {"min_damping_time_s", m.min_damping_time_s},
-          {"first_growth_time_s", optionalTime(m.first_growth_time_s)},
+          {"first_growth_time_s", optionalNumber(m.first_growth_time_s)},
           {"min_mac", m.min_mac}};
 }
 
@@ -228,12 +247,13 @@ nlohmann::json sweepJson(const pogo::SweepResult& sweep) {
                       {"end_time_s", c.end_time_s},
                       {"closest_time_s", c.closest_time_s},
                       {"closest_share", c.closest_share},
-                      {"frequency_hz", c.frequency_hz}});
+                      {"frequency_hz", c.frequency_hz},
+                      {"coupled_share", c.coupled_share}});
   }
   return {{"times_s", times},
           {"status", pogo::toString(sweep.status)},
-          {"status_time_s", optionalTime(sweep.status_time_s)},
-          {"first_growth_time_s", optionalTime(sweep.first_growth_time_s)},
+          {"status_time_s", optionalNumber(sweep.status_time_s)},
+          {"first_growth_time_s", optionalNumber(sweep.first_growth_time_s)},
           {"mean_fit_iterations", sweep.meanFitIterations()},
           {"seconds", sweep.seconds},
           {"steps", steps},
@@ -255,7 +275,9 @@ std::string sweepCsv(const pogo::SweepResult& sweep) {
                      {"gain_margin_frequency", "Hz"},
                      {"phase_margin", "deg"},
                      {"damping_margin", "1"},
-                     {"mac_with_previous", "1"}});
+                     {"mac_with_previous", "1"},
+                     {"uncoupled_frequency", "Hz"},
+                     {"uncoupled_damping_ratio", "1"}});
   for (const pogo::SweepStep& step : sweep.steps) {
     for (const pogo::TrackedMode& m : sweep.modes) {
       for (const pogo::TrackPoint& p : m.points) {
@@ -274,6 +296,8 @@ std::string sweepCsv(const pogo::SweepResult& sweep) {
             .number(marginValue(p.margins, pogo::MarginParameter::kPhase, false))
             .number(marginValue(p.margins, pogo::MarginParameter::kDamping, false))
             .number(p.mac_with_previous)
+            .number(uncoupledHz(p))
+            .number(uncoupledDampingRatio(p))
             .endRow();
       }
     }

@@ -33,14 +33,18 @@ nlohmann::json lumpingJson(const std::vector<propulsion::LumpingCheck>& checks);
 /// "first_growth_time_s", "mean_fit_iterations", "steps": [{"time_s", "status", "message",
 /// "stable", "fit_iterations", "completeness": {...}, "roots": [{..., "mode", "margins"}]}],
 /// "modes": [{"id", "name", "origin_kind", "time_s", "frequency_hz", "damping_ratio",
-/// "gain_margin", "min_damping_ratio", "min_damping_time_s", "first_growth_time_s",
-/// "min_mac"}], "coalescences": [{"feed_mode", "structure_mode", "start_time_s",
-/// "end_time_s", "closest_time_s", "closest_share", "frequency_hz"}]}; null where none.
+/// "uncoupled_frequency_hz", "uncoupled_damping_ratio", "gain_margin", "min_damping_ratio",
+/// "min_damping_time_s", "first_growth_time_s", "min_mac"}], "coalescences": [{"feed_mode",
+/// "structure_mode", "start_time_s", "end_time_s", "closest_time_s", "closest_share",
+/// "frequency_hz", "coupled_share"}]}; null where none. The uncoupled values are those of
+/// TrackPoint::uncoupled_s (null before the mode is named), "coupled_share" is
+/// Coalescence::coupled_share.
 nlohmann::json sweepJson(const pogo::SweepResult& sweep);
 
 /// One row per time and tracked mode: time_s, mode, name, kind, frequency_hz,
 /// damping_ratio, real_rad_s, imag_rad_s, growing, gain_margin, gain_margin_frequency_hz,
-/// phase_margin_deg, damping_margin (empty when none), mac_with_previous.
+/// phase_margin_deg, damping_margin (empty when none), mac_with_previous,
+/// uncoupled_frequency_hz, uncoupled_damping_ratio (empty before the mode is named).
 std::string sweepCsv(const pogo::SweepResult& sweep);
 
 /// What `lvstab pogo --json` writes (without the total time): the result and the lumping.
