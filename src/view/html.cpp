@@ -86,17 +86,31 @@ td, th { border: 1px solid #ccc; padding: 0.2em 0.6em; text-align: right; }
 footer { font-size: 0.8em; color: #777; margin-top: 2em; }
 )";
 
-// Draws every section from the embedded data; sets window.lvstabRendered when done.
+// Draws every section from the embedded data; sets window.lvstabRendered when done, and
+// window.lvstabRenderMs to the time since navigation start (bench/report_render.mjs reads it
+// and the performance marks of each phase).
 constexpr std::string_view kScript = R"(
 (function () {
   'use strict';
+  performance.mark('lvstab:library');
   const data = JSON.parse(document.getElementById('lvstab-data').textContent);
+  performance.mark('lvstab:data');
   const root = document.getElementById('report');
   const el = (tag, text, cls) => {
     const e = document.createElement(tag);
     if (text !== undefined) e.textContent = text;
     if (cls) e.className = cls;
     return e;
+  };
+  // The layout keys of every axis of a figure: those of its layout and of its traces.
+  const axesOf = (traces, layout) => {
+    const axes = new Set(['xaxis', 'yaxis']);
+    for (const k of Object.keys(layout)) if (/^[xy]axis[0-9]*$/.test(k)) axes.add(k);
+    for (const t of traces) {
+      if (t.xaxis) axes.add('xaxis' + t.xaxis.slice(1));
+      if (t.yaxis) axes.add('yaxis' + t.yaxis.slice(1));
+    }
+    return axes;
   };
   const drawn = [];
   for (const section of data.sections) {
@@ -121,10 +135,19 @@ constexpr std::string_view kScript = R"(
       if (f.caption) box.appendChild(el('p', f.caption, 'caption'));
       root.appendChild(box);
       const layout = Object.assign({margin: {t: 30, r: 20}, hovermode: 'closest'}, f.layout);
+      // Tick labels that overflow the plot are drawn, not hidden: plotly's default ('hide past
+      // div') measures every tick label once more, about a third of the page's layouts.
+      for (const a of axesOf(f.traces, layout)) {
+        layout[a] = Object.assign({ticklabeloverflow: 'allow'}, layout[a]);
+      }
       drawn.push(Plotly.newPlot(plot, f.traces, layout, {responsive: true}));
+      performance.mark('lvstab:figure:' + f.id);
     }
   }
-  Promise.all(drawn).then(() => { window.lvstabRendered = true; });
+  Promise.all(drawn).then(() => {
+    window.lvstabRenderMs = performance.now();
+    window.lvstabRendered = true;
+  });
 })();
 )";
 
