@@ -4,7 +4,11 @@
 // expected number of traces and, in each trace, the same number of points as the JSON and
 // the same x, y (and z) values.
 // Takes a screenshot of the page's top (SHOT_PREFIX.png), of the start of each section
-// (SHOT_PREFIX-section-K.png) and of every figure (SHOT_PREFIX-<figure id>.png), and measures the time from navigation to the last plot.
+// (SHOT_PREFIX-section-K.png) and of every figure (SHOT_PREFIX-<figure id>.png), writes the
+// name and number of points of every drawn trace (SHOT_PREFIX-drawn.json), and measures the
+// time from navigation start to the last plot drawn (render_ms: the report's
+// window.lvstabRenderMs; the first report's includes the browser's cold start, see
+// bench/report_render.mjs for the measurement).
 //
 //   node browser_check.mjs CHROMIUM REPORT.html REPORT.json SHOT_PREFIX [...]
 // (triples after the browser path). Prints one JSON line per report; exit 1 on a failure.
@@ -42,20 +46,23 @@ async function checkReport(browser, htmlPath, jsonPath, shotPath) {
     problems.push(`network request: ${url}`);
     return route.abort();
   });
-  const t0 = Date.now();
   await page.goto(pageUrl, { waitUntil: 'load' });
   await page.waitForFunction(() => window.lvstabRendered === true, null, { timeout: 30000 });
-  const renderMs = Date.now() - t0;
+  const renderMs = await page.evaluate(() => window.lvstabRenderMs);
   const figures = expected.sections.flatMap((s) => s.figures);
   // What plotly holds for each trace: its number of points and its x, y, z arrays.
   const drawn = await page.evaluate((ids) => ids.map((id) => {
     const gd = document.getElementById(id);
     if (!gd || !gd.data) return null;
     return gd.data.map((t) => ({
+      name: t.name ?? null,
       points: t.z !== undefined ? t.z.length * (t.z[0] ? t.z[0].length : 0) : (t.x ? t.x.length : 0),
       values: JSON.stringify([t.x ?? null, t.y ?? null, t.z ?? null]),
     }));
   }), figures.map((f) => f.id));
+  // What was drawn, figure by figure (SHOT_PREFIX-drawn.json): each trace's name and points.
+  fs.writeFileSync(`${shotPath}-drawn.json`, JSON.stringify(Object.fromEntries(figures.map((f, k) => [
+    f.id, drawn[k] === null ? null : drawn[k].map((t) => ({ name: t.name, points: t.points }))]))));
   let valuesChecked = 0;
   figures.forEach((f, k) => {
     const got = drawn[k];

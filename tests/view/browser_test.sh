@@ -21,8 +21,11 @@ mkdir -p "$out"
   --json "$out/greensite_70s.json"
 "$lvstab" report "$src/examples/greensite_lv.yaml" --sweep 0:5:150 \
   --output "$out/greensite_sweep.html" --json "$out/greensite_sweep.json"
-"$lvstab" report "$src/examples/stage1_pogo_sweep.yaml" --sweep 0:10:150 \
+"$lvstab" report "$src/examples/stage1_pogo_sweep.yaml" --sweep 0:2:150 \
   --output "$out/pogo_sweep.html" --json "$out/pogo_sweep.json"
+# The same sweep through `lvstab pogo`: its coalescence events are the stars to be drawn.
+"$lvstab" pogo "$src/examples/stage1_pogo_sweep.yaml" --sweep 0:2:150 \
+  --json "$out/pogo_sweep_analysis.json" >/dev/null
 "$lvstab" report "$src/examples/stage1_60s.yaml" --samples 24 --seed 1 \
   --dispersions "$src/examples/stage1_60s_dispersions.yaml" \
   --output "$out/dispersion.html" --json "$out/dispersion.json"
@@ -51,6 +54,30 @@ node "$src/tests/view/browser_check.mjs" "$chromium" \
   "$out/pogo_sweep.html" "$out/pogo_sweep.json" "$out/pogo_sweep" \
   "$out/dispersion.html" "$out/dispersion.json" "$out/dispersion" |
   tee "$out/browser_check.jsonl"
+# The scheduled example's feed mode crosses a structure mode (near 88.6 s): the frequency
+# figure draws one coalescence star per event of `lvstab pogo --sweep --json`, at its closest
+# time (the drawn points are the report JSON's, checked above).
+node -e '
+const fs = require("fs");
+const [analysisPath, reportPath, drawnPath] = process.argv.slice(1);
+const events = JSON.parse(fs.readFileSync(analysisPath, "utf8")).coalescences;
+const report = JSON.parse(fs.readFileSync(reportPath, "utf8"));
+const drawn = JSON.parse(fs.readFileSync(drawnPath, "utf8"))["pogo-sweep-frequency"];
+const name = "coalescence (closest approach)";
+const fig = report.sections.flatMap((s) => s.figures).find((f) => f.id === "pogo-sweep-frequency");
+const trace = fig.traces.find((t) => t.name === name);
+const star = (drawn || []).find((t) => t.name === name);
+const problems = [];
+if (events.length === 0) problems.push("pogo sweep: no coalescence event in the analysis");
+if (!trace) problems.push("pogo sweep: no coalescence trace in the report JSON");
+else if (JSON.stringify(trace.x) !== JSON.stringify(events.map((e) => e.closest_time_s)))
+  problems.push(`pogo sweep: stars at ${trace.x}, events closest at ${events.map((e) => e.closest_time_s)}`);
+if (!star) problems.push("pogo sweep: no coalescence trace drawn");
+else if (star.points !== events.length)
+  problems.push(`pogo sweep: ${star.points} coalescence stars drawn, ${events.length} events`);
+if (problems.length) { console.error(problems.join("\n")); process.exit(1); }
+console.log(`pogo sweep: ${star.points} coalescence star(s) drawn at ${trace.x.join(", ")} s`);
+' "$out/pogo_sweep_analysis.json" "$out/pogo_sweep.json" "$out/pogo_sweep-drawn.json"
 # The default example's report is under 5 MB. (Its drawing time is printed above as render_ms;
 # speed is measured, not asserted, in a test: see docs/report.md.)
 node -e '
