@@ -11,6 +11,7 @@
 #include "binding_common.h"
 #include "lvstab/flight.h"
 #include "lvstab/model/analyses.h"
+#include "lvstab/model/flight_analyses.h"
 #include "lvstab/model/scheduled_vehicle.h"
 #include "lvstab/model/vehicle.h"
 #include "lvstab/pogo/sweep.h"
@@ -26,7 +27,7 @@ struct FlightSweep {
 };
 
 /// As the command: the plane (model::flightPlane: "" the file's first), the grid of
-/// pogo::sweepTimes, flight::analyze at each time with one workspace.
+/// pogo::sweepTimes, model::flightSweep.
 FlightSweep runFlightSweep(const model::Vehicle& vehicle, double t0_s, double dt_s, double t1_s,
                            const std::optional<std::string>& plane_name, int points) {
   const flight::PlaneModel& plane = model::flightPlane(vehicle, plane_name.value_or(""));
@@ -37,10 +38,7 @@ FlightSweep runFlightSweep(const model::Vehicle& vehicle, double t0_s, double dt
   FlightSweep out;
   out.plane = plane.plane;
   py::gil_scoped_release release;
-  flight::AnalysisWorkspace workspace;
-  for (double t : times) {
-    out.results.push_back(flight::analyze(flight::evaluate(plane, t), options, workspace));
-  }
+  out.results = model::flightSweep(plane, times, options);
   return out;
 }
 

@@ -16,6 +16,7 @@
 #include "binding_common.h"
 #include "lvstab/core/error.h"
 #include "lvstab/model/pogo_analysis.h"
+#include "lvstab/model/pogo_sweep.h"
 #include "lvstab/model/scheduled_vehicle.h"
 #include "lvstab/model/vehicle.h"
 #include "lvstab/pogo/sweep.h"
@@ -25,36 +26,23 @@ namespace lvstab::python {
 
 namespace {
 
-/// A sweep and the options it ran with.
-struct PogoSweep {
-  pogo::SweepResult result;
-  pogo::PogoOptions options;
-};
+/// A sweep and the options it ran with (lvstab/model/pogo_sweep.h).
+using PogoSweep = pogo::VehicleSweep;
 
-using VehicleAtTime = std::function<model::Vehicle(double)>;
-
-/// What `lvstab pogo MODEL --sweep T0:DT:T1` computes: the options of the vehicle at the first
-/// time with the overrides (the exact method), then pogo::sweep over the times.
-PogoSweep runSweep(const VehicleAtTime& vehicle_at, double t0_s, double dt_s, double t1_s,
+/// What `lvstab pogo MODEL --sweep T0:DT:T1` computes (pogo::analyzeSweep), without the GIL.
+template <typename V>
+PogoSweep runSweep(const V& vehicle, double t0_s, double dt_s, double t1_s,
                    const std::optional<double>& fmin_hz, const std::optional<double>& fmax_hz,
                    const std::optional<int>& fit_order,
                    const std::optional<double>& fit_tolerance) {
   const std::vector<double> times = pogo::sweepTimes(t0_s, dt_s, t1_s);
-  const model::Vehicle first = vehicle_at(times.front());
   pogo::Overrides overrides;
   overrides.fmin_hz = fmin_hz;
   overrides.fmax_hz = fmax_hz;
   overrides.fit_order = fit_order;
   overrides.fit_tolerance = fit_tolerance;
-  PogoSweep out;
-  out.options = pogo::resolveOptions(first, overrides);
-  out.options.method = pogo::Method::kExact;
-  pogo::SweepOptions so;
-  so.times_s = times;
   py::gil_scoped_release release;
-  out.result =
-      pogo::sweep([&](double t) { return pogo::coupledProblem(vehicle_at(t)); }, out.options, so);
-  return out;
+  return pogo::analyzeSweep(vehicle, times, overrides);
 }
 
 /// Per tracked mode and time of the sweep (n_modes x n_times): the value, NaN where the mode
@@ -327,8 +315,7 @@ void bindSweep(py::module_& m) {
       [](const model::ScheduledVehicle& vehicle, double t0, double dt, double t1,
          std::optional<double> fmin_hz, std::optional<double> fmax_hz, std::optional<int> fit_order,
          std::optional<double> fit_tolerance) {
-        return runSweep([&vehicle](double t) { return vehicle.at(t); }, t0, dt, t1, fmin_hz,
-                        fmax_hz, fit_order, fit_tolerance);
+        return runSweep(vehicle, t0, dt, t1, fmin_hz, fmax_hz, fit_order, fit_tolerance);
       },
       py::arg("vehicle"), py::arg("t0"), py::arg("dt"), py::arg("t1"), py::kw_only(),
       py::arg("fmin_hz") = py::none(), py::arg("fmax_hz") = py::none(),
@@ -338,8 +325,7 @@ void bindSweep(py::module_& m) {
       [](const model::Vehicle& vehicle, double t0, double dt, double t1,
          std::optional<double> fmin_hz, std::optional<double> fmax_hz, std::optional<int> fit_order,
          std::optional<double> fit_tolerance) {
-        return runSweep([&vehicle](double) { return vehicle; }, t0, dt, t1, fmin_hz, fmax_hz,
-                        fit_order, fit_tolerance);
+        return runSweep(vehicle, t0, dt, t1, fmin_hz, fmax_hz, fit_order, fit_tolerance);
       },
       py::arg("vehicle"), py::arg("t0"), py::arg("dt"), py::arg("t1"), py::kw_only(),
       py::arg("fmin_hz") = py::none(), py::arg("fmax_hz") = py::none(),

@@ -24,6 +24,7 @@
 #include "lvstab/io/atomic_file.h"
 #include "lvstab/io/csv.h"
 #include "lvstab/model/analyses.h"
+#include "lvstab/model/flight_analyses.h"
 #include "lvstab/model/vehicle.h"
 #include "lvstab/report/flight_json.h"
 #include "lvstab/report/json.h"
@@ -564,11 +565,7 @@ cli::CommandResult runFlight(const FlightArgs& args) {
 
   if (!args.sweep.empty()) {
     const std::vector<double> times = cli::parseTimeSweep(args.sweep);
-    std::vector<flight::LoopAnalysis> results;
-    flight::AnalysisWorkspace workspace;
-    for (double time : times) {
-      results.push_back(flight::analyze(flight::evaluate(*plane, time), options, workspace));
-    }
+    const std::vector<flight::LoopAnalysis> results = model::flightSweep(*plane, times, options);
     return reportSweep(args, plane->plane, results, outputs);
   }
 

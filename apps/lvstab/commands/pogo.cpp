@@ -27,6 +27,7 @@
 #include "lvstab/core/error.h"
 #include "lvstab/core/numeric.h"
 #include "lvstab/model/pogo_analysis.h"
+#include "lvstab/model/pogo_sweep.h"
 #include "lvstab/model/scheduled_vehicle.h"
 #include "lvstab/model/vehicle.h"
 #include "lvstab/pogo/analysis.h"
@@ -266,14 +267,6 @@ cli::CommandResult sweepOutcome(const pogo::SweepResult& r, bool gate) {
   return result;
 }
 
-/// The vehicle along the flight: the scheduled model at each time (the plain vehicle when
-/// the file has no tables over time).
-std::function<model::Vehicle(double)> vehicleAtTime(const std::string& path) {
-  auto vehicle =
-      std::make_shared<const model::ScheduledVehicle>(model::ScheduledVehicle::load(path));
-  return [vehicle](double t) { return vehicle->at(t); };
-}
-
 void printSweep(const pogo::SweepResult& r) {
   std::cout << "\nTracked modes (by continuation in time, null vectors of T checked):\n";
   report::Table t({"mode", "continues from (coupling -> 0)", "times", "f (Hz) first-last",
@@ -325,8 +318,7 @@ cli::CommandResult runSweep(const PogoArgs& args) {
   outputs.declare("--json", args.json_path);
   outputs.declare("--csv", args.csv_path);
   const std::vector<double> times = cli::parseTimeSweep(args.sweep);
-  const std::function<model::Vehicle(double)> vehicle_at = vehicleAtTime(args.model);
-  const model::Vehicle first = vehicle_at(times.front());
+  const model::ScheduledVehicle vehicle = model::ScheduledVehicle::load(args.model);
   pogo::Overrides overrides;
   if (!args.method.empty()) overrides.method = pogo::methodFromString(args.method);
   if (overrides.method && *overrides.method != pogo::Method::kExact)
@@ -336,23 +328,19 @@ cli::CommandResult runSweep(const PogoArgs& args) {
   overrides.fit_order = args.fit_order;
   overrides.fit_tolerance = args.fit_tolerance;
   overrides.margins = pogo::marginScopeFromString(args.margins);
-  pogo::PogoOptions options = pogo::resolveOptions(first, overrides);
-  options.method = pogo::Method::kExact;
-  pogo::SweepOptions so;
-  so.times_s = times;
-  so.margins = options.margins;
+  pogo::SweepProgress progress;
   if (isatty(STDERR_FILENO) != 0) {
-    so.progress = [](int done, int total, double t) {
+    progress = [](int done, int total, double t) {
       std::cerr << fmt::format("\rpogo sweep: {}/{} times (t = {} s)", done, total, t)
                 << (done == total ? "\n" : "") << std::flush;
     };
   }
-  const pogo::SweepResult r =
-      pogo::sweep([&](double t) { return pogo::coupledProblem(vehicle_at(t)); }, options, so);
-  const std::string name = first.name.empty() ? args.model : first.name;
+  const pogo::VehicleSweep sweep = pogo::analyzeSweep(vehicle, times, overrides, progress);
+  const pogo::SweepResult& r = sweep.result;
+  const std::string name = sweep.name.empty() ? args.model : sweep.name;
   std::cout << fmt::format(
       "POGO sweep of {}: exact method, band {}-{} Hz, {} times from {} to {} s\n", name,
-      num(options.band.fmin_hz, 2), num(options.band.fmax_hz, 2), times.size(),
+      num(sweep.options.band.fmin_hz, 2), num(sweep.options.band.fmax_hz, 2), times.size(),
       num(times.front(), 2), num(times.back(), 2));
   printSweep(r);
   std::cout << fmt::format("time: {:.1f} ms\n", 1e3 * r.seconds);

@@ -25,7 +25,9 @@
 #include "lvstab/core/error.h"
 #include "lvstab/flight/coupled_analysis.h"
 #include "lvstab/io/atomic_file.h"
+#include "lvstab/model/flight_analyses.h"
 #include "lvstab/model/pogo_analysis.h"
+#include "lvstab/model/pogo_sweep.h"
 #include "lvstab/model/scheduled_vehicle.h"
 #include "lvstab/model/vehicle.h"
 #include "lvstab/pogo/analysis.h"
@@ -115,14 +117,11 @@ view::Section pogoSweepSection(const model::ScheduledVehicle& scheduled,
                                const std::vector<double>& times, const ReportArgs& args,
                                Status& status) {
   pogo::Overrides overrides;
-  overrides.method = pogo::Method::kExact;
   overrides.fmin_hz = args.fmin_hz;
   overrides.fmax_hz = args.fmax_hz;
-  const pogo::PogoOptions options = pogo::resolveOptions(scheduled.at(times.front()), overrides);
-  pogo::SweepOptions so;
-  so.times_s = times;
-  const pogo::SweepResult r =
-      pogo::sweep([&](double t) { return pogo::coupledProblem(scheduled.at(t)); }, options, so);
+  const pogo::VehicleSweep sweep = pogo::analyzeSweep(scheduled, times, overrides);
+  const pogo::SweepResult& r = sweep.result;
+  const pogo::PogoOptions& options = sweep.options;
   status = status.worse(pogo::toStatus(
       r.status, r.status_time_s ? fmt::format("first at t = {} s", *r.status_time_s) : ""));
   view::Section s;
@@ -216,15 +215,14 @@ view::Section flightSection(const flight::PlaneModel& plane, double time_s) {
 
 view::Section flightSweepSection(const flight::PlaneModel& plane,
                                  const std::vector<double>& times) {
-  std::vector<flight::LoopAnalysis> sweep;
+  const std::vector<flight::LoopAnalysis> sweep = model::flightSweep(plane, times);
   view::Table t{{"t (s)", "closed loop", "rigid GM (dB)", "rigid PM (deg)", "aero GM (dB)",
                  "delay margin (s)"},
                 {}};
   const auto opt = [](const std::optional<double>& v, int d) { return v ? num(*v, d) : "-"; };
-  for (const double time : times) {
-    sweep.push_back(flight::analyze(flight::evaluate(plane, time)));
-    const flight::LoopAnalysis& a = sweep.back();
-    t.rows.push_back({num(time, 2), a.closed_loop_stable ? "stable" : "UNSTABLE",
+  for (std::size_t i = 0; i < sweep.size(); ++i) {
+    const flight::LoopAnalysis& a = sweep[i];
+    t.rows.push_back({num(times[i], 2), a.closed_loop_stable ? "stable" : "UNSTABLE",
                       opt(a.rigid_gain_margin_db, 2), opt(a.rigid_phase_margin_deg, 2),
                       opt(a.aero_gain_margin_db, 2), opt(a.delay_margin_s, 4)});
   }
