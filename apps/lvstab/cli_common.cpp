@@ -11,6 +11,7 @@
 #include "lvstab/io/atomic_file.h"
 #include "lvstab/pogo/sweep.h"
 #include "lvstab/report/json.h"
+#include "lvstab/report/text.h"
 
 namespace lvstab::cli {
 
@@ -46,14 +47,7 @@ CLI::Validator finiteRange(double min, double max, bool min_exclusive) {
       "NUMBER in " + range, "finite range");
 }
 
-std::string formatNumber(double value, int digits) {
-  if (!std::isfinite(value)) return "n/a";
-  const double magnitude = std::abs(value);
-  if (magnitude != 0.0 && (magnitude < 1e-3 || magnitude >= 1e7)) {
-    return fmt::format("{:.{}e}", value, digits);
-  }
-  return fmt::format("{:.{}f}", value, digits);
-}
+std::string formatNumber(double value, int digits) { return report::formatNumber(value, digits); }
 
 std::vector<double> parseTimeSweep(const std::string& text) {
   std::vector<double> parts;

@@ -13,64 +13,11 @@
 #include "lvstab/io/atomic_file.h"
 #include "lvstab/report/json.h"
 #include "lvstab/report/sensitivity_json.h"
+#include "lvstab/report/sensitivity_text.h"
 #include "lvstab/uncertainty/flight_sensitivity.h"
 #include "lvstab/uncertainty/sensitivity.h"
 
 namespace {
-
-using lvstab::uncertainty::ParameterSensitivity;
-using lvstab::uncertainty::RootSensitivities;
-using lvstab::uncertainty::SensitivityResult;
-
-constexpr std::size_t kTableRows = 12;  ///< ranked rows per root in the table
-
-void printTable(const SensitivityResult& result) {
-  for (const RootSensitivities& rs : result.roots) {
-    fmt::print("root {:.3f} Hz, damping ratio {:.5f} (s = {:.4f} {:+.4f}j)\n",
-               rs.root.frequencyHz(), rs.root.dampingRatio(), rs.root.s.real(), rs.root.s.imag());
-    fmt::print("  {:<48} {:>12} {:>13} {:>13} {:>13}\n", "parameter", "value", "p dzeta/dp",
-               "p df/dp [Hz]", "dzeta/dp");
-    std::size_t shown = 0;
-    for (std::size_t k : rs.ranking()) {
-      if (shown++ == kTableRows) break;
-      const ParameterSensitivity& p = rs.parameters[k];
-      if (!p.ok) {
-        fmt::print("  {:<48} {:>12}  (not differentiable: {})\n", p.path,
-                   lvstab::cli::formatNumber(p.value), p.message);
-        continue;
-      }
-      fmt::print("  {:<48} {:>12} {:>13.4e} {:>13.4e} {:>13.4e}\n", p.path,
-                 lvstab::cli::formatNumber(p.value), p.normalized, p.value * p.dfreq_dp,
-                 p.dzeta_dp);
-    }
-  }
-}
-
-void printFlightTable(const lvstab::uncertainty::FlightSensitivityResult& r) {
-  fmt::print("flight loop at t = {} s: closed loop {}\n", r.time_s,
-             r.closed_loop_stable ? "stable" : "UNSTABLE");
-  fmt::print("  {:<44} {:>12}", "p dM/dp  (margin M)", "M");
-  fmt::print("\n");
-  for (const lvstab::uncertainty::FlightMarginSensitivity& m : r.margins) {
-    fmt::print("  {:<44} {:>12}\n", m.name, lvstab::cli::formatNumber(m.value));
-    for (std::size_t j = 0; j < r.paths.size(); ++j) {
-      if (!r.failures[j].empty()) {
-        fmt::print("    {:<42} (not differentiable: {})\n", r.paths[j], r.failures[j]);
-        continue;
-      }
-      fmt::print("    {:<42} {:>12.4e}\n", r.paths[j], r.values[j] * m.d_dp[j]);
-    }
-  }
-  fmt::print("closed-loop poles: p dzeta/dp\n");
-  for (const lvstab::uncertainty::FlightPoleSensitivity& p : r.poles) {
-    fmt::print("  s = {:.4f} {:+.4f}j\n", p.pole.real(), p.pole.imag());
-    for (std::size_t j = 0; j < r.paths.size(); ++j) {
-      if (r.failures[j].empty()) {
-        fmt::print("    {:<42} {:>12.4e}\n", r.paths[j], r.values[j] * p.dzeta_dp[j]);
-      }
-    }
-  }
-}
 
 /// The named paths of one kind: the flight section's or the others.
 std::vector<std::string> pathsOf(const std::vector<std::string>& paths, bool flight) {
@@ -119,8 +66,9 @@ const bool kRegistered = lvstab::cli::registerCommand(
          }
          nlohmann::json j = nlohmann::json::object();
          if (pogo && (paths->empty() || !pogo_paths.empty())) {
-           const SensitivityResult result = lvstab::uncertainty::sensitivities(doc, pogo_paths);
-           printTable(result);
+           const lvstab::uncertainty::SensitivityResult result =
+               lvstab::uncertainty::sensitivities(doc, pogo_paths);
+           fmt::print("{}", lvstab::report::sensitivityText(result));
            j = lvstab::report::sensitivityJson(result);
          }
          if (vehicle.flight && (paths->empty() || !flight_paths.empty())) {
@@ -129,7 +77,7 @@ const bool kRegistered = lvstab::cli::registerCommand(
            options.plane = *plane;
            const lvstab::uncertainty::FlightSensitivityResult flight =
                lvstab::uncertainty::flightSensitivities(doc, flight_paths, options);
-           printFlightTable(flight);
+           fmt::print("{}", lvstab::report::flightSensitivityText(flight));
            j["flight"] = lvstab::report::flightSensitivityJson(flight);
          }
          if (!json_path->empty()) {
