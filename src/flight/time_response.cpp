@@ -1,5 +1,6 @@
 #include "lvstab/flight/time_response.h"
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 
@@ -351,15 +352,23 @@ Eigen::RowVectorXd coupledRow(const CoupledClosedLoop& c, ResponseInput input, d
   return row;
 }
 
-bool coupledDiverged(const TimeResponse& r, const Eigen::RowVectorXd& row) {
-  if (!row.allFinite()) return true;
+/// The columns whose magnitude above kDivergedAngleRad ends the coupled simulation.
+std::vector<Eigen::Index> divergenceColumns(const TimeResponse& r) {
+  std::vector<Eigen::Index> out;
   for (std::size_t k = 0; k < r.columns.size(); ++k) {
     const std::string& name = r.columns[k];
-    const bool angle = name == "pitch_theta_rad" || name == "pitch_alpha_rad" ||
-                       name == "yaw_theta_rad" || name == "yaw_alpha_rad" || name == "roll_phi_rad";
-    if (angle && std::abs(row(static_cast<Eigen::Index>(k))) > kDivergedAngleRad) return true;
+    if (name == "pitch_theta_rad" || name == "pitch_alpha_rad" || name == "yaw_theta_rad" ||
+        name == "yaw_alpha_rad" || name == "roll_phi_rad") {
+      out.push_back(static_cast<Eigen::Index>(k));
+    }
   }
-  return false;
+  return out;
+}
+
+bool coupledDiverged(const std::vector<Eigen::Index>& angles, const Eigen::RowVectorXd& row) {
+  if (!row.allFinite()) return true;
+  return std::any_of(angles.begin(), angles.end(),
+                     [&](Eigen::Index k) { return std::abs(row(k)) > kDivergedAngleRad; });
 }
 
 }  // namespace
@@ -391,13 +400,14 @@ TimeResponse simulateCoupled(const FrozenCoupled& frozen, ResponseInput input,
   const auto steps = static_cast<Eigen::Index>(std::llround(options.duration_s / options.step_s));
   const auto cols = static_cast<Eigen::Index>(r.columns.size());
   r.samples = Eigen::MatrixXd::Zero(steps + 1, cols);
+  const std::vector<Eigen::Index> angles = divergenceColumns(r);
   Eigen::VectorXd x = Eigen::VectorXd::Zero(n);
   for (Eigen::Index i = 0; i <= steps; ++i) {
     const double t = static_cast<double>(i) * options.step_s;
     const Eigen::VectorXd u = coupledInput(frozen, input, t, options, commanded);
     const Eigen::RowVectorXd row = coupledRow(c, input, t, x, u, cols);
     r.samples.row(i) = row;
-    if (coupledDiverged(r, row)) {
+    if (coupledDiverged(angles, row)) {
       const Eigen::Index kept = row.allFinite() || i == 0 ? i + 1 : i;
       r.diverged = true;
       r.stop_time_s = r.samples(kept - 1, 0);

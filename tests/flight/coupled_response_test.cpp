@@ -99,6 +99,21 @@ TEST(CoupledResponse, CouplingsCarryARollStepIntoThePlanes) {
   EXPECT_GT(r.peak("pitch_theta_rad") + r.peak("yaw_theta_rad"), 0.0);
 }
 
+TEST(CoupledResponse, AnUnstableRollLoopStopsTheSimulationWhenPhiPassesTenRadians) {
+  FrozenCoupled f = uncoupled(60.0);
+  f.roll.k_phi = -f.roll.k_phi;  // positive feedback: phi grows as e^{sqrt(M k / I) t}
+  ResponseOptions options;
+  options.duration_s = 20.0;
+  const TimeResponse r =
+      simulateCoupled(f, ResponseInput::kAttitudeStep, options, {false, false, true});
+  ASSERT_TRUE(r.diverged);
+  EXPECT_LT(r.stop_time_s, options.duration_s);
+  const Eigen::Index last = r.samples.rows() - 1;
+  EXPECT_EQ(r.samples(last, 0), r.stop_time_s);
+  EXPECT_GT(std::abs(r.samples(last, columnOf(r, "roll_phi_rad"))), 10.0);
+  EXPECT_LE(std::abs(r.samples(last - 1, columnOf(r, "roll_phi_rad"))), 10.0);
+}
+
 TEST(CoupledResponse, WindNeedsAVelocityInBothPlanes) {
   FrozenCoupled f = uncoupled(60.0);
   f.yaw.velocity_m_s = 0.0;
