@@ -102,13 +102,13 @@ constexpr std::string_view kScript = R"(
     if (cls) e.className = cls;
     return e;
   };
-  // The layout keys of every axis of a figure: those of its layout and of its traces.
+  // The layout keys of every axis of a figure: those of its layout and of its traces ('x2' ->
+  // 'xaxis2'; a trace without one is on 'xaxis', 'yaxis').
   const axesOf = (traces, layout) => {
-    const axes = new Set(['xaxis', 'yaxis']);
-    for (const k of Object.keys(layout)) if (/^[xy]axis[0-9]*$/.test(k)) axes.add(k);
+    const axes = new Set(Object.keys(layout).filter((k) => /^[xy]axis[0-9]*$/.test(k)));
     for (const t of traces) {
-      if (t.xaxis) axes.add('xaxis' + t.xaxis.slice(1));
-      if (t.yaxis) axes.add('yaxis' + t.yaxis.slice(1));
+      axes.add('xaxis' + (t.xaxis ? t.xaxis.slice(1) : ''));
+      axes.add('yaxis' + (t.yaxis ? t.yaxis.slice(1) : ''));
     }
     return axes;
   };
