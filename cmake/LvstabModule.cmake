@@ -41,6 +41,9 @@ function(lvstab_add_test_suite)
   add_executable(${target} ${sources})
   target_link_libraries(${target} PRIVATE ${ARG_DEPS} lvstab_test_support GTest::gtest_main
                                           GTest::gmock lvstab_warnings)
+  # The tests may include the modules' private headers (src/<module>/*_internal.h, never
+  # installed) as "<module>/<name>_internal.h"; the installed targets do not see src/.
+  target_include_directories(${target} PRIVATE ${PROJECT_SOURCE_DIR}/src)
   # CLI tests in any suite run build/lvstab (tests/support runLvstab): build it first.
   if(TARGET lvstab)
     add_dependencies(${target} lvstab)

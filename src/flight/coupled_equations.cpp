@@ -2,6 +2,7 @@
 
 #include <Eigen/LU>
 
+#include "equations_internal.h"
 #include "lvstab/core/error.h"
 
 #pragma GCC diagnostic ignored "-Wnull-dereference"  // Eigen false positive, as equations.cpp

@@ -6,6 +6,7 @@
 #include <Eigen/Cholesky>
 #include <Eigen/LU>
 
+#include "equations_internal.h"
 #include "lvstab/core/error.h"
 
 // GCC reports a "potential null pointer dereference" inside Eigen for element writes to

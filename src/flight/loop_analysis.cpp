@@ -13,10 +13,11 @@
 #include <Eigen/Eigenvalues>
 #include <Eigen/LU>
 
+#include "loop_analysis_internal.h"
 #include "loop_core.h"
 #include "lvstab/core/error.h"
 #include "lvstab/core/golden_section.h"
-#include "lvstab/flight/sampled_data.h"
+#include "sampled_data_internal.h"
 
 // GCC -Wnull-dereference false positive on element writes to fresh Eigen dynamic objects.
 #pragma GCC diagnostic ignored "-Wnull-dereference"

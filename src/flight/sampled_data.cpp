@@ -1,5 +1,3 @@
-#include "lvstab/flight/sampled_data.h"
-
 #include <cmath>
 #include <numbers>
 #include <string>
@@ -7,6 +5,7 @@
 #include <unsupported/Eigen/MatrixFunctions>
 
 #include "lvstab/core/error.h"
+#include "sampled_data_internal.h"
 
 namespace lvstab::flight {
 

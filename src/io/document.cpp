@@ -19,16 +19,14 @@
 
 namespace lvstab::io {
 
-namespace detail {
-struct YamlNode {
+struct ParsedNode {
   YAML::Node node;
 };
-}  // namespace detail
 
 namespace {
 
-std::shared_ptr<const detail::YamlNode> wrap(const YAML::Node& node) {
-  return std::make_shared<const detail::YamlNode>(detail::YamlNode{node});
+std::shared_ptr<const ParsedNode> wrap(const YAML::Node& node) {
+  return std::make_shared<const ParsedNode>(ParsedNode{node});
 }
 
 /// A short rendering of a node for "found ..." in messages.
@@ -139,7 +137,7 @@ bool passes(double value, Check check) {
 
 // ----------------------------------------------------------------------------- NodeView
 
-NodeView::NodeView(const Document* document, std::shared_ptr<const detail::YamlNode> node,
+NodeView::NodeView(const Document* document, std::shared_ptr<const ParsedNode> node,
                    std::string path, bool absent)
     : document_(document), node_(std::move(node)), path_(std::move(path)), absent_(absent) {}
 
@@ -258,7 +256,7 @@ std::vector<NodeView> NodeView::elements() const {
   }
   out.reserve(node_->node.size());
   for (std::size_t i = 0; i < node_->node.size(); ++i) {
-    out.emplace_back(document_, wrap(node_->node[i]), path_ + "[" + std::to_string(i) + "]");
+    out.push_back(NodeView(document_, wrap(node_->node[i]), path_ + "[" + std::to_string(i) + "]"));
   }
   return out;
 }
@@ -473,7 +471,7 @@ std::filesystem::path NodeView::requiredFilePath(std::string_view key) const {
 
 // ----------------------------------------------------------------------------- Document
 
-Document::Document(std::shared_ptr<const detail::YamlNode> root, std::string file_name)
+Document::Document(std::shared_ptr<const ParsedNode> root, std::string file_name)
     : root_(std::move(root)),
       file_name_(std::move(file_name)),
       diagnostics_(std::make_unique<Diagnostics>()),

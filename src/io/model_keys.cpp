@@ -4,6 +4,7 @@
 #include <fmt/format.h>
 
 #include "lvstab/core/error.h"
+#include "model_keys_internal.h"
 
 namespace lvstab::io {
 

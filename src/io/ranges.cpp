@@ -1,5 +1,6 @@
 // lvstab — the range tables of the model file, one per section (see lvstab/io/ranges.h).
 #include "lvstab/io/ranges.h"
+#include "ranges_internal.h"
 
 #include <array>
 

@@ -9,6 +9,7 @@
 #include "lvstab/core/error.h"
 #include "lvstab/io/model_keys.h"
 #include "lvstab/io/ranges.h"
+#include "model_keys_internal.h"
 
 namespace lvstab::io {
 

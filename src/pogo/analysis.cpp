@@ -15,9 +15,12 @@
 #include <Eigen/Cholesky>
 #include <Eigen/Eigenvalues>
 
+#include "analysis_internal.h"
 #include "lvstab/core/error.h"
 #include "lvstab/core/numeric.h"
+#include "margins_internal.h"
 #include "newton.h"
+#include "root_internal.h"
 
 namespace lvstab::pogo {
 

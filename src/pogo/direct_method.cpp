@@ -10,6 +10,7 @@
 #include "lvstab/core/error.h"
 #include "lvstab/core/numeric.h"
 #include "newton.h"
+#include "root_internal.h"
 
 namespace lvstab::pogo {
 

@@ -13,9 +13,11 @@
 #include <Eigen/Dense>
 #include <Eigen/SVD>
 
+#include "exact_internal.h"
 #include "lvstab/core/error.h"
 #include "lvstab/core/numeric.h"
 #include "newton.h"
+#include "root_internal.h"
 
 namespace lvstab::pogo {
 namespace {

@@ -13,6 +13,7 @@
 #include <Eigen/Dense>
 #include <Eigen/SVD>
 
+#include "fast_internal.h"
 #include "lvstab/core/error.h"
 #include "lvstab/core/numeric.h"
 #include "lvstab/fit/order_selection.h"

@@ -10,6 +10,7 @@
 #include <Eigen/LU>
 
 #include "lvstab/core/error.h"
+#include "margins_internal.h"
 #include "newton.h"
 
 namespace lvstab::pogo {

@@ -8,6 +8,7 @@
 
 #include "lvstab/core/error.h"
 #include "lvstab/core/numeric.h"
+#include "root_internal.h"
 
 namespace lvstab::pogo {
 

@@ -11,6 +11,7 @@
 
 #include "lvstab/core/error.h"
 #include "lvstab/pogo/margins.h"
+#include "margins_internal.h"
 #include "newton.h"
 
 namespace lvstab::pogo {

@@ -14,3 +14,10 @@ if(README_SNIPPET)
   add_executable(readme_snippet ${README_SNIPPET})
   target_link_libraries(readme_snippet PRIVATE lvstab::lvstab)
 endif()
+
+# Every installed header in one translation unit, extracted by the test: the installed headers
+# are self-sufficient (no private header of src/ needed).
+if(ALL_HEADERS)
+  add_executable(all_headers ${ALL_HEADERS})
+  target_link_libraries(all_headers PRIVATE lvstab::lvstab)
+endif()

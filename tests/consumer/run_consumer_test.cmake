@@ -36,6 +36,47 @@ foreach(header ${headers})
   endif()
 endforeach()
 
+# The private headers (src/<module>/*.h: internal steps of the algorithms, docs/architecture.md
+# "Public and private headers") are not installed, under any name or directory; the installed
+# headers are exactly include/lvstab/ (and the generated version.h), and each of them includes
+# only installed headers. Every installed header is compiled by the consumer (all_headers.cpp).
+file(GLOB_RECURSE private_headers RELATIVE ${SOURCE_DIR}/src ${SOURCE_DIR}/src/*.h)
+if(NOT private_headers)
+  message(FATAL_ERROR "no private headers found under ${SOURCE_DIR}/src")
+endif()
+file(GLOB_RECURSE installed_files RELATIVE ${prefix} ${prefix}/*)
+foreach(private ${private_headers})
+  get_filename_component(private_name ${private} NAME)
+  foreach(installed ${installed_files})
+    get_filename_component(installed_name ${installed} NAME)
+    if(installed_name STREQUAL private_name)
+      message(FATAL_ERROR "the private header src/${private} is installed as ${installed}")
+    endif()
+  endforeach()
+endforeach()
+file(GLOB_RECURSE public_headers RELATIVE ${SOURCE_DIR}/include ${SOURCE_DIR}/include/*.h)
+file(GLOB_RECURSE installed_headers RELATIVE ${prefix}/include ${prefix}/include/*.h)
+list(APPEND public_headers lvstab/version.h)
+list(SORT public_headers)
+list(SORT installed_headers)
+if(NOT public_headers STREQUAL installed_headers)
+  message(FATAL_ERROR "installed headers differ from include/:\n${installed_headers}\n"
+                      "include/:\n${public_headers}")
+endif()
+set(all_headers_source "")
+foreach(header ${installed_headers})
+  file(STRINGS ${prefix}/include/${header} quoted_includes REGEX "^#include \"")
+  foreach(line ${quoted_includes})
+    string(REGEX REPLACE "^#include \"([^\"]+)\".*" "\\1" included "${line}")
+    if(NOT EXISTS ${prefix}/include/${included})
+      message(FATAL_ERROR "the installed ${header} includes \"${included}\", not installed")
+    endif()
+  endforeach()
+  string(APPEND all_headers_source "#include \"${header}\"\n")
+endforeach()
+string(APPEND all_headers_source "int main() { return 0; }\n")
+file(WRITE ${WORK_DIR}/all_headers.cpp "${all_headers_source}")
+
 # The README's "Use it from C++" block: the first ```cpp block after that heading.
 file(READ ${SOURCE_DIR}/README.md readme)
 string(FIND "${readme}" "## Use it from C++" at)
@@ -50,7 +91,7 @@ file(WRITE ${WORK_DIR}/readme_snippet.cpp "${snippet}")
 
 run(${CMAKE_COMMAND} -S ${SOURCE_DIR}/tests/consumer -B ${WORK_DIR}/build -G ${GENERATOR}
     -DCMAKE_BUILD_TYPE=Release -DCMAKE_PREFIX_PATH=${prefix}
-    -DREADME_SNIPPET=${WORK_DIR}/readme_snippet.cpp)
+    -DREADME_SNIPPET=${WORK_DIR}/readme_snippet.cpp -DALL_HEADERS=${WORK_DIR}/all_headers.cpp)
 run(${CMAKE_COMMAND} --build ${WORK_DIR}/build)
 set(example ${SOURCE_DIR}/examples/stage1_60s.yaml)
 run(${WORK_DIR}/build/consumer ${example})

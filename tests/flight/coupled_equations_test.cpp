@@ -11,6 +11,7 @@
 #include <Eigen/Geometry>
 #include <Eigen/LU>
 
+#include "flight/loop_analysis_internal.h"
 #include "flight_test_support.h"
 #include "lvstab/flight/coupled_equations.h"
 #include "lvstab/flight/loop_analysis.h"

@@ -7,6 +7,7 @@
 
 #include <Eigen/Eigenvalues>
 
+#include "flight/equations_internal.h"
 #include "flight_test_support.h"
 #include "test_support.h"
 

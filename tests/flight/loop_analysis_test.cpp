@@ -6,6 +6,7 @@
 
 #include <gtest/gtest.h>
 
+#include "flight/equations_internal.h"
 #include "flight_test_support.h"
 #include "lvstab/core/error.h"
 #include "test_support.h"

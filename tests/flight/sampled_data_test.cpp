@@ -16,9 +16,9 @@
 #include <Eigen/Eigenvalues>
 #include <Eigen/LU>
 
+#include "flight/sampled_data_internal.h"
 #include "flight_test_support.h"
 #include "lvstab/flight/loop_analysis.h"
-#include "lvstab/flight/sampled_data.h"
 #include "test_support.h"
 
 namespace lvstab::flight {

@@ -8,6 +8,7 @@
 #include <sstream>
 #include <string>
 
+#include "io/ranges_internal.h"
 #include "lvstab/io/document.h"
 #include "lvstab/io/limits.h"
 #include "lvstab/io/ranges.h"

@@ -7,6 +7,7 @@
 #include <set>
 #include <string>
 
+#include "io/model_keys_internal.h"
 #include "lvstab/core/error.h"
 #include "lvstab/io/document.h"
 #include "lvstab/io/model_keys.h"

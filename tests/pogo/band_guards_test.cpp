@@ -14,6 +14,8 @@
 #include "lvstab/pogo/exact_method.h"
 #include "lvstab/structure/modal_analysis.h"
 #include "lvstab/structure/structural_model.h"
+#include "pogo/analysis_internal.h"
+#include "pogo/exact_internal.h"
 #include "test_problems.h"
 #include "test_support.h"
 

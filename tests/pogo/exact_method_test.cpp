@@ -8,6 +8,8 @@
 #include "lvstab/core/error.h"
 #include "lvstab/pogo/direct_method.h"
 #include "lvstab/pogo/fast_method.h"
+#include "pogo/exact_internal.h"
+#include "pogo/fast_internal.h"
 #include "test_problems.h"
 #include "test_support.h"
 

@@ -13,6 +13,7 @@
 #include "lvstab/model/vehicle.h"
 #include "lvstab/pogo/analysis.h"
 #include "lvstab/pogo/vehicle.h"
+#include "pogo/margins_internal.h"
 #include "test_support.h"
 
 namespace lvstab::pogo {

@@ -20,7 +20,6 @@
 #include "command_registry.h"
 #include "lvstab/core/error.h"
 #include "lvstab/flight.h"
-#include "lvstab/flight/sampled_data.h"
 #include "lvstab/io/atomic_file.h"
 #include "lvstab/io/csv.h"
 #include "lvstab/model/analyses.h"

@@ -64,10 +64,4 @@ StateSpace loopStateSpace(const FrozenPlane& plane, const SecondOrderEquations& 
 /// Closes the loop u = delta_c: inputs [theta_c, alpha_w], outputs as loopStateSpace.
 StateSpace closeLoop(const StateSpace& loop);
 
-/// Pade approximation of e^{-s tau} of order n as a state space (1 input, 1 output).
-StateSpace padeDelay(double tau_s, int order);
-
-/// The filter cascade as a state space (1 input, 1 output).
-StateSpace filterStateSpace(const std::vector<FrozenPlane::Section>& sections);
-
 }  // namespace lvstab::flight

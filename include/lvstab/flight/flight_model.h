@@ -99,8 +99,9 @@ struct PlaneModel {
   Scheduled attitude_station_m, rate_station_m, drift_station_m;
   Scheduled k_theta, k_theta_dot, k_z, k_z_dot;
   std::vector<FilterSection> filter;
-  /// Sampled-data autopilot (sampled_data.h): sample time (0 = continuous), computation delay
-  /// in whole samples, z-domain sections (the s-domain `filter` is then Tustin-converted).
+  /// Sampled-data autopilot (docs/flight.md "Sampled-data autopilot"): sample time (0 =
+  /// continuous), computation delay in whole samples, z-domain sections (the s-domain `filter` is
+  /// then Tustin-converted).
   double sample_time_s = 0;
   int computation_delay_samples = 0;
   std::vector<DigitalSection> digital_filter;

@@ -103,9 +103,9 @@ struct LoopAnalysis {
   std::vector<Pole> airframe_poles;      ///< open-loop vehicle poles (rigid, slosh, bending)
   std::vector<Pole> loop_poles;          ///< open loop incl. actuator, delay, filter
   std::vector<Pole> closed_loop_poles;
-  /// Sampled-data autopilot (sample_time_s > 0): the loop is the discrete one of
-  /// sampled_data.h; loop_poles and closed_loop_poles are then the equivalents ln(z)/T of the
-  /// discrete eigenvalues (those at z = 0, the pure-delay registers, left out), and the
+  /// Sampled-data autopilot (sample_time_s > 0): the loop is the discrete one (docs/flight.md
+  /// "Sampled-data autopilot"); loop_poles and closed_loop_poles are then the equivalents ln(z)/T
+  /// of the discrete eigenvalues (those at z = 0, the pure-delay registers, left out), and the
   /// discrete closed-loop eigenvalues z themselves are here.
   double sample_time_s = 0;
   std::vector<std::complex<double>> closed_loop_poles_z;
@@ -154,18 +154,15 @@ struct LoopAnalysis {
   [[nodiscard]] std::string fullReport() const;
 };
 
-/// Eigenvalues of A (balanced first), sorted by frequency, with dominant state groups;
-/// `groups` maps each state to a coordinate name (empty: the state name).
-std::vector<Pole> computePoles(const Eigen::Ref<const Eigen::MatrixXd>& A,
-                               const std::vector<std::string>& groups);
-
 /// L(j omega) of the loop (built with pade_order = 0) times e^{-j omega tau}.
 std::complex<double> openLoopResponse(const StateSpace& loop_no_delay, double delay_s,
                                       double omega_rad_s);
 
-/// Clockwise encirclements of -1 by L over the Nyquist contour (indented to the right of
-/// imaginary-axis poles), counted by adaptive phase tracking of 1 + L(eps + j omega).
-int nyquistEncirclements(const StateSpace& loop_no_delay, double delay_s, double omega_max_rad_s);
+/// Whole-sample delay registers kept in the state of the discrete closed loop at most; a
+/// longer delay (tau / T + computation delay above this, e.g. T -> 0) is a factor z^-q in
+/// the frequency response only, and the closed-loop eigenvalues use the Pade form instead
+/// (a sampled-data autopilot), as the continuous analysis does.
+inline constexpr int kMaxDelayRegisters = 128;
 
 /// The evaluation budget of the adaptive phase tracking (per Nyquist count).
 inline constexpr int kNyquistEvaluationLimit = 400000;

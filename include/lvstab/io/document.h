@@ -40,18 +40,13 @@ enum class Check {
 
 class Document;
 
-namespace detail {
-/// The parser's node behind a NodeView (defined in src/io: the parser stays out of the API).
-struct YamlNode;
-}  // namespace detail
+/// The parser's node behind a NodeView: opaque, defined in src/io (the parser stays out of the
+/// API).
+struct ParsedNode;
 
 /// A view of one node of a Document, with its field path. Cheap to copy.
 class NodeView {
  public:
-  /// Views are made by Document::root() and by the accessors below.
-  NodeView(const Document* document, std::shared_ptr<const detail::YamlNode> node, std::string path,
-           bool absent = false);
-
   [[nodiscard]] const std::string& path() const { return path_; }
   [[nodiscard]] SourceLocation location() const;
   [[nodiscard]] const std::string& file() const;
@@ -126,11 +121,15 @@ class NodeView {
   [[nodiscard]] const Document& document() const { return *document_; }
 
  private:
+  friend class Document;
+  /// Views are made by Document::root() and by the accessors above.
+  NodeView(const Document* document, std::shared_ptr<const ParsedNode> node, std::string path,
+           bool absent = false);
   [[nodiscard]] std::string childPath(std::string_view key) const;
   /// asNumber() of a table {time, value}, as the Document's ScheduleMode says.
   [[nodiscard]] double asScheduledNumber(Check check) const;
   const Document* document_;
-  std::shared_ptr<const detail::YamlNode> node_;  // immutable, shared by copies
+  std::shared_ptr<const ParsedNode> node_;  // immutable, shared by copies
   std::string path_;
   bool absent_ = false;
 };
@@ -181,8 +180,8 @@ class Document {
   void throwIfProblems() const { diagnostics_->throwIfAny(); }
 
  private:
-  Document(std::shared_ptr<const detail::YamlNode> root, std::string file_name);
-  std::shared_ptr<const detail::YamlNode> root_;
+  Document(std::shared_ptr<const ParsedNode> root, std::string file_name);
+  std::shared_ptr<const ParsedNode> root_;
   std::string file_name_;
   std::unique_ptr<Diagnostics> diagnostics_;
   ScheduleMode schedule_mode_ = ScheduleMode::kRefuse;

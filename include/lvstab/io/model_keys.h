@@ -120,7 +120,4 @@ std::vector<std::string> modelKeys(std::string_view id);
 /// The choices of the kChoice key `key` of object `id`; throws InternalError when it is not one.
 std::vector<std::string> modelChoices(std::string_view id, std::string_view key);
 
-/// Splits a '|'-separated list ("line|pump") into its items.
-std::vector<std::string_view> splitChoices(std::string_view list);
-
 }  // namespace lvstab::io

@@ -45,10 +45,6 @@ struct SectionRanges {
 /// Every section's table.
 std::span<const SectionRanges> allRanges();
 
-/// The path pattern of a field path: indices as `[]`, the flight plane prefix removed,
-/// schedule tables mapped to their field (see the header comment).
-std::string rangePath(std::string_view field_path);
-
 /// The entry for a field path, or nullptr when no table lists it.
 const FieldRange* findRange(std::string_view field_path);
 

@@ -90,10 +90,6 @@ struct ModelReach {
   [[nodiscard]] bool resolvesEveryPart(const Band& band) const;
 };
 
-/// The structure's part of the reach: the largest eigenvalue of the pencil (K, M) (dense
-/// for n <= 600, else a capped power iteration, a lower bound within about 1 %).
-double highestStructuralFrequencyHz(const CoupledProblem& problem);
-
 struct PogoResult {
   PogoOptions options;
   Method method = Method::kExact;  ///< the method whose roots are `roots`
@@ -135,9 +131,5 @@ struct PogoResult {
 /// ModelReach; model::Vehicle callers pass pogo::feedSystemMaxFrequencyHz(feed)).
 PogoResult analyze(const CoupledProblem& problem, const PogoOptions& options,
                    double feed_max_hz = std::numeric_limits<double>::infinity());
-
-/// Roots of the fast eigenvalues (Im >= 0), classified with residuals on the rational T.
-std::vector<Root> fastRoots(const CoupledProblem& problem, const FastResult& fast,
-                            const Band& band);
 
 }  // namespace lvstab::pogo

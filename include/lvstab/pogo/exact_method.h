@@ -91,17 +91,4 @@ ExactResult refineAndCount(const CoupledProblem& problem, const std::vector<Comp
                            const ImpedanceFit& fit, const Band& band, const RefineOptions& options,
                            const std::vector<Complex>& search_first = {});
 
-/// Winding number of det T around the rectangle [re_min, re_max] x [im_min, im_max]
-/// (counter-clockwise), by adaptive phase tracking of det T^(s); `ok` false when a step
-/// could not be resolved (`cap_hit`: after max_evaluations evaluations of det T).
-struct Winding {
-  int winding = 0;
-  int evaluations = 0;
-  bool ok = true;
-  bool cap_hit = false;
-};
-Winding windingNumber(const CoupledProblem& problem, double re_min, double re_max, double im_min,
-                      double im_max, double omega_ref, int points_per_edge,
-                      int max_evaluations = 200000);
-
 }  // namespace lvstab::pogo

@@ -54,18 +54,6 @@ struct ImpedanceFit {
   [[nodiscard]] Matrix42cd evaluate(Complex s) const;
 };
 
-/// Converts a fit of R(s)/s (fit::RationalModel, 4 x 2, no E term) to the eq. 13 form.
-ImpedanceFit impedanceFitFromModel(const fit::RationalModel& r_over_s, double rank_tolerance);
-
-/// The coupled second-order system of eq. 26 in physical units.
-struct AugmentedSystem {
-  MatrixXd M_c, C_c, K_c;
-  Eigen::Index structure_dofs = 0;
-  Eigen::Index auxiliary_dofs = 0;
-  Eigen::Index spurious_zero_roots = 0;  ///< from real poles
-};
-AugmentedSystem buildAugmentedSystem(const CoupledProblem& problem, const ImpedanceFit& fit);
-
 enum class FastStatus { kOk, kFitNotConverged, kIllConditioned, kEigenFailed };
 const char* toString(FastStatus status);
 
@@ -91,8 +79,6 @@ struct FastResult {
   [[nodiscard]] std::string fullReport() const;
 };
 
-/// Eigenvalues of the coupled system with a given fit (steps 2–4).
-FastResult solveWithFit(const CoupledProblem& problem, const ImpedanceFit& fit, double omega_ref);
 /// Steps 1–4 for the band.
 FastResult solveFast(const CoupledProblem& problem, const Band& band, const FastOptions& options);
 

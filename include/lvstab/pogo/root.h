@@ -68,10 +68,6 @@ struct Root {
   }
 };
 
-/// Kind of a root for a band.
-RootKind classify(Complex s, const Band& band);
-/// Sorts: band roots first by frequency, then outside-band, real, rigid body.
-void sortRoots(std::vector<Root>& roots);
 const char* toString(RootKind kind);
 
 }  // namespace lvstab::pogo

@@ -1,4 +1,5 @@
-// lvstab flight — the sampled-data (digital) autopilot.
+// lvstab flight — internal: the sampled-data (digital) autopilot (not installed; src/flight and
+// the tests only).
 //
 // With `autopilot.sample_time` T > 0 the autopilot is a flight computer: the sensor outputs
 // are sampled every T, the control law (gains, digital filter sections, the s-domain filter
@@ -19,6 +20,7 @@
 
 #include "lvstab/flight/equations.h"
 #include "lvstab/flight/flight_model.h"
+#include "lvstab/flight/loop_analysis.h"
 
 namespace lvstab::flight {
 
@@ -45,12 +47,6 @@ struct ZohEquivalent {
 ZohEquivalent zohEquivalent(const Eigen::Ref<const Eigen::MatrixXd>& A,
                             const Eigen::Ref<const Eigen::VectorXd>& B, double sample_time_s,
                             double fractional_delay_s);
-
-/// Whole-sample delay registers kept in the state of the discrete closed loop at most; a
-/// longer delay (tau / T + computation delay above this, e.g. T -> 0) is a factor z^-q in
-/// the frequency response only, and the closed-loop eigenvalues use the Pade form instead
-/// (discreteClosedLoop), as the continuous analysis does.
-inline constexpr int kMaxDelayRegisters = 128;
 
 /// The discrete loop broken at the computer output u[k] (before the hold), without its q
 /// whole-sample delay registers: states [plant; fractional-delay register; filter],

@@ -1,0 +1,21 @@
+// lvstab pogo — internal: stages of the analysis (analysis.h) (not installed; src/pogo and the
+// tests only).
+#pragma once
+
+#include <vector>
+
+#include "lvstab/pogo/coupled_problem.h"
+#include "lvstab/pogo/fast_method.h"
+#include "lvstab/pogo/root.h"
+
+namespace lvstab::pogo {
+
+/// The structure's part of the reach: the largest eigenvalue of the pencil (K, M) (dense
+/// for n <= 600, else a capped power iteration, a lower bound within about 1 %).
+double highestStructuralFrequencyHz(const CoupledProblem& problem);
+
+/// Roots of the fast eigenvalues (Im >= 0), classified with residuals on the rational T.
+std::vector<Root> fastRoots(const CoupledProblem& problem, const FastResult& fast,
+                            const Band& band);
+
+}  // namespace lvstab::pogo

@@ -1,0 +1,26 @@
+// lvstab pogo — internal: the inner steps of the fast method (fast_method.h) (not installed;
+// src/pogo and the tests only).
+#pragma once
+
+#include "lvstab/fit/rational_model.h"
+#include "lvstab/pogo/coupled_problem.h"
+#include "lvstab/pogo/fast_method.h"
+
+namespace lvstab::pogo {
+
+/// Converts a fit of R(s)/s (fit::RationalModel, 4 x 2, no E term) to the eq. 13 form.
+ImpedanceFit impedanceFitFromModel(const fit::RationalModel& r_over_s, double rank_tolerance);
+
+/// The coupled second-order system of eq. 26 in physical units.
+struct AugmentedSystem {
+  MatrixXd M_c, C_c, K_c;
+  Eigen::Index structure_dofs = 0;
+  Eigen::Index auxiliary_dofs = 0;
+  Eigen::Index spurious_zero_roots = 0;  ///< from real poles
+};
+AugmentedSystem buildAugmentedSystem(const CoupledProblem& problem, const ImpedanceFit& fit);
+
+/// Eigenvalues of the coupled system with a given fit (steps 2–4).
+FastResult solveWithFit(const CoupledProblem& problem, const ImpedanceFit& fit, double omega_ref);
+
+}  // namespace lvstab::pogo
