@@ -30,15 +30,13 @@ double loadAverage() {
 struct Setup {
   u::ModelDocument doc = u::ModelDocument::load(LVSTAB_SOURCE_DIR "/examples/stage1_60s.yaml");
   u::DispersionSpec spec;
-  std::vector<lvstab::pogo::Root> nominal;
+  u::NominalAnalysis nominal;
   Setup() {
     std::ifstream in(LVSTAB_SOURCE_DIR "/examples/stage1_60s_dispersions.yaml");
     std::ostringstream text;
     text << in.rdbuf();
     spec = u::parseDispersions(text.str(), "dispersions", doc);
-    for (const lvstab::pogo::Root& r : lvstab::pogo::analyze(doc.vehicleWith({})).result.roots) {
-      if (r.kind == lvstab::pogo::RootKind::kBand) nominal.push_back(r);
-    }
+    nominal = u::nominalAnalysis(doc, u::DispersionOptions{});
   }
 };
 

@@ -91,10 +91,9 @@ Dispersion runDispersion(const std::string& model, long samples, std::uint64_t s
   const u::Sampler sampler(spec, out.options);
   for (const u::DispersionEntry& e : spec.entries) out.paths.push_back(e.path);
   py::gil_scoped_release release;
-  for (const pogo::Root& r : pogo::analyze(doc.vehicleWith({})).result.roots) {
-    if (r.kind == pogo::RootKind::kBand) out.nominal.push_back(r);
-  }
-  out.samples = u::runSamples(doc, sampler, out.nominal, 0, samples, threads);
+  const u::NominalAnalysis nominal = u::nominalAnalysis(doc, out.options);
+  out.nominal = nominal.band_roots;
+  out.samples = u::runSamples(doc, sampler, nominal, 0, samples, threads);
   for (const u::SampleResult& r : out.samples) {
     if (r.status != u::SampleStatus::kOk) {
       ++out.failed;

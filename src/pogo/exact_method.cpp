@@ -5,6 +5,7 @@
 #include <array>
 #include <chrono>
 #include <cmath>
+#include <functional>
 #include <numbers>
 #include <optional>
 #include <string>
@@ -170,8 +171,44 @@ const char* toString(CompletenessStatus status) {
   return "?";
 }
 
-Winding windingNumber(const CoupledProblem& problem, double re_min, double re_max, double im_min,
-                      double im_max, double omega_ref, int points_per_edge, int max_evaluations) {
+namespace {
+
+/// The starting nodes of an edge z0 -> z1 (parameters in (0, 1], largest first, for the stack
+/// of windingAround): points_per_edge uniform nodes, and for each known root or pole of det T
+/// closer to the edge's line than one uniform spacing, its projection on the edge and the two
+/// points at its distance either side. A root and a pole close together on opposite sides of
+/// the edge (a feed mode barely coupled: the root next to its pole of R) turn the phase by 2 pi
+/// within a stretch of the edge as short as their distance to it; uniform nodes farther apart
+/// see both ends at nearly the same phase and lose the turn.
+std::vector<double> edgeNodes(Complex z0, Complex z1, int points_per_edge,
+                              const std::vector<Complex>& known) {
+  std::vector<double> nodes;
+  for (int k = points_per_edge; k >= 1; --k)
+    nodes.push_back(static_cast<double>(k) / points_per_edge);
+  const Complex edge = z1 - z0;
+  if (!(std::abs(edge) > 0.0)) return nodes;
+  const double spacing = 1.0 / points_per_edge;  // as a share of the edge
+  for (const Complex& z : known) {
+    const Complex local = (z - z0) / edge;  // the edge is [0, 1] on the real axis
+    const double distance = std::abs(local.imag());
+    if (!(local.real() > 0.0 && local.real() < 1.0) || !(distance < spacing)) continue;
+    for (double t : {local.real() - distance, local.real(), local.real() + distance})
+      if (t > 0.0 && t < 1.0) nodes.push_back(t);
+  }
+  std::sort(nodes.begin(), nodes.end(), std::greater<>());
+  // Nodes closer than this share of the edge are one (a segment shorter than min_segment
+  // would count as unresolved).
+  constexpr double kSameNode = 1e-6;
+  nodes.erase(
+      std::unique(nodes.begin(), nodes.end(), [](double a, double b) { return a - b < kSameNode; }),
+      nodes.end());
+  return nodes;
+}
+
+/// windingNumber with the known roots and poles as extra nodes (edgeNodes).
+Winding windingAround(const CoupledProblem& problem, double re_min, double re_max, double im_min,
+                      double im_max, double omega_ref, int points_per_edge, int max_evaluations,
+                      const std::vector<Complex>& known) {
   Winding out;
   MatrixXcd t;
   const std::array<Complex, 5> corners = {Complex(re_min, im_min), Complex(re_max, im_min),
@@ -193,13 +230,12 @@ Winding windingNumber(const CoupledProblem& problem, double re_min, double re_ma
       out.ok = false;
       return out;
     }
-    for (int k = points_per_edge; k >= 1; --k) {
+    for (const double tk : edgeNodes(z0, z1, points_per_edge, known)) {
       if (out.evaluations >= max_evaluations) {
         out.ok = false;
         out.cap_hit = true;
         return out;
       }
-      const double tk = static_cast<double>(k) / points_per_edge;
       stack.push_back({tk, logDet(problem, z0 + tk * (z1 - z0), omega_ref, t)});
       ++out.evaluations;
     }
@@ -233,6 +269,14 @@ Winding windingNumber(const CoupledProblem& problem, double re_min, double re_ma
   out.winding = static_cast<int>(std::lround(turns));
   if (std::abs(turns - out.winding) > kTol.winding_slack) out.ok = false;
   return out;
+}
+
+}  // namespace
+
+Winding windingNumber(const CoupledProblem& problem, double re_min, double re_max, double im_min,
+                      double im_max, double omega_ref, int points_per_edge, int max_evaluations) {
+  return windingAround(problem, re_min, re_max, im_min, im_max, omega_ref, points_per_edge,
+                       max_evaluations, {});
 }
 
 /// The near-zero candidates are the fast method's, not refined: a rational fit of relative
@@ -599,8 +643,8 @@ Completeness countInRegion(const CoupledProblem& problem, const ImpedanceFit& fi
     c.poles.push_back(p.p);
   }
   const Winding w =
-      windingNumber(problem, region.re0, region.re1, region.im0, region.im1, omega_ref,
-                    options.contour_points, options.max_contour_evaluations);
+      windingAround(problem, region.re0, region.re1, region.im0, region.im1, omega_ref,
+                    options.contour_points, options.max_contour_evaluations, known);
   c.contour_evaluations = w.evaluations;
   c.winding = w.winding;
   c.count = w.winding + c.poles_inside;

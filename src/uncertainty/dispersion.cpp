@@ -283,12 +283,55 @@ std::vector<double> Sampler::values(long index) const {
   return out;
 }
 
-pogo::PogoResult samplePogo(const model::Vehicle& vehicle) {
+namespace {
+
+/// The feed system's highest mode for the model's reach, when it matters: the status of the
+/// analysis depends on it only when the band's top is above the structure's highest mode
+/// (ModelReach::resolves); otherwise only a warning does, which a sample does not report.
+double sampleFeedMaxHz(const model::Vehicle& vehicle, const pogo::CoupledProblem& problem,
+                       const pogo::Band& band) {
+  const double structure_hz = pogo::highestStructuralFrequencyHz(problem);
+  if (std::isnan(structure_hz) || band.fmax_hz <= structure_hz)
+    return std::numeric_limits<double>::infinity();
+  return pogo::feedSystemMaxFrequencyHz(*vehicle.propulsion);
+}
+
+}  // namespace
+
+WarmStart warmStartFrom(const pogo::PogoResult& result) {
+  WarmStart warm;
+  if (!result.fast || result.status == pogo::PogoStatus::kFailed) return warm;
+  const pogo::ImpedanceFit& fit = result.fast->fit;
+  std::vector<Complex> kept;  // the poles of R itself: those whose residue was kept
+  for (Eigen::Index k = 0; k < fit.poles.size(); ++k)
+    if (fit.ranks[static_cast<std::size_t>(k)] > 0) kept.push_back(fit.poles(k));
+  warm.fit_poles = Eigen::Map<const VectorXcd>(kept.data(), static_cast<Eigen::Index>(kept.size()));
+  for (const pogo::Root& r : result.roots)
+    if (r.s.imag() > 0.0) warm.roots.push_back(r.s);
+  return warm;
+}
+
+NominalAnalysis nominalAnalysis(const ModelDocument& document, const DispersionOptions& options) {
+  NominalAnalysis out;
+  const model::Vehicle vehicle = document.vehicleWith({});
+  if (vehicle.structure && vehicle.propulsion) {
+    const pogo::PogoResult result = pogo::analyze(vehicle).result;
+    for (const pogo::Root& r : result.roots)
+      if (r.kind == pogo::RootKind::kBand) out.band_roots.push_back(r);
+    out.warm_start = warmStartFrom(result);
+  }
+  out.flight_margins = nominalFlightMargins(document, options);
+  return out;
+}
+
+pogo::PogoResult samplePogo(const model::Vehicle& vehicle, const WarmStart& warm) {
   pogo::PogoOptions options = pogo::resolveOptions(vehicle);
   options.margins = pogo::MarginScope::kNone;  // per-root margins: not reported per sample
   options.name_roots = false;                  // roots are matched to the nominal ones by frequency
-  return pogo::analyze(pogo::coupledProblem(vehicle), options,
-                       pogo::feedSystemMaxFrequencyHz(*vehicle.propulsion));
+  if (warm.fit_poles.size() > 0) options.fast.initial_poles = warm.fit_poles;
+  options.extra_starts.insert(options.extra_starts.end(), warm.roots.begin(), warm.roots.end());
+  const pogo::CoupledProblem problem = pogo::coupledProblem(vehicle);
+  return pogo::analyze(problem, options, sampleFeedMaxHz(vehicle, problem, options.band));
 }
 
 namespace {
@@ -310,9 +353,12 @@ void sampleFlight(const model::Vehicle& vehicle, const DispersionOptions& option
 }
 
 /// Band roots of the sample matched to the nominal ones by nearest frequency.
-void samplePogoRoots(const model::Vehicle& vehicle, const std::vector<pogo::Root>& nominal,
+void samplePogoRoots(const model::Vehicle& vehicle, const NominalAnalysis& nominal_analysis,
                      SampleResult& r) {
-  const pogo::PogoResult result = samplePogo(vehicle);
+  pogo::PogoResult result = samplePogo(vehicle, nominal_analysis.warm_start);
+  const bool warm = nominal_analysis.warm_start.fit_poles.size() > 0;
+  if (warm && result.status != pogo::PogoStatus::kOk) result = samplePogo(vehicle);  // cold
+  const std::vector<pogo::Root>& nominal = nominal_analysis.band_roots;
   if (result.status != pogo::PogoStatus::kOk) {
     r.status = SampleStatus::kFailed;
     r.message = fmt::format("{}: {}", pogo::toString(result.status), result.message);
@@ -361,7 +407,8 @@ std::vector<std::string> flightMarginNames(const ModelDocument& document,
 }
 
 SampleResult runSample(const ModelDocument& document, const Sampler& sampler, long index,
-                       const std::vector<pogo::Root>& nominal) {
+                       const NominalAnalysis& nominal_analysis) {
+  const std::vector<pogo::Root>& nominal = nominal_analysis.band_roots;
   SampleResult r;
   r.index = index;
   r.values = sampler.values(index);
@@ -375,7 +422,7 @@ SampleResult runSample(const ModelDocument& document, const Sampler& sampler, lo
   }
   try {
     const model::Vehicle vehicle = document.vehicleWith(assignments);
-    if (vehicle.structure && vehicle.propulsion) samplePogoRoots(vehicle, nominal, r);
+    if (vehicle.structure && vehicle.propulsion) samplePogoRoots(vehicle, nominal_analysis, r);
     if (vehicle.flight) {
       sampleFlight(vehicle, sampler.options(), r);
       r.growing = r.growing || r.flight_unstable;
@@ -388,7 +435,7 @@ SampleResult runSample(const ModelDocument& document, const Sampler& sampler, lo
 }
 
 std::vector<SampleResult> runSamples(const ModelDocument& document, const Sampler& sampler,
-                                     const std::vector<pogo::Root>& nominal, long begin, long end,
+                                     const NominalAnalysis& nominal, long begin, long end,
                                      int threads) {
   std::vector<SampleResult> out(static_cast<std::size_t>(std::max(end - begin, 0L)));
   const int k = threads > 0 ? threads : tbb::task_arena::automatic;

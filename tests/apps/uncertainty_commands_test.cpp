@@ -65,13 +65,15 @@ TEST(DispersionCommand, WorstSamplesAreModelsThatReproduceThem) {
   const testing::ProgramRun again = runLvstab({"pogo", worst, "--json", (dir / "p.json").string()});
   ASSERT_EQ(again.exit_code, 0) << again.err;
   // The model file reproduces the sample: the same least damping ratio over the band roots
-  // (the values are written with the shortest text that reads back to the same doubles).
+  // (the values are written with the shortest text that reads back to the same doubles), to
+  // the Newton tolerance (the sample is warm-started from the nominal, `lvstab pogo` is not).
+  constexpr double kNewtonShare = 1e-9;
   double least = 1e300;
   const nlohmann::json pogo = readJson(dir / "p.json");
   for (const auto& root : pogo["eigenvalues"]) {
     if (root["kind"] == "band") least = std::min(least, root["damping_ratio"].get<double>());
   }
-  EXPECT_EQ(least, j["worst"][0]["min_damping_ratio"].get<double>());
+  EXPECT_NEAR(least, j["worst"][0]["min_damping_ratio"].get<double>(), kNewtonShare * least);
   std::ifstream csv(dir / "d.csv");
   std::string line;
   long rows = 0;

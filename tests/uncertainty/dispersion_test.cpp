@@ -79,6 +79,76 @@ TEST(Dispersion, BadEntriesNameTheFieldPath) {
                InputError);
 }
 
+/// Sample 13 of seed 1 of examples/stage1_60s_dispersions.yaml (a low cavitation compliance):
+/// its 1 Hz feed root (-2.16 + 6.14j) and the 1 Hz pole of R (-2.17 + 6.36j) lie on either side
+/// of the band region's lower edge (2 pi rad/s), 0.14 and 0.08 rad/s from it.
+model::Vehicle lowCavitationSample(const ModelDocument& doc) {
+  return doc.vehicleWith({{kDampingPath, 0.021177265906845273},
+                          {"propulsion.feedline[4].gain", 1.150905525582312},
+                          {"propulsion.feedline[4].cavitation_compliance", 6.171506713348513e-09},
+                          {"propulsion.feedline[3].compliance", 3.5339826403042405e-08}});
+}
+
+TEST(Dispersion, ARootAndAPoleOnEitherSideOfTheRegionsEdgeAreCounted) {
+  // The count used to lose the pair's 2 pi turn between two contour nodes 47 rad/s apart
+  // ("count mismatch: 7 counted, 6 found"). Reference: the winding of the same region tracked
+  // from 16384 uniform nodes per edge (0.046 rad/s apart on the lower edge), which resolve the
+  // pair without knowing where it is.
+  const ModelDocument doc =
+      ModelDocument::load(lvstab::testing::sourcePath("examples/stage1_60s.yaml"));
+  const model::Vehicle v = lowCavitationSample(doc);
+  const pogo::PogoResult r = samplePogo(v);
+  ASSERT_TRUE(r.exact);
+  const pogo::Completeness& c = r.exact->completeness;
+  EXPECT_EQ(r.status, pogo::PogoStatus::kOk) << r.message;
+  EXPECT_EQ(c.count, c.found);
+  const pogo::CoupledProblem problem = pogo::coupledProblem(v);
+  const double omega_ref = pogo::resolveOptions(v).band.omegaMax();
+  constexpr int kDenseNodesPerEdge = 16384;
+  const pogo::Winding dense =
+      pogo::windingNumber(problem, c.region_re_min, c.region_re_max, c.region_im_min,
+                          c.region_im_max, omega_ref, kDenseNodesPerEdge, 10 * kDenseNodesPerEdge);
+  ASSERT_TRUE(dense.ok);
+  EXPECT_EQ(c.winding, dense.winding);
+  EXPECT_EQ(static_cast<int>(bandRoots(r).size()), c.found);
+}
+
+TEST(Dispersion, WarmStartedSamplesHaveTheRootsOfColdAnalyses) {
+  // The warm start (the nominal fit's poles, the nominal roots as extra starts) changes where
+  // the fit and Newton start, not the roots: each band root of a cold analysis of the same
+  // sample to the Newton tolerance (1e-12 |s|, here 1e-9 |s| with the fit's differences).
+  const ModelDocument doc =
+      ModelDocument::load(lvstab::testing::sourcePath("examples/stage1_60s.yaml"));
+  const DispersionSpec spec = parseDispersions(
+      "- {path: structure.damping.modal, distribution: lognormal, parameters: {median: 0.02, "
+      "log_std: 0.3}}\n- {path: \"propulsion.feedline[4].cavitation_compliance\", distribution: "
+      "lognormal, parameters: {median: 1.0e-8, log_std: 0.4}}\n",
+      "d.yaml", doc);
+  DispersionOptions options;
+  options.samples = 8;
+  options.seed = 11;
+  const Sampler sampler(spec, options);
+  const NominalAnalysis nominal = nominalAnalysis(doc, options);
+  ASSERT_GT(nominal.warm_start.fit_poles.size(), 0);
+  ASSERT_FALSE(nominal.warm_start.roots.empty());
+  constexpr double kRootShare = 1e-9;
+  for (long i = 0; i < options.samples; ++i) {
+    const std::vector<double> x = sampler.values(i);
+    const model::Vehicle v =
+        doc.vehicleWith({{spec.entries[0].path, x[0]}, {spec.entries[1].path, x[1]}});
+    const pogo::PogoResult warm = samplePogo(v, nominal.warm_start);
+    const pogo::PogoResult cold = samplePogo(v);
+    ASSERT_EQ(cold.status, pogo::PogoStatus::kOk) << cold.message;
+    const std::vector<pogo::Root> a = bandRoots(warm), b = bandRoots(cold);
+    ASSERT_EQ(a.size(), b.size()) << "sample " << i;
+    for (const pogo::Root& root : b) {
+      double nearest = INFINITY;
+      for (const pogo::Root& other : a) nearest = std::min(nearest, std::abs(other.s - root.s));
+      EXPECT_LE(nearest, kRootShare * std::abs(root.s)) << "sample " << i;
+    }
+  }
+}
+
 TEST(Dispersion, SamplesDoNotDependOnTheThreadCount) {
   const ModelDocument doc =
       ModelDocument::load(lvstab::testing::sourcePath("examples/stage1_60s.yaml"));
@@ -92,9 +162,10 @@ TEST(Dispersion, SamplesDoNotDependOnTheThreadCount) {
   options.seed = 7;
   options.latin_hypercube = true;
   const Sampler sampler(spec, options);
-  const std::vector<pogo::Root> nominal = bandRoots(pogo::analyze(doc.vehicleWith({})).result);
-  const std::vector<SampleResult> one = runSamples(doc, sampler, nominal, 0, 12, 1);
-  const std::vector<SampleResult> two = runSamples(doc, sampler, nominal, 0, 12, 2);
+  const NominalAnalysis nominal_analysis = nominalAnalysis(doc, options);
+  const std::vector<pogo::Root>& nominal = nominal_analysis.band_roots;
+  const std::vector<SampleResult> one = runSamples(doc, sampler, nominal_analysis, 0, 12, 1);
+  const std::vector<SampleResult> two = runSamples(doc, sampler, nominal_analysis, 0, 12, 2);
   for (std::size_t i = 0; i < one.size(); ++i) {
     EXPECT_EQ(one[i].values, two[i].values);
     for (std::size_t k = 0; k < nominal.size(); ++k) {
@@ -138,7 +209,7 @@ TEST(Dispersion, StructuralDampingOfTheUnstableExampleHasTheNormalCdfAtItsNeutra
   options.seed = 2026;
   const Sampler sampler(spec, options);
   const std::vector<SampleResult> rs =
-      runSamples(doc, sampler, bandRoots(nominal), 0, options.samples, 2);
+      runSamples(doc, sampler, nominalAnalysis(doc, options), 0, options.samples, 2);
   long growing = 0;
   for (const SampleResult& r : rs) {
     ASSERT_EQ(r.status, SampleStatus::kOk) << r.message;

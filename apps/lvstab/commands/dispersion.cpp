@@ -102,12 +102,14 @@ struct Ranks {
 
 std::vector<u::SampleResult> runAll(const Args& a, const u::ModelDocument& doc,
                                     const u::Sampler& sampler,
-                                    const std::vector<lvstab::pogo::Root>& nominal,
+                                    const u::NominalAnalysis& nominal_analysis,
                                     std::size_t flight_margins, const Ranks& ranks) {
   const long begin = a.samples * ranks.rank / ranks.size;
   const long end = a.samples * (ranks.rank + 1) / ranks.size;
-  std::vector<u::SampleResult> mine = u::runSamples(doc, sampler, nominal, begin, end, a.threads);
+  std::vector<u::SampleResult> mine =
+      u::runSamples(doc, sampler, nominal_analysis, begin, end, a.threads);
   if (ranks.size == 1) return mine;
+  const std::vector<lvstab::pogo::Root>& nominal = nominal_analysis.band_roots;
 #ifdef LVSTAB_HAVE_MPI
   const std::size_t width = 4 + sampler.spec().entries.size() + 2 * nominal.size() + flight_margins;
   const std::vector<double> local = pack(mine);
@@ -137,7 +139,7 @@ std::vector<u::SampleResult> runAll(const Args& a, const u::ModelDocument& doc,
     r.flight_margins.assign(p + 4 + nv + 2 * nr, p + 4 + nv + 2 * nr + flight_margins);
     // The message of a failed sample: the sample is deterministic, re-run it here.
     if (r.status == u::SampleStatus::kFailed)
-      r.message = u::runSample(doc, sampler, i, nominal).message;
+      r.message = u::runSample(doc, sampler, i, nominal_analysis).message;
   }
   return out;
 #else
@@ -268,17 +270,11 @@ lvstab::cli::CommandResult run(const Args& a) {
         "neither",
         a.model));
   }
-  std::vector<lvstab::pogo::Root> nominal;
-  if (vehicle.structure && vehicle.propulsion) {
-    for (const lvstab::pogo::Root& r : lvstab::pogo::analyze(vehicle).result.roots) {
-      if (r.kind == lvstab::pogo::RootKind::kBand) nominal.push_back(r);
-    }
-  }
-  const std::vector<u::NamedMarginValue> nominal_flight = u::nominalFlightMargins(doc, options);
+  const u::NominalAnalysis nominal = u::nominalAnalysis(doc, options);
   const std::vector<u::SampleResult> rs =
-      runAll(a, doc, sampler, nominal, nominal_flight.size(), ranks);
+      runAll(a, doc, sampler, nominal, nominal.flight_margins.size(), ranks);
   if (ranks.rank != 0) return lvstab::cli::done();
-  return report(a, doc, spec, nominal, nominal_flight, options, rs);
+  return report(a, doc, spec, nominal.band_roots, nominal.flight_margins, options, rs);
 }
 
 const bool kRegistered = lvstab::cli::registerCommand(

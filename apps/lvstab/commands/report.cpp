@@ -161,9 +161,7 @@ view::Section dispersionSection(const ReportArgs& args, Status& status) {
   options.latin_hypercube = args.lhs;
   options.threads = args.threads;
   const u::Sampler sampler(spec, options);
-  std::vector<pogo::Root> nominal;
-  for (const pogo::Root& r : pogo::analyze(doc.vehicleWith({})).result.roots)
-    if (r.kind == pogo::RootKind::kBand) nominal.push_back(r);
+  const u::NominalAnalysis nominal = u::nominalAnalysis(doc, options);
   const std::vector<u::SampleResult> samples =
       u::runSamples(doc, sampler, nominal, 0, options.samples, options.threads);
   const view::DispersionCounts counts = view::countSamples(samples);
@@ -172,7 +170,7 @@ view::Section dispersionSection(const ReportArgs& args, Status& status) {
                            fmt::format("{} of {} dispersion samples could not be analysed",
                                        counts.failed, counts.samples)});
   }
-  return view::dispersionSection(nominal, samples, options);
+  return view::dispersionSection(nominal.band_roots, samples, options);
 }
 
 const flight::PlaneModel& choosePlane(const flight::FlightModel& model, const std::string& name) {

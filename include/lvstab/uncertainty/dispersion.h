@@ -109,20 +109,49 @@ struct NamedMarginValue {
 std::vector<NamedMarginValue> nominalFlightMargins(const ModelDocument& document,
                                                    const DispersionOptions& options);
 
+/// Where every sample's POGO analysis starts (the same for every sample, so the samples stay
+/// independent of the scheduling): the nominal fit's poles with a kept residue start the fit's
+/// order search (pogo::FastOptions::initial_poles), and the nominal roots (Im s > 0) are the
+/// first Newton starts when the completeness count finds roots missing
+/// (pogo::PogoOptions::extra_starts). Empty: a cold start.
+struct WarmStart {
+  VectorXcd fit_poles;
+  std::vector<Complex> roots;
+};
+
+/// The warm start taken from an analysis (empty when it has no fast fit or failed).
+WarmStart warmStartFrom(const pogo::PogoResult& result);
+
+/// What the samples are compared with and started from.
+struct NominalAnalysis {
+  std::vector<pogo::Root> band_roots;  ///< the nominal band roots (pogo::analyze(vehicle))
+  WarmStart warm_start;
+  std::vector<NamedMarginValue> flight_margins;  ///< nominalFlightMargins
+};
+
+/// The nominal analysis of the unmodified model: pogo::analyze(vehicle) (models with structure
+/// and propulsion), its warm start, the flight margins (models with a flight section).
+NominalAnalysis nominalAnalysis(const ModelDocument& document, const DispersionOptions& options);
+
 /// The POGO analysis of one sample: the vehicle's `pogo:` options without what a sample does
 /// not report (the per-root margins, the naming of the roots by continuation), on
 /// pogo::coupledProblem(vehicle) (a reduced structure: without the finer check reduction of
-/// pogo::analyze(vehicle)); the completeness count runs as always.
-pogo::PogoResult samplePogo(const model::Vehicle& vehicle);
+/// pogo::analyze(vehicle)), started from `warm`; the completeness count runs as always. The
+/// feed system's highest mode (the model's reach) is computed only when the structure's is
+/// below the band's top (otherwise the status does not depend on it).
+pogo::PogoResult samplePogo(const model::Vehicle& vehicle, const WarmStart& warm = {});
 
-/// One sample: the model with the values, the exact POGO analysis (samplePogo).
+/// One sample: the model with the values, the exact POGO analysis (samplePogo, warm-started
+/// from the nominal; a warm-started analysis whose status is not ok is repeated cold and the
+/// cold one is the sample's: the fit started from the nominal poles keeps a spurious second
+/// rank at a pole of R a little more often, and a Newton start on that pole does not converge).
 SampleResult runSample(const ModelDocument& document, const Sampler& sampler, long index,
-                       const std::vector<pogo::Root>& nominal_band_roots);
+                       const NominalAnalysis& nominal);
 
 /// Samples [begin, end) (oneTBB parallel_for over options.threads threads), by index.
 std::vector<SampleResult> runSamples(const ModelDocument& document, const Sampler& sampler,
-                                     const std::vector<pogo::Root>& nominal_band_roots, long begin,
-                                     long end, int threads);
+                                     const NominalAnalysis& nominal, long begin, long end,
+                                     int threads);
 
 /// 95 % (or `confidence`) Clopper–Pearson interval of a binomial proportion k / n.
 struct Interval {
