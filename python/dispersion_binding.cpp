@@ -37,6 +37,7 @@ struct Dispersion {
   std::vector<std::string> paths;   ///< the dispersed field paths
   std::vector<pogo::Root> nominal;  ///< the nominal vehicle's band roots
   std::vector<u::SampleResult> samples;
+  u::DispersionSummary summary;  ///< as the command's (uncertainty::runDispersion)
   long failed = 0;
   long growing = 0;  ///< among the analysed samples
 
@@ -60,47 +61,23 @@ struct Dispersion {
   }
 };
 
-/// The `dispersions:` text: of the file `dispersions` when given, else the model's own.
-std::string dispersionsText(const u::ModelDocument& doc, const std::string& model,
-                            const std::optional<std::string>& dispersions) {
-  if (!dispersions) {
-    std::string text = doc.dispersionsText();
-    if (text.empty()) {
-      throw InputError(fmt::format(
-          "{}: dispersions: expected a section (or dispersions=FILE), found none", model));
-    }
-    return text;
-  }
-  std::ifstream in(*dispersions);
-  if (!in) throw InputError(fmt::format("{}: cannot read the file", *dispersions));
-  std::ostringstream b;
-  b << in.rdbuf();
-  return b.str();
-}
-
 Dispersion runDispersion(const std::string& model, long samples, std::uint64_t seed, int threads,
                          bool lhs, const std::optional<std::string>& dispersions) {
   const u::ModelDocument doc = u::ModelDocument::load(model);
-  const std::string text = dispersionsText(doc, model, dispersions);
-  const u::DispersionSpec spec = u::parseDispersions(text, dispersions.value_or(model), doc);
+  const u::DispersionSpec spec = u::dispersionSpecOf(doc, model, dispersions.value_or(""));
   Dispersion out;
   out.options.samples = samples;
   out.options.seed = seed;
   out.options.latin_hypercube = lhs;
   out.options.threads = threads;
-  const u::Sampler sampler(spec, out.options);
   for (const u::DispersionEntry& e : spec.entries) out.paths.push_back(e.path);
   py::gil_scoped_release release;
-  const u::NominalAnalysis nominal = u::nominalAnalysis(doc, out.options);
-  out.nominal = nominal.band_roots;
-  out.samples = u::runSamples(doc, sampler, nominal, 0, samples, threads);
-  for (const u::SampleResult& r : out.samples) {
-    if (r.status != u::SampleStatus::kOk) {
-      ++out.failed;
-    } else if (r.growing) {
-      ++out.growing;
-    }
-  }
+  u::DispersionRun run = u::runDispersion(doc, spec, out.options);
+  out.nominal = std::move(run.nominal.band_roots);
+  out.samples = std::move(run.samples);
+  out.summary = std::move(run.summary);
+  out.failed = out.summary.failed;
+  out.growing = out.summary.growing;
   return out;
 }
 
@@ -166,9 +143,7 @@ the probability of a growing root, the damping percentiles and every sample.)doc
       .def_property_readonly("lhs", [](const Dispersion& d) { return d.options.latin_hypercube; })
       .def(
           "to_dict",
-          [](const Dispersion& d) {
-            return toPython(report::dispersionJson(u::summarize(d.samples, d.nominal, d.options)));
-          },
+          [](const Dispersion& d) { return toPython(report::dispersionJson(d.summary)); },
           "The summary as `lvstab dispersion --json` writes it (the same writer), as a dict.")
       .def_readonly("failed", &Dispersion::failed, "Samples that could not be analysed.")
       .def_readonly("growing", &Dispersion::growing, "Analysed samples with a growing root.")

@@ -2,9 +2,11 @@
 
 #include <algorithm>
 #include <cmath>
+#include <fstream>
 #include <limits>
 #include <numeric>
 #include <random>
+#include <sstream>
 
 #include <fmt/format.h>
 #include <oneapi/tbb/global_control.h>
@@ -540,6 +542,133 @@ std::vector<std::size_t> worstSamples(const std::vector<SampleResult>& samples, 
                    [&](std::size_t x, std::size_t y) { return key(x) < key(y); });
   if (order.size() > k) order.resize(k);
   return order;
+}
+
+DispersionSpec dispersionSpecOf(const ModelDocument& document, const std::string& model_file,
+                                const std::string& dispersions_file) {
+  if (dispersions_file.empty()) {
+    const std::string text = document.dispersionsText();
+    if (text.empty()) {
+      throw InputError(fmt::format(
+          "{}: dispersions: expected a section (or a dispersions file), found none", model_file));
+    }
+    return parseDispersions(text, model_file, document);
+  }
+  std::ifstream in(dispersions_file);
+  if (!in) throw InputError(fmt::format("{}: cannot read the file", dispersions_file));
+  std::ostringstream text;
+  text << in.rdbuf();
+  return parseDispersions(text.str(), dispersions_file, document);
+}
+
+namespace {
+
+/// Doubles per packed sample (packSamples).
+std::size_t packedWidth(std::size_t values, std::size_t roots, std::size_t flight_margins) {
+  return 4 + values + 2 * roots + flight_margins;
+}
+
+/// Fixed-width packing (for the gather): status, growing, min damping, values, frequencies,
+/// damping ratios, flight unstable, flight margins.
+std::vector<double> packSamples(const std::vector<SampleResult>& rs) {
+  std::vector<double> out;
+  for (const SampleResult& r : rs) {
+    out.push_back(r.status == SampleStatus::kOk ? 0.0 : 1.0);
+    out.push_back(r.growing ? 1.0 : 0.0);
+    out.push_back(r.min_damping_ratio);
+    out.insert(out.end(), r.values.begin(), r.values.end());
+    out.insert(out.end(), r.frequency_hz.begin(), r.frequency_hz.end());
+    out.insert(out.end(), r.damping_ratio.begin(), r.damping_ratio.end());
+    out.push_back(r.flight_unstable ? 1.0 : 0.0);
+    out.insert(out.end(), r.flight_margins.begin(), r.flight_margins.end());
+  }
+  return out;
+}
+
+SampleResult unpackSample(const double* p, long index, std::size_t nv, std::size_t nr,
+                          std::size_t nm) {
+  SampleResult r;
+  r.index = index;
+  r.status = p[0] == 0.0 ? SampleStatus::kOk : SampleStatus::kFailed;
+  r.growing = p[1] != 0.0;
+  r.min_damping_ratio = p[2];
+  r.values.assign(p + 3, p + 3 + nv);
+  r.frequency_hz.assign(p + 3 + nv, p + 3 + nv + nr);
+  r.damping_ratio.assign(p + 3 + nv + nr, p + 3 + nv + 2 * nr);
+  r.flight_unstable = p[3 + nv + 2 * nr] != 0.0;
+  r.flight_margins.assign(p + 4 + nv + 2 * nr, p + 4 + nv + 2 * nr + nm);
+  return r;
+}
+
+long blockBegin(long samples, int rank, int size) { return samples * rank / size; }
+
+/// Every sample on rank 0 (empty elsewhere) from the blocks of the processes.
+std::vector<SampleResult> gatherSamples(const ModelDocument& document, const Sampler& sampler,
+                                        const NominalAnalysis& nominal,
+                                        const std::vector<SampleResult>& mine,
+                                        const ProcessShare& share) {
+  const long n = sampler.options().samples;
+  const std::size_t nv = sampler.spec().entries.size(), nr = nominal.band_roots.size();
+  const std::size_t nm = nominal.flight_margins.size();
+  const auto width = static_cast<long>(packedWidth(nv, nr, nm));
+  std::vector<int> counts(static_cast<std::size_t>(share.size)), offsets(counts.size());
+  for (int r = 0; r < share.size; ++r) {
+    const long b = blockBegin(n, r, share.size), e = blockBegin(n, r + 1, share.size);
+    counts[static_cast<std::size_t>(r)] = static_cast<int>((e - b) * width);
+    offsets[static_cast<std::size_t>(r)] = static_cast<int>(b * width);
+  }
+  const std::vector<double> all = share.gather(packSamples(mine), counts, offsets);
+  if (share.rank != 0) return {};
+  if (all.size() != static_cast<std::size_t>(n * width)) {
+    throw std::runtime_error(
+        fmt::format("dispersion gather: expected {} doubles, found {}", n * width, all.size()));
+  }
+  std::vector<SampleResult> out;
+  out.reserve(static_cast<std::size_t>(n));
+  for (long i = 0; i < n; ++i) {
+    out.push_back(unpackSample(all.data() + i * width, i, nv, nr, nm));
+    // The message of a failed sample: the sample is deterministic, re-run it here.
+    if (out.back().status == SampleStatus::kFailed)
+      out.back().message = runSample(document, sampler, i, nominal).message;
+  }
+  return out;
+}
+
+}  // namespace
+
+DispersionRun runDispersion(const ModelDocument& document, const DispersionSpec& spec,
+                            const DispersionOptions& options, const ProcessShare& share) {
+  options.validate();
+  if (share.size < 1 || share.rank < 0 || share.rank >= share.size ||
+      (share.size > 1 && !share.gather)) {
+    throw InputError(fmt::format(
+        "dispersion processes: expected 0 <= rank < size and a gather for size > 1, found rank "
+        "{} of {}",
+        share.rank, share.size));
+  }
+  const Sampler sampler(spec, options);
+  {
+    const model::Vehicle vehicle = document.vehicleWith({});
+    if (!(vehicle.structure && vehicle.propulsion) && !vehicle.flight) {
+      throw InputError(fmt::format(
+          "{}: expected structure and propulsion sections (POGO) or a flight section, found "
+          "neither",
+          document.name()));
+    }
+  }
+  DispersionRun run;
+  run.nominal = nominalAnalysis(document, options);
+  const long begin = blockBegin(options.samples, share.rank, share.size);
+  const long end = blockBegin(options.samples, share.rank + 1, share.size);
+  run.samples = runSamples(document, sampler, run.nominal, begin, end, options.threads);
+  if (share.size > 1)
+    run.samples = gatherSamples(document, sampler, run.nominal, run.samples, share);
+  run.root_process = share.rank == 0;
+  if (run.root_process) {
+    run.summary =
+        summarize(run.samples, run.nominal.band_roots, options, run.nominal.flight_margins);
+  }
+  return run;
 }
 
 }  // namespace lvstab::uncertainty

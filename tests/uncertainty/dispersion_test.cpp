@@ -149,6 +149,57 @@ TEST(Dispersion, WarmStartedSamplesHaveTheRootsOfColdAnalyses) {
   }
 }
 
+TEST(Dispersion, TwoProcessSharesGatherToTheSamplesOfOneProcess) {
+  // runDispersion split over two "ranks" of one process (the gather concatenates the blocks as
+  // MPI_Gatherv does): every sample and the summary bit-identical to one process.
+  const ModelDocument doc =
+      ModelDocument::load(lvstab::testing::sourcePath("examples/stage1_60s.yaml"));
+  const DispersionSpec spec = parseDispersions(
+      "- {path: structure.damping.modal, distribution: lognormal, parameters: {median: 0.02, "
+      "log_std: 0.3}}\n- {path: \"propulsion.feedline[4].gain\", distribution: uniform, "
+      "parameters: {min: 1.0, max: 1.2}}\n",
+      "d.yaml", doc);
+  DispersionOptions options;
+  options.samples = 5;
+  options.seed = 5;
+  options.threads = 1;
+  const DispersionRun one = runDispersion(doc, spec, options);
+  std::vector<double> second_block;
+  ProcessShare rank1{
+      1, 2,
+      [&](const std::vector<double>& local, const std::vector<int>&, const std::vector<int>&) {
+        second_block = local;
+        return std::vector<double>{};
+      }};
+  const DispersionRun r1 = runDispersion(doc, spec, options, rank1);
+  EXPECT_FALSE(r1.root_process);
+  EXPECT_TRUE(r1.samples.empty());
+  ProcessShare rank0{0, 2,
+                     [&](const std::vector<double>& local, const std::vector<int>& counts,
+                         const std::vector<int>& offsets) {
+                       EXPECT_EQ(offsets[1], static_cast<int>(local.size()));
+                       EXPECT_EQ(counts[1], static_cast<int>(second_block.size()));
+                       std::vector<double> all = local;
+                       all.insert(all.end(), second_block.begin(), second_block.end());
+                       return all;
+                     }};
+  const DispersionRun two = runDispersion(doc, spec, options, rank0);
+  ASSERT_EQ(two.samples.size(), one.samples.size());
+  for (std::size_t i = 0; i < one.samples.size(); ++i) {
+    EXPECT_EQ(two.samples[i].index, one.samples[i].index);
+    EXPECT_EQ(two.samples[i].values, one.samples[i].values);
+    EXPECT_EQ(two.samples[i].damping_ratio, one.samples[i].damping_ratio);
+    EXPECT_EQ(two.samples[i].frequency_hz, one.samples[i].frequency_hz);
+    EXPECT_EQ(two.samples[i].growing, one.samples[i].growing);
+  }
+  EXPECT_EQ(two.summary.growing, one.summary.growing);
+  EXPECT_EQ(two.summary.failed, one.summary.failed);
+  for (std::size_t k = 0; k < one.summary.roots.size(); ++k)
+    EXPECT_EQ(two.summary.roots[k].damping_percentiles, one.summary.roots[k].damping_percentiles);
+  ProcessShare no_gather{0, 2, {}};
+  EXPECT_THROW((void)runDispersion(doc, spec, options, no_gather), InputError);
+}
+
 TEST(Dispersion, SamplesDoNotDependOnTheThreadCount) {
   const ModelDocument doc =
       ModelDocument::load(lvstab::testing::sourcePath("examples/stage1_60s.yaml"));

@@ -74,78 +74,23 @@ lvstab::cli::CommandResult dispersionOutcome(const Args& a, long growing, long f
   return result;
 }
 
-/// Which ranks this process is (1 process without MPI or outside mpirun).
-struct Ranks {
-  int rank = 0, size = 1;
-};
-
 [[maybe_unused]] bool underMpirun() {
   return std::getenv("OMPI_COMM_WORLD_SIZE") != nullptr || std::getenv("PMI_SIZE") != nullptr;
 }
 
-/// Fixed-width packing of a sample (for MPI_Gatherv): status, growing, min damping, values,
-/// frequencies, damping ratios.
-[[maybe_unused]] std::vector<double> pack(const std::vector<u::SampleResult>& rs) {
-  std::vector<double> out;
-  for (const u::SampleResult& r : rs) {
-    out.push_back(r.status == u::SampleStatus::kOk ? 0.0 : 1.0);
-    out.push_back(r.growing ? 1.0 : 0.0);
-    out.push_back(r.min_damping_ratio);
-    out.insert(out.end(), r.values.begin(), r.values.end());
-    out.insert(out.end(), r.frequency_hz.begin(), r.frequency_hz.end());
-    out.insert(out.end(), r.damping_ratio.begin(), r.damping_ratio.end());
-    out.push_back(r.flight_unstable ? 1.0 : 0.0);
-    out.insert(out.end(), r.flight_margins.begin(), r.flight_margins.end());
-  }
-  return out;
-}
-
-std::vector<u::SampleResult> runAll(const Args& a, const u::ModelDocument& doc,
-                                    const u::Sampler& sampler,
-                                    const u::NominalAnalysis& nominal_analysis,
-                                    std::size_t flight_margins, const Ranks& ranks) {
-  const long begin = a.samples * ranks.rank / ranks.size;
-  const long end = a.samples * (ranks.rank + 1) / ranks.size;
-  std::vector<u::SampleResult> mine =
-      u::runSamples(doc, sampler, nominal_analysis, begin, end, a.threads);
-  if (ranks.size == 1) return mine;
-  const std::vector<lvstab::pogo::Root>& nominal = nominal_analysis.band_roots;
 #ifdef LVSTAB_HAVE_MPI
-  const std::size_t width = 4 + sampler.spec().entries.size() + 2 * nominal.size() + flight_margins;
-  const std::vector<double> local = pack(mine);
-  std::vector<int> counts(static_cast<std::size_t>(ranks.size)), offsets(counts.size());
-  for (int r = 0; r < ranks.size; ++r) {
-    const long b = a.samples * r / ranks.size, e = a.samples * (r + 1) / ranks.size;
-    counts[static_cast<std::size_t>(r)] = static_cast<int>((e - b) * static_cast<long>(width));
-    offsets[static_cast<std::size_t>(r)] = static_cast<int>(b * static_cast<long>(width));
-  }
-  std::vector<double> all(static_cast<std::size_t>(a.samples) * width);
+/// The gather of the samples' packed doubles on rank 0.
+std::vector<double> gatherOnRoot(const std::vector<double>& local, const std::vector<int>& counts,
+                                 const std::vector<int>& offsets) {
+  int rank = 0;
+  MPI_Comm_rank(MPI_COMM_WORLD, &rank);
+  std::vector<double> all(rank == 0 ? static_cast<std::size_t>(counts.back() + offsets.back())
+                                    : 0U);
   MPI_Gatherv(local.data(), static_cast<int>(local.size()), MPI_DOUBLE, all.data(), counts.data(),
               offsets.data(), MPI_DOUBLE, 0, MPI_COMM_WORLD);
-  if (ranks.rank != 0) return {};
-  std::vector<u::SampleResult> out(static_cast<std::size_t>(a.samples));
-  const std::size_t nv = sampler.spec().entries.size(), nr = nominal.size();
-  for (long i = 0; i < a.samples; ++i) {
-    const double* p = all.data() + static_cast<std::size_t>(i) * width;
-    u::SampleResult& r = out[static_cast<std::size_t>(i)];
-    r.index = i;
-    r.status = p[0] == 0.0 ? u::SampleStatus::kOk : u::SampleStatus::kFailed;
-    r.growing = p[1] != 0.0;
-    r.min_damping_ratio = p[2];
-    r.values.assign(p + 3, p + 3 + nv);
-    r.frequency_hz.assign(p + 3 + nv, p + 3 + nv + nr);
-    r.damping_ratio.assign(p + 3 + nv + nr, p + 3 + nv + 2 * nr);
-    r.flight_unstable = p[3 + nv + 2 * nr] != 0.0;
-    r.flight_margins.assign(p + 4 + nv + 2 * nr, p + 4 + nv + 2 * nr + flight_margins);
-    // The message of a failed sample: the sample is deterministic, re-run it here.
-    if (r.status == u::SampleStatus::kFailed)
-      r.message = u::runSample(doc, sampler, i, nominal_analysis).message;
-  }
-  return out;
-#else
-  return mine;
-#endif
+  return all;
 }
+#endif
 
 void printFlightMargins(const u::DispersionSummary& summary) {
   if (summary.flight_margins.empty()) return;
@@ -161,12 +106,11 @@ void printFlightMargins(const u::DispersionSummary& summary) {
 }
 
 lvstab::cli::CommandResult report(const Args& a, const u::ModelDocument& doc,
-                                  const u::DispersionSpec& spec,
-                                  const std::vector<lvstab::pogo::Root>& nominal,
-                                  const std::vector<u::NamedMarginValue>& nominal_flight,
-                                  const u::DispersionOptions& options,
-                                  const std::vector<u::SampleResult>& rs) {
-  const u::DispersionSummary summary = u::summarize(rs, nominal, options, nominal_flight);
+                                  const u::DispersionSpec& spec, const u::DispersionRun& run) {
+  const u::DispersionSummary& summary = run.summary;
+  const std::vector<lvstab::pogo::Root>& nominal = run.nominal.band_roots;
+  const std::vector<u::NamedMarginValue>& nominal_flight = run.nominal.flight_margins;
+  const std::vector<u::SampleResult>& rs = run.samples;
   fmt::print("{} samples ({}), seed {}: {} analysed, {} failed (counted, see the CSV)\n", a.samples,
              a.lhs ? "Latin hypercube" : "Monte Carlo", a.seed, summary.analysed(), summary.failed);
   if (summary.probability_growing) {
@@ -219,13 +163,14 @@ lvstab::cli::CommandResult report(const Args& a, const u::ModelDocument& doc,
 }
 
 lvstab::cli::CommandResult run(const Args& a) {
-  Ranks ranks;
+  u::ProcessShare share;
 #ifdef LVSTAB_HAVE_MPI
   const bool mpi = underMpirun();
   if (mpi) {
     MPI_Init(nullptr, nullptr);
-    MPI_Comm_rank(MPI_COMM_WORLD, &ranks.rank);
-    MPI_Comm_size(MPI_COMM_WORLD, &ranks.size);
+    MPI_Comm_rank(MPI_COMM_WORLD, &share.rank);
+    MPI_Comm_size(MPI_COMM_WORLD, &share.size);
+    share.gather = gatherOnRoot;
   }
   struct Finalize {
     bool on;
@@ -238,23 +183,7 @@ lvstab::cli::CommandResult run(const Args& a) {
     throw lvstab::InputError("--worst: expected --worst-dir DIR as well, found none");
   }
   const u::ModelDocument doc = u::ModelDocument::load(a.model);
-  std::string text = doc.dispersionsText();
-  std::string where = a.model;
-  if (!a.dispersions.empty()) {
-    std::ifstream in(a.dispersions);
-    if (!in) throw lvstab::InputError(fmt::format("{}: cannot read the file", a.dispersions));
-    std::ostringstream b;
-    b << in.rdbuf();
-    text = b.str();
-    where = a.dispersions;
-  }
-  if (text.empty()) {
-    throw lvstab::InputError(
-        fmt::format("{}: dispersions: expected a section (or "
-                    "--dispersions FILE), found none",
-                    a.model));
-  }
-  const u::DispersionSpec spec = u::parseDispersions(text, where, doc);
+  const u::DispersionSpec spec = u::dispersionSpecOf(doc, a.model, a.dispersions);
   u::DispersionOptions options;
   options.samples = a.samples;
   options.seed = a.seed;
@@ -262,19 +191,9 @@ lvstab::cli::CommandResult run(const Args& a) {
   options.threads = a.threads;
   options.flight_time_s = a.time_s;
   options.flight_plane = a.plane;
-  const u::Sampler sampler(spec, options);
-  const lvstab::model::Vehicle vehicle = doc.vehicleWith({});
-  if (!(vehicle.structure && vehicle.propulsion) && !vehicle.flight) {
-    throw lvstab::InputError(fmt::format(
-        "{}: expected structure and propulsion sections (POGO) or a flight section, found "
-        "neither",
-        a.model));
-  }
-  const u::NominalAnalysis nominal = u::nominalAnalysis(doc, options);
-  const std::vector<u::SampleResult> rs =
-      runAll(a, doc, sampler, nominal, nominal.flight_margins.size(), ranks);
-  if (ranks.rank != 0) return lvstab::cli::done();
-  return report(a, doc, spec, nominal.band_roots, nominal.flight_margins, options, rs);
+  const u::DispersionRun dispersion = u::runDispersion(doc, spec, options, share);
+  if (!dispersion.root_process) return lvstab::cli::done();
+  return report(a, doc, spec, dispersion);
 }
 
 const bool kRegistered = lvstab::cli::registerCommand(

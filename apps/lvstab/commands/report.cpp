@@ -139,38 +139,22 @@ view::Section pogoSweepSection(const model::ScheduledVehicle& scheduled,
 view::Section dispersionSection(const ReportArgs& args, Status& status) {
   namespace u = uncertainty;
   const u::ModelDocument doc = u::ModelDocument::load(args.model);
-  std::string text = doc.dispersionsText();
-  std::string where = args.model;
-  if (!args.dispersions.empty()) {
-    std::ifstream in(args.dispersions);
-    if (!in) throw InputError(fmt::format("{}: cannot read the file", args.dispersions));
-    std::ostringstream b;
-    b << in.rdbuf();
-    text = b.str();
-    where = args.dispersions;
-  }
-  if (text.empty()) {
-    throw InputError(fmt::format(
-        "{}: dispersions: expected a section (or --dispersions FILE) for --samples, found none",
-        args.model));
-  }
-  const u::DispersionSpec spec = u::parseDispersions(text, where, doc);
+  const u::DispersionSpec spec = u::dispersionSpecOf(doc, args.model, args.dispersions);
   u::DispersionOptions options;
   options.samples = *args.samples;
   options.seed = args.seed;
   options.latin_hypercube = args.lhs;
   options.threads = args.threads;
-  const u::Sampler sampler(spec, options);
-  const u::NominalAnalysis nominal = u::nominalAnalysis(doc, options);
-  const std::vector<u::SampleResult> samples =
-      u::runSamples(doc, sampler, nominal, 0, options.samples, options.threads);
+  const u::DispersionRun run = u::runDispersion(doc, spec, options);
+  const std::vector<u::SampleResult>& samples = run.samples;
+  const std::vector<pogo::Root>& nominal = run.nominal.band_roots;
   const view::DispersionCounts counts = view::countSamples(samples);
   if (counts.failed > 0) {
     status = status.worse({StatusCode::kWarning, "failed samples",
                            fmt::format("{} of {} dispersion samples could not be analysed",
                                        counts.failed, counts.samples)});
   }
-  return view::dispersionSection(nominal.band_roots, samples, options);
+  return view::dispersionSection(nominal, samples, options);
 }
 
 const flight::PlaneModel& choosePlane(const flight::FlightModel& model, const std::string& name) {

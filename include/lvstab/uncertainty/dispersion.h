@@ -16,6 +16,7 @@
 
 #include <array>
 #include <cstdint>
+#include <functional>
 #include <optional>
 #include <string>
 #include <vector>
@@ -202,5 +203,39 @@ DispersionSummary summarize(const std::vector<SampleResult>& samples,
 /// Positions in `samples` of the (up to) k analysed samples of least damping ratio, least first
 /// (ties in sample order).
 std::vector<std::size_t> worstSamples(const std::vector<SampleResult>& samples, std::size_t k);
+
+/// The `dispersions:` of a run: the file `dispersions_file` when not empty (a top-level
+/// `dispersions:` key or the list itself), else the model's own section. InputError (file,
+/// field path, expected, found) when there is none or it is invalid.
+DispersionSpec dispersionSpecOf(const ModelDocument& document, const std::string& model_file,
+                                const std::string& dispersions_file = {});
+
+/// How the samples are shared among processes (MPI ranks, or one process): this process runs
+/// the contiguous block [N rank / size, N (rank + 1) / size) and, when size > 1, `gather`
+/// collects every process's packed samples on rank 0 (MPI_Gatherv of doubles: local, counts
+/// and offsets per rank in doubles; returns all of them on rank 0, anything elsewhere).
+struct ProcessShare {
+  int rank = 0, size = 1;
+  using Gather = std::function<std::vector<double>(const std::vector<double>& local,
+                                                   const std::vector<int>& counts,
+                                                   const std::vector<int>& offsets)>;
+  Gather gather;
+};
+
+/// A dispersion run: the nominal analysis, every sample (by index; on rank 0 only) and the
+/// summary (rank 0).
+struct DispersionRun {
+  NominalAnalysis nominal;
+  std::vector<SampleResult> samples;
+  DispersionSummary summary;
+  bool root_process = true;  ///< rank 0 (the one that has the samples and writes)
+};
+
+/// The whole sequence: the nominal analysis, the samples of this process (oneTBB threads),
+/// the gather on rank 0, the summary. Options validated; InputError when the model has neither
+/// structure and propulsion (POGO) nor a flight section. A failed sample of another rank gets
+/// its message on rank 0 by re-running it (the samples are deterministic).
+DispersionRun runDispersion(const ModelDocument& document, const DispersionSpec& spec,
+                            const DispersionOptions& options, const ProcessShare& share = {});
 
 }  // namespace lvstab::uncertainty
