@@ -19,7 +19,7 @@ lvstab_add_test_suite(NAME pogo DEPS lvstab::pogo lvstab::model)
 lvstab_add_test_suite(NAME flight DEPS lvstab::flight lvstab::model)
 lvstab_add_test_suite(NAME model DEPS lvstab::model)
 find_package(Boost 1.74 REQUIRED)
-lvstab_add_test_suite(NAME uncertainty DEPS lvstab::uncertainty lvstab::model Boost::headers)
+lvstab_add_test_suite(NAME uncertainty DEPS lvstab::uncertainty lvstab::model lvstab::report Boost::headers)
 lvstab_add_test_suite(NAME view DEPS lvstab::view lvstab::model)
 # Command-line tests of the program as a whole.
 lvstab_add_test_suite(NAME apps DEPS lvstab::core)

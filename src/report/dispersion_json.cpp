@@ -24,11 +24,9 @@ std::string fieldUnit(const std::string& path) {
 
 nlohmann::json dispersionJson(const u::DispersionSummary& summary,
                               const std::vector<WorstSampleFile>& worst) {
-  nlohmann::json j = {{"samples", summary.samples},
-                      {"failed", summary.failed},
-                      {"growing", summary.growing},
-                      {"seed", summary.seed},
-                      {"lhs", summary.latin_hypercube}};
+  nlohmann::json j = {{"samples", summary.samples}, {"failed", summary.failed},
+                      {"growing", summary.growing}, {"band_growing", summary.band_growing},
+                      {"seed", summary.seed},       {"lhs", summary.latin_hypercube}};
   if (summary.probability_growing) {
     j["probability_growing"] = *summary.probability_growing;
     j["clopper_pearson_95"] = {summary.clopper_pearson_95.lower, summary.clopper_pearson_95.upper};
@@ -83,6 +81,7 @@ std::string dispersionCsv(const u::DispersionSpec& spec, const std::vector<pogo:
     const bool deg = name.size() >= 4 && name.compare(name.size() - 4, 4, "_deg") == 0;
     columns.push_back({name, deg ? "deg" : "dB"});
   }
+  columns.push_back({"band_growing", "1"});
   columns.push_back({"message", ""});
   io::CsvWriter csv(std::move(columns));
   for (const u::SampleResult& r : samples) {
@@ -99,6 +98,7 @@ std::string dispersionCsv(const u::DispersionSpec& spec, const std::vector<pogo:
       csv.number(m < r.flight_margins.size() ? r.flight_margins[m]
                                              : std::numeric_limits<double>::quiet_NaN());
     }
+    csv.integer(r.band_growing ? 1 : 0);
     std::string msg = r.message;
     std::replace(msg.begin(), msg.end(), '\n', ' ');
     csv.text(msg).endRow();

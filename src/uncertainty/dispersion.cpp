@@ -370,6 +370,7 @@ void samplePogoRoots(const model::Vehicle& vehicle, const NominalAnalysis& nomin
     if (root.kind == pogo::RootKind::kBand) band.push_back(root);
   }
   r.growing = !result.stable;
+  r.band_growing = !result.band_stable;
   r.min_damping_ratio = std::numeric_limits<double>::infinity();
   for (const pogo::Root& root : band)
     r.min_damping_ratio = std::min(r.min_damping_ratio, root.dampingRatio());
@@ -494,6 +495,7 @@ DispersionSummary summarize(const std::vector<SampleResult>& samples,
       ++out.failed;
     } else {
       if (r.growing) ++out.growing;
+      if (r.band_growing) ++out.band_growing;
       if (r.flight_unstable) ++out.flight_unstable;
     }
   }
@@ -565,11 +567,11 @@ namespace {
 
 /// Doubles per packed sample (packSamples).
 std::size_t packedWidth(std::size_t values, std::size_t roots, std::size_t flight_margins) {
-  return 4 + values + 2 * roots + flight_margins;
+  return 5 + values + 2 * roots + flight_margins;
 }
 
 /// Fixed-width packing (for the gather): status, growing, min damping, values, frequencies,
-/// damping ratios, flight unstable, flight margins.
+/// damping ratios, flight unstable, flight margins, band growing.
 std::vector<double> packSamples(const std::vector<SampleResult>& rs) {
   std::vector<double> out;
   for (const SampleResult& r : rs) {
@@ -581,6 +583,7 @@ std::vector<double> packSamples(const std::vector<SampleResult>& rs) {
     out.insert(out.end(), r.damping_ratio.begin(), r.damping_ratio.end());
     out.push_back(r.flight_unstable ? 1.0 : 0.0);
     out.insert(out.end(), r.flight_margins.begin(), r.flight_margins.end());
+    out.push_back(r.band_growing ? 1.0 : 0.0);
   }
   return out;
 }
@@ -597,6 +600,7 @@ SampleResult unpackSample(const double* p, long index, std::size_t nv, std::size
   r.damping_ratio.assign(p + 3 + nv + nr, p + 3 + nv + 2 * nr);
   r.flight_unstable = p[3 + nv + 2 * nr] != 0.0;
   r.flight_margins.assign(p + 4 + nv + 2 * nr, p + 4 + nv + 2 * nr + nm);
+  r.band_growing = p[4 + nv + 2 * nr + nm] != 0.0;
   return r;
 }
 

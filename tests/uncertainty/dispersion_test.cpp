@@ -2,6 +2,8 @@
 
 #include <bit>
 #include <cmath>
+#include <fstream>
+#include <sstream>
 
 #include <fmt/format.h>
 
@@ -10,6 +12,7 @@
 #include "lvstab/core/error.h"
 #include "lvstab/model/pogo_analysis.h"
 #include "lvstab/pogo/margins.h"
+#include "lvstab/report/dispersion_json.h"
 #include "lvstab/uncertainty/dispersion.h"
 #include "test_support.h"
 
@@ -198,6 +201,37 @@ TEST(Dispersion, TwoProcessSharesGatherToTheSamplesOfOneProcess) {
     EXPECT_EQ(two.summary.roots[k].damping_percentiles, one.summary.roots[k].damping_percentiles);
   ProcessShare no_gather{0, 2, {}};
   EXPECT_THROW((void)runDispersion(doc, spec, options, no_gather), InputError);
+}
+
+TEST(Dispersion, GrowingCountsEveryGrowingRootAndBandGrowingTheBandOnly) {
+  // The seed's fixed-duct equations (kinematics: seed) give stage1_60s a real root at
+  // +0.098 rad/s (outside the band) while its band roots stay damped: every sample grows
+  // (the verdict of lvstab pogo), none in the band.
+  std::ifstream in(lvstab::testing::sourcePath("examples/stage1_60s.yaml"));
+  std::stringstream text;
+  text << in.rdbuf();
+  std::string yaml = text.str();
+  const std::string key = "propulsion:\n";
+  yaml.insert(yaml.find(key) + key.size(), "  kinematics: seed\n");
+  const ModelDocument doc = ModelDocument::fromText(yaml, "seed.yaml");
+  const DispersionSpec spec = parseDispersions(
+      "- {path: structure.damping.modal, distribution: uniform, parameters: {min: 0.018, max: "
+      "0.022}}\n",
+      "d.yaml", doc);
+  DispersionOptions options;
+  options.samples = 4;
+  options.threads = 1;
+  const DispersionRun run = runDispersion(doc, spec, options);
+  for (const SampleResult& r : run.samples) {
+    ASSERT_EQ(r.status, SampleStatus::kOk) << r.message;
+    EXPECT_TRUE(r.growing);
+    EXPECT_FALSE(r.band_growing);
+  }
+  EXPECT_EQ(run.summary.growing, options.samples);
+  EXPECT_EQ(run.summary.band_growing, 0);
+  const nlohmann::json j = report::dispersionJson(run.summary);
+  EXPECT_EQ(j["growing"], options.samples);
+  EXPECT_EQ(j["band_growing"], 0);
 }
 
 TEST(Dispersion, SamplesDoNotDependOnTheThreadCount) {

@@ -117,6 +117,8 @@ lvstab::cli::CommandResult report(const Args& a, const u::ModelDocument& doc,
     fmt::print("P(growing root) = {:.5f}  95% Clopper-Pearson [{:.5f}, {:.5f}]  ({} of {})\n",
                *summary.probability_growing, summary.clopper_pearson_95.lower,
                summary.clopper_pearson_95.upper, summary.growing, summary.analysed());
+    fmt::print("  with a growing root in the band: {} of {}\n", summary.band_growing,
+               summary.analysed());
   }
   fmt::print("damping ratio of each nominal band root (matched by nearest frequency):\n");
   fmt::print("  {:>10} {:>10} {:>10} {:>10} {:>10} {:>10} {:>10}\n", "f0 [Hz]", "zeta0", "min",

@@ -19,7 +19,8 @@ struct WorstSampleFile {
   double min_damping_ratio = 0.0;
 };
 
-/// {"samples", "failed", "growing", "seed", "lhs", "probability_growing" and
+/// {"samples", "failed", "growing" (analysed samples with a growing root anywhere: the
+/// verdict's), "band_growing" (with a growing band root), "seed", "lhs", "probability_growing" and
 /// "clopper_pearson_95": [lower, upper] (when a sample was analysed), "roots":
 /// [{"nominal_frequency_hz", "nominal_damping_ratio", "damping_percentiles": {"p0", "p5",
 /// "p50", "p95", "p100"}}], "worst": [{"sample", "file", "min_damping_ratio"}] (when given),
@@ -32,7 +33,8 @@ nlohmann::json dispersionJson(const uncertainty::DispersionSummary& summary,
 /// Every sample, one row each: sample, status (ok | failed), growing [1], min_damping_ratio [1],
 /// each dispersed parameter by field path with the unit of its range-table row,
 /// root_k_frequency [Hz] and root_k_damping_ratio [1] per nominal band root, then with flight
-/// margins flight_unstable [1] and each margin by name (unit dB or deg), message.
+/// margins flight_unstable [1] and each margin by name (unit dB or deg), band_growing [1],
+/// message.
 std::string dispersionCsv(const uncertainty::DispersionSpec& spec,
                           const std::vector<pogo::Root>& nominal_band_roots,
                           const std::vector<uncertainty::SampleResult>& samples,

@@ -85,7 +85,11 @@ struct SampleResult {
   std::vector<double> values;
   SampleStatus status = SampleStatus::kOk;
   std::string message;
-  bool growing = false;            ///< a band root with Re s > 0
+  /// A growing root anywhere (PogoResult::stable false: a band root, a root outside the band,
+  /// a real or near-zero root with Re s > 0, the verdict of `lvstab pogo`), or (models with a
+  /// flight section) an unstable flight loop.
+  bool growing = false;
+  bool band_growing = false;       ///< a band root with Re s > 0 (PogoResult::band_stable false)
   double min_damping_ratio = 0.0;  ///< over the band roots
   /// Per nominal band root: the nearest-frequency band root of the sample (NaN: none).
   std::vector<double> frequency_hz, damping_ratio;
@@ -183,6 +187,7 @@ struct MarginSummary {
 /// What a dispersion run concludes (the CLI's text, JSON and the Python dict all come from it).
 struct DispersionSummary {
   long samples = 0, failed = 0, growing = 0;
+  long band_growing = 0;  ///< analysed samples with a growing band root (SampleResult)
   std::uint64_t seed = 1;
   bool latin_hypercube = false;
   long analysed() const { return samples - failed; }
