@@ -18,6 +18,7 @@
 #include <boost/math/distributions/normal.hpp>
 
 #include "lvstab/core/error.h"
+#include "lvstab/io/diagnostics.h"
 #include "lvstab/model/pogo_analysis.h"
 #include "lvstab/pogo/vehicle.h"
 #include "lvstab/uncertainty/flight_sensitivity.h"
@@ -82,7 +83,12 @@ DispersionEntry parseEntry(const YAML::Node& node, const std::string& where,
         fmt::format("{}: expected a mapping with path, distribution, parameters", where));
   }
   e.path = node["path"].as<std::string>();
-  (void)document.value(e.path);  // InputError naming the path when it is not a parameter
+  try {
+    (void)document.value(e.path);
+  } catch (const InputError& error) {
+    throw InputError(fmt::format("{}.path: expected a numeric field of the model, found '{}' ({})",
+                                 where, e.path, error.what()));
+  }
   e.distribution = distributionFromString(node["distribution"].as<std::string>(), where);
   const YAML::Node p = node["parameters"];
   const std::string pw = where + ".parameters";
@@ -155,6 +161,44 @@ double baseQuantile(const DispersionEntry& e, double u) {
   return 0.0;
 }
 
+/// The YAML node at `suffix` (a.b.c) below `node`, as deep as it exists.
+YAML::Mark markOf(const YAML::Node& node, const std::string& suffix) {
+  YAML::Node at = node;
+  std::size_t from = 0;
+  while (from < suffix.size() && at.IsMap()) {
+    const std::size_t dot = suffix.find('.', from);
+    const std::string key = suffix.substr(from, dot == std::string::npos ? dot : dot - from);
+    const YAML::Node next = at[key];
+    if (!next) break;
+    at = next;
+    if (dot == std::string::npos) break;
+    from = dot + 1;
+  }
+  return at.Mark();
+}
+
+/// An error of an entry ("path.below: message" thrown with `where` = `prefix`) as a problem of
+/// the file: its line and column (0 when `located` is false: the text is not the file's), the
+/// field path and the message.
+[[noreturn]] void throwLocated(const std::string& file, bool located, const YAML::Node& node,
+                               const std::string& prefix, const std::string& what) {
+  const std::size_t colon = what.find(": ");
+  io::Problem problem;
+  problem.location.file = file;
+  problem.path = colon == std::string::npos ? prefix : what.substr(0, colon);
+  problem.message = colon == std::string::npos ? what : what.substr(colon + 2);
+  if (located) {
+    const std::string suffix =
+        problem.path.size() > prefix.size() + 1 ? problem.path.substr(prefix.size() + 1) : "";
+    const YAML::Mark mark = markOf(node, suffix);
+    if (mark.line >= 0) {
+      problem.location.line = mark.line + 1;
+      problem.location.column = mark.column + 1;
+    }
+  }
+  throw io::ModelFileError({problem});
+}
+
 }  // namespace
 
 const char* toString(Distribution distribution) {
@@ -180,7 +224,7 @@ double DispersionEntry::quantile(double u) const {
 }
 
 DispersionSpec parseDispersions(const std::string& text, const std::string& file,
-                                const ModelDocument& document) {
+                                const ModelDocument& document, bool file_lines) {
   YAML::Node root;
   try {
     root = YAML::Load(text);
@@ -202,8 +246,17 @@ DispersionSpec parseDispersions(const std::string& text, const std::string& file
   }
   DispersionSpec spec;
   for (std::size_t k = 0; k < entries.size(); ++k) {
-    spec.entries.push_back(
-        parseEntry(entries[k], fmt::format("{}: dispersions[{}]", file, k), document));
+    const std::string where = fmt::format("dispersions[{}]", k);
+    try {
+      spec.entries.push_back(parseEntry(entries[k], where, document));
+    } catch (const io::ModelFileError&) {
+      throw;
+    } catch (const InputError& e) {
+      throwLocated(file, file_lines, entries[k], where, e.what());
+    } catch (const YAML::Exception& e) {
+      throwLocated(file, file_lines, entries[k], where,
+                   fmt::format("{}: expected a scalar value, found {}", where, e.msg));
+    }
   }
   const auto n = static_cast<Eigen::Index>(spec.entries.size());
   spec.correlation = MatrixXd::Identity(n, n);
@@ -554,7 +607,7 @@ DispersionSpec dispersionSpecOf(const ModelDocument& document, const std::string
       throw InputError(fmt::format(
           "{}: dispersions: expected a section (or a dispersions file), found none", model_file));
     }
-    return parseDispersions(text, model_file, document);
+    return parseDispersions(text, model_file, document, false);
   }
   std::ifstream in(dispersions_file);
   if (!in) throw InputError(fmt::format("{}: cannot read the file", dispersions_file));

@@ -113,3 +113,22 @@ def test_errors_name_the_file_and_the_field(tmp_path):
         lvstab.dispersion(example(MODEL), samples=0, dispersions=example(DISPERSIONS))
     with pytest.raises(lvstab.InputError, match="missing.yaml: cannot read the file"):
         lvstab.dispersion(str(tmp_path / "missing.yaml"), samples=2)
+
+
+def test_a_bad_dispersions_file_names_the_line_and_the_field(tmp_path):
+    bad = tmp_path / "bad_dispersions.yaml"
+    bad.write_text("dispersions:\n  parameters:\n    - path: structure.damping.modal\n"
+                   "      distribution: lognormal\n"
+                   "      parameters:\n        median: -0.02\n        log_std: 0.3\n")
+    with pytest.raises(lvstab.InputError) as info:
+        lvstab.dispersion(example(MODEL), samples=2, dispersions=str(bad))
+    e = info.value
+    assert (e.file, e.line, e.field_path) == (str(bad), 6, "dispersions[0].parameters.median")
+    assert "expected > 0" in e.problems[0]["message"]
+    unknown = tmp_path / "unknown_path.yaml"
+    unknown.write_text("- path: structure.nope\n  distribution: normal\n"
+                       "  parameters: {mean: 1, std: 1}\n")
+    with pytest.raises(lvstab.InputError) as info:
+        lvstab.dispersion(example(MODEL), samples=2, dispersions=str(unknown))
+    assert (info.value.file, info.value.line, info.value.field_path) == (
+        str(unknown), 1, "dispersions[0].path")

@@ -47,9 +47,11 @@ struct DispersionSpec {
 
 /// Reads a `dispersions:` section (YAML text of the section, as ModelDocument::dispersionsText
 /// gives, or of a file with a top-level `dispersions:`). Every path must be a parameter of
-/// `document`. InputError: file, field path, expected, found.
+/// `document`. An entry's error is an io::ModelFileError (file, line and column of the field
+/// when `file_lines`: the text is the file's own, field path, expected, found); other errors
+/// InputError naming the file.
 DispersionSpec parseDispersions(const std::string& text, const std::string& file,
-                                const ModelDocument& document);
+                                const ModelDocument& document, bool file_lines = true);
 
 struct DispersionOptions {
   long samples = 1000;
