@@ -2,9 +2,11 @@
 
 #include <algorithm>
 #include <cmath>
+#include <fstream>
 #include <limits>
 #include <numeric>
 #include <random>
+#include <sstream>
 
 #include <fmt/format.h>
 #include <oneapi/tbb/global_control.h>
@@ -16,6 +18,7 @@
 #include <boost/math/distributions/normal.hpp>
 
 #include "lvstab/core/error.h"
+#include "lvstab/io/diagnostics.h"
 #include "lvstab/model/pogo_analysis.h"
 #include "lvstab/pogo/vehicle.h"
 #include "lvstab/uncertainty/flight_sensitivity.h"
@@ -80,7 +83,12 @@ DispersionEntry parseEntry(const YAML::Node& node, const std::string& where,
         fmt::format("{}: expected a mapping with path, distribution, parameters", where));
   }
   e.path = node["path"].as<std::string>();
-  (void)document.value(e.path);  // InputError naming the path when it is not a parameter
+  try {
+    (void)document.value(e.path);
+  } catch (const InputError& error) {
+    throw InputError(fmt::format("{}.path: expected a numeric field of the model, found '{}' ({})",
+                                 where, e.path, error.what()));
+  }
   e.distribution = distributionFromString(node["distribution"].as<std::string>(), where);
   const YAML::Node p = node["parameters"];
   const std::string pw = where + ".parameters";
@@ -153,6 +161,44 @@ double baseQuantile(const DispersionEntry& e, double u) {
   return 0.0;
 }
 
+/// The YAML node at `suffix` (a.b.c) below `node`, as deep as it exists.
+YAML::Mark markOf(const YAML::Node& node, const std::string& suffix) {
+  YAML::Node at = node;
+  std::size_t from = 0;
+  while (from < suffix.size() && at.IsMap()) {
+    const std::size_t dot = suffix.find('.', from);
+    const std::string key = suffix.substr(from, dot == std::string::npos ? dot : dot - from);
+    const YAML::Node next = at[key];
+    if (!next) break;
+    at = next;
+    if (dot == std::string::npos) break;
+    from = dot + 1;
+  }
+  return at.Mark();
+}
+
+/// An error of an entry ("path.below: message" thrown with `where` = `prefix`) as a problem of
+/// the file: its line and column (0 when `located` is false: the text is not the file's), the
+/// field path and the message.
+[[noreturn]] void throwLocated(const std::string& file, bool located, const YAML::Node& node,
+                               const std::string& prefix, const std::string& what) {
+  const std::size_t colon = what.find(": ");
+  io::Problem problem;
+  problem.location.file = file;
+  problem.path = colon == std::string::npos ? prefix : what.substr(0, colon);
+  problem.message = colon == std::string::npos ? what : what.substr(colon + 2);
+  if (located) {
+    const std::string suffix =
+        problem.path.size() > prefix.size() + 1 ? problem.path.substr(prefix.size() + 1) : "";
+    const YAML::Mark mark = markOf(node, suffix);
+    if (mark.line >= 0) {
+      problem.location.line = mark.line + 1;
+      problem.location.column = mark.column + 1;
+    }
+  }
+  throw io::ModelFileError({problem});
+}
+
 }  // namespace
 
 const char* toString(Distribution distribution) {
@@ -178,7 +224,7 @@ double DispersionEntry::quantile(double u) const {
 }
 
 DispersionSpec parseDispersions(const std::string& text, const std::string& file,
-                                const ModelDocument& document) {
+                                const ModelDocument& document, bool file_lines) {
   YAML::Node root;
   try {
     root = YAML::Load(text);
@@ -200,8 +246,17 @@ DispersionSpec parseDispersions(const std::string& text, const std::string& file
   }
   DispersionSpec spec;
   for (std::size_t k = 0; k < entries.size(); ++k) {
-    spec.entries.push_back(
-        parseEntry(entries[k], fmt::format("{}: dispersions[{}]", file, k), document));
+    const std::string where = fmt::format("dispersions[{}]", k);
+    try {
+      spec.entries.push_back(parseEntry(entries[k], where, document));
+    } catch (const io::ModelFileError&) {
+      throw;
+    } catch (const InputError& e) {
+      throwLocated(file, file_lines, entries[k], where, e.what());
+    } catch (const YAML::Exception& e) {
+      throwLocated(file, file_lines, entries[k], where,
+                   fmt::format("{}: expected a scalar value, found {}", where, e.msg));
+    }
   }
   const auto n = static_cast<Eigen::Index>(spec.entries.size());
   spec.correlation = MatrixXd::Identity(n, n);
@@ -283,12 +338,55 @@ std::vector<double> Sampler::values(long index) const {
   return out;
 }
 
-pogo::PogoResult samplePogo(const model::Vehicle& vehicle) {
+namespace {
+
+/// The feed system's highest mode for the model's reach, when it matters: the status of the
+/// analysis depends on it only when the band's top is above the structure's highest mode
+/// (ModelReach::resolves); otherwise only a warning does, which a sample does not report.
+double sampleFeedMaxHz(const model::Vehicle& vehicle, const pogo::CoupledProblem& problem,
+                       const pogo::Band& band) {
+  const double structure_hz = pogo::highestStructuralFrequencyHz(problem);
+  if (std::isnan(structure_hz) || band.fmax_hz <= structure_hz)
+    return std::numeric_limits<double>::infinity();
+  return pogo::feedSystemMaxFrequencyHz(*vehicle.propulsion);
+}
+
+}  // namespace
+
+WarmStart warmStartFrom(const pogo::PogoResult& result) {
+  WarmStart warm;
+  if (!result.fast || result.status == pogo::PogoStatus::kFailed) return warm;
+  const pogo::ImpedanceFit& fit = result.fast->fit;
+  std::vector<Complex> kept;  // the poles of R itself: those whose residue was kept
+  for (Eigen::Index k = 0; k < fit.poles.size(); ++k)
+    if (fit.ranks[static_cast<std::size_t>(k)] > 0) kept.push_back(fit.poles(k));
+  warm.fit_poles = Eigen::Map<const VectorXcd>(kept.data(), static_cast<Eigen::Index>(kept.size()));
+  for (const pogo::Root& r : result.roots)
+    if (r.s.imag() > 0.0) warm.roots.push_back(r.s);
+  return warm;
+}
+
+NominalAnalysis nominalAnalysis(const ModelDocument& document, const DispersionOptions& options) {
+  NominalAnalysis out;
+  const model::Vehicle vehicle = document.vehicleWith({});
+  if (vehicle.structure && vehicle.propulsion) {
+    const pogo::PogoResult result = pogo::analyze(vehicle).result;
+    for (const pogo::Root& r : result.roots)
+      if (r.kind == pogo::RootKind::kBand) out.band_roots.push_back(r);
+    out.warm_start = warmStartFrom(result);
+  }
+  out.flight_margins = nominalFlightMargins(document, options);
+  return out;
+}
+
+pogo::PogoResult samplePogo(const model::Vehicle& vehicle, const WarmStart& warm) {
   pogo::PogoOptions options = pogo::resolveOptions(vehicle);
   options.margins = pogo::MarginScope::kNone;  // per-root margins: not reported per sample
   options.name_roots = false;                  // roots are matched to the nominal ones by frequency
-  return pogo::analyze(pogo::coupledProblem(vehicle), options,
-                       pogo::feedSystemMaxFrequencyHz(*vehicle.propulsion));
+  if (warm.fit_poles.size() > 0) options.fast.initial_poles = warm.fit_poles;
+  options.extra_starts.insert(options.extra_starts.end(), warm.roots.begin(), warm.roots.end());
+  const pogo::CoupledProblem problem = pogo::coupledProblem(vehicle);
+  return pogo::analyze(problem, options, sampleFeedMaxHz(vehicle, problem, options.band));
 }
 
 namespace {
@@ -310,9 +408,12 @@ void sampleFlight(const model::Vehicle& vehicle, const DispersionOptions& option
 }
 
 /// Band roots of the sample matched to the nominal ones by nearest frequency.
-void samplePogoRoots(const model::Vehicle& vehicle, const std::vector<pogo::Root>& nominal,
+void samplePogoRoots(const model::Vehicle& vehicle, const NominalAnalysis& nominal_analysis,
                      SampleResult& r) {
-  const pogo::PogoResult result = samplePogo(vehicle);
+  pogo::PogoResult result = samplePogo(vehicle, nominal_analysis.warm_start);
+  const bool warm = nominal_analysis.warm_start.fit_poles.size() > 0;
+  if (warm && result.status != pogo::PogoStatus::kOk) result = samplePogo(vehicle);  // cold
+  const std::vector<pogo::Root>& nominal = nominal_analysis.band_roots;
   if (result.status != pogo::PogoStatus::kOk) {
     r.status = SampleStatus::kFailed;
     r.message = fmt::format("{}: {}", pogo::toString(result.status), result.message);
@@ -322,6 +423,7 @@ void samplePogoRoots(const model::Vehicle& vehicle, const std::vector<pogo::Root
     if (root.kind == pogo::RootKind::kBand) band.push_back(root);
   }
   r.growing = !result.stable;
+  r.band_growing = !result.band_stable;
   r.min_damping_ratio = std::numeric_limits<double>::infinity();
   for (const pogo::Root& root : band)
     r.min_damping_ratio = std::min(r.min_damping_ratio, root.dampingRatio());
@@ -361,7 +463,8 @@ std::vector<std::string> flightMarginNames(const ModelDocument& document,
 }
 
 SampleResult runSample(const ModelDocument& document, const Sampler& sampler, long index,
-                       const std::vector<pogo::Root>& nominal) {
+                       const NominalAnalysis& nominal_analysis) {
+  const std::vector<pogo::Root>& nominal = nominal_analysis.band_roots;
   SampleResult r;
   r.index = index;
   r.values = sampler.values(index);
@@ -375,7 +478,7 @@ SampleResult runSample(const ModelDocument& document, const Sampler& sampler, lo
   }
   try {
     const model::Vehicle vehicle = document.vehicleWith(assignments);
-    if (vehicle.structure && vehicle.propulsion) samplePogoRoots(vehicle, nominal, r);
+    if (vehicle.structure && vehicle.propulsion) samplePogoRoots(vehicle, nominal_analysis, r);
     if (vehicle.flight) {
       sampleFlight(vehicle, sampler.options(), r);
       r.growing = r.growing || r.flight_unstable;
@@ -388,7 +491,7 @@ SampleResult runSample(const ModelDocument& document, const Sampler& sampler, lo
 }
 
 std::vector<SampleResult> runSamples(const ModelDocument& document, const Sampler& sampler,
-                                     const std::vector<pogo::Root>& nominal, long begin, long end,
+                                     const NominalAnalysis& nominal, long begin, long end,
                                      int threads) {
   std::vector<SampleResult> out(static_cast<std::size_t>(std::max(end - begin, 0L)));
   const int k = threads > 0 ? threads : tbb::task_arena::automatic;
@@ -445,6 +548,7 @@ DispersionSummary summarize(const std::vector<SampleResult>& samples,
       ++out.failed;
     } else {
       if (r.growing) ++out.growing;
+      if (r.band_growing) ++out.band_growing;
       if (r.flight_unstable) ++out.flight_unstable;
     }
   }
@@ -493,6 +597,135 @@ std::vector<std::size_t> worstSamples(const std::vector<SampleResult>& samples, 
                    [&](std::size_t x, std::size_t y) { return key(x) < key(y); });
   if (order.size() > k) order.resize(k);
   return order;
+}
+
+DispersionSpec dispersionSpecOf(const ModelDocument& document, const std::string& model_file,
+                                const std::string& dispersions_file) {
+  if (dispersions_file.empty()) {
+    const std::string text = document.dispersionsText();
+    if (text.empty()) {
+      throw InputError(fmt::format(
+          "{}: dispersions: expected a section (or a dispersions file), found none", model_file));
+    }
+    return parseDispersions(text, model_file, document, false);
+  }
+  std::ifstream in(dispersions_file);
+  if (!in) throw InputError(fmt::format("{}: cannot read the file", dispersions_file));
+  std::ostringstream text;
+  text << in.rdbuf();
+  return parseDispersions(text.str(), dispersions_file, document);
+}
+
+namespace {
+
+/// Doubles per packed sample (packSamples).
+std::size_t packedWidth(std::size_t values, std::size_t roots, std::size_t flight_margins) {
+  return 5 + values + 2 * roots + flight_margins;
+}
+
+/// Fixed-width packing (for the gather): status, growing, min damping, values, frequencies,
+/// damping ratios, flight unstable, flight margins, band growing.
+std::vector<double> packSamples(const std::vector<SampleResult>& rs) {
+  std::vector<double> out;
+  for (const SampleResult& r : rs) {
+    out.push_back(r.status == SampleStatus::kOk ? 0.0 : 1.0);
+    out.push_back(r.growing ? 1.0 : 0.0);
+    out.push_back(r.min_damping_ratio);
+    out.insert(out.end(), r.values.begin(), r.values.end());
+    out.insert(out.end(), r.frequency_hz.begin(), r.frequency_hz.end());
+    out.insert(out.end(), r.damping_ratio.begin(), r.damping_ratio.end());
+    out.push_back(r.flight_unstable ? 1.0 : 0.0);
+    out.insert(out.end(), r.flight_margins.begin(), r.flight_margins.end());
+    out.push_back(r.band_growing ? 1.0 : 0.0);
+  }
+  return out;
+}
+
+SampleResult unpackSample(const double* p, long index, std::size_t nv, std::size_t nr,
+                          std::size_t nm) {
+  SampleResult r;
+  r.index = index;
+  r.status = p[0] == 0.0 ? SampleStatus::kOk : SampleStatus::kFailed;
+  r.growing = p[1] != 0.0;
+  r.min_damping_ratio = p[2];
+  r.values.assign(p + 3, p + 3 + nv);
+  r.frequency_hz.assign(p + 3 + nv, p + 3 + nv + nr);
+  r.damping_ratio.assign(p + 3 + nv + nr, p + 3 + nv + 2 * nr);
+  r.flight_unstable = p[3 + nv + 2 * nr] != 0.0;
+  r.flight_margins.assign(p + 4 + nv + 2 * nr, p + 4 + nv + 2 * nr + nm);
+  r.band_growing = p[4 + nv + 2 * nr + nm] != 0.0;
+  return r;
+}
+
+long blockBegin(long samples, int rank, int size) { return samples * rank / size; }
+
+/// Every sample on rank 0 (empty elsewhere) from the blocks of the processes.
+std::vector<SampleResult> gatherSamples(const ModelDocument& document, const Sampler& sampler,
+                                        const NominalAnalysis& nominal,
+                                        const std::vector<SampleResult>& mine,
+                                        const ProcessShare& share) {
+  const long n = sampler.options().samples;
+  const std::size_t nv = sampler.spec().entries.size(), nr = nominal.band_roots.size();
+  const std::size_t nm = nominal.flight_margins.size();
+  const auto width = static_cast<long>(packedWidth(nv, nr, nm));
+  std::vector<int> counts(static_cast<std::size_t>(share.size)), offsets(counts.size());
+  for (int r = 0; r < share.size; ++r) {
+    const long b = blockBegin(n, r, share.size), e = blockBegin(n, r + 1, share.size);
+    counts[static_cast<std::size_t>(r)] = static_cast<int>((e - b) * width);
+    offsets[static_cast<std::size_t>(r)] = static_cast<int>(b * width);
+  }
+  const std::vector<double> all = share.gather(packSamples(mine), counts, offsets);
+  if (share.rank != 0) return {};
+  if (all.size() != static_cast<std::size_t>(n * width)) {
+    throw std::runtime_error(
+        fmt::format("dispersion gather: expected {} doubles, found {}", n * width, all.size()));
+  }
+  std::vector<SampleResult> out;
+  out.reserve(static_cast<std::size_t>(n));
+  for (long i = 0; i < n; ++i) {
+    out.push_back(unpackSample(all.data() + i * width, i, nv, nr, nm));
+    // The message of a failed sample: the sample is deterministic, re-run it here.
+    if (out.back().status == SampleStatus::kFailed)
+      out.back().message = runSample(document, sampler, i, nominal).message;
+  }
+  return out;
+}
+
+}  // namespace
+
+DispersionRun runDispersion(const ModelDocument& document, const DispersionSpec& spec,
+                            const DispersionOptions& options, const ProcessShare& share) {
+  options.validate();
+  if (share.size < 1 || share.rank < 0 || share.rank >= share.size ||
+      (share.size > 1 && !share.gather)) {
+    throw InputError(fmt::format(
+        "dispersion processes: expected 0 <= rank < size and a gather for size > 1, found rank "
+        "{} of {}",
+        share.rank, share.size));
+  }
+  const Sampler sampler(spec, options);
+  {
+    const model::Vehicle vehicle = document.vehicleWith({});
+    if (!(vehicle.structure && vehicle.propulsion) && !vehicle.flight) {
+      throw InputError(fmt::format(
+          "{}: expected structure and propulsion sections (POGO) or a flight section, found "
+          "neither",
+          document.name()));
+    }
+  }
+  DispersionRun run;
+  run.nominal = nominalAnalysis(document, options);
+  const long begin = blockBegin(options.samples, share.rank, share.size);
+  const long end = blockBegin(options.samples, share.rank + 1, share.size);
+  run.samples = runSamples(document, sampler, run.nominal, begin, end, options.threads);
+  if (share.size > 1)
+    run.samples = gatherSamples(document, sampler, run.nominal, run.samples, share);
+  run.root_process = share.rank == 0;
+  if (run.root_process) {
+    run.summary =
+        summarize(run.samples, run.nominal.band_roots, options, run.nominal.flight_margins);
+  }
+  return run;
 }
 
 }  // namespace lvstab::uncertainty

@@ -16,6 +16,7 @@
 
 #include <array>
 #include <cstdint>
+#include <functional>
 #include <optional>
 #include <string>
 #include <vector>
@@ -46,9 +47,11 @@ struct DispersionSpec {
 
 /// Reads a `dispersions:` section (YAML text of the section, as ModelDocument::dispersionsText
 /// gives, or of a file with a top-level `dispersions:`). Every path must be a parameter of
-/// `document`. InputError: file, field path, expected, found.
+/// `document`. An entry's error is an io::ModelFileError (file, line and column of the field
+/// when `file_lines`: the text is the file's own, field path, expected, found); other errors
+/// InputError naming the file.
 DispersionSpec parseDispersions(const std::string& text, const std::string& file,
-                                const ModelDocument& document);
+                                const ModelDocument& document, bool file_lines = true);
 
 struct DispersionOptions {
   long samples = 1000;
@@ -84,7 +87,11 @@ struct SampleResult {
   std::vector<double> values;
   SampleStatus status = SampleStatus::kOk;
   std::string message;
-  bool growing = false;            ///< a band root with Re s > 0
+  /// A growing root anywhere (PogoResult::stable false: a band root, a root outside the band,
+  /// a real or near-zero root with Re s > 0, the verdict of `lvstab pogo`), or (models with a
+  /// flight section) an unstable flight loop.
+  bool growing = false;
+  bool band_growing = false;       ///< a band root with Re s > 0 (PogoResult::band_stable false)
   double min_damping_ratio = 0.0;  ///< over the band roots
   /// Per nominal band root: the nearest-frequency band root of the sample (NaN: none).
   std::vector<double> frequency_hz, damping_ratio;
@@ -109,20 +116,49 @@ struct NamedMarginValue {
 std::vector<NamedMarginValue> nominalFlightMargins(const ModelDocument& document,
                                                    const DispersionOptions& options);
 
+/// Where every sample's POGO analysis starts (the same for every sample, so the samples stay
+/// independent of the scheduling): the nominal fit's poles with a kept residue start the fit's
+/// order search (pogo::FastOptions::initial_poles), and the nominal roots (Im s > 0) are the
+/// first Newton starts when the completeness count finds roots missing
+/// (pogo::PogoOptions::extra_starts). Empty: a cold start.
+struct WarmStart {
+  VectorXcd fit_poles;
+  std::vector<Complex> roots;
+};
+
+/// The warm start taken from an analysis (empty when it has no fast fit or failed).
+WarmStart warmStartFrom(const pogo::PogoResult& result);
+
+/// What the samples are compared with and started from.
+struct NominalAnalysis {
+  std::vector<pogo::Root> band_roots;  ///< the nominal band roots (pogo::analyze(vehicle))
+  WarmStart warm_start;
+  std::vector<NamedMarginValue> flight_margins;  ///< nominalFlightMargins
+};
+
+/// The nominal analysis of the unmodified model: pogo::analyze(vehicle) (models with structure
+/// and propulsion), its warm start, the flight margins (models with a flight section).
+NominalAnalysis nominalAnalysis(const ModelDocument& document, const DispersionOptions& options);
+
 /// The POGO analysis of one sample: the vehicle's `pogo:` options without what a sample does
 /// not report (the per-root margins, the naming of the roots by continuation), on
 /// pogo::coupledProblem(vehicle) (a reduced structure: without the finer check reduction of
-/// pogo::analyze(vehicle)); the completeness count runs as always.
-pogo::PogoResult samplePogo(const model::Vehicle& vehicle);
+/// pogo::analyze(vehicle)), started from `warm`; the completeness count runs as always. The
+/// feed system's highest mode (the model's reach) is computed only when the structure's is
+/// below the band's top (otherwise the status does not depend on it).
+pogo::PogoResult samplePogo(const model::Vehicle& vehicle, const WarmStart& warm = {});
 
-/// One sample: the model with the values, the exact POGO analysis (samplePogo).
+/// One sample: the model with the values, the exact POGO analysis (samplePogo, warm-started
+/// from the nominal; a warm-started analysis whose status is not ok is repeated cold and the
+/// cold one is the sample's: the fit started from the nominal poles keeps a spurious second
+/// rank at a pole of R a little more often, and a Newton start on that pole does not converge).
 SampleResult runSample(const ModelDocument& document, const Sampler& sampler, long index,
-                       const std::vector<pogo::Root>& nominal_band_roots);
+                       const NominalAnalysis& nominal);
 
 /// Samples [begin, end) (oneTBB parallel_for over options.threads threads), by index.
 std::vector<SampleResult> runSamples(const ModelDocument& document, const Sampler& sampler,
-                                     const std::vector<pogo::Root>& nominal_band_roots, long begin,
-                                     long end, int threads);
+                                     const NominalAnalysis& nominal, long begin, long end,
+                                     int threads);
 
 /// 95 % (or `confidence`) Clopper–Pearson interval of a binomial proportion k / n.
 struct Interval {
@@ -153,6 +189,7 @@ struct MarginSummary {
 /// What a dispersion run concludes (the CLI's text, JSON and the Python dict all come from it).
 struct DispersionSummary {
   long samples = 0, failed = 0, growing = 0;
+  long band_growing = 0;  ///< analysed samples with a growing band root (SampleResult)
   std::uint64_t seed = 1;
   bool latin_hypercube = false;
   long analysed() const { return samples - failed; }
@@ -173,5 +210,39 @@ DispersionSummary summarize(const std::vector<SampleResult>& samples,
 /// Positions in `samples` of the (up to) k analysed samples of least damping ratio, least first
 /// (ties in sample order).
 std::vector<std::size_t> worstSamples(const std::vector<SampleResult>& samples, std::size_t k);
+
+/// The `dispersions:` of a run: the file `dispersions_file` when not empty (a top-level
+/// `dispersions:` key or the list itself), else the model's own section. InputError (file,
+/// field path, expected, found) when there is none or it is invalid.
+DispersionSpec dispersionSpecOf(const ModelDocument& document, const std::string& model_file,
+                                const std::string& dispersions_file = {});
+
+/// How the samples are shared among processes (MPI ranks, or one process): this process runs
+/// the contiguous block [N rank / size, N (rank + 1) / size) and, when size > 1, `gather`
+/// collects every process's packed samples on rank 0 (MPI_Gatherv of doubles: local, counts
+/// and offsets per rank in doubles; returns all of them on rank 0, anything elsewhere).
+struct ProcessShare {
+  int rank = 0, size = 1;
+  using Gather = std::function<std::vector<double>(const std::vector<double>& local,
+                                                   const std::vector<int>& counts,
+                                                   const std::vector<int>& offsets)>;
+  Gather gather;
+};
+
+/// A dispersion run: the nominal analysis, every sample (by index; on rank 0 only) and the
+/// summary (rank 0).
+struct DispersionRun {
+  NominalAnalysis nominal;
+  std::vector<SampleResult> samples;
+  DispersionSummary summary;
+  bool root_process = true;  ///< rank 0 (the one that has the samples and writes)
+};
+
+/// The whole sequence: the nominal analysis, the samples of this process (oneTBB threads),
+/// the gather on rank 0, the summary. Options validated; InputError when the model has neither
+/// structure and propulsion (POGO) nor a flight section. A failed sample of another rank gets
+/// its message on rank 0 by re-running it (the samples are deterministic).
+DispersionRun runDispersion(const ModelDocument& document, const DispersionSpec& spec,
+                            const DispersionOptions& options, const ProcessShare& share = {});
 
 }  // namespace lvstab::uncertainty
