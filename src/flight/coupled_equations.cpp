@@ -68,6 +68,13 @@ void addCgOffset(CoupledEquations& c, const SecondOrderEquations& plane, const F
     const double m_s = p.slosh[static_cast<std::size_t>(j)].mass_kg;
     c.mass(k, ph) += arm_m * m_s;
   }
+  // The slosh masses' bending motion (slosh_bending_coupling): the roll row has arm times
+  // their lateral inertia sum m_j phi_i(x_j) qddot_i (the z row's bending entries); the
+  // bending rows get its transpose, the axis motion arm phi of the masses.
+  const int b0 = 2 + plane.slosh_count;
+  for (int i = 0; i < plane.bending_count; ++i) {
+    c.mass(offset + b0 + i, ph) += arm_m * plane.mass(0, b0 + i);
+  }
 }
 
 /// Bending-induced local angle of attack at the centre of pressure: the aerodynamic force
@@ -91,6 +98,32 @@ void addBendingLocalAlpha(CoupledEquations& c, const FrozenPlane& p, int offset,
     if (p.velocity_m_s > 0.0) {
       c.damping.col(q) += p.n_alpha_n_per_rad * p.bending[i].phi_cp / p.velocity_m_s * projection;
     }
+  }
+}
+
+/// Multi-engine TVC (`flight.engines`): every command acts on the block through the engines
+/// it deflects in this plane — the plane's own command is already b_delta, the others are
+/// added here — with the roll moments of those lateral forces (their positions y_k, z_k; with
+/// a CG offset also arm times the force) and of the engines' reaction forces. The roll
+/// command's own roll moment M_r is the roll channel's control moment.
+void addEngineMixing(CoupledEquations& c, const FrozenPlane& p, int offset, int own_column,
+                     double arm_m) {
+  if (!p.from_engines) return;
+  const int ph = c.roll_index;
+  const int roll_column = static_cast<int>(Command::kRoll);
+  for (int col = 0; col < kCommandCount; ++col) {
+    const CommandEffect& e = p.command_effects[static_cast<std::size_t>(col)];
+    if (col != own_column) {
+      Eigen::VectorXd b;
+      Eigen::VectorXd b_ddot;
+      gimbalCommandColumns(p, e, b, b_ddot);
+      c.b_command.block(offset, col, b.size(), 1) += b;
+      c.b_command_ddot.block(offset, col, b.size(), 1) += b_ddot;
+      c.b_command(ph, col) += arm_m * b(0);
+      c.b_command_ddot(ph, col) += arm_m * b_ddot(0);
+    }
+    if (col != roll_column) c.b_command(ph, col) += e.roll_moment_n_m;
+    c.b_command_ddot(ph, col) += e.roll_static_moment_kg_m2;
   }
 }
 
@@ -128,6 +161,8 @@ CoupledEquations buildCoupledEquations(const FrozenPlane& pitch, const FrozenPla
   addProductsOfInertia(c, couplings);
   addCgOffset(c, ep, pitch, c.pitch_offset, 0, 0, -couplings.cg_offset_y_m);
   addCgOffset(c, ey, yaw, c.yaw_offset, 1, 1, couplings.cg_offset_z_m);
+  addEngineMixing(c, pitch, c.pitch_offset, 0, -couplings.cg_offset_y_m);
+  addEngineMixing(c, yaw, c.yaw_offset, 1, couplings.cg_offset_z_m);
   if (couplings.bending_local_alpha) {
     addBendingLocalAlpha(c, pitch, c.pitch_offset, ep.slosh_count, -couplings.cg_offset_y_m);
     addBendingLocalAlpha(c, yaw, c.yaw_offset, ey.slosh_count, couplings.cg_offset_z_m);

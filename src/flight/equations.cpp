@@ -109,6 +109,27 @@ void sensorRows(SecondOrderEquations& eq, const FrozenPlane& p) {
   eq.alpha_wind_coefficient = -1.0;
 }
 
+/// The slosh mass's share of the bending motion. Its absolute lateral displacement is
+/// z - x_j theta + sum phi_i(x_j) q_i + xi_j; m and I already hold its rigid part and the
+/// modes (computed with the liquid removed) are orthogonal to the dry rigid body, so the kinetic
+/// energy 1/2 m_j (that velocity)^2 adds the mass entries m_j phi_i (z, q_i), -m_j x_j phi_i
+/// (theta, q_i) and m_j phi_i phi_k (q_i, q_k), each with its transpose (the xi_j row and
+/// column are already there).
+void addSloshBendingInertia(SecondOrderEquations& eq, const Assembler& as, const FrozenSlosh& s,
+                            const std::vector<double>& phi) {
+  for (std::size_t i = 0; i < phi.size(); ++i) {
+    const int qi = as.bendingIndex(i);
+    const double translation = s.mass_kg * phi[i];
+    eq.mass(0, qi) += translation;
+    eq.mass(qi, 0) += translation;
+    eq.mass(1, qi) -= s.x_m * translation;
+    eq.mass(qi, 1) -= s.x_m * translation;
+    for (std::size_t k = 0; k < phi.size(); ++k) {
+      eq.mass(qi, as.bendingIndex(k)) += translation * phi[k];
+    }
+  }
+}
+
 void buildPhysical(SecondOrderEquations& eq, const FrozenPlane& p) {
   Assembler as(eq);
   const int n = eq.size();
@@ -202,6 +223,7 @@ void buildPhysical(SecondOrderEquations& eq, const FrozenPlane& p) {
       eq.mass(k, as.bendingIndex(i)) += s.mass_kg * phi[i];
       eq.stiffness(k, as.bendingIndex(i)) -= s.mass_kg * ax * sigma[i];
     }
+    if (p.slosh_bending_coupling) addSloshBendingInertia(eq, as, s, phi);
   }
 }
 
@@ -251,6 +273,22 @@ void series(StateSpace& out, const StateSpace& first, const StateSpace& second) 
 }
 
 }  // namespace
+
+void gimbalCommandColumns(const FrozenPlane& plane, const CommandEffect& e, Eigen::VectorXd& b,
+                          Eigen::VectorXd& b_ddot) {
+  SecondOrderEquations eq;
+  allocate(eq, plane);
+  const Assembler as(eq);
+  std::vector<double> phiT, sigmaT;
+  for (const FrozenMode& m : plane.bending) {
+    phiT.push_back(m.phi_gimbal);
+    sigmaT.push_back(m.sigma_gimbal);
+  }
+  const Eigen::VectorXd force = as.forceAt(-plane.l_c_m, phiT);
+  const Eigen::VectorXd moment = as.momentAt(sigmaT);
+  b = force * e.force_n + moment * (e.static_moment_kg_m * plane.axialAcceleration());
+  b_ddot = force * e.static_moment_kg_m + moment * e.inertia_kg_m2;
+}
 
 SecondOrderEquations buildEquations(const FrozenPlane& plane) {
   SecondOrderEquations eq;

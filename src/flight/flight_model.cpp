@@ -1,7 +1,9 @@
 #include "lvstab/flight/flight_model.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -229,7 +231,9 @@ void evaluateFlightCondition(const PlaneModel& m, double t, FrozenPlane& f) {
     fail(m.velocity_m_s.path(), fmt::format("must be >= 0, found {}", f.velocity_m_s));
   }
   f.dynamic_pressure_pa = m.dynamic_pressure_pa.at(t);
-  f.gimballed_thrust_n = positiveAt(m.gimballed_thrust_n, t, "gimballed thrust");
+  if (m.engines.empty()) {
+    f.gimballed_thrust_n = positiveAt(m.gimballed_thrust_n, t, "gimballed thrust");
+  }
 }
 
 /// The centre of pressure from the CG: from its station, or from mu_alpha (physical form).
@@ -256,6 +260,75 @@ void evaluateEngine(const PlaneModel& m, double t, FrozenPlane& f) {
   }
 }
 
+/// One engine's thrust and mass properties at time t, checked.
+struct EngineAt {
+  double thrust_n, mass_kg, l_m, inertia_kg_m2;
+};
+EngineAt engineAt(const EngineSpec& e, double t) {
+  const EngineAt a{e.thrust_n.at(t), e.mass_kg.at(t), e.cg_from_gimbal_m.at(t),
+                   e.inertia_about_gimbal_kg_m2.at(t)};
+  if (a.thrust_n < 0.0) {
+    fail(e.thrust_n.path(), fmt::format("must be >= 0 at t = {} s, found {}", t, a.thrust_n));
+  }
+  if (a.mass_kg < 0.0 || a.inertia_kg_m2 < 0.0) {
+    fail(e.path, fmt::format("engine mass and inertia must be >= 0 at t = {} s", t));
+  }
+  return a;
+}
+
+/// `flight.engines`: each command's effect in this plane (the plane's gimbal of every
+/// engine, times its deflection per rad of command), the plane's T_c (its own command's
+/// force), T_s (the rest of the thrust) and the equivalent engine m_E, l_E, I_E.
+void evaluateEngines(const PlaneModel& m, double t, FrozenPlane& f) {
+  const bool pitch = m.plane == Plane::kPitch;
+  const int own = static_cast<int>(pitch ? Command::kPitch : Command::kYaw);
+  f.from_engines = true;
+  double total_thrust_n = 0.0;
+  double own_mass_kg = 0.0;
+  std::optional<double> common_l_m;
+  bool same_l = true;
+  for (const EngineSpec& e : m.engines) {
+    const EngineAt a = engineAt(e, t);
+    total_thrust_n += a.thrust_n;
+    const std::array<double, kCommandCount>& d = pitch ? e.pitch_deflection : e.yaw_deflection;
+    const double arm_m = pitch ? e.y_m : e.z_m;  // roll moment y F_z (pitch), z F_yL (yaw)
+    for (int c = 0; c < kCommandCount; ++c) {
+      CommandEffect& x = f.command_effects[static_cast<std::size_t>(c)];
+      const double dc = d[static_cast<std::size_t>(c)];
+      x.force_n += a.thrust_n * dc;
+      x.static_moment_kg_m += a.mass_kg * a.l_m * dc;
+      x.inertia_kg_m2 += a.inertia_kg_m2 * dc;
+      x.roll_moment_n_m += a.thrust_n * arm_m * dc;
+      x.roll_static_moment_kg_m2 += a.mass_kg * a.l_m * arm_m * dc;
+    }
+    const double d_own = d[static_cast<std::size_t>(own)];
+    if (d_own != 0.0 && a.mass_kg != 0.0) {
+      own_mass_kg += a.mass_kg * d_own;
+      same_l = same_l && (!common_l_m || *common_l_m == a.l_m);
+      common_l_m = a.l_m;
+    }
+  }
+  const CommandEffect& mine = f.command_effects[static_cast<std::size_t>(own)];
+  if (!(mine.force_n > 0.0)) {
+    fail(m.path, fmt::format("at t = {} s the {} command deflects no thrust ({} N per rad from "
+                             "flight.engines and the mixing): expected > 0",
+                             t, planeName(m.plane), mine.force_n));
+  }
+  f.gimballed_thrust_n = mine.force_n;
+  f.fixed_thrust_n = total_thrust_n - mine.force_n;
+  f.engine_inertia_kg_m2 = mine.inertia_kg_m2;
+  // Only m_E l_E and I_E enter the equations; l_E is the engines' common arm when they share
+  // one (so that one engine reproduces its own numbers exactly), else the mass-weighted one.
+  f.engine_mass_kg = own_mass_kg;
+  if (own_mass_kg > 0.0) {
+    f.engine_l_e_m = same_l && common_l_m ? *common_l_m : mine.static_moment_kg_m / own_mass_kg;
+  } else if (mine.static_moment_kg_m != 0.0) {
+    fail(m.path, fmt::format("at t = {} s the engines deflected by the {} command have masses "
+                             "that cancel (sum m_k d_k = {} kg): expected a positive sum",
+                             t, planeName(m.plane), own_mass_kg));
+  }
+}
+
 /// The physical form's mass properties, forces and geometry; returns the CG station (m).
 double evaluatePhysicalAirframe(const PlaneModel& m, double t, FrozenPlane& f) {
   f.mass_kg = positiveAt(m.mass_kg, t, "mass");
@@ -264,7 +337,11 @@ double evaluatePhysicalAirframe(const PlaneModel& m, double t, FrozenPlane& f) {
   f.cg_offset_m = m.cg_offset_m.at(t);
   f.n_alpha_n_per_rad = m.normal_force_slope_n_per_rad.at(t);
   f.drag_n = m.drag_n.at(t);
-  f.fixed_thrust_n = m.fixed_thrust_n.at(t);
+  if (m.engines.empty()) {
+    f.fixed_thrust_n = m.fixed_thrust_n.at(t);
+  } else {
+    evaluateEngines(m, t, f);
+  }
   f.l_c_m = cg_station - m.gimbal_station_m.at(t);
   if (!(f.l_c_m > 0.0)) {
     fail(m.gimbal_station_m.path(),
@@ -404,6 +481,7 @@ FrozenPlane evaluate(const PlaneModel& m, double t) {
   }
   const double ax = f.axialAcceleration();
   for (const SloshSpec& s : m.slosh) f.slosh.push_back(frozenSlosh(s, t, ax, cg_station));
+  f.slosh_bending_coupling = m.slosh_bending_coupling;
   for (const BendingModeSpec& b : m.bending) f.bending.push_back(frozenMode(b, m.slosh, t));
   evaluateActuator(m, t, f);
   evaluateSensorsAndGains(m, t, cg_station, f);

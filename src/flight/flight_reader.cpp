@@ -316,9 +316,32 @@ bool readAero(const io::NodeView& n, PlaneModel& m) {
   return anyNonZero(m.normal_force_slope_n_per_rad);
 }
 
-void readPropulsion(const io::NodeView& n, PlaneModel& m) {
+/// With `flight.engines` the thrust and the engine come from the engines: `propulsion` gives
+/// only the gimbal station, and a thrust or engine given there too is a problem.
+void readPropulsionOfEngines(const io::NodeView& p, PlaneModel& m) {
+  for (const char* key : {"gimballed_thrust", "fixed_thrust", "engine"}) {
+    if (p.has(key)) {
+      p.problemAt(key, fmt::format("`flight.engines` gives the thrust and the engines: expected "
+                                   "either `flight.engines` or `{}.{}`, found both (remove one)",
+                                   p.path(), key));
+    }
+  }
+  m.gimballed_thrust_n = Scheduled::constant(0.0, p.path() + ".gimballed_thrust");
+  m.fixed_thrust_n = Scheduled::constant(0.0, p.path() + ".fixed_thrust");
+  m.gimbal_station_m = required(p, "gimbal_station", io::Check::kAny);
+  m.engine_mass_kg = Scheduled::constant(0.0, p.path() + ".engine.mass");
+  m.engine_cg_from_gimbal_m = Scheduled::constant(0.0, p.path() + ".engine.cg_from_gimbal");
+  m.engine_inertia_about_gimbal_kg_m2 =
+      Scheduled::constant(0.0, p.path() + ".engine.inertia_about_gimbal");
+}
+
+void readPropulsion(const io::NodeView& n, PlaneModel& m, bool engines_given) {
   const io::NodeView p = n.child("propulsion");
   p.allowOnlyKeys(io::modelKeys("flight.propulsion"));
+  if (engines_given) {
+    readPropulsionOfEngines(p, m);
+    return;
+  }
   m.gimballed_thrust_n = required(p, "gimballed_thrust", io::Check::kPositive);
   m.fixed_thrust_n = optional(p, "fixed_thrust", 0.0, io::Check::kNonNegative);
   m.gimbal_station_m = required(p, "gimbal_station", io::Check::kAny);
@@ -566,18 +589,20 @@ void readWind(const io::NodeView& n, PlaneModel& m) {
   }
 }
 
-void readPlane(const io::NodeView& n, PlaneModel& m) {
+void readPlane(const io::NodeView& n, PlaneModel& m, bool engines_given) {
   m.path = n.path();
   readForm(n, m);
   bool aero_present = false;
   if (m.form == Form::kPhysical) {
     readVehicle(n, m);
     aero_present = readAero(n, m);
-    readPropulsion(n, m);
+    readPropulsion(n, m, engines_given);
   } else {
     readCoefficients(n, m);
   }
   readSlosh(n, m);
+  if (m.form == Form::kPhysical)
+    m.slosh_bending_coupling = n.boolOr("slosh_bending_coupling", true);
   const bool drift_sensor = readSensors(n, m);
   const bool drift_loop = readAutopilot(n, m);
   readBending(n, m, stationNeeds(m, aero_present, drift_sensor || drift_loop));
@@ -585,15 +610,173 @@ void readPlane(const io::NodeView& n, PlaneModel& m) {
   readWind(n, m);
 }
 
+/// One engine's gimbal deflections per rad of `command` ([pitch gimbal, yaw gimbal]) under
+/// `tvc_mixing: explicit`; a deflection of a gimbal the engine lacks is a problem.
+void readEngineMixing(const io::NodeView& mixing, const char* command, int index, EngineSpec& e) {
+  if (!mixing.has(command)) return;
+  const std::vector<double> d = mixing.requiredNumberList(command);
+  if (d.size() != 2) return;  // the schema's item count records the problem
+  const auto c = static_cast<std::size_t>(index);
+  e.pitch_deflection[c] = d[0];
+  e.yaw_deflection[c] = d[1];
+  for (int g = 0; g < 2; ++g) {
+    const bool has = g == 0 ? e.gimbal_pitch : e.gimbal_yaw;
+    if (!has && d[static_cast<std::size_t>(g)] != 0.0) {
+      mixing.problemAt(command,
+                       fmt::format("engine `{}` has no {} gimbal: expected 0 for its {}-"
+                                   "gimbal deflection, found {}",
+                                   e.name, g == 0 ? "pitch" : "yaw", g == 0 ? "pitch" : "yaw",
+                                   d[static_cast<std::size_t>(g)]));
+    }
+  }
+}
+
+/// The standard mixing: the pitch (yaw) command deflects every engine's pitch (yaw) gimbal by
+/// 1 rad per rad; the roll command deflects each off-axis engine along the tangent of its
+/// circle, (y, z)/r, in the gimbals it has (M_r = sum T_k r_k for engines gimballed both ways).
+void standardMixing(EngineSpec& e) {
+  const auto pitch = static_cast<std::size_t>(Command::kPitch);
+  const auto yaw = static_cast<std::size_t>(Command::kYaw);
+  const auto roll = static_cast<std::size_t>(Command::kRoll);
+  e.pitch_deflection[pitch] = e.gimbal_pitch ? 1.0 : 0.0;
+  e.yaw_deflection[yaw] = e.gimbal_yaw ? 1.0 : 0.0;
+  const double r = std::hypot(e.y_m, e.z_m);
+  if (r > 0.0) {
+    e.pitch_deflection[roll] = e.gimbal_pitch ? e.y_m / r : 0.0;
+    e.yaw_deflection[roll] = e.gimbal_yaw ? e.z_m / r : 0.0;
+  }
+}
+
+EngineSpec readEngine(const io::NodeView& n, bool explicit_mixing, std::set<std::string>& names) {
+  n.allowOnlyKeys(io::modelKeys("flight.tvc_engine"));
+  EngineSpec e;
+  e.path = n.path();
+  e.name = n.requiredString("name");
+  if (!names.insert(e.name).second) {
+    n.problemAt("name", fmt::format("engine `{}` is given twice", e.name));
+  }
+  e.thrust_n = required(n, "thrust", io::Check::kNonNegative);
+  e.y_m = n.numberOr("y", 0.0);
+  e.z_m = n.numberOr("z", 0.0);
+  const std::string gimbal =
+      n.requiredChoice("gimbal", io::modelChoices("flight.tvc_engine", "gimbal"));
+  e.gimbal_pitch = gimbal == "pitch" || gimbal == "both";
+  e.gimbal_yaw = gimbal == "yaw" || gimbal == "both";
+  e.mass_kg = optional(n, "mass", 0.0, io::Check::kNonNegative);
+  e.cg_from_gimbal_m = optional(n, "cg_from_gimbal", 0.0, io::Check::kAny);
+  e.inertia_about_gimbal_kg_m2 = optional(n, "inertia_about_gimbal", 0.0, io::Check::kNonNegative);
+  if (!explicit_mixing) {
+    if (n.has("mixing")) {
+      n.problemAt("mixing",
+                  "an engine's `mixing` is used only with `tvc_mixing: explicit` (the "
+                  "standard rule is in force)");
+    }
+    standardMixing(e);
+    return e;
+  }
+  const io::NodeView mixing = n.child("mixing");  // records "missing" when absent
+  if (mixing.isAbsent()) return e;
+  mixing.allowOnlyKeys(io::modelKeys("flight.tvc_engine_mixing"));
+  readEngineMixing(mixing, "pitch", static_cast<int>(Command::kPitch), e);
+  readEngineMixing(mixing, "yaw", static_cast<int>(Command::kYaw), e);
+  readEngineMixing(mixing, "roll", static_cast<int>(Command::kRoll), e);
+  return e;
+}
+
+/// Whether some engine responds to `command` in a way that matters for it: the pitch (yaw)
+/// command with its pitch (yaw) gimbal, the roll command with a roll arm.
+bool commandProduced(const std::vector<EngineSpec>& engines, Command command) {
+  const auto c = static_cast<std::size_t>(command);
+  for (const EngineSpec& e : engines) {
+    if (command == Command::kPitch && e.pitch_deflection[c] != 0.0) return true;
+    if (command == Command::kYaw && e.yaw_deflection[c] != 0.0) return true;
+    if (command == Command::kRoll &&
+        (e.y_m * e.pitch_deflection[c] != 0.0 || e.z_m * e.yaw_deflection[c] != 0.0)) {
+      return true;
+    }
+  }
+  return false;
+}
+
+/// `flight.engines` and `tvc_mixing` (`holder`: the flight section, or the single plane): the
+/// engines are given to every plane; each plane's command must deflect some engine in it.
+void readEngines(const io::NodeView& holder, FlightModel& model) {
+  if (!holder.has("engines")) {
+    if (holder.has("tvc_mixing")) holder.problemAt("tvc_mixing", "`tvc_mixing` needs `engines`");
+    return;
+  }
+  const bool explicit_mixing =
+      holder.choiceOr("tvc_mixing", "standard", io::modelChoices("flight.planes", "tvc_mixing")) ==
+      "explicit";
+  std::vector<EngineSpec> engines;
+  std::set<std::string> names;
+  for (const io::NodeView& e : holder.child("engines").elements()) {
+    engines.push_back(readEngine(e, explicit_mixing, names));
+  }
+  if (engines.empty()) holder.problemAt("engines", "expected at least one engine, found none");
+  for (PlaneModel& p : model.planes) {
+    if (p.form != Form::kPhysical) {
+      holder.problemAt("engines", "`engines` needs planes in the physical form");
+      continue;
+    }
+    const Command own = p.plane == Plane::kPitch ? Command::kPitch : Command::kYaw;
+    if (!engines.empty() && !commandProduced(engines, own)) {
+      holder.problemAt(
+          explicit_mixing ? "engines" : "tvc_mixing",
+          fmt::format("the {0} command deflects no engine's {0} gimbal (expected "
+                      "an engine with `gimbal: {0}` or `both`{1})",
+                      planeName(p.plane),
+                      explicit_mixing ? " and a non-zero deflection in its mixing" : ""));
+    }
+    p.engines = engines;
+  }
+}
+
+/// M_r = sum T_k (y_k d_pitch,k + z_k d_yaw,k) of the roll command, a table on the times of
+/// the engines' thrust tables (exact: linear in each thrust, the rest constant).
+Scheduled rollMomentOfEngines(const io::NodeView& engines_node,
+                              const std::vector<EngineSpec>& engines) {
+  std::set<double> grid;
+  for (const EngineSpec& e : engines) {
+    for (double t : e.thrust_n.times()) grid.insert(t);
+  }
+  const auto roll = static_cast<std::size_t>(Command::kRoll);
+  return scheduledOnGrid(engines_node, grid, [&](double t) {
+    double moment = 0.0;
+    for (const EngineSpec& e : engines) {
+      moment +=
+          e.thrust_n.at(t) * (e.y_m * e.pitch_deflection[roll] + e.z_m * e.yaw_deflection[roll]);
+    }
+    return moment;
+  });
+}
+
 /// `flight.roll` (coupled form): inertia, aerodynamic damping, control moment, autopilot,
-/// actuator.
-RollModel readRoll(const io::NodeView& r) {
+/// actuator. With `flight.engines` the control moment is theirs and may not be given.
+RollModel readRoll(const io::NodeView& r, const FlightModel& model, const io::NodeView& section) {
   r.allowOnlyKeys(io::modelKeys("flight.roll"));
   RollModel roll;
   roll.path = r.path();
   roll.inertia_kg_m2 = required(r, "inertia", io::Check::kPositive);
   roll.aero_damping_n_m_s_per_rad = optional(r, "damping", 0.0, io::Check::kNonNegative);
-  roll.control_moment_n_m_per_rad = required(r, "control_moment", io::Check::kAny);
+  const std::vector<EngineSpec>& engines =
+      model.planes.empty() ? std::vector<EngineSpec>{} : model.planes.front().engines;
+  if (!section.has("engines")) {
+    roll.control_moment_n_m_per_rad = required(r, "control_moment", io::Check::kAny);
+  } else if (r.has("control_moment")) {
+    r.problemAt("control_moment",
+                fmt::format("`{}.engines` gives the roll moment (differential gimballing): "
+                            "expected either it or `{}.control_moment`, found both (remove one)",
+                            section.path(), r.path()));
+  } else {
+    if (!engines.empty() && !commandProduced(engines, Command::kRoll)) {
+      section.problemAt("tvc_mixing",
+                        "the roll command deflects no engine off the vehicle axis "
+                        "(expected an off-axis engine whose mixing deflects it for "
+                        "roll)");
+    }
+    roll.control_moment_n_m_per_rad = rollMomentOfEngines(section.child("engines"), engines);
+  }
   const io::NodeView ap = r.child("autopilot");
   ap.allowOnlyKeys(io::modelKeys("flight.roll_autopilot"));
   roll.k_phi = required(ap, "k_phi", io::Check::kAny);
@@ -657,7 +840,7 @@ void readCoupled(const io::NodeView& section, FlightModel& model) {
   const io::NodeView roll = section.child("roll");  // records "missing" when absent
   if (roll.isAbsent()) return;
   CoupledModel c;
-  c.roll = readRoll(roll);
+  c.roll = readRoll(roll, model, section);
   c.couplings = readCouplings(section.optionalChild("couplings"), section.path());
   model.coupled = std::move(c);
 }
@@ -677,15 +860,17 @@ std::optional<FlightModel> readFlight(const io::NodeView& section) {
       if (const std::optional<io::NodeView> p = section.optionalChild(key)) {
         PlaneModel plane;
         plane.plane = std::string(key) == "pitch" ? Plane::kPitch : Plane::kYaw;
-        readPlane(*p, plane);
+        readPlane(*p, plane, section.has("engines"));
         model.planes.push_back(std::move(plane));
       }
     }
+    readEngines(section, model);
     readCoupled(section, model);
   } else {
     PlaneModel plane;
-    readPlane(section, plane);
+    readPlane(section, plane, section.has("engines"));
     model.planes.push_back(std::move(plane));
+    readEngines(section, model);
   }
   if (section.document().diagnostics().count() != before) return std::nullopt;
   return model;

@@ -94,6 +94,9 @@ TEST(FlightEquations, RigidRotationPseudoModeReproducesTheRotationEquation) {
                    "{mass: 800.0, cg_from_gimbal: 0.5, inertia_about_gimbal: 900.0}"))
           .planes[0],
       0.0);
+  // The pseudo-mode is not orthogonal to the dry rigid body (its phi = -x about the wet CG), so
+  // it stands for a bending mode only without the slosh masses' share of the bending motion.
+  p.slosh_bending_coupling = false;
   FrozenMode pseudo;
   pseudo.name = "rotation";
   pseudo.omega_rad_s = 0.0;

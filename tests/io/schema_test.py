@@ -51,6 +51,11 @@ CONDITIONALLY_REQUIRED = {
     "flight.yaw.bending[].at.*.sigma",
     # the roll channel: required with `coupled: true` only
     "flight.roll",
+    # the thrust and the roll moment: required unless `flight.engines` gives them
+    "flight.propulsion.gimballed_thrust",
+    "flight.pitch.propulsion.gimballed_thrust",
+    "flight.yaw.propulsion.gimballed_thrust",
+    "flight.roll.control_moment",
     # on the pump unless its inlet_pressure gives the table (never both)
     "propulsion.feedline[].cavitation_compliance",
     "propulsion.feedline[].gain",

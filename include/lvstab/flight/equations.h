@@ -43,6 +43,14 @@ struct SecondOrderEquations {
 /// The second-order equations of a frozen plane (physical or coefficient form).
 SecondOrderEquations buildEquations(const FrozenPlane& plane);
 
+/// The generalized forces of one command in a frozen plane (physical form), per rad:
+/// `b` = the lateral force e.force_n at the gimbal and the engines' moment
+/// e.static_moment_kg_m a_x, `b_ddot` = the reaction force e.static_moment_kg_m and moment
+/// e.inertia_kg_m2 per rad/s^2 — b_delta and b_delta_ddot of buildEquations for the plane's
+/// own command, any command's for the coupled form's multi-engine mixing.
+void gimbalCommandColumns(const FrozenPlane& plane, const CommandEffect& e, Eigen::VectorXd& b,
+                          Eigen::VectorXd& b_ddot);
+
 /// A linear state space xdot = A x + B u, y = C x + D u with named states, inputs, outputs.
 struct StateSpace {
   Eigen::MatrixXd A, B, C, D;

@@ -12,6 +12,7 @@
 // the frozen-time values.
 #pragma once
 
+#include <array>
 #include <optional>
 #include <string>
 #include <vector>
@@ -72,6 +73,26 @@ struct DigitalSection {
   double b0 = 1, b1 = 0, b2 = 0, a0 = 1, a1 = 0, a2 = 0;
 };
 
+/// The commands of the attitude channels, in the order of CommandEffects.
+enum class Command { kPitch = 0, kYaw = 1, kRoll = 2 };
+constexpr int kCommandCount = 3;
+
+/// One engine of `flight.engines` (multi-engine TVC, docs/flight.md "Engines and TVC
+/// mixing"): its thrust, its place in the cross-section (from the vehicle axis, body y right
+/// and z down), its gimbal axes and mass properties, and the mixing: its deflections per rad
+/// of each command. Every engine is gimballed at the planes' `propulsion.gimbal_station`.
+struct EngineSpec {
+  std::string name;
+  std::string path;  ///< field path of the engine, for messages
+  Scheduled thrust_n;
+  double y_m = 0, z_m = 0;
+  bool gimbal_pitch = false, gimbal_yaw = false;
+  Scheduled mass_kg, cg_from_gimbal_m, inertia_about_gimbal_kg_m2;
+  /// Pitch-gimbal deflection (thrust component towards body +z) and yaw-gimbal deflection
+  /// (towards the yaw plane's lateral axis, body -y) per rad of the [pitch, yaw, roll] command.
+  std::array<double, kCommandCount> pitch_deflection{}, yaw_deflection{};
+};
+
 struct PlaneModel {
   Plane plane = Plane::kPitch;
   Form form = Form::kPhysical;
@@ -85,6 +106,9 @@ struct PlaneModel {
   Scheduled gimballed_thrust_n, fixed_thrust_n, gimbal_station_m;
   bool has_engine = false;
   Scheduled engine_mass_kg, engine_cg_from_gimbal_m, engine_inertia_about_gimbal_kg_m2;
+  /// `flight.engines` (non-empty: T_c, T_s and the engine terms are computed from them at each
+  /// time instead of read from `propulsion`).
+  std::vector<EngineSpec> engines;
 
   // --- coefficient form (Greensite) -------------------------------------------------------
   // zddot = a1 zdot + (a1 V + a4) theta + a3 delta, thetaddot = mu_alpha alpha + mu_c delta
@@ -92,6 +116,11 @@ struct PlaneModel {
 
   std::vector<BendingModeSpec> bending;
   std::vector<SloshSpec> slosh;
+  /// `slosh_bending_coupling` (default true): the slosh masses' share of the bending
+  /// kinetic energy (m_j phi_i(x_j) qddot_i in the rigid translation, its rotation and bending
+  /// counterparts; docs/flight.md "Slosh masses in the bending motion"). false: the form
+  /// before it (the slosh masses coupled to the bending only through their own equation).
+  bool slosh_bending_coupling = true;
 
   // --- actuator, sensors, autopilot, wind --------------------------------------------------
   Scheduled actuator_omega_rad_s, actuator_damping, actuator_delay_s;
@@ -134,6 +163,15 @@ struct FrozenSlosh {
   double mass_kg = 0, x_m = 0, omega_rad_s = 0, damping = 0;
 };
 
+/// What one command does in one plane, per rad of command (from the engines' mixing).
+struct CommandEffect {
+  double force_n = 0;             ///< lateral force at the gimbal (the plane's T_c for its own)
+  double static_moment_kg_m = 0;  ///< sum m_k l_k of the deflected engines (reaction force)
+  double inertia_kg_m2 = 0;       ///< sum I_k of the deflected engines (reaction moment)
+  double roll_moment_n_m = 0;     ///< roll moment of the lateral forces (sum T_k r_k)
+  double roll_static_moment_kg_m2 = 0;  ///< roll moment of the reaction forces per deltaddot
+};
+
 struct FrozenPlane {
   Plane plane = Plane::kPitch;
   Form form = Form::kPhysical;
@@ -145,10 +183,15 @@ struct FrozenPlane {
   double gimballed_thrust_n = 0, fixed_thrust_n = 0;
   double l_c_m = 0;  ///< gimbal aft of the CG: x_T = -l_c
   double engine_mass_kg = 0, engine_l_e_m = 0, engine_inertia_kg_m2 = 0;
+  /// From `flight.engines`: every command's effect in this plane (the own command's is
+  /// T_c, m_E l_E, I_E above); empty effects without engines.
+  bool from_engines = false;
+  std::array<CommandEffect, kCommandCount> command_effects{};
   // coefficient form
   double mu_alpha = 0, mu_c = 0, a1 = 0, a3 = 0, a4 = 0;
   std::vector<FrozenMode> bending;
   std::vector<FrozenSlosh> slosh;
+  bool slosh_bending_coupling = true;  ///< PlaneModel::slosh_bending_coupling
   // loop
   double actuator_omega_rad_s = 0, actuator_damping = 0, actuator_delay_s = 0;
   int pade_order = 4;
