@@ -3,6 +3,7 @@
 #include <benchmark/benchmark.h>
 
 #include <complex>
+#include <string>
 
 #include "lvstab/model/vehicle_file.h"
 #include "lvstab/propulsion/reader.h"
@@ -33,6 +34,40 @@ void BM_VelocityImpedance(benchmark::State& state) {
   state.SetItemsProcessed(state.iterations());
 }
 BENCHMARK(BM_VelocityImpedance)->Arg(4)->Arg(40);
+
+// The same into a matrix of the right size (no heap allocation: what the baseline above pays
+// for returning a dynamic MatrixXcd is the difference).
+void BM_VelocityImpedanceInto(benchmark::State& state) {
+  const lvstab::propulsion::FeedSystem feed = exampleFeed(static_cast<int>(state.range(0)));
+  std::complex<double> s(-1.0, 2.0 * 3.14159 * 10.0);
+  Eigen::MatrixXcd r(4, feed.velocityColumns());
+  for (auto _ : state) {
+    feed.velocityImpedance(s, r);
+    benchmark::DoNotOptimize(r.data());
+    s += std::complex<double>(0.0, 1e-3);
+  }
+  state.SetItemsProcessed(state.iterations());
+}
+BENCHMARK(BM_VelocityImpedanceInto)->Arg(4)->Arg(40);
+
+// R with extra velocity columns: the first range(0) elements of the 4-segment example each on
+// a node of its own (2 + range(0) columns; above 2 the sweeps run once per block of 4).
+void BM_VelocityImpedanceExtraColumns(benchmark::State& state) {
+  lvstab::propulsion::FeedSystemDescription d = exampleFeed(4).description();
+  d.element_nodes.assign(d.feedline.size(), "");
+  for (int k = 0; k < state.range(0); ++k) d.element_nodes[k] = "node_" + std::to_string(k);
+  const lvstab::propulsion::FeedSystem feed(d);
+  std::complex<double> s(-1.0, 2.0 * 3.14159 * 10.0);
+  Eigen::MatrixXcd r(4, feed.velocityColumns());
+  for (auto _ : state) {
+    feed.velocityImpedance(s, r);
+    benchmark::DoNotOptimize(r.data());
+    s += std::complex<double>(0.0, 1e-3);
+  }
+  state.SetLabel(std::to_string(feed.velocityColumns()) + " columns");
+  state.SetItemsProcessed(state.iterations());
+}
+BENCHMARK(BM_VelocityImpedanceExtraColumns)->Arg(0)->Arg(1)->Arg(3);
 
 // The state-space route, for comparison (dense LU per evaluation).
 void BM_StateSpaceEvaluate(benchmark::State& state) {

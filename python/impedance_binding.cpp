@@ -16,9 +16,6 @@ namespace lvstab::python {
 
 namespace {
 
-constexpr py::ssize_t kRows = 4;
-constexpr py::ssize_t kColumns = 2;
-
 report::ImpedanceTable runImpedance(const model::Vehicle& vehicle, double fmin_hz, double fmax_hz,
                                     int points, bool log_spacing) {
   const report::ImpedanceGrid grid{fmin_hz, fmax_hz, points, log_spacing};
@@ -32,11 +29,13 @@ report::ImpedanceTable runImpedance(const model::Vehicle& vehicle, double fmin_h
 }
 
 ComplexArray impedanceValues(const report::ImpedanceTable& t) {
-  ComplexArray out({static_cast<py::ssize_t>(t.R.size()), kRows, kColumns});
+  const py::ssize_t rows = static_cast<py::ssize_t>(t.row_names.size());
+  const py::ssize_t cols = static_cast<py::ssize_t>(t.column_names.size());
+  ComplexArray out({static_cast<py::ssize_t>(t.R.size()), rows, cols});
   Complex* p = out.mutable_data();
-  for (const Matrix42cd& r : t.R) {
-    for (Eigen::Index i = 0; i < kRows; ++i) {
-      for (Eigen::Index j = 0; j < kColumns; ++j) *p++ = r(i, j);
+  for (const MatrixXcd& r : t.R) {
+    for (Eigen::Index i = 0; i < rows; ++i) {
+      for (Eigen::Index j = 0; j < cols; ++j) *p++ = r(i, j);
     }
   }
   return out;
@@ -53,21 +52,21 @@ The propulsion velocity impedance R(j omega) (seed eq. 8) on a frequency grid, a
           [](const report::ImpedanceTable& t) { return realVector(t.frequency_hz); },
           "The grid (float64, Hz).")
       .def_property_readonly("R", &impedanceValues,
-                             "complex128 of shape (K, 4, 2), N s/m: R at each frequency.")
-      .def_property_readonly_static(
-          "rows",
-          [](const py::object&) {
-            return std::vector<std::string>(report::kImpedanceRowNames.begin(),
-                                            report::kImpedanceRowNames.end());
-          },
-          "The force rows F1..F4.")
-      .def_property_readonly_static(
-          "columns",
-          [](const py::object&) {
-            return std::vector<std::string>(report::kImpedanceColumnNames.begin(),
-                                            report::kImpedanceColumnNames.end());
-          },
-          "The velocity columns xdot_T, xdot_pump.")
+                             "complex128 of shape (K, rows, cols), N s/m: R at each frequency "
+                             "(rows: the forces F1..F4; cols: the velocity of the tank node, "
+                             "the pump node, then the other nodes the feed elements move with).")
+      .def_property_readonly(
+          "rows", [](const report::ImpedanceTable& t) { return t.row_names; },
+          "The force rows F1..F4, each with its node.")
+      .def_property_readonly(
+          "columns", [](const report::ImpedanceTable& t) { return t.column_names; },
+          "The velocity columns: tank node, pump node, other element nodes.")
+      .def_property_readonly(
+          "row_nodes", [](const report::ImpedanceTable& t) { return t.row_nodes; },
+          "The structural node each force row acts on.")
+      .def_property_readonly(
+          "column_nodes", [](const report::ImpedanceTable& t) { return t.column_nodes; },
+          "The structural node of each velocity column.")
       .def(
           "to_dict",
           [](const report::ImpedanceTable& t) { return toPython(report::impedanceJson(t)); },

@@ -55,22 +55,26 @@ void translateInputError(const py::object& error_type, const InputError& e) {
 
 // ------------------------------------------------------------------------ vehicle
 
-/// R(s) at every s: shape s.shape + (4, 2), complex128.
+/// R(s) at every s: shape s.shape + (4, cols), complex128 (cols: the velocity columns,
+/// FeedSystem::velocityNodes()).
 ComplexArray impedance(const model::Vehicle& vehicle, const ComplexArray& s) {
   if (!vehicle.propulsion) {
     throw InputError(fmt::format("{}: no 'propulsion' section: no impedance R(s)",
                                  vehicle.source.empty() ? "vehicle" : vehicle.source));
   }
   std::vector<py::ssize_t> shape(s.shape(), s.shape() + s.ndim());
-  shape.push_back(4);
-  shape.push_back(2);
+  const Eigen::Index cols = vehicle.propulsion->velocityColumns();
+  constexpr Eigen::Index kRows = 4;
+  shape.push_back(kRows);
+  shape.push_back(cols);
   ComplexArray out(shape);
   const Complex* in = s.data();
   Complex* r = out.mutable_data();
+  MatrixXcd rk(kRows, cols);
   for (py::ssize_t k = 0; k < s.size(); ++k) {
-    const Matrix42cd rk = vehicle.propulsion->velocityImpedance(in[k]);
-    for (Eigen::Index i = 0; i < 4; ++i) {
-      for (Eigen::Index j = 0; j < 2; ++j) *r++ = rk(i, j);
+    vehicle.propulsion->velocityImpedance(in[k], rk);
+    for (Eigen::Index i = 0; i < kRows; ++i) {
+      for (Eigen::Index j = 0; j < cols; ++j) *r++ = rk(i, j);
     }
   }
   return out;

@@ -41,7 +41,8 @@ KeySpec file(std::string_view name, bool required, std::string_view description)
 /// `node` of a feed element: the structural node the element moves with.
 KeySpec feedNode() {
   return id("node", kOptional,
-            "structural node the element moves with: the tank node or the pump node");
+            "structural node the element moves with: any node of the structure (a node other "
+            "than the tank and pump nodes adds a velocity column to R)");
 }
 
 /// `type` of the feed element variant `name`.

@@ -52,8 +52,8 @@ Vehicle detail::readVehicle(const io::Document& document) {
 
 CouplingDofs couplingDofs(const structure::StructuralModel& structure,
                           const propulsion::FeedSystem& feed) {
-  return CouplingDofs{structure.dofIndex(feed.tankNode()), structure.dofIndex(feed.pumpNode()),
-                      structure.dofIndex(feed.chamberNode())};
+  return propulsion::couplingDofs(
+      feed, [&structure](const std::string& node) { return structure.dofIndex(node); });
 }
 
 Vehicle loadVehicle(const std::filesystem::path& path) {

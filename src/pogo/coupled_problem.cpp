@@ -16,7 +16,7 @@ CoupledProblem::CoupledProblem(MatrixXd mass, MatrixXd damping, MatrixXd stiffne
     : mass_(std::move(mass)),
       damping_(std::move(damping)),
       stiffness_(std::move(stiffness)),
-      dofs_(dofs),
+      dofs_(std::move(dofs)),
       impedance_(std::move(impedance)),
       labels_(std::move(dof_labels)) {
   const Eigen::Index n = mass_.rows();
@@ -36,13 +36,19 @@ CoupledProblem::CoupledProblem(MatrixXd mass, MatrixXd damping, MatrixXd stiffne
   check(mass_, "mass");
   check(damping_, "damping");
   check(stiffness_, "stiffness");
-  for (std::size_t k = 0; k < 4; ++k) {
+  if (dofs_.rows() == 0 || dofs_.cols() == 0) {
+    throw InputError(
+        fmt::format("pogo: R(s) needs at least one force row and one velocity "
+                    "column, found {} and {}",
+                    dofs_.rows(), dofs_.cols()));
+  }
+  for (std::size_t k = 0; k < dofs_.forceDofs().size(); ++k) {
     if (dofs_.forceDofs()[k] < 0 || dofs_.forceDofs()[k] >= n) {
       throw InputError(fmt::format("pogo: force DOF of F{} must be in [0, {}), found {}", k + 1, n,
                                    dofs_.forceDofs()[k]));
     }
   }
-  for (std::size_t k = 0; k < 2; ++k) {
+  for (std::size_t k = 0; k < dofs_.velocityDofs().size(); ++k) {
     if (dofs_.velocityDofs()[k] < 0 || dofs_.velocityDofs()[k] >= n) {
       throw InputError(fmt::format("pogo: velocity DOF {} must be in [0, {}), found {}", k + 1, n,
                                    dofs_.velocityDofs()[k]));
@@ -65,20 +71,38 @@ CoupledProblem::CoupledProblem(MatrixXd mass, MatrixXd damping, MatrixXd stiffne
   stiffness_s_ = scale_.asDiagonal() * stiffness_ * scale_.asDiagonal();
 }
 
-Matrix42cd CoupledProblem::impedanceDerivative(Complex s, double omega_ref) const {
+namespace {
+
+void requireImpedanceSize(const CouplingDofs& dofs, const Eigen::Ref<const MatrixXcd>& r) {
+  if (r.rows() != dofs.rows() || r.cols() != dofs.cols()) {
+    throw InternalError(fmt::format(
+        "pogo: R is {} x {}, but the coupling DOFs have {} force rows and {} velocity columns",
+        r.rows(), r.cols(), dofs.rows(), dofs.cols()));
+  }
+}
+
+}  // namespace
+
+MatrixXcd CoupledProblem::impedance(Complex s) const {
+  MatrixXcd r = impedance_(s);
+  requireImpedanceSize(dofs_, r);
+  return r;
+}
+
+MatrixXcd CoupledProblem::impedanceDerivative(Complex s, double omega_ref) const {
   const auto stencil = [&](double h) {
     const Complex ih(0.0, h);
-    const Matrix42cd d = (impedance_(s + h) - impedance_(s - h)) -
-                         Complex(0.0, 1.0) * (impedance_(s + ih) - impedance_(s - ih));
-    return Matrix42cd(d / (4.0 * h));
+    const MatrixXcd d = (impedance(s + h) - impedance(s - h)) -
+                        Complex(0.0, 1.0) * (impedance(s + ih) - impedance(s - ih));
+    return MatrixXcd(d / (4.0 * h));
   };
   // Step refined until two steps agree: near a pole of R at distance d the stencil needs
   // h << d.
   double h = 1e-5 * std::max(std::abs(s), 1e-2 * omega_ref);
-  Matrix42cd coarse = stencil(h);
+  MatrixXcd coarse = stencil(h);
   const double h_min = 1e-11 * std::max(std::abs(s), 1e-2 * omega_ref);
   while (h > h_min) {
-    Matrix42cd fine = stencil(h / 8.0);
+    MatrixXcd fine = stencil(h / 8.0);
     if ((fine - coarse).norm() <= 1e-7 * fine.norm() || !fine.allFinite()) return fine;
     coarse = fine;
     h /= 8.0;
@@ -86,59 +110,59 @@ Matrix42cd CoupledProblem::impedanceDerivative(Complex s, double omega_ref) cons
   return coarse;
 }
 
-void CoupledProblem::assembleScaled(Complex s, double omega_ref, const Matrix42cd& r,
-                                    MatrixXcd& t) const {
+void CoupledProblem::assembleScaled(Complex s, double omega_ref,
+                                    const Eigen::Ref<const MatrixXcd>& r, MatrixXcd& t) const {
+  requireImpedanceSize(dofs_, r);
   const double w2 = omega_ref * omega_ref;
   const Complex z = s / omega_ref;
   t.resize(size(), size());
   t = (z * z) * mass_s_.cast<Complex>() + (z / omega_ref) * damping_s_.cast<Complex>() +
       (1.0 / w2) * stiffness_s_.cast<Complex>();
-  for (std::size_t i = 0; i < 4; ++i) {
-    const Eigen::Index row = dofs_.forceDofs()[i];
-    for (std::size_t j = 0; j < 2; ++j) {
-      const Eigen::Index col = dofs_.velocityDofs()[j];
-      t(row, col) -= s * r(static_cast<Eigen::Index>(i), static_cast<Eigen::Index>(j)) *
-                     scale_(row) * scale_(col) / w2;
+  for (Eigen::Index i = 0; i < dofs_.rows(); ++i) {
+    const Eigen::Index row = dofs_.forceDofs()[static_cast<std::size_t>(i)];
+    for (Eigen::Index j = 0; j < dofs_.cols(); ++j) {
+      const Eigen::Index col = dofs_.velocityDofs()[static_cast<std::size_t>(j)];
+      t(row, col) -= s * r(i, j) * scale_(row) * scale_(col) / w2;
     }
   }
 }
 
 void CoupledProblem::assembleScaled(Complex s, double omega_ref, MatrixXcd& t) const {
-  assembleScaled(s, omega_ref, impedance_(s), t);
+  assembleScaled(s, omega_ref, impedance(s), t);
 }
 
-Matrix42cd CoupledProblem::impedanceDerivativeCentral(Complex s, double omega_ref) const {
+MatrixXcd CoupledProblem::impedanceDerivativeCentral(Complex s, double omega_ref) const {
   constexpr double kStepShare = 1e-8;
   const double h = kStepShare * std::max(std::abs(s), 1e-2 * omega_ref);
-  return Matrix42cd((impedance_(s + h) - impedance_(s - h)) / (2.0 * h));
+  return MatrixXcd((impedance(s + h) - impedance(s - h)) / (2.0 * h));
 }
 
 void CoupledProblem::assembleScaledWithDerivative(Complex s, double omega_ref, MatrixXcd& t,
                                                   MatrixXcd& dt) const {
-  assembleScaledWithDerivative(s, omega_ref, impedance_(s), impedanceDerivative(s, omega_ref), t,
+  assembleScaledWithDerivative(s, omega_ref, impedance(s), impedanceDerivative(s, omega_ref), t,
                                dt);
 }
 
 void CoupledProblem::assembleScaledForNewton(Complex s, double omega_ref, MatrixXcd& t,
                                              MatrixXcd& dt) const {
-  assembleScaledWithDerivative(s, omega_ref, impedance_(s),
-                               impedanceDerivativeCentral(s, omega_ref), t, dt);
+  assembleScaledWithDerivative(s, omega_ref, impedance(s), impedanceDerivativeCentral(s, omega_ref),
+                               t, dt);
 }
 
-void CoupledProblem::assembleScaledWithDerivative(Complex s, double omega_ref, const Matrix42cd& r,
-                                                  const Matrix42cd& dr, MatrixXcd& t,
-                                                  MatrixXcd& dt) const {
+void CoupledProblem::assembleScaledWithDerivative(Complex s, double omega_ref,
+                                                  const Eigen::Ref<const MatrixXcd>& r,
+                                                  const Eigen::Ref<const MatrixXcd>& dr,
+                                                  MatrixXcd& t, MatrixXcd& dt) const {
   assembleScaled(s, omega_ref, r, t);
+  requireImpedanceSize(dofs_, dr);
   const double w2 = omega_ref * omega_ref;
   dt.resize(size(), size());
   dt = (2.0 * s / w2) * mass_s_.cast<Complex>() + (1.0 / w2) * damping_s_.cast<Complex>();
-  for (std::size_t i = 0; i < 4; ++i) {
-    const Eigen::Index row = dofs_.forceDofs()[i];
-    for (std::size_t j = 0; j < 2; ++j) {
-      const Eigen::Index col = dofs_.velocityDofs()[j];
-      const Eigen::Index ii = static_cast<Eigen::Index>(i);
-      const Eigen::Index jj = static_cast<Eigen::Index>(j);
-      dt(row, col) -= (r(ii, jj) + s * dr(ii, jj)) * scale_(row) * scale_(col) / w2;
+  for (Eigen::Index i = 0; i < dofs_.rows(); ++i) {
+    const Eigen::Index row = dofs_.forceDofs()[static_cast<std::size_t>(i)];
+    for (Eigen::Index j = 0; j < dofs_.cols(); ++j) {
+      const Eigen::Index col = dofs_.velocityDofs()[static_cast<std::size_t>(j)];
+      dt(row, col) -= (r(i, j) + s * dr(i, j)) * scale_(row) * scale_(col) / w2;
     }
   }
 }

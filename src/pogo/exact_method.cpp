@@ -422,7 +422,7 @@ int poleOrder(const CoupledProblem& problem, Complex p, const std::vector<Comple
   for (const Complex& q : roots)
     if (std::abs(q - p) > 0.0) radius = std::min(radius, kTol.residue_neighbour * std::abs(q - p));
   const int m = kTol.residue_points;
-  Matrix42cd res = Matrix42cd::Zero();
+  MatrixXcd res = MatrixXcd::Zero(problem.dofs().rows(), problem.dofs().cols());
   for (int j = 0; j < m; ++j) {
     const Complex e = std::polar(radius, 2.0 * std::numbers::pi * j / m);
     res += problem.impedance(p + e) * e / static_cast<double>(m);
@@ -435,8 +435,8 @@ int poleOrder(const CoupledProblem& problem, Complex p, const std::vector<Comple
     if (std::find(vd.begin(), vd.end(), d) == vd.end()) vd.push_back(d);
   MatrixXcd b =
       MatrixXcd::Zero(static_cast<Eigen::Index>(fd.size()), static_cast<Eigen::Index>(vd.size()));
-  for (std::size_t i = 0; i < 4; ++i) {
-    for (std::size_t j = 0; j < 2; ++j) {
+  for (std::size_t i = 0; i < problem.dofs().forceDofs().size(); ++i) {
+    for (std::size_t j = 0; j < problem.dofs().velocityDofs().size(); ++j) {
       const auto fi = std::find(fd.begin(), fd.end(), problem.dofs().forceDofs()[i]) - fd.begin();
       const auto vj =
           std::find(vd.begin(), vd.end(), problem.dofs().velocityDofs()[j]) - vd.begin();

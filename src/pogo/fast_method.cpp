@@ -78,8 +78,8 @@ const char* toString(FastStatus status) {
   return "?";
 }
 
-Matrix42cd ImpedanceFit::evaluate(Complex s) const {
-  Matrix42cd r = s * M_pq.cast<Complex>() + D_pq.cast<Complex>();
+MatrixXcd ImpedanceFit::evaluate(Complex s) const {
+  MatrixXcd r = s * M_pq.cast<Complex>() + D_pq.cast<Complex>();
   for (Eigen::Index k = 0; k < poles.size(); ++k) {
     r += residues[static_cast<std::size_t>(k)] / (s - poles(k));
   }
@@ -87,16 +87,16 @@ Matrix42cd ImpedanceFit::evaluate(Complex s) const {
 }
 
 ImpedanceFit impedanceFitFromModel(const fit::RationalModel& h, double rank_tolerance) {
-  if (h.rows != 4 || h.cols != 2) {
-    throw InputError(
-        fmt::format("pogo: the fit of R(s)/s must be 4 x 2, found {} x {}", h.rows, h.cols));
+  if (h.rows < 1 || h.cols < 1) {
+    throw InputError(fmt::format(
+        "pogo: the fit of R(s)/s must have rows and columns, found {} x {}", h.rows, h.cols));
   }
   if (h.E.size() > 0 && h.E.cwiseAbs().maxCoeff() > 0.0) {
     throw InputError("pogo: the fit of R(s)/s must not have an E term (R would grow like s^2)");
   }
   ImpedanceFit out;
-  out.M_pq = h.D.size() > 0 ? h.D : MatrixXd::Zero(4, 2);
-  MatrixXcd sum = MatrixXcd::Zero(4, 2);
+  out.M_pq = h.D.size() > 0 ? h.D : MatrixXd::Zero(h.rows, h.cols);
+  MatrixXcd sum = MatrixXcd::Zero(h.rows, h.cols);
   out.poles = h.poles;
   // Peak size of each pole's term on the imaginary axis, |chat| / |Re a|: singular values
   // below rank_tolerance x the largest peak are dropped (a pole whose residue is negligible
@@ -141,12 +141,14 @@ AugmentedSystem buildAugmentedSystem(const CoupledProblem& problem, const Impeda
       r_total += r;
     }
   }
-  MatrixXd lsp = MatrixXd::Zero(n, 4);
-  MatrixXd lqs = MatrixXd::Zero(2, n);
-  for (std::size_t i = 0; i < 4; ++i)
-    lsp(problem.dofs().forceDofs()[i], static_cast<Eigen::Index>(i)) = 1.0;
-  for (std::size_t j = 0; j < 2; ++j)
-    lqs(static_cast<Eigen::Index>(j), problem.dofs().velocityDofs()[j]) = 1.0;
+  if (fit.M_pq.rows() != problem.dofs().rows() || fit.M_pq.cols() != problem.dofs().cols()) {
+    throw InputError(fmt::format(
+        "pogo: the fit of R is {} x {}, but the coupling DOFs have {} force rows and {} velocity "
+        "columns",
+        fit.M_pq.rows(), fit.M_pq.cols(), problem.dofs().rows(), problem.dofs().cols()));
+  }
+  const MatrixXd lsp = problem.dofs().forceSelection(n);     // L_sp, n x rows
+  const MatrixXd lqs = problem.dofs().velocitySelection(n);  // L_qs, cols x n
 
   AugmentedSystem a;
   a.structure_dofs = n;

@@ -69,14 +69,16 @@ struct Pencil {
   /// T^(s; p), dT^/ds and dT^/dp.
   void assemble(Complex s, double p, MatrixXcd& t, MatrixXcd& ds, MatrixXcd& dp) const {
     const double w2 = omega_ref * omega_ref;
-    const Matrix42cd r = problem.impedance(s);
-    const Matrix42cd dr = accurate_derivative ? problem.impedanceDerivative(s, omega_ref)
-                                              : problem.impedanceDerivativeCentral(s, omega_ref);
+    const MatrixXcd r = problem.impedance(s);
+    const MatrixXcd dr = accurate_derivative ? problem.impedanceDerivative(s, omega_ref)
+                                             : problem.impedanceDerivativeCentral(s, omega_ref);
     const Complex k = couplingFactor(p);
     MatrixXcd t_free, ds_free;
-    problem.assembleScaledWithDerivative(s, omega_ref, Matrix42cd::Zero(), Matrix42cd::Zero(),
-                                         t_free, ds_free);
-    problem.assembleScaledWithDerivative(s, omega_ref, k * r, k * dr, t, ds);
+    const MatrixXcd none = MatrixXcd::Zero(r.rows(), r.cols());
+    problem.assembleScaledWithDerivative(s, omega_ref, none, none, t_free, ds_free);
+    const MatrixXcd kr = k * r;
+    const MatrixXcd kdr = k * dr;
+    problem.assembleScaledWithDerivative(s, omega_ref, kr, kdr, t, ds);
     if (parameter == MarginParameter::kDamping) {
       t += ((p - 1.0) * s / w2) * damping_s;
       ds += ((p - 1.0) / w2) * damping_s;

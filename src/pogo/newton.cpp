@@ -83,7 +83,7 @@ NewtonResult newtonOnDeterminant(const CoupledProblem& problem, Complex s0, doub
 ResidualResult residualAt(const CoupledProblem& problem, Complex s, double omega_ref) {
   ResidualResult out;
   MatrixXcd t;
-  const Matrix42cd r = problem.impedance(s);
+  const MatrixXcd r = problem.impedance(s);
   problem.assembleScaled(s, omega_ref, r, t);
   const Eigen::Index n = t.rows();
   // Backward-error normalisation (Tisseur 2000): sigma_min(T) over the sum of the norms of
@@ -92,11 +92,11 @@ ResidualResult residualAt(const CoupledProblem& problem, Complex s, double omega
   const double z = std::abs(s) / omega_ref;
   double coupling_norm = 0.0;
   const CouplingDofs& dd = problem.dofs();
-  for (std::size_t i = 0; i < 4; ++i)
-    for (std::size_t j = 0; j < 2; ++j) {
-      const double e = std::abs(s * r(static_cast<Eigen::Index>(i), static_cast<Eigen::Index>(j))) *
-                       problem.dofScale()(dd.forceDofs()[i]) *
-                       problem.dofScale()(dd.velocityDofs()[j]) / w2;
+  for (Eigen::Index i = 0; i < r.rows(); ++i)
+    for (Eigen::Index j = 0; j < r.cols(); ++j) {
+      const double e = std::abs(s * r(i, j)) *
+                       problem.dofScale()(dd.forceDofs()[static_cast<std::size_t>(i)]) *
+                       problem.dofScale()(dd.velocityDofs()[static_cast<std::size_t>(j)]) / w2;
       coupling_norm += e * e;
     }
   const double scale = z * z * problem.scaledMassNorm() +
@@ -135,11 +135,10 @@ ResidualResult residualAt(const CoupledProblem& problem, Complex s, double omega
   Complex coupling(0.0);
   const CouplingDofs& d = problem.dofs();
   if (std::abs(s) > 0.0)
-    for (std::size_t i = 0; i < 4; ++i) {
-      for (std::size_t j = 0; j < 2; ++j) {
-        coupling += std::conj(out.x(d.forceDofs()[i])) *
-                    r(static_cast<Eigen::Index>(i), static_cast<Eigen::Index>(j)) / s *
-                    out.x(d.velocityDofs()[j]);
+    for (Eigen::Index i = 0; i < r.rows(); ++i) {
+      for (Eigen::Index j = 0; j < r.cols(); ++j) {
+        coupling += std::conj(out.x(d.forceDofs()[static_cast<std::size_t>(i)])) * r(i, j) / s *
+                    out.x(d.velocityDofs()[static_cast<std::size_t>(j)]);
       }
     }
   const double a = std::abs(kinetic);

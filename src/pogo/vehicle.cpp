@@ -72,10 +72,8 @@ CoupledProblem coupledProblem(const structure::StructuralModel& structure,
         "coupling DOFs)",
         n, max_dofs));
   }
-  const Eigen::Index tank = structure.dofIndex(feed.tankNode());
-  const Eigen::Index pump = structure.dofIndex(feed.pumpNode());
-  const Eigen::Index chamber = structure.dofIndex(feed.chamberNode());
-  const CouplingDofs dofs{tank, pump, chamber};
+  const CouplingDofs dofs = propulsion::couplingDofs(
+      feed, [&structure](const std::string& node) { return structure.dofIndex(node); });
   propulsion::checkEffectiveMass(feed, structure.M(), dofs);
   const MatrixXd m = MatrixXd(structure.M());
   const MatrixXd k = MatrixXd(structure.K());

@@ -19,20 +19,22 @@ namespace lvstab::propulsion {
 
 namespace {
 
-// A linear expression in the unknown island flows y and the two inputs u = [xT; xp].
+// A linear expression in the unknown island flows y and the inputs u (the velocities of the
+// columns of R: tank node, pump node, other nodes).
 struct Expr {
   Eigen::VectorXd y;
-  Eigen::Vector2d u = Eigen::Vector2d::Zero();
-  explicit Expr(Eigen::Index n) : y(Eigen::VectorXd::Zero(n)) {}
+  Eigen::VectorXd u;
+  Expr(Eigen::Index n, Eigen::Index columns)
+      : y(Eigen::VectorXd::Zero(n)), u(Eigen::VectorXd::Zero(columns)) {}
 };
 
 class LeadingOrderNetwork {
  public:
-  explicit LeadingOrderNetwork(Eigen::Index max_unknowns)
+  LeadingOrderNetwork(Eigen::Index max_unknowns, Eigen::Index columns)
       : rows_(Eigen::MatrixXd::Zero(max_unknowns, max_unknowns)),
-        rhs_(Eigen::MatrixXd::Zero(max_unknowns, 2)),
-        p_(max_unknowns),
-        q_(max_unknowns) {}
+        rhs_(Eigen::MatrixXd::Zero(max_unknowns, columns)),
+        p_(max_unknowns, columns),
+        q_(max_unknowns, columns) {}
 
   // Starts the first island: q = y0, p = a xT - L_T y0 (seed eq. 1 at order s).
   void start(double a, double tank_inertance) {
@@ -57,7 +59,7 @@ class LeadingOrderNetwork {
     p_.y *= g;
     p_.u *= g;
   }
-  void flowSource(double area) { q_.u(1) += area; }
+  void flowSource(double area) { q_.u(static_cast<Eigen::Index>(VelocityColumn::kPump)) += area; }
   // A joint where the duct's node changes: the relative flow gains A (u_to - u_from).
   void joint(double area, int to, int from) {
     q_.u(to) += area;
@@ -76,15 +78,15 @@ class LeadingOrderNetwork {
       rhs_.row(row) = -p_.u.transpose();
     }
     if (last) return;
-    p_ = Expr(p_.y.size());
-    q_ = Expr(q_.y.size());
+    p_ = Expr(p_.y.size(), p_.u.size());
+    q_ = Expr(q_.y.size(), q_.u.size());
     island_ = newUnknown();
     q_.y(island_) = 1.0;
   }
   [[nodiscard]] const Expr& pressure() const { return p_; }
   [[nodiscard]] const Expr& flow() const { return q_; }
 
-  // Solves the equations; returns the island flows per unit input (unknowns x 2).
+  // Solves the equations; returns the island flows per unit input (unknowns x columns).
   [[nodiscard]] Eigen::MatrixXd solve() const {
     if (equations_ != unknowns_) {
       throw InternalError(
@@ -107,7 +109,7 @@ class LeadingOrderNetwork {
     return lu.solve(b);
   }
 
-  static Eigen::Vector2d evaluate(const Expr& e, const Eigen::MatrixXd& y) {
+  static Eigen::VectorXd evaluate(const Expr& e, const Eigen::MatrixXd& y) {
     return (y.transpose() * e.y.head(y.rows())) + e.u;
   }
 
@@ -124,7 +126,7 @@ class LeadingOrderNetwork {
 
 }  // namespace
 
-Matrix42d FeedSystem::asymptoticAddedMass() const {
+MatrixXd FeedSystem::asymptoticAddedMass() const {
   const FeedSystemDescription& d = description_;
   Eigen::Index bound = 2;
   for (const Element& e : d.feedline) {
@@ -140,11 +142,12 @@ Matrix42d FeedSystem::asymptoticAddedMass() const {
       bound += 1;
     }
   }
-  LeadingOrderNetwork net(bound);
+  const Eigen::Index columns = velocityColumns();
+  LeadingOrderNetwork net(bound, columns);
   net.start(tank_a_, tank_b_);
   const Expr q1 = net.flow();
   const Expr p1 = net.pressure();
-  Expr p_pin(bound);
+  Expr p_pin(bound, columns);
   const double rho = d.density;
   for (std::size_t i = 0; i < d.feedline.size(); ++i) {
     const Element& e = d.feedline[i];
@@ -178,18 +181,21 @@ Matrix42d FeedSystem::asymptoticAddedMass() const {
   }
   net.ground(true);  // the chamber: bounded Z_c
   const Eigen::MatrixXd y = net.solve();
-  const Eigen::Vector2d q1v = LeadingOrderNetwork::evaluate(q1, y);
-  const Eigen::Vector2d p1v = LeadingOrderNetwork::evaluate(p1, y);
-  const Eigen::Vector2d pinv = LeadingOrderNetwork::evaluate(p_pin, y);
+  const Eigen::VectorXd q1v = LeadingOrderNetwork::evaluate(q1, y);
+  const Eigen::VectorXd p1v = LeadingOrderNetwork::evaluate(p1, y);
+  const Eigen::VectorXd pinv = LeadingOrderNetwork::evaluate(p_pin, y);
   const PumpElement& pump = std::get<PumpElement>(d.feedline[pump_index_]);
 
-  Matrix42d m = Matrix42d::Zero();
+  MatrixXd m(4, columns);
   const double rho_h = rho * d.tank.liquid_height;
-  m(0, 0) = rho_h * (q1v(0) + f1_area_);  // F1 / s
-  m(0, 1) = rho_h * q1v(1);
-  m.row(1) = d.tank.outlet_area * p1v.transpose();                   // F2 / s
-  m.row(2) = -parallel_pumps_ * pump.inlet_area * pinv.transpose();  // F3 / s
-  return m;                                                          // F4 / s -> 0
+  for (Eigen::Index j = 0; j < columns; ++j) {
+    const double f1_area = j == 0 ? f1_area_ : 0.0;
+    m(0, j) = rho_h * (q1v(j) + f1_area);                    // F1 / s
+    m(1, j) = d.tank.outlet_area * p1v(j);                   // F2 / s
+    m(2, j) = -parallel_pumps_ * pump.inlet_area * pinv(j);  // F3 / s
+    m(3, j) = 0.0;                                           // F4 / s -> 0
+  }
+  return m;
 }
 
 }  // namespace lvstab::propulsion

@@ -41,30 +41,46 @@ void checkDofs(const SparseMatrixd& m, const CouplingDofs& dofs) {
                     "found {} x {}",
                     m.rows(), m.cols()));
   }
-  const auto check = [&](Eigen::Index dof, const char* what) {
-    if (dof < 0 || dof >= m.rows()) {
-      throw InputError(
-          fmt::format("effective mass: {} DOF index {} out of range [0, {})", what, dof, m.rows()));
+  const auto check = [&](const std::vector<Eigen::Index>& list, const char* what) {
+    for (std::size_t k = 0; k < list.size(); ++k) {
+      if (list[k] < 0 || list[k] >= m.rows()) {
+        throw InputError(
+            fmt::format("effective mass: {} DOF index {} (entry {}) out of range [0, {})", what,
+                        list[k], k, m.rows()));
+      }
     }
   };
-  check(dofs.tank, "tank");
-  check(dofs.pump, "pump");
-  check(dofs.chamber, "chamber");
+  check(dofs.forceDofs(), "force");
+  check(dofs.velocityDofs(), "velocity");
+  if (dofs.cols() < 2) {
+    throw InputError(
+        fmt::format("effective mass: expected at least the tank and pump velocity DOFs, found {}",
+                    dofs.cols()));
+  }
+}
+
+void checkSize(const CouplingDofs& dofs, const MatrixXd& added_mass) {
+  if (added_mass.rows() != dofs.rows() || added_mass.cols() != dofs.cols()) {
+    throw InputError(fmt::format(
+        "effective mass: M_pq is {} x {}, but the coupling DOFs have {} force rows and {} velocity "
+        "columns",
+        added_mass.rows(), added_mass.cols(), dofs.rows(), dofs.cols()));
+  }
 }
 
 }  // namespace
 
 SparseMatrixd effectiveMass(const SparseMatrixd& structural_mass, const CouplingDofs& dofs,
-                            const Matrix42d& added_mass) {
+                            const MatrixXd& added_mass) {
   checkDofs(structural_mass, dofs);
-  // L_sp: rows 0,1 -> tank, 2 -> pump, 3 -> chamber; L_qs: columns tank, pump.
-  const Eigen::Index row_dof[4] = {dofs.tank, dofs.tank, dofs.pump, dofs.chamber};
-  const Eigen::Index col_dof[2] = {dofs.tank, dofs.pump};
+  checkSize(dofs, added_mass);
+  // L_sp puts row i on forceDofs()[i]; L_qs takes column j from velocityDofs()[j].
   std::vector<Eigen::Triplet<double>> triplets;
-  for (int i = 0; i < 4; ++i) {
-    for (int j = 0; j < 2; ++j) {
+  for (Eigen::Index i = 0; i < dofs.rows(); ++i) {
+    for (Eigen::Index j = 0; j < dofs.cols(); ++j) {
       if (added_mass(i, j) != 0.0) {
-        triplets.emplace_back(row_dof[i], col_dof[j], -added_mass(i, j));
+        triplets.emplace_back(dofs.forceDofs()[static_cast<std::size_t>(i)],
+                              dofs.velocityDofs()[static_cast<std::size_t>(j)], -added_mass(i, j));
       }
     }
   }
@@ -75,18 +91,20 @@ SparseMatrixd effectiveMass(const SparseMatrixd& structural_mass, const Coupling
 }
 
 EffectiveMassReport checkEffectiveMass(const FeedSystem& feed, const SparseMatrixd& structural_mass,
-                                       const CouplingDofs& dofs, const Matrix42d& added_mass) {
+                                       const CouplingDofs& dofs, const MatrixXd& added_mass) {
   if (!added_mass.allFinite()) {
     throw InputError("effective mass: the propulsion added mass M_pq is not finite");
   }
   const SparseMatrixd mss = effectiveMass(structural_mass, dofs, added_mass);
   const SparseMatrixd correction = structural_mass - mss;  // L_sp M_pq L_qs
+  const Eigen::Index tank = dofs.velocityDofs()[0];
+  const Eigen::Index pump = dofs.velocityDofs()[1];
 
   EffectiveMassReport report;
-  report.structural_tank_mass = structural_mass.coeff(dofs.tank, dofs.tank);
-  report.added_tank_mass = correction.coeff(dofs.tank, dofs.tank);
-  report.structural_pump_mass = structural_mass.coeff(dofs.pump, dofs.pump);
-  report.added_pump_mass = correction.coeff(dofs.pump, dofs.pump);
+  report.structural_tank_mass = structural_mass.coeff(tank, tank);
+  report.added_tank_mass = correction.coeff(tank, tank);
+  report.structural_pump_mass = structural_mass.coeff(pump, pump);
+  report.added_pump_mass = correction.coeff(pump, pump);
 
   const double rho_h_at =
       feed.density() * feed.tank().liquid_height * feed.tank().area;  // liquid column, kg
@@ -101,12 +119,17 @@ EffectiveMassReport checkEffectiveMass(const FeedSystem& feed, const SparseMatri
         "problem has spurious fast real divergent roots",
         node, dof, structural, added, feed.tankNode(), rho_h_at));
   };
-  // Node by node first: a non-positive diagonal names the culprit directly.
-  if (!(report.structural_tank_mass - report.added_tank_mass > 0.0)) {
-    fail(feed.tankNode(), dofs.tank, report.structural_tank_mass, report.added_tank_mass);
-  }
-  if (!(report.structural_pump_mass - report.added_pump_mass > 0.0)) {
-    fail(feed.pumpNode(), dofs.pump, report.structural_pump_mass, report.added_pump_mass);
+  // Node by node first (every velocity column's node): a non-positive diagonal names the
+  // culprit directly.
+  const std::vector<std::string>& nodes = feed.velocityNodes();
+  const auto node_name = [&](std::size_t j) {
+    return j < nodes.size() ? nodes[j] : fmt::format("velocity column {}", j);
+  };
+  for (std::size_t j = 0; j < dofs.velocityDofs().size(); ++j) {
+    const Eigen::Index dof = dofs.velocityDofs()[j];
+    const double structural = structural_mass.coeff(dof, dof);
+    const double added = correction.coeff(dof, dof);
+    if (!(structural - added > 0.0)) fail(node_name(j), dof, structural, added);
   }
   // Then the whole matrix: LDL^T of the symmetric part (x^T M_ss x > 0 for all x).
   const SparseMatrixd sym = 0.5 * (SparseMatrixd(mss.transpose()) + mss);
@@ -126,12 +149,18 @@ EffectiveMassReport checkEffectiveMass(const FeedSystem& feed, const SparseMatri
           "DOF?): the effective mass of seed eq. 25 cannot be checked");
     }
     // Name the coupling node whose effective/structural ratio is the smallest.
-    const double tank_ratio = 1.0 - report.added_tank_mass / report.structural_tank_mass;
-    const double pump_ratio = 1.0 - report.added_pump_mass / report.structural_pump_mass;
-    if (tank_ratio <= pump_ratio) {
-      fail(feed.tankNode(), dofs.tank, report.structural_tank_mass, report.added_tank_mass);
+    std::size_t worst_column = 0;
+    double worst_ratio = std::numeric_limits<double>::infinity();
+    for (std::size_t j = 0; j < dofs.velocityDofs().size(); ++j) {
+      const Eigen::Index dof = dofs.velocityDofs()[j];
+      const double ratio = 1.0 - correction.coeff(dof, dof) / structural_mass.coeff(dof, dof);
+      if (ratio < worst_ratio) {
+        worst_ratio = ratio;
+        worst_column = j;
+      }
     }
-    fail(feed.pumpNode(), dofs.pump, report.structural_pump_mass, report.added_pump_mass);
+    const Eigen::Index dof = dofs.velocityDofs()[worst_column];
+    fail(node_name(worst_column), dof, structural_mass.coeff(dof, dof), correction.coeff(dof, dof));
   }
   return report;
 }
@@ -145,8 +174,10 @@ EffectiveMassReport checkEffectiveMass(const FeedSystem& feed, const SparseMatri
     report.note =
         "the feed line has a measured element, so the added mass lim R(s)/s is not known "
         "analytically; the fast method checks M_ss with the s-coefficient of its rational fit";
-    report.structural_tank_mass = structural_mass.coeff(dofs.tank, dofs.tank);
-    report.structural_pump_mass = structural_mass.coeff(dofs.pump, dofs.pump);
+    report.structural_tank_mass =
+        structural_mass.coeff(dofs.velocityDofs()[0], dofs.velocityDofs()[0]);
+    report.structural_pump_mass =
+        structural_mass.coeff(dofs.velocityDofs()[1], dofs.velocityDofs()[1]);
     return report;
   }
   return checkEffectiveMass(feed, structural_mass, dofs, feed.asymptoticAddedMass());

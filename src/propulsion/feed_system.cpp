@@ -26,6 +26,12 @@ constexpr int kJunction = 4;
 constexpr int kPump = 5;
 constexpr int kMeasured = 6;
 
+// The velocity columns of the tank node and of the pump node (VelocityColumn), and the
+// force rows F1..F4 (ForceRow).
+constexpr int kTankColumn = static_cast<int>(VelocityColumn::kTank);
+constexpr int kPumpColumn = static_cast<int>(VelocityColumn::kPump);
+constexpr Eigen::Index kForceRows = 4;
+
 // A measured element is usable only where |Re s| <= kAxisTolerance * |s|.
 constexpr double kAxisTolerance = 1e-9;
 
@@ -370,22 +376,40 @@ double inletArea(const Element& e) {
 
 }  // namespace
 
-void FeedSystem::prepareMotion() {
+void FeedSystem::prepareColumns() {
   const FeedSystemDescription& d = description_;
-  motion_.assign(d.feedline.size(), DuctMotion{});
   if (!d.element_nodes.empty() && d.element_nodes.size() != d.feedline.size()) {
     throw InputError(fmt::format("propulsion: {} element nodes for {} feedline elements",
                                  d.element_nodes.size(), d.feedline.size()));
   }
+  velocity_nodes_ = {tankNode(), pumpNode()};
+  if (d.kinematics == Kinematics::kSeed) return;  // the seed's ducts do not move
+  std::vector<std::string> others;
   for (std::size_t i = 0; i < d.element_nodes.size(); ++i) {
     const std::string& node = d.element_nodes[i];
-    if (!node.empty() && node != tankNode() && node != pumpNode()) {
-      throw InputError(fmt::format(
-          "propulsion.{}.node: expected the tank node '{}' or the pump node '{}' (the two "
-          "velocity columns of R(s)), found '{}'",
-          where(i, d.feedline[i]), tankNode(), pumpNode(), node));
-    }
+    if (i == pump_index_ || node.empty() || node == tankNode() || node == pumpNode()) continue;
+    if (std::find(others.begin(), others.end(), node) == others.end()) others.push_back(node);
   }
+  if (!d.node_order.empty()) {
+    const auto rank = [&](const std::string& node) {
+      const auto it = std::find(d.node_order.begin(), d.node_order.end(), node);
+      if (it == d.node_order.end()) {
+        throw InputError(
+            fmt::format("propulsion.feedline: node '{}' is not a node of the structure", node));
+      }
+      return it - d.node_order.begin();
+    };
+    for (const std::string& node : others) (void)rank(node);  // each must be a structural node
+    std::stable_sort(others.begin(), others.end(),
+                     [&](const std::string& a, const std::string& b) { return rank(a) < rank(b); });
+  }
+  velocity_nodes_.insert(velocity_nodes_.end(), others.begin(), others.end());
+}
+
+void FeedSystem::prepareMotion() {
+  const FeedSystemDescription& d = description_;
+  motion_.assign(d.feedline.size(), DuctMotion{});
+  prepareColumns();
   const KinematicsTerms terms = kinematicsTerms();
   if (!terms.node_joints && !terms.inertial_pressure) return;
   const double rho = d.density;
@@ -415,11 +439,14 @@ void FeedSystem::prepareMotion() {
 }
 
 int FeedSystem::columnOf(std::size_t index) const {
-  const int by_rule = index < pump_index_ ? 0 : 1;
+  const int by_rule = index < pump_index_ ? kTankColumn : kPumpColumn;
   if (index == pump_index_ || description_.element_nodes.empty()) return by_rule;
   const std::string& node = description_.element_nodes[index];
-  if (node.empty() || tankNode() == pumpNode()) return by_rule;
-  return node == tankNode() ? 0 : 1;
+  if (node.empty() || (tankNode() == pumpNode() && node == tankNode())) return by_rule;
+  if (node == tankNode()) return kTankColumn;
+  if (node == pumpNode()) return kPumpColumn;
+  const auto it = std::find(velocity_nodes_.begin() + 2, velocity_nodes_.end(), node);
+  return it == velocity_nodes_.end() ? by_rule : static_cast<int>(it - velocity_nodes_.begin());
 }
 
 const std::string& FeedSystem::elementNode(std::size_t index) const {
@@ -427,7 +454,28 @@ const std::string& FeedSystem::elementNode(std::size_t index) const {
     throw InputError(fmt::format("elementNode: index {} out of range (0..{})", index,
                                  description_.feedline.size()));
   }
-  return columnOf(index) == 0 ? tankNode() : pumpNode();
+  const int column = columnOf(index);
+  if (description_.kinematics == Kinematics::kSeed) return column == 0 ? tankNode() : pumpNode();
+  return velocity_nodes_[static_cast<std::size_t>(column)];
+}
+
+std::vector<std::string> FeedSystem::forceNodes() const {
+  return {tankNode(), tankNode(), pumpNode(), chamberNode()};
+}
+
+CouplingDofs couplingDofs(const FeedSystem& feed,
+                          const std::function<Eigen::Index(const std::string&)>& dof_of) {
+  std::vector<Eigen::Index> rows;
+  std::vector<Eigen::Index> columns;
+  for (const std::string& node : feed.forceNodes()) rows.push_back(dof_of(node));
+  for (const std::string& node : feed.velocityNodes()) columns.push_back(dof_of(node));
+  return CouplingDofs(std::move(rows), std::move(columns));
+}
+
+const std::vector<std::string>& FeedSystem::forceNames() {
+  static const std::vector<std::string> names = {"F1 tank momentum", "F2 tank pressure", "F3 pump",
+                                                 "F4 thrust"};
+  return names;
 }
 
 KinematicsTerms FeedSystem::kinematicsTerms() const {
@@ -566,10 +614,29 @@ Complex shuntAdmittance(const SweepElement& e, Complex s) {
   return e.kind == kCompliance ? s * e.c[0] : s * e.c[0] / (one + s * e.c[1] + s * s * e.c[2]);
 }
 
-// ---- backward sweep: the chain downstream of a station, p = z q + g_T xdot_T + g_p xdot_p.
+// The sweeps carry the velocity columns of R in blocks of this many (no heap allocation;
+// a chain with more columns is swept once per block).
+constexpr int kSweepBlock = 4;
+
+// The coefficients of the columns base .. base + kSweepBlock - 1 of one sweep quantity.
+struct ColumnBlock {
+  int base = 0;
+  Complex c[kSweepBlock] = {};
+  void add(int column, Complex v) {
+    if (column >= base && column < base + kSweepBlock) c[column - base] += v;
+  }
+  void divide(Complex d) {
+    for (Complex& x : c) x /= d;
+  }
+  void multiply(Complex m) {
+    for (Complex& x : c) x *= m;
+  }
+};
+
+// ---- backward sweep: the chain downstream of a station, p = z q + sum_j g_j xdot_j.
 struct Downstream {
   Complex z;
-  Complex g[2];
+  ColumnBlock g;
 };
 
 void backwardLine(Downstream& w, const SweepElement& e, Complex s) {
@@ -580,9 +647,8 @@ void backwardLine(Downstream& w, const SweepElement& e, Complex s) {
   for (int i = 0; i < e.count; ++i) {
     const Complex d = one + y * w.z;  // shunt at the segment outlet, then the series Z
     w.z = w.z / d + zs;
-    w.g[0] /= d;
-    w.g[1] /= d;
-    w.g[e.motion.column] -= source;
+    w.g.divide(d);
+    w.g.add(e.motion.column, -source);
   }
 }
 
@@ -593,12 +659,11 @@ void backwardDistributed(Downstream& w, const SweepElement& e, Complex s) {
   const LineFunctions f = lineFunctions(series, shunt);
   // Uniform inertial pressure: the particular solution q = k xdot, p = 0.
   const Complex k_part = particularFlow(e.motion.inertial_mass, e.c[3], series, s);
-  w.g[e.motion.column] += w.z * k_part;
+  w.g.add(e.motion.column, w.z * k_part);
   const Complex d = one + w.z * shunt * f.tanhc;
   w.z = (w.z + series * f.tanhc) / d;
-  w.g[0] = w.g[0] * f.sech / d;
-  w.g[1] = w.g[1] * f.sech / d;
-  w.g[e.motion.column] -= w.z * k_part;
+  w.g.multiply(f.sech / d);
+  w.g.add(e.motion.column, -w.z * k_part);
 }
 
 void backwardShunt(Downstream& w, const SweepElement& e, Complex s) {
@@ -606,8 +671,7 @@ void backwardShunt(Downstream& w, const SweepElement& e, Complex s) {
   const Complex y = shuntAdmittance(e, s);
   const Complex d = one + y * w.z;
   w.z = w.z / d;
-  w.g[0] /= d;
-  w.g[1] /= d;
+  w.g.divide(d);
 }
 
 // at_pin: the downstream equivalent at the pump inlet (pump side).
@@ -615,8 +679,8 @@ void backwardPump(Downstream& w, Downstream& at_pin, const SweepElement& e, Comp
                   double pump_injection) {
   const Complex zz = w.z + e.c[0] + s * e.c[1];  // Z + Z_p
   const Complex d = e.c[3] + s * e.c[2] * zz;    // (1 + m) + s C_b (Z + Z_p)
-  w.g[0] /= d;
-  w.g[1] = (zz * pump_injection + w.g[1]) / d;
+  w.g.add(kPumpColumn, zz * pump_injection);
+  w.g.divide(d);
   w.z = zz / d;
   at_pin = w;
 }
@@ -624,15 +688,14 @@ void backwardPump(Downstream& w, Downstream& at_pin, const SweepElement& e, Comp
 void backwardMeasured(Downstream& w, const Matrix2cd& t) {
   const Complex d = t(0, 0) - w.z * t(1, 0);
   w.z = (w.z * t(1, 1) - t(0, 1)) / d;
-  w.g[0] /= d;
-  w.g[1] /= d;
+  w.g.divide(d);
 }
 
 // The joint at the element's inlet: q_before = q_after - A (xdot_new - xdot_old).
 void backwardJoint(Downstream& w, const DuctMotion& mo) {
   if (mo.joint_area == 0.0) return;
-  w.g[mo.column] += w.z * mo.joint_area;
-  w.g[mo.joint_from] -= w.z * mo.joint_area;
+  w.g.add(mo.column, w.z * mo.joint_area);
+  w.g.add(mo.joint_from, -w.z * mo.joint_area);
 }
 
 // One element of the backward sweep, from its outlet to its inlet.
@@ -664,10 +727,10 @@ void backwardStep(Downstream& w, Downstream& at_pin, const SweepElement& e, Comp
   backwardJoint(w, e.motion);
 }
 
-// ---- forward sweep: the chain upstream of a station, p = h_T xdot_T + h_p xdot_p - zu q.
+// ---- forward sweep: the chain upstream of a station, p = sum_j h_j xdot_j - zu q.
 struct Upstream {
   Complex zu;
-  Complex h[2];
+  ColumnBlock h;
 };
 
 void forwardLine(Upstream& w, const SweepElement& e, Complex s) {
@@ -676,12 +739,11 @@ void forwardLine(Upstream& w, const SweepElement& e, Complex s) {
   const Complex y = s * e.c[2];
   const Complex source = s * e.motion.inertial_mass;
   for (int i = 0; i < e.count; ++i) {
-    w.h[e.motion.column] += source;
+    w.h.add(e.motion.column, source);
     w.zu += zs;
     const Complex d = one + w.zu * y;
     w.zu /= d;
-    w.h[0] /= d;
-    w.h[1] /= d;
+    w.h.divide(d);
   }
 }
 
@@ -691,12 +753,11 @@ void forwardDistributed(Upstream& w, const SweepElement& e, Complex s) {
   const Complex shunt = s * e.c[2];
   const LineFunctions f = lineFunctions(series, shunt);
   const Complex k_part = particularFlow(e.motion.inertial_mass, e.c[3], series, s);
-  w.h[e.motion.column] -= w.zu * k_part;
+  w.h.add(e.motion.column, -w.zu * k_part);
   const Complex d = one + w.zu * shunt * f.tanhc;
   w.zu = (w.zu + series * f.tanhc) / d;
-  w.h[0] = w.h[0] * f.sech / d;
-  w.h[1] = w.h[1] * f.sech / d;
-  w.h[e.motion.column] += w.zu * k_part;
+  w.h.multiply(f.sech / d);
+  w.h.add(e.motion.column, w.zu * k_part);
 }
 
 void forwardShunt(Upstream& w, const SweepElement& e, Complex s) {
@@ -704,8 +765,7 @@ void forwardShunt(Upstream& w, const SweepElement& e, Complex s) {
   const Complex y = shuntAdmittance(e, s);
   const Complex d = one + w.zu * y;
   w.zu /= d;
-  w.h[0] /= d;
-  w.h[1] /= d;
+  w.h.divide(d);
 }
 
 // at_pin: the upstream equivalent at the pump inlet (pump side).
@@ -714,8 +774,8 @@ void forwardPump(Upstream& w, Upstream& at_pin, const SweepElement& e, Complex s
   const Complex one(1.0, 0.0);
   at_pin = w;
   const Complex d = one + s * e.c[2] * w.zu;  // 1 + s C_b Zu
-  w.h[0] = e.c[3] * w.h[0] / d;
-  w.h[1] = e.c[3] * (w.h[1] + w.zu * pump_injection) / d;
+  w.h.add(kPumpColumn, w.zu * pump_injection);
+  w.h.multiply(e.c[3] / d);
   w.zu = e.c[3] * w.zu / d + e.c[0] + s * e.c[1];
 }
 
@@ -723,15 +783,14 @@ void forwardMeasured(Upstream& w, const Matrix2cd& t) {
   const Complex det = t(0, 0) * t(1, 1) - t(0, 1) * t(1, 0);
   const Complex d = t(1, 1) - w.zu * t(1, 0);
   w.zu = (w.zu * t(0, 0) - t(0, 1)) / d;
-  w.h[0] = det * w.h[0] / d;
-  w.h[1] = det * w.h[1] / d;
+  w.h.multiply(det / d);
 }
 
 // The joint at the element's inlet: q_after = q_before + A (xdot_new - xdot_old).
 void forwardJoint(Upstream& w, const DuctMotion& mo) {
   if (mo.joint_area == 0.0) return;
-  w.h[mo.column] += w.zu * mo.joint_area;
-  w.h[mo.joint_from] -= w.zu * mo.joint_area;
+  w.h.add(mo.column, w.zu * mo.joint_area);
+  w.h.add(mo.joint_from, -w.zu * mo.joint_area);
 }
 
 // One element of the forward sweep, from its inlet to its outlet.
@@ -781,61 +840,57 @@ struct ForceCoefficients {
 };
 
 // The chain's flows and pressures where the sweeps meet: the tank outlet (q_1), the pump
-// inlet and the chamber; F1..F4 from them per unit xdot_T and xdot_pump.
-Matrix42cd forcesFromSweeps(Complex s, Complex zc, const Downstream& down,
-                            const Downstream& down_pin, const Upstream& up, const Upstream& up_pin,
-                            const ForceCoefficients& k) {
+// inlet and the chamber; F1..F4 from them per unit velocity of each column of the block
+// (column 0 is the tank node, column 1 the pump node), into r.
+void forcesFromSweeps(Complex s, Complex zc, const Downstream& down, const Downstream& down_pin,
+                      const Upstream& up, const Upstream& up_pin, const ForceCoefficients& k,
+                      MatrixXcd& r) {
   // Tank outlet: p1 = s a xT - s b q1 (seed eq. 1) = Z1 q1 + g1 . x.
   const Complex den1 = down.z + s * k.tank_b;
   const Complex den_pin = up_pin.zu + down_pin.z;
   const Complex den_c = up.zu + zc;
-  Matrix42cd r;
-  for (int col = 0; col < 2; ++col) {
-    const double xt = col == 0 ? 1.0 : 0.0;
-    const double xp = col == 1 ? 1.0 : 0.0;
-    const Complex q1 = (s * k.tank_a * xt - down.g[col]) / den1;
+  const int base = down.g.base;
+  const int end = std::min(base + kSweepBlock, static_cast<int>(r.cols()));
+  for (int col = base; col < end; ++col) {
+    const int b = col - base;
+    const double xt = col == kTankColumn ? 1.0 : 0.0;
+    const double xp = col == kPumpColumn ? 1.0 : 0.0;
+    const Complex q1 = (s * k.tank_a * xt - down.g.c[b]) / den1;
     const Complex p1 = s * k.tank_a * xt - s * k.tank_b * q1;
-    const Complex q_pin = (up_pin.h[col] - down_pin.g[col]) / den_pin;
-    const Complex p_pin = down_pin.z * q_pin + down_pin.g[col];
-    const Complex p_c = zc * up.h[col] / den_c;
+    const Complex q_pin = (up_pin.h.c[b] - down_pin.g.c[b]) / den_pin;
+    const Complex p_pin = down_pin.z * q_pin + down_pin.g.c[b];
+    const Complex p_c = zc * up.h.c[b] / den_c;
     r(0, col) = k.rho_h * s * (q1 + k.f1_area * xt);  // F1, seed eq. 4
     r(1, col) = k.outlet_area * p1;                   // F2, seed eq. 5
     r(2, col) = k.np * (-k.ap * p_pin -
                         k.rho * k.qs * (2.0 * q_pin / k.ap + k.pump_velocity_term * xp));  // F3
     r(3, col) = k.thrust * p_c;  // F4, seed eq. 7
   }
-  return r;
 }
 
 }  // namespace
 
-Matrix42cd FeedSystem::velocityImpedance(Complex s) const {
+MatrixXcd FeedSystem::velocityImpedance(Complex s) const {
+  MatrixXcd r(kForceRows, velocityColumns());
+  velocityImpedance(s, r);
+  return r;
+}
+
+void FeedSystem::velocityImpedance(Complex s, MatrixXcd& r) const {
   // Seed eq. 3 solved by two stable sweeps instead of forming T = T_n ... T_1 (whose entries
   // grow like cosh of the electrical length and cancel in the boundary conditions):
   //  * backward, from the chamber: the chain downstream of a station as
-  //    p = Z q + g_T xdot_T + g_p xdot_p;
-  //  * forward, from the tank: the chain upstream as p = h_T xdot_T + h_p xdot_p - Zu q.
+  //    p = Z q + sum_j g_j xdot_j;
+  //  * forward, from the tank: the chain upstream as p = sum_j h_j xdot_j - Zu q.
   // The two meet at the tank outlet (q_1), at the pump inlet and at the chamber. Under
   // kRelative q is the flow relative to the current duct; the lines' inertial pressures and
   // the joints where the node changes enter g and h (docs/propulsion.md, "Kinematics").
+  // The columns are swept kSweepBlock at a time.
+  r.resize(kForceRows, velocityColumns());
   const Complex zc = chamberImpedance(s);
   const auto measured = [&](const Prepared& e) {
     return e.kind == kMeasured ? transfer(e, s) : Matrix2cd::Identity().eval();
   };
-  Downstream down{zc, {Complex(0.0, 0.0), Complex(0.0, 0.0)}};
-  Downstream down_pin{};
-  for (std::size_t k = prepared_.size(); k-- > 0;) {
-    const Prepared& e = prepared_[k];
-    const Matrix2cd t = measured(e);
-    backwardStep(down, down_pin, {e.kind, e.count, e.c, motion_[k], t}, s, pump_injection_);
-  }
-  Upstream up{s * tank_b_, {s * tank_a_, Complex(0.0, 0.0)}};
-  Upstream up_pin{};
-  for (std::size_t k = 0; k < prepared_.size(); ++k) {
-    const Prepared& e = prepared_[k];
-    const Matrix2cd t = measured(e);
-    forwardStep(up, up_pin, {e.kind, e.count, e.c, motion_[k], t}, s, pump_injection_);
-  }
   const FeedSystemDescription& d = description_;
   const ForceCoefficients k{d.density,
                             d.density * d.tank.liquid_height,
@@ -848,7 +903,24 @@ Matrix42cd FeedSystem::velocityImpedance(Complex s) const {
                             tank_a_,
                             tank_b_,
                             f1_area_};
-  return forcesFromSweeps(s, zc, down, down_pin, up, up_pin, k);
+  for (int base = 0; base < velocityColumns(); base += kSweepBlock) {
+    Downstream down{zc, ColumnBlock{base}};
+    Downstream down_pin{};
+    for (std::size_t i = prepared_.size(); i-- > 0;) {
+      const Prepared& e = prepared_[i];
+      const Matrix2cd t = measured(e);
+      backwardStep(down, down_pin, {e.kind, e.count, e.c, motion_[i], t}, s, pump_injection_);
+    }
+    Upstream up{s * tank_b_, ColumnBlock{base}};
+    up.h.add(kTankColumn, s * tank_a_);
+    Upstream up_pin{};
+    for (std::size_t i = 0; i < prepared_.size(); ++i) {
+      const Prepared& e = prepared_[i];
+      const Matrix2cd t = measured(e);
+      forwardStep(up, up_pin, {e.kind, e.count, e.c, motion_[i], t}, s, pump_injection_);
+    }
+    forcesFromSweeps(s, zc, down, down_pin, up, up_pin, k, r);
+  }
 }
 
 Matrix2cd elementTransferMatrix(const Element& element, double density, Complex s) {

@@ -251,17 +251,17 @@ std::optional<Element> readElement(const NodeView& e, int& pumps,
   return std::nullopt;  // unknown type: already reported by requiredChoice
 }
 
-// A feed element's `node` names the tank node or the pump node (R(s) has these two
-// velocity columns).
-void checkElementNodes(const std::vector<NodeView>& elements, const std::string& tank_node,
-                       const std::string& pump_node) {
+// A feed element's `node` names any structural node: the tank node, the pump node, or
+// another node (which adds a velocity column to R(s)).
+void checkElementNodes(const std::vector<NodeView>& elements,
+                       const std::vector<std::string>* structure_nodes) {
   for (const NodeView& e : elements) {
     const std::string node = e.stringOr("node", "");
-    if (node == tank_node || node == pump_node) continue;
-    e.problemAt("node", fmt::format("expected the tank node '{}' or the pump node '{}' (a feed "
-                                    "element moves with one of the two velocity columns of "
-                                    "R(s)), found '{}'",
-                                    tank_node, pump_node, node));
+    if (node.empty()) {
+      e.problemAt("node", "expected the name of a structural node, found an empty name");
+      continue;
+    }
+    checkNode(e, "node", node, structure_nodes);
   }
 }
 
@@ -349,7 +349,6 @@ std::optional<FeedSystem> readPropulsion(const io::NodeView& section,
 
   suction.liquid_height_m = d.tank.liquid_height;
   const NodeView feedline = section.child("feedline");
-  std::string pump_node;
   int pumps = 0;
   long long branches = 1;
   if (!feedline.isAbsent()) {
@@ -363,12 +362,11 @@ std::optional<FeedSystem> readPropulsion(const io::NodeView& section,
       if (!element) continue;
       if (const auto* j = std::get_if<JunctionElement>(&*element)) branches *= j->branches;
       const bool is_pump = std::holds_alternative<PumpElement>(*element);
-      if (const auto* p = std::get_if<PumpElement>(&*element)) pump_node = p->node;
       d.feedline.push_back(std::move(*element));
       d.element_nodes.push_back(is_pump ? std::string() : e.stringOr("node", ""));
       if (!is_pump && e.has("node")) with_node.push_back(e);
     }
-    checkElementNodes(with_node, d.tank.node, pump_node);
+    checkElementNodes(with_node, structure_nodes);
     if (feedline.isSequence() && !elements.empty() && pumps == 0) {
       feedline.problem(
           "no pump element: exactly one {type: pump, node: ..., ...} is required (the pump "
@@ -398,6 +396,7 @@ std::optional<FeedSystem> readPropulsion(const io::NodeView& section,
   }
 
   if (diagnostics.count() != problems_before) return std::nullopt;
+  if (structure_nodes != nullptr) d.node_order = *structure_nodes;  // the column order
   try {
     return FeedSystem(std::move(d));
   } catch (const InputError& error) {

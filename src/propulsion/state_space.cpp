@@ -27,6 +27,9 @@ struct Tolerances {
   // count as zero (the rank of the differential rows).
   static constexpr double kRateRankRelative = 1e-10;
 };
+// The input (velocity column) of the pump node.
+constexpr Eigen::Index kPumpInput = static_cast<Eigen::Index>(VelocityColumn::kPump);
+
 // Upper bound of the network's variables (and rows): the tank, pump and chamber need at most
 // kFixedVariables, a lumped line kVariablesPerSegment per segment, any other element
 // kVariablesPerElement.
@@ -35,12 +38,15 @@ constexpr Eigen::Index kVariablesPerSegment = 2;
 constexpr Eigen::Index kVariablesPerElement = 3;
 
 // A linear expression a.w + ad.w' + b.u + bd.u' in the network variables w and the inputs
-// u = [xdot_T; xdot_pump].
+// u (the velocities of R's columns: tank node, pump node, other element nodes).
 struct Expr {
   Eigen::VectorXd w, wd;
-  Eigen::Vector2d u = Eigen::Vector2d::Zero();
-  Eigen::Vector2d ud = Eigen::Vector2d::Zero();
-  explicit Expr(Eigen::Index n) : w(Eigen::VectorXd::Zero(n)), wd(Eigen::VectorXd::Zero(n)) {}
+  Eigen::VectorXd u, ud;
+  Expr(Eigen::Index n, Eigen::Index inputs)
+      : w(Eigen::VectorXd::Zero(n)),
+        wd(Eigen::VectorXd::Zero(n)),
+        u(Eigen::VectorXd::Zero(inputs)),
+        ud(Eigen::VectorXd::Zero(inputs)) {}
   [[nodiscard]] bool pure() const { return wd.isZero(0.0) && ud.isZero(0.0); }
   Expr& operator*=(double k) {
     w *= k;
@@ -65,12 +71,13 @@ struct Expr {
 // The descriptor system E w' = A w + B u + B1 u', assembled row by row.
 class Network {
  public:
-  explicit Network(Eigen::Index max_vars)
+  Network(Eigen::Index max_vars, Eigen::Index inputs)
       : n_(max_vars),
+        inputs_(inputs),
         e_(Eigen::MatrixXd::Zero(max_vars, max_vars)),
         a_(Eigen::MatrixXd::Zero(max_vars, max_vars)),
-        b_(Eigen::MatrixXd::Zero(max_vars, 2)),
-        b1_(Eigen::MatrixXd::Zero(max_vars, 2)) {}
+        b_(Eigen::MatrixXd::Zero(max_vars, inputs)),
+        b1_(Eigen::MatrixXd::Zero(max_vars, inputs)) {}
 
   Eigen::Index newVariable(std::string name) {
     if (vars_ >= n_) throw InternalError("state-space: variable bound exceeded");
@@ -78,11 +85,11 @@ class Network {
     return vars_++;
   }
   [[nodiscard]] Expr variable(Eigen::Index v) const {
-    Expr x(n_);
+    Expr x(n_, inputs_);
     x.w(v) = 1.0;
     return x;
   }
-  [[nodiscard]] Expr zero() const { return Expr(n_); }
+  [[nodiscard]] Expr zero() const { return Expr(n_, inputs_); }
   // The row 0 = expr.
   void addRow(const Expr& x) {
     if (rows_ >= n_) throw InternalError("state-space: row bound exceeded");
@@ -104,6 +111,7 @@ class Network {
   Eigen::Index vars_ = 0;
   Eigen::Index rows_ = 0;
   Eigen::Index n_;
+  Eigen::Index inputs_;
   Eigen::MatrixXd e_, a_, b_, b1_;
   std::vector<std::string> names_;
 };
@@ -172,11 +180,12 @@ Eigen::Index variableBound(const FeedSystemDescription& d) {
 // The chain written as the network, tank to chamber: the flow q and the pressure p at the
 // current station as expressions in the network variables, and the stations the outputs read.
 struct ChainNetwork {
-  ChainNetwork(const FeedSystemDescription& description, const KinematicsTerms& feed_terms)
+  ChainNetwork(const FeedSystemDescription& description, const KinematicsTerms& feed_terms,
+               Eigen::Index inputs)
       : d(description),
         rho(description.density),
         terms(feed_terms),
-        net(variableBound(description)),
+        net(variableBound(description), inputs),
         q(net.zero()),
         p(net.zero()),
         p1(net.zero()),
@@ -257,7 +266,7 @@ struct ChainNetwork {
       p_pin = p;  // the same pressure, now a state
     }
     p *= 1.0 + pump.gain;
-    if (!terms.node_joints) q.u(1) += pump.inlet_area;  // seed T^S (relative: the joint)
+    if (!terms.node_joints) q.u(kPumpInput) += pump.inlet_area;  // seed T^S (relative: joint)
     series(pump.resistance, pump.inertance, "the pump " + tag);
   }
 
@@ -316,8 +325,7 @@ void assembleChain(const FeedSystem& feed, ChainNetwork& chain) {
 // Outputs F = Cw w + Cd w' + Du u + Dd u' (seed eqs 4-7).
 struct Outputs {
   Eigen::MatrixXd cw, cd;
-  Eigen::Matrix<double, 4, 2> du = Eigen::Matrix<double, 4, 2>::Zero();
-  Eigen::Matrix<double, 4, 2> dd = Eigen::Matrix<double, 4, 2>::Zero();
+  Eigen::MatrixXd du, dd;  // 4 x inputs
 };
 
 Outputs chainOutputs(const FeedSystem& feed, const ChainNetwork& chain) {
@@ -330,6 +338,8 @@ Outputs chainOutputs(const FeedSystem& feed, const ChainNetwork& chain) {
   Outputs o;
   o.cw = Eigen::MatrixXd::Zero(4, nv);
   o.cd = Eigen::MatrixXd::Zero(4, nv);
+  o.du = Eigen::MatrixXd::Zero(4, chain.net.inputs_);
+  o.dd = Eigen::MatrixXd::Zero(4, chain.net.inputs_);
   auto addOutput = [&](int row, double k_w, const Expr& x) {
     o.cw.row(row) += k_w * x.w.head(nv).transpose();
     o.cd.row(row) += k_w * x.wd.head(nv).transpose();
@@ -339,10 +349,10 @@ Outputs chainOutputs(const FeedSystem& feed, const ChainNetwork& chain) {
   // F1 = rho h (q1' + A_1 xdot_T'): q1 is the pure variable f0.
   o.cd(0, chain.f0) += rho * h;
   if (!chain.terms.tank_outlet) o.dd(0, 0) += rho * h * d.tank.outlet_area;
-  addOutput(1, d.tank.outlet_area, chain.p1);                                       // F2
-  addOutput(2, -np * pump.inlet_area, chain.p_pin);                                 // F3
-  addOutput(2, -np * rho * pump.steady_flow * 2.0 / pump.inlet_area, chain.q_pin);  //
-  if (!chain.terms.pump_momentum) o.du(2, 1) += -np * rho * pump.steady_flow;       // seed eq. 6
+  addOutput(1, d.tank.outlet_area, chain.p1);                                           // F2
+  addOutput(2, -np * pump.inlet_area, chain.p_pin);                                     // F3
+  addOutput(2, -np * rho * pump.steady_flow * 2.0 / pump.inlet_area, chain.q_pin);      //
+  if (!chain.terms.pump_momentum) o.du(2, kPumpInput) += -np * rho * pump.steady_flow;  // eq. 6
   addOutput(3, d.engines * d.chamber.throat_area * d.chamber.thrust_coefficient, chain.pc);  // F4
   return o;
 }
@@ -424,7 +434,8 @@ struct Reduced {
 bool eliminateAlgebraic(const Descriptor& sys, Eigen::Index rank, Reduced& r) {
   const Eigen::Index nv = sys.e.rows();
   const Eigen::Index nd = static_cast<Eigen::Index>(sys.dv.size());
-  const Indices all_b = {0, 1};
+  const Eigen::Index ni = sys.b.cols();
+  const Indices all_b = allIndices(ni);
   Indices dr, ar;
   for (Eigen::Index i = 0; i < nv; ++i) (i < rank ? dr : ar).push_back(i);
   const Eigen::MatrixXd edd = pick(sys.e, dr, sys.dv);
@@ -435,19 +446,19 @@ bool eliminateAlgebraic(const Descriptor& sys, Eigen::Index rank, Reduced& r) {
   const Eigen::MatrixXd bd = pick(sys.b, dr, all_b), ba = pick(sys.b, ar, all_b);
   const Eigen::MatrixXd b1d = pick(sys.b1, dr, all_b), b1a = pick(sys.b1, ar, all_b);
   // x_a = -A_aa^-1 (A_ad x_d + B_a u + B1_a u').
-  Eigen::MatrixXd rhs(static_cast<Eigen::Index>(ar.size()), aad.cols() + 4);
+  Eigen::MatrixXd rhs(static_cast<Eigen::Index>(ar.size()), aad.cols() + 2 * ni);
   rhs << aad, ba, b1a;
   const Eigen::MatrixXd xa = -solveScaled(aaa, rhs);  // [X_ad, X_au, X_au']
   r.xad = xa.leftCols(nd);
-  r.xau = xa.middleCols(nd, 2);
-  r.xau1 = xa.rightCols(2);
+  r.xau = xa.middleCols(nd, ni);
+  r.xau1 = xa.rightCols(ni);
   // E_dd x_d' = (A_dd + A_da X_ad) x_d + (B_d + A_da X_au) u + (B1_d + A_da X_au') u'.
-  Eigen::MatrixXd rhs2(nd, nd + 4);
+  Eigen::MatrixXd rhs2(nd, nd + 2 * ni);
   rhs2 << add + ada * r.xad, bd + ada * r.xau, b1d + ada * r.xau1;
   const Eigen::MatrixXd sol = solveScaled(edd, rhs2);
   r.ahat = sol.leftCols(nd);
-  r.bhat = sol.middleCols(nd, 2);
-  r.b1hat = sol.rightCols(2);
+  r.bhat = sol.middleCols(nd, ni);
+  r.b1hat = sol.rightCols(ni);
   return true;
 }
 
@@ -490,9 +501,9 @@ StateSpaceResult unsupported(const std::string& why) {
 
 }  // namespace
 
-Matrix42cd LumpedStateSpace::evaluate(Complex s) const {
+MatrixXcd LumpedStateSpace::evaluate(Complex s) const {
   const Eigen::Index n = A.rows();
-  Matrix42cd r = D.cast<Complex>() + s * D1.cast<Complex>();
+  MatrixXcd r = D.cast<Complex>() + s * D1.cast<Complex>();
   if (n == 0) return r;
   const Eigen::MatrixXcd m = s * Eigen::MatrixXcd::Identity(n, n) - A.cast<Complex>();
   const Eigen::MatrixXcd x = m.partialPivLu().solve(B.cast<Complex>());
@@ -506,7 +517,7 @@ StateSpaceResult lumpedStateSpace(const FeedSystem& feed) {
                   "the state-space route needs a lumped chain: the model has a distributed line, a "
                   "chamber delay or a measured element (R(s) from the chain is still available)");
   }
-  ChainNetwork chain(feed.description(), feed.kinematicsTerms());
+  ChainNetwork chain(feed.description(), feed.kinematicsTerms(), feed.velocityColumns());
   assembleChain(feed, chain);
   const Outputs outputs = chainOutputs(feed, chain);
   Descriptor sys = descriptorOf(chain.net);

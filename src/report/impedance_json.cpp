@@ -13,16 +13,24 @@
 
 namespace lvstab::report {
 
-const std::array<const char*, 4> kImpedanceRowNames = {
-    "F1 tank momentum (tank node)", "F2 tank outlet pressure (tank node)", "F3 pump (pump node)",
-    "F4 thrust (chamber node)"};
-const std::array<const char*, 2> kImpedanceColumnNames = {"xdot_T (tank node velocity)",
-                                                          "xdot_pump (pump node velocity)"};
+std::vector<std::string> impedanceRowNames(const propulsion::FeedSystem& feed) {
+  return {fmt::format("F1 tank momentum (tank node '{}')", feed.tankNode()),
+          fmt::format("F2 tank outlet pressure (tank node '{}')", feed.tankNode()),
+          fmt::format("F3 pump (pump node '{}')", feed.pumpNode()),
+          fmt::format("F4 thrust (chamber node '{}')", feed.chamberNode())};
+}
+
+std::vector<std::string> impedanceColumnNames(const propulsion::FeedSystem& feed) {
+  std::vector<std::string> names;
+  const std::vector<std::string>& nodes = feed.velocityNodes();
+  for (std::size_t j = 0; j < nodes.size(); ++j) {
+    const char* role = j == 0 ? "tank node" : (j == 1 ? "pump node" : "feed element node");
+    names.push_back(fmt::format("xdot of '{}' ({})", nodes[j], role));
+  }
+  return names;
+}
 
 namespace {
-
-constexpr int kRows = 4;
-constexpr int kColumns = 2;
 
 double phaseDeg(Complex z) { return std::arg(z) * 180.0 / std::numbers::pi; }
 
@@ -62,26 +70,30 @@ ImpedanceTable impedanceTable(const propulsion::FeedSystem& feed, const Impedanc
   ImpedanceTable table;
   table.frequency_hz = grid.frequenciesHz();
   table.R.reserve(table.frequency_hz.size());
+  table.row_names = impedanceRowNames(feed);
+  table.column_names = impedanceColumnNames(feed);
+  table.row_nodes = feed.forceNodes();
+  table.column_nodes = feed.velocityNodes();
   for (const double f : table.frequency_hz) {
-    const Matrix42cd r = feed.velocityImpedance(Complex(0.0, radPerSecondFromHz(f)));
+    MatrixXcd r = feed.velocityImpedance(Complex(0.0, radPerSecondFromHz(f)));
     if (!r.allFinite()) {
       throw InputError(fmt::format(
           "R(j omega) is not finite at {} Hz (a pole of R on the imaginary axis: an undamped "
           "propulsion mode); move the grid or add damping",
           f));
     }
-    table.R.push_back(r);
+    table.R.push_back(std::move(r));
   }
   return table;
 }
 
 nlohmann::json impedanceJson(const ImpedanceTable& table) {
   nlohmann::json values = nlohmann::json::array();
-  for (const Matrix42cd& m : table.R) {
+  for (const MatrixXcd& m : table.R) {
     nlohmann::json rows = nlohmann::json::array();
-    for (int i = 0; i < kRows; ++i) {
+    for (Eigen::Index i = 0; i < m.rows(); ++i) {
       nlohmann::json row = nlohmann::json::array();
-      for (int j = 0; j < kColumns; ++j) row.push_back(complexToJson(m(i, j)));
+      for (Eigen::Index j = 0; j < m.cols(); ++j) row.push_back(complexToJson(m(i, j)));
       rows.push_back(row);
     }
     values.push_back(rows);
@@ -90,17 +102,20 @@ nlohmann::json impedanceJson(const ImpedanceTable& table) {
   doc["frequency_hz"] = table.frequency_hz;
   doc["R"] = values;
   doc["layout"] = "R[k][i][j] = [re, im] at frequency_hz[k]; i: force row, j: velocity column";
-  doc["rows"] = std::vector<std::string>(kImpedanceRowNames.begin(), kImpedanceRowNames.end());
-  doc["columns"] =
-      std::vector<std::string>(kImpedanceColumnNames.begin(), kImpedanceColumnNames.end());
+  doc["rows"] = table.row_names;
+  doc["columns"] = table.column_names;
+  doc["row_nodes"] = table.row_nodes;
+  doc["column_nodes"] = table.column_nodes;
   doc["units"] = "N s/m (force per velocity); R = F / xdot";
   return doc;
 }
 
 std::string impedanceCsv(const ImpedanceTable& table) {
+  const Eigen::Index rows = static_cast<Eigen::Index>(table.row_names.size());
+  const Eigen::Index cols = static_cast<Eigen::Index>(table.column_names.size());
   std::vector<io::CsvColumn> columns = {{"frequency", "Hz"}};
-  for (int i = 0; i < kRows; ++i) {
-    for (int j = 0; j < kColumns; ++j) {
+  for (Eigen::Index i = 0; i < rows; ++i) {
+    for (Eigen::Index j = 0; j < cols; ++j) {
       columns.push_back({fmt::format("R{}{}_abs", i + 1, j + 1), "N s/m"});
       columns.push_back({fmt::format("R{}{}_phase", i + 1, j + 1), "deg"});
     }
@@ -108,8 +123,8 @@ std::string impedanceCsv(const ImpedanceTable& table) {
   io::CsvWriter csv(std::move(columns));
   for (std::size_t k = 0; k < table.frequency_hz.size(); ++k) {
     csv.number(table.frequency_hz[k]);
-    for (int i = 0; i < kRows; ++i) {
-      for (int j = 0; j < kColumns; ++j) {
+    for (Eigen::Index i = 0; i < rows; ++i) {
+      for (Eigen::Index j = 0; j < cols; ++j) {
         csv.number(std::abs(table.R[k](i, j))).number(phaseDeg(table.R[k](i, j)));
       }
     }

@@ -86,7 +86,7 @@ std::vector<Figure> impedanceFigures(const pogo::CoupledProblem& problem,
   if (!result.fast) return figures;
   const pogo::Band& band = result.options.band;
   const std::vector<double> f_hz = logSpaced(band.fmin_hz, band.fmax_hz, options.response_points);
-  std::vector<Matrix42cd> exact, fitted;
+  std::vector<MatrixXcd> exact, fitted;
   for (const double f : f_hz) {
     const Complex s(0.0, kTwoPi * f);
     exact.push_back(problem.impedance(s));

@@ -82,8 +82,8 @@ TEST(VehiclePogo, CouplingDofsAreTheTankPumpAndChamberNodes) {
   const model::Vehicle v = model::loadVehicleText(kTwoNodes, "v.yaml");
   ASSERT_TRUE(v.coupling_dofs);
   EXPECT_EQ(*v.coupling_dofs, (CouplingDofs{0, 1, 1}));
-  EXPECT_EQ(v.coupling_dofs->forceDofs(), (std::array<Eigen::Index, 4>{0, 0, 1, 1}));
-  EXPECT_EQ(v.coupling_dofs->velocityDofs(), (std::array<Eigen::Index, 2>{0, 1}));
+  EXPECT_EQ(v.coupling_dofs->forceDofs(), (std::vector<Eigen::Index>{0, 0, 1, 1}));
+  EXPECT_EQ(v.coupling_dofs->velocityDofs(), (std::vector<Eigen::Index>{0, 1}));
   const CoupledProblem problem = coupledProblem(v);
   EXPECT_EQ(problem.dofs(), *v.coupling_dofs);
 }

@@ -59,8 +59,8 @@ void expectSameVehicle(const Vehicle& a, const Vehicle& b) {
   EXPECT_LE((Ka - Kb).norm(), kReadTolerance * Kb.norm());
   EXPECT_EQ(a.structure->damping().describe(), b.structure->damping().describe());
   for (const Complex s : {Complex(0.0, 2.0 * M_PI * 12.0), Complex(-3.0, 2.0 * M_PI * 40.0)}) {
-    const Matrix42cd Ra = a.propulsion->velocityImpedance(s);
-    const Matrix42cd Rb = b.propulsion->velocityImpedance(s);
+    const MatrixXcd Ra = a.propulsion->velocityImpedance(s);
+    const MatrixXcd Rb = b.propulsion->velocityImpedance(s);
     EXPECT_LE((Ra - Rb).norm(), kReadTolerance * Rb.norm()) << s;
   }
   EXPECT_DOUBLE_EQ(a.pogo.options.band.fmax_hz, b.pogo.options.band.fmax_hz);

@@ -26,9 +26,9 @@ TEST(Vehicle, ReadsAndCrossChecksSections) {
   ASSERT_TRUE(vehicle.structure.has_value());
   ASSERT_TRUE(vehicle.propulsion.has_value());
   ASSERT_TRUE(vehicle.coupling_dofs.has_value());
-  EXPECT_EQ(vehicle.coupling_dofs->tank, 0);
-  EXPECT_EQ(vehicle.coupling_dofs->pump, 1);
-  EXPECT_EQ(vehicle.coupling_dofs->chamber, 1);
+  EXPECT_EQ(vehicle.coupling_dofs->velocityDofs(),
+            (std::vector<Eigen::Index>{0, 1}));         // tank, pump
+  EXPECT_EQ(vehicle.coupling_dofs->forceDofs()[3], 1);  // chamber
   EXPECT_TRUE(vehicle.effective_mass.has_value());
   const std::string summary = summarize(vehicle);
   EXPECT_NE(summary.find("structure: 2 DOFs, total mass 23000.0 kg"), std::string::npos) << summary;

@@ -189,7 +189,7 @@ TEST(ExactMethod, DecoupledLimitGivesStructuralEigenvalues) {
   MatrixXd kk(2, 2);
   kk << k, -k, -k, k;
   const CoupledProblem problem(m, beta * kk, kk, CouplingDofs{0, 1, 1},
-                               [](Complex) { return Matrix42cd::Zero().eval(); });
+                               [](Complex) { return MatrixXcd::Zero(4, 2).eval(); });
   Band band;
   band.fmin_hz = 1.0;
   band.fmax_hz = 60.0;

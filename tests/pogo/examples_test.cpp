@@ -64,11 +64,13 @@ TEST(Examples, CoarseGridIsDoubledUntilTheFitMeetsItsTolerance) {
   Eigen::Matrix<double, 8, 1> norm2 = Eigen::Matrix<double, 8, 1>::Zero();
   for (int k = 0; k <= 2000; ++k) {
     const Complex s(0.0, kTwoPi * (0.5 + 89.5 * k / 2000.0));
-    const Matrix42cd exact = problem.impedance(s) / s;
-    const Matrix42cd fitted = fast.fit.evaluate(s) / s;
+    const MatrixXcd exact = problem.impedance(s);
+    const MatrixXcd fitted = fast.fit.evaluate(s);
     for (Eigen::Index e = 0; e < 8; ++e) {
-      error2(e) += std::norm(fitted(e / 2, e % 2) - exact(e / 2, e % 2));
-      norm2(e) += std::norm(exact(e / 2, e % 2));
+      const Complex exact_over_s = exact(e / 2, e % 2) / s;
+      const Complex fitted_over_s = fitted(e / 2, e % 2) / s;
+      error2(e) += std::norm(fitted_over_s - exact_over_s);
+      norm2(e) += std::norm(exact_over_s);
     }
   }
   const double worst_entry = error2.cwiseQuotient(norm2).cwiseSqrt().maxCoeff();

@@ -49,7 +49,7 @@ TEST(FastMethod, FitFromACoarseGridHoldsOnAGridItNeverSaw) {
   const CoupledProblem problem(
       MatrixXd::Constant(1, 1, line.m), MatrixXd::Constant(1, 1, line.c),
       MatrixXd::Constant(1, 1, line.k), CouplingDofs{0, 0, 0}, [=](Complex s) {
-        Matrix42cd r = Matrix42cd::Zero();
+        MatrixXcd r = MatrixXcd::Zero(4, 2);
         r(3, 0) = b * s * std::exp(-s * tau) / (s * s + 2.0 * z * w * s + w * w) + mu * s;
         return r;
       });

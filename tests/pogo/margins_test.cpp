@@ -37,7 +37,7 @@ struct OneDof {
     const OneDof self = *this;
     // Only entry (1,1) of R is non-zero; every coupling DOF is the single DOF.
     return CoupledProblem(mm, cc, kk, CouplingDofs{0, 0, 0}, [self](Complex s) {
-      Matrix42cd rr = Matrix42cd::Zero();
+      MatrixXcd rr = MatrixXcd::Zero(4, 2);
       rr(0, 0) = self.coupling(s);
       return rr;
     });

@@ -48,7 +48,7 @@ struct CrossingCase {
     const double b = b_share * m * wp * wp;
     const double z = zp;
     return CoupledProblem(mm, cc, kk, CouplingDofs{0, 0, 0}, [b, z, wp](Complex s) {
-      Matrix42cd r = Matrix42cd::Zero();
+      MatrixXcd r = MatrixXcd::Zero(4, 2);
       r(3, 0) = b * s / (s * s + 2.0 * z * wp * s + wp * wp);
       return r;
     });
@@ -58,7 +58,7 @@ struct CrossingCase {
 /// The null vector of T(s) (physical DOFs) from a full SVD: independent of the tracker.
 VectorXcd nullVector(const CoupledProblem& p, Complex s) {
   MatrixXcd t(p.size(), p.size());
-  const Matrix42cd r = p.impedance(s);
+  const MatrixXcd r = p.impedance(s);
   t = (s * s) * p.mass().cast<Complex>() + s * p.damping().cast<Complex>() +
       p.stiffness().cast<Complex>();
   const CouplingDofs& d = p.dofs();

@@ -38,7 +38,7 @@ struct OneModeLine {
   [[nodiscard]] ImpedanceFunction impedance() const {
     const double bb = b, z = zp, w = wp, u = mu;
     return [bb, z, w, u](Complex s) {
-      Matrix42cd r = Matrix42cd::Zero();
+      MatrixXcd r = MatrixXcd::Zero(4, 2);
       r(3, 0) = bb * s / (s * s + 2.0 * z * w * s + w * w) + u * s;
       return r;
     };
@@ -73,7 +73,7 @@ struct RealPoleLine {
     return CoupledProblem(MatrixXd::Constant(1, 1, m), MatrixXd::Constant(1, 1, c),
                           MatrixXd::Constant(1, 1, k), CouplingDofs{0, 0, 0},
                           [bb, aa, u](Complex s) {
-                            Matrix42cd r = Matrix42cd::Zero();
+                            MatrixXcd r = MatrixXcd::Zero(4, 2);
                             r(3, 0) = bb * s / (s + aa) + u * s;
                             return r;
                           });
@@ -108,18 +108,18 @@ inline CoupledProblem threeMassProblem(double delay_s = 0.0) {
   v2 << Complex(0.7, 0.3), Complex(-1.0, 0.0);
   const Eigen::Matrix<Complex, 4, 2> c1 = 3.0e3 * u1 * v1;
   const Eigen::Matrix<Complex, 4, 2> c2 = 5.0e3 * u2 * v2;
-  Matrix42cd c3 = Matrix42cd::Zero();
+  MatrixXcd c3 = MatrixXcd::Zero(4, 2);
   c3(0, 0) = 4.0e4;
   c3(3, 1) = -2.0e4;
   MatrixXd added = MatrixXd::Zero(4, 2);
   added(0, 0) = 800.0;
   added(3, 1) = 50.0;
   const auto r = [=](Complex s) {
-    Matrix42cd h = added.cast<Complex>();
+    MatrixXcd h = added.cast<Complex>();
     h += c1 / (s - poles[0]) + c1.conjugate() / (s - std::conj(poles[0]));
     h += c2 / (s - poles[1]) + c2.conjugate() / (s - std::conj(poles[1]));
     h += c3 / (s - real_pole);
-    Matrix42cd out = s * h;
+    MatrixXcd out = s * h;
     if (delay_s > 0.0) out.row(3) *= std::exp(-s * delay_s);
     return out;
   };

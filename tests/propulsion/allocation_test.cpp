@@ -1,4 +1,5 @@
-// velocityImpedance() must not allocate: it runs in the inner loops of the POGO solvers.
+// velocityImpedance(s, r) must not allocate once r has its size: it runs in the inner loops of
+// the POGO solvers.
 // This file replaces the global operator new of the test program to count allocations.
 #include <gtest/gtest.h>
 
@@ -39,9 +40,13 @@ TEST(FeedSystemAllocation, VelocityImpedanceDoesNotAllocate) {
   std::optional<FeedSystem> feed = readPropulsion(doc->root().child("propulsion"), nullptr);
   doc->throwIfProblems();
   ASSERT_TRUE(feed.has_value());
-  Matrix42cd sum = Matrix42cd::Zero();
+  MatrixXcd sum = MatrixXcd::Zero(4, feed->velocityColumns());
+  MatrixXcd r(4, feed->velocityColumns());
   const long before = g_allocations.load();
-  for (int k = 1; k <= 100; ++k) sum += feed->velocityImpedance(Complex(-1.0, 10.0 * k));
+  for (int k = 1; k <= 100; ++k) {
+    feed->velocityImpedance(Complex(-1.0, 10.0 * k), r);
+    sum += r;
+  }
   const long after = g_allocations.load();
   EXPECT_EQ(after - before, 0);
   EXPECT_TRUE(sum.allFinite());

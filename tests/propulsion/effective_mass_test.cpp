@@ -48,7 +48,7 @@ TEST(EffectiveMass, TankNodeCarryingTheLiquidPasses) {
   EXPECT_LT(r.added_tank_mass, liquid);
   EXPECT_NE(r.briefReport().find("positive definite"), std::string::npos);
   // M_ss by definition: only the coupling entries change.
-  const Matrix42d m = feed.asymptoticAddedMass();
+  const MatrixXd m = feed.asymptoticAddedMass();
   const Eigen::MatrixXd mss = Eigen::MatrixXd(effectiveMass(chainMass(1.0), dofs, m));
   Eigen::MatrixXd expected = Eigen::MatrixXd(chainMass(1.0));
   expected(1, 1) -= m(0, 0) + m(1, 0);
@@ -77,7 +77,7 @@ TEST(EffectiveMass, TankNodeWithoutTheLiquidIsRejected) {
 TEST(EffectiveMass, IndefiniteOnlyThroughTheCouplingBlock) {
   // Diagonals positive, but the off-diagonal coupling makes sym(M_ss) indefinite.
   const FeedSystem feed = exampleSystem();
-  Matrix42d m = Matrix42d::Zero();
+  MatrixXd m = MatrixXd::Zero(4, 2);
   m(0, 0) = 900.0;   // tank-tank
   m(0, 1) = 5000.0;  // tank row, pump column
   m(2, 0) = 5000.0;  // pump row, tank column
@@ -106,7 +106,7 @@ TEST(EffectiveMass, MeasuredElementIsReportedAsNotChecked) {
   EXPECT_FALSE(r.checked);
   EXPECT_THAT(r.briefReport(), HasSubstr("not checked"));
   // With an M_pq given (e.g. from a fit) the check is made.
-  Matrix42d fitted = Matrix42d::Zero();
+  MatrixXd fitted = MatrixXd::Zero(4, 2);
   fitted(0, 0) = 9000.0;
   EXPECT_THROW((void)checkEffectiveMass(feed, chainMass(5000.0), CouplingDofs{1, 2, 3}, fitted),
                ModelInconsistencyError);

@@ -167,8 +167,8 @@ TEST(FeedSystem, ChainIsTheProductOfItsElements) {
 TEST(FeedSystem, ConjugateSymmetry) {
   const FeedSystem feed = exampleSystem();
   for (const Complex s : samplePoints()) {
-    const Matrix42cd r = feed.velocityImpedance(s);
-    const Matrix42cd rc = feed.velocityImpedance(std::conj(s));
+    const MatrixXcd r = feed.velocityImpedance(s);
+    const MatrixXcd rc = feed.velocityImpedance(std::conj(s));
     EXPECT_TRUE(cnear(rc, r.conjugate(), kRoundOff, Tolerance::kRelative)) << s;
     EXPECT_TRUE(r.allFinite());
   }
@@ -208,7 +208,7 @@ TEST(FeedSystem, ForcesOfAMinimalChainByHand) {
     f << rho * h * s * (q1 + a1 * xt), a1 * p1,
         3.0 * (-p.inlet_area * p1 - rho * p.steady_flow * (2.0 * (q1 / 3.0) / p.inlet_area + xp)),
         3.0 * 0.05 * 1.8 * pc;
-    const Matrix42cd r = feed.velocityImpedance(s);
+    const MatrixXcd r = feed.velocityImpedance(s);
     EXPECT_TRUE(cnear(r.col(col), f, kRoundOff, Tolerance::kRelative)) << "column " << col;
   }
 }
@@ -332,11 +332,11 @@ TEST(FeedSystem, AsymptoticAddedMassMatchesTheLimit) {
     systems.emplace_back(d);
   }
   for (const FeedSystem& feed : systems) {
-    const Matrix42d m = feed.asymptoticAddedMass();
+    const MatrixXd m = feed.asymptoticAddedMass();
     const double sigma = 2e5;
-    const Matrix42cd r1 = feed.velocityImpedance(Complex(sigma, 0.0)) / sigma;
-    const Matrix42cd r2 = feed.velocityImpedance(Complex(2.0 * sigma, 0.0)) / (2.0 * sigma);
-    const Matrix42cd extrapolated = 2.0 * r2 - r1;
+    const MatrixXcd r1 = feed.velocityImpedance(Complex(sigma, 0.0)) / sigma;
+    const MatrixXcd r2 = feed.velocityImpedance(Complex(2.0 * sigma, 0.0)) / (2.0 * sigma);
+    const MatrixXcd extrapolated = 2.0 * r2 - r1;
     EXPECT_TRUE(cnear(Eigen::MatrixXcd(extrapolated), Eigen::MatrixXcd(m.cast<Complex>()), 1e-5,
                       Tolerance::kRelative));
     EXPECT_EQ(m.row(3).norm(), 0.0);
@@ -350,11 +350,11 @@ TEST(FeedSystem, AsymptoticAddedMassWithDistributedLineAndDelay) {
   d.feedline = {DistributedLineElement{6.0, 0.05, 1000.0, 0.0}, simplePump(1e-8, 1.0, 1e6, 2e4),
                 LineElement{2.0, 0.02, 1100.0, 1e6, 1}};
   const FeedSystem feed(d);
-  const Matrix42d m = feed.asymptoticAddedMass();
+  const MatrixXd m = feed.asymptoticAddedMass();
   // Zin -> Zc of the line: R(s)/s = M + O(Zc / (s rho h / A_T)); take s far out.
   const double sigma = 1e8;
-  const Matrix42cd r1 = feed.velocityImpedance(Complex(sigma, 0.0)) / sigma;
-  const Matrix42cd r2 = feed.velocityImpedance(Complex(2.0 * sigma, 0.0)) / (2.0 * sigma);
+  const MatrixXcd r1 = feed.velocityImpedance(Complex(sigma, 0.0)) / sigma;
+  const MatrixXcd r2 = feed.velocityImpedance(Complex(2.0 * sigma, 0.0)) / (2.0 * sigma);
   EXPECT_TRUE(cnear(Eigen::MatrixXcd(2.0 * r2 - r1), Eigen::MatrixXcd(m.cast<Complex>()), 1e-5,
                     Tolerance::kRelative));
   // The tank sees the liquid column only: q1 -> (A_T - A_1) xdot_T, F1/s -> rho h A_T.

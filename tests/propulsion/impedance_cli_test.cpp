@@ -68,7 +68,7 @@ TEST(ImpedanceCli, JsonLayoutAndValues) {
   const FeedSystem feed = exampleSystem();
   for (std::size_t k = 0; k < 4; ++k) {
     const double f = doc["frequency_hz"][k].get<double>();
-    const Matrix42cd r = feed.velocityImpedance(Complex(0.0, radPerSecondFromHz(f)));
+    const MatrixXcd r = feed.velocityImpedance(Complex(0.0, radPerSecondFromHz(f)));
     for (int i = 0; i < 4; ++i) {
       for (int j = 0; j < 2; ++j) {
         const Complex z(doc["R"][k][i][j][0].get<double>(), doc["R"][k][i][j][1].get<double>());
@@ -85,7 +85,7 @@ TEST(ImpedanceCli, JsonLayoutAndValues) {
   for (Eigen::Index k = 0; k < 4; ++k) {
     const double f = 2.0 + (50.0 - 2.0) * (static_cast<double>(k) / 3.0);
     EXPECT_EQ(table.values(k, 0), f);
-    const Matrix42cd r = feed.velocityImpedance(Complex(0.0, radPerSecondFromHz(f)));
+    const MatrixXcd r = feed.velocityImpedance(Complex(0.0, radPerSecondFromHz(f)));
     for (int i = 0; i < 4; ++i) {
       for (int j = 0; j < 2; ++j) {
         const std::string entry = "R" + std::to_string(i + 1) + std::to_string(j + 1);

@@ -199,12 +199,12 @@ AbsoluteState marchAbsolute(const FeedSystemDescription& d, const AbsoluteTerms&
   return st;
 }
 
-Matrix42cd absoluteImpedance(const FeedSystem& feed, const AbsoluteTerms& t, Complex s) {
+MatrixXcd absoluteImpedance(const FeedSystem& feed, const AbsoluteTerms& t, Complex s) {
   const FeedSystemDescription& d = feed.description();
   const double rho = d.density;
   const Complex zc = feed.chamberImpedance(s);
   const PumpElement& pump = std::get<PumpElement>(d.feedline[feed.pumpIndex()]);
-  Matrix42cd r;
+  MatrixXcd r(4, 2);
   for (int col = 0; col < 2; ++col) {
     const double xt = col == 0 ? 1.0 : 0.0, xp = col == 1 ? 1.0 : 0.0;
     // The chamber's residual p_c - Z_c q_c is affine in q1: one secant step is exact.

@@ -36,7 +36,7 @@ constexpr double kStateSpaceAgreement = 1e-9;  // relative, chain against the ti
 constexpr double kLumpingAgreement = 2e-3;     // relative, 4000 segments against the line
 
 double rigidMotionForce(const FeedSystem& feed, double frequency_hz) {
-  const Matrix42cd r = feed.velocityImpedance(Complex(0.0, kTwoPi * frequency_hz));
+  const MatrixXcd r = feed.velocityImpedance(Complex(0.0, kTwoPi * frequency_hz));
   const Eigen::Matrix<Complex, 4, 1> f = r.col(0) + r.col(1);
   return f.cwiseAbs().maxCoeff();
 }
@@ -176,7 +176,7 @@ TEST(Kinematics, MinimalChainByHand) {
   for (const Complex s : {Complex(-2.0, 180.0), Complex(0.5, 20.0), Complex(0.0, 600.0)}) {
     const Complex zp = p.resistance + s * p.inertance;
     const Complex zc = kRho * 1800.0 / (0.05 * (1.0 + 0.002 * s));
-    const Matrix42cd got = feed.velocityImpedance(s);
+    const MatrixXcd got = feed.velocityImpedance(s);
     for (int col = 0; col < 2; ++col) {
       const double xt = col == 0 ? 1.0 : 0.0, xp = col == 1 ? 1.0 : 0.0;
       struct State {
@@ -224,21 +224,27 @@ TEST(Kinematics, DistributedLineInertialPressureMatchesManySegments) {
   }
 }
 
-// A node named on an element must be the tank or the pump node.
-TEST(Kinematics, ElementNodeMustBeAVelocityColumn) {
+// A node named on an element is a velocity column: the tank's, the pump's, or its own; with
+// the structure's node order given, a node outside it is an error.
+TEST(Kinematics, ElementNodeIsAVelocityColumn) {
   FeedSystemDescription d = baseDescription();
   d.feedline = {LineElement{3.0, 0.05, 1000.0, 1e5, 1}, pump(1e-8, 1.0, 1e6, 0.0, 0.1)};
   d.element_nodes = {"aft_skirt", ""};
+  const FeedSystem third(d);
+  EXPECT_EQ(third.velocityColumns(), 3);
+  EXPECT_EQ(third.elementNode(0), "aft_skirt");
+  EXPECT_EQ(third.elementMotion(0).column, 2);
+  EXPECT_EQ(third.velocityImpedance(Complex(0.0, 10.0)).cols(), 3);
+  d.node_order = {"tank", "pump", "chamber"};
   try {
     const FeedSystem feed(d);
     FAIL() << "expected an InputError";
   } catch (const InputError& error) {
-    EXPECT_NE(std::string(error.what())
-                  .find("feedline[0] (line).node: expected the tank node "
-                        "'tank' or the pump node 'pump'"),
+    EXPECT_NE(std::string(error.what()).find("node 'aft_skirt' is not a node of the structure"),
               std::string::npos)
         << error.what();
   }
+  d.node_order.clear();
   d.element_nodes = {"pump", ""};
   const FeedSystem moved(d);
   EXPECT_EQ(moved.elementNode(0), "pump");

@@ -61,7 +61,7 @@ TEST(PropulsionReader, AcceptsTheIssueExample) {
   EXPECT_EQ(readError(kGood, &nodes), "");
 }
 
-// kinematics: relative (default) or seed; node: on an element names the tank or pump node.
+// kinematics: relative (default) or seed; node: on an element names any structural node.
 TEST(PropulsionReader, KinematicsAndElementNodes) {
   const auto read = [](const std::string& text) {
     const std::unique_ptr<io::Document> doc = model::openVehicleText(text, "model.yaml");
@@ -82,12 +82,20 @@ TEST(PropulsionReader, KinematicsAndElementNodes) {
   EXPECT_EQ(feed.elementNode(0), "lox_tank_bottom");
   EXPECT_EQ(feed.elementNode(2), "lox_pump");
   EXPECT_EQ(feed.elementMotion(2).joint_area, 0.03);
-  const std::string bad_node = readError(replace(kGood, "{type: junction, branches: 4}",
-                                                 "{type: junction, node: aft_skirt, branches: 4}"));
+  // A third node adds a velocity column; a node the structure does not have is an error at
+  // the field, with the structure's nodes listed.
+  const std::string third = replace(kGood, "{type: junction, branches: 4}",
+                                    "{type: junction, node: aft_skirt, branches: 4}");
+  const FeedSystem with_third = read(third);
+  EXPECT_EQ(with_third.velocityNodes(),
+            (std::vector<std::string>{"lox_tank_bottom", "lox_pump", "aft_skirt"}));
+  EXPECT_EQ(with_third.elementNode(1), "aft_skirt");
+  const std::vector<std::string> nodes = {"lox_tank_bottom", "lox_pump", "engine_mount"};
+  const std::string bad_node = readError(third, &nodes);
   EXPECT_THAT(bad_node, HasSubstr("model.yaml:8:"));
-  EXPECT_THAT(bad_node, HasSubstr("propulsion.feedline[1].node: expected the tank node "
-                                  "'lox_tank_bottom' or the pump node 'lox_pump'"));
-  EXPECT_THAT(bad_node, HasSubstr("found 'aft_skirt'"));
+  EXPECT_THAT(bad_node, HasSubstr("propulsion.feedline[1].node: node 'aft_skirt' does not exist "
+                                  "in the structure (nodes: lox_tank_bottom, lox_pump, "
+                                  "engine_mount)"));
 }
 
 TEST(PropulsionReader, UnknownElementTypeListsTheAllowedOnes) {

@@ -63,7 +63,7 @@ std::vector<FeedSystem> lumpedSystems() {
   return out;
 }
 
-::testing::AssertionResult near(const Matrix42cd& a, const Matrix42cd& b, double tol) {
+::testing::AssertionResult near(const MatrixXcd& a, const MatrixXcd& b, double tol) {
   return testing::matricesNear(Eigen::MatrixXcd(a), Eigen::MatrixXcd(b), tol, Tolerance::kRelative);
 }
 

@@ -56,3 +56,22 @@ def test_bad_grid_and_vehicle_raise_input_errors(default_example):
         lvstab.impedance(v, 0.0, 5.0, 3, log=True)
     with pytest.raises(lvstab.InputError, match="no 'propulsion' section"):
         lvstab.impedance(lvstab.load(example("flight_slosh_engine.yaml")), 1.0, 5.0, 3)
+
+
+def test_third_node_adds_a_column(tmp_path):
+    # examples/stage1_midline_node.yaml: the lower suction line on fuel_tank_bottom, so R is
+    # 4 x 3 (tank node, pump node, fuel_tank_bottom); the labels name the nodes.
+    v = lvstab.load(example("stage1_midline_node.yaml"))
+    t = lvstab.impedance(v, 1.0, 40.0, 5)
+    assert t.R.shape == (5, 4, 3)
+    assert t.column_nodes == ["lox_tank_bottom", "lox_pump", "fuel_tank_bottom"]
+    assert t.row_nodes == ["lox_tank_bottom", "lox_tank_bottom", "lox_pump", "engine_mount"]
+    assert "fuel_tank_bottom" in t.columns[2]
+    direct = v.impedance(2j * np.pi * t.frequency_hz)
+    assert direct.shape == (5, 4, 3)
+    assert np.allclose(t.R, direct, rtol=IMPEDANCE_AGREEMENT, atol=0.0)
+    j = tmp_path / "r.json"
+    code, _, err = run_cli("impedance", example("stage1_midline_node.yaml"), "--fmin", "1",
+                           "--fmax", "40", "--points", "5", "--json", j)
+    assert code == 0, err
+    assert t.to_dict() == json.loads(j.read_text())

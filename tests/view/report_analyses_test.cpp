@@ -227,7 +227,7 @@ pogo::CoupledProblem crossingProblem(double t) {
   const double wp = 2 * kPi * (15.0 + t);
   const double b = b_share * m * wp * wp;
   return pogo::CoupledProblem(mm, cc, kk, CouplingDofs{0, 0, 0}, [b, zp, wp](Complex s) {
-    Matrix42cd r = Matrix42cd::Zero();
+    MatrixXcd r = MatrixXcd::Zero(4, 2);
     r(3, 0) = b * s / (s * s + 2.0 * zp * wp * s + wp * wp);
     return r;
   });

@@ -27,7 +27,7 @@ namespace {
 
 using lvstab::Complex;
 using lvstab::InputError;
-using lvstab::Matrix42cd;
+using lvstab::MatrixXcd;
 
 struct ImpedanceArgs {
   std::string model;
@@ -60,20 +60,26 @@ lvstab::cli::CommandResult run(const ImpedanceArgs& args) {
   const std::optional<lvstab::propulsion::FeedSystem>& feed = vehicle.propulsion;
   const lvstab::report::ImpedanceTable values = lvstab::report::impedanceTable(*feed, g);
   const std::vector<double>& f = values.frequency_hz;
-  const std::vector<Matrix42cd>& r = values.R;
+  const std::vector<MatrixXcd>& r = values.R;
+  const std::size_t rows = values.row_names.size();
+  const std::size_t cols = values.column_names.size();
   if (!args.csv.empty()) outputs.stage(args.csv, lvstab::report::impedanceCsv(values));
   if (!args.json.empty()) outputs.stageJson(args.json, lvstab::report::impedanceJson(values));
   outputs.commit();
 
   if (args.csv.empty() && args.json.empty()) {
     std::cout << fmt::format(
-        "propulsion velocity impedance R(j omega), F = R [xdot_T; xdot_pump] (seed eq. 8)\n"
-        "  tank node '{}', pump node '{}', chamber node '{}', {} engine(s)\n"
-        "  |R| in N s/m, arg (phase) in degrees\n\n",
-        feed->tankNode(), feed->pumpNode(), feed->chamberNode(), feed->engines());
+        "propulsion velocity impedance R(j omega), {} x {}, F = R xdot (seed eq. 8)\n"
+        "  tank node '{}', pump node '{}', chamber node '{}', {} engine(s)\n",
+        rows, cols, feed->tankNode(), feed->pumpNode(), feed->chamberNode(), feed->engines());
+    for (std::size_t i = 0; i < rows; ++i)
+      std::cout << fmt::format("  row {}: {}\n", i + 1, values.row_names[i]);
+    for (std::size_t j = 0; j < cols; ++j)
+      std::cout << fmt::format("  column {}: {}\n", j + 1, values.column_names[j]);
+    std::cout << "  |R| in N s/m, arg (phase) in degrees\n\n";
     std::vector<std::string> headers = {"f (Hz)"};
-    for (int i = 0; i < 4; ++i) {
-      for (int j = 0; j < 2; ++j) {
+    for (std::size_t i = 0; i < rows; ++i) {
+      for (std::size_t j = 0; j < cols; ++j) {
         headers.push_back(fmt::format("|R{}{}|", i + 1, j + 1));
         headers.push_back(fmt::format("arg{}{}", i + 1, j + 1));
       }
@@ -84,10 +90,11 @@ lvstab::cli::CommandResult run(const ImpedanceArgs& args) {
     for (std::size_t n = 0; n < shown; ++n) {
       const std::size_t k = shown == f.size() ? n : n * (f.size() - 1) / (shown - 1);
       std::vector<lvstab::report::Cell> cells = {lvstab::report::Number{f[k], 3}};
-      for (int i = 0; i < 4; ++i) {
-        for (int j = 0; j < 2; ++j) {
-          cells.emplace_back(lvstab::report::Number{std::abs(r[k](i, j)), 3});
-          cells.emplace_back(lvstab::report::Number{phaseDeg(r[k](i, j)), 1});
+      for (std::size_t i = 0; i < rows; ++i) {
+        for (std::size_t j = 0; j < cols; ++j) {
+          const Complex v = r[k](static_cast<Eigen::Index>(i), static_cast<Eigen::Index>(j));
+          cells.emplace_back(lvstab::report::Number{std::abs(v), 3});
+          cells.emplace_back(lvstab::report::Number{phaseDeg(v), 1});
         }
       }
       table.addRow(std::move(cells));
@@ -117,8 +124,9 @@ const bool kRegistered = lvstab::cli::registerCommand(
     {"impedance", 30, [](CLI::App& app) -> lvstab::cli::CommandRunner {
        CLI::App* command = app.add_subcommand(
            "impedance",
-           "Propulsion velocity impedance R(j omega) (4 x 2, F = R [xdot_T; xdot_pump]) on a "
-           "frequency grid, and the propulsion-only modes");
+           "Propulsion velocity impedance R(j omega) (4 force rows x one velocity column per "
+           "node the feed system moves with: tank, pump, other element nodes) on a frequency "
+           "grid, and the propulsion-only modes");
        auto args = std::make_shared<ImpedanceArgs>();
        lvstab::cli::addModelArgument(*command, args->model);
        command->add_option("--fmin", args->fmin_hz, "lowest frequency, Hz")->required();

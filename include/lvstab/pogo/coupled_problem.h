@@ -2,10 +2,11 @@
 //
 //   T(s) = s^2 M + s C + K - s L_sp R(s) L_qs,      det T(s) = 0  (eq. 12)
 //
-// M, C, K: structural matrices (n x n, SI). R(s): the 4 x 2 velocity impedance of the feed
-// system (F = R(s) [xdot_T; xdot_pump], seed eq. 8). L_sp puts the forces F1..F4 on
-// CouplingDofs::forceDofs() (F1, F2 on the tank-bottom DOF, F3 on the pump DOF, F4 on the
-// thrust DOF); L_qs picks the velocities of velocityDofs() (tank bottom, pump).
+// M, C, K: structural matrices (n x n, SI). R(s): the velocity impedance of the feed system,
+// one row per force, one column per velocity (F = R(s) xdot, seed eq. 8). L_sp puts force
+// row i on CouplingDofs::forceDofs()[i] (one feed system: F1, F2 on the tank-bottom DOF, F3
+// on the pump DOF, F4 on the thrust DOF); L_qs picks for column j the velocity of
+// velocityDofs()[j] (tank bottom, pump, the other nodes the feed elements move with).
 //
 // The problem is an immutable description; solvers (direct_method.h, fast_method.h,
 // exact_method.h) work on it. Internally every evaluation is done in scaled form,
@@ -23,8 +24,8 @@
 
 namespace lvstab::pogo {
 
-/// R(s): 4 x 2 velocity impedance, for any complex s (seed eq. 8).
-using ImpedanceFunction = std::function<Matrix42cd(Complex)>;
+/// R(s): the velocity impedance, dofs().rows() x dofs().cols(), for any complex s (seed eq. 8).
+using ImpedanceFunction = std::function<MatrixXcd(Complex)>;
 
 class CoupledProblem {
  public:
@@ -47,30 +48,34 @@ class CoupledProblem {
   [[nodiscard]] double scaledDampingNorm() const { return damping_s_.norm(); }
   [[nodiscard]] double scaledStiffnessNorm() const { return stiffness_s_.norm(); }
 
-  /// R(s) of the propulsion system.
-  [[nodiscard]] Matrix42cd impedance(Complex s) const { return impedance_(s); }
+  /// R(s) of the propulsion system. Throws InternalError when the function's value does not
+  /// have dofs().rows() x dofs().cols() entries.
+  [[nodiscard]] MatrixXcd impedance(Complex s) const;
   /// dR/ds by a fourth-order complex-analytic difference (R holomorphic off its poles):
   ///   R'(s) ~ [R(s+h) - R(s-h) - i (R(s+ih) - R(s-ih))] / (4h),  error O(h^4 R^(5)),
   /// h = 1e-5 max(|s|, omega_ref / 100), divided by 8 until two successive steps agree to
   /// 1e-7 (truncation ~ (h/d)^4 for a pole of R at distance d; round-off ~ eps |R| / h).
-  [[nodiscard]] Matrix42cd impedanceDerivative(Complex s, double omega_ref) const;
+  [[nodiscard]] MatrixXcd impedanceDerivative(Complex s, double omega_ref) const;
 
   /// dR/ds by one central difference, [R(s+h) - R(s-h)] / (2h), h = 1e-8 max(|s|, omega_ref
   /// / 100): two evaluations of R, relative error about (h/d)^2 for a pole of R at distance d
   /// plus (error of R) / 1e-8 of round-off (about 1e-6 for R accurate to 1e-14) — the
   /// derivative of a Newton iteration (whose root is fixed by T itself, not by T'), not a
   /// value to report.
-  [[nodiscard]] Matrix42cd impedanceDerivativeCentral(Complex s, double omega_ref) const;
+  [[nodiscard]] MatrixXcd impedanceDerivativeCentral(Complex s, double omega_ref) const;
 
   /// Scaled T^(s) (see the header comment) into t (resized to n x n).
   void assembleScaled(Complex s, double omega_ref, MatrixXcd& t) const;
   /// Scaled T^(s) with an arbitrary impedance value r (= R(s)).
-  void assembleScaled(Complex s, double omega_ref, const Matrix42cd& r, MatrixXcd& t) const;
+  void assembleScaled(Complex s, double omega_ref, const Eigen::Ref<const MatrixXcd>& r,
+                      MatrixXcd& t) const;
   /// Scaled T^(s) and dT^/ds.
   void assembleScaledWithDerivative(Complex s, double omega_ref, MatrixXcd& t, MatrixXcd& dt) const;
   /// Scaled T^(s) and dT^/ds with given values r = R(s) and dr = R'(s).
-  void assembleScaledWithDerivative(Complex s, double omega_ref, const Matrix42cd& r,
-                                    const Matrix42cd& dr, MatrixXcd& t, MatrixXcd& dt) const;
+  void assembleScaledWithDerivative(Complex s, double omega_ref,
+                                    const Eigen::Ref<const MatrixXcd>& r,
+                                    const Eigen::Ref<const MatrixXcd>& dr, MatrixXcd& t,
+                                    MatrixXcd& dt) const;
   /// Scaled T^(s) and dT^/ds with R' by impedanceDerivativeCentral (3 evaluations of R).
   void assembleScaledForNewton(Complex s, double omega_ref, MatrixXcd& t, MatrixXcd& dt) const;
 

@@ -46,15 +46,16 @@ struct FastOptions {
 
 /// R(s) in the eq. 13 form, with the residues as actually used (after rank truncation).
 struct ImpedanceFit {
-  MatrixXd M_pq;                    ///< lim R(s)/s (4 x 2)
-  MatrixXd D_pq;                    ///< 4 x 2
+  MatrixXd M_pq;                    ///< lim R(s)/s (rows x cols of R)
+  MatrixXd D_pq;                    ///< rows x cols
   VectorXcd poles;                  ///< rad/s; pairs consecutive, Im > 0 first
-  std::vector<MatrixXcd> residues;  ///< chat_k (4 x 2), rank-truncated
+  std::vector<MatrixXcd> residues;  ///< chat_k (rows x cols), rank-truncated
   std::vector<int> ranks;           ///< r_k
-  [[nodiscard]] Matrix42cd evaluate(Complex s) const;
+  [[nodiscard]] MatrixXcd evaluate(Complex s) const;
 };
 
-/// Converts a fit of R(s)/s (fit::RationalModel, 4 x 2, no E term) to the eq. 13 form.
+/// Converts a fit of R(s)/s (fit::RationalModel, rows x cols of R, no E term) to the eq. 13
+/// form.
 ImpedanceFit impedanceFitFromModel(const fit::RationalModel& r_over_s, double rank_tolerance);
 
 /// The coupled second-order system of eq. 26 in physical units.

@@ -4,7 +4,8 @@
 // The fast method (seed eqs 14-26) moves the propulsion "added mass" M_pq = lim R(s)/s to
 // the left-hand side: M_ss = M_s - L_sp M_pq L_qs (seed eq. 25). L_sp puts the force rows
 // 0,1 on the tank-bottom DOF, row 2 on the pump DOF, row 3 on the chamber DOF; L_qs takes
-// the tank-bottom and pump velocities. The tank-outlet relation (seed eq. 1) assumes the
+// the velocities of the columns' DOFs (tank bottom, pump, other element nodes:
+// CouplingDofs::velocityDofs()). The tank-outlet relation (seed eq. 1) assumes the
 // tank-bottom node carries the liquid column: F1 + F2 remove about rho h_T A_T from it.
 // When the structural model does not put that liquid mass on the node, M_ss is
 // indefinite and the coupled problem has spurious fast real divergent roots: such a model
@@ -37,9 +38,9 @@ struct EffectiveMassReport {
 };
 
 /// M_ss = M_s - L_sp M_pq L_qs (seed eq. 25), dense-free: a copy of the sparse M_s with
-/// the (at most 3 x 2) correction added.
+/// the (rows x cols) correction added. Throws InputError when M_pq's size does not match.
 SparseMatrixd effectiveMass(const SparseMatrixd& structural_mass, const CouplingDofs& dofs,
-                            const Matrix42d& added_mass);
+                            const MatrixXd& added_mass);
 
 /// Checks that the symmetric part of M_ss is positive definite (sparse LDL^T; x^T M_ss x > 0
 /// for every x). Throws ModelInconsistencyError naming the node, the structural mass at the
@@ -48,7 +49,7 @@ SparseMatrixd effectiveMass(const SparseMatrixd& structural_mass, const Coupling
 /// `added_mass` is M_pq: FeedSystem::asymptoticAddedMass() or the s-coefficient of a
 /// rational fit of R(s).
 EffectiveMassReport checkEffectiveMass(const FeedSystem& feed, const SparseMatrixd& structural_mass,
-                                       const CouplingDofs& dofs, const Matrix42d& added_mass);
+                                       const CouplingDofs& dofs, const MatrixXd& added_mass);
 /// The same with M_pq = feed.asymptoticAddedMass(). A model with a measured element has no
 /// analytic M_pq: the report then has checked = false and a note (call the 4-argument form
 /// with the s-coefficient of the rational fit of R(j omega)).

@@ -9,7 +9,9 @@
 //
 // the tank outlet gives one boundary condition (seed eq. 1), the chamber the other
 // (p_c = Z_c q_c, seed eq. 2 and Z^(7)). Solving the chain (seed eq. 3) gives the forces on
-// the structure (seed eqs 4-7) as F = R(s) [xdot_T; xdot_pump] (seed eq. 8):
+// the structure (seed eqs 4-7) as F = R(s) xdot (seed eq. 8), xdot the velocities of the
+// nodes the feed system moves with (velocityNodes(): the tank node, the pump node, then any
+// other node an element's `node` names):
 //
 //   F1 = rho h_T s (q_1 + A_1 xdot_T)                               -> tank node
 //   F2 = A_1 p_1                                                    -> tank node
@@ -22,16 +24,18 @@
 //
 // Example:
 //   propulsion::FeedSystem feed = ...;                      // e.g. from readPropulsion()
-//   Matrix42cd r = feed.velocityImpedance(Complex(0.0, kTwoPi * 12.0));   // at 12 Hz
-//   Eigen::Matrix<double, 4, 2> m_pq = feed.asymptoticAddedMass();        // lim R(s)/s
+//   MatrixXcd r = feed.velocityImpedance(Complex(0.0, kTwoPi * 12.0));   // at 12 Hz, 4 x cols
+//   MatrixXd m_pq = feed.asymptoticAddedMass();                          // lim R(s)/s
 #pragma once
 
+#include <functional>
 #include <string>
 #include <variant>
 #include <vector>
 
 #include <Eigen/Core>
 
+#include "lvstab/core/coupling_dofs.h"
 #include "lvstab/core/eigen_types.h"
 #include "lvstab/core/error.h"
 
@@ -39,7 +43,6 @@ namespace lvstab::propulsion {
 
 using Matrix2cd = Eigen::Matrix<Complex, 2, 2>;
 using Vector2cd = Eigen::Matrix<Complex, 2, 1>;
-using Matrix42d = Eigen::Matrix<double, 4, 2>;
 
 /// Thrown when R(s) (or anything derived from it) is asked for at a point where the model
 /// is not defined: a measured element is known only on the imaginary axis s = j omega and
@@ -174,7 +177,7 @@ struct KinematicsTerms {
 
 /// How one element of the chain moves (kRelative; under kSeed every field is zero).
 struct DuctMotion {
-  int column = 0;  ///< velocity column of the element's node: 0 = tank node, 1 = pump node
+  int column = 0;  ///< velocity column of the element's node (index into velocityNodes())
   /// Joint at the element's inlet where the node changes: the relative flow gains
   /// joint_area (xdot[column] - xdot[joint_from]). 0 when the node does not change.
   double joint_area = 0.0;
@@ -195,22 +198,28 @@ struct FeedSystemDescription {
   /// Which of the relative kinematics' terms are on (kRelative only; all by default).
   KinematicsTerms relative_terms;
   /// `node` of each feedline element (kRelative): "" = the default rule (the tank node
-  /// upstream of the pump, the pump node from the pump on); otherwise the tank node or the
-  /// pump node (the two velocity columns of R). Empty vector = all by the rule. The pump's
-  /// entry is ignored (it moves with PumpElement::node).
+  /// upstream of the pump, the pump node from the pump on); otherwise any structural node
+  /// (a node other than the tank and pump nodes adds a velocity column to R). Empty
+  /// vector = all by the rule. The pump's entry is ignored (it moves with
+  /// PumpElement::node). Under kSeed the entries are not used (R has the two columns).
   std::vector<std::string> element_nodes;
+  /// The structure's node names in index order: the velocity columns of the nodes other
+  /// than the tank and pump nodes follow this order. Empty: the order in which the
+  /// feedline first names them.
+  std::vector<std::string> node_order;
   /// `segments: auto` (LineElement::segments == 0) picks the smallest count whose own modes
   /// up to this frequency are within 1 % of the distributed line's (lumping.h).
   double auto_segments_fmax_hz = 60.0;
 };
 
-/// Rows of R(s) (forces) and columns (velocities).
+/// Rows of R(s) (forces) and its first two columns (velocities); columns 2.. are the
+/// other nodes of FeedSystem::velocityNodes().
 enum class ForceRow { kTankMomentum = 0, kTankPressure = 1, kPump = 2, kThrust = 3 };
 enum class VelocityColumn { kTank = 0, kPump = 1 };
 
-/// The immutable feed-system model. Cheap to evaluate: velocityImpedance() allocates
-/// nothing and uses fixed-size 2 x 2 complex products; s-independent coefficients are
-/// computed once in the constructor. Thread-safe (const).
+/// The immutable feed-system model. Cheap to evaluate: velocityImpedance(s, r) allocates
+/// nothing once r has its size and uses fixed-size 2 x 2 complex products; s-independent
+/// coefficients are computed once in the constructor. Thread-safe (const).
 class FeedSystem {
  public:
   /// Validates the description (throws InputError naming the element and field, with the
@@ -237,10 +246,19 @@ class FeedSystem {
   }
 
   /// Structural node names. R rows 0,1 act at tankNode(), row 2 at pumpNode(), row 3 at
-  /// chamberNode(); column 0 is the velocity of tankNode(), column 1 that of pumpNode().
+  /// chamberNode(); column j is the velocity of velocityNodes()[j]: tankNode(), pumpNode(),
+  /// then the other nodes named by elements (in FeedSystemDescription::node_order).
   [[nodiscard]] const std::string& tankNode() const { return description_.tank.node; }
   [[nodiscard]] const std::string& pumpNode() const;
   [[nodiscard]] const std::string& chamberNode() const { return description_.chamber.node; }
+  /// The node of each velocity column of R (at least the tank and the pump node; the two
+  /// may be the same name).
+  [[nodiscard]] const std::vector<std::string>& velocityNodes() const { return velocity_nodes_; }
+  [[nodiscard]] int velocityColumns() const { return static_cast<int>(velocity_nodes_.size()); }
+  /// The node each force row acts on: tank, tank, pump, chamber.
+  [[nodiscard]] std::vector<std::string> forceNodes() const;
+  /// Names of the force rows: "F1 tank momentum", "F2 tank pressure", "F3 pump", "F4 thrust".
+  [[nodiscard]] static const std::vector<std::string>& forceNames();
   /// Index of the pump in feedline().
   [[nodiscard]] std::size_t pumpIndex() const { return pump_index_; }
   /// Number of parallel pumps N_p (product of junction branches upstream of the pump).
@@ -254,19 +272,21 @@ class FeedSystem {
   /// (R(s) is rational; the state-space route of state_space.h applies).
   [[nodiscard]] bool isLumped() const { return !transcendental_ && !measured_; }
 
-  /// R(s), 4 x 2, F = R(s) [xdot_T; xdot_pump] (seed eq. 8), for any complex s.
+  /// R(s), 4 x velocityColumns(), F = R(s) xdot (seed eq. 8), for any complex s.
   /// Throws MeasuredElementError when a measured element is present and s is off the
-  /// imaginary axis (|Re s| > 1e-9 |s|) or outside its band. No heap allocation.
-  [[nodiscard]] Matrix42cd velocityImpedance(Complex s) const;
+  /// imaginary axis (|Re s| > 1e-9 |s|) or outside its band.
+  [[nodiscard]] MatrixXcd velocityImpedance(Complex s) const;
+  /// The same into r (resized; no heap allocation when r already has the size).
+  void velocityImpedance(Complex s, MatrixXcd& r) const;
 
-  /// M_pq = lim_{s -> +inf} R(s)/s (4 x 2, kg): the propulsion "added mass" of seed
+  /// M_pq = lim_{s -> +inf} R(s)/s (4 x velocityColumns(), kg): the propulsion "added mass" of seed
   /// eqs 14 and 25. Computed analytically from the leading-order (inductive) network:
   /// compliances, resistive shunts and the chamber hold the order-s pressure at zero,
   /// inertances carry it. A distributed line acts, as s -> +inf along the real axis, like
   /// a matched line (finite input impedance) and so grounds both its ends; the chamber
   /// delay does not change the limit. Row 3 (thrust) is always zero.
   /// Throws MeasuredElementError when a measured element is present.
-  [[nodiscard]] Matrix42d asymptoticAddedMass() const;
+  [[nodiscard]] MatrixXd asymptoticAddedMass() const;
 
   /// Transfer matrix of feedline()[index] at s (without the pump-motion term).
   [[nodiscard]] Matrix2cd elementTransferMatrix(std::size_t index, Complex s) const;
@@ -291,12 +311,14 @@ class FeedSystem {
     std::size_t index = 0;  // position in feedline() (measured elements read their table)
   };
   [[nodiscard]] Matrix2cd transfer(const Prepared& element, Complex s) const;
+  void prepareColumns();
   void prepareMotion();
   [[nodiscard]] int columnOf(std::size_t index) const;
 
   FeedSystemDescription description_;
   std::vector<Prepared> prepared_;
   std::vector<DuctMotion> motion_;
+  std::vector<std::string> velocity_nodes_;
   std::size_t pump_index_ = 0;
   int parallel_pumps_ = 1;
   bool transcendental_ = false;
@@ -308,6 +330,11 @@ class FeedSystem {
   double tank_b_ = 0.0;              // rho h_T / A_T
   double chamber_k_ = 0.0;           // rho c* / A_t
 };
+
+/// The structural DOFs of R's rows (forceNodes()) and columns (velocityNodes()), each node's
+/// DOF given by dof_of (e.g. StructuralModel::dofIndex).
+CouplingDofs couplingDofs(const FeedSystem& feed,
+                          const std::function<Eigen::Index(const std::string&)>& dof_of);
 
 /// Transfer matrix of one element at s (density rho); the pump's motion term is not
 /// included (see PumpElement). Throws MeasuredElementError off the axis / outside the band.

@@ -8,7 +8,8 @@
 // the pump multiplies the pressure by 1 + m and injects A_p xdot_pump, the chamber is the
 // first-order lag tau dp_c/dt = (rho c*/A_t) q_c - p_c. Parallel compliances at one node
 // and inertances in series with no compliance between them share one state. The
-// descriptor system E w' = A w + B u + B1 u' of these relations (u = [xdot_T; xdot_pump])
+// descriptor system E w' = A w + B u + B1 u' of these relations (u: the velocities of R's
+// columns, FeedSystem::velocityNodes())
 // is reduced to the ordinary state-space
 //
 //   x' = A x + B u,   F = C x + D u + D1 u',   so   R(s) = C (sI - A)^-1 B + D + s D1,
@@ -29,15 +30,15 @@ namespace lvstab::propulsion {
 
 /// R(s) = C (sI - A)^-1 B + D + s D1, SI units (states: flows m^3/s, pressures Pa).
 struct LumpedStateSpace {
-  Eigen::MatrixXd A;  ///< n x n
-  Eigen::MatrixXd B;  ///< n x 2
-  Eigen::MatrixXd C;  ///< 4 x n
-  Matrix42d D = Matrix42d::Zero();
-  Matrix42d D1 = Matrix42d::Zero();
+  Eigen::MatrixXd A;                ///< n x n
+  Eigen::MatrixXd B;                ///< n x cols (velocity columns of R)
+  Eigen::MatrixXd C;                ///< 4 x n
+  Eigen::MatrixXd D;                ///< 4 x cols
+  Eigen::MatrixXd D1;               ///< 4 x cols
   std::vector<std::string> states;  ///< what each state is, e.g. "flow through feedline[0]"
 
   /// R(s) by a dense LU solve of (sI - A) X = B (allocates; for checks and reports).
-  [[nodiscard]] Matrix42cd evaluate(Complex s) const;
+  [[nodiscard]] MatrixXcd evaluate(Complex s) const;
 };
 
 enum class StateSpaceStatus {

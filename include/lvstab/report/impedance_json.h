@@ -7,13 +7,14 @@
 //   const report::ImpedanceTable t = report::impedanceTable(*vehicle.propulsion, grid);
 //   const nlohmann::json j = report::impedanceJson(t);
 //
-// JSON: {"frequency_hz": [f_0, ...], "R": [R_0, ...], "layout", "rows", "columns", "units"}
-// with R[k][i][j] = [re, im] of entry (i, j) of R at frequency_hz[k] (i = force row F1..F4,
-// j = velocity column xdot_T, xdot_pump). CSV: `frequency [Hz]`, then for each entry
-// R<i><j> (1-based) the columns `R<i><j>_abs [N s/m]`, `R<i><j>_phase [deg]`.
+// JSON: {"frequency_hz": [f_0, ...], "R": [R_0, ...], "layout", "rows", "columns",
+// "row_nodes", "column_nodes", "units"} with R[k][i][j] = [re, im] of entry (i, j) of R at
+// frequency_hz[k] (i = force row F1..F4, j = velocity column: the tank node, the pump node,
+// then the other nodes the feed elements move with; FeedSystem::velocityNodes()). CSV:
+// `frequency [Hz]`, then for each entry R<i><j> (1-based) the columns `R<i><j>_abs [N s/m]`,
+// `R<i><j>_phase [deg]`.
 #pragma once
 
-#include <array>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -45,13 +46,19 @@ struct ImpedanceGrid {
   [[nodiscard]] std::vector<double> frequenciesHz() const;
 };
 
-/// The names of R's rows (forces) and columns (velocities), as the JSON lists them.
-extern const std::array<const char*, 4> kImpedanceRowNames;
-extern const std::array<const char*, 2> kImpedanceColumnNames;
+/// The names of R's rows (forces, with the node each acts on) and columns (the velocity of
+/// each node), as the JSON lists them, e.g. "F3 pump (pump node 'lox_pump')" and
+/// "xdot of 'lox_pump' (pump node)".
+std::vector<std::string> impedanceRowNames(const propulsion::FeedSystem& feed);
+std::vector<std::string> impedanceColumnNames(const propulsion::FeedSystem& feed);
 
 struct ImpedanceTable {
   std::vector<double> frequency_hz;
-  std::vector<Matrix42cd> R;  ///< R(j 2 pi f) at each frequency, N s/m
+  std::vector<MatrixXcd> R;               ///< R(j 2 pi f) at each frequency, N s/m
+  std::vector<std::string> row_names;     ///< impedanceRowNames()
+  std::vector<std::string> column_names;  ///< impedanceColumnNames()
+  std::vector<std::string> row_nodes;     ///< the node of each row
+  std::vector<std::string> column_nodes;  ///< the node of each column
 };
 
 /// R(j 2 pi f) at every frequency of the grid (validated first). Throws InputError when R is
