@@ -8,7 +8,8 @@
 
 namespace lvstab::pogo {
 
-/// Converts a fit of R(s)/s (fit::RationalModel, 4 x 2, no E term) to the eq. 13 form.
+/// Converts a fit of R(s)/s (fit::RationalModel, rows x cols of R, no E term) to the eq. 13
+/// form.
 ImpedanceFit impedanceFitFromModel(const fit::RationalModel& r_over_s, double rank_tolerance);
 
 /// The coupled second-order system of eq. 26 in physical units.
