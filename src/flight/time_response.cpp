@@ -11,8 +11,8 @@
 
 // GCC -Wnull-dereference false positive on element writes to fresh Eigen dynamic objects.
 #pragma GCC diagnostic ignored "-Wnull-dereference"
-#include "lvstab/flight/coupled_equations.h"
 #include "equations_internal.h"
+#include "lvstab/flight/coupled_equations.h"
 #include "lvstab/flight/equations.h"
 
 namespace lvstab::flight {

@@ -10,10 +10,6 @@
 
 namespace lvstab::pogo {
 
-/// The structure's part of the reach: the largest eigenvalue of the pencil (K, M) (dense
-/// for n <= 600, else a capped power iteration, a lower bound within about 1 %).
-double highestStructuralFrequencyHz(const CoupledProblem& problem);
-
 /// Roots of the fast eigenvalues (Im >= 0), classified with residuals on the rational T.
 std::vector<Root> fastRoots(const CoupledProblem& problem, const FastResult& fast,
                             const Band& band);

@@ -14,6 +14,7 @@
 #include "lvstab/pogo/margins.h"
 #include "lvstab/report/dispersion_json.h"
 #include "lvstab/uncertainty/dispersion.h"
+#include "pogo/exact_internal.h"
 #include "test_support.h"
 
 namespace lvstab::uncertainty {

@@ -126,6 +126,10 @@ struct PogoResult {
   [[nodiscard]] std::string fullReport() const;
 };
 
+/// The structure's part of the reach: the largest eigenvalue of the pencil (K, M) (dense
+/// for n <= 600, else a capped power iteration, a lower bound within about 1 %).
+double highestStructuralFrequencyHz(const CoupledProblem& problem);
+
 /// Runs the analysis (options validated first: InputError naming the option). The reach of
 /// the model is the structure's (highestStructuralFrequencyHz) and `feed_max_hz` (see
 /// ModelReach; model::Vehicle callers pass pogo::feedSystemMaxFrequencyHz(feed)).
