@@ -63,8 +63,8 @@ BENCHMARK(BM_FlightSweep0To150)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);
 // The sampled-data autopilot's sweep (examples/greensite_lv_digital.yaml: T = 10 ms, ZOH,
 // computation delay, digital filter), 0-150 s every second, with the workspace reused; the
 // continuous Greensite sweep of the same model family as the baseline in the same run.
-void BM_FlightSweep(benchmark::State& state) {
-  const lvstab::flight::FlightModel m = loadModel("examples/greensite_lv.yaml");
+void flightSweep0To150(benchmark::State& state, const char* model_file) {
+  const lvstab::flight::FlightModel m = loadModel(model_file);
   for (auto _ : state) {
     int stable = 0;
     lvstab::flight::AnalysisWorkspace workspace;
@@ -75,19 +75,14 @@ void BM_FlightSweep(benchmark::State& state) {
     benchmark::DoNotOptimize(stable);
   }
 }
+
+void BM_FlightSweep(benchmark::State& state) {
+  flightSweep0To150(state, "examples/greensite_lv.yaml");
+}
 BENCHMARK(BM_FlightSweep)->Unit(benchmark::kMillisecond);
 
 void BM_FlightSweepSampled(benchmark::State& state) {
-  const lvstab::flight::FlightModel m = loadModel("examples/greensite_lv_digital.yaml");
-  for (auto _ : state) {
-    int stable = 0;
-    lvstab::flight::AnalysisWorkspace workspace;
-    for (int t = 0; t <= 150; ++t) {
-      const lvstab::flight::FrozenPlane p = lvstab::flight::evaluate(m.planes[0], t);
-      stable += lvstab::flight::analyze(p, {}, workspace).closed_loop_stable ? 1 : 0;
-    }
-    benchmark::DoNotOptimize(stable);
-  }
+  flightSweep0To150(state, "examples/greensite_lv_digital.yaml");
 }
 BENCHMARK(BM_FlightSweepSampled)->Unit(benchmark::kMillisecond);
 

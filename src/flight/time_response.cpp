@@ -17,6 +17,28 @@
 
 namespace lvstab::flight {
 
+namespace {
+
+/// x[k+1] = phi x[k] + gamma u[k]: the exact discretization of x' = A x + B u for inputs held
+/// over each step, exp([[A, B], [0, 0]] dt).
+struct HeldInputStep {
+  Eigen::MatrixXd phi;
+  Eigen::MatrixXd gamma;
+};
+
+HeldInputStep heldInputStep(const Eigen::Ref<const Eigen::MatrixXd>& A,
+                            const Eigen::Ref<const Eigen::MatrixXd>& B, double step_s) {
+  const Eigen::Index n = A.rows();
+  const Eigen::Index m = B.cols();
+  Eigen::MatrixXd aug = Eigen::MatrixXd::Zero(n + m, n + m);
+  aug.topLeftCorner(n, n) = A * step_s;
+  aug.topRightCorner(n, m) = B * step_s;
+  const Eigen::MatrixXd E = aug.exp();
+  return {E.topLeftCorner(n, n), E.topRightCorner(n, m)};
+}
+
+}  // namespace
+
 const char* responseInputName(ResponseInput input) {
   switch (input) {
     case ResponseInput::kAttitudeStep:
@@ -99,14 +121,9 @@ TimeResponse simulate(const FrozenPlane& plane, ResponseInput input,
   const StateSpace loop = loopStateSpace(plane, eq, plane.pade_order);
   const StateSpace cl = closeLoop(loop);
   const Eigen::Index n = cl.A.rows();
-  const Eigen::Index m = cl.B.cols();
-  // Exact discretization for inputs held over each step: exp([[A, B], [0, 0]] dt).
-  Eigen::MatrixXd aug = Eigen::MatrixXd::Zero(n + m, n + m);
-  aug.topLeftCorner(n, n) = cl.A * options.step_s;
-  aug.topRightCorner(n, m) = cl.B * options.step_s;
-  const Eigen::MatrixXd E = aug.exp();
-  const Eigen::MatrixXd Phi = E.topLeftCorner(n, n);
-  const Eigen::MatrixXd Gamma = E.topRightCorner(n, m);
+  const HeldInputStep step = heldInputStep(cl.A, cl.B, options.step_s);
+  const Eigen::MatrixXd& Phi = step.phi;
+  const Eigen::MatrixXd& Gamma = step.gamma;
 
   TimeResponse r;
   r.input = input;
@@ -387,13 +404,9 @@ TimeResponse simulateCoupled(const FrozenCoupled& frozen, ResponseInput input,
   }
   const CoupledClosedLoop c = coupledClosedLoop(frozen);
   const Eigen::Index n = c.A.rows();
-  const Eigen::Index m = c.B.cols();
-  Eigen::MatrixXd aug = Eigen::MatrixXd::Zero(n + m, n + m);
-  aug.topLeftCorner(n, n) = c.A * options.step_s;
-  aug.topRightCorner(n, m) = c.B * options.step_s;
-  const Eigen::MatrixXd E = aug.exp();
-  const Eigen::MatrixXd Phi = E.topLeftCorner(n, n);
-  const Eigen::MatrixXd Gamma = E.topRightCorner(n, m);
+  const HeldInputStep step = heldInputStep(c.A, c.B, options.step_s);
+  const Eigen::MatrixXd& Phi = step.phi;
+  const Eigen::MatrixXd& Gamma = step.gamma;
 
   TimeResponse r;
   r.input = input;
