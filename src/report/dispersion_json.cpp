@@ -1,7 +1,10 @@
 #include "lvstab/report/dispersion_json.h"
 
 #include <algorithm>
+#include <array>
 #include <limits>
+#include <optional>
+#include <utility>
 
 #include <fmt/format.h>
 
@@ -20,10 +23,58 @@ std::string fieldUnit(const std::string& path) {
   return range != nullptr && !range->unit.empty() ? std::string(range->unit) : std::string("1");
 }
 
+nlohmann::json percentilesJson(const std::array<double, u::kSummaryPercentiles.size()>& values) {
+  nlohmann::json pj = nlohmann::json::object();
+  for (std::size_t q = 0; q < u::kSummaryPercentiles.size(); ++q) {
+    pj[fmt::format("p{}", static_cast<int>(u::kSummaryPercentiles[q]))] = values[q];
+  }
+  return pj;
+}
+
+constexpr std::array<u::MarginOutcome, 4> kOutcomes = {
+    u::MarginOutcome::kFound, u::MarginOutcome::kNone, u::MarginOutcome::kBeyond,
+    u::MarginOutcome::kNotConverged};
+
+void addMarginSummary(const u::TrackedRootSummary& root, nlohmann::json& j) {
+  nlohmann::json pj = nlohmann::json::object(), oj = nlohmann::json::object();
+  for (std::size_t m = 0; m < u::kMarginKinds; ++m) {
+    pj[u::kMarginNames[m]] = percentilesJson(root.margin_percentiles[m]);
+    nlohmann::json counts = nlohmann::json::object();
+    for (const u::MarginOutcome o : kOutcomes)
+      counts[u::toString(o)] = root.margin_outcomes[m][static_cast<std::size_t>(o)];
+    oj[u::kMarginNames[m]] = counts;
+  }
+  j["margin_percentiles"] = pj;
+  j["margin_outcomes"] = oj;
+}
+
+nlohmann::json sampleMarginsJson(const std::vector<u::SampleResult>& samples) {
+  nlohmann::json out = nlohmann::json::array();
+  for (const u::SampleResult& r : samples) {
+    nlohmann::json roots = nlohmann::json::array();
+    for (const u::SampleRootMargins& root : r.margins) {
+      nlohmann::json rj = nlohmann::json::object();
+      for (std::size_t m = 0; m < u::kMarginKinds; ++m) {
+        const u::SampleMargin& x = root[m];
+        rj[u::kMarginNames[m]] =
+            x.outcome == u::MarginOutcome::kFound
+                ? nlohmann::json{{"value", x.value}}
+                : nlohmann::json{{"value", nullptr}, {"reason", u::toString(x.outcome)}};
+      }
+      roots.push_back(rj);
+    }
+    out.push_back({{"sample", r.index},
+                   {"status", r.status == u::SampleStatus::kOk ? "ok" : "failed"},
+                   {"roots", roots}});
+  }
+  return out;
+}
+
 }  // namespace
 
 nlohmann::json dispersionJson(const u::DispersionSummary& summary,
-                              const std::vector<WorstSampleFile>& worst) {
+                              const std::vector<WorstSampleFile>& worst,
+                              const std::vector<u::SampleResult>& samples) {
   nlohmann::json j = {{"samples", summary.samples}, {"failed", summary.failed},
                       {"growing", summary.growing}, {"band_growing", summary.band_growing},
                       {"seed", summary.seed},       {"lhs", summary.latin_hypercube}};
@@ -38,11 +89,15 @@ nlohmann::json dispersionJson(const u::DispersionSummary& summary,
       pj[fmt::format("p{}", static_cast<int>(u::kSummaryPercentiles[q]))] =
           root.damping_percentiles[q];
     }
-    roots.push_back({{"nominal_frequency_hz", root.nominal_frequency_hz},
-                     {"nominal_damping_ratio", root.nominal_damping_ratio},
-                     {"damping_percentiles", pj}});
+    nlohmann::json rj = {{"nominal_frequency_hz", root.nominal_frequency_hz},
+                         {"nominal_damping_ratio", root.nominal_damping_ratio},
+                         {"damping_percentiles", pj}};
+    if (summary.margins) addMarginSummary(root, rj);
+    roots.push_back(rj);
   }
   j["roots"] = roots;
+  j["margins"] = summary.margins ? "band" : "none";
+  if (summary.margins && !samples.empty()) j["sample_margins"] = sampleMarginsJson(samples);
   if (!summary.flight_margins.empty()) {
     j["flight_unstable"] = summary.flight_unstable;
     nlohmann::json fm = nlohmann::json::array();
@@ -82,6 +137,15 @@ std::string dispersionCsv(const u::DispersionSpec& spec, const std::vector<pogo:
     columns.push_back({name, deg ? "deg" : "dB"});
   }
   columns.push_back({"band_growing", "1"});
+  const bool margins = !samples.empty() && !samples.front().margins.empty();
+  constexpr std::array<std::pair<const char*, const char*>, u::kMarginKinds> kMarginColumns = {
+      {{"gain_margin", "1"}, {"phase_margin", "rad"}, {"damping_margin", "1"}}};
+  for (std::size_t k = 0; margins && k < nominal.size(); ++k) {
+    for (const auto& [name, unit] : kMarginColumns) {
+      columns.push_back({fmt::format("root_{}_{}", k + 1, name), unit});
+      columns.push_back({fmt::format("root_{}_{}_outcome", k + 1, name), ""});
+    }
+  }
   columns.push_back({"message", ""});
   io::CsvWriter csv(std::move(columns));
   for (const u::SampleResult& r : samples) {
@@ -99,6 +163,13 @@ std::string dispersionCsv(const u::DispersionSpec& spec, const std::vector<pogo:
                                              : std::numeric_limits<double>::quiet_NaN());
     }
     csv.integer(r.band_growing ? 1 : 0);
+    for (std::size_t k = 0; margins && k < nominal.size(); ++k) {
+      for (const u::SampleMargin& m : r.margins[k]) {
+        const bool found = m.outcome == u::MarginOutcome::kFound;
+        csv.number(found ? std::optional<double>(m.value) : std::nullopt)
+            .text(u::toString(m.outcome));
+      }
+    }
     std::string msg = r.message;
     std::replace(msg.begin(), msg.end(), '\n', ' ');
     csv.text(msg).endRow();

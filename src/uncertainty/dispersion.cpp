@@ -297,6 +297,24 @@ DispersionSpec parseDispersions(const std::string& text, const std::string& file
 void DispersionOptions::validate() const {
   if (samples < 1) throw InputError(fmt::format("--samples: expected >= 1, found {}", samples));
   if (threads < 0) throw InputError(fmt::format("--threads: expected >= 0, found {}", threads));
+  if (margins == pogo::MarginScope::kAll) {
+    throw InputError(
+        "--margins: expected none or band, found all (a sample reports its band roots)");
+  }
+}
+
+const char* toString(MarginOutcome outcome) {
+  switch (outcome) {
+    case MarginOutcome::kFound:
+      return "found";
+    case MarginOutcome::kNone:
+      return "none";
+    case MarginOutcome::kBeyond:
+      return "beyond";
+    case MarginOutcome::kNotConverged:
+      return "not_converged";
+  }
+  return "none";
 }
 
 Sampler::Sampler(DispersionSpec spec, const DispersionOptions& options)
@@ -379,10 +397,11 @@ NominalAnalysis nominalAnalysis(const ModelDocument& document, const DispersionO
   return out;
 }
 
-pogo::PogoResult samplePogo(const model::Vehicle& vehicle, const WarmStart& warm) {
+pogo::PogoResult samplePogo(const model::Vehicle& vehicle, const WarmStart& warm,
+                            pogo::MarginScope margins) {
   pogo::PogoOptions options = pogo::resolveOptions(vehicle);
-  options.margins = pogo::MarginScope::kNone;  // per-root margins: not reported per sample
-  options.name_roots = false;                  // roots are matched to the nominal ones by frequency
+  options.margins = margins;   // kNone: the roots only (the default)
+  options.name_roots = false;  // roots are matched to the nominal ones by frequency
   if (warm.fit_poles.size() > 0) options.fast.initial_poles = warm.fit_poles;
   options.extra_starts.insert(options.extra_starts.end(), warm.roots.begin(), warm.roots.end());
   const pogo::CoupledProblem problem = pogo::coupledProblem(vehicle);
@@ -407,36 +426,58 @@ void sampleFlight(const model::Vehicle& vehicle, const DispersionOptions& option
   }
 }
 
+SampleMargin sampleMargin(const pogo::Margin& m) {
+  SampleMargin out;
+  if (m.found) {
+    out.value = m.value;
+    out.outcome = MarginOutcome::kFound;
+  } else {
+    out.outcome = m.beyond_limit ? MarginOutcome::kBeyond : MarginOutcome::kNotConverged;
+  }
+  return out;
+}
+
+/// The margins of root `i` of `result` (outcome none where the analysis computed none).
+SampleRootMargins rootMarginsOf(const pogo::PogoResult& result, std::size_t i) {
+  SampleRootMargins out{};
+  if (i >= result.margins.size() || !result.margins[i]) return out;
+  const pogo::RootMargins& m = *result.margins[i];
+  out = {sampleMargin(m.gain), sampleMargin(m.phase), sampleMargin(m.damping)};
+  return out;
+}
+
 /// Band roots of the sample matched to the nominal ones by nearest frequency.
 void samplePogoRoots(const model::Vehicle& vehicle, const NominalAnalysis& nominal_analysis,
-                     SampleResult& r) {
-  pogo::PogoResult result = samplePogo(vehicle, nominal_analysis.warm_start);
+                     pogo::MarginScope margins, SampleResult& r) {
+  pogo::PogoResult result = samplePogo(vehicle, nominal_analysis.warm_start, margins);
   const bool warm = nominal_analysis.warm_start.fit_poles.size() > 0;
-  if (warm && result.status != pogo::PogoStatus::kOk) result = samplePogo(vehicle);  // cold
+  if (warm && result.status != pogo::PogoStatus::kOk)
+    result = samplePogo(vehicle, {}, margins);  // cold
   const std::vector<pogo::Root>& nominal = nominal_analysis.band_roots;
   if (result.status != pogo::PogoStatus::kOk) {
     r.status = SampleStatus::kFailed;
     r.message = fmt::format("{}: {}", pogo::toString(result.status), result.message);
   }
-  std::vector<pogo::Root> band;
-  for (const pogo::Root& root : result.roots) {
-    if (root.kind == pogo::RootKind::kBand) band.push_back(root);
+  std::vector<std::size_t> band;  // positions in result.roots
+  for (std::size_t i = 0; i < result.roots.size(); ++i) {
+    if (result.roots[i].kind == pogo::RootKind::kBand) band.push_back(i);
   }
   r.growing = !result.stable;
   r.band_growing = !result.band_stable;
   r.min_damping_ratio = std::numeric_limits<double>::infinity();
-  for (const pogo::Root& root : band)
-    r.min_damping_ratio = std::min(r.min_damping_ratio, root.dampingRatio());
+  for (const std::size_t i : band)
+    r.min_damping_ratio = std::min(r.min_damping_ratio, result.roots[i].dampingRatio());
   for (std::size_t k = 0; k < nominal.size() && !band.empty(); ++k) {
-    const pogo::Root* best = &band.front();
-    for (const pogo::Root& root : band) {
-      if (std::abs(root.frequencyHz() - nominal[k].frequencyHz()) <
-          std::abs(best->frequencyHz() - nominal[k].frequencyHz())) {
-        best = &root;
+    std::size_t best = band.front();
+    for (const std::size_t i : band) {
+      if (std::abs(result.roots[i].frequencyHz() - nominal[k].frequencyHz()) <
+          std::abs(result.roots[best].frequencyHz() - nominal[k].frequencyHz())) {
+        best = i;
       }
     }
-    r.frequency_hz[k] = best->frequencyHz();
-    r.damping_ratio[k] = best->dampingRatio();
+    r.frequency_hz[k] = result.roots[best].frequencyHz();
+    r.damping_ratio[k] = result.roots[best].dampingRatio();
+    if (!r.margins.empty()) r.margins[k] = rootMarginsOf(result, best);
   }
 }
 
@@ -471,6 +512,8 @@ SampleResult runSample(const ModelDocument& document, const Sampler& sampler, lo
   const double nan = std::numeric_limits<double>::quiet_NaN();
   r.frequency_hz.assign(nominal.size(), nan);
   r.damping_ratio.assign(nominal.size(), nan);
+  if (sampler.options().margins != pogo::MarginScope::kNone)
+    r.margins.assign(nominal.size(), SampleRootMargins{});
   r.min_damping_ratio = nan;
   std::vector<Assignment> assignments;
   for (std::size_t j = 0; j < r.values.size(); ++j) {
@@ -478,7 +521,8 @@ SampleResult runSample(const ModelDocument& document, const Sampler& sampler, lo
   }
   try {
     const model::Vehicle vehicle = document.vehicleWith(assignments);
-    if (vehicle.structure && vehicle.propulsion) samplePogoRoots(vehicle, nominal_analysis, r);
+    if (vehicle.structure && vehicle.propulsion)
+      samplePogoRoots(vehicle, nominal_analysis, sampler.options().margins, r);
     if (vehicle.flight) {
       sampleFlight(vehicle, sampler.options(), r);
       r.growing = r.growing || r.flight_unstable;
@@ -535,6 +579,26 @@ double percentile(std::vector<double> values, double q) {
   return values[lo] + (pos - static_cast<double>(lo)) * (values[hi] - values[lo]);
 }
 
+namespace {
+
+/// The margins' percentiles and outcome counts of nominal root k over the analysed samples.
+void summarizeMargins(const std::vector<SampleResult>& samples, std::size_t k,
+                      TrackedRootSummary& root) {
+  for (std::size_t m = 0; m < kMarginKinds; ++m) {
+    std::vector<double> v;
+    for (const SampleResult& r : samples) {
+      if (r.status != SampleStatus::kOk || k >= r.margins.size()) continue;
+      const SampleMargin& x = r.margins[k][m];
+      ++root.margin_outcomes[m][static_cast<std::size_t>(x.outcome)];
+      if (x.outcome == MarginOutcome::kFound) v.push_back(x.value);
+    }
+    for (std::size_t q = 0; q < kSummaryPercentiles.size(); ++q)
+      root.margin_percentiles[m][q] = percentile(v, kSummaryPercentiles[q]);
+  }
+}
+
+}  // namespace
+
 DispersionSummary summarize(const std::vector<SampleResult>& samples,
                             const std::vector<pogo::Root>& nominal,
                             const DispersionOptions& options,
@@ -543,6 +607,7 @@ DispersionSummary summarize(const std::vector<SampleResult>& samples,
   out.samples = static_cast<long>(samples.size());
   out.seed = options.seed;
   out.latin_hypercube = options.latin_hypercube;
+  out.margins = options.margins != pogo::MarginScope::kNone;
   for (const SampleResult& r : samples) {
     if (r.status != SampleStatus::kOk) {
       ++out.failed;
@@ -575,7 +640,8 @@ DispersionSummary summarize(const std::vector<SampleResult>& samples,
     for (const SampleResult& r : samples) {
       if (r.status == SampleStatus::kOk) z.push_back(r.damping_ratio[k]);
     }
-    TrackedRootSummary root{nominal[k].frequencyHz(), nominal[k].dampingRatio(), {}};
+    TrackedRootSummary root{nominal[k].frequencyHz(), nominal[k].dampingRatio(), {}, {}, {}};
+    if (out.margins) summarizeMargins(samples, k, root);
     for (std::size_t q = 0; q < kSummaryPercentiles.size(); ++q) {
       root.damping_percentiles[q] = percentile(z, kSummaryPercentiles[q]);
     }
@@ -619,8 +685,9 @@ DispersionSpec dispersionSpecOf(const ModelDocument& document, const std::string
 namespace {
 
 /// Doubles per packed sample (packSamples).
-std::size_t packedWidth(std::size_t values, std::size_t roots, std::size_t flight_margins) {
-  return 5 + values + 2 * roots + flight_margins;
+std::size_t packedWidth(std::size_t values, std::size_t roots, std::size_t flight_margins,
+                        bool margins) {
+  return 5 + values + 2 * roots + flight_margins + (margins ? 2 * kMarginKinds * roots : 0);
 }
 
 /// Fixed-width packing (for the gather): status, growing, min damping, values, frequencies,
@@ -637,12 +704,18 @@ std::vector<double> packSamples(const std::vector<SampleResult>& rs) {
     out.push_back(r.flight_unstable ? 1.0 : 0.0);
     out.insert(out.end(), r.flight_margins.begin(), r.flight_margins.end());
     out.push_back(r.band_growing ? 1.0 : 0.0);
+    for (const SampleRootMargins& root : r.margins) {
+      for (const SampleMargin& m : root) {
+        out.push_back(m.value);
+        out.push_back(static_cast<double>(m.outcome));
+      }
+    }
   }
   return out;
 }
 
 SampleResult unpackSample(const double* p, long index, std::size_t nv, std::size_t nr,
-                          std::size_t nm) {
+                          std::size_t nm, bool margins) {
   SampleResult r;
   r.index = index;
   r.status = p[0] == 0.0 ? SampleStatus::kOk : SampleStatus::kFailed;
@@ -654,6 +727,16 @@ SampleResult unpackSample(const double* p, long index, std::size_t nv, std::size
   r.flight_unstable = p[3 + nv + 2 * nr] != 0.0;
   r.flight_margins.assign(p + 4 + nv + 2 * nr, p + 4 + nv + 2 * nr + nm);
   r.band_growing = p[4 + nv + 2 * nr + nm] != 0.0;
+  if (!margins) return r;
+  const double* q = p + 5 + nv + 2 * nr + nm;
+  r.margins.assign(nr, SampleRootMargins{});
+  for (SampleRootMargins& root : r.margins) {
+    for (SampleMargin& m : root) {
+      m.value = q[0];
+      m.outcome = static_cast<MarginOutcome>(static_cast<int>(q[1]));
+      q += 2;
+    }
+  }
   return r;
 }
 
@@ -667,7 +750,8 @@ std::vector<SampleResult> gatherSamples(const ModelDocument& document, const Sam
   const long n = sampler.options().samples;
   const std::size_t nv = sampler.spec().entries.size(), nr = nominal.band_roots.size();
   const std::size_t nm = nominal.flight_margins.size();
-  const auto width = static_cast<long>(packedWidth(nv, nr, nm));
+  const bool margins = sampler.options().margins != pogo::MarginScope::kNone;
+  const auto width = static_cast<long>(packedWidth(nv, nr, nm, margins));
   std::vector<int> counts(static_cast<std::size_t>(share.size)), offsets(counts.size());
   for (int r = 0; r < share.size; ++r) {
     const long b = blockBegin(n, r, share.size), e = blockBegin(n, r + 1, share.size);
@@ -683,7 +767,7 @@ std::vector<SampleResult> gatherSamples(const ModelDocument& document, const Sam
   std::vector<SampleResult> out;
   out.reserve(static_cast<std::size_t>(n));
   for (long i = 0; i < n; ++i) {
-    out.push_back(unpackSample(all.data() + i * width, i, nv, nr, nm));
+    out.push_back(unpackSample(all.data() + i * width, i, nv, nr, nm, margins));
     // The message of a failed sample: the sample is deterministic, re-run it here.
     if (out.back().status == SampleStatus::kFailed)
       out.back().message = runSample(document, sampler, i, nominal).message;

@@ -153,9 +153,26 @@ TEST(Dispersion, WarmStartedSamplesHaveTheRootsOfColdAnalyses) {
   }
 }
 
-TEST(Dispersion, TwoProcessSharesGatherToTheSamplesOfOneProcess) {
+/// The margins of two samples bit for bit (NaN equal to NaN) and their outcomes.
+bool sameMargins(const SampleResult& a, const SampleResult& b) {
+  if (a.margins.size() != b.margins.size()) return false;
+  for (std::size_t k = 0; k < a.margins.size(); ++k) {
+    for (std::size_t m = 0; m < kMarginKinds; ++m) {
+      if (std::bit_cast<std::uint64_t>(a.margins[k][m].value) !=
+              std::bit_cast<std::uint64_t>(b.margins[k][m].value) ||
+          a.margins[k][m].outcome != b.margins[k][m].outcome)
+        return false;
+    }
+  }
+  return true;
+}
+
+class TwoProcessShares : public ::testing::TestWithParam<pogo::MarginScope> {};
+
+TEST_P(TwoProcessShares, GatherToTheSamplesOfOneProcess) {
   // runDispersion split over two "ranks" of one process (the gather concatenates the blocks as
-  // MPI_Gatherv does): every sample and the summary bit-identical to one process.
+  // MPI_Gatherv does): every sample and the summary bit-identical to one process (with and
+  // without the band roots' margins).
   const ModelDocument doc =
       ModelDocument::load(lvstab::testing::sourcePath("examples/stage1_60s.yaml"));
   const DispersionSpec spec = parseDispersions(
@@ -167,6 +184,7 @@ TEST(Dispersion, TwoProcessSharesGatherToTheSamplesOfOneProcess) {
   options.samples = 5;
   options.seed = 5;
   options.threads = 1;
+  options.margins = GetParam();
   const DispersionRun one = runDispersion(doc, spec, options);
   std::vector<double> second_block;
   ProcessShare rank1{
@@ -195,6 +213,9 @@ TEST(Dispersion, TwoProcessSharesGatherToTheSamplesOfOneProcess) {
     EXPECT_EQ(two.samples[i].damping_ratio, one.samples[i].damping_ratio);
     EXPECT_EQ(two.samples[i].frequency_hz, one.samples[i].frequency_hz);
     EXPECT_EQ(two.samples[i].growing, one.samples[i].growing);
+    EXPECT_TRUE(sameMargins(two.samples[i], one.samples[i])) << "sample " << i;
+    EXPECT_EQ(one.samples[i].margins.size(),
+              GetParam() == pogo::MarginScope::kBand ? one.nominal.band_roots.size() : 0U);
   }
   EXPECT_EQ(two.summary.growing, one.summary.growing);
   EXPECT_EQ(two.summary.failed, one.summary.failed);
@@ -202,6 +223,15 @@ TEST(Dispersion, TwoProcessSharesGatherToTheSamplesOfOneProcess) {
     EXPECT_EQ(two.summary.roots[k].damping_percentiles, one.summary.roots[k].damping_percentiles);
   ProcessShare no_gather{0, 2, {}};
   EXPECT_THROW((void)runDispersion(doc, spec, options, no_gather), InputError);
+}
+
+INSTANTIATE_TEST_SUITE_P(Dispersion, TwoProcessShares,
+                         ::testing::Values(pogo::MarginScope::kNone, pogo::MarginScope::kBand));
+
+TEST(Dispersion, MarginsOfEveryRootIsRefused) {
+  DispersionOptions options;
+  options.margins = pogo::MarginScope::kAll;
+  EXPECT_THROW(options.validate(), InputError);
 }
 
 TEST(Dispersion, GrowingCountsEveryGrowingRootAndBandGrowingTheBandOnly) {

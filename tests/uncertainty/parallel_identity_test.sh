@@ -27,6 +27,20 @@ if [ -n "$mpirun" ]; then
   cmp "$work/t1.csv" "$work/m2.csv"
   cmp "$work/t1.json" "$work/m2.json"
 fi
+# The POGO margins of the band roots per sample (--margins band, a few samples: slower).
+margs=(dispersion "$src/examples/stage1_60s.yaml" --dispersions
+       "$src/examples/stage1_60s_dispersions.yaml" --samples 6 --seed 13 --margins band)
+"$lvstab" "${margs[@]}" --threads 1 --csv "$work/g1.csv" --json "$work/g1.json" >/dev/null
+"$lvstab" "${margs[@]}" --threads 2 --csv "$work/g2.csv" --json "$work/g2.json" >/dev/null
+cmp "$work/g1.csv" "$work/g2.csv"
+cmp "$work/g1.json" "$work/g2.json"
+grep -q '"sample_margins"' "$work/g1.json"
+if [ -n "$mpirun" ]; then
+  "$mpirun" --allow-run-as-root --oversubscribe -n 2 "$lvstab" "${margs[@]}" --threads 1 \
+    --csv "$work/gm2.csv" --json "$work/gm2.json" >/dev/null
+  cmp "$work/g1.csv" "$work/gm2.csv"
+  cmp "$work/g1.json" "$work/gm2.json"
+fi
 # The flight loop's margins per sample (a model with a flight section only).
 fargs=(dispersion "$src/examples/greensite_lv.yaml" --dispersions
        "$src/tests/uncertainty/greensite_dispersions.yaml" --time 60 --samples 12 --seed 7)
@@ -40,4 +54,4 @@ if [ -n "$mpirun" ]; then
   cmp "$work/f1.csv" "$work/fm2.csv"
   cmp "$work/f1.json" "$work/fm2.json"
 fi
-echo "identical: 1 thread, 2 threads${mpirun:+, mpirun -n 2} (POGO and flight)"
+echo "identical: 1 thread, 2 threads${mpirun:+, mpirun -n 2} (POGO, POGO with --margins band, flight)"

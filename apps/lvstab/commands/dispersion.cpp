@@ -1,11 +1,14 @@
 // lvstab dispersion MODEL --samples N — probability of POGO from the model's dispersions,
 // on oneTBB threads and (built with LVSTAB_MPI, run under mpirun) across MPI ranks.
 #include <algorithm>
+#include <array>
+#include <cmath>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
 #include <memory>
+#include <numbers>
 #include <optional>
 #include <sstream>
 
@@ -41,6 +44,7 @@ struct Args {
   std::optional<double> max_probability;
   std::optional<double> time_s;  ///< flight time of the flight loop
   std::string plane;
+  std::string margins = "none";  ///< none | band: the band roots' margins per sample
 };
 
 /// The verdict of a dispersion: unstable when a sample grows (or, with --max-probability P,
@@ -105,6 +109,28 @@ void printFlightMargins(const u::DispersionSummary& summary) {
   }
 }
 
+/// The percentiles of the band roots' margins (with --margins band).
+void printRootMargins(const u::DispersionSummary& summary) {
+  if (!summary.margins) return;
+  fmt::print(
+      "margins of each nominal band root (gain g*, phase phi* [deg], critical damping factor "
+      "c*; percentiles of the samples where found):\n");
+  fmt::print("  {:>10} {:<8} {:>6} {:>6} {:>6} {:>6} {:>10} {:>10} {:>10} {:>10} {:>10}\n",
+             "f0 [Hz]", "margin", "found", "none", "beyond", "n.c.", "min", "p5", "p50", "p95",
+             "max");
+  constexpr std::array<const char*, u::kMarginKinds> kLabels = {"g*", "phi*", "c*"};
+  for (const u::TrackedRootSummary& root : summary.roots) {
+    for (std::size_t m = 0; m < u::kMarginKinds; ++m) {
+      const std::array<long, 4>& n = root.margin_outcomes[m];
+      std::string line = fmt::format("  {:>10.3f} {:<8} {:>6} {:>6} {:>6} {:>6}",
+                                     root.nominal_frequency_hz, kLabels[m], n[0], n[1], n[2], n[3]);
+      const double scale = m == 1 ? 180.0 / std::numbers::pi : 1.0;  // the phase in degrees
+      for (double v : root.margin_percentiles[m]) line += fmt::format(" {:>10.4g}", v * scale);
+      fmt::print("{}\n", line);
+    }
+  }
+}
+
 lvstab::cli::CommandResult report(const Args& a, const u::ModelDocument& doc,
                                   const u::DispersionSpec& spec, const u::DispersionRun& run) {
   const u::DispersionSummary& summary = run.summary;
@@ -129,6 +155,7 @@ lvstab::cli::CommandResult report(const Args& a, const u::ModelDocument& doc,
     for (double v : root.damping_percentiles) line += fmt::format(" {:>10.5f}", v);
     fmt::print("{}\n", line);
   }
+  printRootMargins(summary);
   printFlightMargins(summary);
   if (!a.csv.empty()) {
     std::vector<std::string> names;
@@ -159,7 +186,8 @@ lvstab::cli::CommandResult report(const Args& a, const u::ModelDocument& doc,
   }
   if (!a.json.empty()) {
     lvstab::io::writeFileAtomically(
-        a.json, lvstab::report::jsonText(lvstab::report::dispersionJson(summary, worst)) + "\n");
+        a.json,
+        lvstab::report::jsonText(lvstab::report::dispersionJson(summary, worst, rs)) + "\n");
   }
   return dispersionOutcome(a, summary.growing, summary.failed);
 }
@@ -193,6 +221,7 @@ lvstab::cli::CommandResult run(const Args& a) {
   options.threads = a.threads;
   options.flight_time_s = a.time_s;
   options.flight_plane = a.plane;
+  options.margins = lvstab::pogo::marginScopeFromString(a.margins);
   const u::DispersionRun dispersion = u::runDispersion(doc, spec, options, share);
   if (!dispersion.root_process) return lvstab::cli::done();
   return report(a, doc, spec, dispersion);
@@ -227,6 +256,11 @@ const bool kRegistered = lvstab::cli::registerCommand(
        command->add_option("--time", a->time_s,
                            "flight time (s) of the flight loop (models with a flight section)");
        command->add_option("--plane", a->plane, "flight plane: pitch or yaw (default: the first)");
+       command
+           ->add_option("--margins", a->margins,
+                        "per-sample POGO margins g*, phi*, c* of the band roots: none (default) "
+                        "or band (as lvstab pogo --margins band; slower)")
+           ->check(CLI::IsMember({"none", "band"}));
        lvstab::cli::addFailOnUnstable(*command, a->fail_on_unstable);
        return [a]() { return run(*a); };
      }});

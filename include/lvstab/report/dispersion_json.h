@@ -27,14 +27,24 @@ struct WorstSampleFile {
 /// and with a flight section "flight_unstable" and "flight_margins": [{"name", "nominal",
 /// "percentiles": {"p0", ...}}]}.
 /// A percentile without any analysed sample is null.
+/// With margins (DispersionSummary::margins) each root also has "margin_percentiles":
+/// {"gain", "phase_rad", "damping_factor"} each {"p0", ..., "p100"} of the found values, and
+/// "margin_outcomes": {"gain": {"found", "none", "beyond", "not_converged"}, ...} (counts over
+/// the analysed samples); and "sample_margins" (when `samples` is given): per sample
+/// {"sample", "status", "roots": [{"gain": {"value"} or {"value": null, "reason": "none" |
+/// "beyond" | "not_converged"}, "phase_rad": ..., "damping_factor": ...}]}.
 nlohmann::json dispersionJson(const uncertainty::DispersionSummary& summary,
-                              const std::vector<WorstSampleFile>& worst = {});
+                              const std::vector<WorstSampleFile>& worst = {},
+                              const std::vector<uncertainty::SampleResult>& samples = {});
 
 /// Every sample, one row each: sample, status (ok | failed), growing [1], min_damping_ratio [1],
 /// each dispersed parameter by field path with the unit of its range-table row,
 /// root_k_frequency [Hz] and root_k_damping_ratio [1] per nominal band root, then with flight
 /// margins flight_unstable [1] and each margin by name (unit dB or deg), band_growing [1],
-/// message.
+/// with the samples' POGO margins (SampleResult::margins) per nominal band root
+/// root_k_gain_margin [1], root_k_gain_margin_outcome, root_k_phase_margin [rad],
+/// root_k_phase_margin_outcome, root_k_damping_margin [1], root_k_damping_margin_outcome
+/// (value empty unless found; outcome found | none | beyond | not_converged), then message.
 std::string dispersionCsv(const uncertainty::DispersionSpec& spec,
                           const std::vector<pogo::Root>& nominal_band_roots,
                           const std::vector<uncertainty::SampleResult>& samples,

@@ -17,6 +17,7 @@
 #include <array>
 #include <cstdint>
 #include <functional>
+#include <limits>
 #include <optional>
 #include <string>
 #include <vector>
@@ -62,6 +63,10 @@ struct DispersionOptions {
   /// flight model has tables over time) and plane ("": the first).
   std::optional<double> flight_time_s;
   std::string flight_plane;
+  /// Per-sample POGO margins (pogo/margins.h) of the band roots: kNone (the default: roots
+  /// only, fast) or kBand (the gain, phase and damping margins of every band root, as
+  /// `lvstab pogo --margins band`); kAll is refused.
+  pogo::MarginScope margins = pogo::MarginScope::kNone;
   void validate() const;
 };
 
@@ -82,6 +87,25 @@ class Sampler {
 
 enum class SampleStatus { kOk, kFailed };
 
+/// Why a sample's margin has a value or not, in the vocabulary of `lvstab pogo --json`:
+/// found; none (not computed: no band root matched, or the analysis gave none); beyond (the
+/// walk covered the whole range without a crossing: Margin::beyond_limit); not_converged.
+enum class MarginOutcome { kFound, kNone, kBeyond, kNotConverged };
+const char* toString(MarginOutcome outcome);
+
+/// The three margins of a root, in this order: the gain g*, the phase phi* (rad) and the
+/// critical damping factor c*; their JSON names (those of `lvstab pogo --json`).
+inline constexpr std::size_t kMarginKinds = 3;
+inline constexpr std::array<const char*, kMarginKinds> kMarginNames = {"gain", "phase_rad",
+                                                                       "damping_factor"};
+
+/// One margin of one sample's root: its value (NaN unless found) and outcome.
+struct SampleMargin {
+  double value = std::numeric_limits<double>::quiet_NaN();
+  MarginOutcome outcome = MarginOutcome::kNone;
+};
+using SampleRootMargins = std::array<SampleMargin, kMarginKinds>;
+
 struct SampleResult {
   long index = 0;
   std::vector<double> values;
@@ -95,6 +119,9 @@ struct SampleResult {
   double min_damping_ratio = 0.0;  ///< over the band roots
   /// Per nominal band root: the nearest-frequency band root of the sample (NaN: none).
   std::vector<double> frequency_hz, damping_ratio;
+  /// DispersionOptions::margins band: per nominal band root, the margins of the matched root
+  /// (empty otherwise).
+  std::vector<SampleRootMargins> margins;
   /// Models with a `flight` section: the closed loop is unstable (counted as growing too), and
   /// the margins of flightMarginNames() (NaN: absent).
   bool flight_unstable = false;
@@ -146,7 +173,9 @@ NominalAnalysis nominalAnalysis(const ModelDocument& document, const DispersionO
 /// pogo::analyze(vehicle)), started from `warm`; the completeness count runs as always. The
 /// feed system's highest mode (the model's reach) is computed only when the structure's is
 /// below the band's top (otherwise the status does not depend on it).
-pogo::PogoResult samplePogo(const model::Vehicle& vehicle, const WarmStart& warm = {});
+/// `margins`: kBand computes the band roots' margins as well (DispersionOptions::margins).
+pogo::PogoResult samplePogo(const model::Vehicle& vehicle, const WarmStart& warm = {},
+                            pogo::MarginScope margins = pogo::MarginScope::kNone);
 
 /// One sample: the model with the values, the exact POGO analysis (samplePogo, warm-started
 /// from the nominal; a warm-started analysis whose status is not ok is repeated cold and the
@@ -177,6 +206,10 @@ struct TrackedRootSummary {
   double nominal_frequency_hz = 0.0;
   double nominal_damping_ratio = 0.0;
   std::array<double, kSummaryPercentiles.size()> damping_percentiles{};  ///< NaN: no sample
+  /// DispersionOptions::margins band: per margin (kMarginNames order) the percentiles of the
+  /// found values (NaN: none found) and how many samples have each outcome.
+  std::array<std::array<double, kSummaryPercentiles.size()>, kMarginKinds> margin_percentiles{};
+  std::array<std::array<long, 4>, kMarginKinds> margin_outcomes{};  ///< [margin][MarginOutcome]
 };
 
 /// The percentiles (kSummaryPercentiles) of one flight margin over the analysed samples.
@@ -192,6 +225,7 @@ struct DispersionSummary {
   long band_growing = 0;  ///< analysed samples with a growing band root (SampleResult)
   std::uint64_t seed = 1;
   bool latin_hypercube = false;
+  bool margins = false;  ///< the samples have the band roots' margins (TrackedRootSummary)
   long analysed() const { return samples - failed; }
   /// growing / analysed and its 95 % Clopper-Pearson interval (absent when none was analysed).
   std::optional<double> probability_growing;
