@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <limits>
 #include <string>
 
 #include <fmt/format.h>
@@ -50,17 +51,48 @@ struct Mark {
   std::string colour;
 };
 
+/// log10 of the gain margin g* of nominal root k in every analysed sample where it was found
+/// (NaN elsewhere).
+std::vector<double> rootLogGainMargin(const std::vector<uncertainty::SampleResult>& samples,
+                                      std::size_t k) {
+  std::vector<double> g;
+  for (const uncertainty::SampleResult& s : samples) {
+    if (s.status != uncertainty::SampleStatus::kOk || k >= s.margins.size()) continue;
+    const uncertainty::SampleMargin& m = s.margins[k][0];
+    g.push_back(m.outcome == uncertainty::MarginOutcome::kFound
+                    ? std::log10(m.value)
+                    : std::numeric_limits<double>::quiet_NaN());
+  }
+  return g;
+}
+
+/// "g* found in a of n analysed samples (beyond: b, not converged: c, none: d)".
+std::string gainOutcomeText(const std::vector<uncertainty::SampleResult>& samples, std::size_t k) {
+  std::array<long, 4> n{};
+  long analysed = 0;
+  for (const uncertainty::SampleResult& s : samples) {
+    if (s.status != uncertainty::SampleStatus::kOk || k >= s.margins.size()) continue;
+    ++analysed;
+    ++n[static_cast<std::size_t>(s.margins[k][0].outcome)];
+  }
+  return fmt::format(
+      "g* found in {} of {} analysed samples (beyond the walk's range: {}, not converged: {}, "
+      "none: {})",
+      n[0], analysed, n[2], n[3], n[1]);
+}
+
 /// The histogram as a bar trace (x: bin centres, y: counts, width: the bin width) and a
-/// vertical line at the mark (the nominal value, or zeta = 0).
+/// vertical line at the mark (the nominal value, or zeta = 0); `x_label` names the value.
 Figure histogramFigure(const std::string& id, const std::string& title, const std::string& caption,
-                       const std::vector<double>& values, const Mark& mark) {
+                       const std::vector<double>& values, const Mark& mark,
+                       const std::string& x_label = "damping ratio") {
   const Histogram h = histogram(values);
   std::vector<double> centres;
   std::vector<std::string> text;
   long top = 0;
   for (std::size_t b = 0; b < h.counts.size(); ++b) {
     centres.push_back(0.5 * (h.edges[b] + h.edges[b + 1]));
-    text.push_back(fmt::format("damping ratio in [{:.5g}, {:.5g}{}: {} samples", h.edges[b],
+    text.push_back(fmt::format("{} in [{:.5g}, {:.5g}{}: {} samples", x_label, h.edges[b],
                                h.edges[b + 1], b + 1 == h.counts.size() ? "]" : ")", h.counts[b]));
     top = std::max(top, h.counts[b]);
   }
@@ -82,7 +114,7 @@ Figure histogramFigure(const std::string& id, const std::string& title, const st
   json line = lineTrace(mark.name, {mark.value, mark.value}, {0.0, static_cast<double>(top)});
   line["line"] = {{"color", mark.colour}, {"dash", "dash"}};
   fig.traces.push_back(line);
-  fig.layout = {{"xaxis", {{"title", {{"text", "damping ratio"}}}}},
+  fig.layout = {{"xaxis", {{"title", {{"text", x_label}}}}},
                 {"yaxis", {{"title", {{"text", "samples"}}}}},
                 {"bargap", 0.0},
                 {"legend", {{"orientation", "h"}, {"y", 1.12}}}};
@@ -161,9 +193,19 @@ Section dispersionSection(const std::vector<pogo::Root>& nominal,
   s.text = fmt::format("{} samples ({}), seed {}: {} analysed, {} failed (left out)\n{}\n",
                        c.samples, options.latin_hypercube ? "Latin hypercube" : "Monte Carlo",
                        options.seed, c.analysed(), c.failed, probabilityText(c));
-  s.text +=
-      "The margins g*, phi*, c* are not computed per sample (the dispersion analyses the "
-      "roots only).\n";
+  const bool margins = !samples.empty() && !samples.front().margins.empty();
+  if (margins) {
+    s.text +=
+        "The gain margin g* of each nominal band root is computed per sample (as `lvstab "
+        "dispersion --margins band`); its histograms are of log10 g*:\n";
+    for (std::size_t k = 0; k < nominal.size(); ++k)
+      s.text += fmt::format("  root {} ({:.3f} Hz): {}\n", k + 1, nominal[k].frequencyHz(),
+                            gainOutcomeText(samples, k));
+  } else {
+    s.text +=
+        "The margins g*, phi*, c* are not computed per sample (the dispersion analyses the "
+        "roots only).\n";
+  }
   s.tables.push_back(percentileTable(nominal, samples));
   for (std::size_t k = 0; k < nominal.size(); ++k) {
     const pogo::Root& r = nominal[k];
@@ -175,6 +217,19 @@ Section dispersionSection(const std::vector<pogo::Root>& nominal,
         "Damping ratio of the band root of each analysed sample nearest in frequency to the "
         "nominal root (samples with no band root left out). Dashed: the nominal value.",
         rootDamping(samples, k), {r.dampingRatio(), "nominal", "black"}));
+  }
+  for (std::size_t k = 0; margins && k < nominal.size(); ++k) {
+    const std::vector<double> g = rootLogGainMargin(samples, k);
+    if (finite(g).empty()) continue;  // no sample has a gain margin (the text says why)
+    s.figures.push_back(histogramFigure(
+        fmt::format("dispersion-gain-margin-{}", k + 1),
+        fmt::format("Gain margin of band root {}: {:.3f} Hz", k + 1, nominal[k].frequencyHz()),
+        "log10 of the gain margin g* (the factor on the propulsion coupling at which the root "
+        "reaches the imaginary axis) of the band root of each analysed sample matched to the "
+        "nominal root; samples where it was not found are left out (" +
+            gainOutcomeText(samples, k) +
+            "). Red dashed: g* = 1 (log10 g* = 0), below which the root grows.",
+        g, {0.0, "stability boundary (g* = 1)", "red"}, "log10 g*"));
   }
   s.figures.push_back(histogramFigure(
       "dispersion-min-damping", "Least damping ratio of each sample",

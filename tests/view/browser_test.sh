@@ -37,7 +37,8 @@ const need = {
   greensite_70s: ["flight-bode", "flight-nichols"],
   greensite_sweep: ["flight-sweep-margins", "flight-sweep-poles"],
   pogo_sweep: ["pogo-sweep-frequency", "pogo-sweep-damping", "pogo-sweep-margins"],
-  dispersion: ["dispersion-damping-1", "dispersion-min-damping", "pogo-margins"],
+  dispersion: ["dispersion-damping-1", "dispersion-min-damping", "dispersion-gain-margin-2",
+    "pogo-margins"],
 };
 const problems = [];
 for (const [name, ids] of Object.entries(need)) {

@@ -340,7 +340,7 @@ TEST(DispersionReport, HistogramsAndProbabilityAreTheDispersions) {
   runIn(dir, {"report", model, "--dispersions", dispersions, "--samples", "16", "--seed", "5",
               "--output", "{}r.html", "--json", "{}r.json"});
   runIn(dir, {"dispersion", model, "--dispersions", dispersions, "--samples", "16", "--seed", "5",
-              "--csv", "{}d.csv", "--json", "{}d.json"});
+              "--margins", "band", "--csv", "{}d.csv", "--json", "{}d.json"});
   const json r = readJson(dir / "r.json");
   const json d = readJson(dir / "d.json");
   const std::vector<std::string> rows = csvRows(readText(dir / "d.csv"));
@@ -394,6 +394,23 @@ TEST(DispersionReport, HistogramsAndProbabilityAreTheDispersions) {
   for (std::size_t k = 1; k <= roots; ++k)
     check(fmt::format("dispersion-damping-{}", k), column(fmt::format("root_{}_damping_ratio", k)));
   check("dispersion-min-damping", column("min_damping_ratio"));
+  // The gain margins: log10 g* of the CSV's found values, one figure per root with any.
+  int gain_figures = 0;
+  for (std::size_t k = 1; k <= roots; ++k) {
+    std::vector<double> g = column(fmt::format("root_{}_gain_margin", k));
+    for (double& v : g) v = std::log10(v);  // NaN (not found) stays NaN
+    const long found = d["roots"][k - 1]["margin_outcomes"]["gain"]["found"].get<long>();
+    const std::string id = fmt::format("dispersion-gain-margin-{}", k);
+    bool present = false;
+    for (const json& s : r["sections"])
+      for (const json& f : s["figures"]) present = present || f["id"] == id;
+    EXPECT_EQ(present, found > 0) << id;
+    if (present) {
+      check(id, g);
+      ++gain_figures;
+    }
+  }
+  EXPECT_GT(gain_figures, 0);
   // The usable samples of the least damping are the analysed ones.
   long min_sum = 0;
   for (const json& c : figure(r, "dispersion-min-damping")["traces"][0]["y"])

@@ -144,6 +144,7 @@ view::Section dispersionSection(const ReportArgs& args, Status& status) {
   options.seed = args.seed;
   options.latin_hypercube = args.lhs;
   options.threads = args.threads;
+  options.margins = pogo::MarginScope::kBand;  // the report's N is small: always the margins
   const u::DispersionRun run = u::runDispersion(doc, spec, options);
   const std::vector<u::SampleResult>& samples = run.samples;
   const std::vector<pogo::Root>& nominal = run.nominal.band_roots;

@@ -35,7 +35,10 @@ DispersionCounts countSamples(const std::vector<uncertainty::SampleResult>& samp
 std::string probabilityText(const DispersionCounts& counts);
 
 /// The section: text (counts, the probability), the table of percentiles, the histograms
-/// ("dispersion-damping-K" for nominal band root K from 1, "dispersion-min-damping").
+/// ("dispersion-damping-K" for nominal band root K from 1, "dispersion-min-damping"), and
+/// when the samples have margins (DispersionOptions::margins band) "dispersion-gain-margin-K"
+/// (log10 g* of the samples where it was found; only for roots with at least one) with the
+/// count of each outcome in the text.
 Section dispersionSection(const std::vector<pogo::Root>& nominal_band_roots,
                           const std::vector<uncertainty::SampleResult>& samples,
                           const uncertainty::DispersionOptions& options);
