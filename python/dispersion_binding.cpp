@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <array>
 #include <fstream>
+#include <limits>
 #include <optional>
 #include <sstream>
 #include <string>
@@ -62,7 +63,8 @@ struct Dispersion {
 };
 
 Dispersion runDispersion(const std::string& model, long samples, std::uint64_t seed, int threads,
-                         bool lhs, const std::optional<std::string>& dispersions) {
+                         bool lhs, const std::optional<std::string>& dispersions,
+                         const std::string& margins) {
   const u::ModelDocument doc = u::ModelDocument::load(model);
   const u::DispersionSpec spec = u::dispersionSpecOf(doc, model, dispersions.value_or(""));
   Dispersion out;
@@ -70,6 +72,10 @@ Dispersion runDispersion(const std::string& model, long samples, std::uint64_t s
   out.options.seed = seed;
   out.options.latin_hypercube = lhs;
   out.options.threads = threads;
+  if (margins != "none" && margins != "band") {
+    throw InputError(fmt::format("margins: expected 'none' or 'band', found '{}'", margins));
+  }
+  out.options.margins = pogo::marginScopeFromString(margins);
   for (const u::DispersionEntry& e : spec.entries) out.paths.push_back(e.path);
   py::gil_scoped_release release;
   u::DispersionRun run = u::runDispersion(doc, spec, out.options);
@@ -119,6 +125,44 @@ RealArray dampingPercentiles(const Dispersion& d) {
   return out;
 }
 
+/// Per sample and nominal band root, margin m (u::kMarginNames) where found (NaN elsewhere;
+/// all NaN without margins): (samples, roots) float64.
+RealArray marginMatrix(const Dispersion& d, std::size_t m) {
+  RealArray out(
+      {static_cast<py::ssize_t>(d.samples.size()), static_cast<py::ssize_t>(d.nominal.size())});
+  double* p = out.mutable_data();
+  for (const u::SampleResult& r : d.samples) {
+    for (std::size_t k = 0; k < d.nominal.size(); ++k) {
+      *p++ =
+          k < r.margins.size() ? r.margins[k][m].value : std::numeric_limits<double>::quiet_NaN();
+    }
+  }
+  return out;
+}
+
+/// {"gain", "phase_rad", "damping_factor"}: each marginMatrix.
+py::dict marginsDict(const Dispersion& d) {
+  py::dict out;
+  for (std::size_t m = 0; m < u::kMarginKinds; ++m) out[u::kMarginNames[m]] = marginMatrix(d, m);
+  return out;
+}
+
+/// {"gain", ...}: per sample, per root the outcome (found | none | beyond | not_converged).
+py::dict marginOutcomesDict(const Dispersion& d) {
+  py::dict out;
+  for (std::size_t m = 0; m < u::kMarginKinds; ++m) {
+    std::vector<std::vector<std::string>> rows;
+    for (const u::SampleResult& r : d.samples) {
+      std::vector<std::string> row;
+      for (std::size_t k = 0; k < d.nominal.size(); ++k)
+        row.emplace_back(k < r.margins.size() ? u::toString(r.margins[k][m].outcome) : "none");
+      rows.push_back(std::move(row));
+    }
+    out[u::kMarginNames[m]] = rows;
+  }
+  return out;
+}
+
 template <typename T, typename F>
 std::vector<T> perSample(const Dispersion& d, F value) {
   std::vector<T> out;
@@ -143,8 +187,18 @@ the probability of a growing root, the damping percentiles and every sample.)doc
       .def_property_readonly("lhs", [](const Dispersion& d) { return d.options.latin_hypercube; })
       .def(
           "to_dict",
-          [](const Dispersion& d) { return toPython(report::dispersionJson(d.summary)); },
+          [](const Dispersion& d) {
+            return toPython(report::dispersionJson(d.summary, {}, d.samples));
+          },
           "The summary as `lvstab dispersion --json` writes it (the same writer), as a dict.")
+      .def_property_readonly(
+          "margins", &marginsDict,
+          "margins='band': {'gain', 'phase_rad', 'damping_factor'}, each float64 (samples, "
+          "roots): the margins of each sample's root matched to each nominal band root, NaN "
+          "where not found (all NaN with margins='none').")
+      .def_property_readonly("margin_outcomes", &marginOutcomesDict,
+                             "{'gain', ...}: per sample, per root 'found', 'none', 'beyond' or "
+                             "'not_converged' (the reason of a NaN in margins).")
       .def_readonly("failed", &Dispersion::failed, "Samples that could not be analysed.")
       .def_readonly("growing", &Dispersion::growing, "Analysed samples with a growing root.")
       .def_property_readonly("analysed", &Dispersion::analysed)
@@ -253,7 +307,8 @@ constexpr const char* kDispersionDoc = R"doc(
 Monte Carlo (or Latin hypercube, lhs=True) dispersion of the exact POGO analysis over the
 model's `dispersions:` section (or the file `dispersions`), as `lvstab dispersion MODEL
 --samples N --seed S`: sample i uses its own random stream from (seed, i), so the samples
-do not depend on threads (0: all cores). vehicle: a Vehicle read by lvstab.load (its file is
+do not depend on threads (0: all cores). margins='band' computes per sample the gain, phase
+and damping margins of the band roots (as `lvstab dispersion --margins band`). vehicle: a Vehicle read by lvstab.load (its file is
 read again for the field paths) or the path of the file. Returns a DispersionResult. Raises
 InputError for a bad file, section or option.)doc";
 
@@ -264,15 +319,15 @@ void bindDispersion(py::module_& m) {
   m.def(
       "dispersion",
       [](const model::Vehicle& vehicle, long samples, std::uint64_t seed, int threads, bool lhs,
-         const std::optional<std::string>& dispersions) {
-        return runDispersion(modelPath(vehicle), samples, seed, threads, lhs, dispersions);
+         const std::optional<std::string>& dispersions, const std::string& margins) {
+        return runDispersion(modelPath(vehicle), samples, seed, threads, lhs, dispersions, margins);
       },
       py::arg("vehicle"), py::kw_only(), py::arg("samples"), py::arg("seed") = 1,
       py::arg("threads") = 0, py::arg("lhs") = false, py::arg("dispersions") = py::none(),
-      kDispersionDoc);
+      py::arg("margins") = "none", kDispersionDoc);
   m.def("dispersion", &runDispersion, py::arg("vehicle"), py::kw_only(), py::arg("samples"),
         py::arg("seed") = 1, py::arg("threads") = 0, py::arg("lhs") = false,
-        py::arg("dispersions") = py::none());
+        py::arg("dispersions") = py::none(), py::arg("margins") = "none");
 }
 
 }  // namespace lvstab::python

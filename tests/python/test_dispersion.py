@@ -132,3 +132,33 @@ def test_a_bad_dispersions_file_names_the_line_and_the_field(tmp_path):
         lvstab.dispersion(example(MODEL), samples=2, dispersions=str(unknown))
     assert (info.value.file, info.value.line, info.value.field_path) == (
         str(unknown), 1, "dispersions[0].path")
+
+
+def test_margins_band_are_the_clis_bit_for_bit(tmp_path):
+    n = 4
+    r = lvstab.dispersion(example(MODEL), samples=n, seed=SEED, dispersions=example(DISPERSIONS),
+                          margins="band")
+    summary, header, rows = cli_run(tmp_path, "--margins", "band")
+    rows = rows[:n]  # cli_run runs SAMPLES samples; the first n are the same streams
+    roots = r.nominal_frequency_hz.size
+    assert set(r.margins) == {"gain", "phase_rad", "damping_factor"}
+    for name, col in [("gain", "gain_margin"), ("phase_rad", "phase_margin"),
+                      ("damping_factor", "damping_margin")]:
+        assert r.margins[name].shape == (n, roots)
+        for k in range(roots):
+            cells = column(header, rows, f"root_{k + 1}_{col}")
+            outcomes = column(header, rows, f"root_{k + 1}_{col}_outcome")
+            assert [o[k] for o in r.margin_outcomes[name]] == outcomes
+            for v, cell in zip(r.margins[name][:, k].tolist(), cells):
+                assert (np.isnan(v) and cell == "") or v == float(cell)
+    # The per-sample margins of the dict are the CLI JSON's (same writer, same samples).
+    assert r.to_dict()["sample_margins"] == summary["sample_margins"][:n]
+    assert not np.isnan(r.margins["gain"]).all()
+
+
+def test_margins_default_none_and_bad_value(result):
+    assert np.isnan(result.margins["gain"]).all()
+    assert result.to_dict()["margins"] == "none"
+    with pytest.raises(lvstab.InputError, match="margins"):
+        lvstab.dispersion(example(MODEL), samples=2, dispersions=example(DISPERSIONS),
+                          margins="all")
