@@ -16,6 +16,7 @@ DISPERSIONS = "stage1_60s_dispersions.yaml"
 SAMPLES = 8
 SEED = 3
 PERCENTILE_KEYS = ["p0", "p5", "p50", "p95", "p100"]
+PERCENTILE_AGREEMENT = 1e-12  # two linear interpolations of the same sorted values
 
 
 def cli_run(tmp_path, *extra):
@@ -152,7 +153,22 @@ def test_margins_band_are_the_clis_bit_for_bit(tmp_path):
             for v, cell in zip(r.margins[name][:, k].tolist(), cells):
                 assert (np.isnan(v) and cell == "") or v == float(cell)
     # The per-sample margins of the dict are the CLI JSON's (same writer, same samples).
-    assert r.to_dict()["sample_margins"] == summary["sample_margins"][:n]
+    d = r.to_dict()
+    assert d["sample_margins"] == summary["sample_margins"][:n]
+    # The summary's percentiles and outcome counts against numpy on the found values.
+    for k, root in enumerate(d["roots"]):
+        for name in r.margins:
+            found = r.margins[name][:, k][~np.isnan(r.margins[name][:, k])]
+            outcomes = [o[k] for o in r.margin_outcomes[name]]
+            for o, count in root["margin_outcomes"][name].items():
+                assert outcomes.count(o) == count
+            for key, level in zip(PERCENTILE_KEYS, [0, 5, 50, 95, 100]):
+                got = root["margin_percentiles"][name][key]
+                if found.size == 0:  # null in the JSON, NaN in the dict
+                    assert got is None or np.isnan(got)
+                else:
+                    want = np.percentile(found, level)
+                    assert got == pytest.approx(want, rel=PERCENTILE_AGREEMENT, abs=0.0)
     assert not np.isnan(r.margins["gain"]).all()
 
 
