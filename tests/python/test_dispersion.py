@@ -16,6 +16,7 @@ DISPERSIONS = "stage1_60s_dispersions.yaml"
 SAMPLES = 8
 SEED = 3
 PERCENTILE_KEYS = ["p0", "p5", "p50", "p95", "p100"]
+PERCENTILE_AGREEMENT = 1e-12  # two linear interpolations of the same sorted values
 
 
 def cli_run(tmp_path, *extra):
@@ -132,3 +133,48 @@ def test_a_bad_dispersions_file_names_the_line_and_the_field(tmp_path):
         lvstab.dispersion(example(MODEL), samples=2, dispersions=str(unknown))
     assert (info.value.file, info.value.line, info.value.field_path) == (
         str(unknown), 1, "dispersions[0].path")
+
+
+def test_margins_band_are_the_clis_bit_for_bit(tmp_path):
+    n = 4
+    r = lvstab.dispersion(example(MODEL), samples=n, seed=SEED, dispersions=example(DISPERSIONS),
+                          margins="band")
+    summary, header, rows = cli_run(tmp_path, "--margins", "band")
+    rows = rows[:n]  # cli_run runs SAMPLES samples; the first n are the same streams
+    roots = r.nominal_frequency_hz.size
+    assert set(r.margins) == {"gain", "phase_rad", "damping_factor"}
+    for name, col in [("gain", "gain_margin"), ("phase_rad", "phase_margin"),
+                      ("damping_factor", "damping_margin")]:
+        assert r.margins[name].shape == (n, roots)
+        for k in range(roots):
+            cells = column(header, rows, f"root_{k + 1}_{col}")
+            outcomes = column(header, rows, f"root_{k + 1}_{col}_outcome")
+            assert [o[k] for o in r.margin_outcomes[name]] == outcomes
+            for v, cell in zip(r.margins[name][:, k].tolist(), cells):
+                assert (np.isnan(v) and cell == "") or v == float(cell)
+    # The per-sample margins of the dict are the CLI JSON's (same writer, same samples).
+    d = r.to_dict()
+    assert d["sample_margins"] == summary["sample_margins"][:n]
+    # The summary's percentiles and outcome counts against numpy on the found values.
+    for k, root in enumerate(d["roots"]):
+        for name in r.margins:
+            found = r.margins[name][:, k][~np.isnan(r.margins[name][:, k])]
+            outcomes = [o[k] for o in r.margin_outcomes[name]]
+            for o, count in root["margin_outcomes"][name].items():
+                assert outcomes.count(o) == count
+            for key, level in zip(PERCENTILE_KEYS, [0, 5, 50, 95, 100]):
+                got = root["margin_percentiles"][name][key]
+                if found.size == 0:  # null in the JSON, NaN in the dict
+                    assert got is None or np.isnan(got)
+                else:
+                    want = np.percentile(found, level)
+                    assert got == pytest.approx(want, rel=PERCENTILE_AGREEMENT, abs=0.0)
+    assert not np.isnan(r.margins["gain"]).all()
+
+
+def test_margins_default_none_and_bad_value(result):
+    assert np.isnan(result.margins["gain"]).all()
+    assert result.to_dict()["margins"] == "none"
+    with pytest.raises(lvstab.InputError, match="margins"):
+        lvstab.dispersion(example(MODEL), samples=2, dispersions=example(DISPERSIONS),
+                          margins="all")
