@@ -4,6 +4,7 @@
 
 #include <optional>
 #include <utility>
+#include <vector>
 
 #include <fmt/format.h>
 
@@ -42,7 +43,66 @@ void checkCoupledAt(const flight::FlightModel& model, double time_s) {
       flight::buildCoupledEquations(f.pitch, f.yaw, f.roll, f.couplings));
 }
 
+/// A wind input needs a velocity (the wind angle of attack is w / V).
+bool windInputPossible(flight::ResponseInput input, bool has_velocity) {
+  return input == flight::ResponseInput::kAttitudeStep || has_velocity;
+}
+
 }  // namespace
+
+PlaneAtTime flightAtTime(const flight::PlaneModel& plane, double time_s,
+                         const flight::AnalysisOptions& options,
+                         const std::optional<flight::ResponseOptions>& responses) {
+  options.validate();
+  if (responses) responses->validate();
+  PlaneAtTime out{flight::evaluate(plane, time_s), {}, {}};
+  out.analysis = flight::analyze(out.frozen, options);
+  if (!responses) return out;
+  const bool has_velocity = out.frozen.velocity_m_s > 0.0;
+  for (const flight::ResponseInput input : kResponseInputs) {
+    FlightResponse r{input, std::nullopt};
+    if (windInputPossible(input, has_velocity)) {
+      r.response = flight::simulate(out.frozen, input, *responses);
+    }
+    out.responses.push_back(std::move(r));
+  }
+  return out;
+}
+
+CoupledAtTime coupledFlightAtTime(const flight::FlightModel& model, double time_s,
+                                  const flight::AnalysisOptions& options,
+                                  const std::optional<flight::ResponseOptions>& responses) {
+  options.validate();
+  if (responses) responses->validate();
+  CoupledAtTime out{flight::evaluateCoupled(model, time_s), {}, {}};
+  out.analysis = flight::analyzeCoupled(out.frozen, options);
+  if (!responses) return out;
+  const bool has_velocity =
+      out.frozen.pitch.velocity_m_s > 0.0 && out.frozen.yaw.velocity_m_s > 0.0;
+  for (const flight::ResponseInput input : kResponseInputs) {
+    FlightResponse r{input, std::nullopt};
+    if (windInputPossible(input, has_velocity)) {
+      r.response = flight::simulateCoupled(out.frozen, input, *responses);
+    }
+    out.responses.push_back(std::move(r));
+  }
+  return out;
+}
+
+std::vector<CoupledAtTime> coupledFlightSweep(const flight::FlightModel& model,
+                                              const std::vector<double>& times_s,
+                                              const flight::AnalysisOptions& options) {
+  options.validate();
+  std::vector<CoupledAtTime> out;
+  out.reserve(times_s.size());
+  flight::AnalysisWorkspace workspace;
+  for (const double time : times_s) {
+    CoupledAtTime one{flight::evaluateCoupled(model, time), {}, {}};
+    one.analysis = flight::analyzeCoupled(one.frozen, options, workspace);
+    out.push_back(std::move(one));
+  }
+  return out;
+}
 
 std::vector<flight::LoopAnalysis> flightSweep(const flight::PlaneModel& plane,
                                               const std::vector<double>& times_s,

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
@@ -217,12 +218,14 @@ VehicleAnalysis analyze(const model::Vehicle& vehicle, const Overrides& override
   const ChosenStructure chosen = chooseStructure(vehicle, options.band.fmax_hz, true);
   const structure::StructuralModel& used =
       chosen.reduced ? chosen.reduced->model : *vehicle.structure;
-  const CoupledProblem problem = coupledProblem(used, *vehicle.propulsion);
+  const std::shared_ptr<const CoupledProblem> problem =
+      std::make_shared<const CoupledProblem>(coupledProblem(used, *vehicle.propulsion));
   VehicleAnalysis out;
-  out.coupled_dofs = problem.size();
+  out.problem = problem;
+  out.coupled_dofs = problem->size();
   out.reduced = chosen.report.reduced;
   out.reduction = chosen.report;
-  out.result = analyze(problem, options, feedSystemMaxFrequencyHz(*vehicle.propulsion));
+  out.result = analyze(*problem, options, feedSystemMaxFrequencyHz(*vehicle.propulsion));
   estimateEffect(vehicle, chosen, options, out.result, out.reduction);
   out.lumping = propulsion::checkLumping(*vehicle.propulsion, options.band.fmax_hz);
   return out;

@@ -176,4 +176,40 @@ json flightSweepJson(flight::Plane plane, const std::vector<flight::LoopAnalysis
           {"sweep", results}};
 }
 
+json planeAtTimeJson(const model::PlaneAtTime& at) {
+  json responses = json::object();
+  for (const model::FlightResponse& r : at.responses) {
+    if (!r.response) continue;
+    const flight::TimeResponse& resp = *r.response;
+    responses[flight::responseInputName(r.input)] = {
+        {"theta_peak_rad", resp.peak("theta_rad")},
+        {"alpha_peak_rad", resp.peak("alpha_rad")},
+        {"delta_peak_rad", resp.peak("delta_rad")},
+        {"q_alpha_peak_pa_rad", resp.peak("q_alpha_pa_rad")},
+        {"diverged", resp.diverged},
+        {"stop_time_s", resp.stop_time_s}};
+  }
+  json j = loopAnalysisJson(at.analysis);
+  j["time_responses"] = responses;
+  j["time_responses_autopilot"] = "continuous";
+  return j;
+}
+
+json coupledSweepJson(const std::vector<model::CoupledAtTime>& sweep) {
+  bool all_stable = true;
+  bool all_agree = true;
+  json results = json::array();
+  for (const model::CoupledAtTime& at : sweep) {
+    all_stable = all_stable && at.analysis.closedLoopStable();
+    for (const flight::CoupledLoop& l : at.analysis.loops) {
+      all_agree = all_agree && l.analysis.status == flight::AnalysisStatus::kOk;
+    }
+    results.push_back(coupledAnalysisJson(at.analysis, at.frozen));
+  }
+  return {{"coupled", true},
+          {"all_closed_loop_stable", all_stable},
+          {"eigenvalues_and_nyquist_agree", all_agree},
+          {"sweep", results}};
+}
+
 }  // namespace lvstab::report

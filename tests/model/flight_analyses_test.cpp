@@ -9,7 +9,9 @@
 #include <gtest/gtest.h>
 
 #include "lvstab/core/error.h"
+#include "lvstab/flight/coupled_analysis.h"
 #include "lvstab/flight/loop_analysis.h"
+#include "lvstab/flight/time_response.h"
 #include "lvstab/model/analyses.h"
 #include "lvstab/model/flight_analyses.h"
 #include "lvstab/model/vehicle.h"
@@ -89,3 +91,95 @@ TEST(FlightSweep, InvalidOptionsAreAnInputError) {
 }
 
 }  // namespace
+
+namespace {
+
+/// The pieces of a flight analysis the tests compare (the same deterministic computation
+/// run twice gives the same numbers exactly).
+void expectSameAnalysis(const flight::LoopAnalysis& a, const flight::LoopAnalysis& b) {
+  EXPECT_EQ(a.time_s, b.time_s);
+  EXPECT_EQ(a.closed_loop_stable, b.closed_loop_stable);
+  ASSERT_EQ(a.closed_loop_poles.size(), b.closed_loop_poles.size());
+  for (std::size_t i = 0; i < a.closed_loop_poles.size(); ++i) {
+    EXPECT_EQ(a.closed_loop_poles[i].s, b.closed_loop_poles[i].s);
+  }
+  EXPECT_EQ(a.rigid_gain_margin_db, b.rigid_gain_margin_db);
+  EXPECT_EQ(a.frequency_response.size(), b.frequency_response.size());
+}
+
+const flight::PlaneModel& pitchOf(const model::Vehicle& v) { return model::flightPlane(v, ""); }
+
+}  // namespace
+
+TEST(FlightAtTime, IsTheAnalysisAndTheResponsesOfThatFrozenTime) {
+  const model::Vehicle v =
+      model::loadVehicle(lvstab::testing::sourcePath("examples/greensite_lv.yaml"));
+  constexpr double kTimeS = 70.0;
+  flight::ResponseOptions ropt;
+  ropt.duration_s = 2.0;
+  const model::PlaneAtTime at = model::flightAtTime(pitchOf(v), kTimeS, {}, ropt);
+  const flight::FrozenPlane frozen = flight::evaluate(pitchOf(v), kTimeS);
+  expectSameAnalysis(at.analysis, flight::analyze(frozen));
+  ASSERT_EQ(at.responses.size(), model::kResponseInputs.size());
+  for (std::size_t k = 0; k < at.responses.size(); ++k) {
+    EXPECT_EQ(at.responses[k].input, model::kResponseInputs[k]);
+    ASSERT_TRUE(at.responses[k].response);
+    const flight::TimeResponse alone = flight::simulate(frozen, model::kResponseInputs[k], ropt);
+    EXPECT_EQ(at.responses[k].response->peak("theta_rad"), alone.peak("theta_rad"));
+    EXPECT_EQ(at.responses[k].response->samples.rows(), alone.samples.rows());
+  }
+}
+
+TEST(FlightAtTime, WithoutResponseOptionsThereAreNoResponses) {
+  const model::Vehicle v =
+      model::loadVehicle(lvstab::testing::sourcePath("examples/greensite_lv.yaml"));
+  EXPECT_TRUE(model::flightAtTime(pitchOf(v), 70.0).responses.empty());
+}
+
+TEST(FlightAtTime, AtVelocityZeroTheWindInputsAreSkipped) {
+  // greensite_lv's velocity table starts at 0 m/s at lift-off.
+  const model::Vehicle v =
+      model::loadVehicle(lvstab::testing::sourcePath("examples/greensite_lv.yaml"));
+  flight::ResponseOptions ropt;
+  ropt.duration_s = 1.0;
+  const model::PlaneAtTime at = model::flightAtTime(pitchOf(v), 0.0, {}, ropt);
+  ASSERT_EQ(at.frozen.velocity_m_s, 0.0);
+  ASSERT_EQ(at.responses.size(), 3U);
+  EXPECT_TRUE(at.responses[0].response);   // the attitude step
+  EXPECT_FALSE(at.responses[1].response);  // gust
+  EXPECT_FALSE(at.responses[2].response);  // shear
+}
+
+TEST(FlightAtTime, InvalidResponseOptionsAreAnInputError) {
+  const model::Vehicle v =
+      model::loadVehicle(lvstab::testing::sourcePath("examples/greensite_lv.yaml"));
+  flight::ResponseOptions ropt;
+  ropt.duration_s = -1.0;
+  EXPECT_THROW((void)model::flightAtTime(pitchOf(v), 70.0, {}, ropt), InputError);
+}
+
+TEST(CoupledFlight, TheSweepIsTheAnalysisOfEachFrozenTimeAlone) {
+  const model::Vehicle v =
+      model::loadVehicle(lvstab::testing::sourcePath("examples/flight_coupled.yaml"));
+  ASSERT_TRUE(v.flight && v.flight->coupled);
+  const std::vector<double> times = {10.0, 50.0};
+  const std::vector<model::CoupledAtTime> sweep = model::coupledFlightSweep(*v.flight, times);
+  ASSERT_EQ(sweep.size(), times.size());
+  for (std::size_t i = 0; i < times.size(); ++i) {
+    const flight::CoupledAnalysis alone =
+        flight::analyzeCoupled(flight::evaluateCoupled(*v.flight, times[i]));
+    ASSERT_EQ(sweep[i].analysis.loops.size(), alone.loops.size());
+    for (std::size_t l = 0; l < alone.loops.size(); ++l) {
+      expectSameAnalysis(sweep[i].analysis.loops[l].analysis, alone.loops[l].analysis);
+    }
+    EXPECT_TRUE(sweep[i].responses.empty());
+  }
+  flight::ResponseOptions ropt;
+  ropt.duration_s = 1.0;
+  const model::CoupledAtTime at = model::coupledFlightAtTime(*v.flight, times[0], {}, ropt);
+  ASSERT_EQ(at.responses.size(), 3U);
+  const flight::TimeResponse step =
+      flight::simulateCoupled(at.frozen, flight::ResponseInput::kAttitudeStep, ropt);
+  ASSERT_TRUE(at.responses[0].response);
+  EXPECT_EQ(at.responses[0].response->peak("roll_phi_rad"), step.peak("roll_phi_rad"));
+}

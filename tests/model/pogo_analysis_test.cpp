@@ -137,6 +137,10 @@ TEST(VehiclePogo, CraigBamptonReductionKeepsTheBandRoots) {
   const VehicleAnalysis b = analyze(reduced);
   EXPECT_TRUE(b.reduced);
   EXPECT_LT(b.coupled_dofs, a.coupled_dofs);
+  // The problem kept is the one solved: the reduced one, with as many DOFs as reported.
+  ASSERT_TRUE(a.problem && b.problem);
+  EXPECT_EQ(a.problem->size(), full.structure->size());
+  EXPECT_EQ(b.problem->size(), b.coupled_dofs);
   const std::vector<Complex> expected = bandRoots(a.result);
   const std::vector<Complex> found = bandRoots(b.result);
   ASSERT_EQ(found.size(), expected.size()) << b.result.fullReport();

@@ -3,7 +3,6 @@
 //   lvstab flight MODEL [--time T | --sweep T0:DT:T1] [--plane pitch|yaw] [--json FILE]
 //                       [--csv PREFIX] [--frequency-csv FILE] [--duration S]
 #include <algorithm>
-#include <array>
 #include <cmath>
 #include <complex>
 #include <iostream>
@@ -14,7 +13,6 @@
 #include <vector>
 
 #include <fmt/format.h>
-#include <nlohmann/json.hpp>
 
 #include "cli_common.h"
 #include "command_registry.h"
@@ -25,6 +23,7 @@
 #include "lvstab/model/analyses.h"
 #include "lvstab/model/flight_analyses.h"
 #include "lvstab/model/vehicle.h"
+#include "lvstab/report/flight_csv.h"
 #include "lvstab/report/flight_json.h"
 #include "lvstab/report/json.h"
 #include "lvstab/report/table.h"
@@ -32,7 +31,6 @@
 namespace {
 
 using namespace lvstab;
-using nlohmann::json;
 
 struct FlightArgs {
   std::string model;
@@ -180,8 +178,7 @@ void printLoopMargins(const flight::LoopAnalysis& r, const std::string& heading)
   }
 }
 
-constexpr std::array kResponseInputs{flight::ResponseInput::kAttitudeStep,
-                                     flight::ResponseInput::kGust, flight::ResponseInput::kShear};
+using model::kResponseInputs;
 
 std::string responseCsvPath(const FlightArgs& args, flight::ResponseInput input) {
   return fmt::format("{}_{}.csv", args.csv_prefix, flight::responseInputName(input));
@@ -411,31 +408,27 @@ void checkCoupledArgs(const FlightArgs& args) {
   }
 }
 
-/// With --csv: the coupled closed loop's attitude-step (every axis commanded), gust and shear
-/// (both planes' at once) responses, a peak table and PREFIX_<input>.csv each.
-void coupledResponses(const FlightArgs& args, const flight::FrozenCoupled& frozen,
+/// With --csv: the peak table of the coupled closed loop's attitude-step (every axis
+/// commanded), gust and shear (both planes' at once) responses, and PREFIX_<input>.csv each.
+void coupledResponses(const FlightArgs& args, const model::CoupledAtTime& at,
                       cli::RunOutputs& outputs) {
-  flight::ResponseOptions ropt;
-  ropt.duration_s = args.duration_s;
-  ropt.validate();
   std::cout << fmt::format(
       "\ncoupled closed-loop time responses ({} s; attitude step on every axis, each plane's "
       "gust and shear at once):\n",
-      num(ropt.duration_s, 2));
+      num(args.duration_s, 2));
   report::Table rt({"input", "pitch theta peak (rad)", "yaw theta peak (rad)",
                     "roll phi peak (rad)", "diverged"});
-  for (flight::ResponseInput input : kResponseInputs) {
-    if (input != flight::ResponseInput::kAttitudeStep &&
-        !(frozen.pitch.velocity_m_s > 0.0 && frozen.yaw.velocity_m_s > 0.0)) {
+  for (const model::FlightResponse& r : at.responses) {
+    if (!r.response) {
       std::cout << fmt::format("  {}: skipped (velocity 0: no wind angle of attack)\n",
-                               flight::responseInputName(input));
+                               flight::responseInputName(r.input));
       continue;
     }
-    const flight::TimeResponse resp = flight::simulateCoupled(frozen, input, ropt);
-    rt.addRow({flight::responseInputName(input), numCell(resp.peak("pitch_theta_rad")),
+    const flight::TimeResponse& resp = *r.response;
+    rt.addRow({flight::responseInputName(r.input), numCell(resp.peak("pitch_theta_rad")),
                numCell(resp.peak("yaw_theta_rad")), numCell(resp.peak("roll_phi_rad")),
                resp.diverged ? fmt::format("yes, at {} s", resp.stop_time_s) : "no"});
-    outputs.stage(responseCsvPath(args, input), resp.csv());
+    outputs.stage(responseCsvPath(args, r.input), resp.csv());
   }
   std::cout << rt.render();
 }
@@ -470,56 +463,32 @@ void printCoupled(const flight::CoupledAnalysis& r, const flight::FrozenCoupled&
   }
 }
 
-std::string coupledFrequencyCsv(const flight::CoupledAnalysis& r) {
-  io::CsvWriter csv({{"loop", ""},
-                     {"omega", "rad/s"},
-                     {"L_re", "1"},
-                     {"L_im", "1"},
-                     {"gain", "dB"},
-                     {"phase", "deg"}});
-  for (const flight::CoupledLoop& l : r.loops) {
-    for (const flight::FrequencyPoint& p : l.analysis.frequency_response) {
-      csv.text(flight::channelName(l.channel))
-          .number(p.omega_rad_s)
-          .number(p.L.real())
-          .number(p.L.imag())
-          .number(20.0 * std::log10(std::abs(p.L)))
-          .number(std::arg(p.L) * 180.0 / std::numbers::pi)
-          .endRow();
-    }
-  }
-  return csv.str();
-}
-
 void addCoupled(FlightVerdict& verdict, const flight::CoupledAnalysis& r) {
   for (const flight::CoupledLoop& l : r.loops) verdict.add(l.analysis, coupledLoopName(l.channel));
 }
 
 cli::CommandResult reportCoupledSweep(const FlightArgs& args,
-                                      const std::vector<flight::FrozenCoupled>& frozen,
-                                      const std::vector<flight::CoupledAnalysis>& results,
+                                      const std::vector<model::CoupledAtTime>& results,
                                       cli::RunOutputs& outputs) {
   FlightVerdict verdict;
   bool all_stable = true;
   bool all_agree = true;
-  json sweep = json::array();
   std::vector<flight::LoopAnalysis> rows;
   std::vector<std::string> loops;
-  for (std::size_t i = 0; i < results.size(); ++i) {
-    addCoupled(verdict, results[i]);
-    all_stable = all_stable && results[i].closedLoopStable();
-    for (const flight::CoupledLoop& l : results[i].loops) {
+  for (const model::CoupledAtTime& at : results) {
+    addCoupled(verdict, at.analysis);
+    all_stable = all_stable && at.analysis.closedLoopStable();
+    for (const flight::CoupledLoop& l : at.analysis.loops) {
       all_agree = all_agree && l.analysis.status == flight::AnalysisStatus::kOk;
       rows.push_back(l.analysis);
       loops.emplace_back(flight::channelName(l.channel));
     }
-    sweep.push_back(report::coupledAnalysisJson(results[i], frozen[i]));
   }
   for (flight::Channel channel :
        {flight::Channel::kPitch, flight::Channel::kYaw, flight::Channel::kRoll}) {
     std::vector<flight::LoopAnalysis> one;
-    for (const flight::CoupledAnalysis& r : results) {
-      one.push_back(r.loops[static_cast<std::size_t>(channel)].analysis);
+    for (const model::CoupledAtTime& at : results) {
+      one.push_back(at.analysis.loops[static_cast<std::size_t>(channel)].analysis);
     }
     std::cout << fmt::format("flight-time sweep, {} (the other loops closed)\n",
                              coupledLoopName(channel));
@@ -529,16 +498,17 @@ cli::CommandResult reportCoupledSweep(const FlightArgs& args,
       "closed loop stable at every time: {}; eigenvalues and Nyquist agree at every time and "
       "in every loop: {}\n",
       all_stable ? "yes" : "NO", all_agree ? "yes" : "NO");
-  if (!args.json_path.empty()) {
-    json j = {{"coupled", true},
-              {"all_closed_loop_stable", all_stable},
-              {"eigenvalues_and_nyquist_agree", all_agree},
-              {"sweep", sweep}};
-    outputs.stageJson(args.json_path, j);
-  }
+  if (!args.json_path.empty()) outputs.stageJson(args.json_path, report::coupledSweepJson(results));
   if (!args.csv_prefix.empty()) outputs.stage(sweepCsvPath(args), sweepCsv(rows, loops));
   commitOutputs(outputs);
   return verdict.result(args.fail_on_unstable);
+}
+
+/// The time-response options of --duration.
+flight::ResponseOptions responseOptions(const FlightArgs& args) {
+  flight::ResponseOptions ropt;
+  ropt.duration_s = args.duration_s;
+  return ropt;
 }
 
 cli::CommandResult runCoupled(const FlightArgs& args, const flight::FlightModel& model,
@@ -546,14 +516,8 @@ cli::CommandResult runCoupled(const FlightArgs& args, const flight::FlightModel&
   checkCoupledArgs(args);
   const std::optional<std::pair<double, double>> range = flight::coupledTimeRange(model);
   if (!args.sweep.empty()) {
-    std::vector<flight::FrozenCoupled> frozen;
-    std::vector<flight::CoupledAnalysis> results;
-    flight::AnalysisWorkspace workspace;
-    for (double time : cli::parseTimeSweep(args.sweep)) {
-      frozen.push_back(flight::evaluateCoupled(model, time));
-      results.push_back(flight::analyzeCoupled(frozen.back(), options, workspace));
-    }
-    return reportCoupledSweep(args, frozen, results, outputs);
+    return reportCoupledSweep(
+        args, model::coupledFlightSweep(model, cli::parseTimeSweep(args.sweep), options), outputs);
   }
   if (!args.time_s && range) {
     throw InputError(
@@ -561,17 +525,59 @@ cli::CommandResult runCoupled(const FlightArgs& args, const flight::FlightModel&
                     "--time T or --sweep T0:DT:T1",
                     args.model, range->first, range->second));
   }
-  const flight::FrozenCoupled frozen = flight::evaluateCoupled(model, args.time_s.value_or(0.0));
-  const flight::CoupledAnalysis r = flight::analyzeCoupled(frozen, options);
-  printCoupled(r, frozen);
-  if (!args.csv_prefix.empty()) coupledResponses(args, frozen, outputs);
-  if (!args.frequency_csv.empty()) outputs.stage(args.frequency_csv, coupledFrequencyCsv(r));
-  if (!args.json_path.empty())
-    outputs.stageJson(args.json_path, report::coupledAnalysisJson(r, frozen));
+  std::optional<flight::ResponseOptions> ropt;
+  if (!args.csv_prefix.empty()) ropt = responseOptions(args);
+  const model::CoupledAtTime at =
+      model::coupledFlightAtTime(model, args.time_s.value_or(0.0), options, ropt);
+  printCoupled(at.analysis, at.frozen);
+  if (!args.csv_prefix.empty()) coupledResponses(args, at, outputs);
+  if (!args.frequency_csv.empty()) {
+    outputs.stage(args.frequency_csv, report::coupledFrequencyCsv(at.analysis));
+  }
+  if (!args.json_path.empty()) {
+    outputs.stageJson(args.json_path, report::coupledAnalysisJson(at.analysis, at.frozen));
+  }
   commitOutputs(outputs);
   FlightVerdict verdict;
-  addCoupled(verdict, r);
+  addCoupled(verdict, at.analysis);
   return verdict.result(args.fail_on_unstable);
+}
+
+/// The peak table of the frozen-time responses, and PREFIX_<input>.csv each with --csv.
+void planeResponses(const FlightArgs& args, const model::PlaneAtTime& at,
+                    cli::RunOutputs& outputs) {
+  // The simulation is of the continuous autopilot; a sampled one is analysed, not simulated.
+  const bool sampled = at.frozen.sample_time_s > 0.0;
+  std::cout << fmt::format("\nclosed-loop time responses ({} s{}):\n", num(args.duration_s, 2),
+                           sampled ? "; continuous autopilot: the sampled-data loop is "
+                                     "analysed in frequency above, not simulated"
+                                   : "");
+  report::Table rt({"input", "theta peak (rad)", "alpha peak (rad)", "delta peak (rad)",
+                    "q*alpha peak (Pa rad)", "final theta (rad)"});
+  std::string diverged;
+  for (const model::FlightResponse& r : at.responses) {
+    if (!r.response) {
+      std::cout << fmt::format("  {}: skipped (velocity 0: no wind angle of attack)\n",
+                               flight::responseInputName(r.input));
+      continue;
+    }
+    const flight::TimeResponse& resp = *r.response;
+    const Eigen::Index last = resp.samples.rows() - 1;
+    rt.addRow({flight::responseInputName(r.input), numCell(resp.peak("theta_rad")),
+               numCell(resp.peak("alpha_rad")), numCell(resp.peak("delta_rad")),
+               numCell(resp.peak("q_alpha_pa_rad")), numCell(resp.samples(last, 1))});
+    if (resp.diverged) {
+      diverged += fmt::format(
+          "  {}: the response DIVERGES: |theta| or |alpha| above 10 rad (or overflow) at t = {} "
+          "s; stopped there (peaks and CSV up to that time)\n",
+          flight::responseInputName(r.input), resp.stop_time_s);
+    }
+    if (!args.csv_prefix.empty()) outputs.stage(responseCsvPath(args, r.input), resp.csv());
+  }
+  if (!at.analysis.closed_loop_stable) {
+    std::cout << "  (closed loop unstable: responses diverge)\n";
+  }
+  std::cout << rt.render() << diverged;
 }
 
 cli::CommandResult runFlight(const FlightArgs& args) {
@@ -601,74 +607,16 @@ cli::CommandResult runFlight(const FlightArgs& args) {
                     "--time T or --sweep T0:DT:T1",
                     args.model, range->first, range->second));
   }
-  const flight::FrozenPlane frozen = flight::evaluate(*plane, time);
-  const flight::LoopAnalysis r = flight::analyze(frozen, options);
-  printAnalysis(r);
-
-  // Time responses.
-  flight::ResponseOptions ropt;
-  ropt.duration_s = args.duration_s;
-  ropt.validate();
-  json responses = json::object();
-  // The simulation is of the continuous autopilot; a sampled one is analysed, not simulated.
-  const bool sampled = frozen.sample_time_s > 0.0;
-  std::cout << fmt::format("\nclosed-loop time responses ({} s{}):\n", num(ropt.duration_s, 2),
-                           sampled ? "; continuous autopilot: the sampled-data loop is "
-                                     "analysed in frequency above, not simulated"
-                                   : "");
-  report::Table rt({"input", "theta peak (rad)", "alpha peak (rad)", "delta peak (rad)",
-                    "q*alpha peak (Pa rad)", "final theta (rad)"});
-  std::string diverged;
-  for (flight::ResponseInput input : kResponseInputs) {
-    if (input != flight::ResponseInput::kAttitudeStep && !(frozen.velocity_m_s > 0.0)) {
-      std::cout << fmt::format("  {}: skipped (velocity 0: no wind angle of attack)\n",
-                               flight::responseInputName(input));
-      continue;
-    }
-    const flight::TimeResponse resp = flight::simulate(frozen, input, ropt);
-    const Eigen::Index last = resp.samples.rows() - 1;
-    rt.addRow({flight::responseInputName(input), numCell(resp.peak("theta_rad")),
-               numCell(resp.peak("alpha_rad")), numCell(resp.peak("delta_rad")),
-               numCell(resp.peak("q_alpha_pa_rad")), numCell(resp.samples(last, 1))});
-    responses[flight::responseInputName(input)] = {
-        {"theta_peak_rad", resp.peak("theta_rad")},
-        {"alpha_peak_rad", resp.peak("alpha_rad")},
-        {"delta_peak_rad", resp.peak("delta_rad")},
-        {"q_alpha_peak_pa_rad", resp.peak("q_alpha_pa_rad")},
-        {"diverged", resp.diverged},
-        {"stop_time_s", resp.stop_time_s}};
-    if (resp.diverged) {
-      diverged += fmt::format(
-          "  {}: the response DIVERGES: |theta| or |alpha| above 10 rad (or overflow) at t = {} "
-          "s; stopped there (peaks and CSV up to that time)\n",
-          flight::responseInputName(input), resp.stop_time_s);
-    }
-    if (!args.csv_prefix.empty()) outputs.stage(responseCsvPath(args, input), resp.csv());
-  }
-  if (!r.closed_loop_stable) std::cout << "  (closed loop unstable: responses diverge)\n";
-  std::cout << rt.render() << diverged;
+  const model::PlaneAtTime at = model::flightAtTime(*plane, time, options, responseOptions(args));
+  printAnalysis(at.analysis);
+  planeResponses(args, at, outputs);
   if (!args.frequency_csv.empty()) {
-    io::CsvWriter csv(
-        {{"omega", "rad/s"}, {"L_re", "1"}, {"L_im", "1"}, {"gain", "dB"}, {"phase", "deg"}});
-    for (const flight::FrequencyPoint& p : r.frequency_response) {
-      csv.number(p.omega_rad_s)
-          .number(p.L.real())
-          .number(p.L.imag())
-          .number(20.0 * std::log10(std::abs(p.L)))
-          .number(std::arg(p.L) * 180.0 / std::numbers::pi)
-          .endRow();
-    }
-    outputs.stage(args.frequency_csv, csv.str());
+    outputs.stage(args.frequency_csv, report::frequencyResponseCsv(at.analysis));
   }
-  if (!args.json_path.empty()) {
-    json j = report::loopAnalysisJson(r);
-    j["time_responses"] = responses;
-    j["time_responses_autopilot"] = "continuous";  // also for a sampled-data autopilot
-    outputs.stageJson(args.json_path, j);
-  }
+  if (!args.json_path.empty()) outputs.stageJson(args.json_path, report::planeAtTimeJson(at));
   commitOutputs(outputs);
   FlightVerdict verdict;
-  verdict.add(r);
+  verdict.add(at.analysis);
   return verdict.result(args.fail_on_unstable);
 }
 

@@ -67,22 +67,16 @@ std::string complexText(Complex s) {
                      num(std::abs(s.imag())));
 }
 
-struct PogoRun {
-  pogo::CoupledProblem problem;
-  pogo::PogoResult result;
-};
-
-/// The exact method (fast where the feed system has a measured element) on the vehicle.
-PogoRun runPogo(const model::Vehicle& vehicle, const ReportArgs& args) {
+/// The exact method (fast where the feed system has a measured element) on the vehicle, as
+/// `lvstab pogo --method exact` (pogo::analyze(vehicle, overrides): the same reduction and
+/// feed-system reach); the analysis keeps the coupled problem it solved, for the figures.
+pogo::VehicleAnalysis runPogo(const model::Vehicle& vehicle, const ReportArgs& args) {
   pogo::Overrides overrides;
   const bool measured = vehicle.propulsion->hasMeasuredElements();
   overrides.method = measured ? pogo::Method::kFast : pogo::Method::kExact;
   overrides.fmin_hz = args.fmin_hz;
   overrides.fmax_hz = args.fmax_hz;
-  const pogo::PogoOptions options = pogo::resolveOptions(vehicle, overrides);
-  pogo::CoupledProblem problem = pogo::coupledProblem(vehicle);
-  pogo::PogoResult result = pogo::analyze(problem, options);
-  return {std::move(problem), std::move(result)};
+  return pogo::analyze(vehicle, overrides);
 }
 
 view::Table rootTable(const pogo::PogoResult& r) {
@@ -98,7 +92,7 @@ view::Table rootTable(const pogo::PogoResult& r) {
   return t;
 }
 
-view::Section pogoSection(const PogoRun& run) {
+view::Section pogoSection(const pogo::VehicleAnalysis& run) {
   const pogo::PogoResult& r = run.result;
   view::Section s;
   s.title = fmt::format("POGO: {} - {} Hz", num(r.options.band.fmin_hz, 2),
@@ -107,7 +101,7 @@ view::Section pogoSection(const PogoRun& run) {
   s.tables.push_back(rootTable(r));
   const view::Table margins = view::pogoMarginTable(r);
   if (!margins.rows.empty()) s.tables.push_back(margins);
-  if (r.status != pogo::PogoStatus::kFailed) s.figures = view::pogoFigures(run.problem, r);
+  if (r.status != pogo::PogoStatus::kFailed) s.figures = view::pogoFigures(*run.problem, r);
   if (std::optional<view::Figure> f = view::pogoMarginFigure(r)) s.figures.push_back(std::move(*f));
   return s;
 }
@@ -292,7 +286,7 @@ cli::CommandResult runReport(const ReportArgs& args) {
   report.title = fmt::format("lvstab report: {}", vehicle.name.empty() ? args.model : vehicle.name);
   Status status;
   if (has_pogo && times.empty()) {
-    const PogoRun run = runPogo(vehicle, args);
+    const pogo::VehicleAnalysis run = runPogo(vehicle, args);
     status = status.worse(run.result.outcome());
     report.sections.push_back(pogoSection(run));
   } else if (has_pogo) {

@@ -8,13 +8,67 @@
 //       model::flightSweep(model::flightPlane(v, "pitch"), {0.0, 10.0, 20.0});
 #pragma once
 
+#include <array>
+#include <optional>
 #include <vector>
 
+#include "lvstab/flight/coupled_analysis.h"
 #include "lvstab/flight/flight_model.h"
 #include "lvstab/flight/loop_analysis.h"
+#include "lvstab/flight/time_response.h"
 #include "lvstab/model/vehicle.h"
 
 namespace lvstab::model {
+
+/// The inputs of the closed-loop time responses of a frozen-time analysis, in this order.
+inline constexpr std::array kResponseInputs{flight::ResponseInput::kAttitudeStep,
+                                            flight::ResponseInput::kGust,
+                                            flight::ResponseInput::kShear};
+
+/// One closed-loop time response of a frozen-time analysis.
+struct FlightResponse {
+  flight::ResponseInput input = flight::ResponseInput::kAttitudeStep;
+  /// nullopt: skipped (a wind input at velocity 0 gives no wind angle of attack).
+  std::optional<flight::TimeResponse> response;
+};
+
+/// A plane at one flight time (`lvstab flight --time T`, lvstab.flight): the frozen plane,
+/// its loop analysis and, when asked, the closed-loop time responses (of the continuous
+/// autopilot, also for a sampled-data one), one per kResponseInputs entry.
+struct PlaneAtTime {
+  flight::FrozenPlane frozen;
+  flight::LoopAnalysis analysis;
+  std::vector<FlightResponse> responses;  ///< empty when no response options were given
+};
+
+/// flight::evaluate, flight::analyze, then (with `responses`) flight::simulate for each input
+/// of kResponseInputs (a wind input is skipped at velocity 0). Throws InputError for invalid
+/// options and as flight::evaluate for a time outside the tables.
+PlaneAtTime flightAtTime(const flight::PlaneModel& plane, double time_s,
+                         const flight::AnalysisOptions& options = {},
+                         const std::optional<flight::ResponseOptions>& responses = std::nullopt);
+
+/// The coupled three-axis form (`flight.coupled: true`) at one flight time.
+struct CoupledAtTime {
+  flight::FrozenCoupled frozen;
+  flight::CoupledAnalysis analysis;
+  /// With response options: flight::simulateCoupled for each input of kResponseInputs (the
+  /// attitude step on every axis, each plane's gust / shear at once; a wind input is skipped
+  /// unless both planes have a velocity).
+  std::vector<FlightResponse> responses;
+};
+
+/// flight::evaluateCoupled, flight::analyzeCoupled, then (with `responses`) the time
+/// responses. Throws as flightAtTime.
+CoupledAtTime coupledFlightAtTime(
+    const flight::FlightModel& model, double time_s, const flight::AnalysisOptions& options = {},
+    const std::optional<flight::ResponseOptions>& responses = std::nullopt);
+
+/// The coupled form at every time of a flight-time sweep (`lvstab flight --sweep` of a
+/// coupled model), one workspace for the sweep; no time responses.
+std::vector<CoupledAtTime> coupledFlightSweep(const flight::FlightModel& model,
+                                              const std::vector<double>& times_s,
+                                              const flight::AnalysisOptions& options = {});
 
 /// The loop analysis of a plane at every time of a flight-time sweep: flight::analyze of the
 /// frozen plane at each time, one workspace for the sweep (the results are those of one

@@ -16,6 +16,7 @@
 #pragma once
 
 #include <limits>
+#include <memory>
 #include <optional>
 #include <vector>
 
@@ -78,9 +79,13 @@ struct VehicleAnalysis {
   ReductionReport reduction;      ///< which reduction, and its estimated effect
   /// Each lumped line's own modes against the distributed line's, up to the band's fmax.
   std::vector<propulsion::LumpingCheck> lumping;
+  /// The coupled problem that was solved (the reduction used): what a caller needs to draw
+  /// the result (R(s) on the axis, the determinant), without assembling it again.
+  std::shared_ptr<const CoupledProblem> problem;
 };
 
-/// resolveOptions(), coupledProblem(), then analyze(problem, options).
+/// resolveOptions(), the coupled problem (reduced for the resolved band), then
+/// analyze(problem, options, the feed system's reach); the problem solved is kept.
 VehicleAnalysis analyze(const model::Vehicle& vehicle, const Overrides& overrides = {});
 
 }  // namespace lvstab::pogo

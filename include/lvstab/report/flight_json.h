@@ -8,6 +8,7 @@
 
 #include "lvstab/flight/coupled_analysis.h"
 #include "lvstab/flight/loop_analysis.h"
+#include "lvstab/model/flight_analyses.h"
 
 namespace lvstab::report {
 
@@ -31,5 +32,16 @@ nlohmann::json coupledAnalysisJson(const flight::CoupledAnalysis& result,
 /// {"plane", "all_closed_loop_stable", "eigenvalues_and_nyquist_agree" (every status ok),
 /// "sweep": [loopAnalysisJson of each time]}.
 nlohmann::json flightSweepJson(flight::Plane plane, const std::vector<flight::LoopAnalysis>& sweep);
+
+/// What `lvstab flight --time T --json` writes: loopAnalysisJson of the analysis with
+/// "time_responses": {"<input>": {"theta_peak_rad", "alpha_peak_rad", "delta_peak_rad",
+/// "q_alpha_peak_pa_rad", "diverged", "stop_time_s"}} (the inputs simulated; skipped ones are
+/// absent) and "time_responses_autopilot": "continuous" (also for a sampled-data autopilot).
+nlohmann::json planeAtTimeJson(const model::PlaneAtTime& at);
+
+/// What `lvstab flight --sweep --json` of a coupled model writes: {"coupled": true,
+/// "all_closed_loop_stable", "eigenvalues_and_nyquist_agree" (every loop's status ok at every
+/// time), "sweep": [coupledAnalysisJson of each time]}.
+nlohmann::json coupledSweepJson(const std::vector<model::CoupledAtTime>& sweep);
 
 }  // namespace lvstab::report
