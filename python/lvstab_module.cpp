@@ -4,6 +4,7 @@
 #include <complex>
 #include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include <fmt/format.h>
@@ -18,6 +19,7 @@
 #include "lvstab/fit.h"
 #include "lvstab/flight.h"
 #include "lvstab/io/diagnostics.h"
+#include "lvstab/model/flight_analyses.h"
 #include "lvstab/model/pogo_analysis.h"
 #include "lvstab/model/scheduled_vehicle.h"
 #include "lvstab/model/vehicle.h"
@@ -242,13 +244,9 @@ CoupledFlightResult runCoupledFlight(const model::Vehicle& vehicle, std::optiona
         fmt::format("{}: the model has tables over flight time [{}, {}] s: give time=T", source,
                     range->first, range->second));
   }
-  flight::AnalysisOptions options;
-  options.validate();
-  CoupledFlightResult out;
-  out.frozen = flight::evaluateCoupled(*vehicle.flight, time_s.value_or(0.0));
   py::gil_scoped_release release;
-  out.result = flight::analyzeCoupled(out.frozen, options);
-  return out;
+  model::CoupledAtTime at = model::coupledFlightAtTime(*vehicle.flight, time_s.value_or(0.0));
+  return {std::move(at.frozen), std::move(at.analysis)};
 }
 
 flight::LoopAnalysis runPlaneFlight(const model::Vehicle& vehicle, std::optional<double> time_s,
@@ -271,11 +269,8 @@ flight::LoopAnalysis runPlaneFlight(const model::Vehicle& vehicle, std::optional
         fmt::format("{}: the model has tables over flight time [{}, {}] s: give time=T", source,
                     range->first, range->second));
   }
-  flight::AnalysisOptions options;
-  options.validate();
-  const flight::FrozenPlane frozen = flight::evaluate(*plane, time_s.value_or(0.0));
   py::gil_scoped_release release;
-  return flight::analyze(frozen, options);
+  return model::flightAtTime(*plane, time_s.value_or(0.0)).analysis;
 }
 
 /// A FlightResult for a plane model, a CoupledFlightResult for a coupled one.
