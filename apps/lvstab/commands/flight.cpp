@@ -205,32 +205,9 @@ void commitOutputs(cli::RunOutputs& outputs) {
   for (const std::string& path : outputs.commit()) std::cout << "wrote " << path << "\n";
 }
 
-/// The bending modes (not slosh) of one analysis, in model order.
-std::vector<const flight::FlexibleModeSummary*> bendingModes(const flight::LoopAnalysis& r) {
-  std::vector<const flight::FlexibleModeSummary*> bending;
-  for (const flight::FlexibleModeSummary& m : r.flexible_modes) {
-    if (!m.slosh) bending.push_back(&m);
-  }
-  return bending;
-}
-
-/// The most bending modes at any time of a sweep: the sweep table and CSV have that many
-/// peak columns, empty where a time has fewer.
-std::size_t maxBendingModes(const std::vector<flight::LoopAnalysis>& results) {
-  std::size_t most = 0;
-  for (const flight::LoopAnalysis& r : results) most = std::max(most, bendingModes(r).size());
-  return most;
-}
-
-/// Whether any time of a sweep has a sampled-data autopilot (then T and max|z| are columns).
-bool anySampled(const std::vector<flight::LoopAnalysis>& results) {
-  return std::any_of(results.begin(), results.end(),
-                     [](const flight::LoopAnalysis& r) { return r.sample_time_s > 0.0; });
-}
-
 std::string sweepTable(const std::vector<flight::LoopAnalysis>& results) {
-  const std::size_t bending = maxBendingModes(results);
-  const bool sampled = anySampled(results);
+  const std::size_t bending = report::maxBendingModes(results);
+  const bool sampled = report::anySampled(results);
   std::vector<std::string> headers = {"t (s)",         "OL unstable",      "CL eig",
                                       "Nyquist Z",     "stable",           "rigid GM (dB)",
                                       "GM lower (dB)", "GM upper (dB)",    "rigid PM (deg)",
@@ -263,74 +240,13 @@ std::string sweepTable(const std::vector<flight::LoopAnalysis>& results) {
       row.push_back(numCell(r.sample_time_s, 6));
       row.push_back(numCell(r.closed_loop_spectral_radius, 6));
     }
-    const std::vector<const flight::FlexibleModeSummary*> modes = bendingModes(r);
+    const std::vector<const flight::FlexibleModeSummary*> modes = report::bendingModes(r);
     for (std::size_t k = 0; k < bending; ++k) {
       row.push_back(k < modes.size() ? numCell(modes[k]->peak_gain_db, 2) : report::Cell("-"));
     }
     t.addRow(std::move(row));
   }
   return t.render();
-}
-
-/// The sweep as CSV: one row per flight time, one column per value (docs/flight.md).
-/// With `loops` (the coupled form), a `loop` column names each row's loop.
-std::string sweepCsv(const std::vector<flight::LoopAnalysis>& results,
-                     const std::vector<std::string>& loops = {}) {
-  const std::size_t bending = maxBendingModes(results);
-  std::vector<io::CsvColumn> columns = {{"time", "s"},
-                                        {"open_loop_unstable_poles", "1"},
-                                        {"closed_loop_unstable_eigenvalues", "1"},
-                                        {"nyquist_closed_loop_unstable", "1"},
-                                        {"closed_loop_stable", "1"},
-                                        {"status", ""},
-                                        {"rigid_gain_margin", "dB"},
-                                        {"rigid_lower_gain_margin", "dB"},
-                                        {"rigid_upper_gain_margin", "dB"},
-                                        {"rigid_phase_margin", "deg"},
-                                        {"aero_gain_margin", "dB"},
-                                        {"delay_margin", "s"},
-                                        {"nyquist_distance", "1"},
-                                        {"disk_margin_alpha", "1"}};
-  const bool sampled = anySampled(results);
-  if (sampled) {
-    columns.push_back({"sample_time", "s"});
-    columns.push_back({"closed_loop_spectral_radius", "1"});
-  }
-  for (std::size_t k = 0; k < bending; ++k) {
-    columns.push_back({fmt::format("bending_{}_peak_gain", k + 1), "dB"});
-    columns.push_back({fmt::format("bending_{}_peak_frequency", k + 1), "rad/s"});
-  }
-  if (!loops.empty()) columns.insert(columns.begin() + 1, {"loop", ""});
-  io::CsvWriter csv(std::move(columns));
-  for (std::size_t i = 0; i < results.size(); ++i) {
-    const flight::LoopAnalysis& r = results[i];
-    csv.number(r.time_s);
-    if (!loops.empty()) csv.text(loops[i]);
-    csv.integer(r.open_loop_unstable)
-        .integer(r.closed_loop_unstable_eigen)
-        .integer(r.nyquist_unstable)
-        .integer(r.closed_loop_stable ? 1 : 0)
-        .text(flight::analysisStatusName(r.status))
-        .number(r.rigid_gain_margin_db)
-        .number(r.rigid_lower_gain_margin_db)
-        .number(r.rigid_upper_gain_margin_db)
-        .number(r.rigid_phase_margin_deg)
-        .number(r.aero_gain_margin_db)
-        .number(r.delay_margin_s)
-        .number(r.nyquist_distance)
-        .number(r.disk_margin);
-    if (sampled) csv.number(r.sample_time_s).number(r.closed_loop_spectral_radius);
-    const std::vector<const flight::FlexibleModeSummary*> modes = bendingModes(r);
-    for (std::size_t k = 0; k < bending; ++k) {
-      if (k < modes.size()) {
-        csv.number(modes[k]->peak_gain_db).number(modes[k]->peak_omega_rad_s);
-      } else {
-        csv.empty().empty();
-      }
-    }
-    csv.endRow();
-  }
-  return csv.str();
 }
 
 /// The verdict of one or more loop analyses: the worst status, and the first instability or
@@ -387,7 +303,7 @@ cli::CommandResult reportSweep(const FlightArgs& args, flight::Plane plane,
   if (!args.json_path.empty()) {
     outputs.stageJson(args.json_path, report::flightSweepJson(plane, results));
   }
-  if (!args.csv_prefix.empty()) outputs.stage(sweepCsvPath(args), sweepCsv(results));
+  if (!args.csv_prefix.empty()) outputs.stage(sweepCsvPath(args), report::flightSweepCsv(results));
   commitOutputs(outputs);
   return verdict.result(args.fail_on_unstable);
 }
@@ -499,7 +415,8 @@ cli::CommandResult reportCoupledSweep(const FlightArgs& args,
       "in every loop: {}\n",
       all_stable ? "yes" : "NO", all_agree ? "yes" : "NO");
   if (!args.json_path.empty()) outputs.stageJson(args.json_path, report::coupledSweepJson(results));
-  if (!args.csv_prefix.empty()) outputs.stage(sweepCsvPath(args), sweepCsv(rows, loops));
+  if (!args.csv_prefix.empty())
+    outputs.stage(sweepCsvPath(args), report::flightSweepCsv(rows, loops));
   commitOutputs(outputs);
   return verdict.result(args.fail_on_unstable);
 }

@@ -24,6 +24,7 @@
 #include "lvstab/model/analyses.h"
 #include "lvstab/model/vehicle.h"
 #include "lvstab/report/json.h"
+#include "lvstab/report/modes_csv.h"
 #include "lvstab/report/modes_json.h"
 #include "lvstab/report/table.h"
 #include "lvstab/structure/modal_analysis.h"
@@ -72,23 +73,10 @@ void printShapes(const structure::StructuralModel& model, const MatrixXd& shapes
             << table.render();
 }
 
-std::string shapesCsv(const structure::StructuralModel& model, const MatrixXd& shapes) {
-  std::vector<io::CsvColumn> columns = {{"dof", ""}};
-  for (Eigen::Index k = 0; k < shapes.cols(); ++k) {
-    columns.push_back({fmt::format("mode_{}", k + 1), "kg^-1/2"});
-  }
-  io::CsvWriter csv(std::move(columns));
-  for (Eigen::Index i = 0; i < shapes.rows(); ++i) {
-    csv.text(model.dofLabels()[static_cast<std::size_t>(i)]);
-    for (Eigen::Index k = 0; k < shapes.cols(); ++k) csv.number(shapes(i, k));
-    csv.endRow();
-  }
-  return csv.str();
-}
-
 CommandResult runModes(const ModesArguments& args) {
   RunOutputs outputs;
   outputs.declare("--json", args.json_path);
+  outputs.declare("--csv", args.csv_path);
   const model::Vehicle vehicle = model::loadVehicle(args.model_path);
   const structure::ModalResult modes = model::structuralModes(vehicle, args.fmax_hz);
   const structure::StructuralModel& structure_model = *vehicle.structure;
@@ -119,12 +107,11 @@ CommandResult runModes(const ModesArguments& args) {
     out["model"] = args.model_path;
     if (std::isfinite(args.fmax_hz)) out["cutoff_frequency_hz"] = args.fmax_hz;
     outputs.stageJson(args.json_path, out);
-    for (const std::string& path : outputs.commit()) std::cout << "wrote " << path << "\n";
   }
   if (!args.csv_path.empty()) {
-    io::writeFileAtomically(args.csv_path, shapesCsv(structure_model, shapes));
-    std::cout << "wrote " << args.csv_path << "\n";
+    outputs.stage(args.csv_path, report::modeShapesCsv(structure_model, shapes));
   }
+  for (const std::string& path : outputs.commit()) std::cout << "wrote " << path << "\n";
   return done();
 }
 

@@ -172,14 +172,12 @@ view::Table crossingTable(const flight::LoopAnalysis& a) {
 }
 
 view::Section flightSection(const flight::PlaneModel& plane, double time_s) {
-  const flight::FrozenPlane frozen = flight::evaluate(plane, time_s);
-  const flight::LoopAnalysis a = flight::analyze(frozen);
+  const model::PlaneAtTime at =
+      model::flightAtTime(plane, time_s, flight::AnalysisOptions{}, flight::ResponseOptions{});
+  const flight::LoopAnalysis& a = at.analysis;
   std::vector<flight::TimeResponse> responses;
-  for (const flight::ResponseInput input :
-       {flight::ResponseInput::kAttitudeStep, flight::ResponseInput::kGust,
-        flight::ResponseInput::kShear}) {
-    if (input != flight::ResponseInput::kAttitudeStep && !(frozen.velocity_m_s > 0.0)) continue;
-    responses.push_back(flight::simulate(frozen, input));
+  for (const model::FlightResponse& r : at.responses) {
+    if (r.response) responses.push_back(*r.response);
   }
   view::Section s;
   s.title =
@@ -215,7 +213,8 @@ view::Section flightSweepSection(const flight::PlaneModel& plane,
 /// The coupled form (flight.coupled: true) at one time: one section per loop (pitch, yaw,
 /// roll) broken with the others closed; no time responses (the plane form's).
 std::vector<view::Section> coupledSections(const flight::FlightModel& model, double time_s) {
-  const flight::CoupledAnalysis c = flight::analyzeCoupled(flight::evaluateCoupled(model, time_s));
+  const model::CoupledAtTime at = model::coupledFlightAtTime(model, time_s);
+  const flight::CoupledAnalysis& c = at.analysis;
   std::vector<view::Section> out;
   for (const flight::CoupledLoop& l : c.loops) {
     view::Section s;
@@ -233,8 +232,8 @@ std::vector<view::Section> coupledSections(const flight::FlightModel& model, dou
 std::vector<view::Section> coupledSweepSections(const flight::FlightModel& model,
                                                 const std::vector<double>& times) {
   std::vector<std::vector<flight::LoopAnalysis>> loops(3);
-  for (const double time : times) {
-    const flight::CoupledAnalysis c = flight::analyzeCoupled(flight::evaluateCoupled(model, time));
+  for (const model::CoupledAtTime& at : model::coupledFlightSweep(model, times)) {
+    const flight::CoupledAnalysis& c = at.analysis;
     for (std::size_t k = 0; k < c.loops.size(); ++k) loops[k].push_back(c.loops[k].analysis);
   }
   std::vector<view::Section> out;
