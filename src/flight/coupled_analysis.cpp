@@ -1,6 +1,7 @@
 #include "lvstab/flight/coupled_analysis.h"
 
 #include <algorithm>
+#include <numbers>
 #include <sstream>
 
 #include <fmt/format.h>
@@ -71,7 +72,7 @@ std::optional<std::pair<double, double>> CoupledModel::timeRange() const {
   return tableRange({&r.inertia_kg_m2, &r.aero_damping_n_m_s_per_rad, &r.control_moment_n_m_per_rad,
                      &r.k_phi, &r.k_phi_dot, &r.actuator_omega_rad_s, &r.actuator_damping,
                      &k.i_xy_kg_m2, &k.i_xz_kg_m2, &k.i_yz_kg_m2, &k.cg_offset_y_m,
-                     &k.cg_offset_z_m});
+                     &k.cg_offset_z_m, &k.axis_angle_from_vertical_deg, &k.gravity_m_s2});
 }
 
 std::optional<std::pair<double, double>> coupledTimeRange(const FlightModel& model) {
@@ -101,6 +102,9 @@ FrozenCoupled evaluateCoupled(const FlightModel& model, double time_s) {
   f.couplings.cg_offset_y_m = k.cg_offset_y_m.at(time_s);
   f.couplings.cg_offset_z_m = k.cg_offset_z_m.at(time_s);
   f.couplings.bending_local_alpha = k.bending_local_alpha;
+  f.couplings.axis_angle_from_vertical_rad =
+      k.axis_angle_from_vertical_deg.at(time_s) * std::numbers::pi / 180.0;
+  f.couplings.gravity_m_s2 = positiveAt(k.gravity_m_s2, time_s);
   return f;
 }
 

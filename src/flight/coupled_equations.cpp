@@ -1,5 +1,7 @@
 #include "lvstab/flight/coupled_equations.h"
 
+#include <cmath>
+
 #include <Eigen/LU>
 
 #include "equations_internal.h"
@@ -128,6 +130,18 @@ void addEngineMixing(CoupledEquations& c, const FrozenPlane& p, int offset, int 
   }
 }
 
+/// Gravity (seed eq 72): the yaw translation's body-axis gravity perturbation
+/// F_y = m g (psi cos theta_0 - phi sin theta_0). Its psi part cancels against the frame's
+/// axial acceleration (the plane's -(F - D) psi already holds it, as -(F - D) theta in pitch
+/// holds eq 73), leaving -m g sin(theta_0) phi on the yaw lateral row (body +y): the
+/// force moves to the left-hand side as the stiffness +m g sin(theta_0). Gravity acts at the
+/// CG, so it has no moment about it (eqs 74-76 vanish) and no roll-row entry.
+void addGravity(CoupledEquations& c, const FrozenPlane& yaw, const CouplingTerms& k) {
+  const double sin_theta0 = std::sin(k.axis_angle_from_vertical_rad);
+  if (sin_theta0 == 0.0) return;
+  c.stiffness(c.yaw_offset, c.roll_index) += yaw.mass_kg * k.gravity_m_s2 * sin_theta0;
+}
+
 }  // namespace
 
 CoupledEquations buildCoupledEquations(const FrozenPlane& pitch, const FrozenPlane& yaw,
@@ -168,6 +182,7 @@ CoupledEquations buildCoupledEquations(const FrozenPlane& pitch, const FrozenPla
     addBendingLocalAlpha(c, pitch, c.pitch_offset, ep.slosh_count, -couplings.cg_offset_y_m);
     addBendingLocalAlpha(c, yaw, c.yaw_offset, ey.slosh_count, couplings.cg_offset_z_m);
   }
+  addGravity(c, yaw, couplings);
   return c;
 }
 

@@ -9,6 +9,7 @@
 #include <fmt/format.h>
 
 #include "lvstab/core/error.h"
+#include "lvstab/flight/coupled_equations.h"
 #include "lvstab/io/model_keys.h"
 
 namespace lvstab::flight {
@@ -788,6 +789,14 @@ RollModel readRoll(const io::NodeView& r, const FlightModel& model, const io::No
   return roll;
 }
 
+/// `flight.couplings.axis_angle_from_vertical_deg` (default 0: off) and `gravity`
+/// (default standard gravity); docs/flight.md "Gravity terms (seed eqs 71-76)".
+void readGravity(const io::NodeView& c, CouplingModel& k) {
+  k.axis_angle_from_vertical_deg =
+      optional(c, "axis_angle_from_vertical_deg", 0.0, io::Check::kAny);
+  k.gravity_m_s2 = optional(c, "gravity", kStandardGravityMS2, io::Check::kPositive);
+}
+
 /// `flight.couplings` (coupled form; every coupling 0 by default).
 CouplingModel readCouplings(const std::optional<io::NodeView>& c, const std::string& path) {
   CouplingModel k;
@@ -796,6 +805,8 @@ CouplingModel readCouplings(const std::optional<io::NodeView>& c, const std::str
        {&k.i_xy_kg_m2, &k.i_xz_kg_m2, &k.i_yz_kg_m2, &k.cg_offset_y_m, &k.cg_offset_z_m}) {
     *x = Scheduled::constant(0.0, p);
   }
+  k.axis_angle_from_vertical_deg = Scheduled::constant(0.0, p);
+  k.gravity_m_s2 = Scheduled::constant(kStandardGravityMS2, p);
   if (!c) return k;
   c->allowOnlyKeys(io::modelKeys("flight.couplings"));
   k.i_xy_kg_m2 = optional(*c, "i_xy", 0.0, io::Check::kAny);
@@ -804,6 +815,7 @@ CouplingModel readCouplings(const std::optional<io::NodeView>& c, const std::str
   k.cg_offset_y_m = optional(*c, "cg_offset_y", 0.0, io::Check::kAny);
   k.cg_offset_z_m = optional(*c, "cg_offset_z", 0.0, io::Check::kAny);
   k.bending_local_alpha = c->boolOr("bending_local_alpha", false);
+  readGravity(*c, k);
   return k;
 }
 

@@ -332,7 +332,7 @@ std::vector<ObjectSpec> flightPlanes() {
       {"flight.couplings",
        "flight.couplings",
        "Couplings of the coupled form: products of inertia, lateral CG offset, bending local "
-       "angle of attack (all 0 / off by default).",
+       "angle of attack, gravity (axis angle from the vertical; all 0 / off by default).",
        {schedule("i_xy", kOptional),
         schedule("i_xz", kOptional),
         schedule("i_yz", kOptional),
@@ -343,7 +343,9 @@ std::vector<ObjectSpec> flightPlanes() {
          kOptional,
          {},
          "the angle of attack at the centre of pressure includes the local bending slope and "
-         "velocity"}}},
+         "velocity"},
+        schedule("axis_angle_from_vertical_deg", kOptional),
+        schedule("gravity", kOptional)}},
       {"flight.plane",
        "flight",
        "One plane: physical quantities, or the coefficients of the equations.",

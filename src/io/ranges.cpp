@@ -172,6 +172,8 @@ constexpr std::array kFlight{
     FieldRange{"flight.couplings.i_yz", kNum, "kg m^2", -1e18, 1e18, kClosed, -1e11, 1e11, "product of inertia I_yz about the CG"},
     FieldRange{"flight.couplings.cg_offset_y", kNum, "m", -1e6, 1e6, kClosed, -10, 10, "CG offset from the vehicle axis along body y"},
     FieldRange{"flight.couplings.cg_offset_z", kNum, "m", -1e6, 1e6, kClosed, -10, 10, "CG offset from the vehicle axis along body z"},
+    FieldRange{"flight.couplings.axis_angle_from_vertical_deg", kNum, "deg", -360, 360, kClosed, -180, 180, "angle of the vehicle axis from the local vertical (seed theta_0, about body +y)"},
+    FieldRange{"flight.couplings.gravity", kNum, "m/s^2", 0, 1e4, kOpen, 0.1, 30, "gravitational acceleration g of the gravity terms"},
 };
 // clang-format on
 

@@ -19,6 +19,9 @@
 
 namespace lvstab::flight {
 
+/// Standard gravity, m/s^2: the default `flight.couplings.gravity`.
+inline constexpr double kStandardGravityMS2 = 9.80665;
+
 /// The couplings between the planes and the roll channel (frozen values, SI units).
 struct CouplingTerms {
   /// Products of inertia about the CG, body axes (I_xy = integral of x y dm, the tensor
@@ -30,6 +33,13 @@ struct CouplingTerms {
   /// The angle of attack at the centre of pressure includes the local bending slope and
   /// velocity: alpha = theta - sum sigma_i(x_cp) q_i + (zdot + sum phi_i(x_cp) qdot_i)/V - alpha_w.
   bool bending_local_alpha = false;
+  /// Gravity of the seed's eqs 71-76 (docs/flight.md "Gravity terms"): theta_0, the angle of
+  /// the vehicle axis from the local vertical, a rotation about body +y (the pitch angle's
+  /// sense), so the steady gravity in body axes is m g (-cos theta_0, 0, -sin theta_0). The
+  /// only term that survives in lvstab's CG-referenced, reference-frame equations is the yaw
+  /// translation's -m g sin(theta_0) phi (body +y, the coupled yaw slot). 0 = off.
+  double axis_angle_from_vertical_rad = 0;
+  double gravity_m_s2 = kStandardGravityMS2;  ///< g
 };
 
 /// The roll channel: a rigid roll axis driven by a roll command (differential gimballing or

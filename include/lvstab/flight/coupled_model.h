@@ -21,11 +21,13 @@ struct RollModel {
   std::string path;
 };
 
-/// `flight.couplings`: products of inertia, lateral CG offset, bending local alpha.
+/// `flight.couplings`: products of inertia, lateral CG offset, bending local alpha, gravity.
 struct CouplingModel {
   Scheduled i_xy_kg_m2, i_xz_kg_m2, i_yz_kg_m2;
   Scheduled cg_offset_y_m, cg_offset_z_m;
   bool bending_local_alpha = false;
+  /// Gravity terms (seed eqs 71-76): theta_0 from the local vertical, deg (0 = off), and g.
+  Scheduled axis_angle_from_vertical_deg, gravity_m_s2;
 };
 
 struct CoupledModel {
