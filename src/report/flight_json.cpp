@@ -135,7 +135,10 @@ json coupledAnalysisJson(const flight::CoupledAnalysis& r, const flight::FrozenC
                     {"i_yz_kg_m2", f.couplings.i_yz_kg_m2},
                     {"cg_offset_y_m", f.couplings.cg_offset_y_m},
                     {"cg_offset_z_m", f.couplings.cg_offset_z_m},
-                    {"bending_local_alpha", f.couplings.bending_local_alpha}};
+                    {"bending_local_alpha", f.couplings.bending_local_alpha},
+                    {"axis_angle_from_vertical_deg",
+                     f.couplings.axis_angle_from_vertical_rad * 180.0 / std::numbers::pi},
+                    {"gravity_m_s2", f.couplings.gravity_m_s2}};
   j["roll"] = {{"inertia_kg_m2", f.roll.inertia_kg_m2},
                {"damping_n_m_s_per_rad", f.roll.aero_damping_n_m_s_per_rad},
                {"control_moment_n_m_per_rad", f.roll.control_moment_n_m_per_rad},

@@ -5,11 +5,15 @@
 // roll with Eigen's rotations) and against the closed-form motion of a rigid body with only
 // the roll and the yaw translation; the sign at theta_0 = 90 deg from the rolled gravity.
 #include <cmath>
+#include <fstream>
 #include <numbers>
+#include <sstream>
 #include <string>
 
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
+
+#include <nlohmann/json.hpp>
 
 #include <Eigen/Geometry>
 #include <unsupported/Eigen/MatrixFunctions>
@@ -17,6 +21,7 @@
 #include "flight_test_support.h"
 #include "lvstab/flight/coupled_analysis.h"
 #include "lvstab/flight/coupled_equations.h"
+#include "test_support.h"
 
 namespace lvstab::flight {
 namespace {
@@ -205,6 +210,35 @@ TEST(FlightGravityTerms, ModelFileKeysTablesAndProblems) {
               HasSubstr("flight.couplings.axis_angle_from_vertical_deg"));
   EXPECT_THAT(readError(coupledText("  couplings: {axis_angle_from_vertical_deg: abc}\n")),
               HasSubstr("flight.couplings.axis_angle_from_vertical_deg"));
+}
+
+TEST(FlightGravityTerms, TheProgramReportsTheAngleAndGravity) {
+  const auto dir = lvstab::testing::makeTempDir("flight_gravity_cli");
+  const auto model = dir / "gravity.yaml";
+  {
+    // The shipped coupled example with the gravity terms on.
+    std::ifstream in(lvstab::testing::sourcePath("examples/flight_coupled.yaml"));
+    std::stringstream text;
+    text << in.rdbuf();
+    std::string yaml = text.str();
+    const std::string anchor = "  couplings:\n";
+    const std::size_t at = yaml.find(anchor);
+    ASSERT_NE(at, std::string::npos);
+    yaml.insert(at + anchor.size(), "    axis_angle_from_vertical_deg: 45.0\n    gravity: 9.7\n");
+    std::ofstream out(model);
+    out << yaml;
+  }
+  const auto json_path = dir / "out.json";
+  const lvstab::testing::ProgramRun run = lvstab::testing::runLvstab(
+      {"flight", model.string(), "--time", "60", "--json", json_path.string()});
+  ASSERT_EQ(run.exit_code, 0) << run.err;
+  EXPECT_THAT(run.out, HasSubstr("axis from the vertical 45"));
+  std::ifstream in(json_path);
+  const nlohmann::json j = nlohmann::json::parse(in);
+  constexpr double kDegreesRoundTrip = 1e-12;  // deg -> rad -> deg, relative
+  EXPECT_NEAR(j["couplings"]["axis_angle_from_vertical_deg"].get<double>(), 45.0,
+              kDegreesRoundTrip * 45.0);
+  EXPECT_EQ(j["couplings"]["gravity_m_s2"].get<double>(), 9.7);
 }
 
 }  // namespace

@@ -447,10 +447,12 @@ void printCoupled(const flight::CoupledAnalysis& r, const flight::FrozenCoupled&
       num(r.time_s, 2));
   std::cout << fmt::format(
       "couplings: I_xy {} kg m^2, I_xz {} kg m^2, I_yz {} kg m^2, CG offset y {} m, z {} m, "
-      "bending local alpha {}\n",
+      "bending local alpha {}, axis from the vertical {} deg (g {} m/s^2)\n",
       num(f.couplings.i_xy_kg_m2), num(f.couplings.i_xz_kg_m2), num(f.couplings.i_yz_kg_m2),
       num(f.couplings.cg_offset_y_m), num(f.couplings.cg_offset_z_m),
-      f.couplings.bending_local_alpha ? "on" : "off");
+      f.couplings.bending_local_alpha ? "on" : "off",
+      num(f.couplings.axis_angle_from_vertical_rad * 180.0 / std::numbers::pi),
+      num(f.couplings.gravity_m_s2));
   std::cout << fmt::format(
       "roll: I_xx {} kg m^2, damping {} N m s/rad, control moment {} N m/rad, k_phi {}, "
       "k_phi_dot {} s, actuator {} rad/s (damping {})\n\n",
