@@ -210,10 +210,16 @@ std::string elementTypeName(const Element& element) {
   }
 }
 
-FeedSystem::FeedSystem(FeedSystemDescription description) : description_(std::move(description)) {
-  const FeedSystemDescription& d = description_;
-  const double rho = d.density;
-  requirePositive(rho, "propulsion.density");
+namespace {
+
+/// The s-independent numbers of one element (FeedSystem::Prepared without its kind/index).
+struct Coefficients {
+  int count = 1;
+  double c[6] = {};
+};
+
+void checkScalars(const FeedSystemDescription& d) {
+  requirePositive(d.density, "propulsion.density");
   if (d.engines < 1) {
     throw InputError(
         fmt::format("propulsion.engines: expected an integer >= 1, found {}", d.engines));
@@ -231,6 +237,146 @@ FeedSystem::FeedSystem(FeedSystemDescription description) : description_(std::mo
   requirePositive(d.chamber.thrust_coefficient, "propulsion.chamber.thrust_coefficient");
   requireNonNegative(d.chamber.time_lag, "propulsion.chamber.time_lag");
   requireNonNegative(d.chamber.delay, "propulsion.chamber.delay");
+}
+
+// `segments: auto` (0) is replaced by the count the lumping check needs, in `line` itself.
+Coefficients lineCoefficients(LineElement& line, double rho, double auto_fmax_hz,
+                              const std::string& w) {
+  requirePositive(line.length, w + ".length");
+  requirePositive(line.area, w + ".area");
+  requirePositive(line.wave_speed, w + ".wave_speed");
+  requireNonNegative(line.resistance, w + ".resistance");
+  if (line.segments == 0) {  // segments: auto
+    requirePositive(auto_fmax_hz, "propulsion.lumping_fmax_hz");
+    requireFewAutoModes(line, auto_fmax_hz, w);
+    line.segments = requiredSegments(line, rho, auto_fmax_hz);
+  }
+  if (line.segments < 1) {
+    throw InputError(
+        fmt::format("{}.segments: expected an integer >= 1, found {}", w, line.segments));
+  }
+  const double n = line.segments;
+  const double l = line.length / n;
+  Coefficients k;
+  k.count = line.segments;
+  k.c[0] = line.resistance / n;                                        // R per segment
+  k.c[1] = rho * l / line.area;                                        // L per segment
+  k.c[2] = line.area * l / (rho * line.wave_speed * line.wave_speed);  // C per segment
+  return k;
+}
+
+Coefficients distributedCoefficients(const DistributedLineElement& dl, double rho,
+                                     const std::string& w) {
+  requirePositive(dl.length, w + ".length");
+  requirePositive(dl.area, w + ".area");
+  requirePositive(dl.wave_speed, w + ".wave_speed");
+  requireNonNegative(dl.resistance, w + ".resistance");
+  Coefficients k;
+  k.c[0] = dl.resistance;
+  k.c[1] = rho * dl.length / dl.area;
+  k.c[2] = dl.area * dl.length / (rho * dl.wave_speed * dl.wave_speed);
+  k.c[3] = dl.area;
+  return k;
+}
+
+Coefficients complianceCoefficients(const ComplianceElement& c, const std::string& w) {
+  requirePositive(c.compliance, w + ".compliance");
+  Coefficients k;
+  k.c[0] = c.compliance;
+  return k;
+}
+
+Coefficients accumulatorCoefficients(const AccumulatorElement& a, const std::string& w) {
+  requirePositive(a.compliance, w + ".compliance");
+  requireNonNegative(a.inertance, w + ".inertance");
+  requireNonNegative(a.resistance, w + ".resistance");
+  Coefficients k;
+  k.c[0] = a.compliance;
+  k.c[1] = a.resistance * a.compliance;  // R_a C_a
+  k.c[2] = a.inertance * a.compliance;   // L_a C_a
+  return k;
+}
+
+Coefficients junctionCoefficients(const JunctionElement& j, const std::string& w) {
+  if (j.branches < 1) {
+    throw InputError(fmt::format("{}.branches: expected an integer >= 1, found {}", w, j.branches));
+  }
+  Coefficients k;
+  k.count = j.branches;
+  k.c[0] = 1.0 / j.branches;
+  return k;
+}
+
+Coefficients pumpCoefficients(const PumpElement& pump, const std::string& w) {
+  requirePositive(pump.inlet_area, w + ".inlet_area");
+  requireNonNegative(pump.cavitation_compliance, w + ".cavitation_compliance");
+  if (!(pump.gain > -1.0) || !std::isfinite(pump.gain)) {
+    throw InputError(fmt::format("{}.gain: expected a number > -1, found {}", w, pump.gain));
+  }
+  requireNonNegative(pump.resistance, w + ".resistance");
+  requireNonNegative(pump.inertance, w + ".inertance");
+  requireNonNegative(pump.steady_flow, w + ".steady_flow");
+  Coefficients k;
+  k.c[0] = pump.resistance;
+  k.c[1] = pump.inertance;
+  k.c[2] = pump.cavitation_compliance;
+  k.c[3] = 1.0 + pump.gain;
+  k.c[4] = pump.inlet_area;
+  return k;
+}
+
+Coefficients checkMeasured(const MeasuredElement& m, const std::string& w) {
+  if (m.frequency_hz.size() < 4 || m.transfer.size() != m.frequency_hz.size()) {
+    throw InputError(fmt::format("{}: expected a table of at least 4 frequencies, found {}", w,
+                                 m.frequency_hz.size()));
+  }
+  for (std::size_t k = 0; k < m.frequency_hz.size(); ++k) {
+    if (!(m.frequency_hz[k] >= 0.0) || !std::isfinite(m.frequency_hz[k]) ||
+        (k > 0 && !(m.frequency_hz[k] > m.frequency_hz[k - 1]))) {
+      throw InputError(fmt::format(
+          "{}: frequencies must be finite, >= 0 and strictly increasing (row {})", w, k + 1));
+    }
+    if (!m.transfer[k].allFinite()) {
+      throw InputError(fmt::format("{}: non-finite T at row {}", w, k + 1));
+    }
+  }
+  return {};
+}
+
+/// The element's checked coefficients (InputError at its field path `w`).
+Coefficients elementCoefficients(Element& e, double rho, double auto_fmax_hz,
+                                 const std::string& w) {
+  if (auto* line = std::get_if<LineElement>(&e))
+    return lineCoefficients(*line, rho, auto_fmax_hz, w);
+  if (const auto* dl = std::get_if<DistributedLineElement>(&e)) {
+    return distributedCoefficients(*dl, rho, w);
+  }
+  if (const auto* c = std::get_if<ComplianceElement>(&e)) return complianceCoefficients(*c, w);
+  if (const auto* a = std::get_if<AccumulatorElement>(&e)) return accumulatorCoefficients(*a, w);
+  if (const auto* j = std::get_if<JunctionElement>(&e)) return junctionCoefficients(*j, w);
+  if (const auto* pump = std::get_if<PumpElement>(&e)) return pumpCoefficients(*pump, w);
+  return checkMeasured(std::get<MeasuredElement>(e), w);
+}
+
+/// The first derived parameter of the element that overflows, as the problem ("" if none).
+std::string overflowProblem(const Coefficients& k, const std::string& w) {
+  for (double c : k.c) {
+    if (!std::isfinite(c)) {
+      return fmt::format(
+          "{}: ill-conditioned: a derived parameter of the element overflows ({}); check its "
+          "values and propulsion.density",
+          w, c);
+    }
+  }
+  return "";
+}
+
+}  // namespace
+
+FeedSystem::FeedSystem(FeedSystemDescription description) : description_(std::move(description)) {
+  const FeedSystemDescription& d = description_;
+  const double rho = d.density;
+  checkScalars(d);
 
   int pumps = 0;
   long long branches_total = 1;
@@ -238,102 +384,25 @@ FeedSystem::FeedSystem(FeedSystemDescription description) : description_(std::mo
   checkScaleSpan(timeScales(d));  // before anything is derived from the scales
   prepared_.reserve(d.feedline.size());
   for (std::size_t i = 0; i < d.feedline.size(); ++i) {
-    const Element& e = d.feedline[i];
+    Element& e = description_.feedline[i];
     const std::string w = "propulsion." + where(i, e);
+    const Coefficients k = elementCoefficients(e, rho, d.auto_segments_fmax_hz, w);
     Prepared p;
     p.kind = static_cast<int>(e.index());
     p.index = i;
-    if (const auto* line = std::get_if<LineElement>(&e)) {
-      requirePositive(line->length, w + ".length");
-      requirePositive(line->area, w + ".area");
-      requirePositive(line->wave_speed, w + ".wave_speed");
-      requireNonNegative(line->resistance, w + ".resistance");
-      if (line->segments == 0) {  // segments: auto
-        requirePositive(d.auto_segments_fmax_hz, "propulsion.lumping_fmax_hz");
-        requireFewAutoModes(*line, d.auto_segments_fmax_hz, w);
-        std::get<LineElement>(description_.feedline[i]).segments =
-            requiredSegments(*line, rho, d.auto_segments_fmax_hz);
-      }
-      if (line->segments < 1) {
-        throw InputError(
-            fmt::format("{}.segments: expected an integer >= 1, found {}", w, line->segments));
-      }
-      const double n = line->segments;
-      const double l = line->length / n;
-      p.count = line->segments;
-      p.c[0] = line->resistance / n;                                          // R per segment
-      p.c[1] = rho * l / line->area;                                          // L per segment
-      p.c[2] = line->area * l / (rho * line->wave_speed * line->wave_speed);  // C per segment
-    } else if (const auto* dl = std::get_if<DistributedLineElement>(&e)) {
-      requirePositive(dl->length, w + ".length");
-      requirePositive(dl->area, w + ".area");
-      requirePositive(dl->wave_speed, w + ".wave_speed");
-      requireNonNegative(dl->resistance, w + ".resistance");
-      p.c[0] = dl->resistance;
-      p.c[1] = rho * dl->length / dl->area;
-      p.c[2] = dl->area * dl->length / (rho * dl->wave_speed * dl->wave_speed);
-      p.c[3] = dl->area;
-      transcendental_ = true;
-    } else if (const auto* c = std::get_if<ComplianceElement>(&e)) {
-      requirePositive(c->compliance, w + ".compliance");
-      p.c[0] = c->compliance;
-    } else if (const auto* a = std::get_if<AccumulatorElement>(&e)) {
-      requirePositive(a->compliance, w + ".compliance");
-      requireNonNegative(a->inertance, w + ".inertance");
-      requireNonNegative(a->resistance, w + ".resistance");
-      p.c[0] = a->compliance;
-      p.c[1] = a->resistance * a->compliance;  // R_a C_a
-      p.c[2] = a->inertance * a->compliance;   // L_a C_a
-    } else if (const auto* j = std::get_if<JunctionElement>(&e)) {
-      if (j->branches < 1) {
-        throw InputError(
-            fmt::format("{}.branches: expected an integer >= 1, found {}", w, j->branches));
-      }
-      p.count = j->branches;
-      p.c[0] = 1.0 / j->branches;
+    p.count = k.count;
+    std::copy(std::begin(k.c), std::end(k.c), std::begin(p.c));
+    if (std::holds_alternative<DistributedLineElement>(e)) transcendental_ = true;
+    if (std::holds_alternative<MeasuredElement>(e)) measured_ = true;
+    if (const auto* j = std::get_if<JunctionElement>(&e)) {
       branches_total *= j->branches;
       if (pumps == 0) parallel_pumps_ *= j->branches;
-    } else if (const auto* pump = std::get_if<PumpElement>(&e)) {
+    }
+    if (std::holds_alternative<PumpElement>(e)) {
       ++pumps;
       pump_index_ = i;
-      requirePositive(pump->inlet_area, w + ".inlet_area");
-      requireNonNegative(pump->cavitation_compliance, w + ".cavitation_compliance");
-      if (!(pump->gain > -1.0) || !std::isfinite(pump->gain)) {
-        throw InputError(fmt::format("{}.gain: expected a number > -1, found {}", w, pump->gain));
-      }
-      requireNonNegative(pump->resistance, w + ".resistance");
-      requireNonNegative(pump->inertance, w + ".inertance");
-      requireNonNegative(pump->steady_flow, w + ".steady_flow");
-      p.c[0] = pump->resistance;
-      p.c[1] = pump->inertance;
-      p.c[2] = pump->cavitation_compliance;
-      p.c[3] = 1.0 + pump->gain;
-      p.c[4] = pump->inlet_area;
-    } else if (const auto* m = std::get_if<MeasuredElement>(&e)) {
-      if (m->frequency_hz.size() < 4 || m->transfer.size() != m->frequency_hz.size()) {
-        throw InputError(fmt::format("{}: expected a table of at least 4 frequencies, found {}", w,
-                                     m->frequency_hz.size()));
-      }
-      for (std::size_t k = 0; k < m->frequency_hz.size(); ++k) {
-        if (!(m->frequency_hz[k] >= 0.0) || !std::isfinite(m->frequency_hz[k]) ||
-            (k > 0 && !(m->frequency_hz[k] > m->frequency_hz[k - 1]))) {
-          throw InputError(fmt::format(
-              "{}: frequencies must be finite, >= 0 and strictly increasing (row {})", w, k + 1));
-        }
-        if (!m->transfer[k].allFinite()) {
-          throw InputError(fmt::format("{}: non-finite T at row {}", w, k + 1));
-        }
-      }
-      measured_ = true;
     }
-    for (double c : p.c) {
-      if (!std::isfinite(c) && overflow.empty()) {
-        overflow = fmt::format(
-            "{}: ill-conditioned: a derived parameter of the element overflows ({}); check its "
-            "values and propulsion.density",
-            w, c);
-      }
-    }
+    if (overflow.empty()) overflow = overflowProblem(k, w);
     prepared_.push_back(p);
   }
   if (!overflow.empty()) throw InputError(overflow);
