@@ -210,6 +210,19 @@ std::string elementTypeName(const Element& element) {
   }
 }
 
+struct FeedSystem::Prepared {
+  int kind = 0;           // index of the Element alternative
+  int count = 1;          // segments (line) or branches (junction)
+  double c[6] = {};       // per-kind coefficients (see below)
+  std::size_t index = 0;  // position in feedline() (measured elements read their table)
+};
+
+FeedSystem::~FeedSystem() = default;
+FeedSystem::FeedSystem(const FeedSystem& other) = default;
+FeedSystem::FeedSystem(FeedSystem&& other) noexcept = default;
+FeedSystem& FeedSystem::operator=(const FeedSystem& other) = default;
+FeedSystem& FeedSystem::operator=(FeedSystem&& other) noexcept = default;
+
 namespace {
 
 /// The s-independent numbers of one element (FeedSystem::Prepared without its kind/index).

@@ -225,6 +225,12 @@ class FeedSystem {
   /// Validates the description (throws InputError naming the element and field, with the
   /// expected range and the value found) and precomputes the evaluation coefficients.
   explicit FeedSystem(FeedSystemDescription description);
+  // Defined in feed_system.cpp, where the prepared elements' type is complete.
+  ~FeedSystem();
+  FeedSystem(const FeedSystem& other);
+  FeedSystem(FeedSystem&& other) noexcept;
+  FeedSystem& operator=(const FeedSystem& other);
+  FeedSystem& operator=(FeedSystem&& other) noexcept;
 
   [[nodiscard]] const FeedSystemDescription& description() const { return description_; }
   [[nodiscard]] double density() const { return description_.density; }
@@ -303,13 +309,9 @@ class FeedSystem {
   [[nodiscard]] Vector2cd pumpMotionVector(Complex s) const;
 
  private:
-  /// s-independent numbers of one element, precomputed for the evaluation loop.
-  struct Prepared {
-    int kind = 0;           // index of the Element alternative
-    int count = 1;          // segments (line) or branches (junction)
-    double c[6] = {};       // per-kind coefficients (see feed_system.cpp)
-    std::size_t index = 0;  // position in feedline() (measured elements read their table)
-  };
+  /// s-independent numbers of one element, precomputed for the evaluation loop (defined in
+  /// feed_system.cpp: an implementation detail).
+  struct Prepared;
   [[nodiscard]] Matrix2cd transfer(const Prepared& element, Complex s) const;
   void prepareColumns();
   void prepareMotion();
