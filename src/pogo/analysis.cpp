@@ -186,9 +186,21 @@ std::string joined(const std::vector<std::string>& parts) {
   return out;
 }
 
+/// A fit accurate enough to guide the exact method: its R' forms Newton steps, the margins
+/// and the naming walk on it. A worse fit (e.g. a band the fit's order cap cannot resolve)
+/// leaves every iteration on the exact R and its difference stencils.
+constexpr double kGuidingFitError = 1e-4;  ///< worst entry's relative RMS error of the fit
+
+bool fitGuides(const FastResult* fast) { return fast && fast->fit_error <= kGuidingFitError; }
+bool fitGuides(const PogoResult& out) { return fitGuides(out.fast ? &*out.fast : nullptr); }
+
 /// Margins of the roots the scope selects (R(s) known only on the imaginary axis: none).
 void addMargins(const CoupledProblem& problem, double omega_ref, MarginScope scope,
                 PogoResult& out) {
+  // The walks on the fast method's fit, the neutral points on the exact R (margins.h).
+  const std::optional<CoupledProblem> guide =
+      fitGuides(out) ? std::optional<CoupledProblem>(fittedProblem(problem, out.fast->fit))
+                     : std::nullopt;
   for (std::size_t i = 0; i < out.roots.size(); ++i) {
     const Root& r = out.roots[i];
     const bool outside = r.kind == RootKind::kOutsideBand;
@@ -200,13 +212,18 @@ void addMargins(const CoupledProblem& problem, double omega_ref, MarginScope sco
       continue;
     }
     try {
-      out.margins[i] = rootMargins(problem, r.s, omega_ref);
+      out.margins[i] = guide ? rootMargins(problem, *guide, r.s, omega_ref)
+                             : rootMargins(problem, r.s, omega_ref);
     } catch (const InputError&) {
       return;
     }
   }
 }
 }  // namespace
+
+CoupledProblem namingProblem(const CoupledProblem& problem, const FastResult* fast) {
+  return fitGuides(fast) ? fittedProblem(problem, fast->fit) : problem;
+}
 
 double ModelReach::resolvedHz() const {
   if (std::isnan(structure_max_hz)) return feed_max_hz;
@@ -295,8 +312,10 @@ bool runFast(const CoupledProblem& problem, const PogoOptions& options,
 /// roots missing (its time includes the fast method's).
 void runExact(const CoupledProblem& problem, const PogoOptions& options, PogoResult& out) {
   const auto t0 = std::chrono::steady_clock::now();
-  out.exact = refineAndCount(problem, out.fast->eigenvalues, out.fast->fit, options.band,
-                             options.refine, options.extra_starts);
+  // Newton steps with R' from the fit: one evaluation of the exact R per step (newton.h).
+  out.exact = refineAndCount(
+      fitGuides(out) ? withFittedNewtonDerivative(problem, out.fast->fit) : problem,
+      out.fast->eigenvalues, out.fast->fit, options.band, options.refine, options.extra_starts);
   out.exact_seconds = secondsSince(t0) + out.fast_seconds;
 }
 
@@ -325,7 +344,9 @@ void nameRoots(const CoupledProblem& problem, const PogoOptions& options, PogoRe
   const ImpedanceFit& fit = out.fast->fit;
   for (Eigen::Index k = 0; k < fit.poles.size(); ++k)
     if (fit.ranks[static_cast<std::size_t>(k)] > 0) feed_poles.push_back(fit.poles(k));
-  nameByContinuation(problem, feed_poles, options.band.omegaMax(), out.roots);
+  // The walks to zero coupling on the fit (R' analytic); the names are the fit's poles'.
+  nameByContinuation(namingProblem(problem, &*out.fast), feed_poles, options.band.omegaMax(),
+                     out.roots);
 }
 
 void setStability(PogoResult& out) {

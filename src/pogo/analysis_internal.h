@@ -14,4 +14,8 @@ namespace lvstab::pogo {
 std::vector<Root> fastRoots(const CoupledProblem& problem, const FastResult& fast,
                             const Band& band);
 
+/// The problem on which the naming continuation walks: the fast method's fit (R' analytic)
+/// when it guides (its worst entry's error at most 1e-4), else `problem` itself.
+CoupledProblem namingProblem(const CoupledProblem& problem, const FastResult* fast);
+
 }  // namespace lvstab::pogo

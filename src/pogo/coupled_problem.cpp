@@ -90,6 +90,11 @@ MatrixXcd CoupledProblem::impedance(Complex s) const {
 }
 
 MatrixXcd CoupledProblem::impedanceDerivative(Complex s, double omega_ref) const {
+  if (derivative_) {
+    MatrixXcd dr = derivative_(s);
+    requireImpedanceSize(dofs_, dr);
+    return dr;
+  }
   const auto stencil = [&](double h) {
     const Complex ih(0.0, h);
     const MatrixXcd d = (impedance(s + h) - impedance(s - h)) -
@@ -167,8 +172,30 @@ void CoupledProblem::assembleScaledWithDerivative(Complex s, double omega_ref,
   }
 }
 
-CoupledProblem CoupledProblem::withImpedance(ImpedanceFunction impedance) const {
-  return CoupledProblem(mass_, damping_, stiffness_, dofs_, std::move(impedance), labels_);
+MatrixXcd CoupledProblem::newtonDerivative(Complex s, double omega_ref) const {
+  if (!newton_derivative_) return impedanceDerivative(s, omega_ref);
+  MatrixXcd dr = newton_derivative_(s);
+  requireImpedanceSize(dofs_, dr);
+  return dr;
+}
+
+void CoupledProblem::assembleScaledForNewtonStep(Complex s, double omega_ref, MatrixXcd& t,
+                                                 MatrixXcd& dt) const {
+  assembleScaledWithDerivative(s, omega_ref, impedance(s), newtonDerivative(s, omega_ref), t, dt);
+}
+
+CoupledProblem CoupledProblem::withImpedance(ImpedanceFunction impedance,
+                                             ImpedanceFunction derivative) const {
+  CoupledProblem p(mass_, damping_, stiffness_, dofs_, std::move(impedance), labels_);
+  p.derivative_ = std::move(derivative);
+  return p;
+}
+
+CoupledProblem CoupledProblem::withNewtonDerivative(
+    ImpedanceFunction approximate_derivative) const {
+  CoupledProblem p = *this;
+  p.newton_derivative_ = std::move(approximate_derivative);
+  return p;
 }
 
 }  // namespace lvstab::pogo

@@ -9,6 +9,7 @@
 #include <numbers>
 #include <optional>
 #include <string>
+#include <utility>
 
 #include <fmt/format.h>
 #include <Eigen/Dense>
@@ -101,6 +102,8 @@ struct Tolerances {
   double multiplicity_neighbour = 0.3;  ///< ... at most this share of the distance to a neighbour
   int multiplicity_points = 8;          ///< starting nodes per edge
   int multiplicity_evaluations = 4000;  ///< cap on det T evaluations per root
+  double simple_gap = 1e-6;    ///< sigma_{n-1}(T^) above this sigma_1: a one-dimensional null space
+  double simple_slope = 1e-6;  ///< |u^H T^' v| |z| above this sigma_1: a simple zero of det T
   // Placement of the region.
   double edge_clearance = 1e-3;  ///< share of each edge's own scale
   double edge_move = 3.0;        ///< an edge too close to a root moves by this many clearances
@@ -430,8 +433,31 @@ std::vector<Complex> refineCandidates(const CoupledProblem& problem,
 /// structural nodes give multiple roots (the modes of the branches against one another, one
 /// per independent pattern); the count Z counts them with their multiplicity. nullopt when
 /// the phase cannot be tracked.
+/// A certificate that the root z is a simple zero of det T, from T^(z) and T^'(z) alone: a
+/// one-dimensional null space (sigma_{n-1} well above sigma_n) with left and right null
+/// vectors u, v and u^H T' v != 0. Then adj T(z) = c v u^H with c != 0 (the product of the
+/// other singular values times a unimodular factor), so (det T)'(z) = tr(adj T T') =
+/// c u^H T' v != 0 (Jacobi's formula): the zero is simple. When either number is small (a
+/// null space of dimension > 1 from identical branches, or a defective root) the winding
+/// decides.
+bool certifiedSimple(const CoupledProblem& problem, Complex z, double omega_ref) {
+  MatrixXcd t;
+  MatrixXcd dt;
+  problem.assembleScaledForNewtonStep(z, omega_ref, t, dt);
+  if (!t.allFinite() || !dt.allFinite() || t.rows() < 2) return false;
+  const Eigen::JacobiSVD<MatrixXcd> svd(t, Eigen::ComputeFullU | Eigen::ComputeFullV);
+  const VectorXd& sigma = svd.singularValues();
+  const Eigen::Index n = sigma.size();
+  if (!(sigma(0) > 0.0) || !(sigma(n - 2) > kTol.simple_gap * sigma(0))) return false;
+  const VectorXcd u = svd.matrixU().col(n - 1);
+  const VectorXcd v = svd.matrixV().col(n - 1);
+  const double slope = std::abs(u.dot(dt * v)) * std::abs(z);  // dimensionless, like T^
+  return slope > kTol.simple_slope * sigma(0);
+}
+
 std::optional<int> rootMultiplicity(const CoupledProblem& problem, Complex z,
                                     const std::vector<Complex>& neighbours, double omega_ref) {
+  if (certifiedSimple(problem, z, omega_ref)) return 1;
   double h = kTol.multiplicity_box * std::max(std::abs(z), kTol.same_root_floor * omega_ref);
   for (const Complex& q : neighbours)
     if (!sameRoot(q, z, omega_ref)) h = std::min(h, kTol.multiplicity_neighbour * std::abs(q - z));
@@ -455,12 +481,18 @@ struct RefinedPole {
 };
 
 /// Newton on rho(s) = 1 / (u^H R(s) v), analytic with a simple zero at the pole; nullopt when
-/// it does not converge within kTol.pole_iterations.
+/// it does not converge within kTol.pole_iterations. The first slope by a fourth-order
+/// complex-analytic difference, then secant slopes through the last two iterates (order 1.6,
+/// one evaluation of R per step; rho is nearly linear next to its zero). Not the fit's R':
+/// it has the fit's pole, where the iteration starts.
 std::optional<Complex> refinePole(const CoupledProblem& problem, Complex p0, const VectorXcd& u,
                                   const VectorXcd& v) {
-  const auto rho = [&](Complex z) { return 1.0 / u.dot(problem.impedance(z) * v); };
+  const std::function<Complex(Complex)> rho = [&](Complex z) {
+    return 1.0 / u.dot(problem.impedance(z) * v);
+  };
   Complex p = p0;
   double last_step = 0.0;
+  std::optional<std::pair<Complex, Complex>> previous;  ///< (p, rho(p)) of the last step
   for (int it = 0; it < kTol.pole_iterations; ++it) {
     const Complex f = rho(p);
     if (!std::isfinite(std::abs(f))) {
@@ -472,12 +504,18 @@ std::optional<Complex> refinePole(const CoupledProblem& problem, Complex p0, con
       continue;
     }
     if (f == Complex(0.0)) return p;
-    const double h = kTol.pole_difference * std::abs(p);
-    const Complex ih(0.0, h);
-    const Complex df =
-        ((rho(p + h) - rho(p - h)) - Complex(0.0, 1.0) * (rho(p + ih) - rho(p - ih))) / (4.0 * h);
+    Complex df;
+    if (previous && previous->first != p) {
+      df = (f - previous->second) / (p - previous->first);
+    } else {
+      const double h = kTol.pole_difference * std::abs(p);
+      const Complex ih(0.0, h);
+      df =
+          ((rho(p + h) - rho(p - h)) - Complex(0.0, 1.0) * (rho(p + ih) - rho(p - ih))) / (4.0 * h);
+    }
     if (!std::isfinite(std::abs(df)) || df == Complex(0.0)) return std::nullopt;
     const Complex step = f / df;
+    previous = std::make_pair(p, f);
     p -= step;
     last_step = std::abs(step);
     if (last_step <= kTol.pole_step * std::abs(p)) return p;

@@ -7,6 +7,7 @@
 #include <chrono>
 #include <cmath>
 #include <limits>
+#include <memory>
 #include <utility>
 
 #include <fmt/format.h>
@@ -85,6 +86,26 @@ MatrixXcd ImpedanceFit::evaluate(Complex s) const {
     r += residues[static_cast<std::size_t>(k)] / (s - poles(k));
   }
   return r;
+}
+
+MatrixXcd ImpedanceFit::derivative(Complex s) const {
+  MatrixXcd dr = M_pq.cast<Complex>();
+  for (Eigen::Index k = 0; k < poles.size(); ++k) {
+    const Complex d = s - poles(k);
+    dr -= residues[static_cast<std::size_t>(k)] / (d * d);
+  }
+  return dr;
+}
+
+CoupledProblem fittedProblem(const CoupledProblem& problem, const ImpedanceFit& fit) {
+  const auto shared = std::make_shared<const ImpedanceFit>(fit);
+  return problem.withImpedance([shared](Complex s) { return shared->evaluate(s); },
+                               [shared](Complex s) { return shared->derivative(s); });
+}
+
+CoupledProblem withFittedNewtonDerivative(const CoupledProblem& problem, const ImpedanceFit& fit) {
+  const auto shared = std::make_shared<const ImpedanceFit>(fit);
+  return problem.withNewtonDerivative([shared](Complex s) { return shared->derivative(s); });
 }
 
 ImpedanceFit impedanceFitFromModel(const fit::RationalModel& h, double rank_tolerance) {

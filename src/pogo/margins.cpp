@@ -71,8 +71,9 @@ struct Pencil {
   void assemble(Complex s, double p, MatrixXcd& t, MatrixXcd& ds, MatrixXcd& dp) const {
     const double w2 = omega_ref * omega_ref;
     const MatrixXcd r = problem.impedance(s);
-    const MatrixXcd dr = accurate_derivative ? problem.impedanceDerivative(s, omega_ref)
-                                             : problem.impedanceDerivativeCentral(s, omega_ref);
+    const MatrixXcd dr = accurate_derivative || problem.hasAnalyticDerivative()
+                             ? problem.impedanceDerivative(s, omega_ref)
+                             : problem.impedanceDerivativeCentral(s, omega_ref);
     const Complex k = couplingFactor(p);
     MatrixXcd t_free, ds_free;
     const MatrixXcd none = MatrixXcd::Zero(r.rows(), r.cols());
@@ -235,7 +236,7 @@ Walk walkTo(const Pencil& pencil, const Variable& var, Sample start, double limi
 /// Newton on Re s(u) = 0 inside the bracket [a, b] (bisection when the Newton iterate leaves
 /// it or the refinement fails); the root at the neutral point refined to kFinalTolerance.
 bool solveBracket(const Pencil& pencil, const Variable& var, Sample a, Sample b,
-                  const MarginOptions& options, int& steps, Margin& m) {
+                  const MarginOptions& options, int& steps, Margin& m, Complex& neutral_s) {
   while (steps < options.max_steps) {
     ++steps;
     const Sample& near = std::abs(a.s.real()) < std::abs(b.s.real()) ? a : b;
@@ -253,6 +254,7 @@ bool solveBracket(const Pencil& pencil, const Variable& var, Sample a, Sample b,
       m.found = true;
       m.value = var.p(u);
       m.neutral_frequency_hz = std::abs(x.s.imag()) / (2.0 * std::numbers::pi);
+      neutral_s = x.s;
       return true;
     }
     if ((x.s.real() < 0.0) == (a.s.real() < 0.0)) {
@@ -308,9 +310,49 @@ void MarginOptions::validate() const {
   }
 }
 
-Margin rootMargin(const CoupledProblem& problem, Complex s, double omega_ref,
-                  MarginParameter parameter, const MarginOptions& options) {
-  options.validate();
+namespace {
+
+constexpr int kMaxPolishSteps = 8;              ///< Newton steps on Re s(u) = 0 on the exact T
+constexpr double kPolishJumpShare = 1e-4;       ///< exact root this far (x |s|) from the guide's:
+                                                ///< another root, the guide is not trusted
+constexpr double kPolishStepTolerance = 1e-13;  ///< |du| <= this max(1, |u|): u converged
+
+/// Newton on Re s(u) = 0 on `pencil` (the exact T) from the guide's neutral point (u0, s0),
+/// until the step in u is at rounding (|Re s| <= tolerance |s| alone would leave u uncertain
+/// by tolerance |s| / |d Re s / du|, large where the root moves slowly with u); nullopt when
+/// it does not converge or the exact root is not the guide's.
+std::optional<Margin> polishNeutralPoint(const Pencil& pencil, const Variable& var, double u0,
+                                         Complex s0, const MarginOptions& options, Margin m) {
+  double u = u0;
+  Complex s = s0;
+  for (int k = 0; k < kMaxPolishSteps; ++k) {
+    ++m.steps;
+    const std::optional<PathPoint> r = refineRoot(pencil, s, var.p(u), kFinalTolerance, options);
+    if (!r || std::abs(r->s - s) > kPolishJumpShare * std::abs(s)) return std::nullopt;
+    const Complex dsdu = r->dsdp * var.dpdu(u);
+    const double du = std::abs(dsdu.real()) > 0.0 ? -r->s.real() / dsdu.real() : 0.0;
+    const bool neutral = std::abs(r->s.real()) <= options.tolerance * std::abs(r->s);
+    if (neutral && std::abs(du) <= kPolishStepTolerance * std::max(1.0, std::abs(u))) {
+      m.found = true;
+      m.value = var.p(u);
+      m.neutral_frequency_hz = std::abs(r->s.imag()) / (2.0 * std::numbers::pi);
+      return m;
+    }
+    if (du == 0.0) return std::nullopt;
+    s = r->s + dsdu * du;
+    u += du;
+  }
+  return std::nullopt;
+}
+
+double variableOf(MarginParameter parameter, double value) {
+  return parameter == MarginParameter::kPhase ? value : std::log(value);
+}
+
+/// The margin by the walk on `problem` (see margins.h); the root at the neutral point in
+/// neutral_s when found.
+Margin walkMargin(const CoupledProblem& problem, Complex s, double omega_ref,
+                  MarginParameter parameter, const MarginOptions& options, Complex& neutral_s) {
   const Pencil pencil(problem, omega_ref, parameter);
   const Variable var{parameter};
   Margin m;
@@ -325,6 +367,7 @@ Margin rootMargin(const CoupledProblem& problem, Complex s, double omega_ref,
     m.found = true;
     m.value = nominalValue(parameter);
     m.neutral_frequency_hz = std::abs(root->s.imag()) / (2.0 * std::numbers::pi);
+    neutral_s = root->s;
     return m;
   }
   const Sample start{0.0, root->s, root->dsdp * var.dpdu(0.0)};
@@ -358,10 +401,16 @@ Margin rootMargin(const CoupledProblem& problem, Complex s, double omega_ref,
     }
     Margin trial = m;
     trial.found = false;
-    if (solveBracket(pencil, var, w.a, w.b, options, m.steps, trial)) {
+    Complex trial_s;
+    if (solveBracket(pencil, var, w.a, w.b, options, m.steps, trial, trial_s)) {
+      // u to rounding (the bracket stops at |Re s| <= tolerance |s|).
+      if (const std::optional<Margin> polished = polishNeutralPoint(
+              pencil, var, variableOf(parameter, trial.value), trial_s, options, trial))
+        trial = *polished;
       if (!m.found || std::abs(trial.value) < std::abs(m.value)) {
         trial.steps = m.steps;
         m = trial;
+        neutral_s = trial_s;
       }
     } else {
       answered = false;
@@ -379,11 +428,50 @@ Margin rootMargin(const CoupledProblem& problem, Complex s, double omega_ref,
   return m;
 }
 
+}  // namespace
+
+Margin rootMargin(const CoupledProblem& problem, Complex s, double omega_ref,
+                  MarginParameter parameter, const MarginOptions& options) {
+  options.validate();
+  Complex neutral_s;
+  return walkMargin(problem, s, omega_ref, parameter, options, neutral_s);
+}
+
+Margin rootMargin(const CoupledProblem& problem, const CoupledProblem& guide, Complex s,
+                  double omega_ref, MarginParameter parameter, const MarginOptions& options) {
+  options.validate();
+  Complex guide_s;
+  const Margin g = walkMargin(guide, s, omega_ref, parameter, options, guide_s);
+  // No crossing on the guide is the answer (the guide is R to the fit's accuracy): the whole
+  // range walked without one, or the root lost on the way (a multiple root, a root turning
+  // real), which the exact R, equal to ~1e-9, loses the same way (its message says so).
+  if (!g.found) {
+    Margin m = g;
+    if (!m.beyond_limit) m.message += " (walked on the fast method's fit of R)";
+    return m;
+  }
+  const Pencil pencil(problem, omega_ref, parameter);
+  const std::optional<Margin> exact = polishNeutralPoint(
+      pencil, Variable{parameter}, variableOf(parameter, g.value), guide_s, options, g);
+  if (exact) return *exact;
+  Complex neutral_s;
+  Margin m = walkMargin(problem, s, omega_ref, parameter, options, neutral_s);
+  m.steps += g.steps;
+  return m;
+}
+
 RootMargins rootMargins(const CoupledProblem& problem, Complex s, double omega_ref,
                         const MarginOptions& options) {
   return {rootMargin(problem, s, omega_ref, MarginParameter::kGain, options),
           rootMargin(problem, s, omega_ref, MarginParameter::kPhase, options),
           rootMargin(problem, s, omega_ref, MarginParameter::kDamping, options)};
+}
+
+RootMargins rootMargins(const CoupledProblem& problem, const CoupledProblem& guide, Complex s,
+                        double omega_ref, const MarginOptions& options) {
+  return {rootMargin(problem, guide, s, omega_ref, MarginParameter::kGain, options),
+          rootMargin(problem, guide, s, omega_ref, MarginParameter::kPhase, options),
+          rootMargin(problem, guide, s, omega_ref, MarginParameter::kDamping, options)};
 }
 
 std::optional<Complex> followToUncoupled(const CoupledProblem& problem, Complex s, double omega_ref,

@@ -35,7 +35,7 @@ NewtonResult newtonIteration(const CoupledProblem& problem, Complex s0, double o
     // root the central difference led to (a pole of R within the difference's step makes
     // that derivative wrong).
     if (accurate || done) {
-      problem.assembleScaledWithDerivative(out.s, omega_ref, t, dt);
+      problem.assembleScaledForNewtonStep(out.s, omega_ref, t, dt);
     } else {
       problem.assembleScaledForNewton(out.s, omega_ref, t, dt);
     }

@@ -24,7 +24,9 @@ struct NewtonResult {
 /// of R within the difference's step), or the iteration failed, it is redone with that
 /// stencil throughout. With a known multiplicity m of the root sought, the step is
 /// m / (f'/f) (Schroeder's modified Newton: quadratic on a root of multiplicity m, where the
-/// plain step converges only linearly, by (m - 1) / m per step).
+/// plain step converges only linearly, by (m - 1) / m per step). "The converged stencil" is
+/// CoupledProblem::newtonDerivative: the problem's Newton derivative when it has one (the
+/// exact method attaches the fast method's fitted R', analysis.cpp), else the stencil.
 NewtonResult newtonOnDeterminant(const CoupledProblem& problem, Complex s0, double omega_ref,
                                  const std::vector<Complex>& deflate, int max_iterations,
                                  double tolerance, double max_step, int multiplicity = 1);

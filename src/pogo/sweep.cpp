@@ -9,6 +9,7 @@
 
 #include <fmt/format.h>
 
+#include "analysis_internal.h"
 #include "lvstab/core/error.h"
 #include "lvstab/pogo/margins.h"
 #include "margins_internal.h"
@@ -216,7 +217,8 @@ class Tracker {
       owner.push_back(a.mode);
     }
     if (unnamed.empty()) return;
-    nameByContinuation(problem, feedPoles(step.result), omega_ref, unnamed);
+    const FastResult* fast = step.result.fast ? &*step.result.fast : nullptr;
+    nameByContinuation(namingProblem(problem, fast), feedPoles(step.result), omega_ref, unnamed);
     for (std::size_t i = 0; i < unnamed.size(); ++i)
       if (!unnamed[i].origin.empty()) adopt(out_.modes[owner[i]], unnamed[i]);
   }

@@ -51,7 +51,9 @@ class CoupledProblem {
   /// R(s) of the propulsion system. Throws InternalError when the function's value does not
   /// have dofs().rows() x dofs().cols() entries.
   [[nodiscard]] MatrixXcd impedance(Complex s) const;
-  /// dR/ds by a fourth-order complex-analytic difference (R holomorphic off its poles):
+  /// dR/ds: the analytic derivative when the problem has one (withImpedance(r, dr), e.g. a
+  /// rational fit of R); otherwise by a fourth-order complex-analytic difference (R
+  /// holomorphic off its poles):
   ///   R'(s) ~ [R(s+h) - R(s-h) - i (R(s+ih) - R(s-ih))] / (4h),  error O(h^4 R^(5)),
   /// h = 1e-5 max(|s|, omega_ref / 100), divided by 8 until two successive steps agree to
   /// 1e-7 (truncation ~ (h/d)^4 for a pole of R at distance d; round-off ~ eps |R| / h).
@@ -79,14 +81,37 @@ class CoupledProblem {
   /// Scaled T^(s) and dT^/ds with R' by impedanceDerivativeCentral (3 evaluations of R).
   void assembleScaledForNewton(Complex s, double omega_ref, MatrixXcd& t, MatrixXcd& dt) const;
 
-  /// The same structure with another impedance (e.g. a rational fit of R).
-  [[nodiscard]] CoupledProblem withImpedance(ImpedanceFunction impedance) const;
+  /// The R' that forms Newton steps on det T: the approximation given by
+  /// withNewtonDerivative when there is one, else impedanceDerivative. A Newton iteration's
+  /// fixed point is a root of T itself whatever R' it uses (the step is 1 / tr(T^-1 T') and
+  /// T^-1 is unbounded at a root), so an R' with a relative error e only slows the quadratic
+  /// convergence to a rate ~ e; values that are reported (sensitivities, ds/dp) use
+  /// impedanceDerivative.
+  [[nodiscard]] MatrixXcd newtonDerivative(Complex s, double omega_ref) const;
+  /// Scaled T^(s) and dT^/ds with R' by newtonDerivative.
+  void assembleScaledForNewtonStep(Complex s, double omega_ref, MatrixXcd& t, MatrixXcd& dt) const;
+  [[nodiscard]] bool hasAnalyticDerivative() const { return static_cast<bool>(derivative_); }
+  /// True when Newton steps have an R' of their own (withNewtonDerivative) or an analytic one.
+  [[nodiscard]] bool hasNewtonDerivative() const {
+    return static_cast<bool>(newton_derivative_) || static_cast<bool>(derivative_);
+  }
+
+  /// The same structure with another impedance (e.g. a rational fit of R), and optionally
+  /// its analytic derivative dR/ds.
+  [[nodiscard]] CoupledProblem withImpedance(ImpedanceFunction impedance,
+                                             ImpedanceFunction derivative = {}) const;
+  /// The same problem (the same R) whose Newton steps use `approximate_derivative` for R'
+  /// (e.g. the derivative of the fast method's rational fit: one evaluation of R per step
+  /// instead of nine).
+  [[nodiscard]] CoupledProblem withNewtonDerivative(ImpedanceFunction approximate_derivative) const;
 
  private:
   MatrixXd mass_, damping_, stiffness_;
   MatrixXd mass_s_, damping_s_, stiffness_s_;  // D M D, D C D, D K D
   CouplingDofs dofs_;
   ImpedanceFunction impedance_;
+  ImpedanceFunction derivative_;         ///< analytic R' (empty: by differences)
+  ImpedanceFunction newton_derivative_;  ///< R' for Newton steps only (empty: derivative)
   std::vector<std::string> labels_;
   VectorXd scale_;
 };

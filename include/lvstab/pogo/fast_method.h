@@ -52,7 +52,16 @@ struct ImpedanceFit {
   std::vector<MatrixXcd> residues;  ///< chat_k (rows x cols), rank-truncated
   std::vector<int> ranks;           ///< r_k
   [[nodiscard]] MatrixXcd evaluate(Complex s) const;
+  /// dR/ds of the fit: M_pq - sum_k chat_k / (s - a_k)^2.
+  [[nodiscard]] MatrixXcd derivative(Complex s) const;
 };
+
+/// The problem with R(s) replaced by the fit (and R' by the fit's analytic derivative): the
+/// cheap model on which continuations walk (pogo/margins.h).
+CoupledProblem fittedProblem(const CoupledProblem& problem, const ImpedanceFit& fit);
+/// The problem itself (the exact R) whose Newton steps take R' from the fit
+/// (CoupledProblem::withNewtonDerivative): one evaluation of R per Newton step.
+CoupledProblem withFittedNewtonDerivative(const CoupledProblem& problem, const ImpedanceFit& fit);
 
 enum class FastStatus { kOk, kFitNotConverged, kIllConditioned, kEigenFailed };
 const char* toString(FastStatus status);

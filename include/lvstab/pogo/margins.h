@@ -65,4 +65,17 @@ RootMargins rootMargins(const CoupledProblem& problem, Complex s, double omega_r
 Margin rootMargin(const CoupledProblem& problem, Complex s, double omega_ref,
                   MarginParameter parameter, const MarginOptions& options = {});
 
+/// The same, the walk on `guide` — a cheap model of the same problem, e.g.
+/// pogo::fittedProblem(problem, fast.fit) (fast_method.h), R(s) to the fit's accuracy and R'
+/// analytic — and the neutral point then solved on `problem` itself: Newton on Re s(u) = 0
+/// with the exact T's root and ds/du, from the guide's neutral point (a few refinements on
+/// the exact R instead of the whole walk). A guide whose walk finds no crossing gives that
+/// answer (the whole range walked, or the root lost on the way, e.g. a multiple root: the
+/// message says it was walked on the fit); when the exact Newton does not converge to the
+/// guide's neutral root, the margin is walked on `problem` as above.
+Margin rootMargin(const CoupledProblem& problem, const CoupledProblem& guide, Complex s,
+                  double omega_ref, MarginParameter parameter, const MarginOptions& options = {});
+RootMargins rootMargins(const CoupledProblem& problem, const CoupledProblem& guide, Complex s,
+                        double omega_ref, const MarginOptions& options = {});
+
 }  // namespace lvstab::pogo
