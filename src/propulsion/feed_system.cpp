@@ -10,9 +10,8 @@
 #include <fmt/format.h>
 #include <Eigen/LU>
 
+#include "element_registry_internal.h"
 #include "lvstab/core/numeric.h"
-#include "lvstab/propulsion/lumping.h"
-#include "sweep_internal.h"
 
 namespace lvstab::propulsion {
 
@@ -42,23 +41,6 @@ void requirePositive(double value, const std::string& what) {
 void requireNonNegative(double value, const std::string& what) {
   if (!(value >= 0.0) || !std::isfinite(value)) {
     throw InputError(fmt::format("{}: expected a number >= 0, found {}", what, value));
-  }
-}
-
-/// segments: auto resolves every quarter-wave mode of the line below the lumping frequency;
-/// beyond this many modes the search (and the lumped model: about 26 segments per mode) would
-/// run away, so the reader refuses.
-constexpr int kMaxAutoLumpedModes = 100;
-
-void requireFewAutoModes(const LineElement& line, double fmax_hz, const std::string& where) {
-  const double quarter_hz = line.wave_speed / (4.0 * line.length);
-  const double modes = std::floor((fmax_hz / quarter_hz + 1.0) / 2.0);
-  if (modes > kMaxAutoLumpedModes) {
-    throw InputError(fmt::format(
-        "{}.segments: auto would resolve {:.3g} modes of the line below the lumping frequency "
-        "{:.4g} Hz (propulsion.lumping_fmax_hz, else pogo.fmax_hz); at most {} are lumped "
-        "automatically. Give a segment count, lower that frequency, or use a distributed_line",
-        where, modes, fmax_hz, kMaxAutoLumpedModes));
   }
 }
 
@@ -104,105 +86,16 @@ std::vector<TimeScale> timeScales(const FeedSystemDescription& d) {
   if (d.chamber.time_lag > 0.0)
     scales.push_back({d.chamber.time_lag, "propulsion.chamber.time_lag"});
   if (d.chamber.delay > 0.0) scales.push_back({d.chamber.delay, "propulsion.chamber.delay"});
-  const auto travel = [&](double length, double wave_speed, const std::string& w) {
-    if (length > 0.0 && wave_speed > 0.0)
-      scales.push_back({length / wave_speed, w + ".length / wave_speed"});
-  };
   for (std::size_t i = 0; i < d.feedline.size(); ++i) {
-    const Element& e = d.feedline[i];
-    const std::string w = "propulsion." + where(i, e);
-    if (const auto* line = std::get_if<LineElement>(&e)) {
-      travel(line->length, line->wave_speed, w);
-    } else if (const auto* dl = std::get_if<DistributedLineElement>(&e)) {
-      travel(dl->length, dl->wave_speed, w);
-    } else if (const auto* a = std::get_if<AccumulatorElement>(&e)) {
-      const double rc = a->resistance * a->compliance;
-      const double lc = a->inertance * a->compliance;
-      if (rc > 0.0) scales.push_back({rc, w + ".resistance x compliance"});
-      if (lc > 0.0) scales.push_back({std::sqrt(lc), "sqrt(" + w + ".inertance x compliance)"});
-    }
+    collectTimeScales(d.feedline[i], "propulsion." + where(i, d.feedline[i]), scales);
   }
   return scales;
 }
 
-// sinh(w)/w, accurate near w = 0.
-Complex sinhc(Complex w) {
-  if (std::abs(w) < 1e-4) {
-    const Complex w2 = w * w;
-    return 1.0 + w2 / 6.0 + w2 * w2 / 120.0;
-  }
-  return std::sinh(w) / w;
-}
-
-Matrix2cd makeMatrix(Complex a, Complex b, Complex c, Complex d) {
-  Matrix2cd m;
-  m << a, b, c, d;
-  return m;
-}
-
-// M^n by repeated squaring (n >= 1).
-Matrix2cd power(Matrix2cd m, int n) {
-  Matrix2cd result = Matrix2cd::Identity();
-  while (n > 0) {
-    if (n & 1) result = (result * m).eval();
-    n >>= 1;
-    if (n > 0) m = (m * m).eval();
-  }
-  return result;
-}
-
 }  // namespace
 
-namespace detail {
-
-Matrix2cd measuredTransfer(const MeasuredElement& m, Complex s, std::string_view prefix,
-                           std::size_t index) {
-  const double omega = s.imag();
-  if (std::abs(s.real()) > kAxisTolerance * std::abs(s)) {
-    throw MeasuredElementError(fmt::format(
-        "{}[{}] (measured, {}) is known only on the imaginary axis s = j omega; "
-        "R(s) was asked at s = {:.6g}{:+.6g}j. Use a method that works on the imaginary axis "
-        "(the fast method or the refinement), or replace the table by a model element",
-        prefix, index, m.source, s.real(), s.imag()));
-  }
-  const double f = std::abs(omega) / kTwoPi;
-  const std::vector<double>& fr = m.frequency_hz;
-  if (f < fr.front() || f > fr.back()) {
-    throw MeasuredElementError(
-        fmt::format("{}[{}] (measured, {}) is tabulated for {} .. {} Hz; R was asked at "
-                    "{:.6g} Hz (no extrapolation)",
-                    prefix, index, m.source, fr.front(), fr.back(), f));
-  }
-  std::size_t hi = static_cast<std::size_t>(std::upper_bound(fr.begin(), fr.end(), f) - fr.begin());
-  if (hi >= fr.size()) hi = fr.size() - 1;
-  const std::size_t lo = hi - 1;
-  const double t = (f - fr[lo]) / (fr[hi] - fr[lo]);
-  Matrix2cd value = (1.0 - t) * m.transfer[lo] + t * m.transfer[hi];
-  if (omega < 0.0) value = value.conjugate().eval();
-  return value;
-}
-
-}  // namespace detail
-
 std::string elementTypeName(const Element& element) {
-  switch (element.index()) {
-    case kLine:
-      return "line";
-    case kDistributed:
-      return "distributed_line";
-    case kCompliance:
-      return "compliance";
-    case kAccumulator:
-      return "accumulator";
-    case kJunction:
-      return "junction";
-    case kPump:
-      return "pump";
-    case kMeasured:
-      return "measured";
-    default:
-      throw InternalError("elementTypeName: unknown element");
-  }
+  return std::string(elementKindName(static_cast<int>(element.index())));
 }
 
 struct FeedSystem::Prepared {
@@ -245,125 +138,6 @@ void checkScalars(const FeedSystemDescription& d) {
 
 namespace detail {
 
-// `segments: auto` (0) is replaced by the count the lumping check needs, in `line` itself.
-Coefficients lineCoefficients(LineElement& line, double rho, double auto_fmax_hz,
-                              const std::string& w) {
-  requirePositive(line.length, w + ".length");
-  requirePositive(line.area, w + ".area");
-  requirePositive(line.wave_speed, w + ".wave_speed");
-  requireNonNegative(line.resistance, w + ".resistance");
-  if (line.segments == 0) {  // segments: auto
-    requirePositive(auto_fmax_hz, "propulsion.lumping_fmax_hz");
-    requireFewAutoModes(line, auto_fmax_hz, w);
-    line.segments = requiredSegments(line, rho, auto_fmax_hz);
-  }
-  if (line.segments < 1) {
-    throw InputError(
-        fmt::format("{}.segments: expected an integer >= 1, found {}", w, line.segments));
-  }
-  const double n = line.segments;
-  const double l = line.length / n;
-  Coefficients k;
-  k.count = line.segments;
-  k.c[0] = line.resistance / n;                                        // R per segment
-  k.c[1] = rho * l / line.area;                                        // L per segment
-  k.c[2] = line.area * l / (rho * line.wave_speed * line.wave_speed);  // C per segment
-  return k;
-}
-
-Coefficients distributedCoefficients(const DistributedLineElement& dl, double rho,
-                                     const std::string& w) {
-  requirePositive(dl.length, w + ".length");
-  requirePositive(dl.area, w + ".area");
-  requirePositive(dl.wave_speed, w + ".wave_speed");
-  requireNonNegative(dl.resistance, w + ".resistance");
-  Coefficients k;
-  k.c[0] = dl.resistance;
-  k.c[1] = rho * dl.length / dl.area;
-  k.c[2] = dl.area * dl.length / (rho * dl.wave_speed * dl.wave_speed);
-  k.c[3] = dl.area;
-  return k;
-}
-
-Coefficients complianceCoefficients(const ComplianceElement& c, const std::string& w) {
-  requirePositive(c.compliance, w + ".compliance");
-  Coefficients k;
-  k.c[0] = c.compliance;
-  return k;
-}
-
-Coefficients accumulatorCoefficients(const AccumulatorElement& a, const std::string& w) {
-  requirePositive(a.compliance, w + ".compliance");
-  requireNonNegative(a.inertance, w + ".inertance");
-  requireNonNegative(a.resistance, w + ".resistance");
-  Coefficients k;
-  k.c[0] = a.compliance;
-  k.c[1] = a.resistance * a.compliance;  // R_a C_a
-  k.c[2] = a.inertance * a.compliance;   // L_a C_a
-  return k;
-}
-
-Coefficients junctionCoefficients(const JunctionElement& j, const std::string& w) {
-  if (j.branches < 1) {
-    throw InputError(fmt::format("{}.branches: expected an integer >= 1, found {}", w, j.branches));
-  }
-  Coefficients k;
-  k.count = j.branches;
-  k.c[0] = 1.0 / j.branches;
-  return k;
-}
-
-Coefficients pumpCoefficients(const PumpElement& pump, const std::string& w) {
-  requirePositive(pump.inlet_area, w + ".inlet_area");
-  requireNonNegative(pump.cavitation_compliance, w + ".cavitation_compliance");
-  if (!(pump.gain > -1.0) || !std::isfinite(pump.gain)) {
-    throw InputError(fmt::format("{}.gain: expected a number > -1, found {}", w, pump.gain));
-  }
-  requireNonNegative(pump.resistance, w + ".resistance");
-  requireNonNegative(pump.inertance, w + ".inertance");
-  requireNonNegative(pump.steady_flow, w + ".steady_flow");
-  Coefficients k;
-  k.c[0] = pump.resistance;
-  k.c[1] = pump.inertance;
-  k.c[2] = pump.cavitation_compliance;
-  k.c[3] = 1.0 + pump.gain;
-  k.c[4] = pump.inlet_area;
-  return k;
-}
-
-Coefficients checkMeasured(const MeasuredElement& m, const std::string& w) {
-  if (m.frequency_hz.size() < 4 || m.transfer.size() != m.frequency_hz.size()) {
-    throw InputError(fmt::format("{}: expected a table of at least 4 frequencies, found {}", w,
-                                 m.frequency_hz.size()));
-  }
-  for (std::size_t k = 0; k < m.frequency_hz.size(); ++k) {
-    if (!(m.frequency_hz[k] >= 0.0) || !std::isfinite(m.frequency_hz[k]) ||
-        (k > 0 && !(m.frequency_hz[k] > m.frequency_hz[k - 1]))) {
-      throw InputError(fmt::format(
-          "{}: frequencies must be finite, >= 0 and strictly increasing (row {})", w, k + 1));
-    }
-    if (!m.transfer[k].allFinite()) {
-      throw InputError(fmt::format("{}: non-finite T at row {}", w, k + 1));
-    }
-  }
-  return {};
-}
-
-/// The element's checked coefficients (InputError at its field path `w`).
-Coefficients elementCoefficients(Element& e, double rho, double auto_fmax_hz,
-                                 const std::string& w) {
-  if (auto* line = std::get_if<LineElement>(&e))
-    return lineCoefficients(*line, rho, auto_fmax_hz, w);
-  if (const auto* dl = std::get_if<DistributedLineElement>(&e)) {
-    return distributedCoefficients(*dl, rho, w);
-  }
-  if (const auto* c = std::get_if<ComplianceElement>(&e)) return complianceCoefficients(*c, w);
-  if (const auto* a = std::get_if<AccumulatorElement>(&e)) return accumulatorCoefficients(*a, w);
-  if (const auto* j = std::get_if<JunctionElement>(&e)) return junctionCoefficients(*j, w);
-  if (const auto* pump = std::get_if<PumpElement>(&e)) return pumpCoefficients(*pump, w);
-  return checkMeasured(std::get<MeasuredElement>(e), w);
-}
-
 /// The first derived parameter of the element that overflows, as the problem ("" if none).
 std::string overflowProblem(const Coefficients& k, const std::string& w) {
   for (double c : k.c) {
@@ -375,15 +149,6 @@ std::string overflowProblem(const Coefficients& k, const std::string& w) {
     }
   }
   return "";
-}
-
-// Inlet area of a duct element (0 for point elements: they take the area of the duct
-// before them).
-double inletArea(const Element& e) {
-  if (const auto* line = std::get_if<LineElement>(&e)) return line->area;
-  if (const auto* dl = std::get_if<DistributedLineElement>(&e)) return dl->area;
-  if (const auto* pump = std::get_if<PumpElement>(&e)) return pump->inlet_area;
-  return 0.0;
 }
 
 }  // namespace detail
@@ -401,19 +166,17 @@ FeedSystem::FeedSystem(FeedSystemDescription description) : description_(std::mo
   for (std::size_t i = 0; i < d.feedline.size(); ++i) {
     Element& e = description_.feedline[i];
     const std::string w = "propulsion." + where(i, e);
-    const Coefficients k = elementCoefficients(e, rho, d.auto_segments_fmax_hz, w);
+    const Coefficients k = prepareElement(e, PrepareContext{rho, d.auto_segments_fmax_hz}, w);
     Prepared p;
     p.kind = static_cast<int>(e.index());
     p.index = i;
     p.count = k.count;
     std::copy(std::begin(k.c), std::end(k.c), std::begin(p.c));
-    if (std::holds_alternative<DistributedLineElement>(e)) transcendental_ = true;
-    if (std::holds_alternative<MeasuredElement>(e)) measured_ = true;
-    if (const auto* j = std::get_if<JunctionElement>(&e)) {
-      branches_total *= j->branches;
-      if (pumps == 0) parallel_pumps_ *= j->branches;
-    }
-    if (std::holds_alternative<PumpElement>(e)) {
+    if (detail::isTranscendental(e)) transcendental_ = true;
+    if (isTabulated(e)) measured_ = true;
+    branches_total *= k.branches;
+    if (pumps == 0) parallel_pumps_ *= k.branches;
+    if (isPump(e)) {
       ++pumps;
       pump_index_ = i;
     }
@@ -496,16 +259,8 @@ void FeedSystem::prepareMotion() {
       m.joint_from = current;
       current = m.column;
     }
-    if (!terms.inertial_pressure) {
-      // no inertial pressure (the seed's form)
-    } else if (const auto* line = std::get_if<LineElement>(&e)) {
-      m.inertial_mass = rho * line->length / line->segments;
-    } else if (const auto* dl = std::get_if<DistributedLineElement>(&e)) {
-      m.inertial_mass = rho * dl->length;
-    }
-    duct_area = inlet;
-    if (const auto* line = std::get_if<LineElement>(&e)) duct_area = line->area;
-    if (const auto* dl = std::get_if<DistributedLineElement>(&e)) duct_area = dl->area;
+    if (terms.inertial_pressure) m.inertial_mass = inertialMass(e, rho);  // else the seed's form
+    duct_area = inlet;  // a duct's own area, else the area before a point element
   }
 }
 
@@ -563,44 +318,10 @@ const std::string& FeedSystem::pumpNode() const {
 }
 
 Matrix2cd FeedSystem::transfer(const Prepared& e, Complex s) const {
-  const Complex zero(0.0, 0.0);
-  const Complex one(1.0, 0.0);
-  switch (e.kind) {
-    case kLine: {
-      // One segment: Z = R + sL, Y = sC; T = [[1, -Z], [-Y, 1 + YZ]].
-      const Complex z = e.c[0] + s * e.c[1];
-      const Complex y = s * e.c[2];
-      const Matrix2cd seg = makeMatrix(one, -z, -y, one + y * z);
-      return e.count == 1 ? seg : power(seg, e.count);
-    }
-    case kDistributed: {
-      const Complex series = e.c[0] + s * e.c[1];  // R + sL
-      const Complex shunt = s * e.c[2];            // sC
-      const Complex w = std::sqrt(series * shunt);
-      const Complex ch = std::cosh(w);
-      const Complex sc = sinhc(w);
-      return makeMatrix(ch, -series * sc, -shunt * sc, ch);
-    }
-    case kCompliance:
-      return makeMatrix(one, zero, -s * e.c[0], one);
-    case kAccumulator: {
-      // 1/Z_a = s C_a / (1 + s R_a C_a + s^2 L_a C_a).
-      const Complex ya = s * e.c[0] / (one + s * e.c[1] + s * s * e.c[2]);
-      return makeMatrix(one, zero, -ya, one);
-    }
-    case kJunction:
-      return makeMatrix(one, zero, zero, Complex(e.c[0], 0.0));
-    case kPump: {
-      const Complex zp = e.c[0] + s * e.c[1];
-      const Complex scb = s * e.c[2];
-      return makeMatrix(e.c[3] + scb * zp, -zp, -scb, one);
-    }
-    case kMeasured:
-      return measuredTransfer(std::get<MeasuredElement>(description_.feedline[e.index]), s,
-                              "feedline", e.index);
-    default:
-      throw InternalError("FeedSystem::transfer: unknown element kind");
-  }
+  const Matrix2cd t = isTabulatedKind(e.kind) ? tabulatedTransfer(description_.feedline[e.index], s,
+                                                                  "feedline", e.index)
+                                              : Matrix2cd::Identity().eval();
+  return kindTransfer(SweepElement{e.kind, e.count, e.c, motion_[e.index], t, kPumpColumn, 0.0}, s);
 }
 
 Matrix2cd FeedSystem::elementTransferMatrix(std::size_t index, Complex s) const {
@@ -708,11 +429,16 @@ void FeedSystem::velocityImpedance(Complex s, MatrixXcd& r) const {
   r.resize(kForceRows, velocityColumns());
   const Complex zc = chamberImpedance(s);
   const auto measured = [&](const Prepared& e) {
-    return e.kind == kMeasured ? transfer(e, s) : Matrix2cd::Identity().eval();
+    return isTabulatedKind(e.kind) ? transfer(e, s) : Matrix2cd::Identity().eval();
   };
   const auto sweepElement = [&](const Prepared& e, const DuctMotion& motion, const Matrix2cd& t) {
-    return SweepElement{
-        e.kind, e.count, e.c, motion, t, kPumpColumn, e.kind == kPump ? pump_injection_ : 0.0};
+    return SweepElement{e.kind,
+                        e.count,
+                        e.c,
+                        motion,
+                        t,
+                        kPumpColumn,
+                        e.index == pump_index_ ? pump_injection_ : 0.0};
   };
   const FeedSystemDescription& d = description_;
   const ForceCoefficients k{d.density,
@@ -754,8 +480,8 @@ Matrix2cd elementTransferMatrix(const Element& element, double density, Complex 
   d.engines = 1;
   d.tank = Tank{"tank", 1.0, 1.0, 0.5};
   d.chamber = Chamber{"chamber", 1.0, 1.0, 1.0, 0.0, 0.0};
-  if (const auto* j = std::get_if<JunctionElement>(&element)) d.engines = j->branches;
-  if (!std::holds_alternative<PumpElement>(element)) {
+  d.engines = branchesOf(element);
+  if (!isPump(element)) {
     PumpElement placeholder;
     placeholder.node = "pump";
     placeholder.inlet_area = 1.0;

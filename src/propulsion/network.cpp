@@ -10,9 +10,9 @@
 #include <fmt/format.h>
 #include <Eigen/LU>
 
+#include "element_registry_internal.h"
 #include "lvstab/core/error.h"
 #include "network_tree_internal.h"
-#include "sweep_internal.h"
 
 namespace lvstab::propulsion {
 
@@ -272,16 +272,18 @@ class TreeBuilder {
     for (std::size_t k = 0; k < segment.elements.size(); ++k) {
       Element& e = segment.elements[k];
       const std::string w = fmt::format("{}[{}]", seg.prefix, k);
-      const Coefficients c = elementCoefficients(e, sys.density, d_.auto_segments_fmax_hz, w);
+      const Coefficients c =
+          detail::prepareElement(e, PrepareContext{sys.density, d_.auto_segments_fmax_hz}, w);
       if (overflow_.empty()) overflow_ = overflowProblem(c, w);
       TreeElement te;
       te.kind = static_cast<int>(e.index());
       te.count = c.count;
+      te.branches = c.branches;
       std::copy(std::begin(c.c), std::end(c.c), std::begin(te.c));
       te.index = k;
-      if (te.kind == kDistributed) transcendental_ = true;
-      if (te.kind == kMeasured) measured_ = true;
-      if (te.kind == kPump) {
+      if (detail::isTranscendental(e)) transcendental_ = true;
+      if (isTabulated(e)) measured_ = true;
+      if (isPump(e)) {
         te.pump = static_cast<int>(pump_refs_.size());
         pump_refs_.push_back({i, j, k});
       }
@@ -297,7 +299,8 @@ class TreeBuilder {
       for (std::size_t j = 0; j < d_.systems[i].segments.size(); ++j) {
         const std::vector<Element>& elements = d_.systems[i].segments[j].elements;
         for (std::size_t k = 0; k < elements.size(); ++k) {
-          collectScales(elements[k], fmt::format("{}.elements[{}]", segmentPath(i, j), k), scales);
+          collectTimeScales(elements[k], fmt::format("{}.elements[{}]", segmentPath(i, j), k),
+                            scales);
         }
       }
     }
@@ -309,23 +312,6 @@ class TreeBuilder {
         scales.push_back({c.delay, enginePath(e) + ".chamber.delay"});
     }
     return scales;
-  }
-
-  static void collectScales(const Element& e, const std::string& w,
-                            std::vector<TimeScale>& scales) {
-    const auto travel = [&](double length, double wave_speed) {
-      if (length > 0.0 && wave_speed > 0.0)
-        scales.push_back({length / wave_speed, w + ".length / wave_speed"});
-    };
-    if (const auto* line = std::get_if<LineElement>(&e)) travel(line->length, line->wave_speed);
-    if (const auto* dl = std::get_if<DistributedLineElement>(&e))
-      travel(dl->length, dl->wave_speed);
-    if (const auto* a = std::get_if<AccumulatorElement>(&e)) {
-      const double rc = a->resistance * a->compliance;
-      const double lc = a->inertance * a->compliance;
-      if (rc > 0.0) scales.push_back({rc, w + ".resistance x compliance"});
-      if (lc > 0.0) scales.push_back({std::sqrt(lc), "sqrt(" + w + ".inertance x compliance)"});
-    }
   }
 
   // Childless segments are outlets: named (unless the system has only one), names unique.
@@ -388,7 +374,7 @@ class TreeBuilder {
       const TreeSegment& seg = tree_.segments[static_cast<std::size_t>(g)];
       const std::size_t end = own ? std::min(upto, seg.elements.size()) : seg.elements.size();
       for (std::size_t k = 0; k < end; ++k) {
-        if (seg.elements[k].kind == kJunction) m *= seg.elements[k].count;
+        m *= seg.elements[k].branches;
       }
       own = false;
       g = seg.parent;
@@ -609,7 +595,7 @@ class TreeBuilder {
     int in_segment = 0;
     int nth = 0;
     for (std::size_t k = 0; k < sys.segments[ref.segment].elements.size(); ++k) {
-      if (std::holds_alternative<PumpElement>(sys.segments[ref.segment].elements[k])) {
+      if (isPump(sys.segments[ref.segment].elements[k])) {
         ++in_segment;
         if (k <= ref.element) ++nth;
       }
@@ -642,7 +628,7 @@ class TreeBuilder {
         const Segment& seg = d_.systems[i].segments[j];
         for (std::size_t k = 0; k < seg.element_nodes.size(); ++k) {
           const std::string& node = seg.element_nodes[k];
-          if (node.empty() || std::holds_alternative<PumpElement>(seg.elements[k])) continue;
+          if (node.empty() || isPump(seg.elements[k])) continue;
           if (!d_.node_order.empty() &&
               std::find(d_.node_order.begin(), d_.node_order.end(), node) == d_.node_order.end()) {
             fail(fmt::format("{}.element_nodes[{}]", segmentPath(i, j), k),
@@ -706,12 +692,7 @@ class TreeBuilder {
       m.joint_from = state.current;
       state.current = m.column;
     }
-    if (terms_.inertial_pressure) {
-      if (const auto* line = std::get_if<LineElement>(&e))
-        m.inertial_mass = rho * line->length / line->segments;
-      if (const auto* dl = std::get_if<DistributedLineElement>(&e))
-        m.inertial_mass = rho * dl->length;
-    }
+    if (terms_.inertial_pressure) m.inertial_mass = inertialMass(e, rho);
     state.duct_area = inlet;
   }
 
@@ -824,11 +805,10 @@ class Evaluator {
   }
 
   [[nodiscard]] Matrix2cd measured(const TreeSegment& seg, const TreeElement& te) const {
-    if (te.kind != kMeasured) return Matrix2cd::Identity();
+    if (!isTabulatedKind(te.kind)) return Matrix2cd::Identity();
     const Segment& source = d_.systems[static_cast<std::size_t>(seg.system)]
                                 .segments[static_cast<std::size_t>(seg.index)];
-    return measuredTransfer(std::get<MeasuredElement>(source.elements[te.index]), s_, seg.prefix,
-                            te.index);
+    return tabulatedTransfer(source.elements[te.index], s_, seg.prefix, te.index);
   }
 
   // Parallel children at the end of a segment: p common, flows add.

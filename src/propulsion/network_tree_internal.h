@@ -8,7 +8,7 @@
 #include <vector>
 
 #include "lvstab/propulsion/network.h"
-#include "sweep_internal.h"
+#include "sweep_internal.h"  // Coefficients, DuctMotion
 
 namespace lvstab::propulsion::detail {
 
@@ -17,6 +17,7 @@ struct TreeElement {
   int kind = 0;
   int count = 1;
   double c[6] = {};
+  int branches = 1;  ///< equal parallel branches downstream (a symmetric junction), else 1
   DuctMotion motion;
   int pump_column = 0;          ///< pumps: the velocity column of the pump node
   double pump_injection = 0.0;  ///< pumps under the seed's joints: A_p (else 0)

@@ -1,0 +1,15 @@
+// lvstab — the compliance element (element_compliance_internal.h).
+#include "element_compliance_internal.h"
+
+namespace lvstab::propulsion::detail {
+
+Coefficients ElementKind<ComplianceElement>::prepare(ComplianceElement& element,
+                                                     const PrepareContext& /*context*/,
+                                                     const std::string& w) {
+  requirePositive(element.compliance, w + ".compliance");
+  Coefficients k;
+  k.c[0] = element.compliance;
+  return k;
+}
+
+}  // namespace lvstab::propulsion::detail

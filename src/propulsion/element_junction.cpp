@@ -1,0 +1,22 @@
+// lvstab — the symmetric junction (element_junction_internal.h).
+#include <fmt/format.h>
+
+#include "element_junction_internal.h"
+
+namespace lvstab::propulsion::detail {
+
+Coefficients ElementKind<JunctionElement>::prepare(JunctionElement& element,
+                                                   const PrepareContext& /*context*/,
+                                                   const std::string& w) {
+  if (element.branches < 1) {
+    throw InputError(
+        fmt::format("{}.branches: expected an integer >= 1, found {}", w, element.branches));
+  }
+  Coefficients k;
+  k.count = element.branches;
+  k.branches = element.branches;
+  k.c[0] = 1.0 / element.branches;
+  return k;
+}
+
+}  // namespace lvstab::propulsion::detail

@@ -1,0 +1,83 @@
+// lvstab — the lumped line (element_line_internal.h).
+#include <cmath>
+
+#include <fmt/format.h>
+
+#include "element_line_internal.h"
+#include "lvstab/propulsion/lumping.h"
+
+namespace lvstab::propulsion::detail {
+
+namespace {
+
+/// segments: auto resolves every quarter-wave mode of the line below the lumping frequency;
+/// beyond this many modes the search (and the lumped model: about 26 segments per mode) would
+/// run away, so the reader refuses.
+constexpr int kMaxAutoLumpedModes = 100;
+
+void requireFewAutoModes(const LineElement& line, double fmax_hz, const std::string& where) {
+  const double quarter_hz = line.wave_speed / (4.0 * line.length);
+  const double modes = std::floor((fmax_hz / quarter_hz + 1.0) / 2.0);
+  if (modes > kMaxAutoLumpedModes) {
+    throw InputError(fmt::format(
+        "{}.segments: auto would resolve {:.3g} modes of the line below the lumping frequency "
+        "{:.4g} Hz (propulsion.lumping_fmax_hz, else pogo.fmax_hz); at most {} are lumped "
+        "automatically. Give a segment count, lower that frequency, or use a distributed_line",
+        where, modes, fmax_hz, kMaxAutoLumpedModes));
+  }
+}
+
+// M^n by repeated squaring (n >= 1).
+Matrix2cd power(Matrix2cd m, int n) {
+  Matrix2cd result = Matrix2cd::Identity();
+  while (n > 0) {
+    if (n & 1) result = (result * m).eval();
+    n >>= 1;
+    if (n > 0) m = (m * m).eval();
+  }
+  return result;
+}
+
+}  // namespace
+
+Coefficients ElementKind<LineElement>::prepare(LineElement& line, const PrepareContext& context,
+                                               const std::string& w) {
+  requirePositive(line.length, w + ".length");
+  requirePositive(line.area, w + ".area");
+  requirePositive(line.wave_speed, w + ".wave_speed");
+  requireNonNegative(line.resistance, w + ".resistance");
+  const double rho = context.density;
+  if (line.segments == 0) {  // segments: auto
+    requirePositive(context.auto_fmax_hz, "propulsion.lumping_fmax_hz");
+    requireFewAutoModes(line, context.auto_fmax_hz, w);
+    line.segments = requiredSegments(line, rho, context.auto_fmax_hz);
+  }
+  if (line.segments < 1) {
+    throw InputError(
+        fmt::format("{}.segments: expected an integer >= 1, found {}", w, line.segments));
+  }
+  const double n = line.segments;
+  const double l = line.length / n;
+  Coefficients k;
+  k.count = line.segments;
+  k.c[0] = line.resistance / n;                                        // R per segment
+  k.c[1] = rho * l / line.area;                                        // L per segment
+  k.c[2] = line.area * l / (rho * line.wave_speed * line.wave_speed);  // C per segment
+  return k;
+}
+
+void ElementKind<LineElement>::timeScales(const LineElement& line, const std::string& w,
+                                          std::vector<TimeScale>& out) {
+  if (line.length > 0.0 && line.wave_speed > 0.0)
+    out.push_back({line.length / line.wave_speed, w + ".length / wave_speed"});
+}
+
+Matrix2cd ElementKind<LineElement>::transfer(const SweepElement& e, Complex s) {
+  const Complex one(1.0, 0.0);
+  const Complex z = e.c[0] + s * e.c[1];
+  const Complex y = s * e.c[2];
+  const Matrix2cd seg = makeMatrix(one, -z, -y, one + y * z);
+  return e.count == 1 ? seg : power(seg, e.count);
+}
+
+}  // namespace lvstab::propulsion::detail

@@ -1,0 +1,60 @@
+// lvstab — the measured element (element_measured_internal.h).
+#include <algorithm>
+#include <cmath>
+
+#include <fmt/format.h>
+
+#include "element_measured_internal.h"
+#include "lvstab/core/numeric.h"
+
+namespace lvstab::propulsion::detail {
+
+Coefficients ElementKind<MeasuredElement>::prepare(MeasuredElement& m,
+                                                   const PrepareContext& /*context*/,
+                                                   const std::string& w) {
+  if (m.frequency_hz.size() < 4 || m.transfer.size() != m.frequency_hz.size()) {
+    throw InputError(fmt::format("{}: expected a table of at least 4 frequencies, found {}", w,
+                                 m.frequency_hz.size()));
+  }
+  for (std::size_t k = 0; k < m.frequency_hz.size(); ++k) {
+    if (!(m.frequency_hz[k] >= 0.0) || !std::isfinite(m.frequency_hz[k]) ||
+        (k > 0 && !(m.frequency_hz[k] > m.frequency_hz[k - 1]))) {
+      throw InputError(fmt::format(
+          "{}: frequencies must be finite, >= 0 and strictly increasing (row {})", w, k + 1));
+    }
+    if (!m.transfer[k].allFinite()) {
+      throw InputError(fmt::format("{}: non-finite T at row {}", w, k + 1));
+    }
+  }
+  return {};
+}
+
+Matrix2cd ElementKind<MeasuredElement>::tabulatedTransfer(const MeasuredElement& m, Complex s,
+                                                          std::string_view prefix,
+                                                          std::size_t index) {
+  const double omega = s.imag();
+  if (std::abs(s.real()) > kAxisTolerance * std::abs(s)) {
+    throw MeasuredElementError(fmt::format(
+        "{}[{}] (measured, {}) is known only on the imaginary axis s = j omega; "
+        "R(s) was asked at s = {:.6g}{:+.6g}j. Use a method that works on the imaginary axis "
+        "(the fast method or the refinement), or replace the table by a model element",
+        prefix, index, m.source, s.real(), s.imag()));
+  }
+  const double f = std::abs(omega) / kTwoPi;
+  const std::vector<double>& fr = m.frequency_hz;
+  if (f < fr.front() || f > fr.back()) {
+    throw MeasuredElementError(
+        fmt::format("{}[{}] (measured, {}) is tabulated for {} .. {} Hz; R was asked at "
+                    "{:.6g} Hz (no extrapolation)",
+                    prefix, index, m.source, fr.front(), fr.back(), f));
+  }
+  std::size_t hi = static_cast<std::size_t>(std::upper_bound(fr.begin(), fr.end(), f) - fr.begin());
+  if (hi >= fr.size()) hi = fr.size() - 1;
+  const std::size_t lo = hi - 1;
+  const double t = (f - fr[lo]) / (fr[hi] - fr[lo]);
+  Matrix2cd value = (1.0 - t) * m.transfer[lo] + t * m.transfer[hi];
+  if (omega < 0.0) value = value.conjugate().eval();
+  return value;
+}
+
+}  // namespace lvstab::propulsion::detail

@@ -1,0 +1,50 @@
+// lvstab propulsion — internal: the pump (PumpElement), one unit of change
+// (element_kind_internal.h). Z_p = R_p + s L_p; T = [[1 + m + sC_b Z_p, -Z_p], [-sC_b, 1]];
+// it moves with its own node, and under the seed's joints its motion injects A_p xdot_pump at
+// its outlet (seed T^S). Its F3 force row is the generic code's (FeedSystem, Network).
+#pragma once
+
+#include <string>
+
+#include "element_kind_internal.h"
+
+namespace lvstab::propulsion::detail {
+
+template <>
+struct ElementKind<PumpElement> : KindDefaults {
+  static constexpr std::string_view kName = "pump";
+  static constexpr std::string_view kKeys = "propulsion.pump";
+  static constexpr bool kIsPump = true;
+
+  /// c = {R_p, L_p, C_b, 1 + m, A_p}.
+  static Coefficients prepare(PumpElement& pump, const PrepareContext& context,
+                              const std::string& w);
+  static double inletArea(const PumpElement& pump) { return pump.inlet_area; }
+
+  /// at_pin: the downstream equivalent at the pump inlet (pump side).
+  static void backward(Downstream& w, Downstream& at_pin, const SweepElement& e, Complex s) {
+    const Complex zz = w.z + e.c[0] + s * e.c[1];  // Z + Z_p
+    const Complex d = e.c[3] + s * e.c[2] * zz;    // (1 + m) + s C_b (Z + Z_p)
+    w.g.add(e.pump_column, zz * e.pump_injection);
+    w.g.divide(d);
+    w.z = zz / d;
+    at_pin = w;
+  }
+  /// at_pin: the upstream equivalent at the pump inlet (pump side).
+  static void forward(Upstream& w, Upstream& at_pin, const SweepElement& e, Complex s) {
+    const Complex one(1.0, 0.0);
+    at_pin = w;
+    const Complex d = one + s * e.c[2] * w.zu;  // 1 + s C_b Zu
+    w.h.add(e.pump_column, w.zu * e.pump_injection);
+    w.h.multiply(e.c[3] / d);
+    w.zu = e.c[3] * w.zu / d + e.c[0] + s * e.c[1];
+  }
+  static Matrix2cd transfer(const SweepElement& e, Complex s) {
+    const Complex one(1.0, 0.0);
+    const Complex zp = e.c[0] + s * e.c[1];
+    const Complex scb = s * e.c[2];
+    return makeMatrix(e.c[3] + scb * zp, -zp, -scb, one);
+  }
+};
+
+}  // namespace lvstab::propulsion::detail
