@@ -13,6 +13,7 @@
 
 #include <Eigen/LU>
 
+#include "element_registry_internal.h"
 #include "lvstab/propulsion/feed_system.h"
 
 namespace lvstab::propulsion {
@@ -28,10 +29,18 @@ struct Expr {
       : y(Eigen::VectorXd::Zero(n)), u(Eigen::VectorXd::Zero(columns)) {}
 };
 
-class LeadingOrderNetwork {
+// The chain's leading-order network; the elements write their pieces through the
+// LeadingOrderBuilder interface (their ElementKind), the chain's ends through start / ground.
+class LeadingOrderNetwork final : public detail::LeadingOrderBuilder {
  public:
-  LeadingOrderNetwork(Eigen::Index max_unknowns, Eigen::Index columns)
-      : rows_(Eigen::MatrixXd::Zero(max_unknowns, max_unknowns)),
+  // rho: the propellant's; pump_injection: the A_p of the seed's injection A_p xdot_pump (0
+  // under the relative joints).
+  LeadingOrderNetwork(Eigen::Index max_unknowns, Eigen::Index columns, double rho,
+                      double pump_injection)
+      : rho_(rho),
+        pump_injection_(pump_injection),
+        p_pin_(max_unknowns, columns),
+        rows_(Eigen::MatrixXd::Zero(max_unknowns, max_unknowns)),
         rhs_(Eigen::MatrixXd::Zero(max_unknowns, columns)),
         p_(max_unknowns, columns),
         q_(max_unknowns, columns) {}
@@ -43,30 +52,35 @@ class LeadingOrderNetwork {
     p_.u(0) = a;
     p_.y(island_) = -tank_inertance;
   }
-  void seriesInertance(double l) {
+  [[nodiscard]] double density() const override { return rho_; }
+  void seriesInertance(double l) override {
     p_.y -= l * q_.y;
     p_.u -= l * q_.u;
   }
-  void inductiveShunt(double l) {
+  void inductiveShunt(double l) override {
     q_.y -= p_.y / l;
     q_.u -= p_.u / l;
   }
-  void flowScale(double k) {
+  void flowScale(double k) override {
     q_.y *= k;
     q_.u *= k;
   }
-  void gain(double g) {
+  void pressureGain(double g) override {
     p_.y *= g;
     p_.u *= g;
   }
-  void flowSource(double area) { q_.u(static_cast<Eigen::Index>(VelocityColumn::kPump)) += area; }
+  void pumpInlet() override { p_pin_ = p_; }
+  void pumpMotion(double /*inlet_area*/) override {
+    q_.u(static_cast<Eigen::Index>(VelocityColumn::kPump)) += pump_injection_;
+  }
+  void ground() override { ground(false); }
   // A joint where the duct's node changes: the relative flow gains A (u_to - u_from).
   void joint(double area, int to, int from) {
     q_.u(to) += area;
     q_.u(from) -= area;
   }
   // The inertial pressure rho l xddot of a moving axial duct (order s: rho l u).
-  void pressureSource(int column, double rho_l) { p_.u(column) += rho_l; }
+  void pressureSource(int column, double rho_l) override { p_.u(column) += rho_l; }
   // P = 0 here; a fresh island starts after it (unless `last`).
   void ground(bool last) {
     const Eigen::Index row = equations_++;
@@ -85,6 +99,7 @@ class LeadingOrderNetwork {
   }
   [[nodiscard]] const Expr& pressure() const { return p_; }
   [[nodiscard]] const Expr& flow() const { return q_; }
+  [[nodiscard]] const Expr& pumpInletPressure() const { return p_pin_; }
 
   // Solves the equations; returns the island flows per unit input (unknowns x columns).
   [[nodiscard]] Eigen::MatrixXd solve() const {
@@ -115,6 +130,9 @@ class LeadingOrderNetwork {
 
  private:
   Eigen::Index newUnknown() { return unknowns_++; }
+  double rho_;
+  double pump_injection_;
+  Expr p_pin_;
   Eigen::MatrixXd rows_;
   Eigen::MatrixXd rhs_;
   Expr p_;
@@ -130,60 +148,31 @@ MatrixXd FeedSystem::asymptoticAddedMass() const {
   const FeedSystemDescription& d = description_;
   Eigen::Index bound = 2;
   for (const Element& e : d.feedline) {
-    if (const auto* line = std::get_if<LineElement>(&e)) {
-      bound += line->segments;
-    } else if (const auto* m = std::get_if<MeasuredElement>(&e)) {
+    if (detail::isTabulated(e)) {
       throw MeasuredElementError(fmt::format(
           "the added mass lim R(s)/s (s -> infinity) is not defined for a model with a "
           "measured element ({}): the table is known only on a band of the imaginary axis; "
           "take M_pq from a rational fit of R(j omega) instead",
-          m->source));
-    } else {
-      bound += 1;
+          detail::tableSource(e)));
     }
+    bound += detail::leadingOrderUnknowns(e);
   }
   const Eigen::Index columns = velocityColumns();
-  LeadingOrderNetwork net(bound, columns);
+  const double rho = d.density;
+  LeadingOrderNetwork net(bound, columns, rho, pump_injection_);
   net.start(tank_a_, tank_b_);
   const Expr q1 = net.flow();
   const Expr p1 = net.pressure();
-  Expr p_pin(bound, columns);
-  const double rho = d.density;
   for (std::size_t i = 0; i < d.feedline.size(); ++i) {
-    const Element& e = d.feedline[i];
     const DuctMotion& motion = motion_[i];
     if (motion.joint_area != 0.0) net.joint(motion.joint_area, motion.column, motion.joint_from);
-    if (const auto* line = std::get_if<LineElement>(&e)) {
-      const double l = rho * (line->length / line->segments) / line->area;
-      for (int k = 0; k < line->segments; ++k) {
-        net.seriesInertance(l);
-        net.pressureSource(motion.column, motion.inertial_mass);
-        net.ground(false);  // the segment's compliance
-      }
-    } else if (std::holds_alternative<DistributedLineElement>(e) ||
-               std::holds_alternative<ComplianceElement>(e)) {
-      net.ground(false);
-    } else if (const auto* acc = std::get_if<AccumulatorElement>(&e)) {
-      if (acc->inertance > 0.0) {
-        net.inductiveShunt(acc->inertance);
-      } else {
-        net.ground(false);
-      }
-    } else if (const auto* j = std::get_if<JunctionElement>(&e)) {
-      net.flowScale(1.0 / j->branches);
-    } else if (const auto* pump = std::get_if<PumpElement>(&e)) {
-      p_pin = net.pressure();
-      if (pump->cavitation_compliance > 0.0) net.ground(false);
-      net.gain(1.0 + pump->gain);
-      net.flowSource(pump_injection_);
-      net.seriesInertance(pump->inertance);
-    }
+    detail::addLeadingOrder(net, d.feedline[i], motion);
   }
   net.ground(true);  // the chamber: bounded Z_c
   const Eigen::MatrixXd y = net.solve();
   const Eigen::VectorXd q1v = LeadingOrderNetwork::evaluate(q1, y);
   const Eigen::VectorXd p1v = LeadingOrderNetwork::evaluate(p1, y);
-  const Eigen::VectorXd pinv = LeadingOrderNetwork::evaluate(p_pin, y);
+  const Eigen::VectorXd pinv = LeadingOrderNetwork::evaluate(net.pumpInletPressure(), y);
   const PumpElement& pump = std::get<PumpElement>(d.feedline[pump_index_]);
 
   MatrixXd m(4, columns);

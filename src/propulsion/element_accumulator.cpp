@@ -27,4 +27,38 @@ void ElementKind<AccumulatorElement>::timeScales(const AccumulatorElement& eleme
   if (lc > 0.0) out.push_back({std::sqrt(lc), "sqrt(" + w + ".inertance x compliance)"});
 }
 
+// With an inertance the branch draws Q = P / L_a at order s; without one it grounds P.
+void ElementKind<AccumulatorElement>::leadingOrder(LeadingOrderBuilder& b,
+                                                   const AccumulatorElement& element,
+                                                   const DuctMotion& /*motion*/) {
+  if (element.inertance > 0.0) {
+    b.inductiveShunt(element.inertance);
+  } else {
+    b.ground();
+  }
+}
+
+void ElementKind<AccumulatorElement>::stateSpace(StateStation& st,
+                                                 const AccumulatorElement& element,
+                                                 const DuctMotion& /*motion*/,
+                                                 const std::string& tag) {
+  if (element.inertance == 0.0 && element.resistance == 0.0) {
+    st.shuntC(element.compliance, "at " + tag + " (accumulator)");
+    return;
+  }
+  st.ensurePurePressure("at " + tag + " (accumulator)");
+  const Eigen::Index qa = st.net.newVariable("flow into the accumulator " + tag);
+  const Eigen::Index pa = st.net.newVariable("gas pressure of the accumulator " + tag);
+  // L_a qa' = p - R_a qa - pa ;  C_a pa' = qa.
+  Expr kvl = st.p;
+  kvl.w(qa) -= element.resistance;
+  kvl.wd(qa) -= element.inertance;
+  kvl.w(pa) -= 1.0;
+  st.net.addRow(kvl);
+  Expr kcl = st.net.variable(qa);
+  kcl.wd(pa) -= element.compliance;
+  st.net.addRow(kcl);
+  st.q.w(qa) -= 1.0;
+}
+
 }  // namespace lvstab::propulsion::detail

@@ -37,6 +37,11 @@ struct ElementKind<AccumulatorElement> : KindDefaults {
     const Complex one(1.0, 0.0);
     return makeMatrix(one, zero, -admittance(e, s), one);
   }
+
+  static void leadingOrder(LeadingOrderBuilder& b, const AccumulatorElement& element,
+                           const DuctMotion& motion);
+  static void stateSpace(StateStation& st, const AccumulatorElement& element,
+                         const DuctMotion& motion, const std::string& tag);
 };
 
 }  // namespace lvstab::propulsion::detail

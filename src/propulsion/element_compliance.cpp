@@ -12,4 +12,16 @@ Coefficients ElementKind<ComplianceElement>::prepare(ComplianceElement& element,
   return k;
 }
 
+void ElementKind<ComplianceElement>::leadingOrder(LeadingOrderBuilder& b,
+                                                  const ComplianceElement& /*element*/,
+                                                  const DuctMotion& /*motion*/) {
+  b.ground();
+}
+
+void ElementKind<ComplianceElement>::stateSpace(StateStation& st, const ComplianceElement& element,
+                                                const DuctMotion& /*motion*/,
+                                                const std::string& tag) {
+  st.shuntC(element.compliance, "at " + tag + " (compliance)");
+}
+
 }  // namespace lvstab::propulsion::detail

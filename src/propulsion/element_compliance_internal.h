@@ -29,6 +29,11 @@ struct ElementKind<ComplianceElement> : KindDefaults {
     const Complex one(1.0, 0.0);
     return makeMatrix(one, zero, -s * e.c[0], one);
   }
+
+  static void leadingOrder(LeadingOrderBuilder& b, const ComplianceElement& element,
+                           const DuctMotion& motion);
+  static void stateSpace(StateStation& st, const ComplianceElement& element,
+                         const DuctMotion& motion, const std::string& tag);
 };
 
 }  // namespace lvstab::propulsion::detail

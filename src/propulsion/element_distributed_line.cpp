@@ -50,4 +50,19 @@ Matrix2cd ElementKind<DistributedLineElement>::transfer(const SweepElement& e, C
   return makeMatrix(ch, -series * sc, -shunt * sc, ch);
 }
 
+// As s -> +inf along the real axis the line is matched (finite input impedance): it grounds
+// the order-s pressure at both its ends.
+void ElementKind<DistributedLineElement>::leadingOrder(LeadingOrderBuilder& b,
+                                                       const DistributedLineElement& /*line*/,
+                                                       const DuctMotion& /*motion*/) {
+  b.ground();
+}
+
+void ElementKind<DistributedLineElement>::stateSpace(StateStation& /*st*/,
+                                                     const DistributedLineElement& /*line*/,
+                                                     const DuctMotion& /*motion*/,
+                                                     const std::string& tag) {
+  throw InternalError(tag + ": a distributed line has no finite state space (not lumped)");
+}
+
 }  // namespace lvstab::propulsion::detail

@@ -52,6 +52,11 @@ struct ElementKind<DistributedLineElement> : KindDefaults {
     w.h.add(e.motion.column, w.zu * k_part);
   }
   static Matrix2cd transfer(const SweepElement& e, Complex s);
+
+  static void leadingOrder(LeadingOrderBuilder& b, const DistributedLineElement& element,
+                           const DuctMotion& motion);
+  static void stateSpace(StateStation& st, const DistributedLineElement& element,
+                         const DuctMotion& motion, const std::string& tag);
 };
 
 }  // namespace lvstab::propulsion::detail

@@ -19,4 +19,16 @@ Coefficients ElementKind<JunctionElement>::prepare(JunctionElement& element,
   return k;
 }
 
+void ElementKind<JunctionElement>::leadingOrder(LeadingOrderBuilder& b,
+                                                const JunctionElement& element,
+                                                const DuctMotion& /*motion*/) {
+  b.flowScale(1.0 / element.branches);
+}
+
+void ElementKind<JunctionElement>::stateSpace(StateStation& st, const JunctionElement& element,
+                                              const DuctMotion& /*motion*/,
+                                              const std::string& /*tag*/) {
+  st.q *= 1.0 / element.branches;
+}
+
 }  // namespace lvstab::propulsion::detail

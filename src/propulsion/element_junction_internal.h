@@ -31,6 +31,11 @@ struct ElementKind<JunctionElement> : KindDefaults {
     const Complex one(1.0, 0.0);
     return makeMatrix(one, zero, zero, Complex(e.c[0], 0.0));
   }
+
+  static void leadingOrder(LeadingOrderBuilder& b, const JunctionElement& element,
+                           const DuctMotion& motion);
+  static void stateSpace(StateStation& st, const JunctionElement& element, const DuctMotion& motion,
+                         const std::string& tag);
 };
 
 }  // namespace lvstab::propulsion::detail

@@ -80,4 +80,31 @@ Matrix2cd ElementKind<LineElement>::transfer(const SweepElement& e, Complex s) {
   return e.count == 1 ? seg : power(seg, e.count);
 }
 
+// Per segment: the series inertance carries the order-s pressure, the segment's compliance
+// grounds it.
+void ElementKind<LineElement>::leadingOrder(LeadingOrderBuilder& b, const LineElement& line,
+                                            const DuctMotion& motion) {
+  const double l = b.density() * (line.length / line.segments) / line.area;
+  for (int k = 0; k < line.segments; ++k) {
+    b.seriesInertance(l);
+    b.pressureSource(motion.column, motion.inertial_mass);
+    b.ground();  // the segment's compliance
+  }
+}
+
+void ElementKind<LineElement>::stateSpace(StateStation& st, const LineElement& line,
+                                          const DuctMotion& motion, const std::string& tag) {
+  const double rho = st.density;
+  const double n = line.segments;
+  const double l = rho * (line.length / n) / line.area;
+  const double c = line.area * (line.length / n) / (rho * line.wave_speed * line.wave_speed);
+  for (int k = 0; k < line.segments; ++k) {
+    const std::string seg = line.segments == 1 ? tag : fmt::format("{} segment {}", tag, k + 1);
+    st.series(line.resistance / n, l, seg);
+    // Inertial pressure of the accelerated duct: + rho (l/n) xddot_node.
+    st.p.ud(motion.column) += motion.inertial_mass;
+    st.shuntC(c, "at the outlet of " + seg);
+  }
+}
+
 }  // namespace lvstab::propulsion::detail

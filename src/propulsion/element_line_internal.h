@@ -53,6 +53,16 @@ struct ElementKind<LineElement> : KindDefaults {
   }
   /// One segment T = [[1, -Z], [-Y, 1 + YZ]], to the power `segments`.
   static Matrix2cd transfer(const SweepElement& e, Complex s);
+
+  static void leadingOrder(LeadingOrderBuilder& b, const LineElement& element,
+                           const DuctMotion& motion);
+  static void stateSpace(StateStation& st, const LineElement& element, const DuctMotion& motion,
+                         const std::string& tag);
+  static Eigen::Index leadingOrderUnknowns(const LineElement& line) { return line.segments; }
+  static Eigen::Index stateVariables(const LineElement& line) {
+    return kStateVariablesPerSegment * static_cast<Eigen::Index>(line.segments);
+  }
+  static constexpr Eigen::Index kStateVariablesPerSegment = 2;
 };
 
 }  // namespace lvstab::propulsion::detail

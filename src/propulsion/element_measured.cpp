@@ -57,4 +57,18 @@ Matrix2cd ElementKind<MeasuredElement>::tabulatedTransfer(const MeasuredElement&
   return value;
 }
 
+void ElementKind<MeasuredElement>::leadingOrder(LeadingOrderBuilder& /*b*/,
+                                                const MeasuredElement& element,
+                                                const DuctMotion& /*motion*/) {
+  throw MeasuredElementError(fmt::format(
+      "the added mass lim R(s)/s is not defined with a measured element ({})", element.source));
+}
+
+void ElementKind<MeasuredElement>::stateSpace(StateStation& /*st*/,
+                                              const MeasuredElement& /*element*/,
+                                              const DuctMotion& /*motion*/,
+                                              const std::string& tag) {
+  throw InternalError(tag + ": a measured element has no state space (not lumped)");
+}
+
 }  // namespace lvstab::propulsion::detail

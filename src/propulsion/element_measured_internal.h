@@ -40,6 +40,12 @@ struct ElementKind<MeasuredElement> : KindDefaults {
     w.h.multiply(det / d);
   }
   static Matrix2cd transfer(const SweepElement& e, Complex /*s*/) { return e.measured; }
+
+  static void leadingOrder(LeadingOrderBuilder& b, const MeasuredElement& element,
+                           const DuctMotion& motion);
+  static void stateSpace(StateStation& st, const MeasuredElement& element, const DuctMotion& motion,
+                         const std::string& tag);
+  static std::string tableSource(const MeasuredElement& element) { return element.source; }
 };
 
 }  // namespace lvstab::propulsion::detail

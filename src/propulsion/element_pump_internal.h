@@ -20,6 +20,7 @@ struct ElementKind<PumpElement> : KindDefaults {
   static Coefficients prepare(PumpElement& pump, const PrepareContext& context,
                               const std::string& w);
   static double inletArea(const PumpElement& pump) { return pump.inlet_area; }
+  static const std::string* ownNode(const PumpElement& pump) { return &pump.node; }
 
   /// at_pin: the downstream equivalent at the pump inlet (pump side).
   static void backward(Downstream& w, Downstream& at_pin, const SweepElement& e, Complex s) {
@@ -45,6 +46,11 @@ struct ElementKind<PumpElement> : KindDefaults {
     const Complex scb = s * e.c[2];
     return makeMatrix(e.c[3] + scb * zp, -zp, -scb, one);
   }
+
+  static void leadingOrder(LeadingOrderBuilder& b, const PumpElement& element,
+                           const DuctMotion& motion);
+  static void stateSpace(StateStation& st, const PumpElement& element, const DuctMotion& motion,
+                         const std::string& tag);
 };
 
 }  // namespace lvstab::propulsion::detail

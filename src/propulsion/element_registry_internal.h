@@ -147,6 +147,9 @@ inline double inertialMass(const Element& e, double rho) {
   return visitKind(e,
                    [&](auto kind, const auto& x) { return decltype(kind)::inertialMass(x, rho); });
 }
+inline const std::string* ownNode(const Element& e) {
+  return visitKind(e, [](auto kind, const auto& x) { return decltype(kind)::ownNode(x); });
+}
 inline int branchesOf(const Element& e) {
   return visitKind(e, [](auto kind, const auto& x) { return decltype(kind)::branches(x); });
 }
@@ -158,6 +161,32 @@ inline bool isTranscendental(const Element& e) {
 }
 inline bool isTabulated(const Element& e) {
   return visitKind(e, [](auto kind, const auto&) { return decltype(kind)::kTabulated; });
+}
+
+/// The element is lumped (no distributed line, no table): the state-space route applies.
+inline bool isLumpedElement(const Element& e) { return !isTranscendental(e) && !isTabulated(e); }
+/// Where a tabulated element's table came from ("" for the other kinds).
+inline std::string tableSource(const Element& e) {
+  return visitKind(e, [](auto kind, const auto& x) { return decltype(kind)::tableSource(x); });
+}
+
+/// The element's piece of the leading-order network (added mass), at the builder's station.
+inline void addLeadingOrder(LeadingOrderBuilder& b, const Element& e, const DuctMotion& motion) {
+  visitKind(e, [&](auto kind, const auto& x) { decltype(kind)::leadingOrder(b, x, motion); });
+}
+inline Eigen::Index leadingOrderUnknowns(const Element& e) {
+  return visitKind(
+      e, [](auto kind, const auto& x) { return decltype(kind)::leadingOrderUnknowns(x); });
+}
+
+/// The element's piece of the descriptor network (state space), at the station; `tag` names
+/// it in the variables' names.
+inline void addStateSpace(StateStation& st, const Element& e, const DuctMotion& motion,
+                          const std::string& tag) {
+  visitKind(e, [&](auto kind, const auto& x) { decltype(kind)::stateSpace(st, x, motion, tag); });
+}
+inline Eigen::Index stateVariables(const Element& e) {
+  return visitKind(e, [](auto kind, const auto& x) { return decltype(kind)::stateVariables(x); });
 }
 
 /// T of a tabulated element at s (MeasuredElementError off its axis or band, naming it

@@ -15,6 +15,7 @@
 #include <Eigen/QR>
 
 #include "added_mass_internal.h"
+#include "element_registry_internal.h"
 #include "lvstab/core/error.h"
 #include "lvstab/propulsion/network.h"
 #include "state_space_internal.h"
@@ -51,10 +52,7 @@ Eigen::Index unknownBound(const NetworkDescription& d) {
     bound += 1;
     for (const Segment& seg : sys.segments) {
       bound += 1;
-      for (const Element& e : seg.elements) {
-        const auto* line = std::get_if<LineElement>(&e);
-        bound += line ? line->segments : 1;
-      }
+      for (const Element& e : seg.elements) bound += detail::leadingOrderUnknowns(e);
     }
   }
   return bound;
@@ -64,12 +62,12 @@ void rejectMeasured(const NetworkDescription& d) {
   for (const SystemDescription& sys : d.systems) {
     for (const Segment& seg : sys.segments) {
       for (const Element& e : seg.elements) {
-        if (const auto* m = std::get_if<MeasuredElement>(&e)) {
+        if (detail::isTabulated(e)) {
           throw MeasuredElementError(fmt::format(
               "the added mass lim R(s)/s (s -> infinity) is not defined for a network with a "
               "measured element ({}, system '{}'): the table is known only on a band of the "
               "imaginary axis; take M_pq from a rational fit of R(j omega) instead",
-              m->source, sys.name));
+              detail::tableSource(e), sys.name));
         }
       }
     }
@@ -128,47 +126,41 @@ class LeadingOrderTree {
   }
   static void seriesInertance(Lead& at, double l) { at.p.addScaled(-l, at.q); }
 
-  void line(Lead& at, const LineElement& line, const DuctMotion& motion) {
-    const double l = system().density * (line.length / line.segments) / line.area;
-    for (int k = 0; k < line.segments; ++k) {
-      seriesInertance(at, l);
-      at.p.u(motion.column) += motion.inertial_mass;
-      ground(at);  // the segment's compliance
+  // The station `at` of the tree as the elements' LeadingOrderBuilder (their ElementKind).
+  class Station final : public detail::LeadingOrderBuilder {
+   public:
+    Station(LeadingOrderTree& tree, Lead& at) : tree_(tree), at_(at) {}
+    [[nodiscard]] double density() const override { return tree_.system().density; }
+    void seriesInertance(double l) override { LeadingOrderTree::seriesInertance(at_, l); }
+    void pressureSource(int column, double rho_l) override { at_.p.u(column) += rho_l; }
+    void inductiveShunt(double l) override { at_.q.addScaled(-1.0 / l, at_.p); }
+    void flowScale(double k) override {
+      at_.q.y *= k;
+      at_.q.u *= k;
     }
-  }
+    void pressureGain(double g) override {
+      at_.p.y *= g;
+      at_.p.u *= g;
+    }
+    void ground() override { tree_.ground(at_); }
+    void pumpInlet() override { tree_.pump_pressure_.push_back(at_.p); }
+    void pumpMotion(double inlet_area) override {
+      const detail::PumpRow& row = tree_.layout_.pumps.at(tree_.pump_++);
+      if (!tree_.layout_.terms.node_joints) at_.q.u(row.column) += inlet_area;  // seed T^S
+    }
 
-  void pump(Lead& at, const PumpElement& pump) {
-    pump_pressure_.push_back(at.p);
-    if (pump.cavitation_compliance > 0.0) ground(at);
-    at.p.y *= 1.0 + pump.gain;
-    at.p.u *= 1.0 + pump.gain;
-    const detail::PumpRow& row = layout_.pumps.at(pump_++);
-    if (!layout_.terms.node_joints) at.q.u(row.column) += pump.inlet_area;  // seed T^S
-    seriesInertance(at, pump.inertance);
-  }
+   private:
+    LeadingOrderTree& tree_;
+    Lead& at_;
+  };
 
   void element(Lead& at, const Element& e, const DuctMotion& motion) {
     if (motion.joint_area != 0.0) {
       at.q.u(motion.column) += motion.joint_area;
       at.q.u(motion.joint_from) -= motion.joint_area;
     }
-    if (const auto* l = std::get_if<LineElement>(&e)) {
-      line(at, *l, motion);
-    } else if (std::holds_alternative<DistributedLineElement>(e) ||
-               std::holds_alternative<ComplianceElement>(e)) {
-      ground(at);
-    } else if (const auto* acc = std::get_if<AccumulatorElement>(&e)) {
-      if (acc->inertance > 0.0) {
-        at.q.addScaled(-1.0 / acc->inertance, at.p);
-      } else {
-        ground(at);
-      }
-    } else if (const auto* j = std::get_if<JunctionElement>(&e)) {
-      at.q.y *= 1.0 / j->branches;
-      at.q.u *= 1.0 / j->branches;
-    } else if (const auto* pm = std::get_if<PumpElement>(&e)) {
-      pump(at, *pm);
-    }
+    Station station(*this, at);
+    detail::addLeadingOrder(station, e, motion);
   }
 
   void walk(int g, Lead at) {

@@ -5,6 +5,7 @@
 
 #include <fmt/format.h>
 
+#include "element_registry_internal.h"
 #include "lvstab/core/error.h"
 #include "lvstab/propulsion/state_space.h"
 #include "state_space_internal.h"
@@ -18,12 +19,9 @@ using detail::Expr;
 using detail::NetworkLayout;
 using detail::Outputs;
 
-// Upper bound of the network's variables (and rows): a lumped line needs at most
-// kVariablesPerSegment per segment, any other element kVariablesPerElement, a segment
-// kVariablesPerSegmentEnd (its inlet flow, the junction pressure), a tank kVariablesPerTank,
-// an engine its feeds plus kVariablesPerEngine.
-constexpr Eigen::Index kVariablesPerSegment = 2;
-constexpr Eigen::Index kVariablesPerElement = 3;
+// Upper bound of the network's variables (and rows): each element its ElementKind's
+// stateVariables, a segment kVariablesPerSegmentEnd (its inlet flow, the junction pressure), a
+// tank kVariablesPerTank, an engine its feeds plus kVariablesPerEngine.
 constexpr Eigen::Index kVariablesPerSegmentEnd = 2;
 constexpr Eigen::Index kVariablesPerTank = 1;
 constexpr Eigen::Index kVariablesPerEngine = 2;
@@ -34,10 +32,7 @@ Eigen::Index variableBound(const NetworkDescription& d) {
     bound += kVariablesPerTank;
     for (const Segment& seg : sys.segments) {
       bound += kVariablesPerSegmentEnd;
-      for (const Element& e : seg.elements) {
-        const auto* line = std::get_if<LineElement>(&e);
-        bound += line ? kVariablesPerSegment * line->segments : kVariablesPerElement;
-      }
+      for (const Element& e : seg.elements) bound += detail::stateVariables(e);
     }
   }
   for (const Engine& engine : d.engines) {
@@ -53,10 +48,7 @@ bool isLumped(const NetworkDescription& d) {
   for (const SystemDescription& sys : d.systems) {
     for (const Segment& seg : sys.segments) {
       for (const Element& e : seg.elements) {
-        if (std::holds_alternative<DistributedLineElement>(e) ||
-            std::holds_alternative<MeasuredElement>(e)) {
-          return false;
-        }
+        if (!detail::isLumpedElement(e)) return false;
       }
     }
   }
@@ -120,85 +112,34 @@ class TreeAssembler {
   }
 
   void ensurePurePressure(Station& at, const std::string& name) {
-    if (!at.p.pure()) at.p = net_.materialize(at.p, "pressure " + name);
-  }
-  void series(Station& at, double r, double l, const std::string& name) {
-    if (r == 0.0 && l == 0.0) return;
-    if (!at.q.pure()) at.q = net_.materialize(at.q, "flow through " + name);
-    Expr drop = net_.zero();
-    drop.subtract(-r, at.q);            // + r q
-    drop.subtractDerivative(-l, at.q);  // + l q'
-    at.p.subtract(1.0, drop);
-  }
-  void shuntC(Station& at, double c, const std::string& name) {
-    ensurePurePressure(at, name);
-    at.q.subtractDerivative(c, at.p);
+    detail::ensurePurePressure(net_, at.p, name);
   }
 
-  void line(Station& at, const LineElement& line, const DuctMotion& motion,
-            const std::string& tag) {
-    const double rho = system().density;
-    const double n = line.segments;
-    const double l = rho * (line.length / n) / line.area;
-    const double c = line.area * (line.length / n) / (rho * line.wave_speed * line.wave_speed);
-    for (int k = 0; k < line.segments; ++k) {
-      const std::string seg = line.segments == 1 ? tag : fmt::format("{} segment {}", tag, k + 1);
-      series(at, line.resistance / n, l, seg);
-      at.p.ud(motion.column) += motion.inertial_mass;  // + rho (l/n) xddot_node
-      shuntC(at, c, "at the outlet of " + seg);
+  // The station `at` of a path as the elements' StateStation (their ElementKind): a pump
+  // records its inlet in the readings of its row.
+  class PathStation final : public detail::StateStation {
+   public:
+    PathStation(TreeAssembler& tree, Station& at)
+        : StateStation(tree.net_, at.q, at.p, tree.system().density, tree.layout_.terms),
+          tree_(tree) {}
+    int pumpInlet(const Expr& p_pin, const Expr& q_pin) override {
+      const detail::PumpRow& row = tree_.layout_.pumps.at(tree_.pump_++);
+      tree_.readings_.pump_pressure.push_back(p_pin);
+      tree_.readings_.pump_flow.push_back(q_pin);
+      return row.column;
     }
-  }
 
-  void accumulator(Station& at, const AccumulatorElement& acc, const std::string& tag) {
-    if (acc.inertance == 0.0 && acc.resistance == 0.0) {
-      shuntC(at, acc.compliance, "at " + tag + " (accumulator)");
-      return;
-    }
-    ensurePurePressure(at, "at " + tag + " (accumulator)");
-    const Eigen::Index qa = net_.newVariable("flow into the accumulator " + tag);
-    const Eigen::Index pa = net_.newVariable("gas pressure of the accumulator " + tag);
-    Expr kvl = at.p;  // L_a qa' = p - R_a qa - pa
-    kvl.w(qa) -= acc.resistance;
-    kvl.wd(qa) -= acc.inertance;
-    kvl.w(pa) -= 1.0;
-    net_.addRow(kvl);
-    Expr kcl = net_.variable(qa);  // C_a pa' = qa
-    kcl.wd(pa) -= acc.compliance;
-    net_.addRow(kcl);
-    at.q.w(qa) -= 1.0;
-  }
-
-  void pump(Station& at, const PumpElement& pump, const std::string& tag) {
-    const detail::PumpRow& row = layout_.pumps.at(pump_++);
-    Expr p_pin = at.p;
-    const Expr q_pin = at.q;
-    if (pump.cavitation_compliance > 0.0) {
-      shuntC(at, pump.cavitation_compliance, "at the pump inlet " + tag);
-      p_pin = at.p;  // the same pressure, now a state
-    }
-    readings_.pump_pressure.push_back(p_pin);
-    readings_.pump_flow.push_back(q_pin);
-    at.p *= 1.0 + pump.gain;
-    if (!layout_.terms.node_joints) at.q.u(row.column) += pump.inlet_area;  // seed T^S
-    series(at, pump.resistance, pump.inertance, "the pump " + tag);
-  }
+   private:
+    TreeAssembler& tree_;
+  };
 
   void element(Station& at, const Element& e, const DuctMotion& motion, const std::string& tag) {
     if (motion.joint_area != 0.0) {  // the relative flow gains A (xdot_new - xdot_old)
       at.q.u(motion.column) += motion.joint_area;
       at.q.u(motion.joint_from) -= motion.joint_area;
     }
-    if (const auto* l = std::get_if<LineElement>(&e)) {
-      line(at, *l, motion, tag);
-    } else if (const auto* c = std::get_if<ComplianceElement>(&e)) {
-      shuntC(at, c->compliance, "at " + tag + " (compliance)");
-    } else if (const auto* acc = std::get_if<AccumulatorElement>(&e)) {
-      accumulator(at, *acc, tag);
-    } else if (const auto* j = std::get_if<JunctionElement>(&e)) {
-      at.q *= 1.0 / j->branches;
-    } else if (const auto* pm = std::get_if<PumpElement>(&e)) {
-      pump(at, *pm, tag);
-    }
+    PathStation station(*this, at);
+    detail::addStateSpace(station, e, motion, tag);
   }
 
   // One segment from its inlet station; its children from the explicit junction (pressure

@@ -12,6 +12,7 @@
 #include <Eigen/QR>
 #include <Eigen/SVD>
 
+#include "element_registry_internal.h"
 #include "lvstab/core/numeric.h"
 #include "state_space_internal.h"
 
@@ -36,11 +37,8 @@ struct Tolerances {
 constexpr Eigen::Index kPumpInput = static_cast<Eigen::Index>(VelocityColumn::kPump);
 
 // Upper bound of the network's variables (and rows): the tank, pump and chamber need at most
-// kFixedVariables, a lumped line kVariablesPerSegment per segment, any other element
-// kVariablesPerElement.
+// kFixedVariables, each element its ElementKind's stateVariables.
 constexpr Eigen::Index kFixedVariables = 8;
-constexpr Eigen::Index kVariablesPerSegment = 2;
-constexpr Eigen::Index kVariablesPerElement = 3;
 
 // Row and column equilibration of a dense matrix for a rank decision.
 bool isNonsingular(const Eigen::MatrixXd& m) {
@@ -93,13 +91,7 @@ Indices allIndices(Eigen::Index n) {
 
 Eigen::Index variableBound(const FeedSystemDescription& d) {
   Eigen::Index bound = kFixedVariables;
-  for (const Element& e : d.feedline) {
-    if (const auto* line = std::get_if<LineElement>(&e)) {
-      bound += kVariablesPerSegment * static_cast<Eigen::Index>(line->segments);
-    } else {
-      bound += kVariablesPerElement;
-    }
-  }
+  for (const Element& e : d.feedline) bound += detail::stateVariables(e);
   return bound;
 }
 
@@ -119,22 +111,6 @@ struct ChainNetwork {
         q_pin(net.zero()),
         pc(net.zero()) {}
 
-  void ensurePurePressure(const std::string& name) {
-    if (!p.pure()) p = net.materialize(p, "pressure " + name);
-  }
-  void series(double r, double l, const std::string& name) {
-    if (r == 0.0 && l == 0.0) return;
-    if (!q.pure()) q = net.materialize(q, "flow through " + name);
-    Expr drop = net.zero();
-    drop.subtract(-r, q);            // + r q
-    drop.subtractDerivative(-l, q);  // + l q'
-    p.subtract(1.0, drop);
-  }
-  void shuntC(double c, const std::string& name) {
-    ensurePurePressure(name);
-    q.subtractDerivative(c, p);
-  }
-
   // Seed eq. 1 with the absolute outlet flow q_1; with the flow relative to the moving tank
   // (q_rel = q_1 + A_1 xdot_T) it is p1 = rho h xddot_T - L_T q_rel'.
   void tankOutlet() {
@@ -151,73 +127,35 @@ struct ChainNetwork {
     p1 = p;
   }
 
-  void addLine(const LineElement& line, const DuctMotion& motion, const std::string& tag) {
-    const double n = line.segments;
-    const double l = rho * (line.length / n) / line.area;
-    const double c = line.area * (line.length / n) / (rho * line.wave_speed * line.wave_speed);
-    for (int k = 0; k < line.segments; ++k) {
-      const std::string seg = line.segments == 1 ? tag : fmt::format("{} segment {}", tag, k + 1);
-      series(line.resistance / n, l, seg);
-      // Inertial pressure of the accelerated duct: + rho (l/n) xddot_node.
-      p.ud(motion.column) += motion.inertial_mass;
-      shuntC(c, "at the outlet of " + seg);
+  // The chain's station as the elements' StateStation (their ElementKind): the pump records
+  // its inlet here.
+  class Station final : public detail::StateStation {
+   public:
+    explicit Station(ChainNetwork& chain)
+        : StateStation(chain.net, chain.q, chain.p, chain.rho, chain.terms), chain_(chain) {}
+    int pumpInlet(const Expr& p_pin, const Expr& q_pin) override {
+      chain_.p_pin = p_pin;
+      chain_.q_pin = q_pin;
+      return static_cast<int>(kPumpInput);
     }
-  }
 
-  void addAccumulator(const AccumulatorElement& acc, const std::string& tag) {
-    if (acc.inertance == 0.0 && acc.resistance == 0.0) {
-      shuntC(acc.compliance, "at " + tag + " (accumulator)");
-      return;
-    }
-    ensurePurePressure("at " + tag + " (accumulator)");
-    const Eigen::Index qa = net.newVariable("flow into the accumulator " + tag);
-    const Eigen::Index pa = net.newVariable("gas pressure of the accumulator " + tag);
-    // L_a qa' = p - R_a qa - pa ;  C_a pa' = qa.
-    Expr kvl = p;
-    kvl.w(qa) -= acc.resistance;
-    kvl.wd(qa) -= acc.inertance;
-    kvl.w(pa) -= 1.0;
-    net.addRow(kvl);
-    Expr kcl = net.variable(qa);
-    kcl.wd(pa) -= acc.compliance;
-    net.addRow(kcl);
-    q.w(qa) -= 1.0;
-  }
-
-  void addPump(const PumpElement& pump, const std::string& tag) {
-    p_pin = p;
-    q_pin = q;
-    if (pump.cavitation_compliance > 0.0) {
-      shuntC(pump.cavitation_compliance, "at the pump inlet " + tag);
-      p_pin = p;  // the same pressure, now a state
-    }
-    p *= 1.0 + pump.gain;
-    if (!terms.node_joints) q.u(kPumpInput) += pump.inlet_area;  // seed T^S (relative: joint)
-    series(pump.resistance, pump.inertance, "the pump " + tag);
-  }
+   private:
+    ChainNetwork& chain_;
+  };
 
   void addElement(const Element& e, const DuctMotion& motion, const std::string& tag) {
     if (motion.joint_area != 0.0) {  // the relative flow gains A (xdot_new - xdot_old)
       q.u(motion.column) += motion.joint_area;
       q.u(motion.joint_from) -= motion.joint_area;
     }
-    if (const auto* l = std::get_if<LineElement>(&e)) {
-      addLine(*l, motion, tag);
-    } else if (const auto* c = std::get_if<ComplianceElement>(&e)) {
-      shuntC(c->compliance, "at " + tag + " (compliance)");
-    } else if (const auto* acc = std::get_if<AccumulatorElement>(&e)) {
-      addAccumulator(*acc, tag);
-    } else if (const auto* j = std::get_if<JunctionElement>(&e)) {
-      q *= 1.0 / j->branches;
-    } else if (const auto* pm = std::get_if<PumpElement>(&e)) {
-      addPump(*pm, tag);
-    }
+    Station station(*this);
+    detail::addStateSpace(station, e, motion, tag);
   }
 
   // Chamber: q_c = (tau/K) p_c' + p_c / K, and nothing flows further.
   void chamber() {
     const double k_chamber = rho * d.chamber.cstar / d.chamber.throat_area;
-    ensurePurePressure("in the chamber");
+    detail::ensurePurePressure(net, p, "in the chamber");
     pc = p;
     Expr last = q;
     last.subtractDerivative(d.chamber.time_lag / k_chamber, p);
@@ -428,6 +366,25 @@ StateSpaceResult unsupported(const std::string& why) {
 }  // namespace
 
 namespace detail {
+
+void ensurePurePressure(DescriptorNetwork& net, Expr& p, const std::string& name) {
+  if (!p.pure()) p = net.materialize(p, "pressure " + name);
+}
+
+void seriesImpedance(DescriptorNetwork& net, Expr& q, Expr& p, double r, double l,
+                     const std::string& name) {
+  if (r == 0.0 && l == 0.0) return;
+  if (!q.pure()) q = net.materialize(q, "flow through " + name);
+  Expr drop = net.zero();
+  drop.subtract(-r, q);            // + r q
+  drop.subtractDerivative(-l, q);  // + l q'
+  p.subtract(1.0, drop);
+}
+
+void shuntCompliance(DescriptorNetwork& net, Expr& q, Expr& p, double c, const std::string& name) {
+  ensurePurePressure(net, p, name);
+  q.subtractDerivative(c, p);
+}
 
 DescriptorNetwork::DescriptorNetwork(Eigen::Index max_vars, Eigen::Index inputs)
     : n_(max_vars),

@@ -81,6 +81,15 @@ class DescriptorNetwork {
   std::vector<std::string> names_;
 };
 
+// The station helpers of a chain written into the network (q, p at the current station).
+// p as one variable (a new one, named "pressure <name>", when p is not pure).
+void ensurePurePressure(DescriptorNetwork& net, Expr& p, const std::string& name);
+// A series resistance r and inertance l: p -= r q + l q' (q made pure first).
+void seriesImpedance(DescriptorNetwork& net, Expr& q, Expr& p, double r, double l,
+                     const std::string& name);
+// A compliance c to ground: q -= c p' (p made pure first).
+void shuntCompliance(DescriptorNetwork& net, Expr& q, Expr& p, double c, const std::string& name);
+
 // Outputs F = Cw w + Cd w' + Du u + Dd u'.
 struct Outputs {
   Outputs(Eigen::Index rows, Eigen::Index vars, Eigen::Index inputs);

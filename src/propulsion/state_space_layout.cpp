@@ -9,17 +9,13 @@
 
 #include <fmt/format.h>
 
+#include "element_registry_internal.h"
 #include "lvstab/core/error.h"
-#include "lvstab/propulsion/lumping.h"
 #include "state_space_internal.h"
 
 namespace lvstab::propulsion::detail {
 
 namespace {
-
-// Element's alternative index of the pump (std::variant order).
-constexpr std::size_t kPumpIndex = 5;
-static_assert(std::is_same_v<std::variant_alternative_t<kPumpIndex, Element>, PumpElement>);
 
 std::string systemPath(const NetworkDescription& d, int system) {
   return fmt::format("propulsion.systems[{}] ({})", system,
@@ -32,44 +28,6 @@ std::string segmentPath(const NetworkDescription& d, int system, int segment) {
 
 std::string enginePath(const NetworkDescription& d, std::size_t engine) {
   return fmt::format("propulsion.engines[{}] ({})", engine, d.engines[engine].name);
-}
-
-void requirePositive(double value, const std::string& what) {
-  if (!(value > 0.0) || !std::isfinite(value)) {
-    throw InputError(fmt::format("{}: expected a positive number, found {}", what, value));
-  }
-}
-
-// Inlet area of a duct element (0 for point elements: they take the area of the duct
-// before them), as FeedSystem's motion.
-double inletArea(const Element& e) {
-  if (const auto* line = std::get_if<LineElement>(&e)) return line->area;
-  if (const auto* dl = std::get_if<DistributedLineElement>(&e)) return dl->area;
-  if (const auto* pump = std::get_if<PumpElement>(&e)) return pump->inlet_area;
-  return 0.0;
-}
-
-// The numbers the routes divide by, and `segments: auto` resolved.
-void checkElement(Element& e, double rho, double fmax_hz, const std::string& w) {
-  if (auto* line = std::get_if<LineElement>(&e)) {
-    requirePositive(line->length, w + ".length");
-    requirePositive(line->area, w + ".area");
-    requirePositive(line->wave_speed, w + ".wave_speed");
-    if (line->segments == 0) line->segments = requiredSegments(*line, rho, fmax_hz);
-    if (line->segments < 1) {
-      throw InputError(
-          fmt::format("{}.segments: expected an integer >= 1, found {}", w, line->segments));
-    }
-  } else if (const auto* j = std::get_if<JunctionElement>(&e)) {
-    if (j->branches < 1) {
-      throw InputError(
-          fmt::format("{}.branches: expected an integer >= 1, found {}", w, j->branches));
-    }
-  } else if (const auto* pump = std::get_if<PumpElement>(&e)) {
-    requirePositive(pump->inlet_area, w + ".inlet_area");
-  } else if (const auto* acc = std::get_if<AccumulatorElement>(&e)) {
-    requirePositive(acc->compliance, w + ".compliance");
-  }
 }
 
 // The tree of one system: children lists and the depth-first order (throws on a segment
@@ -119,8 +77,9 @@ void checkSystem(NetworkDescription& d, int s) {
                                    seg.elements.size()));
     }
     for (std::size_t i = 0; i < seg.elements.size(); ++i) {
-      checkElement(seg.elements[i], sys.density, d.auto_segments_fmax_hz,
-                   elementPath(d, s, static_cast<int>(g), i));
+      // Its ElementKind's validation (and `segments: auto` resolved), as Network's.
+      (void)prepareElement(seg.elements[i], PrepareContext{sys.density, d.auto_segments_fmax_hz},
+                           elementPath(d, s, static_cast<int>(g), i));
     }
   }
 }
@@ -155,7 +114,7 @@ std::vector<std::string> otherNodes(const NetworkLayout& layout) {
       const Segment& seg = d.systems[s].segments[static_cast<std::size_t>(g)];
       for (std::size_t i = 0; i < seg.element_nodes.size(); ++i) {
         const std::string& node = seg.element_nodes[i];
-        if (node.empty() || std::holds_alternative<PumpElement>(seg.elements[i])) continue;
+        if (node.empty() || isPump(seg.elements[i])) continue;
         const auto& known = layout.velocity_nodes;
         if (std::find(known.begin(), known.end(), node) == known.end()) addDistinct(others, node);
       }
@@ -211,10 +170,10 @@ void placePumpsAndMultiplicity(NetworkLayout& layout, int s) {
     for (std::size_t i = 0; i < seg.elements.size(); ++i) {
       const bool explicit_junction = place.ends_in_junction && i + 1 == seg.elements.size();
       const Element& e = seg.elements[i];
-      if (e.index() == kPumpIndex) {
+      if (isPump(e)) {
         layout.pumps.push_back(PumpRow{s, g, i, 0, multiplicity});
-      } else if (const auto* j = std::get_if<JunctionElement>(&e); j && !explicit_junction) {
-        multiplicity *= j->branches;
+      } else if (!explicit_junction) {
+        multiplicity *= branchesOf(e);
       }
     }
     place.multiplicity_at_end = multiplicity;
@@ -244,8 +203,8 @@ void placeMotion(NetworkLayout& layout, int s) {
       DuctMotion& m = place.motion[i];
       const int by_rule = at.pump_column >= 0 ? at.pump_column : out.tank_column;
       const std::string node = seg.element_nodes.empty() ? "" : seg.element_nodes[i];
-      if (const auto* pump = std::get_if<PumpElement>(&e)) {
-        m.column = columnOf(layout, pump->node);
+      if (const std::string* own = ownNode(e)) {  // a pump moves with its own node
+        m.column = columnOf(layout, *own);
         at.pump_column = m.column;
       } else {
         m.column = node.empty() ? by_rule : columnOf(layout, node);
@@ -256,16 +215,8 @@ void placeMotion(NetworkLayout& layout, int s) {
         m.joint_from = at.column;
         at.column = m.column;
       }
-      if (!terms.inertial_pressure) {
-        // the seed's form: no inertial pressure
-      } else if (const auto* line = std::get_if<LineElement>(&e)) {
-        m.inertial_mass = sys.density * line->length / line->segments;
-      } else if (const auto* dl = std::get_if<DistributedLineElement>(&e)) {
-        m.inertial_mass = sys.density * dl->length;
-      }
-      at.duct_area = inlet;
-      if (const auto* line = std::get_if<LineElement>(&e)) at.duct_area = line->area;
-      if (const auto* dl = std::get_if<DistributedLineElement>(&e)) at.duct_area = dl->area;
+      if (terms.inertial_pressure) m.inertial_mass = inertialMass(e, sys.density);  // else seed
+      at.duct_area = inlet;  // a duct's own area, else the area before a point element
     }
     for (int c : place.children) walk(c, at);
   };
