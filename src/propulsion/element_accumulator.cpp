@@ -2,6 +2,7 @@
 #include <cmath>
 
 #include "element_accumulator_internal.h"
+#include "lvstab/io/document.h"
 
 namespace lvstab::propulsion::detail {
 
@@ -59,6 +60,15 @@ void ElementKind<AccumulatorElement>::stateSpace(StateStation& st,
   kcl.wd(pa) -= element.compliance;
   st.net.addRow(kcl);
   st.q.w(qa) -= 1.0;
+}
+
+std::optional<AccumulatorElement> ElementKind<AccumulatorElement>::read(
+    const io::NodeView& e, const ReadContext& /*context*/) {
+  AccumulatorElement a;
+  a.compliance = e.requiredNumber("compliance", io::Check::kPositive);
+  a.inertance = e.numberOr("inertance", 0.0, io::Check::kNonNegative);
+  a.resistance = e.numberOr("resistance", 0.0, io::Check::kNonNegative);
+  return a;
 }
 
 }  // namespace lvstab::propulsion::detail

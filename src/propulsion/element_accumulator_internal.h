@@ -3,6 +3,7 @@
 // q_out = q_in - p_in / Z_a.
 #pragma once
 
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -42,6 +43,10 @@ struct ElementKind<AccumulatorElement> : KindDefaults {
                            const DuctMotion& motion);
   static void stateSpace(StateStation& st, const AccumulatorElement& element,
                          const DuctMotion& motion, const std::string& tag);
+
+  /// Reads the element's fields from its map (its keys already checked against kKeys);
+  /// problems are recorded at their field paths (nullopt: nothing usable).
+  static std::optional<AccumulatorElement> read(const io::NodeView& e, const ReadContext& context);
 };
 
 }  // namespace lvstab::propulsion::detail

@@ -1,5 +1,6 @@
 // lvstab — the compliance element (element_compliance_internal.h).
 #include "element_compliance_internal.h"
+#include "lvstab/io/document.h"
 
 namespace lvstab::propulsion::detail {
 
@@ -22,6 +23,11 @@ void ElementKind<ComplianceElement>::stateSpace(StateStation& st, const Complian
                                                 const DuctMotion& /*motion*/,
                                                 const std::string& tag) {
   st.shuntC(element.compliance, "at " + tag + " (compliance)");
+}
+
+std::optional<ComplianceElement> ElementKind<ComplianceElement>::read(
+    const io::NodeView& e, const ReadContext& /*context*/) {
+  return ComplianceElement{e.requiredNumber("compliance", io::Check::kPositive)};
 }
 
 }  // namespace lvstab::propulsion::detail

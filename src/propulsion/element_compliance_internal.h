@@ -2,6 +2,7 @@
 // (element_kind_internal.h): p_out = p_in, q_out = q_in - sC p_in.
 #pragma once
 
+#include <optional>
 #include <string>
 
 #include "element_kind_internal.h"
@@ -34,6 +35,10 @@ struct ElementKind<ComplianceElement> : KindDefaults {
                            const DuctMotion& motion);
   static void stateSpace(StateStation& st, const ComplianceElement& element,
                          const DuctMotion& motion, const std::string& tag);
+
+  /// Reads the element's fields from its map (its keys already checked against kKeys);
+  /// problems are recorded at their field paths (nullopt: nothing usable).
+  static std::optional<ComplianceElement> read(const io::NodeView& e, const ReadContext& context);
 };
 
 }  // namespace lvstab::propulsion::detail

@@ -2,6 +2,7 @@
 #include <cmath>
 
 #include "element_distributed_line_internal.h"
+#include "lvstab/io/document.h"
 
 namespace lvstab::propulsion::detail {
 
@@ -63,6 +64,16 @@ void ElementKind<DistributedLineElement>::stateSpace(StateStation& /*st*/,
                                                      const DuctMotion& /*motion*/,
                                                      const std::string& tag) {
   throw InternalError(tag + ": a distributed line has no finite state space (not lumped)");
+}
+
+std::optional<DistributedLineElement> ElementKind<DistributedLineElement>::read(
+    const io::NodeView& e, const ReadContext& /*context*/) {
+  DistributedLineElement l;
+  l.length = e.requiredNumber("length", io::Check::kPositive);
+  l.area = e.requiredNumber("area", io::Check::kPositive);
+  l.wave_speed = e.requiredNumber("wave_speed", io::Check::kPositive);
+  l.resistance = e.numberOr("resistance", 0.0, io::Check::kNonNegative);
+  return l;
 }
 
 }  // namespace lvstab::propulsion::detail

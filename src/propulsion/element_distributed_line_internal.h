@@ -3,6 +3,7 @@
 // T = [[cosh w, -(R + sL) sinh(w)/w], [-sC sinh(w)/w, cosh w]].
 #pragma once
 
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -57,6 +58,11 @@ struct ElementKind<DistributedLineElement> : KindDefaults {
                            const DuctMotion& motion);
   static void stateSpace(StateStation& st, const DistributedLineElement& element,
                          const DuctMotion& motion, const std::string& tag);
+
+  /// Reads the element's fields from its map (its keys already checked against kKeys);
+  /// problems are recorded at their field paths (nullopt: nothing usable).
+  static std::optional<DistributedLineElement> read(const io::NodeView& e,
+                                                    const ReadContext& context);
 };
 
 }  // namespace lvstab::propulsion::detail

@@ -2,6 +2,7 @@
 #include <fmt/format.h>
 
 #include "element_junction_internal.h"
+#include "lvstab/io/document.h"
 
 namespace lvstab::propulsion::detail {
 
@@ -29,6 +30,15 @@ void ElementKind<JunctionElement>::stateSpace(StateStation& st, const JunctionEl
                                               const DuctMotion& /*motion*/,
                                               const std::string& /*tag*/) {
   st.q *= 1.0 / element.branches;
+}
+
+namespace {
+constexpr long long kMaxBranches = 1000;
+}  // namespace
+
+std::optional<JunctionElement> ElementKind<JunctionElement>::read(const io::NodeView& e,
+                                                                  const ReadContext& /*context*/) {
+  return JunctionElement{static_cast<int>(e.requiredInteger("branches", 1, kMaxBranches))};
 }
 
 }  // namespace lvstab::propulsion::detail

@@ -3,6 +3,7 @@
 // q_out = q_in / N.
 #pragma once
 
+#include <optional>
 #include <string>
 
 #include "element_kind_internal.h"
@@ -36,6 +37,10 @@ struct ElementKind<JunctionElement> : KindDefaults {
                            const DuctMotion& motion);
   static void stateSpace(StateStation& st, const JunctionElement& element, const DuctMotion& motion,
                          const std::string& tag);
+
+  /// Reads the element's fields from its map (its keys already checked against kKeys);
+  /// problems are recorded at their field paths (nullopt: nothing usable).
+  static std::optional<JunctionElement> read(const io::NodeView& e, const ReadContext& context);
 };
 
 }  // namespace lvstab::propulsion::detail

@@ -13,7 +13,9 @@
 #include <vector>
 
 #include "lvstab/core/eigen_types.h"
+#include "lvstab/io/document.h"
 #include "lvstab/propulsion/feed_system.h"
+#include "reader_internal.h"
 #include "state_space_internal.h"
 #include "sweep_internal.h"
 
@@ -28,6 +30,16 @@ struct ElementKind;
 struct PrepareContext {
   double density = 0.0;       ///< rho of the propellant, kg/m^3
   double auto_fmax_hz = 0.0;  ///< `segments: auto` resolves the lines' modes up to this frequency
+};
+
+/// What an element's reader needs besides its own map.
+struct ReadContext {
+  /// Counts the pumps of a one-pump feed line (a second one is a problem); nullptr: no limit.
+  int* pumps = nullptr;
+  /// The structure's node names (nullptr: not checked).
+  const std::vector<std::string>* structure_nodes = nullptr;
+  /// What the pump's inlet pressure is made of.
+  const Suction& suction;
 };
 
 /// The leading-order network (s -> +inf: pressures O(s), flows O(1); added_mass.cpp,

@@ -4,6 +4,7 @@
 #include <fmt/format.h>
 
 #include "element_line_internal.h"
+#include "lvstab/io/document.h"
 #include "lvstab/propulsion/lumping.h"
 
 namespace lvstab::propulsion::detail {
@@ -105,6 +106,26 @@ void ElementKind<LineElement>::stateSpace(StateStation& st, const LineElement& l
     st.p.ud(motion.column) += motion.inertial_mass;
     st.shuntC(c, "at the outlet of " + seg);
   }
+}
+
+namespace {
+constexpr long long kMaxSegments = 10000;
+}  // namespace
+
+std::optional<LineElement> ElementKind<LineElement>::read(const io::NodeView& e,
+                                                          const ReadContext& /*context*/) {
+  LineElement l;
+  l.length = e.requiredNumber("length", io::Check::kPositive);
+  l.area = e.requiredNumber("area", io::Check::kPositive);
+  l.wave_speed = e.requiredNumber("wave_speed", io::Check::kPositive);
+  l.resistance = e.numberOr("resistance", 0.0, io::Check::kNonNegative);
+  if (e.has("segments") && e.child("segments").isScalar() &&
+      e.child("segments").asString() == "auto") {
+    l.segments = 0;  // resolved by FeedSystem (lumping_fmax_hz)
+  } else {
+    l.segments = static_cast<int>(e.integerOr("segments", 1, 1, kMaxSegments));
+  }
+  return l;
 }
 
 }  // namespace lvstab::propulsion::detail

@@ -3,6 +3,7 @@
 // series (docs/propulsion.md, "Feed elements").
 #pragma once
 
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -63,6 +64,10 @@ struct ElementKind<LineElement> : KindDefaults {
     return kStateVariablesPerSegment * static_cast<Eigen::Index>(line.segments);
   }
   static constexpr Eigen::Index kStateVariablesPerSegment = 2;
+
+  /// Reads the element's fields from its map (its keys already checked against kKeys);
+  /// problems are recorded at their field paths (nullopt: nothing usable).
+  static std::optional<LineElement> read(const io::NodeView& e, const ReadContext& context);
 };
 
 }  // namespace lvstab::propulsion::detail

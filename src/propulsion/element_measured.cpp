@@ -4,8 +4,13 @@
 
 #include <fmt/format.h>
 
+#include <filesystem>
+
 #include "element_measured_internal.h"
 #include "lvstab/core/numeric.h"
+#include "lvstab/io/csv.h"
+#include "lvstab/io/document.h"
+#include "lvstab/propulsion/reader.h"
 
 namespace lvstab::propulsion::detail {
 
@@ -71,4 +76,60 @@ void ElementKind<MeasuredElement>::stateSpace(StateStation& /*st*/,
   throw InternalError(tag + ": a measured element has no state space (not lumped)");
 }
 
+std::optional<MeasuredElement> ElementKind<MeasuredElement>::read(const io::NodeView& e,
+                                                                  const ReadContext& /*context*/) {
+  const std::filesystem::path path = e.requiredFilePath("file");
+  if (path.empty() || !std::filesystem::exists(path)) return std::nullopt;
+  try {
+    return readMeasuredTable(path.string());
+  } catch (const InputError& error) {
+    e.problemAt("file", error.what());
+    return std::nullopt;
+  }
+}
+
 }  // namespace lvstab::propulsion::detail
+
+namespace lvstab::propulsion {
+
+namespace {
+constexpr std::size_t kMinimumMeasuredPoints = 4;
+}  // namespace
+
+MeasuredElement readMeasuredTable(const std::string& path) {
+  const io::CsvTable table = io::readCsv(path);
+  static const char* const kColumns[] = {"frequency_hz", "re_T11", "im_T11", "re_T12", "im_T12",
+                                         "re_T21",       "im_T21", "re_T22", "im_T22"};
+  Eigen::Index col[9];
+  for (int k = 0; k < 9; ++k) col[k] = table.columnIndex(kColumns[k]);
+  const Eigen::Index rows = table.values.rows();
+  if (static_cast<std::size_t>(rows) < kMinimumMeasuredPoints) {
+    throw InputError(fmt::format(
+        "{}: a measured element needs at least {} frequencies to be interpolated, found {}", path,
+        kMinimumMeasuredPoints, rows));
+  }
+  MeasuredElement m;
+  m.source = path;
+  for (Eigen::Index r = 0; r < rows; ++r) {
+    const double f = table.values(r, col[0]);
+    if (f < 0.0) {
+      throw InputError(
+          fmt::format("{}: row {}: frequency_hz must be >= 0, found {}", path, r + 1, f));
+    }
+    if (r > 0 && !(f > m.frequency_hz.back())) {
+      throw InputError(
+          fmt::format("{}: row {}: frequency_hz must be strictly increasing, found {} after {}",
+                      path, r + 1, f, m.frequency_hz.back()));
+    }
+    Matrix2cd t;
+    t << Complex(table.values(r, col[1]), table.values(r, col[2])),
+        Complex(table.values(r, col[3]), table.values(r, col[4])),
+        Complex(table.values(r, col[5]), table.values(r, col[6])),
+        Complex(table.values(r, col[7]), table.values(r, col[8]));
+    m.frequency_hz.push_back(f);
+    m.transfer.push_back(t);
+  }
+  return m;
+}
+
+}  // namespace lvstab::propulsion

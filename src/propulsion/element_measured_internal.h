@@ -3,6 +3,7 @@
 // only on the imaginary axis and inside its band (MeasuredElementError elsewhere).
 #pragma once
 
+#include <optional>
 #include <string>
 #include <string_view>
 
@@ -46,6 +47,10 @@ struct ElementKind<MeasuredElement> : KindDefaults {
   static void stateSpace(StateStation& st, const MeasuredElement& element, const DuctMotion& motion,
                          const std::string& tag);
   static std::string tableSource(const MeasuredElement& element) { return element.source; }
+
+  /// Reads the element's fields from its map (its keys already checked against kKeys);
+  /// problems are recorded at their field paths (nullopt: nothing usable).
+  static std::optional<MeasuredElement> read(const io::NodeView& e, const ReadContext& context);
 };
 
 }  // namespace lvstab::propulsion::detail

@@ -4,6 +4,7 @@
 // its outlet (seed T^S). Its F3 force row is the generic code's (FeedSystem, Network).
 #pragma once
 
+#include <optional>
 #include <string>
 
 #include "element_kind_internal.h"
@@ -51,6 +52,10 @@ struct ElementKind<PumpElement> : KindDefaults {
                            const DuctMotion& motion);
   static void stateSpace(StateStation& st, const PumpElement& element, const DuctMotion& motion,
                          const std::string& tag);
+
+  /// Reads the element's fields from its map (its keys already checked against kKeys);
+  /// problems are recorded at their field paths (nullopt: nothing usable).
+  static std::optional<PumpElement> read(const io::NodeView& e, const ReadContext& context);
 };
 
 }  // namespace lvstab::propulsion::detail

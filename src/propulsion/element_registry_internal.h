@@ -12,6 +12,7 @@
 #include <array>
 #include <concepts>
 #include <cstddef>
+#include <optional>
 #include <string>
 #include <string_view>
 #include <type_traits>
@@ -27,6 +28,7 @@
 #include "element_line_internal.h"
 #include "element_measured_internal.h"
 #include "element_pump_internal.h"
+#include "lvstab/io/model_keys.h"
 
 namespace lvstab::propulsion::detail {
 
@@ -187,6 +189,24 @@ inline void addStateSpace(StateStation& st, const Element& e, const DuctMotion& 
 }
 inline Eigen::Index stateVariables(const Element& e) {
   return visitKind(e, [](auto kind, const auto& x) { return decltype(kind)::stateVariables(x); });
+}
+
+/// Reads an element of the kind named `type` from its map `e` (its keys checked against the
+/// kind's key table, io/model_keys.h); nullopt for an unknown type (already reported by the
+/// caller's choice check) or an element with nothing usable.
+template <std::size_t I = 0>
+std::optional<Element> readElementOfType(std::string_view type, const io::NodeView& e,
+                                         const ReadContext& context) {
+  if constexpr (I == kElementKinds) {
+    return std::nullopt;
+  } else {
+    using K = ElementKind<std::variant_alternative_t<I, Element>>;
+    if (type != K::kName) return readElementOfType<I + 1>(type, e, context);
+    e.allowOnlyKeys(io::modelKeys(K::kKeys));
+    auto element = K::read(e, context);
+    if (!element) return std::nullopt;
+    return Element(std::move(*element));
+  }
 }
 
 /// T of a tabulated element at s (MeasuredElementError off its axis or band, naming it

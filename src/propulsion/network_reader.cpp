@@ -7,6 +7,7 @@
 
 #include <fmt/format.h>
 
+#include "element_registry_internal.h"
 #include "lvstab/io/model_keys.h"
 #include "lvstab/propulsion/reader.h"
 #include "reader_internal.h"
@@ -160,10 +161,8 @@ void readSegment(const NodeView& feedline, int index, SystemDescription& system,
     std::optional<Element> element =
         detail::readElement(e, nullptr, context.structure_nodes, context.suction);
     if (!element) continue;
-    if (const auto* j = std::get_if<JunctionElement>(&*element)) {
-      source.segments[at].multiplicity *= j->branches;
-    }
-    const bool is_pump = std::holds_alternative<PumpElement>(*element);
+    source.segments[at].multiplicity *= detail::branchesOf(*element);
+    const bool is_pump = detail::ownNode(*element) != nullptr;  // its `node` is its own
     system.segments[at].elements.push_back(std::move(*element));
     system.segments[at].element_nodes.push_back(is_pump ? std::string() : e.stringOr("node", ""));
     if (!is_pump && e.has("node")) with_node.push_back(e);
