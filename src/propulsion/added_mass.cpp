@@ -179,10 +179,11 @@ MatrixXd FeedSystem::asymptoticAddedMass() const {
   const double rho_h = rho * d.tank.liquid_height;
   for (Eigen::Index j = 0; j < columns; ++j) {
     const double f1_area = j == 0 ? f1_area_ : 0.0;
-    m(0, j) = rho_h * (q1v(j) + f1_area);                    // F1 / s
-    m(1, j) = d.tank.outlet_area * p1v(j);                   // F2 / s
-    m(2, j) = -parallel_pumps_ * pump.inlet_area * pinv(j);  // F3 / s
-    m(3, j) = 0.0;                                           // F4 / s -> 0
+    m(0, j) = rho_h * (q1v(j) + f1_area);   // F1 / s
+    m(1, j) = d.tank.outlet_area * p1v(j);  // F2 / s
+    m(2, j) = detail::ElementKind<PumpElement>::leadingOrderForce(parallel_pumps_, pump.inlet_area,
+                                                                  pinv(j));  // F3 / s
+    m(3, j) = 0.0;                                                           // F4 / s -> 0
   }
   return m;
 }

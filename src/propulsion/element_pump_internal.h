@@ -56,6 +56,29 @@ struct ElementKind<PumpElement> : KindDefaults {
   /// Reads the element's fields from its map (its keys already checked against kKeys);
   /// problems are recorded at their field paths (nullopt: nothing usable).
   static std::optional<PumpElement> read(const io::NodeView& e, const ReadContext& context);
+
+  // ---- the pump's force F3 on its node (seed eq. 6), N_p = `pumps` parallel pumps, from the
+  // pressure p_pin and flow q_pin entering one of them; `velocity_term` 1 for the seed's
+  // rho Q_s xdot_pump, 0 under the relative kinematics (2 rho Q_s q_rel / A_p only).
+
+  /// F3 = N_p (-A_p p_pin - rho Q_s (2 q_pin / A_p + velocity_term xdot_pump)).
+  static Complex force(double pumps, double inlet_area, double rho, double steady_flow,
+                       double velocity_term, Complex p_pin, Complex q_pin, double xdot_pump) {
+    return pumps * (-inlet_area * p_pin -
+                    rho * steady_flow * (2.0 * q_pin / inlet_area + velocity_term * xdot_pump));
+  }
+  /// F3 / s as s -> +inf: -N_p A_p P_pin (the flow terms are O(1)).
+  static double leadingOrderForce(double pumps, double inlet_area, double p_pin_lead) {
+    return -pumps * inlet_area * p_pin_lead;
+  }
+  /// F3 into the state space's output row `row` (seed momentum term at the pump's `column`).
+  static void stateSpaceForce(Outputs& o, Eigen::Index row, double pumps, const PumpElement& pump,
+                              double rho, const Expr& p_pin, const Expr& q_pin, bool seed_momentum,
+                              Eigen::Index column) {
+    o.add(row, -pumps * pump.inlet_area, p_pin);
+    o.add(row, -pumps * rho * pump.steady_flow * 2.0 / pump.inlet_area, q_pin);
+    if (seed_momentum) o.du(row, column) += -pumps * rho * pump.steady_flow;
+  }
 };
 
 }  // namespace lvstab::propulsion::detail

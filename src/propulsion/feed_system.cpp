@@ -402,9 +402,9 @@ void forcesFromSweeps(Complex s, Complex zc, const Downstream& down, const Downs
     const Complex p_c = zc * up.h.c[b] / den_c;
     r(0, col) = k.rho_h * s * (q1 + k.f1_area * xt);  // F1, seed eq. 4
     r(1, col) = k.outlet_area * p1;                   // F2, seed eq. 5
-    r(2, col) = k.np * (-k.ap * p_pin -
-                        k.rho * k.qs * (2.0 * q_pin / k.ap + k.pump_velocity_term * xp));  // F3
-    r(3, col) = k.thrust * p_c;  // F4, seed eq. 7
+    r(2, col) = ElementKind<PumpElement>::force(k.np, k.ap, k.rho, k.qs, k.pump_velocity_term,
+                                                p_pin, q_pin, xp);  // F3, seed eq. 6
+    r(3, col) = k.thrust * p_c;                                     // F4, seed eq. 7
   }
 }
 

@@ -768,9 +768,8 @@ class Evaluator {
       const Complex q = (up.h.c[b] - down.g.c[b]) / den;
       const Complex pin = down.z * q + down.g.c[b];
       out(tp.row, col) =
-          tp.multiplicity *
-          (-tp.inlet_area * pin -
-           tp.rho * tp.steady_flow * (2.0 * q / tp.inlet_area + t_.pump_velocity_term * xp));
+          ElementKind<PumpElement>::force(tp.multiplicity, tp.inlet_area, tp.rho, tp.steady_flow,
+                                          t_.pump_velocity_term, pin, q, xp);  // F3
     }
   }
 

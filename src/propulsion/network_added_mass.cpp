@@ -247,8 +247,11 @@ MatrixXd LeadingOrderTree::addedMass() const {
                              .segments[static_cast<std::size_t>(row.segment)];
     const auto* pump = std::get_if<PumpElement>(&seg.elements[row.element]);
     if (pump == nullptr) throw InternalError("leading-order network: pump row");
-    m.row(layout_.pumpRow(k)) =
-        -row.multiplicity * pump->inlet_area * value(pump_pressure_[k]).transpose();  // F3 / s
+    const Eigen::VectorXd p_pin = value(pump_pressure_[k]);
+    for (Eigen::Index j = 0; j < cols_; ++j) {  // F3 / s
+      m(layout_.pumpRow(k), j) = detail::ElementKind<PumpElement>::leadingOrderForce(
+          row.multiplicity, pump->inlet_area, p_pin(j));
+    }
   }
   return m;  // F4 / s -> 0
 }

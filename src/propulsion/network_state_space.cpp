@@ -264,9 +264,9 @@ Outputs TreeAssembler::outputs() const {
     const PumpElement& pump = *pump_element;
     const double np = row.multiplicity;
     const Eigen::Index f3 = layout_.pumpRow(k);
-    o.add(f3, -np * pump.inlet_area, readings_.pump_pressure[k]);
-    o.add(f3, -np * sys.density * pump.steady_flow * 2.0 / pump.inlet_area, readings_.pump_flow[k]);
-    if (!terms.pump_momentum) o.du(f3, row.column) += -np * sys.density * pump.steady_flow;
+    detail::ElementKind<PumpElement>::stateSpaceForce(
+        o, f3, np, pump, sys.density, readings_.pump_pressure[k], readings_.pump_flow[k],
+        !terms.pump_momentum, row.column);
   }
   for (std::size_t e = 0; e < d.engines.size(); ++e) {
     o.add(layout_.thrustRow(e), layout_.engines[e].thrust_factor, readings_.chamber_pressure[e]);

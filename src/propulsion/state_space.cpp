@@ -195,11 +195,10 @@ Outputs chainOutputs(const FeedSystem& feed, const ChainNetwork& chain) {
   // F1 = rho h (q1' + A_1 xdot_T'): q1 is the pure variable f0.
   o.cd(0, chain.f0) += rho * h;
   if (!chain.terms.tank_outlet) o.dd(0, 0) += rho * h * d.tank.outlet_area;
-  addOutput(1, d.tank.outlet_area, chain.p1);                                           // F2
-  addOutput(2, -np * pump.inlet_area, chain.p_pin);                                     // F3
-  addOutput(2, -np * rho * pump.steady_flow * 2.0 / pump.inlet_area, chain.q_pin);      //
-  if (!chain.terms.pump_momentum) o.du(2, kPumpInput) += -np * rho * pump.steady_flow;  // eq. 6
-  addOutput(3, d.engines * d.chamber.throat_area * d.chamber.thrust_coefficient, chain.pc);  // F4
+  addOutput(1, d.tank.outlet_area, chain.p1);  // F2
+  detail::ElementKind<PumpElement>::stateSpaceForce(o, 2, np, pump, rho, chain.p_pin, chain.q_pin,
+                                                    !chain.terms.pump_momentum, kPumpInput);  // F3
+  addOutput(3, d.engines * d.chamber.throat_area * d.chamber.thrust_coefficient, chain.pc);   // F4
   return o;
 }
 
