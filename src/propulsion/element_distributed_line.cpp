@@ -8,9 +8,9 @@ namespace lvstab::propulsion::detail {
 
 namespace {
 
-// sinh(w)/w, accurate near w = 0.
+// sinh(w)/w, accurate near w = 0 (its Taylor series below kLineSeriesBelowAbsW).
 Complex sinhc(Complex w) {
-  if (std::abs(w) < 1e-4) {
+  if (std::abs(w) < kLineSeriesBelowAbsW) {
     const Complex w2 = w * w;
     return 1.0 + w2 / 6.0 + w2 * w2 / 120.0;
   }

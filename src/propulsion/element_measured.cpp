@@ -12,14 +12,22 @@
 #include "lvstab/io/document.h"
 #include "lvstab/propulsion/reader.h"
 
-namespace lvstab::propulsion::detail {
+namespace lvstab::propulsion {
+
+namespace {
+// A table needs this many frequencies to be interpolated (and fitted).
+constexpr std::size_t kMinimumMeasuredPoints = 4;
+}  // namespace
+
+namespace detail {
 
 Coefficients ElementKind<MeasuredElement>::prepare(MeasuredElement& m,
                                                    const PrepareContext& /*context*/,
                                                    const std::string& w) {
-  if (m.frequency_hz.size() < 4 || m.transfer.size() != m.frequency_hz.size()) {
-    throw InputError(fmt::format("{}: expected a table of at least 4 frequencies, found {}", w,
-                                 m.frequency_hz.size()));
+  if (m.frequency_hz.size() < kMinimumMeasuredPoints ||
+      m.transfer.size() != m.frequency_hz.size()) {
+    throw InputError(fmt::format("{}: expected a table of at least {} frequencies, found {}", w,
+                                 kMinimumMeasuredPoints, m.frequency_hz.size()));
   }
   for (std::size_t k = 0; k < m.frequency_hz.size(); ++k) {
     if (!(m.frequency_hz[k] >= 0.0) || !std::isfinite(m.frequency_hz[k]) ||
@@ -88,13 +96,7 @@ std::optional<MeasuredElement> ElementKind<MeasuredElement>::read(const io::Node
   }
 }
 
-}  // namespace lvstab::propulsion::detail
-
-namespace lvstab::propulsion {
-
-namespace {
-constexpr std::size_t kMinimumMeasuredPoints = 4;
-}  // namespace
+}  // namespace detail
 
 MeasuredElement readMeasuredTable(const std::string& path) {
   const io::CsvTable table = io::readCsv(path);
