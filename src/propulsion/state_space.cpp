@@ -133,9 +133,9 @@ struct ChainNetwork {
    public:
     explicit Station(ChainNetwork& chain)
         : StateStation(chain.net, chain.q, chain.p, chain.rho, chain.terms), chain_(chain) {}
-    int pumpInlet(const Expr& p_pin, const Expr& q_pin) override {
-      chain_.p_pin = p_pin;
-      chain_.q_pin = q_pin;
+    int pumpInlet(const Expr& inlet_pressure, const Expr& inlet_flow) override {
+      chain_.p_pin = inlet_pressure;
+      chain_.q_pin = inlet_flow;
       return static_cast<int>(kPumpInput);
     }
 

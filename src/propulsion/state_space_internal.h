@@ -156,8 +156,12 @@ struct NetworkLayout {
   [[nodiscard]] Eigen::Index columns() const {
     return static_cast<Eigen::Index>(velocity_nodes.size());
   }
-  [[nodiscard]] Eigen::Index tankMomentumRow(int system) const { return 2 * system; }
-  [[nodiscard]] Eigen::Index tankPressureRow(int system) const { return 2 * system + 1; }
+  [[nodiscard]] Eigen::Index tankMomentumRow(int system) const {
+    return 2 * static_cast<Eigen::Index>(system);
+  }
+  [[nodiscard]] Eigen::Index tankPressureRow(int system) const {
+    return 2 * static_cast<Eigen::Index>(system) + 1;
+  }
   [[nodiscard]] Eigen::Index pumpRow(std::size_t k) const {
     return static_cast<Eigen::Index>(2 * systems.size() + k);
   }
