@@ -11,6 +11,7 @@
 #include <fmt/format.h>
 
 #include "lvstab/core/error.h"
+#include "lvstab/pogo/state_space_fit.h"
 #include "lvstab/pogo/vehicle.h"
 #include "lvstab/structure/craig_bampton.h"
 
@@ -215,7 +216,8 @@ CoupledProblem coupledProblem(const model::Vehicle& vehicle) {
 
 VehicleAnalysis analyze(const model::Vehicle& vehicle, const Overrides& overrides) {
   requireCoupledSections(vehicle);
-  const PogoOptions options = resolveOptions(vehicle, overrides);
+  PogoOptions options = resolveOptions(vehicle, overrides);
+  useStateSpaceFit(*vehicle.propulsion, options);  // a general lumped network: R exactly
   const ChosenStructure chosen = chooseStructure(vehicle, options.band.fmax_hz, true);
   const structure::StructuralModel& used =
       chosen.reduced ? chosen.reduced->model : *vehicle.structure;

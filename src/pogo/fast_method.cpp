@@ -19,6 +19,7 @@
 #include "lvstab/fit/order_selection.h"
 #include "lvstab/fit/sampled_fit.h"
 #include "lvstab/fit/vector_fit.h"
+#include "lvstab/pogo/state_space_fit.h"
 
 namespace lvstab::pogo {
 namespace {
@@ -501,11 +502,25 @@ void recordFit(const FitOutcome& fitted, const FastOptions& options, double fit_
   }
 }
 
+/// Steps 2-4 with R(s) from the network's state space (state_space_fit.h) instead of step 1.
+FastResult solveWithStateSpace(const CoupledProblem& problem, const Band& band,
+                               const StateSpaceFit& state_space) {
+  FastResult out = solveWithFit(problem, state_space.fit, band.omegaMax());
+  out.from_state_space = true;
+  out.fit_order = static_cast<int>(state_space.fit.poles.size());
+  out.fit_error = state_space.error;
+  out.fit_samples = state_space.check_points;
+  out.fit_seconds = state_space.seconds;
+  return out;
+}
+
 }  // namespace
 
 FastResult solveFast(const CoupledProblem& problem, const Band& band, const FastOptions& options) {
   band.validate();
   options.validate();
+  if (options.state_space && options.fit_order == 0)
+    return solveWithStateSpace(problem, band, *options.state_space);
   const auto t0 = std::chrono::steady_clock::now();
   const FitOutcome fitted = fitImpedanceOverS(problem, fitBand(band, options), options);
   const ImpedanceFit fit = impedanceFitFromModel(fitted.fitted.model, options.rank_tolerance);

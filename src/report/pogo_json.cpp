@@ -81,7 +81,8 @@ nlohmann::json pogoResultJson(const pogo::PogoResult& r) {
     j["fit"] = {{"order", r.fast->fit_order},
                 {"relative_rms_error", r.fast->fit_error},
                 {"samples", r.fast->fit_samples},
-                {"coupled_dofs", r.fast->augmented_dofs}};
+                {"coupled_dofs", r.fast->augmented_dofs},
+                {"source", r.fast->from_state_space ? "state space" : "fit"}};
   }
   if (r.exact) {
     const pogo::Completeness& c = r.exact->completeness;

@@ -398,7 +398,12 @@ cli::CommandResult runPogo(const PogoArgs& args) {
   printOtherRoots(r);
   if (options.method == pogo::Method::kAll) printComparison(r);
   std::cout << "\n";
-  if (r.fast) {
+  if (r.fast && r.fast->from_state_space) {
+    std::cout << fmt::format(
+        "fast method: R(s) from the network's state space ({} poles, no fit; within {:.1e} of "
+        "R(s) at {} checks), {} coupled DOFs\n",
+        r.fast->fit_order, r.fast->fit_error, r.fast->fit_samples, r.fast->augmented_dofs);
+  } else if (r.fast) {
     std::cout << fmt::format(
         "fast method: rational fit of R(s)/s of order {} from {} samples (worst entry's "
         "relative RMS error {:.1e}, there and at the midpoints), {} coupled DOFs\n",

@@ -18,6 +18,7 @@
 //    balancing, by a dense real QR eigensolver.
 #pragma once
 
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -26,6 +27,8 @@
 #include "lvstab/pogo/root.h"
 
 namespace lvstab::pogo {
+
+struct StateSpaceFit;  // state_space_fit.h
 
 struct FastOptions {
   int fit_order = 0;             ///< 0: automatic (smallest order meeting fit_tolerance)
@@ -40,6 +43,10 @@ struct FastOptions {
   /// previous time of a sweep, pogo/sweep.h), in the fit::RationalModel layout; empty: the
   /// search starts from its own poles. Ignored with fit_order > 0 or above max_fit_order.
   VectorXcd initial_poles;
+  /// R(s) of this problem's lumped network from its state space (state_space_fit.h): with
+  /// fit_order 0 it replaces the fit (steps 2-4 unchanged). Set by pogo::analyze(vehicle) for
+  /// a general lumped network; valid only for the network it was built from.
+  std::shared_ptr<const StateSpaceFit> state_space;
 
   void validate() const;
 };
@@ -68,6 +75,9 @@ struct FastResult {
   int fit_total_iterations = 0;  ///< pole relocations of every fit tried (order search, refits)
   int fit_samples = 0;           ///< samples of the final fit (its midpoints checked too)
   int fit_refits = 0;            ///< grid doublings after a failed midpoint check
+  /// R(s) was the network's state space (FastOptions::state_space), not a fit: fit_order is
+  /// its number of poles, fit_error its largest difference from R(s) at fit_samples checks.
+  bool from_state_space = false;
   Eigen::Index augmented_dofs = 0;
   std::vector<Complex> eigenvalues;  ///< every eigenvalue of eq. 28, spurious zeros removed
   double fit_seconds = 0.0;
