@@ -54,10 +54,8 @@ INSTANTIATE_TEST_SUITE_P(
                       ExampleCase{"stage1_60s_distributed.yaml", kFastVsExact},
                       ExampleCase{"stage1_60s_unstable.yaml", kFastVsExact},
                       ExampleCase{"stage1_lox_kerosene.yaml", kNetworkFastVsExact},
-                      // core_two_boosters.yaml is not here: its exact count is unconfirmed
-                      // (a fitted pole the exact R does not have, from a cluster of four poles
-                      // within 0.013 rad/s; examples/README.md) and fast vs exact is 1.5e-4.
-                      ExampleCase{"stage1_lox_kerosene_engine_out.yaml", kNetworkFastVsExact}),
+                      ExampleCase{"stage1_lox_kerosene_engine_out.yaml", kNetworkFastVsExact},
+                      ExampleCase{"core_two_boosters.yaml", kNetworkFastVsExact}),
     [](const ::testing::TestParamInfo<ExampleCase>& param) {
       return param.param.file.substr(0, param.param.file.find('.'));
     });
