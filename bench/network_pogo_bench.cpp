@@ -1,6 +1,9 @@
 // lvstab pogo — the exact analysis of the propulsion-network examples (issue 11: the
 // two-propellant first stage in under 10 ms on one core), with the one-system default example
-// (stage1_60s.yaml) as the baseline measured in the same run.
+// (stage1_60s.yaml) as the baseline measured in the same run. Second argument: 0 the fast
+// method's fit of R, 1 R from the network's state space as pogo::analyze(vehicle) takes it for
+// a general lumped network (state_space_fit.h; its construction timed in the loop; the
+// one-system example keeps the fit either way).
 #include <string>
 
 #include <benchmark/benchmark.h>
@@ -8,6 +11,7 @@
 #include "lvstab/model/pogo_analysis.h"
 #include "lvstab/model/vehicle.h"
 #include "lvstab/pogo/analysis.h"
+#include "lvstab/pogo/state_space_fit.h"
 
 namespace {
 
@@ -16,24 +20,43 @@ using namespace lvstab;
 const char* kNetworkExamples[] = {"stage1_60s.yaml", "stage1_lox_kerosene.yaml",
                                   "stage1_lox_kerosene_engine_out.yaml", "core_two_boosters.yaml"};
 
-void BM_PogoExactNetwork(benchmark::State& state) {
+/// One example (range 0), the fit or the state space (range 1); `solver_only`: no margins and
+/// no naming by continuation (the fast and exact methods alone).
+void runExactNetwork(benchmark::State& state, bool solver_only) {
   const std::string file = kNetworkExamples[state.range(0)];
   const model::Vehicle v = model::loadVehicle(std::string(LVSTAB_SOURCE_DIR) + "/examples/" + file);
   const pogo::CoupledProblem problem = pogo::coupledProblem(v);
   pogo::PogoOptions options = v.pogo.options;
   options.method = pogo::Method::kExact;
+  if (solver_only) {
+    options.margins = pogo::MarginScope::kNone;
+    options.name_roots = false;
+  }
+  const bool state_space = state.range(1) == 1;
   int roots = 0;
+  bool used = false;
   for (auto _ : state) {
-    const pogo::PogoResult r = pogo::analyze(problem, options);
+    pogo::PogoOptions run = options;
+    if (state_space) pogo::useStateSpaceFit(*v.propulsion, run);
+    const pogo::PogoResult r = pogo::analyze(problem, run);
     roots = r.bandRootCount();
+    used = r.fast && r.fast->from_state_space;
     benchmark::DoNotOptimize(roots);
   }
-  state.SetLabel(file);
+  state.SetLabel(file + (used ? " (state space)" : " (fit)"));
   state.counters["band_roots"] = roots;
   state.counters["R_rows"] = static_cast<double>(problem.dofs().rows());
   state.counters["R_cols"] = static_cast<double>(problem.dofs().cols());
 }
 
+/// The whole analysis (the example's margins and the naming of the roots included).
+void BM_PogoExactNetwork(benchmark::State& state) { runExactNetwork(state, false); }
+/// The fast and exact methods alone.
+void BM_PogoExactNetworkSolver(benchmark::State& state) { runExactNetwork(state, true); }
+
 }  // namespace
 
-BENCHMARK(BM_PogoExactNetwork)->DenseRange(0, 3)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_PogoExactNetwork)->ArgsProduct({{0, 1, 2, 3}, {0, 1}})->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_PogoExactNetworkSolver)
+    ->ArgsProduct({{0, 1, 2, 3}, {0, 1}})
+    ->Unit(benchmark::kMillisecond);
