@@ -257,6 +257,27 @@ TEST(PogoCli, JsonHasTheDocumentedKeys) {
   EXPECT_GE(samples, 64);
 }
 
+/// A general lumped network: the fast method's R is the network's state space (the text and
+/// JSON fit.source say so); an explicit --fit-order asks for the fit.
+TEST(PogoCli, LumpedNetworkTakesRFromItsStateSpaceUnlessAnOrderIsGiven) {
+  const std::string model = sourcePath("examples/stage1_lox_kerosene_engine_out.yaml").string();
+  const auto dir = lvstab::testing::makeTempDir("pogo_cli_state_space");
+  const std::string json = (dir / "r.json").string();
+  const auto run = runLvstab({"pogo", model, "--margins", "none", "--json", json});
+  ASSERT_EQ(run.exit_code, 0) << run.err;
+  EXPECT_NE(run.out.find("fast method: R(s) from the network's state space"), std::string::npos)
+      << run.out;
+  EXPECT_NE(run.out.find("completeness: complete"), std::string::npos) << run.out;
+  std::ifstream in(json);
+  const nlohmann::json j = nlohmann::json::parse(in);
+  EXPECT_EQ(j["fit"]["source"], "state space");
+  EXPECT_LE(j["max_fast_vs_exact"].get<double>(), 1e-6);
+  const auto fitted = runLvstab({"pogo", model, "--margins", "none", "--fit-order", "30"});
+  ASSERT_EQ(fitted.exit_code, 0) << fitted.err;
+  EXPECT_NE(fitted.out.find("fast method: rational fit of R(s)/s of order 30"), std::string::npos)
+      << fitted.out;
+}
+
 TEST(PogoCli, BadOptionsAreRejected) {
   const std::string model = sourcePath("examples/stage1_60s.yaml").string();
   const auto bad_method = runLvstab({"pogo", model, "--method", "newton"});

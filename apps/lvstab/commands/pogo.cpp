@@ -401,8 +401,9 @@ cli::CommandResult runPogo(const PogoArgs& args) {
   if (r.fast && r.fast->from_state_space) {
     std::cout << fmt::format(
         "fast method: R(s) from the network's state space ({} poles, no fit; within {:.1e} of "
-        "R(s) at {} checks), {} coupled DOFs\n",
-        r.fast->fit_order, r.fast->fit_error, r.fast->fit_samples, r.fast->augmented_dofs);
+        "R(s) at {} checks; built in {:.1f} ms, before the timed analysis), {} coupled DOFs\n",
+        r.fast->fit_order, r.fast->fit_error, r.fast->fit_samples, 1e3 * r.fast->fit_seconds,
+        r.fast->augmented_dofs);
   } else if (r.fast) {
     std::cout << fmt::format(
         "fast method: rational fit of R(s)/s of order {} from {} samples (worst entry's "
