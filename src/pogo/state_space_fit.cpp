@@ -15,6 +15,7 @@
 #include "lvstab/core/balance.h"
 #include "lvstab/core/numeric.h"
 #include "lvstab/propulsion/state_space.h"
+#include "state_space_fit_internal.h"
 
 namespace lvstab::pogo {
 namespace {
@@ -118,6 +119,27 @@ double checkedError(const propulsion::Network& network, const ImpedanceFit& fit,
 
 }  // namespace
 
+StateSpaceFitResult detail::checkedStateSpaceFit(const propulsion::Network& network,
+                                                 const Band& band, ImpedanceFit fit,
+                                                 Eigen::Index states, const std::string& why,
+                                                 std::chrono::steady_clock::time_point started) {
+  StateSpaceFitResult out;
+  auto result = std::make_shared<StateSpaceFit>();
+  result->fit = std::move(fit);
+  result->states = states;
+  result->error = checkedError(network, result->fit, band, result->check_points);
+  if (!(result->error <= kStateSpaceFitAgreement)) {
+    out.message =
+        fmt::format("its pole-residue form differs from R(s) by {:.2e} (more than {:.0e}{})",
+                    result->error, kStateSpaceFitAgreement, why.empty() ? "" : "; " + why);
+    return out;
+  }
+  result->seconds =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+  out.fit = std::move(result);
+  return out;
+}
+
 StateSpaceFitResult stateSpaceFit(const propulsion::Network& network, const Band& band,
                                   double rank_tolerance) {
   const auto t0 = std::chrono::steady_clock::now();
@@ -136,20 +158,9 @@ StateSpaceFitResult stateSpaceFit(const propulsion::Network& network, const Band
     out.message = "the eigensolver of the state matrix did not converge";
     return out;
   }
-  auto result = std::make_shared<StateSpaceFit>();
-  result->fit = impedanceFitOf(ss.model, m, rank_tolerance);
-  result->states = ss.model.A.rows();
-  result->error = checkedError(network, result->fit, band, result->check_points);
-  if (!(result->error <= kStateSpaceFitAgreement)) {
-    out.message = fmt::format(
-        "its pole-residue form differs from R(s) by {:.2e} (more than {:.0e}; eigenvector "
-        "matrix reciprocal condition {:.1e})",
-        result->error, kStateSpaceFitAgreement, m.rcond);
-    return out;
-  }
-  result->seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  out.fit = std::move(result);
-  return out;
+  return detail::checkedStateSpaceFit(
+      network, band, impedanceFitOf(ss.model, m, rank_tolerance), ss.model.A.rows(),
+      fmt::format("eigenvector matrix reciprocal condition {:.1e}", m.rcond), t0);
 }
 
 std::string useStateSpaceFit(const propulsion::Network& network, PogoOptions& options) {

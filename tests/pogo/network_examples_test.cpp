@@ -18,6 +18,7 @@
 #include "lvstab/pogo/state_space_fit.h"
 #include "lvstab/propulsion/network.h"
 #include "lvstab/propulsion/state_space.h"
+#include "pogo/state_space_fit_internal.h"
 #include "test_support.h"
 
 namespace lvstab::pogo {
@@ -141,6 +142,35 @@ TEST_P(NetworkExampleTest, StateSpaceFitIsR) {
     const MatrixXcd rf = ss.fit->fit.evaluate(s);
     EXPECT_LE((rf - r).norm(), kStateSpaceFitVsR * r.norm()) << "s = " << s;
   }
+}
+
+/// The check of the form: a form that is not R (one residue of the engine-out example's form
+/// off by a share far above the agreement) is refused, naming the difference; the form itself
+/// passes the same check.
+TEST(NetworkExamples, StateSpaceFitThatIsNotRIsRefused) {
+  const model::Vehicle v = load("stage1_lox_kerosene_engine_out.yaml");
+  const PogoOptions options = resolveOptions(v);
+  const StateSpaceFitResult good =
+      stateSpaceFit(*v.propulsion, options.band, options.fast.rank_tolerance);
+  ASSERT_TRUE(good.fit) << good.message;
+  const StateSpaceFitResult again =
+      detail::checkedStateSpaceFit(*v.propulsion, options.band, good.fit->fit, good.fit->states);
+  ASSERT_TRUE(again.fit) << again.message;
+  EXPECT_EQ(again.fit->error, good.fit->error);
+  // The pole with the largest residue (the first of a pair: its conjugate follows) and its
+  // conjugate: residues off by 1e-3.
+  ImpedanceFit wrong = good.fit->fit;
+  std::size_t largest = 0;
+  for (std::size_t k = 0; k < wrong.residues.size(); ++k)
+    if (wrong.residues[k].norm() > wrong.residues[largest].norm()) largest = k;
+  constexpr double kResidueError = 1e-3;
+  wrong.residues[largest] *= 1.0 + kResidueError;
+  if (wrong.poles(static_cast<Eigen::Index>(largest)).imag() > 0.0)
+    wrong.residues[largest + 1] *= 1.0 + kResidueError;
+  const StateSpaceFitResult refused =
+      detail::checkedStateSpaceFit(*v.propulsion, options.band, wrong, good.fit->states);
+  EXPECT_FALSE(refused.fit);
+  EXPECT_NE(refused.message.find("differs from R(s)"), std::string::npos) << refused.message;
 }
 
 /// The exact method's P (poles of R refined on the exact R, orders from the ranks of their
