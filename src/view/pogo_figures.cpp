@@ -114,11 +114,16 @@ std::vector<Figure> impedanceFigures(const pogo::CoupledProblem& problem,
       Figure fig;
       fig.id = fmt::format("pogo-impedance-{}{}", i + 1, j + 1);
       fig.title = fmt::format("Velocity impedance {}(j omega): exact and fitted", entry);
+      const std::string fitted_by =
+          result.fast->from_state_space
+              ? fmt::format("R from the network's state space, {} poles (no fit)",
+                            result.fast->fit_order)
+              : fmt::format("rational model s (sum c_k/(s - a_k) + D) of order {}",
+                            result.fast->fit_order);
       fig.caption = fmt::format(
-          "Entry ({}, {}) of R (force {} per velocity {}); the fit is the fast method's rational "
-          "model s (sum c_k/(s - a_k) + D) of order {}. Error: |R_fit - R| / max over the band "
-          "of |R|; floored at 1e-17.",
-          i + 1, j + 1, i + 1, j + 1, result.fast->fit_order);
+          "Entry ({}, {}) of R (force {} per velocity {}); the fit is the fast method's {}. "
+          "Error: |R_fit - R| / max over the band of |R|; floored at 1e-17.",
+          i + 1, j + 1, i + 1, j + 1, fitted_by);
       fig.traces = json::array({onAxes(lineTrace("exact |R|", f_hz, mag_e), "y"),
                                 onAxes(lineTrace("fitted |R|", f_hz, mag_m), "y"),
                                 onAxes(lineTrace("exact phase", f_hz, unwrappedPhaseDeg(e)), "y2"),
