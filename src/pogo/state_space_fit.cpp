@@ -74,7 +74,7 @@ ImpedanceFit impedanceFitOf(const propulsion::LumpedStateSpace& ss, const Modal&
     fit.residues.push_back(residue);
     if (p.imag() > 0.0) {
       poles.push_back(std::conj(p));
-      fit.residues.push_back(residue.conjugate());
+      fit.residues.emplace_back(residue.conjugate());
     }
   }
   fit.poles = Eigen::Map<const VectorXcd>(poles.data(), static_cast<Eigen::Index>(poles.size()));
