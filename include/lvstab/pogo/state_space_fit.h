@@ -10,12 +10,13 @@
 // augmentation (fast_method.h, steps 2-4) then gives the roots of det T to the accuracy of
 // the eigenvectors.
 //
-// Why (docs/pogo.md, "The fast method on a lumped network"): a fit on the imaginary axis
-// cannot resolve poles of R closer together than their distance to the axis allows
-// (core_two_boosters.yaml: four poles within 0.013 rad/s, 200 rad/s left of the axis, and
-// three within 0.016 rad/s at 83 rad/s): with the fit (order 40, 1e-8 on the axis) the band
-// roots next to them were 1.5e-4 off the exact ones and the fit placed a pole R does not have;
-// from the state space they agree to 1e-9.
+// Why (docs/pogo.md, fast, "On a general lumped network"): a fit on the imaginary axis cannot
+// resolve poles of R closer together than their distance to the axis allows
+// (core_two_boosters.yaml: a double pole and a third 0.0086 rad/s from it, 202 rad/s left of
+// the axis, fitted as one pole), nor place heavily damped poles to 1e-6 with too few poles
+// (the automatic order stopped at its cap, 40, with 46 eigenvalues of A below 90 Hz): the band
+// roots next to them were up to 1.5e-4 off the exact ones and the fit placed a pole R does not
+// have; from the state space they agree to 2e-12.
 //
 // The form is checked against the network's own frequency-domain R(s) (Network::
 // velocityImpedance, a route independent of the state space) on the imaginary axis over the
