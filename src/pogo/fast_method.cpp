@@ -83,8 +83,11 @@ const char* toString(FastStatus status) {
 
 MatrixXcd ImpedanceFit::evaluate(Complex s) const {
   MatrixXcd r = s * M_pq.cast<Complex>() + D_pq.cast<Complex>();
+  // One complex division per pole (not one per entry: Eigen divides a matrix by a complex
+  // scalar entry by entry).
   for (Eigen::Index k = 0; k < poles.size(); ++k) {
-    r += residues[static_cast<std::size_t>(k)] / (s - poles(k));
+    const Complex w = 1.0 / (s - poles(k));
+    r.noalias() += w * residues[static_cast<std::size_t>(k)];
   }
   return r;
 }
@@ -92,8 +95,8 @@ MatrixXcd ImpedanceFit::evaluate(Complex s) const {
 MatrixXcd ImpedanceFit::derivative(Complex s) const {
   MatrixXcd dr = M_pq.cast<Complex>();
   for (Eigen::Index k = 0; k < poles.size(); ++k) {
-    const Complex d = s - poles(k);
-    dr -= residues[static_cast<std::size_t>(k)] / (d * d);
+    const Complex w = 1.0 / (s - poles(k));
+    dr.noalias() -= (w * w) * residues[static_cast<std::size_t>(k)];
   }
   return dr;
 }

@@ -133,7 +133,7 @@ std::optional<PathPoint> refineRoot(const Pencil& pencil, Complex s, double p, d
     const Eigen::PartialPivLU<MatrixXcd> lu(t);
     const Complex ratio = lu.solve(ds).trace();  // f'/f = tr(T^-1 T')
     const bool on_root = !std::isfinite(std::abs(ratio)) || ratio == Complex(0.0);
-    Complex step = on_root ? Complex(0.0) : -1.0 / ratio;
+    Complex step = on_root ? Complex(0.0) : -static_cast<double>(options.multiplicity) / ratio;
     const double cap = kMaxRootStepShare * std::abs(s);
     if (std::abs(step) > cap) step *= cap / std::abs(step);
     const double size = std::abs(step);
@@ -305,8 +305,9 @@ const char* toString(MarginParameter parameter) {
 
 void MarginOptions::validate() const {
   if (max_steps < 1 || max_root_iterations < 1 || !(tolerance > 0.0) || !(max_gain > 1.0) ||
-      !(max_damping_factor > 1.0)) {
-    throw InputError("margin options: steps and iterations >= 1, tolerance > 0, maxima > 1");
+      !(max_damping_factor > 1.0) || multiplicity < 1) {
+    throw InputError(
+        "margin options: steps, iterations and multiplicity >= 1, tolerance > 0, maxima > 1");
   }
 }
 
@@ -552,11 +553,22 @@ void nameByContinuation(const CoupledProblem& problem, const std::vector<Complex
     }
     return best;
   };
-  for (Root& root : roots) {
+  for (std::size_t i = 0; i < roots.size(); ++i) {
+    Root& root = roots[i];
     if (root.kind != RootKind::kBand) continue;
+    if (i > 0 && roots[i - 1].s == root.s) {  // a multiple root's copy: named with the first
+      root.feed_origin = roots[i - 1].feed_origin;
+      root.origin_s = roots[i - 1].origin_s;
+      root.origin = roots[i - 1].origin;
+      continue;
+    }
+    MarginOptions walk;
+    while (i + static_cast<std::size_t>(walk.multiplicity) < roots.size() &&
+           roots[i + static_cast<std::size_t>(walk.multiplicity)].s == root.s)
+      ++walk.multiplicity;
     std::optional<Complex> end;
     try {
-      end = followToUncoupled(problem, root.s, omega_ref);
+      end = followToUncoupled(problem, root.s, omega_ref, 1e-6, walk);
     } catch (const InputError&) {
       return;  // R(s) known only on the imaginary axis (a measured element): no continuation
     }

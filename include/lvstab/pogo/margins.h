@@ -38,6 +38,11 @@ struct MarginOptions {
   double tolerance = 1e-12;         ///< |Re s| <= tolerance |s| at the neutral point
   double max_gain = 1e4;            ///< beyond: no gain margin (the root does not cross)
   double max_damping_factor = 1e4;  ///< beyond: no critical damping
+  /// Multiplicity m of the root as a zero of det T (identical branches on identical nodes
+  /// give multiple roots that stay multiple as g, phi or c change, exact_method.h): Newton
+  /// steps are m / (f'/f) (Schroeder's step, quadratic there; the plain step converges only
+  /// linearly and the walk loses the root).
+  int multiplicity = 1;
   void validate() const;
 };
 
