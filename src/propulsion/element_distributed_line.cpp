@@ -22,10 +22,7 @@ Complex sinhc(Complex w) {
 Coefficients ElementKind<DistributedLineElement>::prepare(DistributedLineElement& line,
                                                           const PrepareContext& context,
                                                           const std::string& w) {
-  requirePositive(line.length, w + ".length");
-  requirePositive(line.area, w + ".area");
-  requirePositive(line.wave_speed, w + ".wave_speed");
-  requireNonNegative(line.resistance, w + ".resistance");
+  requireLineFields(line, w);
   const double rho = context.density;
   Coefficients k;
   k.c[0] = line.resistance;

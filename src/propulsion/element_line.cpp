@@ -43,10 +43,7 @@ Matrix2cd power(Matrix2cd m, int n) {
 
 Coefficients ElementKind<LineElement>::prepare(LineElement& line, const PrepareContext& context,
                                                const std::string& w) {
-  requirePositive(line.length, w + ".length");
-  requirePositive(line.area, w + ".area");
-  requirePositive(line.wave_speed, w + ".wave_speed");
-  requireNonNegative(line.resistance, w + ".resistance");
+  requireLineFields(line, w);
   const double rho = context.density;
   if (line.segments == 0) {  // segments: auto
     requirePositive(context.auto_fmax_hz, "propulsion.lumping_fmax_hz");

@@ -31,6 +31,15 @@ constexpr double kLineSeriesBelowAbsW = 1e-4;
 void requirePositive(double value, const std::string& what);
 /// InputError "<what>: expected a number >= 0, found <value>" unless 0 <= value < inf.
 void requireNonNegative(double value, const std::string& what);
+/// The fields a lumped and a distributed line share: length, area, wave speed > 0,
+/// resistance >= 0 (`where` the element's path).
+template <class Line>
+void requireLineFields(const Line& line, const std::string& where) {
+  requirePositive(line.length, where + ".length");
+  requirePositive(line.area, where + ".area");
+  requirePositive(line.wave_speed, where + ".wave_speed");
+  requireNonNegative(line.resistance, where + ".resistance");
+}
 
 struct TimeScale {
   double seconds;
