@@ -123,6 +123,35 @@ TEST(MeasuredElement, TheAddedComplianceMovesTheRoots) {
   EXPECT_GT(worst, 10.0 * kFastVsExact);
 }
 
+// The fit of the measured R is defined off the axis, so the naming continuation walks on it
+// (docs/pogo.md, "The fit as a guide"): each band root of the measured model continues from
+// the same kind of uncoupled mode, at the same place, as the exact analysis of the analytic
+// twin names it.
+TEST(MeasuredElement, RootsAreNamedAsTheAnalyticTwinsRootsAre) {
+  constexpr double kSameOrigin = 1e-2;  // the fast method's accuracy on the table
+  const Models m = writeModels("pogo_measured_names");
+  const PogoResult exact = analyzeFile(m.analytic, Method::kExact);
+  const PogoResult fast = analyzeFile(m.measured, Method::kFast);
+  int named = 0;
+  for (const Root& reference : exact.roots) {
+    if (reference.kind != RootKind::kBand || reference.origin.empty()) continue;
+    const Root* match = nullptr;
+    for (const Root& r : fast.roots)
+      if (r.kind == RootKind::kBand &&
+          (!match || std::abs(r.s - reference.s) < std::abs(match->s - reference.s)))
+        match = &r;
+    ASSERT_NE(match, nullptr);
+    ASSERT_FALSE(match->origin.empty()) << "root " << match->s << " of the measured model";
+    EXPECT_EQ(match->feed_origin, reference.feed_origin)
+        << match->origin << " vs " << reference.origin;
+    EXPECT_LE(std::abs(match->origin_s - reference.origin_s),
+              kSameOrigin * std::abs(reference.origin_s))
+        << match->origin << " vs " << reference.origin;
+    ++named;
+  }
+  EXPECT_GE(named, 4);
+}
+
 TEST(MeasuredElement, CliRefusesMethodsThatNeedROffTheAxis) {
   const Models m = writeModels("pogo_measured_cli");
   for (const std::string method : {"exact", "direct"}) {
