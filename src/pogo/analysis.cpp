@@ -212,10 +212,8 @@ void addMargins(const CoupledProblem& problem, double omega_ref, MarginScope sco
       continue;
     }
     try {
-      MarginOptions mo;  // a multiple root is listed once per copy, consecutively
-      while (i + static_cast<std::size_t>(mo.multiplicity) < out.roots.size() &&
-             out.roots[i + static_cast<std::size_t>(mo.multiplicity)].s == r.s)
-        ++mo.multiplicity;
+      MarginOptions mo;
+      mo.multiplicity = listedMultiplicity(out.roots, i);
       out.margins[i] = guide ? rootMargins(problem, *guide, r.s, omega_ref, mo)
                              : rootMargins(problem, r.s, omega_ref, mo);
     } catch (const InputError&) {

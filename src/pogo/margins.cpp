@@ -12,6 +12,7 @@
 #include "lvstab/core/error.h"
 #include "margins_internal.h"
 #include "newton.h"
+#include "root_internal.h"
 
 namespace lvstab::pogo {
 
@@ -563,9 +564,7 @@ void nameByContinuation(const CoupledProblem& problem, const std::vector<Complex
       continue;
     }
     MarginOptions walk;
-    while (i + static_cast<std::size_t>(walk.multiplicity) < roots.size() &&
-           roots[i + static_cast<std::size_t>(walk.multiplicity)].s == root.s)
-      ++walk.multiplicity;
+    walk.multiplicity = listedMultiplicity(roots, i);
     std::optional<Complex> end;
     try {
       end = followToUncoupled(problem, root.s, omega_ref, 1e-6, walk);

@@ -85,4 +85,10 @@ const char* toString(RootKind kind) {
   return "?";
 }
 
+int listedMultiplicity(const std::vector<Root>& roots, std::size_t i) {
+  std::size_t j = i + 1;
+  while (j < roots.size() && roots[j].s == roots[i].s) ++j;
+  return static_cast<int>(j - i);
+}
+
 }  // namespace lvstab::pogo

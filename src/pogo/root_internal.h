@@ -12,5 +12,8 @@ namespace lvstab::pogo {
 RootKind classify(Complex s, const Band& band);
 /// Sorts: band roots first by frequency, then outside-band, real, rigid body.
 void sortRoots(std::vector<Root>& roots);
+/// How many consecutive entries from roots[i] on have its value: a root of multiplicity m is
+/// listed m times, consecutively (exact_method.h).
+int listedMultiplicity(const std::vector<Root>& roots, std::size_t i);
 
 }  // namespace lvstab::pogo
