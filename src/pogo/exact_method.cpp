@@ -95,8 +95,10 @@ struct Tolerances {
   double pole_max_move = 0.05;       ///< refined pole farther than this |p0|: not confirmed
   double residue_radius = 1e-4;      ///< circle for the residue, share of |p|
   double residue_neighbour = 0.3;    ///< ... and at most this share of the distance to a root
-  int residue_points = 32;
-  double residue_rank = 1e-8;  ///< singular values above this share of the largest count
+  int residue_points = 32;           ///< at most this many nodes on the circle (residuePoints)
+  int residue_points_min = 8;        ///< ... and at least this many
+  double residue_aliasing = 1e-16;   ///< share of R's analytic part aliased into the residue
+  double residue_rank = 1e-8;        ///< singular values above this share of the largest count
   // Multiplicity of a root (the winding of det T around a small square centred on it).
   double multiplicity_box = 1e-4;       ///< half-width, share of max(|s|, floor omega_ref)
   double multiplicity_neighbour = 0.3;  ///< ... at most this share of the distance to a neighbour
@@ -300,14 +302,18 @@ void confirmNearZeroRoots(const CoupledProblem& problem, const Band& band, doubl
   if (near_zero.empty()) return;
   constexpr double kBoxShare = 0.5;     ///< inner half-width: this share of the tolerance
   constexpr double kOuterMargin = 2.0;  ///< outer half-width: this times the largest candidate
-  constexpr int kBoxPointsPerEdge = 16;
+  // Starting nodes per edge: 24 segments of pi/6 for the double rigid-body root (4 pi around
+  // the box); the phase tracking bisects wherever a segment turns more (windingAround).
+  constexpr int kBoxPointsPerEdge = 6;
   const double inner = kBoxShare * band.nearZeroRadius();
   double outer = inner;
   for (const Complex& z : near_zero) outer = std::max(outer, kOuterMargin * std::abs(z));
   const Winding w_inner =
       windingNumber(problem, -inner, inner, -inner, inner, omega_ref, kBoxPointsPerEdge);
-  const Winding w_outer =
-      windingNumber(problem, -outer, outer, -outer, outer, omega_ref, kBoxPointsPerEdge);
+  // Every candidate well inside the inner box: the outer box is the inner one.
+  const Winding w_outer = outer > inner ? windingNumber(problem, -outer, outer, -outer, outer,
+                                                        omega_ref, kBoxPointsPerEdge)
+                                        : w_inner;
   if (!w_inner.ok || !w_outer.ok || w_inner.winding != w_outer.winding || w_inner.winding < 1)
     return;
   near_zero.assign(1, Complex(0.0, 0.0));
@@ -540,14 +546,30 @@ std::optional<Complex> refinePoleFrom(const CoupledProblem& problem, Complex p0)
   return refinePole(problem, p0, svd.matrixU().col(0), svd.matrixV().col(0));
 }
 
+/// Nodes of the trapezoidal rule for the residue on a circle of radius r about the pole:
+/// the rule with m nodes is exact for the Laurent terms (s - p)^k, |k| < m, and aliases the
+/// analytic part's term of order m, a share (r / d)^m of it for the nearest other singularity
+/// (or the scale |p|) at distance d. The fewest nodes, a multiple of 4, that bring that share
+/// below kTol.residue_aliasing, between kTol.residue_points_min and kTol.residue_points.
+int residuePoints(double radius_over_distance) {
+  const double ratio = std::clamp(radius_over_distance, 1e-300, kTol.residue_neighbour);
+  const double wanted = std::ceil(std::log(kTol.residue_aliasing) / std::log(ratio));
+  const int m = 4 * static_cast<int>(std::ceil(wanted / 4.0));
+  return std::clamp(m, kTol.residue_points_min, kTol.residue_points);
+}
+
 /// Order of the pole p: the numerical rank of the residue of L_sp R L_qs there (a circle
 /// integral), the forces and velocities compressed to distinct DOFs. The circle stays clear of
 /// the `neighbours` (the roots found and the other poles).
 int poleOrder(const CoupledProblem& problem, Complex p, const std::vector<Complex>& neighbours) {
   double radius = kTol.residue_radius * std::abs(p);
-  for (const Complex& q : neighbours)
-    if (std::abs(q - p) > 0.0) radius = std::min(radius, kTol.residue_neighbour * std::abs(q - p));
-  const int m = kTol.residue_points;
+  double nearest = std::abs(p);
+  for (const Complex& q : neighbours) {
+    if (!(std::abs(q - p) > 0.0)) continue;
+    radius = std::min(radius, kTol.residue_neighbour * std::abs(q - p));
+    nearest = std::min(nearest, std::abs(q - p));
+  }
+  const int m = residuePoints(radius / nearest);
   MatrixXcd res = MatrixXcd::Zero(problem.dofs().rows(), problem.dofs().cols());
   for (int j = 0; j < m; ++j) {
     const Complex e = std::polar(radius, 2.0 * std::numbers::pi * j / m);
