@@ -104,6 +104,7 @@ struct Tolerances {
   double multiplicity_neighbour = 0.3;  ///< ... at most this share of the distance to a neighbour
   int multiplicity_points = 8;          ///< starting nodes per edge
   int multiplicity_evaluations = 4000;  ///< cap on det T evaluations per root
+  double null_share = 1e-7;    ///< sigma_i(T^) below this sigma_1: in the null space of a root
   double simple_gap = 1e-6;    ///< sigma_{n-1}(T^) above this sigma_1: a one-dimensional null space
   double simple_slope = 1e-6;  ///< |u^H T^' v| |z| above this sigma_1: a simple zero of det T
   // Placement of the region.
@@ -439,31 +440,42 @@ std::vector<Complex> refineCandidates(const CoupledProblem& problem,
 /// structural nodes give multiple roots (the modes of the branches against one another, one
 /// per independent pattern); the count Z counts them with their multiplicity. nullopt when
 /// the phase cannot be tracked.
-/// A certificate that the root z is a simple zero of det T, from T^(z) and T^'(z) alone: a
-/// one-dimensional null space (sigma_{n-1} well above sigma_n) with left and right null
-/// vectors u, v and u^H T' v != 0. Then adj T(z) = c v u^H with c != 0 (the product of the
-/// other singular values times a unimodular factor), so (det T)'(z) = tr(adj T T') =
-/// c u^H T' v != 0 (Jacobi's formula): the zero is simple. When either number is small (a
-/// null space of dimension > 1 from identical branches, or a defective root) the winding
-/// decides.
-bool certifiedSimple(const CoupledProblem& problem, Complex z, double omega_ref) {
+/// A certificate of the multiplicity k of the root z of det T, from T^(z) and T^'(z) alone: a
+/// k-dimensional null space (sigma_{n-k+1..n} below kTol.null_share sigma_1, sigma_{n-k} above
+/// kTol.simple_gap sigma_1) with left and right bases U, V (n x k) and U^H T' V nonsingular.
+/// Then every Jordan chain of the holomorphic T at z has length 1 (semisimple), and det T has
+/// a zero of order exactly k there. For k = 1 this is Jacobi's formula: adj T(z) = c v u^H with
+/// c != 0, so (det T)'(z) = c u^H T' v != 0. For k > 1 (identical branches on identical nodes:
+/// the modes of the branches against one another), the local Smith form of T has k factors
+/// (s - z) exactly when U^H T' V is nonsingular (Gohberg, Lancaster and Rodman, Matrix
+/// Polynomials, ch. 7; Guttel and Tisseur, Acta Numerica 2017, sec. 2). nullopt when the null
+/// space has no clear gap or the k x k matrix is nearly singular (a defective root): the
+/// winding decides.
+std::optional<int> certifiedMultiplicity(const CoupledProblem& problem, Complex z,
+                                         double omega_ref) {
   MatrixXcd t;
   MatrixXcd dt;
   problem.assembleScaledForNewtonStep(z, omega_ref, t, dt);
-  if (!t.allFinite() || !dt.allFinite() || t.rows() < 2) return false;
+  if (!t.allFinite() || !dt.allFinite() || t.rows() < 2) return std::nullopt;
   const Eigen::JacobiSVD<MatrixXcd> svd(t, Eigen::ComputeFullU | Eigen::ComputeFullV);
   const VectorXd& sigma = svd.singularValues();
   const Eigen::Index n = sigma.size();
-  if (!(sigma(0) > 0.0) || !(sigma(n - 2) > kTol.simple_gap * sigma(0))) return false;
-  const VectorXcd u = svd.matrixU().col(n - 1);
-  const VectorXcd v = svd.matrixV().col(n - 1);
-  const double slope = std::abs(u.dot(dt * v)) * std::abs(z);  // dimensionless, like T^
-  return slope > kTol.simple_slope * sigma(0);
+  if (!(sigma(0) > 0.0)) return std::nullopt;
+  Eigen::Index k = 1;  // the root itself: sigma_n is its backward error
+  while (k < n - 1 && sigma(n - k - 1) <= kTol.null_share * sigma(0)) ++k;
+  if (!(sigma(n - k - 1) > kTol.simple_gap * sigma(0))) return std::nullopt;
+  const MatrixXcd u = svd.matrixU().rightCols(k);
+  const MatrixXcd v = svd.matrixV().rightCols(k);
+  const MatrixXcd slope = u.adjoint() * dt * v;
+  const Eigen::JacobiSVD<MatrixXcd> s_svd(slope);
+  const double smallest = s_svd.singularValues()(k - 1) * std::abs(z);  // dimensionless
+  if (!(smallest > kTol.simple_slope * sigma(0))) return std::nullopt;
+  return static_cast<int>(k);
 }
 
 std::optional<int> rootMultiplicity(const CoupledProblem& problem, Complex z,
                                     const std::vector<Complex>& neighbours, double omega_ref) {
-  if (certifiedSimple(problem, z, omega_ref)) return 1;
+  if (const std::optional<int> k = certifiedMultiplicity(problem, z, omega_ref)) return k;
   double h = kTol.multiplicity_box * std::max(std::abs(z), kTol.same_root_floor * omega_ref);
   for (const Complex& q : neighbours)
     if (!sameRoot(q, z, omega_ref)) h = std::min(h, kTol.multiplicity_neighbour * std::abs(q - z));
@@ -560,11 +572,15 @@ int residuePoints(double radius_over_distance) {
 
 /// Order of the pole p: the numerical rank of the residue of L_sp R L_qs there (a circle
 /// integral), the forces and velocities compressed to distinct DOFs. The circle stays clear of
-/// the `neighbours` (the roots found and the other poles).
-int poleOrder(const CoupledProblem& problem, Complex p, const std::vector<Complex>& neighbours) {
+/// the roots found and of the other poles (`poles`); its nodes are set by the nearest other
+/// pole (residuePoints: the roots of det T are no singularities of R).
+int poleOrder(const CoupledProblem& problem, Complex p, const std::vector<Complex>& roots,
+              const std::vector<Complex>& poles) {
   double radius = kTol.residue_radius * std::abs(p);
+  for (const Complex& q : roots)
+    if (std::abs(q - p) > 0.0) radius = std::min(radius, kTol.residue_neighbour * std::abs(q - p));
   double nearest = std::abs(p);
-  for (const Complex& q : neighbours) {
+  for (const Complex& q : poles) {
     if (!(std::abs(q - p) > 0.0)) continue;
     radius = std::min(radius, kTol.residue_neighbour * std::abs(q - p));
     nearest = std::min(nearest, std::abs(q - p));
@@ -599,17 +615,22 @@ int poleOrder(const CoupledProblem& problem, Complex p, const std::vector<Comple
 }
 
 /// Stage 2: the poles of R near the band region, from the fitted poles (a surplus pole of the
-/// fit, truncated to rank 0, is no pole of R), refined on the exact R. Returns the confirmed
-/// poles; a fitted pole in the region that R does not confirm is counted in `unconfirmed`
-/// and named in `message`.
+/// fit, truncated to rank 0, is no pole of R), refined on the exact R. Fitted poles that refine
+/// to one pole of R (a pole of R whose residue has rank k > 1, which a fit with rank-1 residues
+/// holds as k poles a rounding apart) are that one pole: its residue circle need not stay
+/// clear of them. Returns the confirmed poles; a fitted pole in the region that R does not
+/// confirm is counted in `unconfirmed` and named in `message`.
 std::vector<RefinedPole> poleOfR(const CoupledProblem& problem, const ImpedanceFit& fit,
                                  const Region& region, const std::vector<Complex>& roots,
                                  double omega_ref, int& unconfirmed, std::string& message) {
-  std::vector<RefinedPole> poles;
+  // The fitted poles (rank > 0) and, for those in the window and confirmed, the pole of R.
+  std::vector<std::pair<Complex, std::optional<Complex>>> fitted;
+  std::vector<Complex> distinct;
   for (Eigen::Index k = 0; k < fit.poles.size(); ++k) {
     const Complex p0 = fit.poles(k);
-    if (p0.imag() <= 0.0) continue;
     if (fit.ranks[static_cast<std::size_t>(k)] == 0) continue;
+    fitted.emplace_back(p0, std::nullopt);
+    if (p0.imag() <= 0.0) continue;
     if (!inside(p0, kTol.pole_window_re * region.re0, kTol.pole_window_re * region.re1,
                 kTol.pole_window_im_low * region.im0, kTol.pole_window_im_high * region.im1))
       continue;
@@ -620,18 +641,18 @@ std::vector<RefinedPole> poleOfR(const CoupledProblem& problem, const ImpedanceF
       if (region.contains(p0)) ++unconfirmed;
       continue;
     }
-    std::vector<Complex> neighbours = roots;
-    for (Eigen::Index j = 0; j < fit.poles.size(); ++j) {
-      const bool other = j != k && !sameRoot(fit.poles(j), *p, omega_ref);
-      if (other && fit.ranks[static_cast<std::size_t>(j)] > 0) neighbours.push_back(fit.poles(j));
-    }
-    for (const RefinedPole& q : poles) neighbours.push_back(q.p);
-    const int order = poleOrder(problem, *p, neighbours);
-    if (order == 0) continue;
-    if (std::any_of(poles.begin(), poles.end(),
-                    [&](const RefinedPole& q) { return sameRoot(q.p, *p, omega_ref); }))
-      continue;
-    poles.push_back({*p, order});
+    fitted.back().second = p;
+    if (!anySame(distinct, *p, omega_ref)) distinct.push_back(*p);
+  }
+  std::vector<RefinedPole> poles;
+  for (const Complex& p : distinct) {
+    std::vector<Complex> others;
+    for (const auto& [p0, refined] : fitted)
+      if (!refined || !sameRoot(*refined, p, omega_ref)) others.push_back(p0);
+    for (const Complex& q : distinct)
+      if (q != p) others.push_back(q);
+    const int order = poleOrder(problem, p, roots, others);
+    if (order > 0) poles.push_back({p, order});
   }
   return poles;
 }

@@ -259,6 +259,55 @@ TEST(DirectMethod, FindsTheOneModeLineRoots) {
   }
 }
 
+/// The one-mode line on DOF 0 and two identical oscillators m s^2 + c s + k on DOFs 1 and 2,
+/// coupled to each other by `gamma` s in T(1, 2) only (a non-symmetric damping term). With
+/// gamma = 0 the oscillator's root z is a semisimple double root of det T (T(z) has a
+/// two-dimensional null space); with gamma != 0 it is a defective one (det T is unchanged,
+/// (m s^2 + c s + k)^2 times the line's factor, but T(z) has rank n - 1 and a Jordan chain of
+/// length 2). Either way det T has a zero of order 2 at the closed-form z.
+struct LineAndTwinOscillators {
+  double m = 500.0, zeta = 0.03, omega = 2.0 * 3.141592653589793 * 20.0;
+  double gamma = 0.0;
+  [[nodiscard]] Complex root() const {
+    return {-zeta * omega, omega * std::sqrt(1.0 - zeta * zeta)};
+  }
+  [[nodiscard]] CoupledProblem problem() const {
+    const testing::OneModeLine line;
+    MatrixXd mass = MatrixXd::Zero(3, 3);
+    MatrixXd damping = MatrixXd::Zero(3, 3);
+    MatrixXd stiffness = MatrixXd::Zero(3, 3);
+    mass.diagonal() << line.m, m, m;
+    damping.diagonal() << line.c, 2.0 * zeta * omega * m, 2.0 * zeta * omega * m;
+    damping(1, 2) = gamma;
+    stiffness.diagonal() << line.k, m * omega * omega, m * omega * omega;
+    return CoupledProblem(mass, damping, stiffness, CouplingDofs{0, 0, 0}, line.impedance());
+  }
+};
+
+/// The multiplicity of a double root from the null space of T(z) (semisimple) or, when that
+/// certificate does not hold (defective), from the winding of det T around it: listed twice
+/// at the closed-form root either way, and the count complete.
+TEST(ExactMethod, DoubleRootSemisimpleOrDefectiveIsListedTwice) {
+  constexpr double kSemisimpleTolerance = 1e-10;  // a semisimple root is well conditioned
+  constexpr double kDefectiveTolerance = 1e-6;    // a Jordan pair: ~ sqrt(eps) conditioning
+  for (const double gamma : {0.0, 300.0}) {
+    LineAndTwinOscillators twin;
+    twin.gamma = gamma;
+    const CoupledProblem problem = twin.problem();
+    const Band band = band30();
+    const FastResult fast = solveFast(problem, band, FastOptions{});
+    const ExactResult exact = refineAndCount(problem, fast.eigenvalues, fast.fit, band, {});
+    EXPECT_EQ(exact.completeness.status, CompletenessStatus::kComplete)
+        << "gamma " << gamma << ": " << exact.completeness.message;
+    const double tolerance = gamma == 0.0 ? kSemisimpleTolerance : kDefectiveTolerance;
+    int at_z = 0;
+    for (const Root& r : exact.roots)
+      if (relativelyNear(r.s, twin.root(), tolerance)) ++at_z;
+    EXPECT_EQ(at_z, 2) << "gamma " << gamma;
+    EXPECT_EQ(exact.completeness.count, 4) << "gamma " << gamma;  // z twice, the line's two
+  }
+}
+
 TEST(ExactMethod, IterationCapGivesNotConverged) {
   const testing::OneModeLine line;
   const CoupledProblem problem = line.problem();

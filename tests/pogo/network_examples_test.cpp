@@ -66,8 +66,9 @@ TEST_P(NetworkExampleTest, FrequencyDomainEqualsStateSpace) {
 /// Identical branches on identical pump nodes: the modes of the branches against one another
 /// are roots of multiplicity (branches - 1) (the patterns summing to zero, one irreducible
 /// representation of the permutations of the branches). The exact method lists a root of
-/// multiplicity m m times (its multiplicity from the winding of det T around it); the
-/// reference is the symmetry, and the null space of T(s) (geometric multiplicity, by SVD).
+/// multiplicity m m times (its multiplicity certified by the null space of T(z), or the winding of
+/// det T around it); the reference is the symmetry, and the null space of T(s) (geometric
+/// multiplicity, by SVD).
 class NetworkMultipleRootTest : public ::testing::TestWithParam<std::pair<std::string, int>> {};
 
 TEST_P(NetworkMultipleRootTest, MultiplicityIsTheSymmetrysAndTheNullSpaces) {
