@@ -37,16 +37,23 @@ void runExactNetwork(benchmark::State& state, bool solver_only) {
   const bool state_space = state.range(1) == 1;
   int roots = 0;
   bool used = false;
+  long evaluations = 0;  // of the exact R, in the last iteration
+  const pogo::CoupledProblem counted = problem.withImpedance([&problem, &evaluations](Complex z) {
+    ++evaluations;
+    return problem.impedance(z);
+  });
   for (auto _ : state) {
+    evaluations = 0;
     pogo::PogoOptions run = options;
     if (state_space) pogo::useStateSpaceFit(*v.propulsion, run);
-    const pogo::PogoResult r = pogo::analyze(problem, run);
+    const pogo::PogoResult r = pogo::analyze(counted, run);
     roots = r.bandRootCount();
     used = r.fast && r.fast->from_state_space;
     benchmark::DoNotOptimize(roots);
   }
   state.SetLabel(file + (used ? " (state space)" : " (fit)"));
   state.counters["band_roots"] = roots;
+  state.counters["R_evals"] = static_cast<double>(evaluations);
   state.counters["R_rows"] = static_cast<double>(problem.dofs().rows());
   state.counters["R_cols"] = static_cast<double>(problem.dofs().cols());
 }
