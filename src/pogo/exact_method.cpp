@@ -13,6 +13,7 @@
 
 #include <fmt/format.h>
 #include <Eigen/Dense>
+#include <Eigen/Eigenvalues>
 #include <Eigen/SVD>
 
 #include "exact_internal.h"
@@ -457,19 +458,28 @@ std::optional<int> certifiedMultiplicity(const CoupledProblem& problem, Complex 
   MatrixXcd dt;
   problem.assembleScaledForNewtonStep(z, omega_ref, t, dt);
   if (!t.allFinite() || !dt.allFinite() || t.rows() < 2) return std::nullopt;
-  const Eigen::JacobiSVD<MatrixXcd> svd(t, Eigen::ComputeFullU | Eigen::ComputeFullV);
-  const VectorXd& sigma = svd.singularValues();
-  const Eigen::Index n = sigma.size();
-  if (!(sigma(0) > 0.0)) return std::nullopt;
+  // sigma_i^2 as the eigenvalues of T^H T (and of T T^H for the left vectors), ascending:
+  // absolute error ~ n eps sigma_1^2, so sigma_i is resolved down to ~1e-7 sigma_1, the
+  // null_share below which it counts as zero; the gap test at simple_gap = 1e-6 is well
+  // within. Two Hermitian eigensolves cost a tenth of a complex Jacobi SVD.
+  const Eigen::SelfAdjointEigenSolver<MatrixXcd> right(t.adjoint() * t);
+  const Eigen::SelfAdjointEigenSolver<MatrixXcd> left(t * t.adjoint());
+  if (right.info() != Eigen::Success || left.info() != Eigen::Success) return std::nullopt;
+  const VectorXd& lambda = right.eigenvalues();
+  const Eigen::Index n = lambda.size();
+  const double sigma1_sq = lambda(n - 1);
+  if (!(sigma1_sq > 0.0)) return std::nullopt;
+  const double null_sq = kTol.null_share * kTol.null_share * sigma1_sq;
+  const double gap_sq = kTol.simple_gap * kTol.simple_gap * sigma1_sq;
   Eigen::Index k = 1;  // the root itself: sigma_n is its backward error
-  while (k < n - 1 && sigma(n - k - 1) <= kTol.null_share * sigma(0)) ++k;
-  if (!(sigma(n - k - 1) > kTol.simple_gap * sigma(0))) return std::nullopt;
-  const MatrixXcd u = svd.matrixU().rightCols(k);
-  const MatrixXcd v = svd.matrixV().rightCols(k);
+  while (k < n - 1 && lambda(k) <= null_sq) ++k;
+  if (!(lambda(k) > gap_sq)) return std::nullopt;
+  const MatrixXcd v = right.eigenvectors().leftCols(k);
+  const MatrixXcd u = left.eigenvectors().leftCols(k);
   const MatrixXcd slope = u.adjoint() * dt * v;
   const Eigen::JacobiSVD<MatrixXcd> s_svd(slope);
   const double smallest = s_svd.singularValues()(k - 1) * std::abs(z);  // dimensionless
-  if (!(smallest > kTol.simple_slope * sigma(0))) return std::nullopt;
+  if (!(smallest > kTol.simple_slope * std::sqrt(sigma1_sq))) return std::nullopt;
   return static_cast<int>(k);
 }
 
