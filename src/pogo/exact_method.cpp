@@ -16,6 +16,7 @@
 #include <Eigen/Eigenvalues>
 #include <Eigen/SVD>
 
+#include "determinant_internal.h"
 #include "exact_internal.h"
 #include "lvstab/core/error.h"
 #include "lvstab/core/numeric.h"
@@ -29,33 +30,8 @@ double secondsSince(std::chrono::steady_clock::time_point t0) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 }
 
-struct LogDet {
-  double log_abs = 0.0;
-  double arg = 0.0;
-  bool ok = true;
-};
-
-LogDet logDet(const CoupledProblem& problem, Complex s, double omega_ref, MatrixXcd& t) {
-  LogDet out;
-  problem.assembleScaled(s, omega_ref, t);
-  if (!t.allFinite()) {
-    out.ok = false;
-    return out;
-  }
-  const Eigen::PartialPivLU<MatrixXcd> lu(t);
-  const MatrixXcd& f = lu.matrixLU();
-  for (Eigen::Index i = 0; i < f.rows(); ++i) {
-    const Complex u = f(i, i);
-    if (u == Complex(0.0)) {
-      out.ok = false;
-      return out;
-    }
-    out.log_abs += std::log(std::abs(u));
-    out.arg += std::arg(u);
-  }
-  if (lu.permutationP().determinant() < 0) out.arg += std::numbers::pi;
-  return out;
-}
+using detail::LogDet;
+using detail::LogDeterminant;
 
 double wrap(double a) {
   const double two_pi = 2.0 * std::numbers::pi;
@@ -220,11 +196,10 @@ std::vector<double> edgeNodes(Complex z0, Complex z1, int points_per_edge,
 }
 
 /// windingNumber with the known roots and poles as extra nodes (edgeNodes).
-Winding windingAround(const CoupledProblem& problem, double re_min, double re_max, double im_min,
-                      double im_max, double omega_ref, int points_per_edge, int max_evaluations,
+Winding windingAround(const LogDeterminant& det, double re_min, double re_max, double im_min,
+                      double im_max, int points_per_edge, int max_evaluations,
                       const std::vector<Complex>& known) {
   Winding out;
-  MatrixXcd t;
   const std::array<Complex, 5> corners = {Complex(re_min, im_min), Complex(re_max, im_min),
                                           Complex(re_max, im_max), Complex(re_min, im_max),
                                           Complex(re_min, im_min)};
@@ -238,7 +213,7 @@ Winding windingAround(const CoupledProblem& problem, double re_min, double re_ma
     };
     std::vector<Node> stack;
     // Process segments left to right: keep (t_a, v_a) and a stack of pending right ends.
-    Node left{0.0, logDet(problem, z0, omega_ref, t)};
+    Node left{0.0, det(z0)};
     ++out.evaluations;
     if (!left.v.ok) {
       out.ok = false;
@@ -250,7 +225,7 @@ Winding windingAround(const CoupledProblem& problem, double re_min, double re_ma
         out.cap_hit = true;
         return out;
       }
-      stack.push_back({tk, logDet(problem, z0 + tk * (z1 - z0), omega_ref, t)});
+      stack.push_back({tk, det(z0 + tk * (z1 - z0))});
       ++out.evaluations;
     }
     while (!stack.empty()) {
@@ -275,7 +250,7 @@ Winding windingAround(const CoupledProblem& problem, double re_min, double re_ma
         return out;
       }
       const double tm = 0.5 * (left.t + right.t);
-      stack.push_back({tm, logDet(problem, z0 + tm * (z1 - z0), omega_ref, t)});
+      stack.push_back({tm, det(z0 + tm * (z1 - z0))});
       ++out.evaluations;
     }
   }
@@ -289,8 +264,8 @@ Winding windingAround(const CoupledProblem& problem, double re_min, double re_ma
 
 Winding windingNumber(const CoupledProblem& problem, double re_min, double re_max, double im_min,
                       double im_max, double omega_ref, int points_per_edge, int max_evaluations) {
-  return windingAround(problem, re_min, re_max, im_min, im_max, omega_ref, points_per_edge,
-                       max_evaluations, {});
+  return windingAround(LogDeterminant(problem, omega_ref), re_min, re_max, im_min, im_max,
+                       points_per_edge, max_evaluations, {});
 }
 
 /// The near-zero candidates are the fast method's, not refined: a rational fit of relative
@@ -782,8 +757,8 @@ Completeness countInRegion(const CoupledProblem& problem, const ImpedanceFit& fi
     c.poles.push_back(p.p);
   }
   const Winding w =
-      windingAround(problem, region.re0, region.re1, region.im0, region.im1, omega_ref,
-                    options.contour_points, options.max_contour_evaluations, known);
+      windingAround(LogDeterminant(problem, omega_ref), region.re0, region.re1, region.im0,
+                    region.im1, options.contour_points, options.max_contour_evaluations, known);
   c.contour_evaluations = w.evaluations;
   c.winding = w.winding;
   c.count = w.winding + c.poles_inside;
