@@ -70,12 +70,13 @@ struct Tolerances {
   double pole_restart = 1e-9;        ///< restart offset when the fitted pole is exactly on R's
   double pole_landed = 1e-6;         ///< an overflow after a step below this |p|: on the pole
   double pole_max_move = 0.05;       ///< refined pole farther than this |p0|: not confirmed
-  double residue_radius = 1e-4;      ///< circle for the residue, share of |p|
-  double residue_neighbour = 0.3;    ///< ... and at most this share of the distance to a root
-  int residue_points = 32;           ///< at most this many nodes on the circle (residuePoints)
-  int residue_points_min = 8;        ///< ... and at least this many
-  double residue_aliasing = 1e-16;   ///< share of R's analytic part aliased into the residue
-  double residue_rank = 1e-8;        ///< singular values above this share of the largest count
+  double pole_twin = 1e-6;  ///< fitted pole this close (share of |p|) to a refined one: the same
+  double residue_radius = 1e-4;     ///< circle for the residue, share of |p|
+  double residue_neighbour = 0.3;   ///< ... and at most this share of the distance to a root
+  int residue_points = 32;          ///< at most this many nodes on the circle (residuePoints)
+  int residue_points_min = 8;       ///< ... and at least this many
+  double residue_aliasing = 1e-16;  ///< share of R's analytic part aliased into the residue
+  double residue_rank = 1e-8;       ///< singular values above this share of the largest count
   // Multiplicity of a root (the winding of det T around a small square centred on it).
   double multiplicity_box = 1e-4;       ///< half-width, share of max(|s|, floor omega_ref)
   double multiplicity_neighbour = 0.3;  ///< ... at most this share of the distance to a neighbour
@@ -619,6 +620,15 @@ std::vector<RefinedPole> poleOfR(const CoupledProblem& problem, const ImpedanceF
     if (!inside(p0, kTol.pole_window_re * region.re0, kTol.pole_window_re * region.re1,
                 kTol.pole_window_im_low * region.im0, kTol.pole_window_im_high * region.im1))
       continue;
+    // A fitted pole a rounding away from a pole of R already refined is that pole (a rank-k
+    // residue held as k poles of rank 1): not refined again.
+    const auto twin = std::find_if(distinct.begin(), distinct.end(), [&](Complex q) {
+      return std::abs(q - p0) <= kTol.pole_twin * std::abs(p0);
+    });
+    if (twin != distinct.end()) {
+      fitted.back().second = *twin;
+      continue;
+    }
     const std::optional<Complex> p = refinePoleFrom(problem, p0);
     if (!p || std::abs(*p - p0) > kTol.pole_max_move * std::abs(p0)) {
       message +=
