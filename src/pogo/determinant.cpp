@@ -46,14 +46,16 @@ LogDet logDetOf(const MatrixXcd& t) {
 
 }  // namespace
 
-LogDeterminant::LogDeterminant(const CoupledProblem& problem, double omega_ref)
+LogDeterminant::LogDeterminant(const CoupledProblem& problem, double omega_ref,
+                               DeterminantRoute route)
     : problem_(problem), omega_ref_(omega_ref) {
+  if (route == DeterminantRoute::kLu) return;
   const Eigen::Index n = problem.size();
   const VectorXd& d = problem.dofScale();
   const MatrixXd m = d.asDiagonal() * problem.mass() * d.asDiagonal();
   const MatrixXd k = d.asDiagonal() * problem.stiffness() * d.asDiagonal();
   const MatrixXd c = d.asDiagonal() * problem.damping() * d.asDiagonal();
-  if (n < 2 || !symmetric(m) || !symmetric(k)) return;
+  if (n < 1 || !symmetric(m) || !symmetric(k)) return;
   const Eigen::LLT<MatrixXd> llt(m);
   if (llt.info() != Eigen::Success) return;
   const Eigen::GeneralizedSelfAdjointEigenSolver<MatrixXd> modes(k, m);
@@ -83,7 +85,7 @@ LogDeterminant::LogDeterminant(const CoupledProblem& problem, double omega_ref)
 
 LogDet LogDeterminant::operator()(Complex s) const {
   if (modal_) {
-    const LogDet out = byModes(s);
+    const LogDet out = byModes(s, true);
     if (out.ok) return out;
   }
   return byLu(s);
@@ -95,7 +97,30 @@ LogDet LogDeterminant::byLu(Complex s) const {
   return logDetOf(t);
 }
 
-LogDet LogDeterminant::byModes(Complex s) const {
+LogDet LogDeterminant::coupling(Complex s) const {
+  if (!modal_) {
+    LogDet out;
+    out.ok = false;
+    return out;
+  }
+  return byModes(s, false);
+}
+
+int LogDeterminant::zerosOfModesInside(double re_min, double re_max, double im_min,
+                                       double im_max) const {
+  int n = 0;
+  for (Eigen::Index i = 0; i < stiffness_.size(); ++i) {
+    // z^2 + c z + k = 0, z = s / omega_ref
+    const Complex root = std::sqrt(Complex(damping_(i) * damping_(i) - 4.0 * stiffness_(i), 0.0));
+    for (const Complex z : {0.5 * (-damping_(i) + root), 0.5 * (-damping_(i) - root)}) {
+      const Complex s = omega_ref_ * z;
+      if (s.real() > re_min && s.real() < re_max && s.imag() > im_min && s.imag() < im_max) ++n;
+    }
+  }
+  return n;
+}
+
+LogDet LogDeterminant::byModes(Complex s, bool with_modes) const {
   LogDet out;
   const Complex z = s / omega_ref_;
   const Eigen::Index n = stiffness_.size();
@@ -107,8 +132,10 @@ LogDet LogDeterminant::byModes(Complex s) const {
       out.ok = false;
       return out;
     }
-    out.log_abs += 0.5 * std::log(norm);
-    out.arg += std::arg(di);
+    if (with_modes) {
+      out.log_abs += 0.5 * std::log(norm);
+      out.arg += std::arg(di);
+    }
     inverse(i) = std::conj(di) / norm;
   }
   const MatrixXcd r = problem_.impedance(s);
@@ -120,7 +147,7 @@ LogDet LogDeterminant::byModes(Complex s) const {
     out.ok = false;
     return out;
   }
-  out.log_abs += coupling.log_abs + log_det_mass_;
+  out.log_abs += coupling.log_abs + (with_modes ? log_det_mass_ : 0.0);
   out.arg += coupling.arg;
   if (!std::isfinite(out.log_abs) || !std::isfinite(out.arg)) out.ok = false;
   return out;

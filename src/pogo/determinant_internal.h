@@ -24,10 +24,24 @@ struct LogDet {
 ///   O(n c r) per s instead of an O(n^3) LU of T^;
 /// - by the LU of T^(s) otherwise (and at an s where the modal product is not finite, e.g.
 ///   exactly on an uncoupled structural root).
+/// Which route LogDeterminant takes: by modes when the structure allows it, or always by LU
+/// (the reference route, for tests).
+enum class DeterminantRoute { kAuto, kLu };
+
 class LogDeterminant {
  public:
-  LogDeterminant(const CoupledProblem& problem, double omega_ref);
+  LogDeterminant(const CoupledProblem& problem, double omega_ref,
+                 DeterminantRoute route = DeterminantRoute::kAuto);
   [[nodiscard]] LogDet operator()(Complex s) const;
+  /// log det of the coupling factor alone, det T^(s) / (det M^ prod_i d_i(s)) (modal route
+  /// only; `ok` false where the factor is not finite). Its winding around a rectangle plus
+  /// zerosOfModesInside() is the winding of det T^: the uncoupled factor is a polynomial
+  /// whose zeros are known in closed form, so only the coupling is tracked point by point.
+  [[nodiscard]] LogDet coupling(Complex s) const;
+  /// The zeros of prod_i d_i(s) (the uncoupled structural roots, rad/s) strictly inside
+  /// [re_min, re_max] x [im_min, im_max] (modal route only).
+  [[nodiscard]] int zerosOfModesInside(double re_min, double re_max, double im_min,
+                                       double im_max) const;
   /// log det T^(s) by the LU of T^(s) (the reference route).
   [[nodiscard]] LogDet byLu(Complex s) const;
   /// True when the modal route is used.
@@ -36,7 +50,7 @@ class LogDeterminant {
   [[nodiscard]] double omegaRef() const { return omega_ref_; }
 
  private:
-  [[nodiscard]] LogDet byModes(Complex s) const;
+  [[nodiscard]] LogDet byModes(Complex s, bool with_modes) const;
 
   const CoupledProblem& problem_;
   double omega_ref_;

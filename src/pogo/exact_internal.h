@@ -15,8 +15,10 @@ struct Winding {
   bool ok = true;
   bool cap_hit = false;
 };
+/// `by_lu`: det T^ by its LU at every point (the reference route) instead of by modes when
+/// the structure is classically damped (determinant_internal.h).
 Winding windingNumber(const CoupledProblem& problem, double re_min, double re_max, double im_min,
                       double im_max, double omega_ref, int points_per_edge,
-                      int max_evaluations = 200000);
+                      int max_evaluations = 200000, bool by_lu = false);
 
 }  // namespace lvstab::pogo

@@ -201,6 +201,10 @@ Winding windingAround(const LogDeterminant& det, double re_min, double re_max, d
                       double im_max, int points_per_edge, int max_evaluations,
                       const std::vector<Complex>& known) {
   Winding out;
+  // By modes, only the coupling factor is tracked (LogDeterminant::coupling): the zeros of the
+  // uncoupled factor inside are counted in closed form.
+  const bool factored = det.modal();
+  const auto value = [&det, factored](Complex s) { return factored ? det.coupling(s) : det(s); };
   const std::array<Complex, 5> corners = {Complex(re_min, im_min), Complex(re_max, im_min),
                                           Complex(re_max, im_max), Complex(re_min, im_max),
                                           Complex(re_min, im_min)};
@@ -214,7 +218,7 @@ Winding windingAround(const LogDeterminant& det, double re_min, double re_max, d
     };
     std::vector<Node> stack;
     // Process segments left to right: keep (t_a, v_a) and a stack of pending right ends.
-    Node left{0.0, det(z0)};
+    Node left{0.0, value(z0)};
     ++out.evaluations;
     if (!left.v.ok) {
       out.ok = false;
@@ -226,7 +230,7 @@ Winding windingAround(const LogDeterminant& det, double re_min, double re_max, d
         out.cap_hit = true;
         return out;
       }
-      stack.push_back({tk, det(z0 + tk * (z1 - z0))});
+      stack.push_back({tk, value(z0 + tk * (z1 - z0))});
       ++out.evaluations;
     }
     while (!stack.empty()) {
@@ -251,21 +255,25 @@ Winding windingAround(const LogDeterminant& det, double re_min, double re_max, d
         return out;
       }
       const double tm = 0.5 * (left.t + right.t);
-      stack.push_back({tm, det(z0 + tm * (z1 - z0))});
+      stack.push_back({tm, value(z0 + tm * (z1 - z0))});
       ++out.evaluations;
     }
   }
   const double turns = total / (2.0 * std::numbers::pi);
   out.winding = static_cast<int>(std::lround(turns));
   if (std::abs(turns - out.winding) > kTol.winding_slack) out.ok = false;
+  if (factored) out.winding += det.zerosOfModesInside(re_min, re_max, im_min, im_max);
   return out;
 }
 
 }  // namespace
 
 Winding windingNumber(const CoupledProblem& problem, double re_min, double re_max, double im_min,
-                      double im_max, double omega_ref, int points_per_edge, int max_evaluations) {
-  return windingAround(LogDeterminant(problem, omega_ref), re_min, re_max, im_min, im_max,
+                      double im_max, double omega_ref, int points_per_edge, int max_evaluations,
+                      bool by_lu) {
+  const detail::DeterminantRoute route =
+      by_lu ? detail::DeterminantRoute::kLu : detail::DeterminantRoute::kAuto;
+  return windingAround(LogDeterminant(problem, omega_ref, route), re_min, re_max, im_min, im_max,
                        points_per_edge, max_evaluations, {});
 }
 
@@ -280,9 +288,10 @@ void confirmNearZeroRoots(const CoupledProblem& problem, const Band& band, doubl
   if (near_zero.empty()) return;
   constexpr double kBoxShare = 0.5;     ///< inner half-width: this share of the tolerance
   constexpr double kOuterMargin = 2.0;  ///< outer half-width: this times the largest candidate
-  // Starting nodes per edge: 24 segments of pi/6 for the double rigid-body root (4 pi around
-  // the box); the phase tracking bisects wherever a segment turns more (windingAround).
-  constexpr int kBoxPointsPerEdge = 6;
+  // Starting nodes per edge (16 segments); the phase tracking bisects wherever a segment
+  // turns more than pi/4 (windingAround; by modes the rigid-body zeros of the uncoupled
+  // factor are counted in closed form and only the coupling factor turns).
+  constexpr int kBoxPointsPerEdge = 4;
   const double inner = kBoxShare * band.nearZeroRadius();
   double outer = inner;
   for (const Complex& z : near_zero) outer = std::max(outer, kOuterMargin * std::abs(z));

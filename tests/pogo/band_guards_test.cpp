@@ -196,8 +196,16 @@ TEST(BandGuards, DirectStartsAreCappedAndReported) {
   EXPECT_EQ(r.status, PogoStatus::kIncomplete);
 }
 
+/// The chain with a dashpot on the pump DOF (non-proportional damping: det T by LU, its phase
+/// tracked whole; by modes the coupling factor alone turns so little that the contour needs
+/// no more than its initial points).
 TEST(BandGuards, ContourCapIsReported) {
-  const CoupledProblem problem = testing::threeMassProblem();
+  const CoupledProblem base = testing::threeMassProblem();
+  MatrixXd c = base.damping();
+  constexpr double kDashpotNsPerM = 5.0e3;
+  c(1, 1) += kDashpotNsPerM;
+  const CoupledProblem problem(base.mass(), c, base.stiffness(), base.dofs(),
+                               [base](Complex s) { return base.impedance(s); });
   const double w = kTwoPi * 60.0;
   constexpr int kCap = 40;  // above the 4 x 9 initial points, below what the contour needs
   const Winding free = windingNumber(problem, -w, w, kTwoPi, w, w, 8, 1000000);

@@ -119,14 +119,16 @@ TEST(ExactMethod, WindingNumberCountsClosedFormRootsMinusPoles) {
         };
         const int expected = static_cast<int>(std::count_if(zeros.begin(), zeros.end(), inside)) -
                              static_cast<int>(std::count_if(poles.begin(), poles.end(), inside));
-        const Winding w = windingNumber(problem, re0, re1, im0, im1, omega_ref, 8);
-        ASSERT_TRUE(w.ok) << c << " " << near << " " << far;
-        EXPECT_EQ(w.winding, expected) << c << " " << near << " " << far;
-        ++checked;
+        for (const bool by_lu : {false, true}) {  // by modes (factored) and by LU
+          const Winding w = windingNumber(problem, re0, re1, im0, im1, omega_ref, 8, 200000, by_lu);
+          ASSERT_TRUE(w.ok) << c << " " << near << " " << far << " lu " << by_lu;
+          EXPECT_EQ(w.winding, expected) << c << " " << near << " " << far << " lu " << by_lu;
+          ++checked;
+        }
       }
     }
   }
-  EXPECT_EQ(checked, 36);
+  EXPECT_EQ(checked, 72);
 }
 
 TEST(ExactMethod, MissingCandidateIsFoundBySearch) {
