@@ -329,6 +329,7 @@ class RootSet {
     root.further_change = r.further_change;
     root.residual = res.relative;
     root.structure_share = res.structure_share;
+    root.mode_shape = res.x;
     root.kind = classify(root.s, band_);
     push(root);
     return true;
@@ -342,6 +343,7 @@ class RootSet {
     root.converged = false;  // not refined
     root.residual = res.relative;
     root.structure_share = res.structure_share;
+    root.mode_shape = res.x;
     root.kind = classify(root.s, band_);  // rigid body only within the near-zero tolerance
     push(root);
   }
@@ -871,6 +873,7 @@ void polishMultiple(const CoupledProblem& problem, const Band& band, const Refin
   root.s = std::abs(r.s.imag()) <= kTol.real_axis * std::abs(r.s) ? Complex(r.s.real(), 0.0) : r.s;
   root.residual = res.relative;
   root.structure_share = res.structure_share;
+  root.mode_shape = res.x;
   root.further_change = r.further_change;
   root.iterations += r.iterations;
 }

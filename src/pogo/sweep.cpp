@@ -137,7 +137,9 @@ class Tracker {
     std::vector<Candidate> candidates;
     for (std::size_t i = 0; i < roots.size(); ++i) {
       if (!tracked(roots[i])) continue;
-      candidates.push_back({i, detail::residualAt(problem, roots[i].s, omega_ref).x});
+      const bool shaped = roots[i].mode_shape.size() == problem.size();
+      candidates.push_back(
+          {i, shaped ? roots[i].mode_shape : detail::residualAt(problem, roots[i].s, omega_ref).x});
     }
     const MatrixXcd mass = problem.mass().cast<Complex>();
     const std::vector<Pair> pairs =

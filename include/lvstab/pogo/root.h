@@ -57,6 +57,9 @@ struct Root {
   std::string origin;
   bool feed_origin = false;    ///< origin is a pole of R (a propulsion-only mode)
   Complex origin_s{0.0, 0.0};  ///< the uncoupled root it continues from (rad/s)
+  /// The null vector x of T(s) (physical DOFs, x = D v of the residual's inverse iteration),
+  /// when the exact method computed it; empty otherwise.
+  VectorXcd mode_shape;
 
   [[nodiscard]] double frequencyHz() const;
   [[nodiscard]] double dampingRatio() const;  ///< -Re s / |s|
