@@ -116,18 +116,29 @@ double poleChange(const VectorXcd& before, const VectorXcd& after) {
   return std::max(oneWay(after, before, false), oneWay(before, after, true));
 }
 
-/// 2-norm condition number of a square matrix. A cheap estimate from the eigenvalues of
-/// M^T M is used while it is below 1e6 (there it is accurate to a few digits); above, the
-/// singular values are computed.
-double conditionNumber(const MatrixXd& m) {
+/// Below this the 2-norm condition number from the eigenvalues of M^T M is accurate to a few
+/// digits; above it the singular values are computed.
+constexpr double kGramConditionLimit = 1e6;
+
+/// The condition number of a square matrix from the eigenvalues of M^T M (cheap), when it is
+/// below kGramConditionLimit; NaN otherwise (the singular values are needed).
+double gramConditionNumber(const MatrixXd& m) {
   if (m.size() == 0) return 1.0;
   const MatrixXd gram = m.transpose() * m;
   const Eigen::SelfAdjointEigenSolver<MatrixXd> eig(gram, Eigen::EigenvaluesOnly);
   const VectorXd& ev = eig.eigenvalues();
   if (eig.info() == Eigen::Success && ev[0] > 0.0) {
     const double estimate = std::sqrt(ev[ev.size() - 1] / ev[0]);
-    if (estimate < 1e6) return estimate;
+    if (estimate < kGramConditionLimit) return estimate;
   }
+  return std::numeric_limits<double>::quiet_NaN();
+}
+
+/// 2-norm condition number of a square matrix: gramConditionNumber while it is below
+/// kGramConditionLimit, otherwise from the singular values.
+double conditionNumber(const MatrixXd& m) {
+  const double estimate = gramConditionNumber(m);
+  if (!std::isnan(estimate)) return estimate;
   const Eigen::JacobiSVD<MatrixXd> svd(m);
   const VectorXd& sv = svd.singularValues();
   const double smallest = sv[sv.size() - 1];
@@ -135,15 +146,18 @@ double conditionNumber(const MatrixXd& m) {
   return sv[0] / smallest;
 }
 
-/// Condition number of a square matrix after scaling its columns to unit norm.
-double scaledConditionNumber(const MatrixXd& m) {
+/// m with its columns scaled to unit norm.
+MatrixXd columnScaled(const MatrixXd& m) {
   MatrixXd scaled = m;
   for (Eigen::Index j = 0; j < scaled.cols(); ++j) {
     const double norm = scaled.col(j).norm();
     if (norm > 0.0) scaled.col(j) /= norm;
   }
-  return conditionNumber(scaled);
+  return scaled;
 }
+
+/// Condition number of a square matrix after scaling its columns to unit norm.
+double scaledConditionNumber(const MatrixXd& m) { return conditionNumber(columnScaled(m)); }
 
 /// Least squares min ||M x - b|| with column scaling, by SVD; returns the condition number
 /// of the column-scaled M.
@@ -209,7 +223,9 @@ class Fitter {
   struct Pass {
     double relative_error = 0.0;     ///< weighted relative RMS error of the current poles
     double worst_entry_error = 0.0;  ///< max over entries of the same, per entry
-    double residue_condition = 0.0;  ///< of the residue problem of the current poles
+    /// Of the residue problem of the current poles; NaN: above kGramConditionLimit, computed
+    /// by residueCondition() only for the pass whose residues are returned.
+    double residue_condition = 0.0;
   };
 
   /// Identifies the residues of `poles` (normalized) and, when `relocate`, the sigma
@@ -300,6 +316,14 @@ class Fitter {
 
   /// Every entry has the same weights (one factorization of the basis per pass).
   [[nodiscard]] bool commonWeights() const { return common_; }
+
+  /// The residue condition number of `pass`, the last identify(): the singular values of the
+  /// column-scaled R11 when the pass left them out (NaN).
+  [[nodiscard]] double residueCondition(const Pass& pass) const {
+    if (!std::isnan(pass.residue_condition)) return pass.residue_condition;
+    return scaledConditionNumber(
+        qr_phi_.matrixQR().topLeftCorner(nb_, nb_).triangularView<Eigen::Upper>());
+  }
 
   /// Residue coefficients (normalized) of the last identify(): nb x entries.
   [[nodiscard]] const MatrixXd& coefficients() const { return coefficients_; }
@@ -409,8 +433,11 @@ class Fitter {
     // solve) is orthonormal to eps * cond(R11 column-scaled) (Skeel); below
     // kTriangularQ1Condition that is cheaper than and as good as forming Q1 from the
     // Householder reflectors, which is done otherwise.
-    const double r11_condition = scaledConditionNumber(
-        qr_phi_.matrixQR().topLeftCorner(nb_, nb_).triangularView<Eigen::Upper>());
+    // The choice needs the condition number only below kTriangularQ1Condition, where the
+    // cheap estimate is accurate; its singular values, when it is above, only for the pass
+    // whose residues are returned (residueCondition).
+    const double r11_condition = gramConditionNumber(
+        columnScaled(qr_phi_.matrixQR().topLeftCorner(nb_, nb_).triangularView<Eigen::Upper>()));
     if (r11_condition < kTriangularQ1Condition) {
       q1_ = phi_;
       qr_phi_.matrixQR()
@@ -930,7 +957,7 @@ VectorFitResult fitImpl(const FrequencyResponse& data, const VectorFitOptions& o
   }
   VectorFitResult result;
   result.model = buildModel(data, poles, fitter.coefficients(), offs, omega_scale);
-  summary.residue_condition_number = final_pass.residue_condition;
+  summary.residue_condition_number = fitter.residueCondition(final_pass);
   summary.claimed_relative_error = final_pass.relative_error;
   summary.iteration = outcome;
   const bool finite = allFinite(result.model);
