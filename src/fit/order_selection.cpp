@@ -64,6 +64,10 @@ void OrderSelectionOptions::validate() const {
   if (growth_iterations < 0) {
     fail(fmt::format("growth_iterations: expected >= 0 (0: no cap), found {}", growth_iterations));
   }
+  if (given_poles_iterations < 0) {
+    fail(fmt::format("given_poles_iterations: expected >= 0 (0: growth_iterations), found {}",
+                     given_poles_iterations));
+  }
   if (max_order < initial_order) {
     fail(fmt::format("max_order: expected >= initial_order ({}), found {}", initial_order,
                      max_order));
@@ -96,6 +100,13 @@ constexpr int kTrialIterations = 1;
 constexpr double kHopelessFactor = 10.0;
 /// Orders whose error is within this factor of the best error are at the noise floor.
 constexpr double kFloorMargin = 1.1;
+
+/// The search starts from given poles of a nearby converged fit
+/// (OrderSelectionOptions::given_poles_iterations).
+bool warmStart(const OrderSelectionOptions& options) {
+  return options.fit.initial_poles.size() > 0 && options.growth_iterations > 0 &&
+         options.given_poles_iterations > 0;
+}
 
 struct Tried {
   int order = 0;
@@ -155,7 +166,9 @@ class OrderSearch {
         omega_(data.omegaRadPerSecond()),
         worst_entry_(options.measure == ErrorMeasure::kWorstEntryRelativeRms),
         cap_(options.growth_iterations),
-        trial_cap_(cap_ > 0 ? std::min(cap_, kTrialIterations) : 0) {
+        trial_cap_(cap_ > 0 ? std::min(cap_, kTrialIterations) : 0),
+        warm_(warmStart(options)),
+        first_cap_(warm_ ? options.given_poles_iterations : cap_) {
     max_order_ = options.max_order;
     while (max_order_ > 1 && minimumSampleCount(max_order_, options.fit.asymptote) > k_)
       --max_order_;
@@ -271,9 +284,11 @@ class OrderSearch {
 
   /// A capped fit continued to convergence (see OrderSelectionOptions::growth_iterations).
   void finish(VectorFitResult& fit) {
+    // The first fit from given poles met the target and no fit was tried since: kept.
+    if (final_steps_ > 0 && out_.steps.size() == final_steps_) return;
     const int fit_order = static_cast<int>(fit.model.order());
     if (cap_ > 0 && fit.summary.status == VectorFitStatus::kMaxIterations &&
-        fit.summary.iterations >= cap_) {
+        fit.summary.iterations >= std::min(cap_, first_cap_)) {
       const VectorFitResult continued =
           run(fit_order, fit.model.poles, "continued to convergence", 0);
       // Relocation does not lower the error monotonically: a capped fit that meets the target
@@ -348,10 +363,25 @@ class OrderSearch {
   /// Growth: from initial_order, pairs at the error peaks until the target is met, max_order
   /// is reached or the noise floor is found. With growth_iterations the fits on the way are
   /// capped (their poles only seed the next order); the chosen one is then run to convergence.
+  /// The first fit: from given poles with given_poles_iterations, capped there; when it meets
+  /// the target it is the search's fit as it is (finish() does not continue it).
+  void firstFit() {
+    const VectorXcd& given = options_.fit.initial_poles;
+    current_ = run(options_.initial_order, given,
+                   given.size() > 0 ? "given initial poles" : "initial poles", first_cap_);
+    if (!(warm_ && meets(current_))) return;
+    final_steps_ = out_.steps.size();
+    if (current_.summary.status == VectorFitStatus::kMaxIterations) {
+      current_.summary.status = VectorFitStatus::kConverged;
+      current_.summary.message = fmt::format(
+          "converged: the {} {:.3e} meets the target {:.1e} after {} relocation(s) of the given "
+          "poles (given_poles_iterations)",
+          measureName(), measured(current_), target_, current_.summary.iterations);
+    }
+  }
+
   void grow() {
-    current_ =
-        run(options_.initial_order, options_.fit.initial_poles,
-            options_.fit.initial_poles.size() > 0 ? "given initial poles" : "initial poles", cap_);
+    firstFit();
     order_ = options_.initial_order;
     best_ = current_;
     while (!meets(current_) && order_ + 2 <= max_order_) {
@@ -548,6 +578,12 @@ class OrderSearch {
   /// Trials below an order that meets the target start from its poles: a smaller order that
   /// can meet it does so within a few iterations.
   const int trial_cap_;
+  /// Given poles of a nearby converged fit: the first fit relocates them at most first_cap_
+  /// times (given_poles_iterations).
+  const bool warm_;
+  const int first_cap_;
+  /// > 0: the steps after a warm first fit that met the target (see firstFit()).
+  std::size_t final_steps_ = 0;
   int max_order_ = 0;
   VectorXd sample_norm_;
   double rms_norm_ = 0.0;

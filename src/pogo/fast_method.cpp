@@ -327,6 +327,10 @@ constexpr double kFitErrorChangeTolerance = 1e-3;
 /// that meets the target is then continued to convergence. On the distributed example this
 /// takes the search from 35 to 7 iterations (14 -> 22 poles) at the same final error.
 constexpr int kGrowthIterations = 1;
+/// Given poles (a sweep's previous time, a dispersion's nominal): one relocation, kept when it
+/// meets the target (a dispersion sample of the default example: 1.2e-2 before, 5e-10 after;
+/// continuing it to convergence doubled the fit's cost for no error that matters).
+constexpr int kGivenPolesIterations = 1;
 /// The starting order: one pair per resonance peak plus what the peaks do not show: two real
 /// poles (H = R/s has one at s = 0 when R(0) != 0) and three pairs (heavily damped propulsion
 /// modes, poles beyond each end of the fitted band); at least this minimum.
@@ -400,6 +404,7 @@ fit::OrderSelectionOptions selectionOptions(const FastOptions& options,
   selection.fit.error_change_tolerance = kFitErrorChangeTolerance;
   selection.prune = false;
   selection.growth_iterations = kGrowthIterations;
+  selection.given_poles_iterations = kGivenPolesIterations;
   selection.initial_order = initialOrderFromPeaks(data, selection.max_order);
   const auto given_order = static_cast<int>(options.initial_poles.size());
   if (given_order >= 1 && given_order <= selection.max_order) {

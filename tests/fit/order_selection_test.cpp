@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 #include <gtest/gtest.h>
 
@@ -94,6 +95,106 @@ TEST(OrderSelection, GivenInitialPolesStartTheSearch) {
   }
 }
 
+/// T1 with every pole's frequency moved by `factor` (residues, D and E kept): a "sample" of
+/// the nominal T1, as a dispersion draws it.
+testcases::KnownResponse movedT1(double factor) {
+  testcases::KnownResponse r = testcases::caseT1();
+  for (Complex& a : r.poles) a *= factor;
+  return r;
+}
+
+/// The search of the POGO fast method (one relocation per growth fit, no pruning).
+OrderSelectionOptions warmSearchOptions() {
+  OrderSelectionOptions options;
+  options.target_relative_rms_error = kTarget;
+  options.initial_order = 2;
+  options.prune = false;
+  options.growth_iterations = 1;
+  options.fit.asymptote = Asymptote::kDE;
+  return options;
+}
+
+/// The largest relative distance from a fitted pole to the nearest closed-form pole.
+double worstPoleDistance(const VectorXcd& fitted, const std::vector<Complex>& exact) {
+  double worst = 0.0;
+  for (Eigen::Index i = 0; i < fitted.size(); ++i) {
+    double nearest = std::numeric_limits<double>::infinity();
+    for (std::size_t j = 0; j < exact.size(); ++j) {
+      const Complex b = exact[j];
+      nearest = std::min(nearest, std::abs(fitted[i] - b) / std::abs(b));
+    }
+    worst = std::max(worst, nearest);
+  }
+  return worst;
+}
+
+/// ||model - data|| / ||data|| over the samples of `data`.
+double relativeMisfit(const RationalModel& model, const FrequencyResponse& data) {
+  const MatrixXcd fitted = evaluateAtSamples(model, data.s);
+  return (fitted - data.samples).norm() / data.samples.norm();
+}
+
+TEST(OrderSelection, GivenPolesOfANearbyResponseNeedOneRelocation) {
+  // The nominal's converged poles start the fit of a sample whose poles moved by 0.5 %: with
+  // given_poles_iterations = 1 one relocation meets the target and is the fit (not continued);
+  // its poles are the sample's closed-form poles and its error, measured against the closed
+  // form between the samples, is within the target's order.
+  constexpr double kMove = 1.005;
+  const FrequencyResponse sample_data = movedT1(kMove).sample(testcases::linearHz(1.0, 500.0, 200));
+  OrderSelectionOptions options = warmSearchOptions();
+  const OrderSelectionResult nominal = selectOrder(t1Data(), options);
+  ASSERT_TRUE(nominal.target_reached) << nominal.fullReport();
+  options.fit.initial_poles = nominal.fit.model.poles;
+  options.initial_order = static_cast<int>(nominal.fit.model.poles.size());
+  // Without the option the capped first fit is continued to convergence: two fits.
+  const OrderSelectionResult continued = selectOrder(sample_data, options);
+  ASSERT_TRUE(continued.target_reached) << continued.fullReport();
+  EXPECT_EQ(continued.steps.size(), 2u) << continued.fullReport();
+
+  options.given_poles_iterations = 1;
+  const OrderSelectionResult warm = selectOrder(sample_data, options);
+  ASSERT_EQ(warm.steps.size(), 1u) << warm.fullReport();
+  EXPECT_EQ(warm.steps[0].action, "given initial poles");
+  EXPECT_EQ(warm.steps[0].iterations, 1);
+  EXPECT_TRUE(warm.target_reached);
+  EXPECT_EQ(warm.order, nominal.order);
+  EXPECT_EQ(warm.fit.summary.status, VectorFitStatus::kConverged) << warm.fit.summary.message;
+  EXPECT_LE(warm.fit.summary.relative_rms_error, kTarget);
+  // A fit of exact rational data at its true order that meets 1e-10 has its poles to ~1e-9.
+  constexpr double kPoleTolerance = 1e-7;
+  EXPECT_LT(worstPoleDistance(warm.fit.model.poles, movedT1(kMove).poles), kPoleTolerance);
+  const testcases::KnownResponse exact = movedT1(kMove);
+  const FrequencyResponse between = exact.sample(testcases::linearHz(2.25, 498.75, 199));
+  constexpr double kOffGridFactor = 10.0;  // off the fitted samples, within this of the target
+  EXPECT_LT(relativeMisfit(warm.fit.model, between), kOffGridFactor * kTarget);
+}
+
+TEST(OrderSelection, GivenPolesThatMissAfterTheirRelocationFallBackToTheSearch) {
+  // Given poles one pair short of the response (T1 without its 250 Hz pair, moved by 0.5 %)
+  // cannot meet the target at their order: the search grows from their relocation as it would
+  // have, to T1's true order, and that fit is continued to convergence.
+  const testcases::KnownResponse exact = movedT1(1.005);
+  std::vector<Complex> short_of_a_pair;
+  for (const Complex& a : testcases::caseT1().poles)
+    if (std::abs(a.imag()) < kTwoPi * 200.0) short_of_a_pair.push_back(a);
+  ASSERT_EQ(short_of_a_pair.size(), 4u);
+  OrderSelectionOptions options = warmSearchOptions();
+  options.fit.initial_poles = Eigen::Map<const VectorXcd>(short_of_a_pair.data(), 4);
+  options.initial_order = 4;
+  options.given_poles_iterations = 1;
+  const OrderSelectionResult r =
+      selectOrder(exact.sample(testcases::linearHz(1.0, 500.0, 200)), options);
+  ASSERT_GE(r.steps.size(), 3u) << r.fullReport();
+  EXPECT_EQ(r.steps[0].action, "given initial poles");
+  EXPECT_GT(r.steps[0].measured_error, kTarget) << r.fullReport();
+  EXPECT_NE(r.steps[1].action.find("added a pair"), std::string::npos) << r.fullReport();
+  EXPECT_EQ(r.steps.back().action, "continued to convergence") << r.fullReport();
+  EXPECT_TRUE(r.target_reached) << r.fullReport();
+  EXPECT_EQ(r.order, 6);
+  EXPECT_LE(r.fit.summary.relative_rms_error, kTarget);
+  EXPECT_EQ(r.fit.summary.status, VectorFitStatus::kConverged) << r.fit.summary.message;
+}
+
 TEST(OrderSelection, CappedGrowthFitsReachTheSameOrderInFewerIterations) {
   OrderSelectionOptions options;
   options.target_relative_rms_error = kTarget;
@@ -118,6 +219,16 @@ TEST(OrderSelection, CappedGrowthFitsReachTheSameOrderInFewerIterations) {
     EXPECT_LE(capped.steps[i].iterations, 1);
   options.growth_iterations = -1;
   EXPECT_THROW((void)selectOrder(t1Data(), options), InputError);
+  options.growth_iterations = 1;
+  options.given_poles_iterations = -1;
+  try {
+    (void)selectOrder(t1Data(), options);
+    FAIL() << "expected InputError";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("given_poles_iterations: expected >= 0"),
+              std::string::npos)
+        << e.what();
+  }
 }
 
 TEST(OrderSelection, OptionsAreValidated) {

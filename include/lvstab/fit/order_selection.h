@@ -50,6 +50,13 @@ struct OrderSelectionOptions {
   /// convergence. 0: every fit runs to its own convergence (max_iterations), as a fit far
   /// from the target may oscillate for all of them, up to 10x slower.
   int growth_iterations = 3;
+  /// > 0 (with growth_iterations > 0): the search starts from given `fit.initial_poles` of an
+  /// earlier converged fit of a nearby response (a sweep's previous time, a dispersion's
+  /// nominal). The first fit relocates them at most this many times (instead of
+  /// growth_iterations); when it meets the target it is the chosen fit as it is (not
+  /// continued to convergence: its error is measured like any other); otherwise the search
+  /// goes on from it as usual. 0: the first fit is a growth fit like the others.
+  int given_poles_iterations = 0;
   /// Options of every fit (asymptote, weighting, tolerances, ...). `order` and
   /// `target_relative_rms_error` are set by the search. `initial_poles`, when given, start
   /// the first fit (exactly initial_order of them, e.g. the poles of an earlier fit); the
