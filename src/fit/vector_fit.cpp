@@ -171,10 +171,21 @@ double solveScaled(const MatrixXd& m, const VectorXd& b, VectorXd& x) {
   return conditionNumber(r);
 }
 
+/// The large matrices of a Fitter, kept from one fit to the next on the same thread (see
+/// fitImpl): a dispersion or a sweep fits the same sizes again and again, and allocating them
+/// afresh (up to 2K x entries (N+1) doubles) cost page faults on every fit. Every entry a fit
+/// reads is written by that fit first.
+struct FitterWorkspace {
+  MatrixXcd basis;
+  MatrixXd phi, q1, work, projection, block, stacked;
+  Eigen::HouseholderQR<MatrixXd> qr_phi, qr_block;
+};
+
 /// Everything one vector-fitting run needs, allocated once (normalized units).
 class Fitter {
  public:
-  Fitter(const FrequencyResponse& data, const VectorFitOptions& options, double omega_scale)
+  Fitter(const FrequencyResponse& data, const VectorFitOptions& options, double omega_scale,
+         FitterWorkspace& workspace)
       : options_(options),
         k_(data.sampleCount()),
         nc_(data.entryCount()),
@@ -182,7 +193,16 @@ class Fitter {
         offs_(asymptoteTerms(options.asymptote)),
         nb_(n_ + offs_),
         s_(data.s / omega_scale),
-        h_(data.samples) {
+        h_(data.samples),
+        basis_(workspace.basis),
+        phi_(workspace.phi),
+        q1_(workspace.q1),
+        work_(workspace.work),
+        projection_(workspace.projection),
+        block_(workspace.block),
+        stacked_(workspace.stacked),
+        qr_phi_(workspace.qr_phi),
+        qr_block_(workspace.qr_block) {
     setUpWeights(data);
     basis_.resize(k_, n_);
     common_ = weights_.cols() == 1;
@@ -194,12 +214,9 @@ class Fitter {
       q1_.resize(2 * k_, nb_);
       work_.resize(2 * k_, nc_ * (n_ + 1));
       projection_.resize(nb_, work_.cols());
-      qr_phi_ = Eigen::HouseholderQR<MatrixXd>(2 * k_, nb_);
-      qr_block_ = Eigen::HouseholderQR<MatrixXd>(2 * k_, n_ + 1);
       householder_workspace_.resize(nb_);
     } else {
       block_.resize(2 * k_, nb_ + n_ + 1);
-      qr_block_ = Eigen::HouseholderQR<MatrixXd>(2 * k_, nb_ + n_ + 1);
     }
     // Relaxation scale (Gustavsen 2006): sqrt(sum_e ||w_e h_e||^2) / K.
     weighted_norm2_ = 0.0;
@@ -506,10 +523,17 @@ class Fitter {
   bool common_ = true;
   double weighted_norm2_ = 0.0;
   double relaxation_scale_ = 0.0;
-  MatrixXcd basis_;
-  MatrixXd phi_, q1_, work_, projection_, block_, stacked_, coefficients_;
+  MatrixXcd& basis_;
+  MatrixXd& phi_;
+  MatrixXd& q1_;
+  MatrixXd& work_;
+  MatrixXd& projection_;
+  MatrixXd& block_;
+  MatrixXd& stacked_;
+  Eigen::HouseholderQR<MatrixXd>& qr_phi_;
+  Eigen::HouseholderQR<MatrixXd>& qr_block_;
+  MatrixXd coefficients_;
   VectorXd entry_error2_, entry_norm2_, householder_workspace_;
-  Eigen::HouseholderQR<MatrixXd> qr_phi_, qr_block_;
 };
 
 /// Builds the model in physical units from normalized poles and coefficients.
@@ -857,7 +881,10 @@ VectorFitResult fitImpl(const FrequencyResponse& data, const VectorFitOptions& o
   VectorXcd poles = initial / omega_scale;
   const int offs = asymptoteTerms(options.asymptote);
 
-  Fitter fitter(data, options, omega_scale);
+  // One workspace per thread: fitImpl runs no parallel work itself, so a thread is in at most
+  // one fit at a time.
+  thread_local FitterWorkspace workspace;
+  Fitter fitter(data, options, omega_scale, workspace);
   VectorFitSummary summary;
   summary.order = options.order;
   summary.sample_count = k;

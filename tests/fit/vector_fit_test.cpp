@@ -135,6 +135,37 @@ TEST(VectorFit, EighteenPolesOverFiveDecades) {
   EXPECT_LT(worstPoleError(truth.poles, result.model.poles), 1e-8);
 }
 
+TEST(VectorFit, AFitDoesNotDependOnTheFitsBeforeItOnItsThread) {
+  // The fit's matrices are kept per thread from one fit to the next (vector_fit.cpp,
+  // FitterWorkspace): T1 fitted, then the wide-band case (other sizes, other weights) and a
+  // larger T1 order, then T1 again gives the first fit bit for bit.
+  const FrequencyResponse t1 = caseT1().sample(linearHz(1.0, 500.0, 200));
+  VectorFitOptions options;
+  options.order = 6;
+  options.asymptote = Asymptote::kDE;
+  const VectorFitResult first = vectorFit(t1, options);
+  VectorFitOptions wide;
+  wide.order = 18;
+  wide.asymptote = Asymptote::kD;
+  wide.weighting = Weighting::kInverseMagnitude;
+  (void)vectorFit(testcases::caseWideBand().sample(testcases::logHz(1.0, 1e5, 100)), wide);
+  VectorFitOptions larger = options;
+  larger.order = 10;
+  (void)vectorFit(t1, larger);
+  const VectorFitResult again = vectorFit(t1, options);
+  ASSERT_EQ(again.model.poles.size(), first.model.poles.size());
+  for (Eigen::Index n = 0; n < first.model.poles.size(); ++n) {
+    EXPECT_EQ(again.model.poles[n], first.model.poles[n]);
+    const auto un = static_cast<std::size_t>(n);
+    EXPECT_TRUE((again.model.residues[un].array() == first.model.residues[un].array()).all());
+  }
+  EXPECT_TRUE((again.model.D.array() == first.model.D.array()).all());
+  EXPECT_TRUE((again.model.E.array() == first.model.E.array()).all());
+  EXPECT_EQ(again.summary.relative_rms_error, first.summary.relative_rms_error);
+  EXPECT_EQ(again.summary.residue_condition_number, first.summary.residue_condition_number);
+  EXPECT_EQ(again.summary.iterations, first.summary.iterations);
+}
+
 TEST(VectorFit, UnderOrderedFitConvergesAndSaysTheTargetIsMissed) {
   const FrequencyResponse data = caseT1().sample(linearHz(1.0, 500.0, 200));
   for (const int order : {2, 3, 4, 5}) {
