@@ -24,9 +24,10 @@ using lvstab::VectorXd;
 namespace fit = lvstab::fit;
 
 /// A response with `order` poles (pairs, plus a real pole for an odd order) spread over
-/// 5 ... 400 Hz, `entries` columns of random residues and D, sampled at `samples`
-/// frequencies from 1 to 500 Hz.
-fit::FrequencyResponse syntheticResponse(int samples, int entries, int order) {
+/// 5 ... 400 Hz (the pairs' times pole_factor), `entries` columns of random residues and D,
+/// sampled at `samples` frequencies from 1 to 500 Hz.
+fit::FrequencyResponse syntheticResponse(int samples, int entries, int order,
+                                         double pole_factor = 1.0) {
   std::mt19937 rng(11);
   std::uniform_real_distribution<double> u(-1.0, 1.0);
   std::vector<Complex> poles;
@@ -34,7 +35,7 @@ fit::FrequencyResponse syntheticResponse(int samples, int entries, int order) {
   const int pairs = order / 2;
   for (int p = 0; p < pairs; ++p) {
     const double f = 5.0 * std::pow(80.0, pairs == 1 ? 0.5 : static_cast<double>(p) / (pairs - 1));
-    const Complex a = kTwoPi * f * Complex(-0.03, 1.0);
+    const Complex a = pole_factor * kTwoPi * f * Complex(-0.03, 1.0);
     poles.push_back(a);
     poles.push_back(std::conj(a));
   }
@@ -188,5 +189,61 @@ void BM_OrderSearch8x1000x20(benchmark::State& state) {
   runOrderSearch(state, 1000, 8, 20, 1e4, state.range(0) == 3 ? 1e-3 : 1e-6);
 }
 BENCHMARK(BM_OrderSearch8x1000x20)->Arg(3)->Arg(6)->Unit(benchmark::kMillisecond)->Iterations(5);
+
+/// The fit of a dispersion sample (the POGO fast method's search and sizes: 64 samples, 8
+/// entries, 22 poles, worst-entry target 1e-8, one relocation per growth fit, no pruning)
+/// from the nominal's poles, the sample's poles 1 % away: the first fit continued to
+/// convergence (given_poles_iterations = 0, the baseline) against kept after one relocation
+/// when it meets the target (= 1), CPU time of each in the same run; `ratio` = baseline / new.
+void BM_OrderSearchFromGivenPoles(benchmark::State& state) {
+  constexpr int kSamples = 64;
+  constexpr int kEntries = 8;
+  constexpr int kOrder = 22;
+  constexpr double kSampleMove = 1.01;
+  fit::OrderSelectionOptions search;
+  search.target_relative_rms_error = 1e-8;
+  search.measure = fit::ErrorMeasure::kWorstEntryRelativeRms;
+  search.prune = false;
+  search.growth_iterations = 1;
+  search.initial_order = kOrder;
+  search.fit.asymptote = fit::Asymptote::kD;
+  const fit::OrderSelectionResult nominal =
+      fit::selectOrder(syntheticResponse(kSamples, kEntries, kOrder), search);
+  if (!nominal.target_reached) {
+    state.SkipWithError("the nominal search did not reach the target");
+    return;
+  }
+  search.fit.initial_poles = nominal.fit.model.poles;
+  search.initial_order = static_cast<int>(nominal.fit.model.poles.size());
+  const fit::FrequencyResponse sample = syntheticResponse(kSamples, kEntries, kOrder, kSampleMove);
+  fit::OrderSelectionOptions kept = search;
+  kept.given_poles_iterations = 1;
+  double continued_s = 0.0;
+  double kept_s = 0.0;
+  double continued_error = 0.0;
+  double kept_error = 0.0;
+  for (auto _ : state) {
+    double t0 = cpuSeconds();
+    const fit::OrderSelectionResult a = fit::selectOrder(sample, search);
+    continued_s += cpuSeconds() - t0;
+    t0 = cpuSeconds();
+    const fit::OrderSelectionResult b = fit::selectOrder(sample, kept);
+    kept_s += cpuSeconds() - t0;
+    benchmark::DoNotOptimize(b.fit.model.poles.data());
+    if (!a.target_reached || !b.target_reached) {
+      state.SkipWithError("a sample's search did not reach the target");
+      break;
+    }
+    continued_error = a.fit.summary.entry_relative_rms_error.maxCoeff();
+    kept_error = b.fit.summary.entry_relative_rms_error.maxCoeff();
+  }
+  const auto n = static_cast<double>(state.iterations());
+  state.counters["continued_ms"] = 1e3 * continued_s / n;
+  state.counters["kept_ms"] = 1e3 * kept_s / n;
+  state.counters["ratio"] = continued_s / kept_s;
+  state.counters["continued_error"] = continued_error;
+  state.counters["kept_error"] = kept_error;
+}
+BENCHMARK(BM_OrderSearchFromGivenPoles)->Unit(benchmark::kMillisecond);
 
 }  // namespace

@@ -5,11 +5,16 @@
 //   build/lvstab_bench --benchmark_filter=Dispersion
 // Counters: seconds_1_thread, seconds_2_threads, speedup (= their ratio), ms_per_sample_1
 // (one thread), extrapolated_10000_s (10,000 samples on 2 threads at the measured rate),
-// load_average_1min. BM_DispersionSample{Text,Vehicle,Analysis}: the parts of one sample (its
+// load_average_1min, and what the run got of the machine: cpu_per_wall_2_threads (CPU seconds
+// of the process per wall second on 2 threads: 2 when both threads ran throughout),
+// cpu_ms_per_sample_1 and cpu_ms_per_sample_2 (equal when the two cores do not slow each other
+// down). BM_DispersionSample{Text,Vehicle,Analysis}: the parts of one sample (its
 // re-emitted text; the vehicle read from the file's text with the values written over their
 // numbers (ModelDocument::sampleText) and, as baseline, from the re-emitted text; its
 // warm-started POGO analysis), CPU time.
 #include <benchmark/benchmark.h>
+
+#include <sys/resource.h>
 
 #include <chrono>
 #include <cstdlib>
@@ -43,10 +48,27 @@ struct Setup {
   }
 };
 
-double secondsFor(const Setup& s, const u::Sampler& sampler, long n, int threads) {
+/// CPU time of the whole process (every thread), user + system.
+double processCpuSeconds() {
+  rusage usage{};
+  getrusage(RUSAGE_SELF, &usage);
+  const auto seconds = [](const timeval& t) {
+    return static_cast<double>(t.tv_sec) + 1e-6 * static_cast<double>(t.tv_usec);
+  };
+  return seconds(usage.ru_utime) + seconds(usage.ru_stime);
+}
+
+struct Timing {
+  double wall_s = 0.0;
+  double cpu_s = 0.0;  ///< of every thread of the process
+};
+
+Timing timeSamples(const Setup& s, const u::Sampler& sampler, long n, int threads) {
+  const double cpu0 = processCpuSeconds();
   const auto t0 = std::chrono::steady_clock::now();
   benchmark::DoNotOptimize(u::runSamples(s.doc, sampler, s.nominal, 0, n, threads));
-  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  return {std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count(),
+          processCpuSeconds() - cpu0};
 }
 
 void BM_DispersionOneVersusTwoThreads(benchmark::State& state) {
@@ -55,12 +77,15 @@ void BM_DispersionOneVersusTwoThreads(benchmark::State& state) {
   options.samples = state.range(0);
   const u::Sampler sampler(setup.spec, options);
   const double load = loadAverage();
-  double t1 = 0.0, t2 = 0.0;
+  Timing one;
+  Timing two;
   for (auto _ : state) {
-    t1 = secondsFor(setup, sampler, options.samples, 1);
-    t2 = secondsFor(setup, sampler, options.samples, 2);
-    state.SetIterationTime(t1 + t2);
+    one = timeSamples(setup, sampler, options.samples, 1);
+    two = timeSamples(setup, sampler, options.samples, 2);
+    state.SetIterationTime(one.wall_s + two.wall_s);
   }
+  const double t1 = one.wall_s;
+  const double t2 = two.wall_s;
   const auto n = static_cast<double>(options.samples);
   state.counters["seconds_1_thread"] = t1;
   state.counters["seconds_2_threads"] = t2;
@@ -68,6 +93,12 @@ void BM_DispersionOneVersusTwoThreads(benchmark::State& state) {
   state.counters["ms_per_sample_1"] = 1e3 * t1 / n;
   state.counters["extrapolated_10000_s"] = t2 / n * kReferenceSamples;
   state.counters["load_average_1min"] = load;
+  // What the two threads got: CPU seconds per wall second of the 2-thread run (2 when both
+  // ran throughout, ~1 when the machine's other load left one core), and the CPU per sample
+  // on 1 and on 2 threads (equal when the cores do not slow each other down).
+  state.counters["cpu_per_wall_2_threads"] = two.cpu_s / t2;
+  state.counters["cpu_ms_per_sample_1"] = 1e3 * one.cpu_s / n;
+  state.counters["cpu_ms_per_sample_2"] = 1e3 * two.cpu_s / n;
 }
 BENCHMARK(BM_DispersionOneVersusTwoThreads)
     ->Arg(200)
