@@ -360,9 +360,6 @@ class OrderSearch {
     return measured(down) <= kFloorMargin * measured(current_);
   }
 
-  /// Growth: from initial_order, pairs at the error peaks until the target is met, max_order
-  /// is reached or the noise floor is found. With growth_iterations the fits on the way are
-  /// capped (their poles only seed the next order); the chosen one is then run to convergence.
   /// The first fit: from given poles with given_poles_iterations, capped there; when it meets
   /// the target it is the search's fit as it is (finish() does not continue it).
   void firstFit() {
@@ -380,6 +377,9 @@ class OrderSearch {
     }
   }
 
+  /// Growth: from initial_order, pairs at the error peaks until the target is met, max_order
+  /// is reached or the noise floor is found. With growth_iterations the fits on the way are
+  /// capped (their poles only seed the next order); the chosen one is then run to convergence.
   void grow() {
     firstFit();
     order_ = options_.initial_order;
