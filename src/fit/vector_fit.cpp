@@ -179,7 +179,19 @@ struct FitterWorkspace {
   MatrixXcd basis;
   MatrixXd phi, q1, work, projection, block, stacked;
   Eigen::HouseholderQR<MatrixXd> qr_phi, qr_block;
+
+  /// The matrices' memory (the QR objects hold copies of phi and of a block at most).
+  [[nodiscard]] std::size_t bytes() const {
+    const Eigen::Index reals =
+        phi.size() + q1.size() + work.size() + projection.size() + block.size() + stacked.size();
+    return sizeof(double) * static_cast<std::size_t>(reals) +
+           sizeof(Complex) * static_cast<std::size_t>(basis.size());
+  }
 };
+
+/// A workspace above this is released after its fit: a one-off large fit (32 entries x 2000
+/// samples x 40 poles: ~45 MB) does not keep its memory for the thread's lifetime.
+constexpr std::size_t kKeptWorkspaceBytes = std::size_t{8} << 20;
 
 /// Everything one vector-fitting run needs, allocated once (normalized units).
 class Fitter {
@@ -992,6 +1004,7 @@ VectorFitResult fitImpl(const FrequencyResponse& data, const VectorFitOptions& o
   }
   classify(options, reason, finite, summary);
   result.summary = std::move(summary);
+  if (workspace.bytes() > kKeptWorkspaceBytes) workspace = FitterWorkspace{};
   return result;
 }
 
