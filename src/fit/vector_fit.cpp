@@ -13,8 +13,8 @@
 #include <Eigen/Eigenvalues>
 #include <Eigen/Householder>
 #include <Eigen/QR>
-#include <Eigen/SVD>
 
+#include "condition_internal.h"
 #include "lvstab/core/error.h"
 #include "lvstab/core/numeric.h"
 #include "src_fit_detail.h"
@@ -116,34 +116,43 @@ double poleChange(const VectorXcd& before, const VectorXcd& after) {
   return std::max(oneWay(after, before, false), oneWay(before, after, true));
 }
 
-/// 2-norm condition number of a square matrix. A cheap estimate from the eigenvalues of
-/// M^T M is used while it is below 1e6 (there it is accurate to a few digits); above, the
-/// singular values are computed.
-double conditionNumber(const MatrixXd& m) {
+/// Below this the 2-norm condition number from the eigenvalues of M^T M is accurate to a few
+/// digits; above it the singular values are computed.
+constexpr double kGramConditionLimit = 1e6;
+
+/// The condition number of a square matrix from the eigenvalues of M^T M (cheap), when it is
+/// below kGramConditionLimit; NaN otherwise (the singular values are needed).
+double gramConditionNumber(const MatrixXd& m) {
   if (m.size() == 0) return 1.0;
   const MatrixXd gram = m.transpose() * m;
   const Eigen::SelfAdjointEigenSolver<MatrixXd> eig(gram, Eigen::EigenvaluesOnly);
   const VectorXd& ev = eig.eigenvalues();
   if (eig.info() == Eigen::Success && ev[0] > 0.0) {
     const double estimate = std::sqrt(ev[ev.size() - 1] / ev[0]);
-    if (estimate < 1e6) return estimate;
+    if (estimate < kGramConditionLimit) return estimate;
   }
-  const Eigen::JacobiSVD<MatrixXd> svd(m);
-  const VectorXd& sv = svd.singularValues();
-  const double smallest = sv[sv.size() - 1];
-  if (!(smallest > 0.0)) return std::numeric_limits<double>::infinity();
-  return sv[0] / smallest;
+  return std::numeric_limits<double>::quiet_NaN();
 }
 
-/// Condition number of a square matrix after scaling its columns to unit norm.
-double scaledConditionNumber(const MatrixXd& m) {
+/// 2-norm condition number of a square matrix: gramConditionNumber while it is below
+/// kGramConditionLimit, otherwise from the singular values (detail::singularValueCondition).
+double conditionNumber(const MatrixXd& m) {
+  const double estimate = gramConditionNumber(m);
+  return std::isnan(estimate) ? detail::singularValueCondition(m) : estimate;
+}
+
+/// m with its columns scaled to unit norm.
+MatrixXd columnScaled(const MatrixXd& m) {
   MatrixXd scaled = m;
   for (Eigen::Index j = 0; j < scaled.cols(); ++j) {
     const double norm = scaled.col(j).norm();
     if (norm > 0.0) scaled.col(j) /= norm;
   }
-  return conditionNumber(scaled);
+  return scaled;
 }
+
+/// Condition number of a square matrix after scaling its columns to unit norm.
+double scaledConditionNumber(const MatrixXd& m) { return conditionNumber(columnScaled(m)); }
 
 /// Least squares min ||M x - b|| with column scaling, by SVD; returns the condition number
 /// of the column-scaled M.
@@ -162,10 +171,33 @@ double solveScaled(const MatrixXd& m, const VectorXd& b, VectorXd& x) {
   return conditionNumber(r);
 }
 
+/// The large matrices of a Fitter, kept from one fit to the next on the same thread (see
+/// fitImpl): a dispersion or a sweep fits the same sizes again and again, and allocating them
+/// afresh (up to 2K x entries (N+1) doubles) cost page faults on every fit. Every entry a fit
+/// reads is written by that fit first.
+struct FitterWorkspace {
+  MatrixXcd basis;
+  MatrixXd phi, q1, work, projection, block, stacked;
+  Eigen::HouseholderQR<MatrixXd> qr_phi, qr_block;
+
+  /// The matrices' memory (the QR objects hold copies of phi and of a block at most).
+  [[nodiscard]] std::size_t bytes() const {
+    const Eigen::Index reals =
+        phi.size() + q1.size() + work.size() + projection.size() + block.size() + stacked.size();
+    return sizeof(double) * static_cast<std::size_t>(reals) +
+           sizeof(Complex) * static_cast<std::size_t>(basis.size());
+  }
+};
+
+/// A workspace above this is released after its fit: a one-off large fit (32 entries x 2000
+/// samples x 40 poles: ~45 MB) does not keep its memory for the thread's lifetime.
+constexpr std::size_t kKeptWorkspaceBytes = std::size_t{8} << 20;
+
 /// Everything one vector-fitting run needs, allocated once (normalized units).
 class Fitter {
  public:
-  Fitter(const FrequencyResponse& data, const VectorFitOptions& options, double omega_scale)
+  Fitter(const FrequencyResponse& data, const VectorFitOptions& options, double omega_scale,
+         FitterWorkspace& workspace)
       : options_(options),
         k_(data.sampleCount()),
         nc_(data.entryCount()),
@@ -173,7 +205,16 @@ class Fitter {
         offs_(asymptoteTerms(options.asymptote)),
         nb_(n_ + offs_),
         s_(data.s / omega_scale),
-        h_(data.samples) {
+        h_(data.samples),
+        basis_(workspace.basis),
+        phi_(workspace.phi),
+        q1_(workspace.q1),
+        work_(workspace.work),
+        projection_(workspace.projection),
+        block_(workspace.block),
+        stacked_(workspace.stacked),
+        qr_phi_(workspace.qr_phi),
+        qr_block_(workspace.qr_block) {
     setUpWeights(data);
     basis_.resize(k_, n_);
     common_ = weights_.cols() == 1;
@@ -185,12 +226,9 @@ class Fitter {
       q1_.resize(2 * k_, nb_);
       work_.resize(2 * k_, nc_ * (n_ + 1));
       projection_.resize(nb_, work_.cols());
-      qr_phi_ = Eigen::HouseholderQR<MatrixXd>(2 * k_, nb_);
-      qr_block_ = Eigen::HouseholderQR<MatrixXd>(2 * k_, n_ + 1);
       householder_workspace_.resize(nb_);
     } else {
       block_.resize(2 * k_, nb_ + n_ + 1);
-      qr_block_ = Eigen::HouseholderQR<MatrixXd>(2 * k_, nb_ + n_ + 1);
     }
     // Relaxation scale (Gustavsen 2006): sqrt(sum_e ||w_e h_e||^2) / K.
     weighted_norm2_ = 0.0;
@@ -209,7 +247,9 @@ class Fitter {
   struct Pass {
     double relative_error = 0.0;     ///< weighted relative RMS error of the current poles
     double worst_entry_error = 0.0;  ///< max over entries of the same, per entry
-    double residue_condition = 0.0;  ///< of the residue problem of the current poles
+    /// Of the residue problem of the current poles; NaN: above kGramConditionLimit, computed
+    /// by residueCondition() only for the pass whose residues are returned.
+    double residue_condition = 0.0;
   };
 
   /// Identifies the residues of `poles` (normalized) and, when `relocate`, the sigma
@@ -300,6 +340,14 @@ class Fitter {
 
   /// Every entry has the same weights (one factorization of the basis per pass).
   [[nodiscard]] bool commonWeights() const { return common_; }
+
+  /// The residue condition number of `pass`, the last identify(): the singular values of the
+  /// column-scaled R11 when the pass left them out (NaN).
+  [[nodiscard]] double residueCondition(const Pass& pass) const {
+    if (!std::isnan(pass.residue_condition)) return pass.residue_condition;
+    return scaledConditionNumber(
+        qr_phi_.matrixQR().topLeftCorner(nb_, nb_).triangularView<Eigen::Upper>());
+  }
 
   /// Residue coefficients (normalized) of the last identify(): nb x entries.
   [[nodiscard]] const MatrixXd& coefficients() const { return coefficients_; }
@@ -409,8 +457,11 @@ class Fitter {
     // solve) is orthonormal to eps * cond(R11 column-scaled) (Skeel); below
     // kTriangularQ1Condition that is cheaper than and as good as forming Q1 from the
     // Householder reflectors, which is done otherwise.
-    const double r11_condition = scaledConditionNumber(
-        qr_phi_.matrixQR().topLeftCorner(nb_, nb_).triangularView<Eigen::Upper>());
+    // The choice needs the condition number only below kTriangularQ1Condition, where the
+    // cheap estimate is accurate; its singular values, when it is above, only for the pass
+    // whose residues are returned (residueCondition).
+    const double r11_condition = gramConditionNumber(
+        columnScaled(qr_phi_.matrixQR().topLeftCorner(nb_, nb_).triangularView<Eigen::Upper>()));
     if (r11_condition < kTriangularQ1Condition) {
       q1_ = phi_;
       qr_phi_.matrixQR()
@@ -484,10 +535,17 @@ class Fitter {
   bool common_ = true;
   double weighted_norm2_ = 0.0;
   double relaxation_scale_ = 0.0;
-  MatrixXcd basis_;
-  MatrixXd phi_, q1_, work_, projection_, block_, stacked_, coefficients_;
+  MatrixXcd& basis_;
+  MatrixXd& phi_;
+  MatrixXd& q1_;
+  MatrixXd& work_;
+  MatrixXd& projection_;
+  MatrixXd& block_;
+  MatrixXd& stacked_;
+  Eigen::HouseholderQR<MatrixXd>& qr_phi_;
+  Eigen::HouseholderQR<MatrixXd>& qr_block_;
+  MatrixXd coefficients_;
   VectorXd entry_error2_, entry_norm2_, householder_workspace_;
-  Eigen::HouseholderQR<MatrixXd> qr_phi_, qr_block_;
 };
 
 /// Builds the model in physical units from normalized poles and coefficients.
@@ -835,7 +893,10 @@ VectorFitResult fitImpl(const FrequencyResponse& data, const VectorFitOptions& o
   VectorXcd poles = initial / omega_scale;
   const int offs = asymptoteTerms(options.asymptote);
 
-  Fitter fitter(data, options, omega_scale);
+  // One workspace per thread: fitImpl runs no parallel work itself, so a thread is in at most
+  // one fit at a time.
+  thread_local FitterWorkspace workspace;
+  Fitter fitter(data, options, omega_scale, workspace);
   VectorFitSummary summary;
   summary.order = options.order;
   summary.sample_count = k;
@@ -930,7 +991,7 @@ VectorFitResult fitImpl(const FrequencyResponse& data, const VectorFitOptions& o
   }
   VectorFitResult result;
   result.model = buildModel(data, poles, fitter.coefficients(), offs, omega_scale);
-  summary.residue_condition_number = final_pass.residue_condition;
+  summary.residue_condition_number = fitter.residueCondition(final_pass);
   summary.claimed_relative_error = final_pass.relative_error;
   summary.iteration = outcome;
   const bool finite = allFinite(result.model);
@@ -943,6 +1004,7 @@ VectorFitResult fitImpl(const FrequencyResponse& data, const VectorFitOptions& o
   }
   classify(options, reason, finite, summary);
   result.summary = std::move(summary);
+  if (workspace.bytes() > kKeptWorkspaceBytes) workspace = FitterWorkspace{};
   return result;
 }
 
