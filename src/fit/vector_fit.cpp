@@ -13,8 +13,8 @@
 #include <Eigen/Eigenvalues>
 #include <Eigen/Householder>
 #include <Eigen/QR>
+#include <Eigen/SVD>
 
-#include "condition_internal.h"
 #include "lvstab/core/error.h"
 #include "lvstab/core/numeric.h"
 #include "src_fit_detail.h"
@@ -135,10 +135,15 @@ double gramConditionNumber(const MatrixXd& m) {
 }
 
 /// 2-norm condition number of a square matrix: gramConditionNumber while it is below
-/// kGramConditionLimit, otherwise from the singular values (detail::singularValueCondition).
+/// kGramConditionLimit, otherwise from the singular values.
 double conditionNumber(const MatrixXd& m) {
   const double estimate = gramConditionNumber(m);
-  return std::isnan(estimate) ? detail::singularValueCondition(m) : estimate;
+  if (!std::isnan(estimate)) return estimate;
+  const Eigen::JacobiSVD<MatrixXd> svd(m);
+  const VectorXd& sv = svd.singularValues();
+  const double smallest = sv[sv.size() - 1];
+  if (!(smallest > 0.0)) return std::numeric_limits<double>::infinity();
+  return sv[0] / smallest;
 }
 
 /// m with its columns scaled to unit norm.
