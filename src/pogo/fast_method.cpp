@@ -9,6 +9,7 @@
 #include <limits>
 #include <memory>
 #include <utility>
+#include <vector>
 
 #include <fmt/format.h>
 #include <Eigen/Dense>
@@ -101,14 +102,123 @@ MatrixXcd ImpedanceFit::derivative(Complex s) const {
   return dr;
 }
 
+namespace {
+
+/// Below this |s - a|^2 the reciprocal 1 / (s - a) is a complex division (range-reduced), above
+/// it conj(s - a) / |s - a|^2 (no overflow of the square for |s - a| up to 1e150).
+constexpr double kDirectReciprocalMinAbs2 = 1e-280;
+constexpr double kDirectReciprocalMaxAbs2 = 1e300;
+
+Complex reciprocal(Complex z) {
+  const double abs2 = std::norm(z);
+  if (abs2 > kDirectReciprocalMinAbs2 && abs2 < kDirectReciprocalMaxAbs2)
+    return Complex(z.real() / abs2, -z.imag() / abs2);
+  return Complex(1.0, 0.0) / z;
+}
+
+/// The fit packed for repeated evaluation: the residues' real and imaginary parts as the
+/// columns of one real matrix (entries x terms), so that R(s) - s M_pq - D_pq and R'(s) - M_pq
+/// are one real product with the terms' complex weights. A conjugate pair (a, conj a) whose
+/// residues are conjugate (c, conj c) is one pair of columns, Re c and Im c:
+///   c / (s - a) + conj(c) / (s - conj a) = Re c (w1 + w2) + Im c i (w1 - w2),
+/// w1 = 1 / (s - a), w2 = 1 / (s - conj a) (R': w^2 in place of w, negated); any other pole
+/// is the columns Re c, Im c with the weights w, i w. The sums are those of
+/// ImpedanceFit::evaluate / derivative in another order (round-off apart, the same values).
+class PackedFit {
+ public:
+  explicit PackedFit(const ImpedanceFit& fit)
+      : rows_(fit.M_pq.rows()),
+        cols_(fit.M_pq.cols()),
+        m_(Eigen::Map<const VectorXd>(fit.M_pq.data(), fit.M_pq.size())),
+        d_(Eigen::Map<const VectorXd>(fit.D_pq.data(), fit.D_pq.size())) {
+    const Eigen::Index entries = rows_ * cols_;
+    std::vector<Eigen::Index> kept;
+    for (Eigen::Index k = 0; k < fit.poles.size(); ++k) {
+      if (fit.residues[static_cast<std::size_t>(k)].cwiseAbs().maxCoeff() > 0.0) kept.push_back(k);
+    }
+    parts_.resize(entries, 2 * static_cast<Eigen::Index>(kept.size()));
+    Eigen::Index column = 0;
+    for (std::size_t i = 0; i < kept.size(); ++i) {
+      const Eigen::Index k = kept[i];
+      const MatrixXcd& c = fit.residues[static_cast<std::size_t>(k)];
+      const Eigen::Map<const VectorXcd> flat(c.data(), entries);
+      parts_.col(column) = flat.real();
+      parts_.col(column + 1) = flat.imag();
+      column += 2;
+      const bool paired = i + 1 < kept.size() && kept[i + 1] == k + 1 &&
+                          fit.poles(k).imag() != 0.0 &&
+                          fit.poles(k + 1) == std::conj(fit.poles(k)) &&
+                          fit.residues[static_cast<std::size_t>(k + 1)] == c.conjugate();
+      terms_.push_back(Term{fit.poles(k), paired});
+      if (paired) ++i;
+    }
+    parts_.conservativeResize(entries, column);  // a pair has two columns, not four
+  }
+
+  [[nodiscard]] MatrixXcd evaluate(Complex s) const {
+    const VectorXcd base = s * m_ + d_;
+    return combine(base, weights(s, false));
+  }
+  [[nodiscard]] MatrixXcd derivative(Complex s) const {
+    const VectorXcd base = m_.cast<Complex>();
+    return combine(base, weights(s, true));
+  }
+
+ private:
+  struct Term {
+    Complex pole;
+    bool pair;  ///< with its conjugate (conjugate residue)
+  };
+
+  /// The weights (terms' columns x {Re, Im}): w (R) or -w^2 (R') per column.
+  [[nodiscard]] MatrixXd weights(Complex s, bool derivative) const {
+    MatrixXd out(parts_.cols(), 2);
+    Eigen::Index column = 0;
+    for (const Term& t : terms_) {
+      Complex w1 = reciprocal(s - t.pole);
+      Complex w2 = t.pair ? reciprocal(s - std::conj(t.pole)) : Complex(0.0, 0.0);
+      if (derivative) {
+        w1 = -w1 * w1;
+        w2 = -w2 * w2;
+      }
+      const Complex on_real = w1 + w2;
+      const Complex on_imag = t.pair ? Complex(0.0, 1.0) * (w1 - w2) : Complex(0.0, 1.0) * w1;
+      out(column, 0) = on_real.real();
+      out(column, 1) = on_real.imag();
+      out(column + 1, 0) = on_imag.real();
+      out(column + 1, 1) = on_imag.imag();
+      column += 2;
+    }
+    return out;
+  }
+
+  [[nodiscard]] MatrixXcd combine(const VectorXcd& base, const MatrixXd& weights) const {
+    const MatrixXd product = parts_ * weights;
+    MatrixXcd r(rows_, cols_);
+    Eigen::Map<VectorXcd> flat(r.data(), rows_ * cols_);
+    flat.real() = base.real() + product.col(0);
+    flat.imag() = base.imag() + product.col(1);
+    return r;
+  }
+
+  Eigen::Index rows_;
+  Eigen::Index cols_;
+  VectorXd m_;  ///< M_pq, column-major
+  VectorXd d_;  ///< D_pq
+  MatrixXd parts_;
+  std::vector<Term> terms_;
+};
+
+}  // namespace
+
 CoupledProblem fittedProblem(const CoupledProblem& problem, const ImpedanceFit& fit) {
-  const auto shared = std::make_shared<const ImpedanceFit>(fit);
+  const auto shared = std::make_shared<const PackedFit>(fit);
   return problem.withImpedance([shared](Complex s) { return shared->evaluate(s); },
                                [shared](Complex s) { return shared->derivative(s); });
 }
 
 CoupledProblem withFittedNewtonDerivative(const CoupledProblem& problem, const ImpedanceFit& fit) {
-  const auto shared = std::make_shared<const ImpedanceFit>(fit);
+  const auto shared = std::make_shared<const PackedFit>(fit);
   return problem.withNewtonDerivative([shared](Complex s) { return shared->derivative(s); });
 }
 
