@@ -21,6 +21,11 @@ struct AugmentedSystem {
 };
 AugmentedSystem buildAugmentedSystem(const CoupledProblem& problem, const ImpedanceFit& fit);
 
+/// R(s) of the fit as the guides evaluate it (fittedProblem): the residues packed once into
+/// one real matrix, each evaluation one product with the terms' weights; the values of
+/// ImpedanceFit::evaluate up to round-off.
+ImpedanceFunction packedEvaluation(const ImpedanceFit& fit);
+
 /// Eigenvalues of the coupled system with a given fit (steps 2–4).
 FastResult solveWithFit(const CoupledProblem& problem, const ImpedanceFit& fit, double omega_ref);
 

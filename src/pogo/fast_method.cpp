@@ -211,6 +211,11 @@ class PackedFit {
 
 }  // namespace
 
+ImpedanceFunction packedEvaluation(const ImpedanceFit& fit) {
+  const auto shared = std::make_shared<const PackedFit>(fit);
+  return [shared](Complex s) { return shared->evaluate(s); };
+}
+
 CoupledProblem fittedProblem(const CoupledProblem& problem, const ImpedanceFit& fit) {
   const auto shared = std::make_shared<const PackedFit>(fit);
   return problem.withImpedance([shared](Complex s) { return shared->evaluate(s); },

@@ -12,6 +12,7 @@
 #include <Eigen/Dense>
 #include <Eigen/Eigenvalues>
 
+#include "fast_internal.h"
 #include "lvstab/core/balance.h"
 #include "lvstab/core/numeric.h"
 #include "lvstab/propulsion/state_space.h"
@@ -96,6 +97,7 @@ ImpedanceFit impedanceFitOf(const propulsion::LumpedStateSpace& ss, const Modal&
 /// max over the check points of ||R_fit - R||_F / ||R||_F (R: the network's own route).
 double checkedError(const propulsion::Network& network, const ImpedanceFit& fit, const Band& band,
                     int& points) {
+  const ImpedanceFunction evaluate = packedEvaluation(fit);
   const double w0 = kCheckFminShare * band.omegaMin();
   const double w1 = kCheckFmaxShare * band.omegaMax();
   double worst = 0.0;
@@ -107,7 +109,7 @@ double checkedError(const propulsion::Network& network, const ImpedanceFit& fit,
       const Complex s(sigma, lo + (hi - lo) * i / (kCheckPointsPerLine - 1));
       const MatrixXcd r = network.velocityImpedance(s);
       const double scale = r.norm();
-      const double d = (fit.evaluate(s) - r).norm();
+      const double d = (evaluate(s) - r).norm();
       const double relative = scale > 0.0 ? d / scale : d;
       ++points;
       if (!std::isfinite(relative)) return std::numeric_limits<double>::infinity();
