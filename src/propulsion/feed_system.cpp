@@ -33,6 +33,8 @@ std::string where(std::size_t index, const Element& e) {
 
 namespace detail {
 
+Complex sweepQuotient(Complex num, Complex den) { return num / den; }
+
 void requirePositive(double value, const std::string& what) {
   if (!(value > 0.0) || !std::isfinite(value)) {
     throw InputError(fmt::format("{}: expected a positive number, found {}", what, value));

@@ -25,6 +25,10 @@ constexpr double kAxisTolerance = 1e-9;
 // evaluated by their Taylor series (velocityImpedance).
 constexpr double kLineSeriesBelowAbsW = 1e-4;
 
+/// num / den as the sweeps divide (feed_system.cpp is compiled with GCC's -fcx-fortran-rules,
+/// src/propulsion/CMakeLists.txt): for the tests, which compare it with operator/.
+Complex sweepQuotient(Complex num, Complex den);
+
 // ---- checks and s-independent coefficients (defined in feed_system.cpp).
 
 /// InputError "<what>: expected a positive number, found <value>" unless 0 < value < inf.
