@@ -11,6 +11,8 @@
 
 #include <benchmark/benchmark.h>
 
+#include "lvstab/model/pogo_analysis.h"
+#include "lvstab/model/scheduled_vehicle.h"
 #include "lvstab/model/vehicle.h"
 #include "lvstab/pogo/sweep.h"
 #include "lvstab/pogo/vehicle.h"
@@ -84,6 +86,42 @@ void BM_PogoSweep151(benchmark::State& state) {
       static_cast<double>(cold_iterations) / static_cast<double>(s.problems.size());
 }
 BENCHMARK(BM_PogoSweep151)->Arg(1)->Arg(0)->Unit(benchmark::kMillisecond)->Iterations(1);
+
+/// The same against a model whose feed system moves with time too
+/// (examples/stage1_pogo_sweep.yaml: tank-bottom masses, liquid heights, pump inlet pressure
+/// over the burn), without margins: every time's fit relocates the previous poles once.
+void BM_PogoSweepScheduled151(benchmark::State& state) {
+  const model::ScheduledVehicle v = model::ScheduledVehicle::load(
+      std::string(LVSTAB_SOURCE_DIR) + "/examples/stage1_pogo_sweep.yaml");
+  const std::vector<double> times = pogo::sweepTimes(0.0, 1.0, kBurnS);
+  std::vector<pogo::CoupledProblem> problems;
+  for (const double t : times) problems.push_back(pogo::coupledProblem(v.at(t)));
+  pogo::PogoOptions options = pogo::resolveOptions(v.at(times.front()), pogo::Overrides{});
+  options.method = pogo::Method::kExact;
+  options.margins = pogo::MarginScope::kNone;
+  const auto t_separate = std::chrono::steady_clock::now();
+  for (const pogo::CoupledProblem& p : problems)
+    benchmark::DoNotOptimize(pogo::analyze(p, options));
+  const double separate_s = secondsSince(t_separate);
+  pogo::SweepOptions so;
+  so.times_s = times;
+  so.margins = options.margins;
+  double sweep_s = 0.0;
+  double iterations = 0.0;
+  for (auto _ : state) {
+    const auto t0 = std::chrono::steady_clock::now();
+    const pogo::SweepResult r = pogo::sweep(
+        [&problems](double t) { return problems[static_cast<std::size_t>(std::lround(t))]; },
+        options, so);
+    sweep_s = secondsSince(t0);
+    iterations = r.meanFitIterations();
+  }
+  state.counters["sweep_ms"] = 1e3 * sweep_s;
+  state.counters["separate_ms"] = 1e3 * separate_s;
+  state.counters["sweep_over_separate"] = sweep_s / separate_s;
+  state.counters["fit_iterations_per_time"] = iterations;
+}
+BENCHMARK(BM_PogoSweepScheduled151)->Unit(benchmark::kMillisecond)->Iterations(1);
 
 }  // namespace
 

@@ -364,6 +364,17 @@ class OrderSearch {
   /// the target it is the search's fit as it is (finish() does not continue it).
   void firstFit() {
     const VectorXcd& given = options_.fit.initial_poles;
+    if (warm_ && options_.given_poles_residues_first) {
+      // Given poles that meet the target as they are (a sweep's time whose R did not move):
+      // their residues alone are the fit, no relocation.
+      VectorFitResult kept =
+          run(options_.initial_order, given, "given initial poles (residues only)", 0, true);
+      if (meets(kept)) {
+        current_ = std::move(kept);
+        final_steps_ = out_.steps.size();
+        return;
+      }
+    }
     current_ = run(options_.initial_order, given,
                    given.size() > 0 ? "given initial poles" : "initial poles", first_cap_);
     if (!(warm_ && meets(current_))) return;

@@ -520,6 +520,7 @@ fit::OrderSelectionOptions selectionOptions(const FastOptions& options,
   selection.prune = false;
   selection.growth_iterations = kGrowthIterations;
   selection.given_poles_iterations = kGivenPolesIterations;
+  selection.given_poles_residues_first = options.initial_poles_residues_first;
   selection.initial_order = initialOrderFromPeaks(data, selection.max_order);
   const auto given_order = static_cast<int>(options.initial_poles.size());
   if (given_order >= 1 && given_order <= selection.max_order) {

@@ -392,6 +392,10 @@ std::vector<Coalescence> findCoalescences(const SweepResult& r, double share) {
 
 }  // namespace
 
+/// A sweep whose fits relocate (R moves with time) tries the previous poles' residues alone
+/// again every this many times (R may stop moving, e.g. after a table's last time).
+constexpr std::size_t kResiduesRetryEvery = 16;
+
 SweepResult sweep(const ProblemAtTime& problem_at, const PogoOptions& options,
                   const SweepOptions& sweep_options) {
   options.validate();
@@ -420,6 +424,12 @@ SweepResult sweep(const ProblemAtTime& problem_at, const PogoOptions& options,
     }
     if (sweep_options.warm_start && step.result.fast && step.result.status != PogoStatus::kFailed) {
       step_options.fast.initial_poles = significantPoles(step.result.fast->fit);
+      // The previous poles' residues alone are tried first on the next time after the first
+      // time and while that keeps working (an R that does not move); after a time whose fit
+      // relocated (R moved) the next relocates at once instead of paying a residue pass that
+      // misses, and the residues are tried again every kResiduesRetryEvery times.
+      step_options.fast.initial_poles_residues_first =
+          k == 0 || step.fit_iterations == 0 || (k + 1) % kResiduesRetryEvery == 0;
       step_options.extra_starts.clear();
       for (const Root& r : step.result.roots)
         if (tracked(r)) step_options.extra_starts.push_back(r.s);

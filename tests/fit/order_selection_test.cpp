@@ -156,6 +156,16 @@ TEST(OrderSelection, GivenPolesOfANearbyResponseNeedOneRelocation) {
   ASSERT_EQ(warm.steps.size(), 1u) << warm.fullReport();
   EXPECT_EQ(warm.steps[0].action, "given initial poles");
   EXPECT_EQ(warm.steps[0].iterations, 1);
+  // Their residues alone tried first (given_poles_residues_first): they miss (the poles
+  // moved), then the same one relocation.
+  OrderSelectionOptions residues_first = options;
+  residues_first.given_poles_residues_first = true;
+  const OrderSelectionResult tried = selectOrder(sample_data, residues_first);
+  ASSERT_EQ(tried.steps.size(), 2u) << tried.fullReport();
+  EXPECT_EQ(tried.steps[0].action, "given initial poles (residues only)");
+  EXPECT_GT(tried.steps[0].measured_error, kTarget);
+  EXPECT_EQ(tried.steps[1].action, "given initial poles");
+  EXPECT_EQ(tried.fit.model.poles, warm.fit.model.poles);
   EXPECT_TRUE(warm.target_reached);
   EXPECT_EQ(warm.order, nominal.order);
   EXPECT_EQ(warm.fit.summary.status, VectorFitStatus::kConverged) << warm.fit.summary.message;
@@ -167,6 +177,27 @@ TEST(OrderSelection, GivenPolesOfANearbyResponseNeedOneRelocation) {
   const FrequencyResponse between = exact.sample(testcases::linearHz(2.25, 498.75, 199));
   constexpr double kOffGridFactor = 10.0;  // off the fitted samples, within this of the target
   EXPECT_LT(relativeMisfit(warm.fit.model, between), kOffGridFactor * kTarget);
+}
+
+TEST(OrderSelection, GivenPolesThatStillFitNeedNoRelocation) {
+  // The nominal's converged poles start the fit of the same response (a sweep's time whose R
+  // did not move), their residues tried first (given_poles_residues_first): they meet the
+  // target, no relocation (0 iterations, one step), and the fit is the closed form's.
+  OrderSelectionOptions options = warmSearchOptions();
+  const OrderSelectionResult nominal = selectOrder(t1Data(), options);
+  ASSERT_TRUE(nominal.target_reached) << nominal.fullReport();
+  options.fit.initial_poles = nominal.fit.model.poles;
+  options.initial_order = static_cast<int>(nominal.fit.model.poles.size());
+  options.given_poles_iterations = 1;
+  options.given_poles_residues_first = true;
+  const OrderSelectionResult warm = selectOrder(t1Data(), options);
+  ASSERT_EQ(warm.steps.size(), 1u) << warm.fullReport();
+  EXPECT_EQ(warm.steps[0].action, "given initial poles (residues only)");
+  EXPECT_EQ(warm.steps[0].iterations, 0);
+  EXPECT_TRUE(warm.target_reached);
+  EXPECT_LE(warm.fit.summary.relative_rms_error, kTarget);
+  constexpr double kPoleTolerance = 1e-7;
+  EXPECT_LT(worstPoleDistance(warm.fit.model.poles, testcases::caseT1().poles), kPoleTolerance);
 }
 
 TEST(OrderSelection, GivenPolesThatMissAfterTheirRelocationFallBackToTheSearch) {

@@ -201,6 +201,10 @@ TEST(Sweep, DefaultExampleEveryTimeEqualsAOneTimeAnalysisWithOneOrTwoFitIteratio
   // cold order search on this example needs about as few: its first order meets the target).
   EXPECT_LE(r.meanFitIterations(), 2.0) << r.briefReport();
   EXPECT_GE(cold_iterations, static_cast<int>(r.steps.size()));
+  // R does not move with time here: after the first time the previous poles' residues alone
+  // meet the target (no relocation), and the roots are still the one-time analyses' above.
+  for (std::size_t k = 1; k < r.steps.size(); ++k)
+    EXPECT_EQ(r.steps[k].fit_iterations, 0) << "t = " << r.steps[k].time_s;
   // Every band root of every time belongs to a tracked mode.
   for (const SweepStep& step : r.steps)
     for (std::size_t i = 0; i < step.result.roots.size(); ++i)

@@ -57,6 +57,11 @@ struct OrderSelectionOptions {
   /// continued to convergence: its error is measured like any other); otherwise the search
   /// goes on from it as usual. 0: the first fit is a growth fit like the others.
   int given_poles_iterations = 0;
+  /// With given poles (given_poles_iterations > 0): first their residues alone, no
+  /// relocation; when that meets the target it is the chosen fit (a sweep's time whose R did
+  /// not move since the last). Costs one residue pass when it does not: a sweep sets it only
+  /// while it keeps succeeding (pogo/sweep.h).
+  bool given_poles_residues_first = false;
   /// Options of every fit (asymptote, weighting, tolerances, ...). `order` and
   /// `target_relative_rms_error` are set by the search. `initial_poles`, when given, start
   /// the first fit (exactly initial_order of them, e.g. the poles of an earlier fit); the

@@ -43,6 +43,9 @@ struct FastOptions {
   /// previous time of a sweep, pogo/sweep.h), in the fit::RationalModel layout; empty: the
   /// search starts from its own poles. Ignored with fit_order > 0 or above max_fit_order.
   VectorXcd initial_poles;
+  /// With initial_poles: try their residues alone before relocating them
+  /// (fit::OrderSelectionOptions::given_poles_residues_first; set by the sweep).
+  bool initial_poles_residues_first = false;
   /// R(s) of this problem's lumped network from its state space (state_space_fit.h): with
   /// fit_order 0 it replaces the fit (steps 2-4 unchanged). Set by pogo::analyze(vehicle) for
   /// a general lumped network; valid only for the network it was built from.
