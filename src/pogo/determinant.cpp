@@ -106,17 +106,22 @@ LogDet LogDeterminant::coupling(Complex s) const {
   return byModes(s, false);
 }
 
-int LogDeterminant::zerosOfModesInside(double re_min, double re_max, double im_min,
-                                       double im_max) const {
-  int n = 0;
+std::vector<Complex> LogDeterminant::zerosOfModes() const {
+  std::vector<Complex> out;
   for (Eigen::Index i = 0; i < stiffness_.size(); ++i) {
     // z^2 + c z + k = 0, z = s / omega_ref
     const Complex root = std::sqrt(Complex(damping_(i) * damping_(i) - 4.0 * stiffness_(i), 0.0));
-    for (const Complex z : {0.5 * (-damping_(i) + root), 0.5 * (-damping_(i) - root)}) {
-      const Complex s = omega_ref_ * z;
-      if (s.real() > re_min && s.real() < re_max && s.imag() > im_min && s.imag() < im_max) ++n;
-    }
+    out.push_back(omega_ref_ * 0.5 * (-damping_(i) + root));
+    out.push_back(omega_ref_ * 0.5 * (-damping_(i) - root));
   }
+  return out;
+}
+
+int LogDeterminant::zerosOfModesInside(double re_min, double re_max, double im_min,
+                                       double im_max) const {
+  int n = 0;
+  for (const Complex& s : zerosOfModes())
+    if (s.real() > re_min && s.real() < re_max && s.imag() > im_min && s.imag() < im_max) ++n;
   return n;
 }
 

@@ -2,6 +2,8 @@
 // (not installed; src/pogo and the tests only).
 #pragma once
 
+#include <vector>
+
 #include "lvstab/pogo/coupled_problem.h"
 
 namespace lvstab::pogo::detail {
@@ -42,6 +44,8 @@ class LogDeterminant {
   /// [re_min, re_max] x [im_min, im_max] (modal route only).
   [[nodiscard]] int zerosOfModesInside(double re_min, double re_max, double im_min,
                                        double im_max) const;
+  /// The zeros of prod_i d_i(s), rad/s (modal route only; empty otherwise).
+  [[nodiscard]] std::vector<Complex> zerosOfModes() const;
   /// log det T^(s) by the LU of T^(s) (the reference route).
   [[nodiscard]] LogDet byLu(Complex s) const;
   /// True when the modal route is used.

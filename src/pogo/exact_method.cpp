@@ -478,7 +478,9 @@ std::optional<int> rootMultiplicity(const CoupledProblem& problem, Complex z,
     if (!sameRoot(q, z, omega_ref)) h = std::min(h, kTol.multiplicity_neighbour * std::abs(q - z));
   const Winding w =
       windingNumber(problem, z.real() - h, z.real() + h, z.imag() - h, z.imag() + h, omega_ref,
-                    kTol.multiplicity_points, kTol.multiplicity_evaluations);
+                    kTol.multiplicity_points, kTol.multiplicity_evaluations,
+                    true);  // by LU: an uncoupled structural root (a pole of the modal route's
+                            // coupling factor) may sit next to a weakly coupled root
   if (!w.ok || w.winding < 1) return std::nullopt;
   return w.winding;
 }
@@ -761,7 +763,13 @@ Completeness countInRegion(const CoupledProblem& problem, const ImpedanceFit& fi
       poleOfR(problem, fit, region, roots.values(), omega_ref, unconfirmed_inside, c.message);
   std::vector<Complex> known = roots.values();
   for (const RefinedPole& p : poles) known.push_back(p.p);
-  if (!placeRegion(band, known, region)) {
+  // By modes the coupling factor has poles at the uncoupled structural roots: the edges stay
+  // clear of them too, and they get nodes where they are near an edge (edgeNodes).
+  const LogDeterminant det(problem, omega_ref);
+  std::vector<Complex> near_edges = known;
+  if (det.modal())
+    for (const Complex& z : det.zerosOfModes()) near_edges.push_back(z);
+  if (!placeRegion(band, near_edges, region)) {
     c.cap_hit = true;
     c.message += fmt::format(
         "the edges of the region could not be placed clear of every known root within {} "
@@ -778,8 +786,8 @@ Completeness countInRegion(const CoupledProblem& problem, const ImpedanceFit& fi
     c.poles.push_back(p.p);
   }
   const Winding w =
-      windingAround(LogDeterminant(problem, omega_ref), region.re0, region.re1, region.im0,
-                    region.im1, options.contour_points, options.max_contour_evaluations, known);
+      windingAround(det, region.re0, region.re1, region.im0, region.im1, options.contour_points,
+                    options.max_contour_evaluations, near_edges);
   c.contour_evaluations = w.evaluations;
   c.winding = w.winding;
   c.count = w.winding + c.poles_inside;

@@ -310,6 +310,28 @@ TEST(ExactMethod, DoubleRootSemisimpleOrDefectiveIsListedTwice) {
   }
 }
 
+/// The one-mode line whose uncoupled structural root lies exactly on the upper edge of the
+/// band region (Im s = 2 pi fmax): by modes the contour tracks the coupling factor, which has
+/// a pole there; the edges are placed clear of the uncoupled roots as of the known ones, and
+/// the count is complete.
+TEST(ExactMethod, UncoupledStructuralRootOnAnEdgeLeavesTheCountComplete) {
+  const Band band = band30();
+  testing::OneModeLine line;
+  constexpr double kZeta = 0.02;
+  const double omega_n = band.omegaMax() / std::sqrt(1.0 - kZeta * kZeta);
+  line.c = 2.0 * kZeta * omega_n * line.m;
+  line.k = line.m * omega_n * omega_n;
+  const CoupledProblem problem = line.problem();
+  const FastResult fast = solveFast(problem, band, FastOptions{});
+  const ExactResult exact = refineAndCount(problem, fast.eigenvalues, fast.fit, band, {});
+  EXPECT_EQ(exact.completeness.status, CompletenessStatus::kComplete) << exact.completeness.message;
+  for (const Complex& z : line.exactRoots()) {
+    if (!(z.imag() > band.omegaMin() && z.imag() < exact.completeness.region_im_max)) continue;
+    EXPECT_TRUE(relativelyNear(nearest(values(exact.roots, RootKind::kBand), z), z, kRootTolerance))
+        << z;
+  }
+}
+
 TEST(ExactMethod, IterationCapGivesNotConverged) {
   const testing::OneModeLine line;
   const CoupledProblem problem = line.problem();
