@@ -14,6 +14,7 @@
 #include <fmt/format.h>
 #include <Eigen/Dense>
 #include <Eigen/Eigenvalues>
+#include <Eigen/QR>
 #include <Eigen/SVD>
 
 #include "determinant_internal.h"
@@ -83,6 +84,7 @@ struct Tolerances {
   int multiplicity_points = 8;          ///< starting nodes per edge
   int multiplicity_evaluations = 4000;  ///< cap on det T evaluations per root
   double null_share = 1e-7;    ///< sigma_i(T^) below this sigma_1: in the null space of a root
+  int null_iterations = 4;     ///< inverse-iteration steps for the null bases (nullBasis)
   double simple_gap = 1e-6;    ///< sigma_{n-1}(T^) above this sigma_1: a one-dimensional null space
   double simple_slope = 1e-6;  ///< |u^H T^' v| |z| above this sigma_1: a simple zero of det T
   // Placement of the region.
@@ -439,19 +441,45 @@ std::vector<Complex> refineCandidates(const CoupledProblem& problem,
 /// Polynomials, ch. 7; Guttel and Tisseur, Acta Numerica 2017, sec. 2). nullopt when the null
 /// space has no clear gap or the k x k matrix is nearly singular (a defective root): the
 /// winding decides.
+/// n x k starting vectors of unit modulus entries at golden-angle phases (fixed, so the
+/// result is reproducible; no start is deficient in a null space in practice).
+MatrixXcd goldenStart(Eigen::Index n, Eigen::Index k) {
+  constexpr double kGoldenAngle = 2.399963229728653;
+  MatrixXcd x(n, k);
+  for (Eigen::Index j = 0; j < k; ++j)
+    for (Eigen::Index i = 0; i < n; ++i)
+      x(i, j) = std::polar(1.0, kGoldenAngle * static_cast<double>(i * k + j + 1));
+  return x;
+}
+
+/// An orthonormal basis of the right (or, `left`, the left) null space of T from `start`, by
+/// kTol.null_iterations steps of subspace inverse iteration with the LU of T (T^-1 or T^-H,
+/// orthonormalized by QR after each). nullopt when a step is not finite (T exactly singular).
+std::optional<MatrixXcd> nullBasis(const Eigen::PartialPivLU<MatrixXcd>& lu,
+                                   const Eigen::Ref<const MatrixXcd>& start, bool left) {
+  MatrixXcd x = start;
+  for (int step = 0; step < kTol.null_iterations; ++step) {
+    const MatrixXcd y = left ? MatrixXcd(lu.adjoint().solve(x)) : MatrixXcd(lu.solve(x));
+    if (!y.allFinite()) return std::nullopt;
+    const Eigen::HouseholderQR<MatrixXcd> qr(y);
+    x = qr.householderQ() * MatrixXcd::Identity(y.rows(), y.cols());
+  }
+  return x;
+}
+
 std::optional<int> certifiedMultiplicity(const CoupledProblem& problem, Complex z,
                                          double omega_ref) {
   MatrixXcd t;
   MatrixXcd dt;
   problem.assembleScaledForNewtonStep(z, omega_ref, t, dt);
   if (!t.allFinite() || !dt.allFinite() || t.rows() < 2) return std::nullopt;
-  // sigma_i^2 as the eigenvalues of T^H T (and of T T^H for the left vectors), ascending:
-  // absolute error ~ n eps sigma_1^2, so sigma_i is resolved down to ~1e-7 sigma_1, the
-  // null_share below which it counts as zero; the gap test at simple_gap = 1e-6 is well
-  // within. Two Hermitian eigensolves cost a tenth of a complex Jacobi SVD.
+  // sigma_i^2 as the eigenvalues of T^H T, ascending: absolute error ~ n eps sigma_1^2, so
+  // sigma_i is resolved down to ~1e-7 sigma_1, the null_share below which it counts as zero;
+  // the gap test at simple_gap = 1e-6 is well within. The null bases then by inverse
+  // iteration with one LU of T (nullBasis): accurate to the ratio sigma_n / sigma_{n-k} per
+  // step, where the eigenvectors of T^H T are only to eps (sigma_1 / sigma_{n-k})^2.
   const Eigen::SelfAdjointEigenSolver<MatrixXcd> right(t.adjoint() * t);
-  const Eigen::SelfAdjointEigenSolver<MatrixXcd> left(t * t.adjoint());
-  if (right.info() != Eigen::Success || left.info() != Eigen::Success) return std::nullopt;
+  if (right.info() != Eigen::Success) return std::nullopt;
   const VectorXd& lambda = right.eigenvalues();
   const Eigen::Index n = lambda.size();
   const double sigma1_sq = lambda(n - 1);
@@ -461,9 +489,11 @@ std::optional<int> certifiedMultiplicity(const CoupledProblem& problem, Complex 
   Eigen::Index k = 1;  // the root itself: sigma_n is its backward error
   while (k < n - 1 && lambda(k) <= null_sq) ++k;
   if (!(lambda(k) > gap_sq)) return std::nullopt;
-  const MatrixXcd v = right.eigenvectors().leftCols(k);
-  const MatrixXcd u = left.eigenvectors().leftCols(k);
-  const MatrixXcd slope = u.adjoint() * dt * v;
+  const Eigen::PartialPivLU<MatrixXcd> lu(t);
+  const std::optional<MatrixXcd> v = nullBasis(lu, right.eigenvectors().leftCols(k), false);
+  const std::optional<MatrixXcd> u = nullBasis(lu, goldenStart(n, k), true);
+  if (!v || !u) return std::nullopt;  // T(z) exactly singular in floating point: the winding
+  const MatrixXcd slope = u->adjoint() * dt * *v;
   const Eigen::JacobiSVD<MatrixXcd> s_svd(slope);
   const double smallest = s_svd.singularValues()(k - 1) * std::abs(z);  // dimensionless
   if (!(smallest > kTol.simple_slope * std::sqrt(sigma1_sq))) return std::nullopt;
