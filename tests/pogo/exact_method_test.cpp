@@ -288,11 +288,14 @@ struct LineAndTwinOscillators {
 
 /// The multiplicity of a double root from the null space of T(z) (semisimple) or, when that
 /// certificate does not hold (defective), from the winding of det T around it: listed twice
-/// at the closed-form root either way, and the count complete.
+/// at the closed-form root either way, and the count complete. The defective coupling gamma
+/// from 300 down to 3e-4 N s/m takes the Jordan pair's second singular value of T(z) down
+/// towards the certificate's gap threshold, where null vectors accurate only to ~1e-4 would
+/// certify the defective root simple (and the count would miss one).
 TEST(ExactMethod, DoubleRootSemisimpleOrDefectiveIsListedTwice) {
   constexpr double kSemisimpleTolerance = 1e-10;  // a semisimple root is well conditioned
   constexpr double kDefectiveTolerance = 1e-6;    // a Jordan pair: ~ sqrt(eps) conditioning
-  for (const double gamma : {0.0, 300.0}) {
+  for (const double gamma : {0.0, 300.0, 3.0, 0.03, 3e-4}) {
     LineAndTwinOscillators twin;
     twin.gamma = gamma;
     const CoupledProblem problem = twin.problem();
