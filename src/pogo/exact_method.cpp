@@ -425,33 +425,6 @@ std::vector<Complex> refineCandidates(const CoupledProblem& problem,
   return not_converged;
 }
 
-/// Multiplicity of the root z of det T: the winding of det T around a square centred on z,
-/// clear of every other root and pole of det T (`neighbours`). Identical branches on identical
-/// structural nodes give multiple roots (the modes of the branches against one another, one
-/// per independent pattern); the count Z counts them with their multiplicity. nullopt when
-/// the phase cannot be tracked.
-/// A certificate of the multiplicity k of the root z of det T, from T^(z) and T^'(z) alone: a
-/// k-dimensional null space (sigma_{n-k+1..n} below kTol.null_share sigma_1, sigma_{n-k} above
-/// kTol.simple_gap sigma_1) with left and right bases U, V (n x k) and U^H T' V nonsingular.
-/// Then every Jordan chain of the holomorphic T at z has length 1 (semisimple), and det T has
-/// a zero of order exactly k there. For k = 1 this is Jacobi's formula: adj T(z) = c v u^H with
-/// c != 0, so (det T)'(z) = c u^H T' v != 0. For k > 1 (identical branches on identical nodes:
-/// the modes of the branches against one another), the local Smith form of T has k factors
-/// (s - z) exactly when U^H T' V is nonsingular (Gohberg, Lancaster and Rodman, Matrix
-/// Polynomials, ch. 7; Guttel and Tisseur, Acta Numerica 2017, sec. 2). nullopt when the null
-/// space has no clear gap or the k x k matrix is nearly singular (a defective root): the
-/// winding decides.
-/// n x k starting vectors of unit modulus entries at golden-angle phases (fixed, so the
-/// result is reproducible; no start is deficient in a null space in practice).
-MatrixXcd goldenStart(Eigen::Index n, Eigen::Index k) {
-  constexpr double kGoldenAngle = 2.399963229728653;
-  MatrixXcd x(n, k);
-  for (Eigen::Index j = 0; j < k; ++j)
-    for (Eigen::Index i = 0; i < n; ++i)
-      x(i, j) = std::polar(1.0, kGoldenAngle * static_cast<double>(i * k + j + 1));
-  return x;
-}
-
 /// An orthonormal basis of the right (or, `left`, the left) null space of T from `start`, by
 /// kTol.null_iterations steps of subspace inverse iteration with the LU of T (T^-1 or T^-H,
 /// orthonormalized by QR after each). nullopt when a step is not finite (T exactly singular).
@@ -467,6 +440,17 @@ std::optional<MatrixXcd> nullBasis(const Eigen::PartialPivLU<MatrixXcd>& lu,
   return x;
 }
 
+/// A certificate of the multiplicity k of the root z of det T, from T^(z) and T^'(z) alone: a
+/// k-dimensional null space (sigma_{n-k+1..n} below kTol.null_share sigma_1, sigma_{n-k} above
+/// kTol.simple_gap sigma_1) with left and right bases U, V (n x k) and U^H T' V nonsingular.
+/// Then every Jordan chain of the holomorphic T at z has length 1 (semisimple), and det T has
+/// a zero of order exactly k there. For k = 1 this is Jacobi's formula: adj T(z) = c v u^H with
+/// c != 0, so (det T)'(z) = c u^H T' v != 0. For k > 1 (identical branches on identical nodes:
+/// the modes of the branches against one another), the local Smith form of T has k factors
+/// (s - z) exactly when U^H T' V is nonsingular (Gohberg, Lancaster and Rodman, Matrix
+/// Polynomials, ch. 7; Guttel and Tisseur, Acta Numerica 2017, sec. 2). nullopt when the null
+/// space has no clear gap or the k x k matrix is nearly singular (a defective root): the
+/// winding decides.
 std::optional<int> certifiedMultiplicity(const CoupledProblem& problem, Complex z,
                                          double omega_ref) {
   MatrixXcd t;
@@ -491,7 +475,7 @@ std::optional<int> certifiedMultiplicity(const CoupledProblem& problem, Complex 
   if (!(lambda(k) > gap_sq)) return std::nullopt;
   const Eigen::PartialPivLU<MatrixXcd> lu(t);
   const std::optional<MatrixXcd> v = nullBasis(lu, right.eigenvectors().leftCols(k), false);
-  const std::optional<MatrixXcd> u = nullBasis(lu, goldenStart(n, k), true);
+  const std::optional<MatrixXcd> u = nullBasis(lu, detail::goldenAngleStart(n, k), true);
   if (!v || !u) return std::nullopt;  // T(z) exactly singular in floating point: the winding
   const MatrixXcd slope = u->adjoint() * dt * *v;
   const Eigen::JacobiSVD<MatrixXcd> s_svd(slope);
@@ -500,6 +484,11 @@ std::optional<int> certifiedMultiplicity(const CoupledProblem& problem, Complex 
   return static_cast<int>(k);
 }
 
+/// Multiplicity of the root z of det T: certifiedMultiplicity, else the winding of det T around
+/// a square centred on z, clear of every other root and pole of det T (`neighbours`). Identical
+/// branches on identical structural nodes give multiple roots (the modes of the branches against
+/// one another, one per independent pattern); the count Z counts them with their multiplicity.
+/// nullopt when the phase cannot be tracked.
 std::optional<int> rootMultiplicity(const CoupledProblem& problem, Complex z,
                                     const std::vector<Complex>& neighbours, double omega_ref) {
   if (const std::optional<int> k = certifiedMultiplicity(problem, z, omega_ref)) return k;

@@ -80,6 +80,17 @@ NewtonResult newtonOnDeterminant(const CoupledProblem& problem, Complex s0, doub
                          multiplicity);
 }
 
+MatrixXcd goldenAngleStart(Eigen::Index n, Eigen::Index k) {
+  constexpr double kGoldenAngle = 2.399963229728653;
+  MatrixXcd x(n, k);
+  for (Eigen::Index i = 0; i < n; ++i)
+    for (Eigen::Index j = 0; j < k; ++j) {
+      const double angle = kGoldenAngle * static_cast<double>(i * k + j);
+      x(i, j) = Complex(std::cos(angle), std::sin(angle));
+    }
+  return x;
+}
+
 ResidualResult residualAt(const CoupledProblem& problem, Complex s, double omega_ref) {
   ResidualResult out;
   MatrixXcd t;
@@ -107,11 +118,7 @@ ResidualResult residualAt(const CoupledProblem& problem, Complex s, double omega
   // bound on sigma_min(T) that is sharp at a root (there sigma_min / sigma_2 ~ 1e-14, so
   // the iteration settles in one step). Only when it is not small (s is no root) is
   // sigma_min itself computed, by an SVD.
-  VectorXcd v(n);
-  for (Eigen::Index i = 0; i < n; ++i) {
-    const double angle = 2.399963229728653 * static_cast<double>(i);  // the golden angle
-    v(i) = Complex(std::cos(angle), std::sin(angle));
-  }
+  VectorXcd v = goldenAngleStart(n, 1);
   double residual = std::numeric_limits<double>::infinity();
   const Eigen::PartialPivLU<MatrixXcd> lu(t);
   for (int step = 0; step < 2; ++step) {

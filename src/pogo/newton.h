@@ -40,6 +40,11 @@ struct ResidualResult {
 /// Relative residual and eigenvector at s (see root.h for the share).
 ResidualResult residualAt(const CoupledProblem& problem, Complex s, double omega_ref);
 
+/// n x k fixed starting vectors for inverse iteration: unit-modulus entries at golden-angle
+/// phases, entry (i, j) at the angle 2.39996... (i k + j) (reproducible; no start is deficient
+/// in a null space in practice).
+MatrixXcd goldenAngleStart(Eigen::Index n, Eigen::Index k);
+
 /// Damped modes of the uncoupled structure s^2 M + s C + K (Im > 0, rigid modes excluded,
 /// by frequency).
 std::vector<Complex> structuralModes(const CoupledProblem& problem);
