@@ -72,12 +72,12 @@ LogDeterminant::LogDeterminant(const CoupledProblem& problem, double omega_ref,
   velocity_.resize(dofs.cols(), n);
   for (Eigen::Index j = 0; j < dofs.cols(); ++j) {
     const Eigen::Index dof = dofs.velocityDofs()[static_cast<std::size_t>(j)];
-    velocity_.row(j) = d(dof) * phi.row(dof);
+    velocity_.row(j) = (d(dof) * phi.row(dof)).cast<Complex>();
   }
   force_.resize(n, dofs.rows());
   for (Eigen::Index i = 0; i < dofs.rows(); ++i) {
     const Eigen::Index dof = dofs.forceDofs()[static_cast<std::size_t>(i)];
-    force_.col(i) = d(dof) * phi.row(dof).transpose();
+    force_.col(i) = (d(dof) * phi.row(dof).transpose()).cast<Complex>();
   }
   log_det_mass_ = 2.0 * llt.matrixL().toDenseMatrix().diagonal().array().log().sum();
   modal_ = true;
@@ -144,7 +144,7 @@ LogDet LogDeterminant::byModes(Complex s, bool with_modes) const {
     inverse(i) = std::conj(di) / norm;
   }
   const MatrixXcd r = problem_.impedance(s);
-  const MatrixXcd g = velocity_.cast<Complex>() * inverse.asDiagonal() * force_.cast<Complex>();
+  const MatrixXcd g = velocity_ * inverse.asDiagonal() * force_;
   const Eigen::Index c = r.cols();
   const MatrixXcd small = MatrixXcd::Identity(c, c) - (s / (omega_ref_ * omega_ref_)) * (g * r);
   const LogDet coupling = logDetOf(small);

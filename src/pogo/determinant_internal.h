@@ -61,8 +61,8 @@ class LogDeterminant {
   bool modal_ = false;
   VectorXd stiffness_;         ///< Phi^T K^ Phi (diagonal), over w^2
   VectorXd damping_;           ///< Phi^T C^ Phi (diagonal), over w
-  MatrixXd velocity_;          ///< A = Q^T Phi, c x n
-  MatrixXd force_;             ///< B = Phi^T P, n x r
+  MatrixXcd velocity_;         ///< A = Q^T Phi, c x n (complex once, not per point)
+  MatrixXcd force_;            ///< B = Phi^T P, n x r
   double log_det_mass_ = 0.0;  ///< log det M^
 };
 
