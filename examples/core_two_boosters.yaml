@@ -70,7 +70,7 @@ propulsion:
       tank: {node: core_lox_bottom, liquid_height: 7.0, area: 8.8, outlet_area: 0.14}
       feedline:
         - {type: line, length: 10.0, area: 0.14, wave_speed: 1000.0, resistance: 1.0e5,
-           segments: auto}
+           segments: auto, section: pi}
         - type: junction
           branches:
             - name: e1
@@ -92,7 +92,7 @@ propulsion:
       tank: {node: core_rp1_bottom, liquid_height: 3.8, area: 8.8, outlet_area: 0.08}
       feedline:
         - {type: line, length: 3.0, area: 0.08, wave_speed: 1150.0, resistance: 1.0e5,
-           segments: auto}
+           segments: auto, section: pi}
         - type: junction
           branches:
             - name: e1
@@ -112,7 +112,7 @@ propulsion:
       tank: {node: b1_lox_bottom, liquid_height: 7.05, area: 3.98, outlet_area: 0.05}
       feedline:
         - {type: line, length: 8.0, area: 0.05, wave_speed: 1000.0, resistance: 4.0e5,
-           segments: auto}
+           segments: auto, section: pi}
         - {type: accumulator, compliance: 4.0e-8, inertance: 1.5e4, resistance: 8.0e5}
         - {type: pump, node: b1_tp, inlet_area: 0.05, cavitation_compliance: 1.2e-8, gain: 1.1,
            resistance: 2.0e6, inertance: 4.0e4, steady_flow: 0.255}
@@ -122,7 +122,7 @@ propulsion:
       tank: {node: b1_rp1_bottom, liquid_height: 3.8, area: 3.98, outlet_area: 0.03}
       feedline:
         - {type: line, length: 3.0, area: 0.03, wave_speed: 1150.0, resistance: 6.0e5,
-           segments: auto}
+           segments: auto, section: pi}
         - {type: pump, node: b1_tp, inlet_area: 0.03, cavitation_compliance: 5.0e-9, gain: 0.8,
            resistance: 3.0e6, inertance: 6.0e4, steady_flow: 0.138}
         - {type: line, length: 2.0, area: 0.01, wave_speed: 1200.0, resistance: 4.3e7}
@@ -131,7 +131,7 @@ propulsion:
       tank: {node: b2_lox_bottom, liquid_height: 7.05, area: 3.98, outlet_area: 0.05}
       feedline:
         - {type: line, length: 8.0, area: 0.05, wave_speed: 1000.0, resistance: 4.0e5,
-           segments: auto}
+           segments: auto, section: pi}
         - {type: accumulator, compliance: 4.0e-8, inertance: 1.5e4, resistance: 8.0e5}
         - {type: pump, node: b2_tp, inlet_area: 0.05, cavitation_compliance: 1.2e-8, gain: 1.1,
            resistance: 2.0e6, inertance: 4.0e4, steady_flow: 0.255}
@@ -141,7 +141,7 @@ propulsion:
       tank: {node: b2_rp1_bottom, liquid_height: 3.8, area: 3.98, outlet_area: 0.03}
       feedline:
         - {type: line, length: 3.0, area: 0.03, wave_speed: 1150.0, resistance: 6.0e5,
-           segments: auto}
+           segments: auto, section: pi}
         - {type: pump, node: b2_tp, inlet_area: 0.03, cavitation_compliance: 5.0e-9, gain: 0.8,
            resistance: 3.0e6, inertance: 6.0e4, steady_flow: 0.138}
         - {type: line, length: 2.0, area: 0.01, wave_speed: 1200.0, resistance: 4.3e7}

@@ -50,7 +50,7 @@ propulsion:
       feedline:
         # suction line from the LOX tank (on top) through the fuel tank's tunnel to the manifold
         - {type: line, length: 14.0, area: 0.2, wave_speed: 1000.0, resistance: 1.0e5,
-           segments: auto}
+           segments: auto, section: pi}
         - type: junction
           branches:
             - name: e1
@@ -86,7 +86,7 @@ propulsion:
       tank: {node: rp1_tank_bottom, liquid_height: 5.35, area: 11.34, outlet_area: 0.12}
       feedline:
         - {type: line, length: 3.0, area: 0.12, wave_speed: 1150.0, resistance: 1.0e5,
-           segments: auto}
+           segments: auto, section: pi}
         - type: junction
           branches:
             - name: e1

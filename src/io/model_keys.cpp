@@ -276,7 +276,10 @@ std::vector<ObjectSpec> propulsionAndPogo() {
          KeyKind::kIntegerOrAuto,
          kOptional,
          {},
-         "lumped segments, or auto (enough for propulsion.lumping_fmax_hz)"}}},
+         "lumped segments, or auto (enough for propulsion.lumping_fmax_hz)"},
+        choice("section", kOptional, "L|pi",
+               "segment form: L (Z, then the compliance; first order in 1/segments, the "
+               "default) or pi (half the compliance, Z, half the compliance; second order)")}},
       {"propulsion.distributed_line",
        "propulsion.feedline[]",
        "A distributed (wave) line.",

@@ -588,6 +588,8 @@ int residuePoints(double radius_over_distance) {
   return std::clamp(m, kTol.residue_points_min, kTol.residue_points);
 }
 
+int residueOrder(const CoupledProblem& problem, const MatrixXcd& res);
+
 /// Order of the pole p: the numerical rank of the residue of L_sp R L_qs there (a circle
 /// integral), the forces and velocities compressed to distinct DOFs. The circle stays clear of
 /// the roots found and of the other poles (`poles`); its nodes are set by the nearest other
@@ -609,6 +611,12 @@ int poleOrder(const CoupledProblem& problem, Complex p, const std::vector<Comple
     const Complex e = std::polar(radius, 2.0 * std::numbers::pi * j / m);
     res += problem.impedance(p + e) * e / static_cast<double>(m);
   }
+  return residueOrder(problem, res);
+}
+
+/// The numerical rank of L_sp res L_qs, the forces and velocities compressed to distinct
+/// DOFs: the order of the pole of det T where R has the residue `res`.
+int residueOrder(const CoupledProblem& problem, const MatrixXcd& res) {
   std::vector<Eigen::Index> fd;
   std::vector<Eigen::Index> vd;
   for (Eigen::Index d : problem.dofs().forceDofs())
@@ -638,9 +646,42 @@ int poleOrder(const CoupledProblem& problem, Complex p, const std::vector<Comple
 /// holds as k poles a rounding apart) are that one pole: its residue circle need not stay
 /// clear of them. Returns the confirmed poles; a fitted pole in the region that R does not
 /// confirm is counted in `unconfirmed` and named in `message`.
+/// Stage 2 for poles that are R's own (ImpedanceFit::exact_poles): those near the band region
+/// as they are, poles a rounding apart (kTol.pole_twin: a pole of R with a rank-k residue,
+/// k identical branches) one pole whose residue is the sum of theirs.
+std::vector<RefinedPole> exactPolesOfR(const CoupledProblem& problem, const ImpedanceFit& fit,
+                                       const Region& region) {
+  std::vector<Complex> distinct;
+  std::vector<MatrixXcd> residues;
+  for (Eigen::Index k = 0; k < fit.poles.size(); ++k) {
+    const Complex p = fit.poles(k);
+    if (fit.ranks[static_cast<std::size_t>(k)] == 0 || p.imag() <= 0.0) continue;
+    if (!inside(p, kTol.pole_window_re * region.re0, kTol.pole_window_re * region.re1,
+                kTol.pole_window_im_low * region.im0, kTol.pole_window_im_high * region.im1))
+      continue;
+    const MatrixXcd& res = fit.residues[static_cast<std::size_t>(k)];
+    const auto twin = std::find_if(distinct.begin(), distinct.end(), [&](Complex q) {
+      return std::abs(q - p) <= kTol.pole_twin * std::abs(p);
+    });
+    if (twin == distinct.end()) {
+      distinct.push_back(p);
+      residues.push_back(res);
+    } else {
+      residues[static_cast<std::size_t>(twin - distinct.begin())] += res;
+    }
+  }
+  std::vector<RefinedPole> poles;
+  for (std::size_t i = 0; i < distinct.size(); ++i) {
+    const int order = residueOrder(problem, residues[i]);
+    if (order > 0) poles.push_back({distinct[i], order});
+  }
+  return poles;
+}
+
 std::vector<RefinedPole> poleOfR(const CoupledProblem& problem, const ImpedanceFit& fit,
                                  const Region& region, const std::vector<Complex>& roots,
                                  double omega_ref, int& unconfirmed, std::string& message) {
+  if (fit.exact_poles) return exactPolesOfR(problem, fit, region);
   // The fitted poles (rank > 0) and, for those in the window and confirmed, the pole of R.
   std::vector<std::pair<Complex, std::optional<Complex>>> fitted;
   std::vector<Complex> distinct;

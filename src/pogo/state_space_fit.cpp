@@ -30,8 +30,8 @@ constexpr double kCheckFminShare = 0.5;
 constexpr double kCheckFmaxShare = 1.5;
 constexpr double kCheckDecayShare = 0.5;
 
-/// Pole width for the peak of a residue (as impedanceFitFromModel): |Re a|, at least this
-/// share of |a|.
+/// Least distance of a pole to the axis for the effect of its residue (as
+/// impedanceFitFromModel's width): this share of |a|.
 constexpr double kMinWidthShare = 1e-6;
 
 /// The eigen-decomposition of the balanced A: poles, C T V and V^-1 T^-1 B.
@@ -57,14 +57,27 @@ Modal modalForm(const propulsion::LumpedStateSpace& ss) {
   return m;
 }
 
+/// Distance from the pole p to the checked stretch of the imaginary axis, s = j omega with
+/// omega in [w_lo, w_hi] (its largest effect there is |residue| / this), at least
+/// kMinWidthShare |p|.
+double distanceToBand(Complex p, double w_lo, double w_hi) {
+  const double w = std::abs(p.imag());
+  const double along = std::max({0.0, w - w_hi, w_lo - w});
+  return std::max(std::hypot(p.real(), along), kMinWidthShare * std::abs(p));
+}
+
 /// The eq. 13 form: M_pq = D1, D_pq = D, each eigenvalue with Im >= 0 a pole (a pair's
-/// conjugate next to it, Im > 0 first) with its rank-1 residue; a residue whose peak on the
-/// axis is below rank_tolerance x the largest gets rank 0 (as the fit's).
+/// conjugate next to it, Im > 0 first) with its rank-1 residue; a residue whose largest effect
+/// on the checked stretch of the axis (kCheckFminShare fmin to kCheckFmaxShare fmax) is below
+/// rank_tolerance x the largest gets rank 0. (The fit's poles all lie near its band, where
+/// this is its peak on the axis; a lumped line's stiff modes far above the band can have
+/// peaks 1e9 times those of the band's modes, which must not make the band's negligible.)
 ImpedanceFit impedanceFitOf(const propulsion::LumpedStateSpace& ss, const Modal& m,
-                            double rank_tolerance) {
+                            const Band& band, double rank_tolerance) {
   ImpedanceFit fit;
   fit.M_pq = ss.D1;
   fit.D_pq = ss.D;
+  fit.exact_poles = true;
   std::vector<Complex> poles;
   for (Eigen::Index k = 0; k < m.poles.size(); ++k) {
     const Complex p = m.poles(k);
@@ -81,9 +94,10 @@ ImpedanceFit impedanceFitOf(const propulsion::LumpedStateSpace& ss, const Modal&
   fit.poles = Eigen::Map<const VectorXcd>(poles.data(), static_cast<Eigen::Index>(poles.size()));
   std::vector<double> peak(poles.size());
   double largest = 0.0;
+  const double w_lo = kCheckFminShare * band.omegaMin();
+  const double w_hi = kCheckFmaxShare * band.omegaMax();
   for (std::size_t k = 0; k < poles.size(); ++k) {
-    const double width = std::max(std::abs(poles[k].real()), kMinWidthShare * std::abs(poles[k]));
-    peak[k] = fit.residues[k].norm() / width;
+    peak[k] = fit.residues[k].norm() / distanceToBand(poles[k], w_lo, w_hi);
     largest = std::max(largest, peak[k]);
   }
   for (std::size_t k = 0; k < poles.size(); ++k) {
@@ -161,7 +175,7 @@ StateSpaceFitResult stateSpaceFit(const propulsion::Network& network, const Band
     return out;
   }
   return detail::checkedStateSpaceFit(
-      network, band, impedanceFitOf(ss.model, m, rank_tolerance), ss.model.A.rows(),
+      network, band, impedanceFitOf(ss.model, m, band, rank_tolerance), ss.model.A.rows(),
       fmt::format("eigenvector matrix reciprocal condition {:.1e}", m.rcond), t0);
 }
 

@@ -61,6 +61,7 @@ Coefficients ElementKind<LineElement>::prepare(LineElement& line, const PrepareC
   k.c[0] = line.resistance / n;                                        // R per segment
   k.c[1] = rho * l / line.area;                                        // L per segment
   k.c[2] = line.area * l / (rho * line.wave_speed * line.wave_speed);  // C per segment
+  k.c[3] = line.section == LineSection::kPi ? 1.0 : 0.0;
   return k;
 }
 
@@ -74,19 +75,22 @@ Matrix2cd ElementKind<LineElement>::transfer(const SweepElement& e, Complex s) {
   const Complex one(1.0, 0.0);
   const Complex z = e.c[0] + s * e.c[1];
   const Complex y = s * e.c[2];
-  const Matrix2cd seg = makeMatrix(one, -z, -y, one + y * z);
+  const Matrix2cd seg = isPiSection(e) ? makeMatrix(one + 0.5 * y * z, -z,
+                                                    -y * (one + 0.25 * y * z), one + 0.5 * y * z)
+                                       : makeMatrix(one, -z, -y, one + y * z);
   return e.count == 1 ? seg : power(seg, e.count);
 }
 
 // Per segment: the series inertance carries the order-s pressure, the segment's compliance
-// grounds it.
+// grounds it (a pi-section chain: a compliance at the inlet too).
 void ElementKind<LineElement>::leadingOrder(LeadingOrderBuilder& b, const LineElement& line,
                                             const DuctMotion& motion) {
   const double l = b.density() * (line.length / line.segments) / line.area;
+  if (line.section == LineSection::kPi) b.ground();  // the first half compliance
   for (int k = 0; k < line.segments; ++k) {
     b.seriesInertance(l);
     b.pressureSource(motion.column, motion.inertial_mass);
-    b.ground();  // the segment's compliance
+    b.ground();  // the segment's (outlet) compliance
   }
 }
 
@@ -96,12 +100,16 @@ void ElementKind<LineElement>::stateSpace(StateStation& st, const LineElement& l
   const double n = line.segments;
   const double l = rho * (line.length / n) / line.area;
   const double c = line.area * (line.length / n) / (rho * line.wave_speed * line.wave_speed);
+  const bool pi = line.section == LineSection::kPi;
+  if (pi) st.shuntC(0.5 * c, "at the inlet of " + tag);
   for (int k = 0; k < line.segments; ++k) {
     const std::string seg = line.segments == 1 ? tag : fmt::format("{} segment {}", tag, k + 1);
     st.series(line.resistance / n, l, seg);
     // Inertial pressure of the accelerated duct: + rho (l/n) xddot_node.
     st.p.ud(motion.column) += motion.inertial_mass;
-    st.shuntC(c, "at the outlet of " + seg);
+    // pi: the outlet half and the next segment's inlet half, one compliance
+    const double outlet_c = pi && k + 1 == line.segments ? 0.5 * c : c;
+    st.shuntC(outlet_c, "at the outlet of " + seg);
   }
 }
 
@@ -122,6 +130,7 @@ std::optional<LineElement> ElementKind<LineElement>::read(const io::NodeView& e,
   } else {
     l.segments = static_cast<int>(e.integerOr("segments", 1, 1, kMaxSegments));
   }
+  l.section = e.choiceOr("section", "L", {"L", "pi"}) == "pi" ? LineSection::kPi : LineSection::kL;
   return l;
 }
 

@@ -15,11 +15,18 @@ constexpr int kGridPointsPerMode = 64;       // sign-change scan of T11, T22
 constexpr int kBisectionSteps = 60;          // to round-off in omega
 constexpr double kScanBeyondLastMode = 1.5;  // scan up to 1.5 x the highest mode compared
 
-// T11 and T22 of n lossless L-sections at s = j omega (both real).
-void diagonal(double l_seg, double c_seg, int n, double omega, double& t11, double& t22) {
+// T11 and T22 of n lossless L- or pi-sections at s = j omega (both real).
+void diagonal(double l_seg, double c_seg, int n, LineSection section, double omega, double& t11,
+              double& t22) {
   const Complex s(0.0, omega);
+  const Complex z = s * l_seg;
+  const Complex y = s * c_seg;
   Matrix2cd seg;
-  seg << 1.0, -s * l_seg, -s * c_seg, 1.0 + s * s * l_seg * c_seg;
+  if (section == LineSection::kPi) {
+    seg << 1.0 + 0.5 * y * z, -z, -y * (1.0 + 0.25 * y * z), 1.0 + 0.5 * y * z;
+  } else {
+    seg << 1.0, -z, -y, 1.0 + y * z;
+  }
   Matrix2cd t = Matrix2cd::Identity();
   Matrix2cd m = seg;
   for (int k = n; k > 0; k >>= 1) {
@@ -31,11 +38,11 @@ void diagonal(double l_seg, double c_seg, int n, double omega, double& t11, doub
 }
 
 // The first `count` zeros (rad/s) of T11 or T22 (which = 0, 1) below omega_top.
-std::vector<double> zeros(double l_seg, double c_seg, int n, int which, int count,
-                          double omega_top) {
+std::vector<double> zeros(double l_seg, double c_seg, int n, LineSection section, int which,
+                          int count, double omega_top) {
   const auto f = [&](double w) {
     double t11 = 0.0, t22 = 0.0;
-    diagonal(l_seg, c_seg, n, w, t11, t22);
+    diagonal(l_seg, c_seg, n, section, w, t11, t22);
     return which == 0 ? t11 : t22;
   };
   std::vector<double> out;
@@ -78,7 +85,8 @@ double lumpedModeDifference(const LineElement& line, int segments, double densit
   const double top = kScanBeyondLastMode * kTwoPi * (2 * count - 1) * quarter_hz;
   double worst = 0.0;
   for (int which = 0; which < 2; ++which) {
-    const std::vector<double> found = zeros(l_seg, c_seg, segments, which, count, top);
+    const std::vector<double> found =
+        zeros(l_seg, c_seg, segments, line.section, which, count, top);
     for (int k = 0; k < count; ++k) {
       const double exact = kTwoPi * (2 * k + 1) * quarter_hz;
       // A mode the lumped line does not have (too few segments) is a total miss.

@@ -311,6 +311,58 @@ TEST(FeedSystem, SegmentedLineConvergesToDistributedLineAtFirstOrder) {
   }
 }
 
+// section: pi (C/2, Z, C/2 per segment) is symmetric, so the end effect of the L-section
+// (0.5/n) is gone: second order in 1/n.
+TEST(FeedSystem, PiSectionLineConvergesToDistributedLineAtSecondOrder) {
+  const double l = 12.0, a = 0.13, wave = 900.0, r = 1.5e5;
+  const Complex s(0.0, kTwoPi * 15.0);
+  const Matrix2cd exact = elementTransferMatrix(DistributedLineElement{l, a, wave, r}, kRho, s);
+  std::vector<double> errors;
+  for (int n : {8, 16, 32, 64}) {
+    const Matrix2cd lumped =
+        elementTransferMatrix(LineElement{l, a, wave, r, n, LineSection::kPi}, kRho, s);
+    const double zc = kRho * wave / a;
+    Matrix2cd diff = lumped - exact;
+    diff(0, 1) /= zc;
+    diff(1, 0) *= zc;
+    errors.push_back(diff.cwiseAbs().maxCoeff());
+  }
+  for (std::size_t i = 0; i + 1 < errors.size(); ++i) {
+    EXPECT_NEAR(std::log2(errors[i] / errors[i + 1]), 2.0, 0.05) << "n = " << (8 << i);
+  }
+}
+
+// A pi-section line of n segments is, element by element, a compliance C/2 (C = A (l/n) /
+// (rho a^2)), n - 1 L-sections and one L-section whose compliance is C/2 (wave speed a sqrt 2,
+// the same inertance): R(s) of the two chains, on a moving duct, everywhere in the plane.
+TEST(FeedSystem, PiSectionLineIsHalfCompliancesAroundLSections) {
+  const double l = 9.0, area = 0.08, wave = 1000.0, r = 3e5;
+  const int n = 5;
+  FeedSystemDescription pi = baseDescription();
+  pi.engines = 2;
+  pi.feedline = {LineElement{l, area, wave, r, n, LineSection::kPi},
+                 simplePump(1e-8, 1.1, 1e6, 2e4), JunctionElement{2},
+                 LineElement{2.0, 0.02, 1100.0, 1e6, 2, LineSection::kPi}};
+  FeedSystemDescription explicit_chain = pi;
+  const double c_half = 0.5 * area * (l / n) / (kRho * wave * wave);
+  const double c_half_branch = 0.5 * 0.02 * (2.0 / 2) / (kRho * 1100.0 * 1100.0);
+  explicit_chain.feedline = {ComplianceElement{c_half},
+                             LineElement{l * (n - 1) / n, area, wave, r * (n - 1) / n, n - 1},
+                             LineElement{l / n, area, wave * std::sqrt(2.0), r / n, 1},
+                             simplePump(1e-8, 1.1, 1e6, 2e4),
+                             JunctionElement{2},
+                             ComplianceElement{c_half_branch},
+                             LineElement{1.0, 0.02, 1100.0, 5e5, 1},
+                             LineElement{1.0, 0.02, 1100.0 * std::sqrt(2.0), 5e5, 1}};
+  const FeedSystem a(pi);
+  const FeedSystem b(explicit_chain);
+  for (const Complex& z : samplePoints()) {
+    EXPECT_TRUE(
+        cnear(a.velocityImpedance(z), b.velocityImpedance(z), kRoundOff, Tolerance::kRelative))
+        << z;
+  }
+}
+
 // lim_{s->inf} R(s)/s: the analytic leading-order value against Richardson extrapolation
 // of R(s)/s on the positive real axis (R(s)/s = M + D/s + O(1/s^2)).
 TEST(FeedSystem, AsymptoticAddedMassMatchesTheLimit) {

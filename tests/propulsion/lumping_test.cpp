@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <numbers>
 
 #include <Eigen/Eigenvalues>
 
@@ -113,6 +114,58 @@ TEST(Lumping, FeedSystemResolvesAutoSegments) {
   ASSERT_EQ(checks.size(), 1u);
   EXPECT_TRUE(checks[0].ok());
   EXPECT_NEAR(checks[0].segments_per_wavelength, n * 900.0 / (12.0 * 60.0), 1e-12);
+}
+
+// A pi-section chain (C/2, L, C/2 per segment) is symmetric: T11 = T22 = cos(n theta) with
+// cos theta = 1 - omega^2 L C / 2, so its own modes have the closed form
+// omega_k = 2 / sqrt(L C) sin((2k - 1) pi / (4 n)), k = 1..n, both ways round.
+double piWorstByClosedForm(const LineElement& line, int n, double fmax_hz) {
+  const double l = kRho * (line.length / n) / line.area;
+  const double c = line.area * (line.length / n) / (kRho * line.wave_speed * line.wave_speed);
+  const double quarter = line.wave_speed / (4.0 * line.length);
+  double worst = 0.0;
+  for (int k = 1; (2 * k - 1) * quarter <= fmax_hz; ++k) {
+    if (k > n) return 1.0;  // n segments between an open and a closed end have n modes
+    const double lumped =
+        2.0 / std::sqrt(l * c) * std::sin((2 * k - 1) * std::numbers::pi / (4.0 * n));
+    worst = std::max(worst, std::abs(lumped / (kTwoPi * (2 * k - 1) * quarter) - 1.0));
+  }
+  return worst;
+}
+
+LineElement piSuction() {
+  LineElement line = kSuction;
+  line.section = LineSection::kPi;
+  return line;
+}
+
+TEST(Lumping, PiSectionModesHaveTheClosedForm) {
+  for (int n : {1, 2, 4, 7, 10, 52}) {
+    EXPECT_NEAR(lumpedModeDifference(piSuction(), n, kRho, 60.0),
+                piWorstByClosedForm(piSuction(), n, 60.0), kAgreement)
+        << n;
+  }
+}
+
+// Doubling the segments divides the worst mode difference by about 4 for pi-sections (second
+// order) and by about 2 for L-sections (first order).
+TEST(Lumping, PiSectionsConvergeAtSecondOrderLSectionsAtFirst) {
+  constexpr double kOrderSlack = 0.15;  // of the ratio, at 16 -> 32 segments
+  const double pi_ratio = lumpedModeDifference(piSuction(), 16, kRho, 60.0) /
+                          lumpedModeDifference(piSuction(), 32, kRho, 60.0);
+  const double l_ratio = lumpedModeDifference(kSuction, 16, kRho, 60.0) /
+                         lumpedModeDifference(kSuction, 32, kRho, 60.0);
+  EXPECT_NEAR(pi_ratio, 4.0, 4.0 * kOrderSlack);
+  EXPECT_NEAR(l_ratio, 2.0, 2.0 * kOrderSlack);
+}
+
+TEST(Lumping, AutoPiSegmentsAreTheSmallestCountByTheClosedForm) {
+  for (double fmax : {30.0, 60.0, 120.0}) {
+    const int n = requiredSegments(piSuction(), kRho, fmax);
+    EXPECT_LE(piWorstByClosedForm(piSuction(), n, fmax), kLumpingTolerance) << fmax;
+    EXPECT_GT(piWorstByClosedForm(piSuction(), n - 1, fmax), kLumpingTolerance) << fmax;
+    EXPECT_LT(n, requiredSegments(kSuction, kRho, fmax)) << fmax;
+  }
 }
 
 }  // namespace

@@ -54,6 +54,11 @@ std::vector<FeedSystem> lumpedSystems() {
                 AccumulatorElement{3e-8, 0.0, 5e5},     pump(2e-8, 1.2, 2e6, 0.0),
                 AccumulatorElement{1e-8, 0.0, 0.0},     LineElement{1.0, 0.02, 1100.0, 1e6, 2}};
   out.emplace_back(d);
+  // Pi-section lines (section: pi): half compliances at both ends of each line.
+  const LineElement pi_trunk{6.0, 0.05, 1000.0, 2e5, 3, LineSection::kPi};
+  const LineElement pi_branch{1.0, 0.02, 1100.0, 1e6, 2, LineSection::kPi};
+  d.feedline = {pi_trunk, JunctionElement{2}, pump(2e-8, 1.2, 2e6, 3e4), pi_branch};
+  out.emplace_back(d);
   // Inertive accumulator at the tank outlet: the tank column, the accumulator and the line
   // inertances meet at a node without compliance (an inductor cut set).
   d.engines = 1;

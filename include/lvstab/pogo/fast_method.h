@@ -61,6 +61,10 @@ struct ImpedanceFit {
   VectorXcd poles;                  ///< rad/s; pairs consecutive, Im > 0 first
   std::vector<MatrixXcd> residues;  ///< chat_k (rows x cols), rank-truncated
   std::vector<int> ranks;           ///< r_k
+  /// The poles and residues are R's own, not fitted: the eigenvalues of a lumped network's
+  /// state matrix and their residues (state_space_fit.h, checked against R). The exact method
+  /// takes them as the poles of R without refining them on R.
+  bool exact_poles = false;
   [[nodiscard]] MatrixXcd evaluate(Complex s) const;
   /// dR/ds of the fit: M_pq - sum_k chat_k / (s - a_k)^2.
   [[nodiscard]] MatrixXcd derivative(Complex s) const;

@@ -62,15 +62,23 @@ struct Tank {
   double outlet_area = 0.0;    ///< A_1, m^2 (0 < A_1 <= A_T)
 };
 
-/// Lumped line: L = rho l / A, C = A l / (rho a^2), Z = R + sL;
-/// p_out = p_in - Z q_in, q_out = q_in - sC p_out; `segments` equal sub-segments in series,
-/// each with l/n and R/n.
+/// How a lumped line's segment is built from its series impedance Z and shunt admittance Y.
+enum class LineSection {
+  kL,   ///< L-section: Z, then Y at the outlet (first order in 1/n; the default)
+  kPi,  ///< pi-section: Y/2, Z, Y/2 (symmetric, second order in 1/n)
+};
+
+/// Lumped line: L = rho l / A, C = A l / (rho a^2), Z = R + sL per segment (l/n, R/n);
+/// `segments` equal sub-segments in series. L-section: p_out = p_in - Z q_in,
+/// q_out = q_in - sC p_out. Pi-section: half the compliance on each side of Z (a chain of n
+/// has n + 1 compliances, the inner ones whole).
 struct LineElement {
-  double length = 0.0;      ///< l, m (> 0)
-  double area = 0.0;        ///< A, m^2 (> 0)
-  double wave_speed = 0.0;  ///< a, m/s (> 0)
-  double resistance = 0.0;  ///< R, Pa s/m^3 (total, >= 0)
-  int segments = 1;         ///< n >= 1; 0 = auto (see FeedSystemDescription)
+  double length = 0.0;                    ///< l, m (> 0)
+  double area = 0.0;                      ///< A, m^2 (> 0)
+  double wave_speed = 0.0;                ///< a, m/s (> 0)
+  double resistance = 0.0;                ///< R, Pa s/m^3 (total, >= 0)
+  int segments = 1;                       ///< n >= 1; 0 = auto (see FeedSystemDescription)
+  LineSection section = LineSection::kL;  ///< the segment's form (`section: L | pi`)
 };
 
 /// Distributed (transmission) line, transcendental in s. With the totals L = rho l / A,

@@ -1,9 +1,10 @@
 // lvstab — is a lumped line fine enough? Its own modes against the distributed line's.
 //
 // A `line` of n L-sections (series inertance, then compliance) is a first-order
-// approximation of the distributed line (docs/propulsion.md). Its "own modes" are those of
-// the line alone, lossless, between a constant-pressure end and a closed end, taken both
-// ways round (inlet p = 0 and outlet q = 0: T22(j omega) = 0; inlet q = 0 and outlet p = 0:
+// approximation of the distributed line, one of n pi-sections (half the compliance on either
+// side of the inertance, `section: pi`) a second-order one (docs/propulsion.md). Its "own modes"
+// are those of the line alone, lossless, between a constant-pressure end and a closed end, taken
+// both ways round (inlet p = 0 and outlet q = 0: T22(j omega) = 0; inlet q = 0 and outlet p = 0:
 // T11(j omega) = 0); the distributed line has f_k = (2k - 1) a / (4 l) for both. Every mode
 // with f_k <= fmax is compared; the worst relative difference decides.
 #pragma once
@@ -34,7 +35,7 @@ struct LumpingCheck {
 };
 
 /// Worst relative difference of the first modes (f <= fmax_hz) of `line` with `segments`
-/// L-sections against the distributed line; 0 when no mode is in the band.
+/// sections of its `section` form against the distributed line; 0 when no mode is in the band.
 double lumpedModeDifference(const LineElement& line, int segments, double density, double fmax_hz,
                             int* modes_in_band = nullptr);
 
