@@ -455,14 +455,14 @@ void FeedSystem::velocityImpedance(Complex s, MatrixXcd& r) const {
                             tank_b_,
                             f1_area_};
   for (int base = 0; base < velocityColumns(); base += kSweepBlock) {
-    Downstream down{zc, ColumnBlock{base}};
+    Downstream down{zc, ColumnBlock{base, blockWidth(base, velocityColumns())}};
     Downstream down_pin{};
     for (std::size_t i = prepared_.size(); i-- > 0;) {
       const Prepared& e = prepared_[i];
       const Matrix2cd t = measured(e);
       backwardStep(down, down_pin, sweepElement(e, motion_[i], t), s);
     }
-    Upstream up{s * tank_b_, ColumnBlock{base}};
+    Upstream up{s * tank_b_, ColumnBlock{base, blockWidth(base, velocityColumns())}};
     up.h.add(kTankColumn, s * tank_a_);
     Upstream up_pin{};
     for (std::size_t i = 0; i < prepared_.size(); ++i) {

@@ -737,8 +737,8 @@ Complex chamberLag(const TreeEngine& e, Complex s) {
 
 class Evaluator {
  public:
-  Evaluator(const NetworkDescription& d, const NetworkTree& t, Complex s, int base)
-      : d_(d), t_(t), s_(s), base_(base), ws_(workspace()) {}
+  Evaluator(const NetworkDescription& d, const NetworkTree& t, Complex s, int base, int width)
+      : d_(d), t_(t), s_(s), base_(base), width_(width), ws_(workspace()) {}
 
   void sweepSystem(const TreeSystem& ts) {
     for (auto it = ts.order.rbegin(); it != ts.order.rend(); ++it) backward(*it);
@@ -797,7 +797,7 @@ class Evaluator {
     const Complex one(1.0, 0.0);
     Complex z = o.gain / (one + e.time_lag * s_);
     if (e.delay > 0.0) z *= std::exp(-s_ * e.delay);
-    Downstream w{z, ColumnBlock{base_}};
+    Downstream w{z, ColumnBlock{base_, width_}};
     if (o.other_coupling >= 0)
       w.g.add(t_.columns + o.other_coupling, chamberLag(e, s_) * o.other_gain);
     return w;
@@ -813,12 +813,12 @@ class Evaluator {
   // Parallel children at the end of a segment: p common, flows add.
   [[nodiscard]] Downstream junctionDownstream(const TreeSegment& seg) const {
     Complex admittance(0.0, 0.0);
-    ColumnBlock sources{base_};
+    ColumnBlock sources{base_, width_};
     for (int c : seg.children) {
       const Downstream& child = ws_.down_start[static_cast<std::size_t>(c)];
       const Complex inv = 1.0 / child.z;
       admittance += inv;
-      for (int b = 0; b < kSweepBlock; ++b) sources.c[b] += child.g.c[b] * inv;
+      for (int b = 0; b < width_; ++b) sources.c[b] += child.g.c[b] * inv;
     }
     Downstream w{1.0 / admittance, sources};
     w.g.multiply(w.z);
@@ -830,17 +830,17 @@ class Evaluator {
     const Upstream& up =
         ws_.up_end[static_cast<std::size_t>(t_.segments[static_cast<std::size_t>(c)].parent)];
     Complex admittance(0.0, 0.0);
-    ColumnBlock sources{base_};
+    ColumnBlock sources{base_, width_};
     for (int sibling : parent.children) {
       if (sibling == c) continue;
       const Downstream& other = ws_.down_start[static_cast<std::size_t>(sibling)];
       const Complex inv = 1.0 / other.z;
       admittance += inv;
-      for (int b = 0; b < kSweepBlock; ++b) sources.c[b] += other.g.c[b] * inv;
+      for (int b = 0; b < width_; ++b) sources.c[b] += other.g.c[b] * inv;
     }
     const Complex d = 1.0 + up.zu * admittance;
     Upstream w{up.zu / d, up.h};
-    for (int b = 0; b < kSweepBlock; ++b) w.h.c[b] = (up.h.c[b] + up.zu * sources.c[b]) / d;
+    for (int b = 0; b < width_; ++b) w.h.c[b] = (up.h.c[b] + up.zu * sources.c[b]) / d;
     return w;
   }
 
@@ -865,7 +865,7 @@ class Evaluator {
     Upstream w;
     if (seg.parent < 0) {
       const TreeSystem& ts = t_.systems[static_cast<std::size_t>(seg.system)];
-      w = Upstream{s_ * ts.tank_b, ColumnBlock{base_}};
+      w = Upstream{s_ * ts.tank_b, ColumnBlock{base_, width_}};
       w.h.add(ts.tank_column, s_ * ts.tank_a);
     } else {
       w = junctionUpstream(t_.segments[static_cast<std::size_t>(seg.parent)], g);
@@ -884,6 +884,7 @@ class Evaluator {
   const NetworkTree& t_;
   Complex s_;
   int base_;
+  int width_;  ///< columns in this block (blockWidth)
   Workspace& ws_;
 };
 
@@ -899,7 +900,7 @@ void evaluateTree(const NetworkDescription& d, const NetworkTree& t, Complex s, 
   if (nc > 0) out.resize(t.rows + nc, sources);
   out.setZero();  // the entries of systems a block of sources does not reach stay 0
   for (int base = 0; base < sources; base += kSweepBlock) {
-    Evaluator ev(d, t, s, base);
+    Evaluator ev(d, t, s, base, blockWidth(base, sources));
     const auto reached = [&](int system) {
       const std::vector<char>& mark = t.systems[static_cast<std::size_t>(system)].sources;
       const int end = std::min(base + kSweepBlock, sources);

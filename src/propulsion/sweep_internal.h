@@ -6,6 +6,8 @@
 // docs/propulsion.md, "R(s): the velocity impedance".
 #pragma once
 
+#include <algorithm>
+
 #include <cmath>
 #include <complex>
 #include <string>
@@ -105,24 +107,31 @@ struct SweepElement {
   double pump_injection = 0;  // pump: A_p of the seed's injection A_p xdot_pump (else 0)
 };
 
-// The sweeps carry the velocity columns of R in blocks of this many (no heap allocation;
-// a chain with more columns is swept once per block).
-constexpr int kSweepBlock = 4;
+// The sweeps carry the velocity columns of R (and a network's coupled flows) in blocks of at
+// most this many (no heap allocation; a chain with more columns is swept once per block): the
+// scalar recursions of a chain, its impedances, are then computed once for up to this many
+// columns.
+constexpr int kSweepBlock = 16;
 
-// The coefficients of the columns base .. base + kSweepBlock - 1 of one sweep quantity.
+// The coefficients of the columns base .. base + width - 1 of one sweep quantity (width <=
+// kSweepBlock: the columns left from base, at most a block).
 struct ColumnBlock {
   int base = 0;
+  int width = kSweepBlock;
   Complex c[kSweepBlock] = {};
   void add(int column, Complex v) {
-    if (column >= base && column < base + kSweepBlock) c[column - base] += v;
+    if (column >= base && column < base + width) c[column - base] += v;
   }
   void divide(Complex d) {
-    for (Complex& x : c) x /= d;
+    for (int i = 0; i < width; ++i) c[i] /= d;
   }
   void multiply(Complex m) {
-    for (Complex& x : c) x *= m;
+    for (int i = 0; i < width; ++i) c[i] *= m;
   }
 };
+
+/// The width of the block of columns from `base` of `columns`.
+inline int blockWidth(int base, int columns) { return std::min(kSweepBlock, columns - base); }
 
 // ---- backward sweep: the chain downstream of a station, p = z q + sum_j g_j xdot_j.
 struct Downstream {
