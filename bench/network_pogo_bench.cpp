@@ -3,12 +3,16 @@
 // (stage1_60s.yaml) as the baseline measured in the same run. Second argument: 0 the fast
 // method's fit of R, 1 R from the network's state space as pogo::analyze(vehicle) takes it for
 // a general lumped network (state_space_fit.h; its construction timed in the loop; the
-// one-system example keeps the fit either way).
+// one-system example keeps the fit either way). First argument 4: the two-propellant stage with
+// its trunks in L-sections instead of pi-sections (the lumping before the eighth session).
+#include <fstream>
+#include <sstream>
 #include <string>
 
 #include <benchmark/benchmark.h>
 
 #include "lvstab/model/pogo_analysis.h"
+#include "lvstab/model/scheduled_vehicle.h"
 #include "lvstab/model/vehicle.h"
 #include "lvstab/pogo/analysis.h"
 #include "lvstab/pogo/fast_method.h"
@@ -20,13 +24,31 @@ namespace {
 using namespace lvstab;
 
 const char* kNetworkExamples[] = {"stage1_60s.yaml", "stage1_lox_kerosene.yaml",
-                                  "stage1_lox_kerosene_engine_out.yaml", "core_two_boosters.yaml"};
+                                  "stage1_lox_kerosene_engine_out.yaml", "core_two_boosters.yaml",
+                                  "stage1_lox_kerosene.yaml"};
+/// range(0) = this: the two-propellant stage with its trunks in L-sections (the file without
+/// `section: pi`: 45 segments for the LOX trunk instead of 10), for the comparison in one run.
+constexpr long kLSectionVariant = 4;
+
+model::Vehicle exampleVehicle(long index) {
+  const std::string path = std::string(LVSTAB_SOURCE_DIR) + "/examples/" + kNetworkExamples[index];
+  if (index != kLSectionVariant) return model::loadVehicle(path);
+  std::ifstream in(path);
+  std::stringstream text;
+  text << in.rdbuf();
+  std::string yaml = text.str();
+  const std::string pi = ", section: pi";
+  for (std::size_t at = yaml.find(pi); at != std::string::npos; at = yaml.find(pi, at))
+    yaml.erase(at, pi.size());
+  return model::ScheduledVehicle::loadText(yaml, "stage1_lox_kerosene.yaml in L-sections").at(0.0);
+}
 
 /// One example (range 0), the fit or the state space (range 1); `solver_only`: no margins and
 /// no naming by continuation (the fast and exact methods alone).
 void runExactNetwork(benchmark::State& state, bool solver_only) {
-  const std::string file = kNetworkExamples[state.range(0)];
-  const model::Vehicle v = model::loadVehicle(std::string(LVSTAB_SOURCE_DIR) + "/examples/" + file);
+  const std::string file = std::string(kNetworkExamples[state.range(0)]) +
+                           (state.range(0) == kLSectionVariant ? " in L-sections" : "");
+  const model::Vehicle v = exampleVehicle(state.range(0));
   const pogo::CoupledProblem problem = pogo::coupledProblem(v);
   pogo::PogoOptions options = v.pogo.options;
   options.method = pogo::Method::kExact;
@@ -68,6 +90,7 @@ void BM_PogoExactNetworkSolver(benchmark::State& state) { runExactNetwork(state,
 BENCHMARK(BM_PogoExactNetwork)->ArgsProduct({{0, 1, 2, 3}, {0, 1}})->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_PogoExactNetworkSolver)
     ->ArgsProduct({{0, 1, 2, 3}, {0, 1}})
+    ->Args({kLSectionVariant, 1})
     ->Unit(benchmark::kMillisecond);
 
 namespace {
