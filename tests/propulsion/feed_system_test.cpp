@@ -276,20 +276,27 @@ TEST(FeedSystem, ClosedOpenDistributedLineQuarterWave) {
 // distributed line. The L-section is a first-order (Lie) splitting of exp(l G): it equals
 // the second-order symmetric splitting up to a shift of half a segment's compliance from
 // one end to the other, so the error is O(1/n): observed order 1.
-TEST(FeedSystem, SegmentedLineConvergesToDistributedLineAtFirstOrder) {
+// Scale-free error of the lumped line's transfer matrix against the distributed line's at
+// 15 Hz, for each segment count (entries relative to their own scale: Zc for T12).
+std::vector<double> transferErrors(LineSection section, std::initializer_list<int> counts) {
   const double l = 12.0, a = 0.13, wave = 900.0, r = 1.5e5;
   const Complex s(0.0, kTwoPi * 15.0);
   const Matrix2cd exact = elementTransferMatrix(DistributedLineElement{l, a, wave, r}, kRho, s);
   std::vector<double> errors;
-  for (int n : {16, 32, 64, 128, 256}) {
-    const Matrix2cd lumped = elementTransferMatrix(LineElement{l, a, wave, r, n}, kRho, s);
-    // Scale-free error: compare entries relative to the entry's own scale (Zc for T12).
+  for (int n : counts) {
+    const Matrix2cd lumped = elementTransferMatrix(LineElement{l, a, wave, r, n, section}, kRho, s);
     const double zc = kRho * wave / a;
     Matrix2cd diff = lumped - exact;
     diff(0, 1) /= zc;
     diff(1, 0) *= zc;
     errors.push_back(diff.cwiseAbs().maxCoeff());
   }
+  return errors;
+}
+
+TEST(FeedSystem, SegmentedLineConvergesToDistributedLineAtFirstOrder) {
+  const double l = 12.0, wave = 900.0;
+  const std::vector<double> errors = transferErrors(LineSection::kL, {16, 32, 64, 128, 256});
   for (std::size_t i = 0; i + 1 < errors.size(); ++i) {
     const double order = std::log2(errors[i] / errors[i + 1]);
     EXPECT_NEAR(order, 1.0, 0.05) << "n = " << (16 << i) << " error " << errors[i];
@@ -314,19 +321,7 @@ TEST(FeedSystem, SegmentedLineConvergesToDistributedLineAtFirstOrder) {
 // section: pi (C/2, Z, C/2 per segment) is symmetric, so the end effect of the L-section
 // (0.5/n) is gone: second order in 1/n.
 TEST(FeedSystem, PiSectionLineConvergesToDistributedLineAtSecondOrder) {
-  const double l = 12.0, a = 0.13, wave = 900.0, r = 1.5e5;
-  const Complex s(0.0, kTwoPi * 15.0);
-  const Matrix2cd exact = elementTransferMatrix(DistributedLineElement{l, a, wave, r}, kRho, s);
-  std::vector<double> errors;
-  for (int n : {8, 16, 32, 64}) {
-    const Matrix2cd lumped =
-        elementTransferMatrix(LineElement{l, a, wave, r, n, LineSection::kPi}, kRho, s);
-    const double zc = kRho * wave / a;
-    Matrix2cd diff = lumped - exact;
-    diff(0, 1) /= zc;
-    diff(1, 0) *= zc;
-    errors.push_back(diff.cwiseAbs().maxCoeff());
-  }
+  const std::vector<double> errors = transferErrors(LineSection::kPi, {8, 16, 32, 64});
   for (std::size_t i = 0; i + 1 < errors.size(); ++i) {
     EXPECT_NEAR(std::log2(errors[i] / errors[i + 1]), 2.0, 0.05) << "n = " << (8 << i);
   }
