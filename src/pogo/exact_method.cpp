@@ -322,7 +322,10 @@ class RootSet {
     Complex s = r.s.imag() < 0.0 ? std::conj(r.s) : r.s;
     if (std::abs(s.imag()) <= kTol.real_axis * std::abs(s)) s = Complex(s.real(), 0.0);
     if (contains(s)) return false;
-    const detail::ResidualResult res = detail::residualAt(problem_, s, omega_ref_);
+    // Newton's extra step assembled R and T at r.s already: reused when s is r.s itself.
+    const detail::AtRoot* at = r.at_s && s == r.s ? &*r.at_s : nullptr;
+    const detail::ResidualResult res =
+        detail::residualAt(problem_, s, omega_ref_, at ? &at->r : nullptr);
     if (!(res.relative <= kTol.accept_residual)) return false;  // a false convergence
     Root root;
     root.s = s;
@@ -334,6 +337,7 @@ class RootSet {
     root.mode_shape = res.x;
     root.kind = classify(root.s, band_);
     push(root);
+    if (at) at_.back() = *at;
     return true;
   }
   /// A near-zero candidate, listed as it is (not refined).
@@ -352,13 +356,19 @@ class RootSet {
   [[nodiscard]] bool contains(Complex z) const { return anySame(distinct_, z, omega_ref_); }
   [[nodiscard]] const std::vector<Complex>& values() const { return distinct_; }
   [[nodiscard]] const std::vector<Root>& roots() const { return roots_; }
+  /// T and T' at the i-th root as Newton's extra step assembled them (nullptr: not kept).
+  [[nodiscard]] const detail::AtRoot* atRoot(std::size_t i) const {
+    return i < at_.size() && at_[i] ? &*at_[i] : nullptr;
+  }
   std::vector<Root> take() { return std::move(roots_); }
 
  private:
   void push(const Root& root) {
     roots_.push_back(root);
     distinct_.push_back(root.s);
+    at_.emplace_back();
   }
+  std::vector<std::optional<detail::AtRoot>> at_;
   const CoupledProblem& problem_;
   const Band& band_;
   double omega_ref_;
@@ -451,11 +461,16 @@ std::optional<MatrixXcd> nullBasis(const Eigen::PartialPivLU<MatrixXcd>& lu,
 /// Polynomials, ch. 7; Guttel and Tisseur, Acta Numerica 2017, sec. 2). nullopt when the null
 /// space has no clear gap or the k x k matrix is nearly singular (a defective root): the
 /// winding decides.
-std::optional<int> certifiedMultiplicity(const CoupledProblem& problem, Complex z,
-                                         double omega_ref) {
+std::optional<int> certifiedMultiplicity(const CoupledProblem& problem, Complex z, double omega_ref,
+                                         const detail::AtRoot* at) {
   MatrixXcd t;
   MatrixXcd dt;
-  problem.assembleScaledForNewtonStep(z, omega_ref, t, dt);
+  if (at) {
+    t = at->t;
+    dt = at->dt;
+  } else {
+    problem.assembleScaledForNewtonStep(z, omega_ref, t, dt);
+  }
   if (!t.allFinite() || !dt.allFinite() || t.rows() < 2) return std::nullopt;
   // sigma_i^2 as the eigenvalues of T^H T, ascending: absolute error ~ n eps sigma_1^2, so
   // sigma_i is resolved down to ~1e-7 sigma_1, the null_share below which it counts as zero;
@@ -490,8 +505,9 @@ std::optional<int> certifiedMultiplicity(const CoupledProblem& problem, Complex 
 /// one another, one per independent pattern); the count Z counts them with their multiplicity.
 /// nullopt when the phase cannot be tracked.
 std::optional<int> rootMultiplicity(const CoupledProblem& problem, Complex z,
-                                    const std::vector<Complex>& neighbours, double omega_ref) {
-  if (const std::optional<int> k = certifiedMultiplicity(problem, z, omega_ref)) return k;
+                                    const std::vector<Complex>& neighbours, double omega_ref,
+                                    const detail::AtRoot* at) {
+  if (const std::optional<int> k = certifiedMultiplicity(problem, z, omega_ref, at)) return k;
   double h = kTol.multiplicity_box * std::max(std::abs(z), kTol.same_root_floor * omega_ref);
   for (const Complex& q : neighbours)
     if (!sameRoot(q, z, omega_ref)) h = std::min(h, kTol.multiplicity_neighbour * std::abs(q - z));
@@ -862,7 +878,8 @@ Completeness countInRegion(const CoupledProblem& problem, const ImpedanceFit& fi
       const Complex z = roots.values()[i];
       if (i == multiplicity.size()) {
         std::optional<int> m = 1;
-        if (region.contains(z)) m = rootMultiplicity(problem, z, neighbours, omega_ref);
+        if (region.contains(z))
+          m = rootMultiplicity(problem, z, neighbours, omega_ref, roots.atRoot(i));
         if (!m) {
           c.message += fmt::format(
               "the multiplicity of the root {:.4g}{:+.4g}j could not be tracked (taken as 1); ",

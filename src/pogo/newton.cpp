@@ -34,8 +34,11 @@ NewtonResult newtonIteration(const CoupledProblem& problem, Complex s0, double o
     // The extra step after convergence always with the converged stencil: it checks the
     // root the central difference led to (a pole of R within the difference's step makes
     // that derivative wrong).
+    MatrixXcd r_s;
     if (accurate || done) {
-      problem.assembleScaledForNewtonStep(out.s, omega_ref, t, dt);
+      r_s = problem.impedance(out.s);  // as assembleScaledForNewtonStep, R kept for at_s
+      problem.assembleScaledWithDerivative(out.s, omega_ref, r_s,
+                                           problem.newtonDerivative(out.s, omega_ref), t, dt);
     } else {
       problem.assembleScaledForNewton(out.s, omega_ref, t, dt);
     }
@@ -55,6 +58,7 @@ NewtonResult newtonIteration(const CoupledProblem& problem, Complex s0, double o
       if (!accurate && out.further_change > kCheckedStepShare * tolerance) {
         out.converged = false;  // the central difference misled it
       }
+      out.at_s = AtRoot{std::move(r_s), t, dt};
       return out;
     }
     if (std::abs(step) > max_step) step *= max_step / std::abs(step);
@@ -91,10 +95,11 @@ MatrixXcd goldenAngleStart(Eigen::Index n, Eigen::Index k) {
   return x;
 }
 
-ResidualResult residualAt(const CoupledProblem& problem, Complex s, double omega_ref) {
+ResidualResult residualAt(const CoupledProblem& problem, Complex s, double omega_ref,
+                          const MatrixXcd* r_known) {
   ResidualResult out;
   MatrixXcd t;
-  const MatrixXcd r = problem.impedance(s);
+  const MatrixXcd r = r_known ? *r_known : problem.impedance(s);
   problem.assembleScaled(s, omega_ref, r, t);
   const Eigen::Index n = t.rows();
   // Backward-error normalisation (Tisseur 2000): sigma_min(T) over the sum of the norms of

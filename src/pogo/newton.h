@@ -1,6 +1,7 @@
 // lvstab pogo — internal: Newton on det T(s), residuals, eigenvectors.
 #pragma once
 
+#include <optional>
 #include <vector>
 
 #include "lvstab/pogo/coupled_problem.h"
@@ -8,11 +9,21 @@
 
 namespace lvstab::pogo::detail {
 
+/// What the extra step after convergence assembled at the converged s (the same as
+/// impedance(s) and assembleScaledForNewtonStep(s) would give): reused by the residual and the
+/// multiplicity certificate there instead of evaluating R again.
+struct AtRoot {
+  MatrixXcd r;   ///< R(s)
+  MatrixXcd t;   ///< scaled T(s)
+  MatrixXcd dt;  ///< scaled T'(s) (the Newton derivative)
+};
+
 struct NewtonResult {
   Complex s;
   bool converged = false;
   int iterations = 0;
   double further_change = 0.0;  ///< |step| / |s| of the extra step taken after convergence
+  std::optional<AtRoot> at_s;   ///< when converged by the accurate stencil: the matrices at s
 };
 
 /// Newton on f(s) = det T(s): s <- s - 1 / (f'/f), f'/f = tr(T^-1 T') (Jacobi's formula),
@@ -37,8 +48,9 @@ struct ResidualResult {
   double structure_share = 1.0;
 };
 
-/// Relative residual and eigenvector at s (see root.h for the share).
-ResidualResult residualAt(const CoupledProblem& problem, Complex s, double omega_ref);
+/// Relative residual and eigenvector at s (see root.h for the share); `r`: R(s) when known.
+ResidualResult residualAt(const CoupledProblem& problem, Complex s, double omega_ref,
+                          const MatrixXcd* r = nullptr);
 
 /// n x k fixed starting vectors for inverse iteration: unit-modulus entries at golden-angle
 /// phases, entry (i, j) at the angle 2.39996... (i k + j) (reproducible; no start is deficient
