@@ -49,7 +49,10 @@ double secondsSince(std::chrono::steady_clock::time_point t0) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 }
 
-/// range(0): 1 with margins at every time (both sides), 0 without.
+/// range(0): 1 with margins at every time (both sides), 0 without. range(1): 1 the sweep is
+/// told that R is the same at every time (SweepOptions::constant_impedance, as the model layer
+/// sets it for a vehicle whose propulsion section is not scheduled; true here, R is one
+/// function), 0 not (every time runs the fast method).
 void BM_PogoSweep151(benchmark::State& state) {
   const Schedule s = defaultSchedule();
   const pogo::MarginScope margins =
@@ -67,8 +70,11 @@ void BM_PogoSweep151(benchmark::State& state) {
   pogo::SweepOptions so;
   so.times_s = s.times_s;
   so.margins = margins;
+  so.constant_impedance = state.range(1) != 0;
   double sweep_s = 0.0;
   double warm_iterations = 0.0;
+  int continued = 0;
+  int fallbacks = 0;
   for (auto _ : state) {
     const auto t0 = std::chrono::steady_clock::now();
     const pogo::SweepResult r =
@@ -76,8 +82,12 @@ void BM_PogoSweep151(benchmark::State& state) {
                     options, so);
     sweep_s = secondsSince(t0);
     warm_iterations = r.meanFitIterations();
+    continued = r.continued_steps;
+    fallbacks = r.continuation_fallbacks;
     benchmark::DoNotOptimize(r.modes.size());
   }
+  state.counters["continued"] = continued;
+  state.counters["continued_afresh"] = fallbacks;
   state.counters["sweep_ms"] = 1e3 * sweep_s;
   state.counters["separate_ms"] = 1e3 * separate_s;
   state.counters["sweep_over_separate"] = sweep_s / separate_s;
@@ -85,7 +95,13 @@ void BM_PogoSweep151(benchmark::State& state) {
   state.counters["cold_fit_iterations_per_time"] =
       static_cast<double>(cold_iterations) / static_cast<double>(s.problems.size());
 }
-BENCHMARK(BM_PogoSweep151)->Arg(1)->Arg(0)->Unit(benchmark::kMillisecond)->Iterations(1);
+BENCHMARK(BM_PogoSweep151)
+    ->Args({1, 0})
+    ->Args({0, 0})
+    ->Args({1, 1})
+    ->Args({0, 1})
+    ->Unit(benchmark::kMillisecond)
+    ->Iterations(1);
 
 /// The same against a model whose feed system moves with time too
 /// (examples/stage1_pogo_sweep.yaml: tank-bottom masses, liquid heights, pump inlet pressure

@@ -24,10 +24,12 @@ PogoOptions sweepOptions(const model::Vehicle& first, const Overrides& overrides
 }
 
 VehicleSweep sweepVehicle(const VehicleAtTime& vehicle_at, const std::vector<double>& times_s,
-                          const Overrides& overrides, const SweepProgress& progress) {
+                          const Overrides& overrides, const SweepProgress& progress,
+                          bool constant_impedance) {
   SweepOptions so;
   so.times_s = times_s;
   so.progress = progress;
+  so.constant_impedance = constant_impedance;
   so.validate();  // the times first: the vehicle is read at the first one
   const model::Vehicle first = vehicle_at(times_s.front());
   VehicleSweep out;
@@ -38,17 +40,27 @@ VehicleSweep sweepVehicle(const VehicleAtTime& vehicle_at, const std::vector<dou
   return out;
 }
 
+/// R(s) is the same at every time when no field of the propulsion section (R) or of the pogo
+/// section (the band the fit is made for) is a table.
+bool impedanceIsConstant(const model::ScheduledVehicle& vehicle) {
+  for (const std::string& field : vehicle.scheduledFields()) {
+    if (field.starts_with("propulsion.") || field.starts_with("pogo.")) return false;
+  }
+  return true;
+}
+
 }  // namespace
 
 VehicleSweep analyzeSweep(const model::ScheduledVehicle& vehicle,
                           const std::vector<double>& times_s, const Overrides& overrides,
                           const SweepProgress& progress) {
-  return sweepVehicle([&vehicle](double t) { return vehicle.at(t); }, times_s, overrides, progress);
+  return sweepVehicle([&vehicle](double t) { return vehicle.at(t); }, times_s, overrides, progress,
+                      impedanceIsConstant(vehicle));
 }
 
 VehicleSweep analyzeSweep(const model::Vehicle& vehicle, const std::vector<double>& times_s,
                           const Overrides& overrides, const SweepProgress& progress) {
-  return sweepVehicle([&vehicle](double) { return vehicle; }, times_s, overrides, progress);
+  return sweepVehicle([&vehicle](double) { return vehicle; }, times_s, overrides, progress, true);
 }
 
 }  // namespace lvstab::pogo

@@ -477,7 +477,7 @@ PogoResult analyze(const CoupledProblem& problem, const PogoOptions& options, do
   setStatus(reasons, out);
   if (options.method == Method::kAll) {
     compareMethods(out);
-  } else if (out.fast && out.exact) {
+  } else if (out.fast && out.exact && !out.fast->continued) {
     compareFastWithExact(out);
   }
   return out;

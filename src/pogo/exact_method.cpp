@@ -526,11 +526,7 @@ struct Region {
   [[nodiscard]] bool contains(Complex s) const { return inside(s, re0, re1, im0, im1); }
 };
 
-/// A pole of R(s) refined on the exact R, with its order.
-struct RefinedPole {
-  Complex p;
-  int order = 0;
-};
+using RefinedPole = PoleOfR;
 
 /// Newton on rho(s) = 1 / (u^H R(s) v), analytic with a simple zero at the pole; nullopt when
 /// it does not converge within kTol.pole_iterations. The first slope by a fourth-order
@@ -836,7 +832,10 @@ Completeness countInRegion(const CoupledProblem& problem, const ImpedanceFit& fi
   Region region{-band.decayLimit(), band.decayLimit(), band.omegaMin(), band.omegaMax()};
   int unconfirmed_inside = 0;
   const std::vector<RefinedPole> poles =
-      poleOfR(problem, fit, region, roots.values(), omega_ref, unconfirmed_inside, c.message);
+      options.known_poles_of_r
+          ? *options.known_poles_of_r
+          : poleOfR(problem, fit, region, roots.values(), omega_ref, unconfirmed_inside, c.message);
+  c.poles_of_r = poles;
   std::vector<Complex> known = roots.values();
   for (const RefinedPole& p : poles) known.push_back(p.p);
   // By modes the coupling factor has poles at the uncoupled structural roots: the edges stay

@@ -664,6 +664,16 @@ FastResult solveWithStateSpace(const CoupledProblem& problem, const Band& band,
 FastResult solveFast(const CoupledProblem& problem, const Band& band, const FastOptions& options) {
   band.validate();
   options.validate();
+  if (options.continued) {
+    FastResult out = *options.continued;
+    out.continued = true;
+    out.fit_iterations = 0;
+    out.fit_total_iterations = 0;
+    out.fit_refits = 0;
+    out.fit_seconds = 0.0;
+    out.eigen_seconds = 0.0;
+    return out;
+  }
   if (options.state_space && options.fit_order == 0)
     return solveWithStateSpace(problem, band, *options.state_space);
   const auto t0 = std::chrono::steady_clock::now();

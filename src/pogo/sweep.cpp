@@ -176,6 +176,22 @@ class Tracker {
     followUncoupled(problem, step.result);
   }
 
+  /// The roots of step k predicted at time t: a tracked root by its mode's linear
+  /// extrapolation from its last two times (Active::predict), any other as it is.
+  [[nodiscard]] std::vector<Complex> predictedRoots(std::size_t k, double t) const {
+    const SweepStep& step = out_.steps[k];
+    std::vector<Complex> out;
+    out.reserve(step.result.roots.size());
+    for (std::size_t i = 0; i < step.result.roots.size(); ++i) {
+      Complex s = step.result.roots[i].s;
+      const int id = i < step.mode_of_root.size() ? step.mode_of_root[i] : 0;
+      for (const Active& a : active_)
+        if (id > 0 && out_.modes[a.mode].id == id) s = a.predict(t);
+      out.push_back(s);
+    }
+    return out;
+  }
+
  private:
   Active attach(Active a, std::size_t k, const Candidate& c, double m) {
     const SweepStep& step = out_.steps[k];
@@ -390,6 +406,21 @@ std::vector<Coalescence> findCoalescences(const SweepResult& r, double share) {
   return events;
 }
 
+/// The count of the result matched the roots found (no search needed).
+bool completeCount(const PogoResult& r) {
+  return r.exact && r.exact->completeness.status == CompletenessStatus::kComplete;
+}
+
+/// The fast method's stand-in for the next time of a sweep with an unchanging R: this time's
+/// fit, and its roots predicted at the next time (Tracker::predictedRoots) as the starts of the
+/// exact method.
+std::shared_ptr<const FastResult> continuation(const FastResult& fast,
+                                               std::vector<Complex> starts) {
+  auto next = std::make_shared<FastResult>(fast);
+  next->eigenvalues = std::move(starts);
+  return next;
+}
+
 }  // namespace
 
 /// A sweep whose fits relocate (R moves with time) tries the previous poles' residues alone
@@ -414,6 +445,15 @@ SweepResult sweep(const ProblemAtTime& problem_at, const PogoOptions& options,
     const CoupledProblem problem = problem_at(step.time_s);
     step_options.name_roots = k == 0;
     step.result = analyze(problem, step_options);
+    if (step_options.fast.continued) {
+      ++out.continued_steps;
+      if (!completeCount(step.result)) {  // a root entered or left the region: afresh
+        ++out.continuation_fallbacks;
+        step_options.fast.continued.reset();
+        step_options.refine.known_poles_of_r.reset();
+        step.result = analyze(problem, step_options);
+      }
+    }
     if (step.result.fast) step.fit_iterations = step.result.fast->fit_total_iterations;
     out.total_fit_iterations += step.fit_iterations;
     tracker.add(k, problem, omega_ref);
@@ -433,6 +473,15 @@ SweepResult sweep(const ProblemAtTime& problem_at, const PogoOptions& options,
       step_options.extra_starts.clear();
       for (const Root& r : step.result.roots)
         if (tracked(r)) step_options.extra_starts.push_back(r.s);
+    }
+    step_options.fast.continued.reset();
+    step_options.refine.known_poles_of_r.reset();
+    if (sweep_options.constant_impedance && step.result.fast && completeCount(step.result) &&
+        k + 1 < sweep_options.times_s.size()) {
+      step_options.fast.continued =
+          continuation(*step.result.fast, tracker.predictedRoots(k, sweep_options.times_s[k + 1]));
+      step_options.refine.known_poles_of_r =
+          std::make_shared<const std::vector<PoleOfR>>(step.result.exact->completeness.poles_of_r);
     }
     step.seconds = secondsSince(tk);
     if (sweep_options.progress)
@@ -457,9 +506,9 @@ const TrackedMode* SweepResult::mode(int id) const {
 
 std::string SweepResult::briefReport() const {
   return fmt::format(
-      "pogo sweep: {} times, {} tracked modes, {} coalescence(s), {}, status {}, {:.1f} fit "
-      "iterations per time, {:.1f} ms",
-      steps.size(), modes.size(), coalescences.size(),
+      "pogo sweep: {} times ({} continued, {} of them afresh), {} tracked modes, {} "
+      "coalescence(s), {}, status {}, {:.1f} fit iterations per time, {:.1f} ms",
+      steps.size(), continued_steps, continuation_fallbacks, modes.size(), coalescences.size(),
       first_growth_time_s ? fmt::format("first growing root at {} s", *first_growth_time_s)
                           : std::string("no root grows"),
       toString(status), meanFitIterations(), 1e3 * seconds);

@@ -82,7 +82,9 @@ nlohmann::json pogoResultJson(const pogo::PogoResult& r) {
                 {"relative_rms_error", r.fast->fit_error},
                 {"samples", r.fast->fit_samples},
                 {"coupled_dofs", r.fast->augmented_dofs},
-                {"source", r.fast->from_state_space ? "state space" : "fit"}};
+                {"source", r.fast->continued          ? "continued"
+                           : r.fast->from_state_space ? "state space"
+                                                      : "fit"}};
   }
   if (r.exact) {
     const pogo::Completeness& c = r.exact->completeness;
@@ -96,7 +98,7 @@ nlohmann::json pogoResultJson(const pogo::PogoResult& r) {
                          {"region_im_rad_s", {c.region_im_min, c.region_im_max}}};
     j["max_band_residual"] = r.exact->max_band_residual;
   }
-  if (r.fast && r.exact) j["max_fast_vs_exact"] = r.max_fast_vs_exact;
+  if (r.fast && r.exact && !r.fast->continued) j["max_fast_vs_exact"] = r.max_fast_vs_exact;
   if (!r.comparison.empty()) {
     json cmp = json::array();
     for (const pogo::Comparison& c : r.comparison) {
@@ -169,6 +171,7 @@ nlohmann::json sweepStepJson(const pogo::SweepStep& step) {
             {"stable", r.stable},
             {"band_stable", r.band_stable},
             {"fit_iterations", step.fit_iterations},
+            {"continued", r.fast && r.fast->continued},
             {"seconds", step.seconds},
             {"roots", roots}};
   if (r.exact) {
@@ -257,6 +260,8 @@ nlohmann::json sweepJson(const pogo::SweepResult& sweep) {
           {"status_time_s", optionalNumber(sweep.status_time_s)},
           {"first_growth_time_s", optionalNumber(sweep.first_growth_time_s)},
           {"mean_fit_iterations", sweep.meanFitIterations()},
+          {"continued_steps", sweep.continued_steps},
+          {"continuation_fallbacks", sweep.continuation_fallbacks},
           {"seconds", sweep.seconds},
           {"steps", steps},
           {"modes", modes},

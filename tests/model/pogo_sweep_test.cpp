@@ -72,6 +72,24 @@ TEST(AnalyzeSweep, AVehicleThatDoesNotChangeHasTheSameRootsAtEveryTime) {
   for (const SweepStep& step : sweep.result.steps) {
     expectSameBandRoots(step.result, once.result, step.time_s);
   }
+  // R cannot change: the second time is continued from the first (SweepOptions::
+  // constant_impedance), its fast method not run again.
+  EXPECT_EQ(sweep.result.continued_steps, 1);
+  ASSERT_TRUE(sweep.result.steps[1].result.fast);
+  EXPECT_TRUE(sweep.result.steps[1].result.fast->continued);
+}
+
+// A scheduled propulsion section moves R: no time is continued; every time runs the fast
+// method (its fit, its eigenvalues) as a one-time analysis would.
+TEST(AnalyzeSweep, AScheduledFeedSystemIsNeverContinued) {
+  const model::ScheduledVehicle vehicle =
+      model::ScheduledVehicle::load(testing::sourcePath("examples/stage1_pogo_sweep.yaml"));
+  const VehicleSweep sweep = analyzeSweep(vehicle, {0.0, 10.0, 20.0});
+  EXPECT_EQ(sweep.result.continued_steps, 0);
+  for (const SweepStep& step : sweep.result.steps) {
+    ASSERT_TRUE(step.result.fast);
+    EXPECT_FALSE(step.result.fast->continued);
+  }
 }
 
 TEST(AnalyzeSweep, OnlyTheExactMethodAndValidTimes) {

@@ -213,6 +213,86 @@ TEST(Sweep, DefaultExampleEveryTimeEqualsAOneTimeAnalysisWithOneOrTwoFitIteratio
       }
 }
 
+/// The default example whose structure stiffens or softens by `share` over 150 s (R is one
+/// function: SweepOptions::constant_impedance holds).
+SweepResult constantImpedanceSweep(const CoupledProblem& base, const PogoOptions& options,
+                                   double share, const std::vector<double>& times) {
+  SweepOptions so;
+  so.times_s = times;
+  so.margins = MarginScope::kNone;
+  so.constant_impedance = true;
+  return sweep(
+      [&base, share](double t) {
+        return CoupledProblem(base.mass(), base.damping(),
+                              (1.0 + share * t / 150.0) * base.stiffness(), base.dofs(),
+                              [&base](Complex s) { return base.impedance(s); });
+      },
+      options, so);
+}
+
+// With R the same at every time the times after the first are continued (no fast method:
+// Newton from the predicted roots, the poles of R of the first time, the count at every
+// time). Every time still has the band roots of its one-time analysis (which runs the fast
+// method), and a structure softened by 40 % brings the roots that the band gains in through
+// the count (a time whose count does not match is analysed afresh).
+TEST(Sweep, ConstantImpedanceContinuesAndEveryTimeEqualsAOneTimeAnalysis) {
+  const model::Vehicle v =
+      model::loadVehicle(lvstab::testing::sourcePath("examples/stage1_60s.yaml"));
+  const CoupledProblem base = coupledProblem(*v.structure, *v.propulsion);
+  const std::vector<double> times = sweepTimes(0.0, 10.0, 150.0);
+  for (const double share : {0.4, -0.4}) {
+    const SweepResult r = constantImpedanceSweep(base, v.pogo.options, share, times);
+    EXPECT_EQ(r.status, PogoStatus::kOk) << r.briefReport();
+    EXPECT_EQ(r.continued_steps, static_cast<int>(times.size()) - 1) << share;
+    int fresh = 0;
+    for (std::size_t k = 0; k < r.steps.size(); ++k) {
+      const SweepStep& step = r.steps[k];
+      const CoupledProblem at(base.mass(), base.damping(),
+                              (1.0 + share * step.time_s / 150.0) * base.stiffness(), base.dofs(),
+                              [&base](Complex s) { return base.impedance(s); });
+      const PogoResult alone = analyze(at, v.pogo.options);
+      expectSameBandRoots(step.result, alone, step.time_s);
+      expectSameBandRoots(alone, step.result, step.time_s);
+      ASSERT_TRUE(step.result.fast);
+      if (!step.result.fast->continued) ++fresh;
+      EXPECT_EQ(step.result.exact->completeness.status, CompletenessStatus::kComplete);
+    }
+    EXPECT_EQ(fresh, 1 + r.continuation_fallbacks) << share;
+  }
+  // Softened by 40 % the structure brings a seventh root into the band: continued from its
+  // place outside the band (the roots out of band are continued too).
+  const SweepResult soft = constantImpedanceSweep(base, v.pogo.options, -0.4, times);
+  EXPECT_EQ(soft.steps.front().result.bandRootCount(), 6);
+  EXPECT_EQ(soft.steps.back().result.bandRootCount(), 7);
+}
+
+// A structure that jumps (stiffness x 2.5 from t = 5 s on, as at a stage event) moves every
+// root at once: the continued starts miss, the count does not match, and that time is
+// analysed afresh; every time still has the band roots of its one-time analysis.
+TEST(Sweep, ConstantImpedanceAfterAJumpAnalysesAfresh) {
+  const model::Vehicle v =
+      model::loadVehicle(lvstab::testing::sourcePath("examples/stage1_60s.yaml"));
+  const CoupledProblem base = coupledProblem(*v.structure, *v.propulsion);
+  const auto at = [&base](double t) {
+    return CoupledProblem(base.mass(), base.damping(), (t < 5.0 ? 1.0 : 2.5) * base.stiffness(),
+                          base.dofs(), [&base](Complex s) { return base.impedance(s); });
+  };
+  SweepOptions so;
+  so.times_s = sweepTimes(0.0, 1.0, 10.0);
+  so.margins = MarginScope::kNone;
+  so.constant_impedance = true;
+  const SweepResult r = sweep(at, v.pogo.options, so);
+  EXPECT_EQ(r.status, PogoStatus::kOk) << r.briefReport();
+  EXPECT_GE(r.continuation_fallbacks, 1) << r.briefReport();
+  ASSERT_TRUE(r.steps[5].result.fast);
+  EXPECT_FALSE(r.steps[5].result.fast->continued);  // the jump's time: afresh
+  for (const SweepStep& step : r.steps) {
+    const PogoResult alone = analyze(at(step.time_s), v.pogo.options);
+    expectSameBandRoots(step.result, alone, step.time_s);
+    expectSameBandRoots(alone, step.result, step.time_s);
+  }
+}
+
 TEST(Sweep, MarginsAtEveryTimeAndTheFirstGrowingTime) {
   // The crossing case with more coupling and less structural damping. The sweep's margins are
   // those of margins.h at each time (g* < 1 for a growing root), and the first growing time is

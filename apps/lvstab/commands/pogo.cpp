@@ -303,6 +303,12 @@ void printSweep(const pogo::SweepResult& r) {
     std::cout << "no coalescence (no feed mode within 5% of a structure mode, uncoupled)\n";
   std::cout << fmt::format("fit: {} pole relocations per time on average (warm-started)\n",
                            num(r.meanFitIterations(), 2));
+  if (r.continued_steps > 0) {
+    std::cout << fmt::format(
+        "continued: {} of {} times from the time before (R(s) does not change: no fast method "
+        "there, the count decides; {} analysed afresh)\n",
+        r.continued_steps, r.steps.size(), r.continuation_fallbacks);
+  }
   if (r.status != pogo::PogoStatus::kOk) {
     std::cout << fmt::format("note: status {} first at {} s\n", pogo::toString(r.status),
                              num(*r.status_time_s, 2));

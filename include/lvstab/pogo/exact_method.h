@@ -27,6 +27,7 @@
 // ExactResult::not_converged) and the refinement of each pole of R (50 iterations).
 #pragma once
 
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -36,6 +37,13 @@
 
 namespace lvstab::pogo {
 
+/// A pole of R(s) near the band region, refined on the exact R, with its order as a pole of
+/// det T (the rank of L_sp residue L_qs).
+struct PoleOfR {
+  Complex p;
+  int order = 0;
+};
+
 struct RefineOptions {
   double tolerance = 1e-12;  ///< Newton stops when |step| <= tolerance |s|
   int max_iterations = 40;
@@ -43,6 +51,10 @@ struct RefineOptions {
   int search_points_per_hz = 1;  ///< grid of the search for missing roots (per Hz and row)
   int max_search_starts = 5000;  ///< cap on the search's starting points (a coarser grid beyond)
   int max_contour_evaluations = 200000;  ///< cap on det T evaluations along the contour
+  /// The poles of R near the band region from an earlier analysis of the same R and band
+  /// (Completeness::poles_of_r; set by a sweep with SweepOptions::constant_impedance): taken
+  /// as they are instead of being found again. Empty pointer: found from the fit.
+  std::shared_ptr<const std::vector<PoleOfR>> known_poles_of_r;
   void validate() const;
 };
 
@@ -66,7 +78,8 @@ struct Completeness {
   int contour_evaluations = 0;
   bool cap_hit = false;  ///< a cap (contour, edge placement, search grid) was reached
   double region_re_min = 0, region_re_max = 0, region_im_min = 0, region_im_max = 0;
-  std::vector<Complex> poles;  ///< the refined poles of R(s) inside
+  std::vector<Complex> poles;       ///< the refined poles of R(s) inside
+  std::vector<PoleOfR> poles_of_r;  ///< every pole of R near the region the count looked at
   std::string message;
 };
 

@@ -29,6 +29,7 @@
 namespace lvstab::pogo {
 
 struct StateSpaceFit;  // state_space_fit.h
+struct FastResult;
 
 struct FastOptions {
   int fit_order = 0;             ///< 0: automatic (smallest order meeting fit_tolerance)
@@ -50,6 +51,10 @@ struct FastOptions {
   /// fit_order 0 it replaces the fit (steps 2-4 unchanged). Set by pogo::analyze(vehicle) for
   /// a general lumped network; valid only for the network it was built from.
   std::shared_ptr<const StateSpaceFit> state_space;
+  /// Not run: this result stands for the fast method (its fit, and its eigenvalues as the
+  /// exact method's starts), marked FastResult::continued. Set by a sweep whose R(s) is the
+  /// same at every time (SweepOptions::constant_impedance): the previous time's fit and roots.
+  std::shared_ptr<const FastResult> continued;
 
   void validate() const;
 };
@@ -94,6 +99,10 @@ struct FastResult {
   /// R(s) was the network's state space (FastOptions::state_space), not a fit: fit_order is
   /// its number of poles, fit_error its largest difference from R(s) at fit_samples checks.
   bool from_state_space = false;
+  /// Not computed for this problem (FastOptions::continued): the fit of an identical R from an
+  /// earlier time of a sweep, and as eigenvalues that time's roots (starts, not eigenvalues of
+  /// this problem's eq. 28); no fast-vs-exact comparison is made with them.
+  bool continued = false;
   Eigen::Index augmented_dofs = 0;
   std::vector<Complex> eigenvalues;  ///< every eigenvalue of eq. 28, spurious zeros removed
   double fit_seconds = 0.0;

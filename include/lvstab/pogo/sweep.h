@@ -56,6 +56,13 @@ struct SweepOptions {
   double min_mac = 0.5;                      ///< tracking: least eigenvector correlation accepted
   double max_relative_jump = 0.3;            ///< tracking: largest |s - s_pred| / |s_pred| accepted
   double coalescence_share = 0.05;           ///< |f_feed - f_structure| <= this x f_structure
+  /// R(s) is the same function at every time (the caller knows it: no field of the
+  /// propulsion or pogo section is scheduled). Then a time after one whose count was complete
+  /// continues from it: the fast method is not run again (FastOptions::continued: the fit of
+  /// the first time, Newton from the previous time's roots), the completeness count decides,
+  /// and a time whose count does not match is analysed afresh. With a moving R the previous
+  /// fit's poles would be stale and the count could miss a feed pole and its root together.
+  bool constant_impedance = false;
   /// Called after each time: (times done, times in all, the time).
   std::function<void(int, int, double)> progress;
   /// Throws InputError naming the option.
@@ -120,6 +127,10 @@ struct SweepResult {
   PogoStatus status = PogoStatus::kOk;
   std::optional<double> status_time_s;
   int total_fit_iterations = 0;
+  /// Times continued from the previous one (SweepOptions::constant_impedance), and of those
+  /// the times whose count did not match and were analysed afresh.
+  int continued_steps = 0;
+  int continuation_fallbacks = 0;
   double seconds = 0.0;
 
   [[nodiscard]] double meanFitIterations() const;
