@@ -9,6 +9,7 @@
 #include <Eigen/Eigenvalues>
 #include <Eigen/LU>
 
+#include "determinant_internal.h"
 #include "lvstab/core/error.h"
 #include "margins_internal.h"
 #include "newton.h"
@@ -503,9 +504,14 @@ std::optional<Complex> followToUncoupled(const CoupledProblem& problem, Complex 
   return cur.s;
 }
 
-/// Damped modes of the uncoupled structure (Im > 0, by frequency): eigenvalues of the
-/// companion form of s^2 M + s C + K, M factorized once.
-std::vector<Complex> detail::structuralModes(const CoupledProblem& problem) {
+namespace {
+
+/// The zeros of det(s^2 M + s C + K): in closed form from the modes when the structure is
+/// classically damped (LogDeterminant::zerosOfModes: each mode's s^2 + c s + k = 0), else the
+/// eigenvalues of the companion form, M factorized once.
+std::vector<Complex> uncoupledZeros(const CoupledProblem& problem) {
+  const detail::LogDeterminant modal(problem, 1.0);
+  if (modal.modal()) return modal.zerosOfModes();
   const Eigen::Index n = problem.size();
   const Eigen::PartialPivLU<MatrixXd> m(problem.mass());
   MatrixXd a = MatrixXd::Zero(2 * n, 2 * n);
@@ -513,13 +519,20 @@ std::vector<Complex> detail::structuralModes(const CoupledProblem& problem) {
   a.bottomLeftCorner(n, n) = -m.solve(problem.stiffness());
   a.bottomRightCorner(n, n) = -m.solve(problem.damping());
   const Eigen::EigenSolver<MatrixXd> es(a, false);
+  const VectorXcd& z = es.eigenvalues();
+  return {z.data(), z.data() + z.size()};
+}
+
+}  // namespace
+
+/// Damped modes of the uncoupled structure (Im > 0, rigid modes excluded, by frequency).
+std::vector<Complex> detail::structuralModes(const CoupledProblem& problem) {
+  const std::vector<Complex> zeros = uncoupledZeros(problem);
   std::vector<Complex> modes;
   constexpr double kRigidShare = 1e-6;  ///< |s| below this share of the largest: rigid
   double largest = 0.0;
-  for (Eigen::Index i = 0; i < es.eigenvalues().size(); ++i)
-    largest = std::max(largest, std::abs(es.eigenvalues()(i)));
-  for (Eigen::Index i = 0; i < es.eigenvalues().size(); ++i) {
-    const Complex z = es.eigenvalues()(i);
+  for (const Complex& z : zeros) largest = std::max(largest, std::abs(z));
+  for (const Complex& z : zeros) {
     if (z.imag() > 0.0 && std::abs(z) > kRigidShare * largest) modes.push_back(z);
   }
   std::sort(modes.begin(), modes.end(),
