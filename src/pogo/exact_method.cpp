@@ -444,6 +444,12 @@ std::optional<MatrixXcd> nullBasis(const Eigen::PartialPivLU<MatrixXcd>& lu,
   for (int step = 0; step < kTol.null_iterations; ++step) {
     const MatrixXcd y = left ? MatrixXcd(lu.adjoint().solve(x)) : MatrixXcd(lu.solve(x));
     if (!y.allFinite()) return std::nullopt;
+    if (y.cols() == 1) {  // one vector: orthonormalized is normalized (QR's up to a phase)
+      const double norm = y.norm();
+      if (!(norm > 0.0)) return std::nullopt;
+      x = y / norm;
+      continue;
+    }
     const Eigen::HouseholderQR<MatrixXcd> qr(y);
     x = qr.householderQ() * MatrixXcd::Identity(y.rows(), y.cols());
   }
@@ -474,10 +480,11 @@ std::optional<int> certifiedMultiplicity(const CoupledProblem& problem, Complex 
   if (!t.allFinite() || !dt.allFinite() || t.rows() < 2) return std::nullopt;
   // sigma_i^2 as the eigenvalues of T^H T, ascending: absolute error ~ n eps sigma_1^2, so
   // sigma_i is resolved down to ~1e-7 sigma_1, the null_share below which it counts as zero;
-  // the gap test at simple_gap = 1e-6 is well within. The null bases then by inverse
-  // iteration with one LU of T (nullBasis): accurate to the ratio sigma_n / sigma_{n-k} per
-  // step, where the eigenvectors of T^H T are only to eps (sigma_1 / sigma_{n-k})^2.
-  const Eigen::SelfAdjointEigenSolver<MatrixXcd> right(t.adjoint() * t);
+  // the gap test at simple_gap = 1e-6 is well within (the eigenvalues only: the eigenvectors
+  // of T^H T are only to eps (sigma_1 / sigma_{n-k})^2). The null bases then by inverse
+  // iteration with one LU of T (nullBasis) from the golden-angle start: accurate to the ratio
+  // sigma_n / sigma_{n-k} per step.
+  const Eigen::SelfAdjointEigenSolver<MatrixXcd> right(t.adjoint() * t, Eigen::EigenvaluesOnly);
   if (right.info() != Eigen::Success) return std::nullopt;
   const VectorXd& lambda = right.eigenvalues();
   const Eigen::Index n = lambda.size();
@@ -489,7 +496,7 @@ std::optional<int> certifiedMultiplicity(const CoupledProblem& problem, Complex 
   while (k < n - 1 && lambda(k) <= null_sq) ++k;
   if (!(lambda(k) > gap_sq)) return std::nullopt;
   const Eigen::PartialPivLU<MatrixXcd> lu(t);
-  const std::optional<MatrixXcd> v = nullBasis(lu, right.eigenvectors().leftCols(k), false);
+  const std::optional<MatrixXcd> v = nullBasis(lu, detail::goldenAngleStart(n, k), false);
   const std::optional<MatrixXcd> u = nullBasis(lu, detail::goldenAngleStart(n, k), true);
   if (!v || !u) return std::nullopt;  // T(z) exactly singular in floating point: the winding
   const MatrixXcd slope = u->adjoint() * dt * *v;
