@@ -533,8 +533,6 @@ struct Region {
   [[nodiscard]] bool contains(Complex s) const { return inside(s, re0, re1, im0, im1); }
 };
 
-using RefinedPole = PoleOfR;
-
 /// Newton on rho(s) = 1 / (u^H R(s) v), analytic with a simple zero at the pole; nullopt when
 /// it does not converge within kTol.pole_iterations. The first slope by a fourth-order
 /// complex-analytic difference, then secant slopes through the last two iterates (order 1.6,
@@ -607,32 +605,6 @@ int residuePoints(double radius_over_distance) {
   return std::clamp(m, kTol.residue_points_min, kTol.residue_points);
 }
 
-int residueOrder(const CoupledProblem& problem, const MatrixXcd& res);
-
-/// Order of the pole p: the numerical rank of the residue of L_sp R L_qs there (a circle
-/// integral), the forces and velocities compressed to distinct DOFs. The circle stays clear of
-/// the roots found and of the other poles (`poles`); its nodes are set by the nearest other
-/// pole (residuePoints: the roots of det T are no singularities of R).
-int poleOrder(const CoupledProblem& problem, Complex p, const std::vector<Complex>& roots,
-              const std::vector<Complex>& poles) {
-  double radius = kTol.residue_radius * std::abs(p);
-  for (const Complex& q : roots)
-    if (std::abs(q - p) > 0.0) radius = std::min(radius, kTol.residue_neighbour * std::abs(q - p));
-  double nearest = std::abs(p);
-  for (const Complex& q : poles) {
-    if (!(std::abs(q - p) > 0.0)) continue;
-    radius = std::min(radius, kTol.residue_neighbour * std::abs(q - p));
-    nearest = std::min(nearest, std::abs(q - p));
-  }
-  const int m = residuePoints(radius / nearest);
-  MatrixXcd res = MatrixXcd::Zero(problem.dofs().rows(), problem.dofs().cols());
-  for (int j = 0; j < m; ++j) {
-    const Complex e = std::polar(radius, 2.0 * std::numbers::pi * j / m);
-    res += problem.impedance(p + e) * e / static_cast<double>(m);
-  }
-  return residueOrder(problem, res);
-}
-
 /// The numerical rank of L_sp res L_qs, the forces and velocities compressed to distinct
 /// DOFs: the order of the pole of det T where R has the residue `res`.
 int residueOrder(const CoupledProblem& problem, const MatrixXcd& res) {
@@ -659,17 +631,35 @@ int residueOrder(const CoupledProblem& problem, const MatrixXcd& res) {
   return rank;
 }
 
-/// Stage 2: the poles of R near the band region, from the fitted poles (a surplus pole of the
-/// fit, truncated to rank 0, is no pole of R), refined on the exact R. Fitted poles that refine
-/// to one pole of R (a pole of R whose residue has rank k > 1, which a fit with rank-1 residues
-/// holds as k poles a rounding apart) are that one pole: its residue circle need not stay
-/// clear of them. Returns the confirmed poles; a fitted pole in the region that R does not
-/// confirm is counted in `unconfirmed` and named in `message`.
+/// Order of the pole p: residueOrder of the residue of R there (a circle integral). The
+/// circle stays clear of
+/// the roots found and of the other poles (`poles`); its nodes are set by the nearest other
+/// pole (residuePoints: the roots of det T are no singularities of R).
+int poleOrder(const CoupledProblem& problem, Complex p, const std::vector<Complex>& roots,
+              const std::vector<Complex>& poles) {
+  double radius = kTol.residue_radius * std::abs(p);
+  for (const Complex& q : roots)
+    if (std::abs(q - p) > 0.0) radius = std::min(radius, kTol.residue_neighbour * std::abs(q - p));
+  double nearest = std::abs(p);
+  for (const Complex& q : poles) {
+    if (!(std::abs(q - p) > 0.0)) continue;
+    radius = std::min(radius, kTol.residue_neighbour * std::abs(q - p));
+    nearest = std::min(nearest, std::abs(q - p));
+  }
+  const int m = residuePoints(radius / nearest);
+  MatrixXcd res = MatrixXcd::Zero(problem.dofs().rows(), problem.dofs().cols());
+  for (int j = 0; j < m; ++j) {
+    const Complex e = std::polar(radius, 2.0 * std::numbers::pi * j / m);
+    res += problem.impedance(p + e) * e / static_cast<double>(m);
+  }
+  return residueOrder(problem, res);
+}
+
 /// Stage 2 for poles that are R's own (ImpedanceFit::exact_poles): those near the band region
 /// as they are, poles a rounding apart (kTol.pole_twin: a pole of R with a rank-k residue,
 /// k identical branches) one pole whose residue is the sum of theirs.
-std::vector<RefinedPole> exactPolesOfR(const CoupledProblem& problem, const ImpedanceFit& fit,
-                                       const Region& region) {
+std::vector<PoleOfR> exactPolesOfR(const CoupledProblem& problem, const ImpedanceFit& fit,
+                                   const Region& region) {
   std::vector<Complex> distinct;
   std::vector<MatrixXcd> residues;
   for (Eigen::Index k = 0; k < fit.poles.size(); ++k) {
@@ -689,7 +679,7 @@ std::vector<RefinedPole> exactPolesOfR(const CoupledProblem& problem, const Impe
       residues[static_cast<std::size_t>(twin - distinct.begin())] += res;
     }
   }
-  std::vector<RefinedPole> poles;
+  std::vector<PoleOfR> poles;
   for (std::size_t i = 0; i < distinct.size(); ++i) {
     const int order = residueOrder(problem, residues[i]);
     if (order > 0) poles.push_back({distinct[i], order});
@@ -697,9 +687,15 @@ std::vector<RefinedPole> exactPolesOfR(const CoupledProblem& problem, const Impe
   return poles;
 }
 
-std::vector<RefinedPole> poleOfR(const CoupledProblem& problem, const ImpedanceFit& fit,
-                                 const Region& region, const std::vector<Complex>& roots,
-                                 double omega_ref, int& unconfirmed, std::string& message) {
+/// Stage 2: the poles of R near the band region, from the fitted poles (a surplus pole of the
+/// fit, truncated to rank 0, is no pole of R), refined on the exact R. Fitted poles that refine
+/// to one pole of R (a pole of R whose residue has rank k > 1, which a fit with rank-1 residues
+/// holds as k poles a rounding apart) are that one pole: its residue circle need not stay
+/// clear of them. Returns the confirmed poles; a fitted pole in the region that R does not
+/// confirm is counted in `unconfirmed` and named in `message`.
+std::vector<PoleOfR> poleOfR(const CoupledProblem& problem, const ImpedanceFit& fit,
+                             const Region& region, const std::vector<Complex>& roots,
+                             double omega_ref, int& unconfirmed, std::string& message) {
   if (fit.exact_poles) return exactPolesOfR(problem, fit, region);
   // The fitted poles (rank > 0) and, for those in the window and confirmed, the pole of R.
   std::vector<std::pair<Complex, std::optional<Complex>>> fitted;
@@ -731,7 +727,7 @@ std::vector<RefinedPole> poleOfR(const CoupledProblem& problem, const ImpedanceF
     fitted.back().second = p;
     if (!anySame(distinct, *p, omega_ref)) distinct.push_back(*p);
   }
-  std::vector<RefinedPole> poles;
+  std::vector<PoleOfR> poles;
   for (const Complex& p : distinct) {
     std::vector<Complex> others;
     for (const auto& [p0, refined] : fitted)
@@ -838,13 +834,13 @@ Completeness countInRegion(const CoupledProblem& problem, const ImpedanceFit& fi
   Completeness c;
   Region region{-band.decayLimit(), band.decayLimit(), band.omegaMin(), band.omegaMax()};
   int unconfirmed_inside = 0;
-  const std::vector<RefinedPole> poles =
+  const std::vector<PoleOfR> poles =
       options.known_poles_of_r
           ? *options.known_poles_of_r
           : poleOfR(problem, fit, region, roots.values(), omega_ref, unconfirmed_inside, c.message);
   c.poles_of_r = poles;
   std::vector<Complex> known = roots.values();
-  for (const RefinedPole& p : poles) known.push_back(p.p);
+  for (const PoleOfR& p : poles) known.push_back(p.p);
   // By modes the coupling factor has poles at the uncoupled structural roots: the edges stay
   // clear of them too, and they get nodes where they are near an edge (edgeNodes).
   const LogDeterminant det(problem, omega_ref);
@@ -862,7 +858,7 @@ Completeness countInRegion(const CoupledProblem& problem, const ImpedanceFit& fi
   c.region_re_max = region.re1;
   c.region_im_min = region.im0;
   c.region_im_max = region.im1;
-  for (const RefinedPole& p : poles) {
+  for (const PoleOfR& p : poles) {
     if (!region.contains(p.p)) continue;
     c.poles_inside += p.order;
     c.poles.push_back(p.p);
